@@ -1,0 +1,31 @@
+# Every third-party dependency, found once. All come from Debian 12 packages that
+# scripts/install-deps installs.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.7 REQUIRED)
+find_package(assimp 5 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+
+# SuiteSparse 5.12 on Debian ships neither CMake nor pkg-config files for CHOLMOD.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(demoplan_cholmod INTERFACE)
+target_include_directories(demoplan_cholmod SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(demoplan_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSE_CONFIG_LIBRARY})
+
+if(DEMOPLAN_BUILD_TOOLS)
+  find_package(CLI11 2 REQUIRED)
+endif()
+if(DEMOPLAN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  # Debian's interpreter, which has python3-numpy; not a pyenv or venv one.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter)
+endif()
+if(DEMOPLAN_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

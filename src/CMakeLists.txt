@@ -1,0 +1,46 @@
+# All library code compiles once into demoplan_objects; the shared library (and the
+# optional static one) and the internal test library are made from those objects.
+add_library(demoplan_objects OBJECT)
+target_include_directories(demoplan_objects
+  PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(demoplan_objects PUBLIC DEMOPLAN_BUILDING)
+target_compile_options(demoplan_objects PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(demoplan_objects PUBLIC
+  Eigen3::Eigen fcl PkgConfig::CCD assimp::assimp nlohmann_json::nlohmann_json
+  demoplan_cholmod)
+
+# Each module lists its own sources.
+foreach(module core demo geometry io capi)
+  include(${module}/sources.cmake)
+endforeach()
+
+# The public shared library: only dp_* symbols leave it (hidden visibility plus the
+# version script, which also hides symbols of static archives linked in).
+add_library(demoplan SHARED)
+target_link_libraries(demoplan PRIVATE demoplan_objects)
+target_include_directories(demoplan PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(demoplan PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map
+  EXPORT_NAME demoplan)
+target_link_options(demoplan PRIVATE
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map"
+  "LINKER:--no-undefined")
+add_library(demoplan::demoplan ALIAS demoplan)
+
+if(DEMOPLAN_BUILD_STATIC)
+  add_library(demoplan_static STATIC)
+  target_link_libraries(demoplan_static PRIVATE demoplan_objects)
+  target_include_directories(demoplan_static PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_definitions(demoplan_static INTERFACE DEMOPLAN_STATIC)
+  set_target_properties(demoplan_static PROPERTIES OUTPUT_NAME demoplan)
+endif()
+
+# Internal static library for the C++ unit tests, which reach past the C API.
+add_library(demoplan_internal STATIC)
+target_link_libraries(demoplan_internal PUBLIC demoplan_objects)

@@ -1,0 +1,4 @@
+target_sources(demoplan_objects PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/barrier.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capi_core.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capi_demo.cpp)

@@ -1,0 +1,3 @@
+target_sources(demoplan_objects PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/pose.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/log.cpp)

@@ -1,0 +1,37 @@
+// Smooth curves fitted to one pose coordinate over time, evaluated with derivatives.
+// Two fits: a least-squares polynomial (Legendre basis on time scaled to [-1, 1],
+// solved by Householder QR, so it stays well conditioned at high degree and never
+// forms normal equations) and a cubic smoothing spline (Reinsch form, a pentadiagonal
+// system solved by CHOLMOD, so cost grows linearly with the number of poses).
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace dp {
+
+class FittedCurve {
+ public:
+  virtual ~FittedCurve() = default;
+  // Value (order 0), first (1) or second (2) derivative with respect to t (seconds)
+  // at each of n times; times outside the data range are extrapolated.
+  virtual void evaluate(const double *t, size_t n, int order, double *out) const = 0;
+  double evaluate(double t, int order) const {
+    double v;
+    evaluate(&t, 1, order, &v);
+    return v;
+  }
+};
+
+// t strictly increasing, y.size() == t.size(), 1 <= degree < t.size().
+// Throws dp::Error(OUT_OF_RANGE / TOO_FEW_POSES) on bad arguments.
+std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
+                                            const std::vector<double> &y, int degree);
+
+// Minimises sum (y_i - f(t_i))^2 + lambda * integral f''(t)^2 dt over natural cubic
+// splines with knots at t. lambda >= 0 (0 interpolates); t.size() >= 3.
+std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
+                                                  const std::vector<double> &y, double lambda);
+
+}  // namespace dp

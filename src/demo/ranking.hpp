@@ -1,0 +1,37 @@
+// Key-pose ranking (paper, section IV.B): fit a smooth curve to one pose coordinate,
+// take its derivative D_n at every demonstration pose, order the poses by descending
+// |D_n| (ties: earlier index first).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "demo/curve_fit.hpp"
+#include "demo/demo.hpp"
+#include "demoplan.h"
+
+namespace dp {
+
+struct KeyPose {
+  size_t index;
+  double t, value, fitted, derivative;
+};
+
+struct Ranking {
+  int coordinate = DP_COORD_X;  // resolved, never AUTO
+  int derivative_order = 1;
+  std::vector<double> times;    // the demonstration's
+  std::vector<double> values;   // the coordinate series (angles unwrapped)
+  std::shared_ptr<const FittedCurve> curve;
+  std::vector<KeyPose> keyposes;  // best first
+  double fit_rms = 0;
+};
+
+// The coordinate series of a demonstration: positions as they are, RPY angles unwrapped
+// along time, DP_COORD_ANGLE as the rotation angle from the first pose.
+std::vector<double> coordinate_series(const Demo &demo, int coordinate);
+
+// Validates def (already defaulted) and ranks. Throws dp::Error naming the field.
+Ranking rank_demo(const Demo &demo, const dp_rank_def &def);
+
+}  // namespace dp

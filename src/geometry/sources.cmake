@@ -1,0 +1,2 @@
+# Sources of the geometry module.
+target_sources(demoplan_objects PRIVATE)

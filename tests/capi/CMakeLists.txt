@@ -1,0 +1,10 @@
+# Tests of the public C API, written in C99 and linked against the shared library only.
+foreach(test IN ITEMS capi_core capi_demo capi_scene)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.c)
+    add_executable(${test} ${test}.c)
+    target_link_libraries(${test} PRIVATE demoplan m)
+    target_compile_options(${test} PRIVATE -Wall -Wextra -pedantic -Werror)
+    target_compile_definitions(${test} PRIVATE DEMOPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endforeach()

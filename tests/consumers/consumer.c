@@ -1,0 +1,41 @@
+/* A user's program: links the installed demoplan through pkg-config or CMake, ranks a
+ * small demonstration and prints the best key pose. Exit status 0 means it worked. */
+#include <math.h>
+#include <stdio.h>
+
+#include <demoplan.h>
+
+int main(void) {
+  double poses[40 * 7];
+  dp_demo *demo = NULL;
+  dp_ranking *ranking = NULL;
+  dp_keypose best[40];
+  size_t count = 0;
+  int i;
+  for (i = 0; i < 40; ++i) {
+    double yaw = atan((i - 25) / 3.0);
+    double *p = poses + 7 * i;
+    p[0] = 0.01 * i;
+    p[1] = p[2] = 0.0;
+    p[3] = cos(yaw / 2);
+    p[4] = p[5] = 0.0;
+    p[6] = sin(yaw / 2);
+  }
+  if (dp_version_number() / 10000 != DP_VERSION_MAJOR) {
+    fprintf(stderr, "header/library major version mismatch\n");
+    return 1;
+  }
+  if (dp_demo_from_poses(poses, NULL, 40, &demo) != DP_OK ||
+      dp_demo_rank(demo, NULL, &ranking) != DP_OK ||
+      dp_ranking_keyposes(ranking, best, 40, &count) != DP_OK) {
+    fprintf(stderr, "demoplan failed: %s\n", dp_last_error());
+    return 1;
+  }
+  printf("demoplan %s: best key pose index %llu (%s), derivative %.3f\n", dp_version_string(),
+         (unsigned long long)best[0].index, dp_coordinate_name(dp_ranking_coordinate(ranking)),
+         best[0].derivative);
+  dp_ranking_destroy(ranking);
+  dp_demo_destroy(demo);
+  /* The steepest yaw is at index 25. */
+  return best[0].index >= 24 && best[0].index <= 26 ? 0 : 1;
+}

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the built tree into a staging prefix, then builds tests/consumers/consumer.c
+# against it twice -- through pkg-config and through find_package -- and runs both.
+# Also checks that the shared library exports dp_* symbols only.
+set -euo pipefail
+build=$1
+src=$2
+work="$build/consumers"
+prefix="$work/prefix"
+rm -rf "$work"
+mkdir -p "$work"
+cmake --install "$build" --prefix "$prefix" >/dev/null
+
+lib=$(ls "$prefix"/lib*/libdemoplan.so.0 "$prefix"/lib/*/libdemoplan.so.0 2>/dev/null | head -n1)
+[ -n "$lib" ] || { echo "libdemoplan.so.0 not installed under $prefix"; exit 1; }
+libdir=$(dirname "$lib")
+
+echo "== exported symbols"
+bad=$(nm -D --defined-only "$lib" | awk '{print $3}' | grep -v '^dp_' || true)
+if [ -n "$bad" ]; then echo "symbols other than dp_* exported:"; echo "$bad" | head -20; exit 1; fi
+echo "$(nm -D --defined-only "$lib" | wc -l) symbols, all dp_*"
+
+echo "== pkg-config consumer"
+export PKG_CONFIG_PATH="$libdir/pkgconfig"
+cc -std=c99 -Wall -Wextra -pedantic -Werror "$src/tests/consumers/consumer.c" -o "$work/consumer_pc" \
+  $(pkg-config --cflags --libs demoplan) -lm -Wl,-rpath,"$libdir"
+"$work/consumer_pc"
+
+echo "== CMake find_package consumer"
+cmake -S "$src/tests/consumers/cmake_project" -B "$work/cmake_build" \
+  -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/cmake_build" >/dev/null
+"$work/cmake_build/consumer"

@@ -1,0 +1,1 @@
+dp_add_gtest(core_tests pose_test.cpp)

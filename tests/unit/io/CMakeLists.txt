@@ -1,0 +1,1 @@
+dp_add_gtest(io_tests pose_csv_test.cpp)

@@ -1,0 +1,20 @@
+// demoplan: command-line front end over the C API. Exit codes: 0 success, 1 a library
+// call failed (message on stderr), 2 bad command line.
+#include <iostream>
+
+#include "cli_util.hpp"
+
+int main(int argc, char **argv) {
+  CLI::App app{"demoplan: motion planning from human assembly demonstrations"};
+  app.require_subcommand(1);
+  for (auto &r : cli::registrars()) r(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const cli::CallError &e) {
+    std::cerr << "demoplan: " << e.what() << " (" << dp_status_string(e.status) << ")\n";
+    return 1;
+  }
+  return 0;
+}
