@@ -5,6 +5,11 @@ find_package(fcl 0.7 REQUIRED)
 find_package(assimp 5 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
+# OMPL 1.5 exports variables, not targets; wrap them once.
+find_package(ompl 1.5 REQUIRED)
+add_library(demoplan_ompl INTERFACE)
+target_include_directories(demoplan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(demoplan_ompl INTERFACE ${OMPL_LIBRARIES})
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 
 # SuiteSparse 5.12 on Debian ships neither CMake nor pkg-config files for CHOLMOD.

@@ -7,11 +7,13 @@ target_compile_definitions(demoplan_objects PUBLIC DEMOPLAN_BUILDING)
 target_compile_options(demoplan_objects PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(demoplan_objects PUBLIC
   Eigen3::Eigen fcl PkgConfig::CCD assimp::assimp nlohmann_json::nlohmann_json
-  demoplan_cholmod)
+  demoplan_cholmod demoplan_ompl)
 
 # Each module lists its own sources.
-foreach(module core demo geometry io capi)
-  include(${module}/sources.cmake)
+foreach(module core demo geometry plan io capi)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/sources.cmake)
+    include(${module}/sources.cmake)
+  endif()
 endforeach()
 
 # The public shared library: only dp_* symbols leave it (hidden visibility plus the
