@@ -2,11 +2,7 @@
 # (demoplanConfig.cmake with the demoplan::demoplan target, and its version file).
 include(CMakePackageConfigHelpers)
 
-set(_dp_targets demoplan)
-if(DEMOPLAN_BUILD_STATIC)
-  list(APPEND _dp_targets demoplan_static)
-endif()
-install(TARGETS ${_dp_targets} EXPORT demoplanTargets
+install(TARGETS demoplan EXPORT demoplanTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
@@ -14,9 +10,11 @@ install(TARGETS ${_dp_targets} EXPORT demoplanTargets
 install(FILES include/demoplan.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 set(_dp_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/demoplan)
-if(NOT DEMOPLAN_BUILD_STATIC)
-  # The static archive needs the C++ dependencies' targets; the shared library does not.
-  install(EXPORT demoplanTargets NAMESPACE demoplan:: DESTINATION ${_dp_cmake_dir})
+install(EXPORT demoplanTargets NAMESPACE demoplan:: DESTINATION ${_dp_cmake_dir})
+if(DEMOPLAN_BUILD_STATIC)
+  # The archive is for pkg-config --static users; the CMake package exports the shared
+  # library only, whose C++ dependencies stay private.
+  install(TARGETS demoplan_static ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 configure_package_config_file(cmake/demoplanConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/demoplanConfig.cmake INSTALL_DESTINATION ${_dp_cmake_dir})
