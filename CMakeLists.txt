@@ -16,6 +16,14 @@ option(DEMOPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 set(DEMOPLAN_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Shared test data (paper, robots, markers); tests skip without it, fail under CI=true")
 
+# ccache, when present, shares objects between build trees (Release and sanitizer
+# builds of one checkout, several checkouts). Never required.
+find_program(DEMOPLAN_CCACHE ccache)
+if(DEMOPLAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${DEMOPLAN_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${DEMOPLAN_CCACHE})
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
