@@ -1,9 +1,22 @@
 # Benchmarks: each program prints JSON (and compares with its peer in the same run).
 # docs/benchmarks.md records the figures and the commands.
-foreach(b IN ITEMS bench_rank bench_collision)
+foreach(b IN ITEMS bench_rank bench_collision bench_ik bench_markers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}.cpp)
     add_executable(${b} ${b}.cpp)
     target_link_libraries(${b} PRIVATE demoplan_internal benchmark::benchmark)
     target_compile_definitions(${b} PRIVATE DEMOPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
+# bench_ik compares with KDL's ChainIkSolverPos_LMA; KDL is linked to it alone.
+if(TARGET bench_ik)
+  if(TARGET demoplan_kdl)
+    target_link_libraries(bench_ik PRIVATE demoplan_kdl)
+    target_compile_definitions(bench_ik PRIVATE DEMOPLAN_SHARED_DIR="${DEMOPLAN_SHARED_DIR}")
+  else()
+    set_target_properties(bench_ik PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endif()
+# bench_markers renders its frames with the vision module's synthetic renderer.
+if(TARGET bench_markers)
+  target_link_libraries(bench_markers PRIVATE demoplan_render)
+endif()

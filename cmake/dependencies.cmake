@@ -34,3 +34,23 @@ endif()
 if(DEMOPLAN_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+
+# OpenCV 4.6 (Debian 12: libopencv-dev, libopencv-contrib-dev) for the vision module:
+# ArUco/AprilTag detection, PnP, calibration files, image and video input.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco videoio imgcodecs)
+
+# Robot module: URDF parsing with urdfdom (its targets bring tinyxml and console_bridge).
+find_package(urdfdom REQUIRED)
+# KDL is the peer that the IK benchmark and tests compare with; never linked into the
+# library. orocos_kdl 1.5 exports variables, not targets; wrap them once.
+find_package(orocos_kdl 1.4 QUIET)
+if(orocos_kdl_FOUND)
+  find_library(DEMOPLAN_KDL_LIBRARY NAMES ${orocos_kdl_LIBRARIES} orocos-kdl)
+endif()
+if(orocos_kdl_FOUND AND DEMOPLAN_KDL_LIBRARY)
+  add_library(demoplan_kdl INTERFACE)
+  target_include_directories(demoplan_kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(demoplan_kdl INTERFACE ${DEMOPLAN_KDL_LIBRARY})
+elseif(DEMOPLAN_BUILD_BENCH)
+  message(WARNING "orocos_kdl (liborocos-kdl-dev) not found: bench_ik is not built")
+endif()

@@ -23,5 +23,14 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/demoplanConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/demoplanConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/demoplanConfigVersion.cmake DESTINATION ${_dp_cmake_dir})
 
+file(RELATIVE_PATH DEMOPLAN_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+set(DEMOPLAN_PC_LIBS_PRIVATE "-lompl -lfcl -lccd -lassimp -lcholmod -lsuitesparseconfig")
+if(OpenCV_LIBS)
+  string(APPEND DEMOPLAN_PC_LIBS_PRIVATE " -lopencv_aruco -lopencv_calib3d -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc -lopencv_core")
+endif()
+if(urdfdom_FOUND)
+  string(APPEND DEMOPLAN_PC_LIBS_PRIVATE " -lurdfdom_model")
+endif()
+string(APPEND DEMOPLAN_PC_LIBS_PRIVATE " -lstdc++ -lm -lpthread")
 configure_file(pkgconfig/demoplan.pc.in ${CMAKE_CURRENT_BINARY_DIR}/demoplan.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/demoplan.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -248,12 +248,17 @@ typedef struct dp_rank_def {
    *  in x..yaw order). If none qualifies, the one with the largest span after
    *  dividing positions by 0.1 m per rad. */
   int32_t coordinate;
-  /** DP_FIT_*. Default DP_FIT_POLYNOMIAL. */
+  /** DP_FIT_*. Default DP_FIT_SPLINE: a global polynomial over a long demonstration
+   *  bends most at its ends and then ranks the first or last poses first (Runge); the
+   *  paper's polynomial stays available for short demonstrations. */
   int32_t fit;
   /** Polynomial degree, 1..30 and < number of poses. Default 7. */
   int32_t degree;
   /** Spline smoothing: lambda in  sum (y_i - f(t_i))^2 + lambda * integral f''(t)^2 dt,
-   *  in the units of the coordinate and seconds; >= 0 (0 interpolates). Default 1e-3. */
+   *  in the units of the coordinate and seconds; >= 0 (0 interpolates). The spline
+   *  then averages over about h = (lambda / rate)^(1/4) seconds, rate = poses per
+   *  second. Default 1e-2 (h = 0.13 s at 30 Hz: removes hand tremor, keeps a turn
+   *  that takes a quarter of a second). */
   double smoothing;
   /** Derivative order used for ranking: 1 or 2. Default 1. */
   int32_t derivative;
@@ -330,9 +335,11 @@ typedef struct dp_mesh dp_mesh;
 
 /** COLLADA up-axis handling. Some exporters tag files Y_UP whose coordinates are
  *  already z-up (the Nextage meshes are such), so the default keeps the coordinates as
- *  stored and ignores the tag. */
+ *  stored and ignores the tag. Other formats are always read as stored (glTF's y-up
+ *  convention is not applied either). */
 #define DP_UP_AXIS_KEEP 0
-#define DP_UP_AXIS_CONVERT 1 /* rotate the file's up axis onto +Z as its tag says */
+#define DP_UP_AXIS_CONVERT 1 /* rotate the file's up axis onto +Z as its tag says
+                                (Y_UP, the default of untagged files: (x,y,z) -> (x,-z,y)) */
 
 typedef struct dp_mesh_load_def {
   uint32_t struct_size;
@@ -347,20 +354,26 @@ typedef struct dp_mesh_load_def {
 DP_API void dp_mesh_load_def_init(dp_mesh_load_def *def);
 
 /** Loads a mesh file with assimp: STL (binary, ASCII), OBJ, PLY, COLLADA (.dae),
- *  glTF 2 (.gltf, .glb). All meshes of the file are merged with their node transforms
- *  applied. Polygons are triangulated; line and point primitives are dropped and
- *  counted (dp_mesh_dropped_primitives, plus a DP_LOG_WARNING).
+ *  glTF 2 (.gltf, .glb), chosen by the extension (case-insensitive). All meshes of the
+ *  file are merged with their node transforms applied (and COLLADA's <unit>), then
+ *  multiplied by def->scale. Polygons are triangulated; line and point primitives are
+ *  dropped and counted (dp_mesh_dropped_primitives, plus a DP_LOG_WARNING), and only
+ *  the vertices of triangles are kept. Vertices are joined by position.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_OUT_OF_RANGE (scale),
- *  DP_ERR_UNKNOWN_NAME (up_axis), DP_ERR_IO (missing/unreadable), DP_ERR_UNSUPPORTED
- *  (unknown extension), DP_ERR_PARSE (empty, truncated, garbage), DP_ERR_BAD_MESH (no
- *  triangles, NaN vertices). */
+ *  DP_ERR_UNKNOWN_NAME (up_axis), DP_ERR_IO (missing, a directory, unreadable),
+ *  DP_ERR_UNSUPPORTED (unknown extension), DP_ERR_PARSE (empty, truncated, garbage,
+ *  binary bytes in a text format; the message gives the reason, assimp's or ours),
+ *  DP_ERR_BAD_MESH (no triangles, NaN/Inf vertex, face index out of range).
+ *  On success *out owns a new mesh: free it with dp_mesh_destroy. Thread-safe. */
 DP_API dp_status dp_mesh_load(const char *path, const dp_mesh_load_def *def,
                               dp_mesh **out);
 
 /** Makes a mesh from arrays (copied): vertices n_vertices*3 doubles (m), indices
- *  n_triangles*3 zero-based vertex indices.
+ *  n_triangles*3 zero-based vertex indices. Every vertex counts in the bounds, used or
+ *  not; degenerate (zero-area) triangles are kept.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_MESH (zero triangles, index >= n_vertices,
- *  NaN/Inf vertex; names the index). */
+ *  NaN/Inf vertex, n_vertices >= 2^32; names the index).
+ *  On success *out owns a new mesh: free it with dp_mesh_destroy. */
 DP_API dp_status dp_mesh_from_arrays(const double *vertices, size_t n_vertices,
                                      const uint32_t *indices, size_t n_triangles,
                                      dp_mesh **out);
@@ -375,8 +388,19 @@ DP_API size_t dp_mesh_vertex_count(const dp_mesh *mesh);
 /** Number of line and point primitives dropped at load; 0 for NULL. */
 DP_API size_t dp_mesh_dropped_primitives(const dp_mesh *mesh);
 
-/** Axis-aligned bounding box of the vertices. Errors: DP_ERR_NULL_POINTER. */
+/** Axis-aligned bounding box of the vertices (m). Errors: DP_ERR_NULL_POINTER. */
 DP_API dp_status dp_mesh_bounds(const dp_mesh *mesh, double min_xyz[3], double max_xyz[3]);
+
+/** Copies the vertices, count*3 doubles (m). Buffer rule: see the top of the file;
+ *  capacity and *count are in vertices.
+ *  Errors: DP_ERR_NULL_POINTER (mesh or count), DP_ERR_BUFFER_TOO_SMALL. */
+DP_API dp_status dp_mesh_vertices(const dp_mesh *mesh, double *out3, size_t capacity,
+                                  size_t *count);
+
+/** Copies the triangles, count*3 zero-based vertex indices. Buffer rule: see the top of
+ *  the file; capacity and *count are in triangles. Errors as dp_mesh_vertices. */
+DP_API dp_status dp_mesh_triangles(const dp_mesh *mesh, uint32_t *out3, size_t capacity,
+                                   size_t *count);
 
 /* ------------------------------------------------------------------------------ */
 /* Scenes and collision                                                           */
@@ -401,26 +425,34 @@ DP_API void dp_scene_def_init(dp_scene_def *def);
 DP_API dp_status dp_scene_create(const dp_scene_def *def, dp_scene **out);
 
 /** Loads and commits a scene from a JSON file (format: docs/file-formats.md). Mesh paths
- *  are relative to the file.
- *  Errors: DP_ERR_NULL_POINTER, DP_ERR_IO, DP_ERR_PARSE (bad JSON; a missing or mistyped
- *  field, named as e.g. "obstacles[1].pose.xyz"), DP_ERR_UNKNOWN_NAME (units), every
- *  error of dp_mesh_load (naming the field), DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION.
+ *  are relative to the file; "units" ("m", "cm" or "mm"; default "m") applies to every
+ *  position and mesh vertex. Unknown keys outside poses are ignored with a
+ *  DP_LOG_WARNING; inside a pose they are errors.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_IO (scene file missing or unreadable),
+ *  DP_ERR_PARSE (bad JSON; a missing or mistyped field, named as e.g.
+ *  "obstacles[1].pose.xyz"), DP_ERR_UNKNOWN_NAME (units, up_axis), every error of
+ *  dp_mesh_load (naming the field), DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION (also a
+ *  matrix that is not a rotation), DP_ERR_INVALID_ARGUMENT (bad or duplicate names),
+ *  DP_ERR_OUT_OF_RANGE (scale <= 0, bounds min >= max).
  *  A start or goal in collision or out of bounds does not fail the load: ask
- *  dp_scene_validate. */
+ *  dp_scene_validate. On success *out owns a new scene: free it with dp_scene_destroy. */
 DP_API dp_status dp_scene_load(const char *json_path, dp_scene **out);
 
 /** Frees a scene; NULL is accepted. */
 DP_API void dp_scene_destroy(dp_scene *scene);
 
-/** Adds a fixed obstacle (the mesh is shared, not copied; the caller may destroy its
- *  handle afterwards). Names must be unique and 1..63 bytes.
+/** Adds a fixed obstacle at `pose` (world_T_obstacle; the mesh is shared, not copied;
+ *  the caller may destroy its handle afterwards). Names must be unique among the
+ *  obstacles, 1..63 bytes, without control characters. Obstacle indices in dp_contact
+ *  follow the order of these calls.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (committed), DP_ERR_INVALID_ARGUMENT
  *  (duplicate or bad name), DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION. */
 DP_API dp_status dp_scene_add_obstacle(dp_scene *scene, const char *name,
                                        const dp_mesh *mesh, const double pose[7]);
 
-/** Sets the moving object; mesh_pose (object frame -> mesh frame) may be NULL for
- *  identity. Errors as dp_scene_add_obstacle. */
+/** Sets (or replaces) the moving object; mesh_pose (object frame -> mesh frame, i.e. the
+ *  mesh's pose in the object frame) may be NULL for identity. Errors as
+ *  dp_scene_add_obstacle. */
 DP_API dp_status dp_scene_set_object(dp_scene *scene, const char *name, const dp_mesh *mesh,
                                      const double mesh_pose[7]);
 
@@ -435,18 +467,20 @@ DP_API dp_status dp_scene_set_goal(dp_scene *scene, const double pose[7]);
 DP_API dp_status dp_scene_set_bounds(dp_scene *scene, const double min_xyz[3],
                                      const double max_xyz[3]);
 
-/** Builds the collision structures and freezes the scene.
+/** Builds the collision structures and freezes the scene. Zero obstacles is allowed.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (already committed, or no object,
- *  start, goal or bounds; names what is missing). A failed commit leaves the scene
- *  editable and unchanged. */
+ *  start, goal or bounds; names what is missing), DP_ERR_OUT_OF_MEMORY. A failed commit
+ *  leaves the scene editable and unchanged. */
 DP_API dp_status dp_scene_commit(dp_scene *scene);
 
 /** 1 if committed, 0 otherwise (or NULL). */
 DP_API int32_t dp_scene_is_committed(const dp_scene *scene);
 
-/** Checks that start and goal lie inside the bounds and are collision-free.
- *  Returns DP_OK, DP_ERR_OUT_OF_BOUNDS or DP_ERR_IN_COLLISION (the message says start
- *  or goal and names the obstacle), DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE. */
+/** Checks that start and goal lie inside the bounds (inclusive) and are collision-free,
+ *  start first. Returns DP_OK, DP_ERR_OUT_OF_BOUNDS (the message names start or goal
+ *  and the axis), DP_ERR_IN_COLLISION (the message names start or goal and the first
+ *  colliding obstacle), DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (not committed).
+ *  Thread-safe on a committed scene. */
 DP_API dp_status dp_scene_validate(const dp_scene *scene);
 
 /** Number of obstacles; 0 for NULL. */
@@ -475,22 +509,26 @@ DP_API dp_status dp_scene_bounds(const dp_scene *scene, double min_xyz[3], doubl
 /** Result of a pose query. Layout fixed for this major version. */
 typedef struct dp_contact {
   int32_t colliding;      /* 1 if the object at the pose touches an obstacle           */
-  int32_t obstacle_index; /* the first colliding obstacle (or, for distance queries,
-                             the nearest one); -1 if none                              */
-  double distance;        /* minimum distance (m); 0 when colliding; NaN when not asked */
-  double point_object[3]; /* nearest points (scene frame, distance queries only; NaN   */
-  double point_obstacle[3]; /*   otherwise)                                             */
+  int32_t obstacle_index; /* the first colliding obstacle in the order they were added
+                             (or, for a free pose in a distance query, the nearest
+                             one); -1 if none                                          */
+  double distance;        /* minimum distance (m); 0 when colliding; +infinity with no
+                             obstacles; NaN when not asked                             */
+  double point_object[3]; /* scene frame: the nearest points, for a free pose in a     */
+  double point_obstacle[3]; /* distance query with obstacles; NaN otherwise             */
 } dp_contact;
 
 /** Places the object at `pose` and tests it against every obstacle (boolean
- *  collision, exact on the meshes). Bounds are not checked here.
+ *  collision, exact on the mesh surfaces: touching counts as colliding; a part wholly
+ *  inside another without touching its surface does not). Bounds are not checked here.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (not committed),
  *  DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION. Thread-safe on a committed scene. */
 DP_API dp_status dp_scene_check_pose(const dp_scene *scene, const double pose[7],
                                      dp_contact *out);
 
 /** As dp_scene_check_pose, and also computes the minimum distance to the obstacles and
- *  the nearest points. */
+ *  the nearest points (exact on the meshes). Slower than dp_scene_check_pose: use that
+ *  for yes/no questions. */
 DP_API dp_status dp_scene_distance(const dp_scene *scene, const double pose[7],
                                    dp_contact *out);
 

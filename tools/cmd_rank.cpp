@@ -9,7 +9,7 @@
 namespace {
 
 struct RankOptions {
-  std::string demo, coordinate = "auto", fit = "poly:7";
+  std::string demo, coordinate = "auto", fit = "spline:0.01";
   int derivative = 1;
   size_t top = 0;  // 0 = all
   size_t curve = 0;

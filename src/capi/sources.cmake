@@ -1,4 +1,6 @@
 target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/barrier.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_core.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/capi_demo.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/capi_demo.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capi_mesh.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capi_scene.cpp)

@@ -15,7 +15,9 @@ class FittedCurve {
  public:
   virtual ~FittedCurve() = default;
   // Value (order 0), first (1) or second (2) derivative with respect to t (seconds)
-  // at each of n times; times outside the data range are extrapolated.
+  // at each of n times; times outside the data range are extrapolated (the spline
+  // linearly). Any other order throws dp::Error(OUT_OF_RANGE). Sorted times are
+  // cheapest for the spline (one sweep instead of a binary search per time).
   virtual void evaluate(const double *t, size_t n, int order, double *out) const = 0;
   double evaluate(double t, int order) const {
     double v;
@@ -24,13 +26,17 @@ class FittedCurve {
   }
 };
 
-// t strictly increasing, y.size() == t.size(), 1 <= degree < t.size().
-// Throws dp::Error(OUT_OF_RANGE / TOO_FEW_POSES) on bad arguments.
+// t strictly increasing, y.size() == t.size(), 1 <= degree <= 30, degree < t.size().
+// Throws dp::Error: OUT_OF_RANGE (degree), TOO_FEW_POSES (degree >= t.size()),
+// INVALID_ARGUMENT (sizes differ), NOT_FINITE, BAD_TIMESTAMPS.
 std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
                                             const std::vector<double> &y, int degree);
 
 // Minimises sum (y_i - f(t_i))^2 + lambda * integral f''(t)^2 dt over natural cubic
-// splines with knots at t. lambda >= 0 (0 interpolates); t.size() >= 3.
+// splines with knots at t. lambda >= 0 (0 interpolates); t.size() >= 3. O(n) time.
+// Throws dp::Error: OUT_OF_RANGE (lambda negative or not finite, or so large for this
+// many points that the system is numerically singular), TOO_FEW_POSES, INVALID_ARGUMENT,
+// NOT_FINITE, BAD_TIMESTAMPS, OUT_OF_MEMORY.
 std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
                                                   const std::vector<double> &y, double lambda);
 

@@ -7,6 +7,18 @@
 #include "core/error.hpp"
 
 namespace dp {
+namespace {
+
+// True when the 7 numbers are finite and the quaternion's norm is within 1e-6 of 1.
+// Checked without building any message, since demonstrations reach 10^5 poses.
+bool pose_ok(const double *p, double *norm) {
+  for (int k = 0; k < 7; ++k)
+    if (!std::isfinite(p[k])) return false;
+  *norm = std::sqrt(p[3] * p[3] + p[4] * p[4] + p[5] * p[5] + p[6] * p[6]);
+  return std::abs(*norm - 1.0) <= 1e-6;
+}
+
+}  // namespace
 
 Demo make_demo(const double *poses7, const double *times, size_t n, const char *index_label) {
   require(n >= 2, DP_ERR_TOO_FEW_POSES,
@@ -15,28 +27,31 @@ Demo make_demo(const double *poses7, const double *times, size_t n, const char *
   d.poses7.resize(n * 7);
   d.times.resize(n);
   d.has_times = times != nullptr;
+  auto label = [&](size_t i) { return std::string(index_label) + "[" + std::to_string(i) + "]"; };
   for (size_t i = 0; i < n; ++i) {
-    const std::string what = std::string(index_label) + "[" + std::to_string(i) + "]";
-    require_finite(poses7 + 7 * i, 7, what);
-    // Keep the caller's quaternion sign; only remove the norm error.
-    const Eigen::Quaterniond q = quat_from_wxyz(poses7 + 7 * i + 3, what);
-    double *p = &d.poses7[7 * i];
-    std::copy(poses7 + 7 * i, poses7 + 7 * i + 3, p);
-    p[3] = q.w();
-    p[4] = q.x();
-    p[5] = q.y();
-    p[6] = q.z();
-    if (times) {
-      require(std::isfinite(times[i]), DP_ERR_NOT_FINITE,
-              "times[" + std::to_string(i) + "] (" + what + ") is not finite");
-      if (i > 0)
-        require(times[i] > times[i - 1], DP_ERR_BAD_TIMESTAMPS,
-                "times[" + std::to_string(i) + "] = " + std::to_string(times[i]) + " (" + what +
-                    ") is not greater than the previous time " + std::to_string(times[i - 1]));
-      d.times[i] = times[i];
-    } else {
-      d.times[i] = static_cast<double>(i) / DP_DEMO_DEFAULT_RATE_HZ;
+    const double *in = poses7 + 7 * i;
+    double norm = 0;
+    if (!pose_ok(in, &norm)) {
+      pose_from7(in, label(i));  // throws with the precise reason
+      throw Error(DP_ERR_INTERNAL, label(i) + ": pose rejected without a reason");
     }
+    // Keep the caller's quaternion sign; only remove the norm error.
+    double *p = &d.poses7[7 * i];
+    std::copy(in, in + 3, p);
+    for (int k = 3; k < 7; ++k) p[k] = in[k] / norm;
+    if (!times) {
+      d.times[i] = static_cast<double>(i) / DP_DEMO_DEFAULT_RATE_HZ;
+      continue;
+    }
+    if (!std::isfinite(times[i]))
+      throw Error(DP_ERR_NOT_FINITE,
+                  "times[" + std::to_string(i) + "] (" + label(i) + ") is not finite");
+    if (i > 0 && !(times[i] > times[i - 1]))
+      throw Error(DP_ERR_BAD_TIMESTAMPS,
+                  "times[" + std::to_string(i) + "] = " + std::to_string(times[i]) + " (" +
+                      label(i) + ") is not greater than the previous time " +
+                      std::to_string(times[i - 1]));
+    d.times[i] = times[i];
   }
   return d;
 }

@@ -1,2 +1,8 @@
 # Sources of the geometry module.
-target_sources(demoplan_objects PRIVATE)
+target_sources(demoplan_objects PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/mesh.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_precheck.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_load.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fcl_bvh.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/collision_world.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene.cpp)

@@ -1,3 +1,5 @@
 # Sources of the io module (file formats).
 target_sources(demoplan_objects PRIVATE
-  ${CMAKE_CURRENT_LIST_DIR}/pose_csv.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/pose_csv.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/json_fields.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json.cpp)

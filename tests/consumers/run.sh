@@ -11,14 +11,15 @@ rm -rf "$work"
 mkdir -p "$work"
 cmake --install "$build" --prefix "$prefix" >/dev/null
 
-lib=$(ls "$prefix"/lib*/libdemoplan.so.0 "$prefix"/lib/*/libdemoplan.so.0 2>/dev/null | head -n1)
+lib=$(find "$prefix" -name libdemoplan.so.0 | head -n1)
 [ -n "$lib" ] || { echo "libdemoplan.so.0 not installed under $prefix"; exit 1; }
 libdir=$(dirname "$lib")
 
 echo "== exported symbols"
-bad=$(nm -D --defined-only "$lib" | awk '{print $3}' | grep -v '^dp_' || true)
+# Type A is the version script's node name (DEMOPLAN_0), not a symbol of code or data.
+bad=$(nm -D --defined-only "$lib" | awk '$2 != "A" {print $3}' | grep -v '^dp_' || true)
 if [ -n "$bad" ]; then echo "symbols other than dp_* exported:"; echo "$bad" | head -20; exit 1; fi
-echo "$(nm -D --defined-only "$lib" | wc -l) symbols, all dp_*"
+echo "$(nm -D --defined-only "$lib" | awk '$2 != "A"' | wc -l) symbols, all dp_*"
 
 echo "== pkg-config consumer"
 export PKG_CONFIG_PATH="$libdir/pkgconfig"

@@ -1,0 +1,50 @@
+"""demoplan: human assembly demonstrations to robot motion (Python binding).
+
+A ctypes binding of the demoplan C library (demoplan.h). The library is found
+through the ``DEMOPLAN_LIBRARY`` environment variable, else the install location
+(see :mod:`demoplan._loader`). numpy arrays are accepted everywhere numbers are, and
+arrays are returned when numpy is importable; without numpy, plain lists.
+
+Every failure raises :class:`DemoplanError` with ``.status`` (int), ``.name``
+(``"DP_ERR_..."``) and ``.message`` (the library's ``dp_last_error()``).
+
+Example::
+
+    import demoplan
+    with demoplan.Demo.load_csv("demo.csv") as demo:
+        ranking = demoplan.rank(demo, coordinate="auto", fit="poly:7")
+        for kp in ranking.top(5):
+            print(kp.rank, kp.index, kp.t, kp.derivative)
+"""
+
+from ._arrays import HAVE_NUMPY
+from ._rank_def import FIT_POLYNOMIAL, FIT_SPLINE, coordinate_from_name
+from .demo import DEFAULT_RATE_HZ, Demo
+from .errors import DemoplanError, Status, status_name
+from .log import LOG_DEBUG, LOG_ERROR, LOG_INFO, LOG_WARNING, log_to_logging, set_log_callback
+from .mesh import UP_AXIS_CONVERT, UP_AXIS_KEEP, Mesh
+from .poses import (IDENTITY, compose, inverse, matrix_to_pose, pose_from_xyz_rpy,
+                    pose_to_matrix, quat_to_rpy, relative, rpy_to_quat)
+from .ranking import (COORD_ANGLE, COORD_AUTO, COORD_PITCH, COORD_ROLL, COORD_X, COORD_Y,
+                      COORD_YAW, COORD_Z, KeyPose, Ranking, coordinate_name, rank)
+from .scene import Contact, Obstacle, Scene
+from .version import (HEADER_VERSION, clear_error, last_error, library_path, status_string,
+                      version_number, version_string, version_tuple)
+
+#: Version of this Python package (follows the C library's version).
+__version__ = "0.1.0"
+
+__all__ = [
+    "HAVE_NUMPY", "DemoplanError", "Status", "status_name", "status_string",
+    "version_number", "version_string", "version_tuple", "HEADER_VERSION", "library_path",
+    "last_error", "clear_error",
+    "set_log_callback", "log_to_logging", "LOG_DEBUG", "LOG_INFO", "LOG_WARNING", "LOG_ERROR",
+    "IDENTITY", "rpy_to_quat", "quat_to_rpy", "pose_to_matrix", "matrix_to_pose", "compose",
+    "inverse", "relative", "pose_from_xyz_rpy",
+    "Demo", "DEFAULT_RATE_HZ",
+    "rank", "Ranking", "KeyPose", "coordinate_name", "coordinate_from_name",
+    "COORD_AUTO", "COORD_X", "COORD_Y", "COORD_Z", "COORD_ROLL", "COORD_PITCH", "COORD_YAW",
+    "COORD_ANGLE", "FIT_POLYNOMIAL", "FIT_SPLINE",
+    "Mesh", "UP_AXIS_KEEP", "UP_AXIS_CONVERT",
+    "Scene", "Contact", "Obstacle",
+]

@@ -1,0 +1,169 @@
+"""Conversion between Python values and the C library's double/uint32 buffers.
+
+Inputs may be numpy arrays (when numpy is importable) or nested sequences of numbers.
+``None`` becomes a NULL pointer so that the C library reports DP_ERR_NULL_POINTER
+itself. Outputs are numpy arrays when numpy is importable, nested lists otherwise.
+"""
+
+import ctypes
+import math
+import numbers
+from ctypes import POINTER, c_double, c_uint32
+
+from .errors import Status, argument_error
+
+try:
+    import numpy as np
+except ImportError:  # numpy is optional
+    np = None
+
+#: True when numpy is importable: outputs are then numpy arrays.
+HAVE_NUMPY = np is not None
+
+
+def _shape_text(shape):
+    return "(" + ", ".join("n" if d is None else str(d) for d in shape) + ")"
+
+
+class InArray:
+    """A C view of an input value: ``.ptr`` (NULL for None) and ``.rows``."""
+
+    __slots__ = ("ptr", "rows", "_keep")
+
+    def __init__(self, ptr, rows, keep):
+        self.ptr = ptr
+        self.rows = rows
+        self._keep = keep  # the buffer ptr points into
+
+
+def _numpy_in(value, shape, name, ctype, kinds):
+    try:
+        arr = np.asarray(value)
+    except (TypeError, ValueError) as e:
+        raise argument_error("%s: not an array of numbers (%s)" % (name, e))
+    if arr.dtype.kind not in kinds:
+        raise argument_error("%s: expected numbers of shape %s, got dtype %s"
+                             % (name, _shape_text(shape), arr.dtype))
+    if arr.size == 0 and len(shape) == 2:
+        arr = arr.reshape(0, shape[1])
+    if arr.ndim != len(shape) or any(d is not None and d != s for d, s in zip(shape, arr.shape)):
+        raise argument_error("%s: expected shape %s, got %s"
+                             % (name, _shape_text(shape), arr.shape))
+    dtype = np.float64 if ctype is c_double else np.uint32
+    arr = np.ascontiguousarray(arr, dtype=dtype)
+    return InArray(arr.ctypes.data_as(POINTER(ctype)), arr.shape[0] if arr.ndim else 1, arr)
+
+
+def _sequence(value, name):
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__len__"):
+        raise argument_error("%s: expected a sequence of numbers, got %s"
+                             % (name, type(value).__name__))
+    return value
+
+
+def _number(x, name):
+    if not isinstance(x, numbers.Real):
+        raise argument_error("%s: expected a number, got %s" % (name, type(x).__name__))
+    return float(x)
+
+
+def _flatten(value, shape, name):
+    """Nested sequence -> (flat list of floats, rows), checking the shape."""
+    outer = _sequence(value, name)
+    if shape[0] is not None and len(outer) != shape[0]:
+        raise argument_error("%s: expected %d items, got %d" % (name, shape[0], len(outer)))
+    if len(shape) == 1:
+        return [_number(x, "%s[%d]" % (name, i)) for i, x in enumerate(outer)], len(outer)
+    flat = []
+    for i, row in enumerate(outer):
+        row = _sequence(row, "%s[%d]" % (name, i))
+        if len(row) != shape[1]:
+            raise argument_error("%s[%d]: expected %d numbers, got %d"
+                                 % (name, i, shape[1], len(row)))
+        flat.extend(_number(x, "%s[%d][%d]" % (name, i, j)) for j, x in enumerate(row))
+    return flat, len(outer)
+
+
+def doubles_in(value, shape, name):
+    """Input doubles of ``shape`` (a tuple; None for any length) as an InArray."""
+    if value is None:
+        return InArray(None, 0, None)
+    if np is not None:
+        return _numpy_in(value, shape, name, c_double, "biuf")
+    flat, rows = _flatten(value, shape, name)
+    buf = (c_double * len(flat))(*flat)
+    return InArray(ctypes.cast(buf, POINTER(c_double)), rows, buf)
+
+
+def indices_in(value, name):
+    """Input triangle indices, shape (n, 3), as uint32; negative or fractional is an error."""
+    if value is None:
+        return InArray(None, 0, None)
+    if np is not None:
+        arr = np.asarray(value)
+        if arr.dtype.kind == "f":
+            if not np.all(np.isfinite(arr)) or np.any(arr != np.floor(arr)):
+                raise argument_error("%s: indices must be whole numbers" % name,
+                                     Status.ERR_BAD_MESH)
+        if arr.dtype.kind in "iuf" and arr.size and (arr.min() < 0 or arr.max() > 0xFFFFFFFF):
+            raise argument_error("%s: indices must be in 0..4294967295" % name,
+                                 Status.ERR_BAD_MESH)
+        return _numpy_in(arr, (None, 3), name, c_uint32, "iuf")
+    flat, rows = _flatten(value, (None, 3), name)
+    for k, x in enumerate(flat):
+        if not (x == math.floor(x) and 0 <= x <= 0xFFFFFFFF):
+            raise argument_error("%s[%d][%d]: %r is not a vertex index" % (name, k // 3, k % 3, x),
+                                 Status.ERR_BAD_MESH)
+    buf = (c_uint32 * len(flat))(*(int(x) for x in flat))
+    return InArray(ctypes.cast(buf, POINTER(c_uint32)), rows, buf)
+
+
+class OutArray:
+    """An output buffer of a given shape; ``.ptr`` for C, ``.value()`` once filled."""
+
+    __slots__ = ("ptr", "_shape", "_buf")
+    _ctype = c_double
+    _dtype = "float64"
+
+    def __init__(self, *shape):
+        self._shape = shape
+        if np is not None:
+            self._buf = np.empty(shape, dtype=self._dtype)
+            self.ptr = self._buf.ctypes.data_as(POINTER(self._ctype))
+        else:
+            self._buf = (self._ctype * math.prod(shape))()
+            self.ptr = ctypes.cast(self._buf, POINTER(self._ctype))
+
+    def value(self):
+        """The filled buffer: a numpy array, or (nested) lists."""
+        if np is not None:
+            return self._buf
+        return nest(list(self._buf), self._shape)
+
+
+class OutDoubles(OutArray):
+    """An output buffer of doubles."""
+
+    __slots__ = ()
+
+
+class OutIndices(OutArray):
+    """An output buffer of uint32 vertex indices."""
+
+    __slots__ = ()
+    _ctype = c_uint32
+    _dtype = "uint32"
+
+
+def nest(flat, shape):
+    """Reshapes a flat list into nested lists of ``shape`` (1 or 2 dimensions)."""
+    if len(shape) == 1:
+        return flat
+    cols = shape[1]
+    return [flat[i * cols:(i + 1) * cols] for i in range(shape[0])]
+
+
+def from_c_array(carray):
+    """A small ctypes double array (a struct field) as a numpy array or list."""
+    values = list(carray)
+    return np.array(values) if np is not None else values

@@ -1,0 +1,103 @@
+"""Demonstrations: poses of the moving part over time."""
+
+from ctypes import POINTER, byref, c_double, c_size_t
+
+from ._args import index_in, path_in
+from ._arrays import OutDoubles, doubles_in
+from ._handle import Handle
+from ._lib import lib
+from ._structs import DemoC
+from .errors import argument_error
+
+#: Time step used when a demonstration has no timestamps: t_i = i / 30 s.
+DEFAULT_RATE_HZ = 30.0
+
+
+class Demo(Handle):
+    """An immutable demonstration: n >= 2 poses (n x 7) with strictly increasing times.
+
+    Make one with :meth:`from_poses` or :meth:`load_csv`. Free it with :meth:`close`
+    or a ``with`` block (it is also freed when garbage-collected). May be shared
+    across threads.
+    """
+
+    _destroy = lib.dp_demo_destroy
+    _factories = "Demo.from_poses() or Demo.load_csv()"
+
+    @classmethod
+    def from_poses(cls, poses, times=None):
+        """A demonstration from an (n, 7) array of poses and optional n times (s).
+
+        Without times, t_i = i / DEFAULT_RATE_HZ. Raises DemoplanError: DP_ERR_NULL_POINTER
+        (poses is None), DP_ERR_TOO_FEW_POSES, DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION,
+        DP_ERR_BAD_TIMESTAMPS (the library's message names the index).
+        """
+        p = doubles_in(poses, (None, 7), "poses")
+        t = doubles_in(times, (None,), "times")
+        if poses is not None and times is not None and t.rows != p.rows:
+            raise argument_error("times: %d values for %d poses" % (t.rows, p.rows))
+        out = POINTER(DemoC)()
+        lib.dp_demo_from_poses(p.ptr, t.ptr, p.rows, byref(out))
+        return cls._adopt(out)
+
+    @classmethod
+    def load_csv(cls, path):
+        """Loads a pose CSV file (columns as in demoplan.h / docs/file-formats.md).
+
+        Raises DemoplanError: DP_ERR_IO (missing file), DP_ERR_PARSE (row and column in
+        the message), DP_ERR_UNKNOWN_NAME (columns), and the errors of from_poses.
+        """
+        out = POINTER(DemoC)()
+        lib.dp_demo_load_csv(path_in(path), byref(out))
+        return cls._adopt(out)
+
+    def __len__(self):
+        return int(lib.dp_demo_count(self._handle))
+
+    def __iter__(self):
+        return iter(self.poses)
+
+    def __repr__(self):
+        if self.closed:
+            return "<demoplan.Demo (closed)>"
+        return "<demoplan.Demo %d poses, %s>" % (
+            len(self), "timestamps" if self.has_times else "%g Hz spacing" % DEFAULT_RATE_HZ)
+
+    @property
+    def has_times(self):
+        """True if the times came from the caller or a ``t`` column."""
+        return bool(lib.dp_demo_has_times(self._handle))
+
+    @property
+    def poses(self):
+        """All poses, (n, 7): a numpy array, or a list of lists without numpy."""
+        n = len(self)
+        out = OutDoubles(n, 7)
+        lib.dp_demo_poses(self._handle, out.ptr, n, byref(c_size_t()))  # capacity in poses
+        return out.value()
+
+    @property
+    def times(self):
+        """All times (s), n values."""
+        n = len(self)
+        out = OutDoubles(n)
+        lib.dp_demo_times(self._handle, out.ptr, n, byref(c_size_t()))
+        return out.value()
+
+    def pose(self, i):
+        """Pose i (negative counts from the end). DP_ERR_OUT_OF_RANGE past the end."""
+        out = OutDoubles(7)
+        lib.dp_demo_pose(self._handle, index_in(i, len(self), "poses"), out.ptr, None)
+        return out.value()
+
+    def time(self, i):
+        """Time of pose i (s)."""
+        t = c_double()
+        lib.dp_demo_pose(self._handle, index_in(i, len(self), "poses"), OutDoubles(7).ptr, byref(t))
+        return t.value
+
+    def rank(self, *args, **kwargs):
+        """Ranks the key poses: ``demo.rank(...)`` is :func:`demoplan.rank(demo, ...)`."""
+        from .ranking import rank
+        return rank(self, *args, **kwargs)
+

@@ -1,0 +1,156 @@
+"""Key-pose ranking of a demonstration (the paper's method and its extensions)."""
+
+import dataclasses
+from ctypes import POINTER, byref, c_size_t
+from typing import Any
+
+from ._arrays import OutDoubles, from_c_array
+from ._handle import Handle
+from ._lib import lib
+from ._rank_def import FIT_LABELS, make_rank_def
+from ._structs import KeyPoseC, RankingC
+from .demo import Demo
+from .errors import Status, argument_error
+
+COORD_AUTO = 0
+COORD_X = 1
+COORD_Y = 2
+COORD_Z = 3
+COORD_ROLL = 4
+COORD_PITCH = 5
+COORD_YAW = 6
+COORD_ANGLE = 7
+
+
+def coordinate_name(coordinate):
+    """Name of a DP_COORD_* value ("auto", "x", ..., "angle"), or None if unknown."""
+    name = lib.dp_coordinate_name(int(coordinate))
+    return None if name is None else name.decode("ascii")
+
+
+@dataclasses.dataclass(frozen=True)
+class KeyPose:
+    """One ranked demonstration pose.
+
+    Attributes:
+        rank: 1 for the best (largest |derivative|), then 2, 3, ...
+        index: index of the pose in the demonstration.
+        t: its time (s).
+        value: the fitted coordinate's value in the demonstration (m or rad).
+        fitted: the fitted curve at t.
+        derivative: D_n, the fitted curve's derivative of the chosen order at t.
+        pose: the demonstration pose (7 numbers).
+    """
+
+    rank: int
+    index: int
+    t: float
+    value: float
+    fitted: float
+    derivative: float
+    pose: Any
+
+
+class Ranking(Handle):
+    """Every pose of a demonstration ordered by descending |D_n|, plus the fitted curve.
+
+    Made by :func:`rank`. Immutable; free with :meth:`close` or a ``with`` block.
+    Attributes ``fit`` ("polynomial" or "spline"), ``degree``, ``smoothing`` and
+    ``derivative_order`` record the settings used.
+    """
+
+    _destroy = lib.dp_ranking_destroy
+    _factories = "demoplan.rank()"
+
+    @classmethod
+    def _from_def(cls, ptr, rank_def):
+        obj = cls._adopt(ptr)
+        obj.fit = FIT_LABELS.get(rank_def.fit, str(rank_def.fit))
+        obj.degree = rank_def.degree
+        obj.smoothing = rank_def.smoothing
+        obj.derivative_order = rank_def.derivative
+        obj._keyposes = None
+        return obj
+
+    def __len__(self):
+        return int(lib.dp_ranking_count(self._handle))
+
+    def __repr__(self):
+        if self.closed:
+            return "<demoplan.Ranking (closed)>"
+        return "<demoplan.Ranking %d poses, coordinate %s, %s fit>" % (
+            len(self), self.coordinate, self.fit)
+
+    @property
+    def coordinate_id(self):
+        """The fitted coordinate as a DP_COORD_* number (AUTO resolved)."""
+        return int(lib.dp_ranking_coordinate(self._handle))
+
+    @property
+    def coordinate(self):
+        """Name of the fitted coordinate ("x", ..., "yaw", "angle")."""
+        return coordinate_name(self.coordinate_id)
+
+    @property
+    def fit_rms(self):
+        """Root-mean-square residual of the fit at the demonstration poses (m or rad)."""
+        return float(lib.dp_ranking_fit_rms(self._handle))
+
+    @property
+    def keyposes(self):
+        """All key poses, best first, as a list of :class:`KeyPose`."""
+        if self._keyposes is None:
+            n = len(self)
+            buf = (KeyPoseC * n)()
+            lib.dp_ranking_keyposes(self._handle, buf, n, byref(c_size_t()))
+            self._keyposes = tuple(
+                KeyPose(rank=k + 1, index=int(kp.index), t=kp.t, value=kp.value,
+                        fitted=kp.fitted, derivative=kp.derivative, pose=from_c_array(kp.pose))
+                for k, kp in enumerate(buf))
+        return list(self._keyposes)
+
+    def top(self, k):
+        """The k best key poses."""
+        return self.keyposes[:k]
+
+    def curve(self, samples=500):
+        """The fitted curve at `samples` evenly spaced times, first to last pose.
+
+        Returns (t, value, derivative), each `samples` long; derivative is of the
+        ranking's order. DP_ERR_OUT_OF_RANGE unless 2 <= samples <= 10,000,000.
+        """
+        if isinstance(samples, bool) or not isinstance(samples, int):
+            raise argument_error("samples: expected an int, got %r" % (samples,))
+        if samples < 0:
+            raise argument_error("samples: %d is negative" % samples, Status.ERR_OUT_OF_RANGE)
+        # Let the library check the count before anything is allocated.
+        lib.dp_ranking_curve(self._handle, samples, None, None, None)
+        t, value, derivative = OutDoubles(samples), OutDoubles(samples), OutDoubles(samples)
+        lib.dp_ranking_curve(self._handle, samples, t.ptr, value.ptr, derivative.ptr)
+        return t.value(), value.value(), derivative.value()
+
+
+def rank(demo, coordinate="auto", fit=None, *, degree=None, smoothing=None, derivative=None,
+         min_range_m=None, min_range_rad=None):
+    """Fits a curve to one pose coordinate of `demo` and ranks every pose by |D_n|.
+
+    Args:
+        demo: a :class:`Demo`.
+        coordinate: "auto" (default), "x", "y", "z", "roll", "pitch", "yaw", "angle",
+            or a COORD_* number. Unknown names raise DP_ERR_UNKNOWN_NAME.
+        fit: None (the library default, a degree-7 polynomial), "polynomial", "poly:N",
+            "spline" or "spline:S", or FIT_POLYNOMIAL / FIT_SPLINE.
+        degree: polynomial degree (1..30, < number of poses).
+        smoothing: spline smoothing lambda (>= 0).
+        derivative: derivative order used for ranking, 1 or 2.
+        min_range_m, min_range_rad: thresholds of the "auto" choice.
+    Unset arguments keep the defaults of dp_rank_def_init. The library validates every
+    value and raises DemoplanError naming the field.
+    """
+    if demo is not None and not isinstance(demo, Demo):
+        raise argument_error("demo: expected a demoplan.Demo, got %s" % type(demo).__name__)
+    rank_def = make_rank_def(coordinate, fit, degree, smoothing, derivative,
+                             min_range_m, min_range_rad)
+    out = POINTER(RankingC)()
+    lib.dp_demo_rank(None if demo is None else demo._handle, byref(rank_def), byref(out))
+    return Ranking._from_def(out, rank_def)

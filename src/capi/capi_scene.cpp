@@ -1,0 +1,227 @@
+// C entry points for scenes and collision queries.
+#include <cmath>
+#include <limits>
+
+#include "capi/barrier.hpp"
+#include "capi/handles_geometry.hpp"
+#include "io/scene_json.hpp"
+
+using dp::Error;
+using dp::capi::guard;
+using dp::capi::require_ptr;
+
+namespace {
+
+constexpr size_t scene_def_v1_size = sizeof(dp_scene_def);
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Editing calls report a committed scene before looking at their other arguments.
+dp::Scene &editable(dp_scene *scene) {
+  require_ptr(scene, "scene");
+  dp::require(!scene->scene->committed(), DP_ERR_INVALID_STATE,
+              "the scene is committed and cannot be edited");
+  return *scene->scene;
+}
+
+std::string name_of(const char *name, const char *what) {
+  require_ptr(name, what);
+  return name;
+}
+
+void copy3(const Eigen::Vector3d &v, double out[3]) {
+  for (int i = 0; i < 3; ++i) out[i] = v[i];
+}
+
+void fill_contact(const dp::DistanceQuery &q, dp_contact *out) {
+  out->colliding = q.colliding ? 1 : 0;
+  out->obstacle_index = q.obstacle;
+  out->distance = q.distance;
+  copy3(q.point_object, out->point_object);
+  copy3(q.point_obstacle, out->point_obstacle);
+}
+
+// Reads an optional pose (start or goal) for the getters.
+void copy_pose(const std::optional<dp::Isometry> &pose, const char *what, double out[7]) {
+  dp::require(pose.has_value(), DP_ERR_INVALID_STATE, std::string("the scene has no ") + what);
+  if (out) dp::pose_to7(*pose, out);
+}
+
+}  // namespace
+
+extern "C" {
+
+void dp_scene_def_init(dp_scene_def *def) {
+  if (!def) return;
+  def->struct_size = sizeof(dp_scene_def);
+  def->reserved = 0;
+}
+
+dp_status dp_scene_create(const dp_scene_def *def, dp_scene **out) {
+  if (out) *out = nullptr;
+  return guard(__func__, [&] {
+    require_ptr(out, "out");
+    dp::capi::read_def(def, dp_scene_def_init, scene_def_v1_size, "def");
+    auto s = std::make_unique<dp_scene>();
+    s->scene = std::make_unique<dp::Scene>();
+    *out = s.release();
+  });
+}
+
+dp_status dp_scene_load(const char *json_path, dp_scene **out) {
+  if (out) *out = nullptr;
+  return guard(__func__, [&] {
+    require_ptr(out, "out");
+    require_ptr(json_path, "json_path");
+    auto s = std::make_unique<dp_scene>();
+    s->scene = dp::load_scene_json(json_path);
+    *out = s.release();
+  });
+}
+
+void dp_scene_destroy(dp_scene *scene) { delete scene; }
+
+dp_status dp_scene_add_obstacle(dp_scene *scene, const char *name, const dp_mesh *mesh,
+                                const double pose[7]) {
+  return guard(__func__, [&] {
+    dp::Scene &s = editable(scene);
+    const std::string n = name_of(name, "name");
+    require_ptr(mesh, "mesh");
+    require_ptr(pose, "pose");
+    s.add_obstacle(n, mesh->mesh, dp::pose_from7(pose, "pose"));
+  });
+}
+
+dp_status dp_scene_set_object(dp_scene *scene, const char *name, const dp_mesh *mesh,
+                              const double mesh_pose[7]) {
+  return guard(__func__, [&] {
+    dp::Scene &s = editable(scene);
+    const std::string n = name_of(name, "name");
+    require_ptr(mesh, "mesh");
+    s.set_object(n, mesh->mesh,
+                 mesh_pose ? dp::pose_from7(mesh_pose, "mesh_pose") : dp::Isometry::Identity());
+  });
+}
+
+dp_status dp_scene_set_start(dp_scene *scene, const double pose[7]) {
+  return guard(__func__, [&] {
+    dp::Scene &s = editable(scene);
+    require_ptr(pose, "pose");
+    s.set_start(dp::pose_from7(pose, "pose"));
+  });
+}
+
+dp_status dp_scene_set_goal(dp_scene *scene, const double pose[7]) {
+  return guard(__func__, [&] {
+    dp::Scene &s = editable(scene);
+    require_ptr(pose, "pose");
+    s.set_goal(dp::pose_from7(pose, "pose"));
+  });
+}
+
+dp_status dp_scene_set_bounds(dp_scene *scene, const double min_xyz[3], const double max_xyz[3]) {
+  return guard(__func__, [&] {
+    dp::Scene &s = editable(scene);
+    require_ptr(min_xyz, "min_xyz");
+    require_ptr(max_xyz, "max_xyz");
+    dp::require_finite(min_xyz, 3, "min_xyz");
+    dp::require_finite(max_xyz, 3, "max_xyz");
+    s.set_bounds(Eigen::Vector3d(min_xyz[0], min_xyz[1], min_xyz[2]),
+                 Eigen::Vector3d(max_xyz[0], max_xyz[1], max_xyz[2]));
+  });
+}
+
+dp_status dp_scene_commit(dp_scene *scene) {
+  return guard(__func__, [&] { editable(scene).commit(); });
+}
+
+int32_t dp_scene_is_committed(const dp_scene *scene) {
+  return scene && scene->scene->committed() ? 1 : 0;
+}
+
+dp_status dp_scene_validate(const dp_scene *scene) {
+  return guard(__func__, [&] {
+    require_ptr(scene, "scene");
+    scene->scene->validate();
+  });
+}
+
+size_t dp_scene_obstacle_count(const dp_scene *scene) {
+  return scene ? scene->scene->obstacles().size() : 0;
+}
+
+const char *dp_scene_obstacle_name(const dp_scene *scene, size_t i) {
+  if (!scene || i >= scene->scene->obstacles().size()) return nullptr;
+  return scene->scene->obstacles()[i].name.c_str();
+}
+
+dp_status dp_scene_obstacle_info(const dp_scene *scene, size_t i, double pose[7],
+                                 size_t *triangles) {
+  return guard(__func__, [&] {
+    require_ptr(scene, "scene");
+    const auto &obstacles = scene->scene->obstacles();
+    dp::require(i < obstacles.size(), DP_ERR_OUT_OF_RANGE,
+                "obstacle index " + std::to_string(i) + " is not below the obstacle count " +
+                    std::to_string(obstacles.size()));
+    if (pose) dp::pose_to7(obstacles[i].pose, pose);
+    if (triangles) *triangles = obstacles[i].mesh->triangles.size();
+  });
+}
+
+const char *dp_scene_object_name(const dp_scene *scene) {
+  if (!scene || !scene->scene->object()) return nullptr;
+  return scene->scene->object()->name.c_str();
+}
+
+size_t dp_scene_object_triangles(const dp_scene *scene) {
+  if (!scene || !scene->scene->object()) return 0;
+  return scene->scene->object()->mesh->triangles.size();
+}
+
+dp_status dp_scene_start(const dp_scene *scene, double pose[7]) {
+  return guard(__func__, [&] {
+    require_ptr(scene, "scene");
+    copy_pose(scene->scene->start(), "start", pose);
+  });
+}
+
+dp_status dp_scene_goal(const dp_scene *scene, double pose[7]) {
+  return guard(__func__, [&] {
+    require_ptr(scene, "scene");
+    copy_pose(scene->scene->goal(), "goal", pose);
+  });
+}
+
+dp_status dp_scene_bounds(const dp_scene *scene, double min_xyz[3], double max_xyz[3]) {
+  return guard(__func__, [&] {
+    require_ptr(scene, "scene");
+    const auto &b = scene->scene->bounds();
+    dp::require(b.has_value(), DP_ERR_INVALID_STATE, "the scene has no bounds");
+    if (min_xyz) copy3(b->min, min_xyz);
+    if (max_xyz) copy3(b->max, max_xyz);
+  });
+}
+
+dp_status dp_scene_check_pose(const dp_scene *scene, const double pose[7], dp_contact *out) {
+  return guard(__func__, [&] {
+    require_ptr(scene, "scene");
+    require_ptr(pose, "pose");
+    require_ptr(out, "out");
+    const dp::CollisionWorld &world = scene->scene->world();
+    const int hit = world.first_collision(dp::pose_from7(pose, "pose"));
+    out->colliding = hit >= 0 ? 1 : 0;
+    out->obstacle_index = hit;
+    out->distance = kNaN;
+    for (int i = 0; i < 3; ++i) out->point_object[i] = out->point_obstacle[i] = kNaN;
+  });
+}
+
+dp_status dp_scene_distance(const dp_scene *scene, const double pose[7], dp_contact *out) {
+  return guard(__func__, [&] {
+    require_ptr(scene, "scene");
+    require_ptr(pose, "pose");
+    require_ptr(out, "out");
+    fill_contact(scene->scene->world().distance(dp::pose_from7(pose, "pose")), out);
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,219 @@
+// Key-pose ranking: the coordinate series, validation of dp_rank_def, resolution of
+// DP_COORD_AUTO, the fit and the ordering by |D_n|.
+#include "demo/ranking.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/pose.hpp"
+
+namespace dp {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+// AUTO's fallback compares position spans with angle spans at 0.1 m per rad.
+constexpr double metres_per_rad = 0.1;
+
+// Numbers in messages: "1e+12", "-1e-06", not std::to_string's fixed six decimals.
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+const char *coordinate_label(int c) {
+  static const char *const names[] = {"auto", "x", "y", "z", "roll", "pitch", "yaw", "angle"};
+  return names[c];
+}
+
+Eigen::Quaterniond quat_at(const Demo &demo, size_t i) {
+  const double *q = &demo.poses7[7 * i + 3];
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
+
+// Removes 2*pi jumps: each step is replaced by its equivalent in [-pi, pi).
+void unwrap(std::vector<double> &v) {
+  double previous_raw = v.empty() ? 0.0 : v[0];
+  for (size_t i = 1; i < v.size(); ++i) {
+    const double raw = v[i];
+    const double step = raw - previous_raw;
+    const double wrapped = step - 2 * pi * std::floor((step + pi) / (2 * pi));
+    v[i] = v[i - 1] + wrapped;
+    previous_raw = raw;
+  }
+}
+
+// Geodesic rotation angle from the first pose, in [0, pi]; |w| picks the shorter way
+// round whatever sign each quaternion was given with.
+std::vector<double> angle_from_first(const Demo &demo) {
+  std::vector<double> out(demo.size());
+  const Eigen::Quaterniond q0_inv = quat_at(demo, 0).conjugate();
+  for (size_t i = 0; i < demo.size(); ++i) {
+    const Eigen::Quaterniond d = q0_inv * quat_at(demo, i);
+    out[i] = 2 * std::atan2(d.vec().norm(), std::abs(d.w()));
+  }
+  return out;
+}
+
+void require_finite_field(double v, const char *field) {
+  require(std::isfinite(v), DP_ERR_NOT_FINITE,
+          std::string("def->") + field + " is " + (std::isnan(v) ? "NaN" : "infinite") +
+              "; expected a finite number");
+}
+
+void validate(const dp_rank_def &def, size_t n) {
+  require(def.coordinate >= DP_COORD_AUTO && def.coordinate <= DP_COORD_ANGLE, DP_ERR_UNKNOWN_NAME,
+          "def->coordinate is " + std::to_string(def.coordinate) +
+              "; expected one of DP_COORD_AUTO (0) .. DP_COORD_ANGLE (7)");
+  require(def.fit == DP_FIT_POLYNOMIAL || def.fit == DP_FIT_SPLINE, DP_ERR_UNKNOWN_NAME,
+          "def->fit is " + std::to_string(def.fit) +
+              "; expected DP_FIT_POLYNOMIAL (1) or DP_FIT_SPLINE (2)");
+  require(def.degree >= 1 && def.degree <= 30, DP_ERR_OUT_OF_RANGE,
+          "def->degree is " + std::to_string(def.degree) + "; expected 1..30");
+  require(def.derivative == 1 || def.derivative == 2, DP_ERR_OUT_OF_RANGE,
+          "def->derivative is " + std::to_string(def.derivative) + "; expected 1 or 2");
+  require_finite_field(def.smoothing, "smoothing");
+  require(def.smoothing >= 0, DP_ERR_OUT_OF_RANGE,
+          "def->smoothing is " + num(def.smoothing) + "; expected >= 0");
+  require_finite_field(def.min_range_m, "min_range_m");
+  require(def.min_range_m >= 0, DP_ERR_OUT_OF_RANGE,
+          "def->min_range_m is " + num(def.min_range_m) + "; expected >= 0");
+  require_finite_field(def.min_range_rad, "min_range_rad");
+  require(def.min_range_rad >= 0, DP_ERR_OUT_OF_RANGE,
+          "def->min_range_rad is " + num(def.min_range_rad) + "; expected >= 0");
+  if (def.fit == DP_FIT_POLYNOMIAL)
+    require(static_cast<size_t>(def.degree) < n, DP_ERR_TOO_FEW_POSES,
+            "def->degree is " + std::to_string(def.degree) + " but the demonstration has only " +
+                std::to_string(n) + " poses; use a degree below " + std::to_string(n) +
+                " or more poses");
+  else
+    require(n >= 3, DP_ERR_TOO_FEW_POSES,
+            "def->fit is DP_FIT_SPLINE but the demonstration has only " + std::to_string(n) +
+                " poses; a smoothing spline needs at least 3");
+}
+
+std::shared_ptr<const FittedCurve> fit(const std::vector<double> &t, const std::vector<double> &y,
+                                       const dp_rank_def &def) {
+  if (def.fit == DP_FIT_SPLINE) return fit_smoothing_spline(t, y, def.smoothing);
+  return fit_polynomial(t, y, def.degree);
+}
+
+struct Candidate {
+  int coordinate = DP_COORD_X;
+  std::vector<double> values;
+  std::shared_ptr<const FittedCurve> curve;
+  std::vector<double> fitted;
+};
+
+Candidate make_candidate(const Demo &demo, int coordinate, const dp_rank_def &def) {
+  Candidate c{coordinate, coordinate_series(demo, coordinate), nullptr, {}};
+  c.curve = fit(demo.times, c.values, def);
+  c.fitted.resize(demo.size());
+  c.curve->evaluate(demo.times.data(), demo.size(), 0, c.fitted.data());
+  return c;
+}
+
+// DP_COORD_AUTO as documented in dp_rank_def: the coordinate whose change is most
+// concentrated in time, among those that move enough to matter.
+Candidate resolve_auto(const Demo &demo, const dp_rank_def &def) {
+  Candidate best, widest;
+  double best_score = -1, widest_span = -1;
+  std::vector<double> slope(demo.size());
+  for (int c = DP_COORD_X; c <= DP_COORD_YAW; ++c) {
+    Candidate cand = make_candidate(demo, c, def);
+    const auto mm = std::minmax_element(cand.fitted.begin(), cand.fitted.end());
+    const double span = *mm.second - *mm.first;
+    const bool angle = c >= DP_COORD_ROLL;
+    const double comparable_span = angle ? span : span / metres_per_rad;
+    const bool wide = span > 0 && span >= (angle ? def.min_range_rad : def.min_range_m);
+    double score = -1;
+    if (wide) {
+      cand.curve->evaluate(demo.times.data(), demo.size(), 1, slope.data());
+      double peak = 0;
+      for (double s : slope) peak = std::max(peak, std::abs(s));
+      score = peak / span;
+    }
+    // Strict comparisons keep the earlier coordinate on ties.
+    const bool is_best = wide && score > best_score;
+    const bool is_widest = comparable_span > widest_span;
+    if (is_best) best_score = score;
+    if (is_widest) widest_span = comparable_span;
+    if (is_best && is_widest)
+      best = widest = std::move(cand);
+    else if (is_best)
+      best = std::move(cand);
+    else if (is_widest)
+      widest = std::move(cand);
+  }
+  if (best_score >= 0) return best;
+  return widest;
+}
+
+}  // namespace
+
+std::vector<double> coordinate_series(const Demo &demo, int coordinate) {
+  const size_t n = demo.size();
+  std::vector<double> v(n);
+  switch (coordinate) {
+    case DP_COORD_X:
+    case DP_COORD_Y:
+    case DP_COORD_Z:
+      for (size_t i = 0; i < n; ++i) v[i] = demo.poses7[7 * i + (coordinate - DP_COORD_X)];
+      return v;
+    case DP_COORD_ROLL:
+    case DP_COORD_PITCH:
+    case DP_COORD_YAW:
+      for (size_t i = 0; i < n; ++i)
+        v[i] = matrix_to_rpy(quat_at(demo, i).toRotationMatrix())[coordinate - DP_COORD_ROLL];
+      unwrap(v);
+      return v;
+    case DP_COORD_ANGLE:
+      return angle_from_first(demo);
+    default:
+      throw Error(DP_ERR_UNKNOWN_NAME, "coordinate " + std::to_string(coordinate) +
+                                           " has no series; expected DP_COORD_X .. DP_COORD_ANGLE");
+  }
+}
+
+Ranking rank_demo(const Demo &demo, const dp_rank_def &def) {
+  const size_t n = demo.size();
+  validate(def, n);
+  Candidate chosen = def.coordinate == DP_COORD_AUTO ? resolve_auto(demo, def)
+                                                     : make_candidate(demo, def.coordinate, def);
+
+  std::vector<double> d(n);
+  chosen.curve->evaluate(demo.times.data(), n, def.derivative, d.data());
+  double sq = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(d[i]) || !std::isfinite(chosen.fitted[i]))
+      throw Error(DP_ERR_NOT_FINITE, std::string("the fitted ") +
+                                         coordinate_label(chosen.coordinate) +
+                                         " curve is not finite at pose " + std::to_string(i) +
+                                         "; lower def->degree or def->smoothing");
+    const double r = chosen.values[i] - chosen.fitted[i];
+    sq += r * r;
+  }
+
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return std::abs(d[a]) > std::abs(d[b]); });
+
+  Ranking r;
+  r.coordinate = chosen.coordinate;
+  r.derivative_order = def.derivative;
+  r.times = demo.times;
+  r.fit_rms = std::sqrt(sq / static_cast<double>(n));
+  r.keyposes.reserve(n);
+  for (size_t i : order)
+    r.keyposes.push_back(KeyPose{i, demo.times[i], chosen.values[i], chosen.fitted[i], d[i]});
+  r.values = std::move(chosen.values);
+  r.curve = std::move(chosen.curve);
+  return r;
+}
+
+}  // namespace dp

@@ -1,0 +1,57 @@
+// The collision world: fixed obstacles and one moving object, as FCL hierarchies. It is
+// immutable once built, and every query keeps its state on its own stack, so one world
+// may be queried from many threads at once.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/pose.hpp"
+#include "geometry/mesh.hpp"
+
+namespace dp {
+
+struct WorldObstacle {
+  std::string name;
+  std::shared_ptr<const Mesh> mesh;
+  Isometry pose = Isometry::Identity();  // world_T_obstacle
+};
+
+struct DistanceQuery {
+  int obstacle = -1;  // nearest (or first colliding) obstacle; -1 if there is none
+  bool colliding = false;
+  double distance = 0;  // metres; 0 when colliding; +infinity without obstacles
+  // World frame: the nearest points when apart; NaN when colliding or without obstacles.
+  Eigen::Vector3d point_object = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d point_obstacle = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+};
+
+class CollisionWorld {
+ public:
+  // object_mesh_pose: object frame -> mesh frame (object_T_mesh). Builds one hierarchy per
+  // distinct mesh. Throws OUT_OF_MEMORY / BAD_MESH / INTERNAL from FCL.
+  CollisionWorld(const std::vector<WorldObstacle> &obstacles,
+                 const std::shared_ptr<const Mesh> &object_mesh,
+                 const Isometry &object_mesh_pose);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld &) = delete;
+  CollisionWorld &operator=(const CollisionWorld &) = delete;
+
+  // Index of the first obstacle (in the order given) whose surface touches the object's
+  // surface when the object is at world_T_object, or -1. A mesh entirely inside another,
+  // with no surface contact, does not count (FCL tests triangles, not volumes).
+  int first_collision(const Isometry &world_T_object) const;
+
+  // Collision first; if free, the minimum distance over all obstacles.
+  DistanceQuery distance(const Isometry &world_T_object) const;
+
+  size_t obstacle_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<const Impl> impl_;
+};
+
+}  // namespace dp

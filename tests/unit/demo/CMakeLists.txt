@@ -1,0 +1,4 @@
+dp_add_gtest(demo_tests
+  curve_fit_test.cpp
+  ranking_test.cpp
+  numpy_reference_test.cpp)
