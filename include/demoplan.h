@@ -248,9 +248,9 @@ typedef struct dp_rank_def {
    *  in x..yaw order). If none qualifies, the one with the largest span after
    *  dividing positions by 0.1 m per rad. */
   int32_t coordinate;
-  /** DP_FIT_*. Default DP_FIT_SPLINE: a global polynomial over a long demonstration
-   *  bends most at its ends and then ranks the first or last poses first (Runge); the
-   *  paper's polynomial stays available for short demonstrations. */
+  /** DP_FIT_*. Default DP_FIT_POLYNOMIAL (the paper's). Prefer DP_FIT_SPLINE for long
+   *  demonstrations: a global polynomial bends most at its ends and may then rank the
+   *  first or last poses first (the CLI defaults to the spline for this reason). */
   int32_t fit;
   /** Polynomial degree, 1..30 and < number of poses. Default 7. */
   int32_t degree;

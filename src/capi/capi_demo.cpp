@@ -89,7 +89,7 @@ void dp_rank_def_init(dp_rank_def *def) {
   std::memset(def, 0, sizeof *def);
   def->struct_size = sizeof *def;
   def->coordinate = DP_COORD_AUTO;
-  def->fit = DP_FIT_SPLINE;
+  def->fit = DP_FIT_POLYNOMIAL;
   def->degree = 7;
   def->smoothing = 1e-2;
   def->derivative = 1;

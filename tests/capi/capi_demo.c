@@ -98,7 +98,7 @@ int main(void) {
    * one nearest t = 1 s (index 30). */
   dp_rank_def_init(&def);
   CHECK(def.struct_size == sizeof def);
-  CHECK(def.coordinate == DP_COORD_AUTO && def.fit == DP_FIT_SPLINE && def.derivative == 1);
+  CHECK(def.coordinate == DP_COORD_AUTO && def.fit == DP_FIT_POLYNOMIAL && def.derivative == 1);
   CHECK(def.degree == 7 && def.smoothing == 1e-2);
   def.fit = DP_FIT_SPLINE;
   def.smoothing = 1e-6;
