@@ -10,6 +10,7 @@ int main(void) {
   dp_demo *demo = NULL;
   dp_ranking *ranking = NULL;
   dp_keypose best[40];
+  dp_rank_def def;
   size_t count = 0;
   int i;
   for (i = 0; i < 40; ++i) {
@@ -25,8 +26,12 @@ int main(void) {
     fprintf(stderr, "header/library major version mismatch\n");
     return 1;
   }
+  /* The smoothing spline: a degree-7 polynomial fitted to this arctangent ranks the
+   * last pose first (end effect), which is what the spline exists to avoid. */
+  dp_rank_def_init(&def);
+  def.fit = DP_FIT_SPLINE;
   if (dp_demo_from_poses(poses, NULL, 40, &demo) != DP_OK ||
-      dp_demo_rank(demo, NULL, &ranking) != DP_OK ||
+      dp_demo_rank(demo, &def, &ranking) != DP_OK ||
       dp_ranking_keyposes(ranking, best, 40, &count) != DP_OK) {
     fprintf(stderr, "demoplan failed: %s\n", dp_last_error());
     return 1;

@@ -3,8 +3,8 @@
 # against it twice -- through pkg-config and through find_package -- and runs both.
 # Also checks that the shared library exports dp_* symbols only.
 set -euo pipefail
-build=$1
-src=$2
+build=$(cd "$1" && pwd)
+src=$(cd "$2" && pwd)
 work="$build/consumers"
 prefix="$work/prefix"
 rm -rf "$work"
