@@ -55,9 +55,9 @@ std::unique_ptr<dp::Scene> generated_scene() {
   dp::Mesh l, g;
   add_box(l, {0, -0.01, 0}, {0.06, 0.01, 0.01}, 4);
   add_box(l, {0, -0.01, 0}, {0.01, 0.01, 0.06}, 4);
-  add_box(g, {-0.02, -0.04, -0.02}, {0.1, 0.04, 0}, 6);        // floor
-  add_box(g, {-0.02, -0.04, 0}, {0.1, -0.011, 0.012}, 6);      // wall
-  add_box(g, {-0.02, 0.011, 0}, {0.1, 0.04, 0.012}, 6);        // wall
+  add_box(g, {-0.02, -0.04, -0.02}, {0.1, 0.04, 0}, 6);    // floor
+  add_box(g, {-0.02, -0.04, 0}, {0.1, -0.011, 0.012}, 6);  // wall
+  add_box(g, {-0.02, 0.011, 0}, {0.1, 0.04, 0.012}, 6);    // wall
   dp::finish_mesh(l, "L");
   dp::finish_mesh(g, "G");
   auto s = std::make_unique<dp::Scene>();
@@ -154,18 +154,19 @@ nlohmann::json measure(const std::string &label, std::unique_ptr<dp::Scene> scen
   // Best of `repeats`, interleaved so that drift in machine load hits all three alike.
   for (int r = 0; r < repeats; ++r) {
     t_raw = std::min(t_raw, seconds([&] {
-      for (size_t i = 0; i < n; ++i) hit_raw[i] = raw.collides(&poses[7 * i]);
-    }));
+                       for (size_t i = 0; i < n; ++i) hit_raw[i] = raw.collides(&poses[7 * i]);
+                     }));
     t_dp = std::min(t_dp, seconds([&] {
-      for (size_t i = 0; i < n; ++i) hit_dp[i] = world.first_collision(from7(&poses[7 * i])) >= 0;
-    }));
+                      for (size_t i = 0; i < n; ++i)
+                        hit_dp[i] = world.first_collision(from7(&poses[7 * i])) >= 0;
+                    }));
     t_c = std::min(t_c, seconds([&] {
-      dp_contact c;
-      for (size_t i = 0; i < n; ++i) {
-        if (dp_scene_check_pose(&handle, &poses[7 * i], &c) != DP_OK) std::abort();
-        hit_c[i] = c.colliding == 1;
-      }
-    }));
+                     dp_contact c;
+                     for (size_t i = 0; i < n; ++i) {
+                       if (dp_scene_check_pose(&handle, &poses[7 * i], &c) != DP_OK) std::abort();
+                       hit_c[i] = c.colliding == 1;
+                     }
+                   }));
   }
   size_t collisions = 0;
   for (size_t i = 0; i < n; ++i) collisions += hit_raw[i];
@@ -193,27 +194,35 @@ int main(int argc, char **argv) {
   bool generated = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--generated") generated = true;
-    else if (a == "--poses" && i + 1 < argc) n = std::stoul(argv[++i]);
-    else if (a == "--repeats" && i + 1 < argc) repeats = std::stoi(argv[++i]);
-    else scenes.push_back(a);
+    if (a == "--generated")
+      generated = true;
+    else if (a == "--poses" && i + 1 < argc)
+      n = std::stoul(argv[++i]);
+    else if (a == "--repeats" && i + 1 < argc)
+      repeats = std::stoi(argv[++i]);
+    else
+      scenes.push_back(a);
   }
   if (scenes.empty() && !generated)
     for (const char *name : {"l_insertion", "tenon_insertion", "offset_peg"}) {
-      const auto p = std::filesystem::path(DEMOPLAN_SOURCE_DIR) / "examples/scenes" / name / "scene.json";
+      const auto p =
+          std::filesystem::path(DEMOPLAN_SOURCE_DIR) / "examples/scenes" / name / "scene.json";
       if (std::filesystem::exists(p)) scenes.push_back(p.string());
     }
   nlohmann::json cases = nlohmann::json::array();
   try {
-    if (scenes.empty() || generated) cases.push_back(measure("generated L part and grooved block", generated_scene(), n, repeats));
-    for (const std::string &s : scenes) cases.push_back(measure(s, dp::load_scene_json(s), n, repeats));
+    if (scenes.empty() || generated)
+      cases.push_back(measure("generated L part and grooved block", generated_scene(), n, repeats));
+    for (const std::string &s : scenes)
+      cases.push_back(measure(s, dp::load_scene_json(s), n, repeats));
   } catch (const std::exception &e) {
     std::cerr << "bench_collision: " << e.what() << "\n";
     return 1;
   }
   double worst = 0;
   for (const auto &c : cases)
-    worst = std::max({worst, c["time_ratio_cpp_vs_raw"].get<double>(), c["time_ratio_capi_vs_raw"].get<double>()});
+    worst = std::max({worst, c["time_ratio_cpp_vs_raw"].get<double>(),
+                      c["time_ratio_capi_vs_raw"].get<double>()});
   std::cout << nlohmann::json({{"benchmark", "collision checks per second, demoplan vs raw FCL"},
                                {"cases", cases},
                                {"worst_time_ratio", worst},

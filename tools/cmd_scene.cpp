@@ -61,14 +61,16 @@ PoseReport report(const dp_scene *scene, const double pose[7]) {
 }
 
 json report_json(const PoseReport &r) {
-  json j = {{"in_bounds", r.in_bounds},
-            {"colliding", r.contact.colliding == 1},
-            {"obstacle", r.obstacle.empty() ? json(nullptr) : json(r.obstacle)},
-            {"distance", std::isfinite(r.contact.distance) ? json(r.contact.distance) : json(nullptr)}};
+  json j = {
+      {"in_bounds", r.in_bounds},
+      {"colliding", r.contact.colliding == 1},
+      {"obstacle", r.obstacle.empty() ? json(nullptr) : json(r.obstacle)},
+      {"distance", std::isfinite(r.contact.distance) ? json(r.contact.distance) : json(nullptr)}};
   if (!r.in_bounds) j["out_of_bounds_axis"] = r.out_axis;
   if (!std::isnan(r.contact.point_object[0])) {
     j["point_object"] = std::vector<double>(r.contact.point_object, r.contact.point_object + 3);
-    j["point_obstacle"] = std::vector<double>(r.contact.point_obstacle, r.contact.point_obstacle + 3);
+    j["point_obstacle"] =
+        std::vector<double>(r.contact.point_obstacle, r.contact.point_obstacle + 3);
   }
   return j;
 }
@@ -111,16 +113,18 @@ void info(const std::string &path, bool as_json) {
     json js = pose_json(start), jg = pose_json(goal);
     js.update(report_json(rs));
     jg.update(report_json(rg));
-    cli::print_json({{"file", path},
-                     {"obstacles", obstacles},
-                     {"object", {{"name", dp_scene_object_name(scene.s)},
-                                 {"triangles", dp_scene_object_triangles(scene.s)}}},
-                     {"bounds", {{"min", std::vector<double>(lo, lo + 3)},
-                                 {"max", std::vector<double>(hi, hi + 3)}}},
-                     {"start", js},
-                     {"goal", jg},
-                     {"valid", valid == DP_OK},
-                     {"validation", valid == DP_OK ? json(nullptr) : json(why)}});
+    cli::print_json(
+        {{"file", path},
+         {"obstacles", obstacles},
+         {"object",
+          {{"name", dp_scene_object_name(scene.s)},
+           {"triangles", dp_scene_object_triangles(scene.s)}}},
+         {"bounds",
+          {{"min", std::vector<double>(lo, lo + 3)}, {"max", std::vector<double>(hi, hi + 3)}}},
+         {"start", js},
+         {"goal", jg},
+         {"valid", valid == DP_OK},
+         {"validation", valid == DP_OK ? json(nullptr) : json(why)}});
     return;
   }
   std::printf("scene %s\n", path.c_str());

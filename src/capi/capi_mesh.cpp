@@ -82,8 +82,7 @@ dp_status dp_mesh_vertices(const dp_mesh *mesh, double *out3, size_t capacity, s
   });
 }
 
-dp_status dp_mesh_triangles(const dp_mesh *mesh, uint32_t *out3, size_t capacity,
-                            size_t *count) {
+dp_status dp_mesh_triangles(const dp_mesh *mesh, uint32_t *out3, size_t capacity, size_t *count) {
   return guard(__func__, [&] {
     require_ptr(mesh, "mesh");
     const auto &t = mesh->mesh->triangles;

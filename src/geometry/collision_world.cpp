@@ -127,7 +127,8 @@ DistanceQuery CollisionWorld::distance(const Isometry &world_T_object) const {
   const Aabb box = place(w.object_box, world_T_object);
   std::vector<std::pair<double, size_t>> order;
   order.reserve(w.obstacles.size());
-  for (size_t i = 0; i < w.obstacles.size(); ++i) order.emplace_back(gap(box, w.obstacles[i].box), i);
+  for (size_t i = 0; i < w.obstacles.size(); ++i)
+    order.emplace_back(gap(box, w.obstacles[i].box), i);
   std::sort(order.begin(), order.end());
   for (const auto &[bound, i] : order) {
     if (bound >= q.distance) break;

@@ -24,8 +24,10 @@ struct DistanceQuery {
   bool colliding = false;
   double distance = 0;  // metres; 0 when colliding; +infinity without obstacles
   // World frame: the nearest points when apart; NaN when colliding or without obstacles.
-  Eigen::Vector3d point_object = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  Eigen::Vector3d point_obstacle = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d point_object =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d point_obstacle =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 class CollisionWorld {
@@ -33,8 +35,7 @@ class CollisionWorld {
   // object_mesh_pose: object frame -> mesh frame (object_T_mesh). Builds one hierarchy per
   // distinct mesh. Throws OUT_OF_MEMORY / BAD_MESH / INTERNAL from FCL.
   CollisionWorld(const std::vector<WorldObstacle> &obstacles,
-                 const std::shared_ptr<const Mesh> &object_mesh,
-                 const Isometry &object_mesh_pose);
+                 const std::shared_ptr<const Mesh> &object_mesh, const Isometry &object_mesh_pose);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld &) = delete;
   CollisionWorld &operator=(const CollisionWorld &) = delete;

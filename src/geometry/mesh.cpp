@@ -57,8 +57,7 @@ Mesh mesh_from_arrays(const double *vertices, size_t n_vertices, const uint32_t 
       if (tri[k] >= n_vertices)
         throw Error(DP_ERR_BAD_MESH, "indices[" + std::to_string(3 * t + k) + "] (triangle " +
                                          std::to_string(t) + ") is " + std::to_string(tri[k]) +
-                                         ", not below n_vertices " +
-                                         std::to_string(n_vertices));
+                                         ", not below n_vertices " + std::to_string(n_vertices));
     mesh.triangles.push_back(tri);
   }
   finish_mesh(mesh, "mesh");

@@ -11,10 +11,10 @@
 namespace dp {
 
 struct Mesh {
-  std::vector<Eigen::Vector3d> vertices;            // metres, all finite
-  std::vector<std::array<uint32_t, 3>> triangles;   // indices into vertices, >= 1 triangle
-  size_t dropped_primitives = 0;                    // line and point primitives not kept
-  Eigen::Vector3d min = Eigen::Vector3d::Zero();    // bounding box of the vertices
+  std::vector<Eigen::Vector3d> vertices;           // metres, all finite
+  std::vector<std::array<uint32_t, 3>> triangles;  // indices into vertices, >= 1 triangle
+  size_t dropped_primitives = 0;                   // line and point primitives not kept
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();   // bounding box of the vertices
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
 };
 

@@ -1,13 +1,13 @@
 // Mesh files through assimp. assimp is permissive (it "loads" some garbage and some
 // loaders trust the indices they read), so this file checks what it can before and
 // after the import and gives every failure its own status.
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
 
@@ -28,19 +28,19 @@ void check_raw_scene(const aiScene &scene, const std::string &path) {
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D &p = mesh.mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw Error(DP_ERR_BAD_MESH, where + " vertex " + std::to_string(v) + " is " +
-                                         (std::isnan(p.x) || std::isnan(p.y) || std::isnan(p.z)
-                                              ? "NaN"
-                                              : "infinite"));
+        throw Error(
+            DP_ERR_BAD_MESH,
+            where + " vertex " + std::to_string(v) + " is " +
+                (std::isnan(p.x) || std::isnan(p.y) || std::isnan(p.z) ? "NaN" : "infinite"));
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace &face = mesh.mFaces[f];
       for (unsigned k = 0; k < face.mNumIndices; ++k)
         if (face.mIndices[k] >= mesh.mNumVertices)
-          throw Error(DP_ERR_BAD_MESH,
-                      where + " face " + std::to_string(f) + " uses vertex " +
-                          std::to_string(face.mIndices[k]) + ", but the mesh has only " +
-                          std::to_string(mesh.mNumVertices) + " vertices");
+          throw Error(DP_ERR_BAD_MESH, where + " face " + std::to_string(f) + " uses vertex " +
+                                           std::to_string(face.mIndices[k]) +
+                                           ", but the mesh has only " +
+                                           std::to_string(mesh.mNumVertices) + " vertices");
     }
   }
 }
@@ -57,8 +57,8 @@ Error import_error(const std::string &path, const std::string &ext, const std::s
 
 Eigen::Affine3d to_eigen(const aiMatrix4x4 &m) {
   Eigen::Matrix4d e;
-  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2,
-      m.d3, m.d4;
+  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
   return Eigen::Affine3d(e);
 }
 
@@ -87,8 +87,8 @@ void append_instance(const aiMesh &in, const Eigen::Affine3d &T, Mesh &out) {
 
 // Walks the node tree, composing transforms from the root, so that every instance of a
 // mesh lands where the file places it.
-void collect(const aiScene &scene, const aiNode &node, const Eigen::Affine3d &parent,
-             Mesh &out, int depth, const std::string &path) {
+void collect(const aiScene &scene, const aiNode &node, const Eigen::Affine3d &parent, Mesh &out,
+             int depth, const std::string &path) {
   require(depth < 1000, DP_ERR_PARSE, path + ": node tree deeper than 1000 levels");
   const Eigen::Affine3d T = parent * to_eigen(node.mTransformation);
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
@@ -116,9 +116,9 @@ Mesh load_mesh(const std::string &path, double scale, int32_t up_axis) {
   const std::string ext = lower_extension(path);
   std::error_code ec;
   require(std::filesystem::exists(path, ec), DP_ERR_IO, path + ": file not found");
-  require(mesh_extension_supported(path), DP_ERR_UNSUPPORTED,
-          path + ": unknown mesh extension '" + ext +
-              "' (supported: .stl .obj .ply .dae .gltf .glb)");
+  require(
+      mesh_extension_supported(path), DP_ERR_UNSUPPORTED,
+      path + ": unknown mesh extension '" + ext + "' (supported: .stl .obj .ply .dae .gltf .glb)");
   precheck_mesh_data(read_mesh_file(path), path, ext);
 
   Assimp::Importer importer;
@@ -133,8 +133,7 @@ Mesh load_mesh(const std::string &path, double scale, int32_t up_axis) {
       AI_CONFIG_PP_RVC_FLAGS,
       aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
           aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-          aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS |
-          aiComponent_MATERIALS);
+          aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS | aiComponent_MATERIALS);
 
   const aiScene *raw = importer.ReadFile(path, 0);
   if (!raw) throw import_error(path, ext, importer.GetErrorString());

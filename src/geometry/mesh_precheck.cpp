@@ -67,9 +67,8 @@ void check_stl(const std::string &d, const std::string &path) {
               " bytes is too short for binary STL (84 minimum) and it does not start with "
               "'solid' as ASCII STL does");
   throw Error(DP_ERR_PARSE, path + ": binary STL of " + std::to_string(size) +
-                                " bytes, but its header declares " +
-                                std::to_string(le32(d, 80)) + " triangles (" +
-                                std::to_string(expected) +
+                                " bytes, but its header declares " + std::to_string(le32(d, 80)) +
+                                " triangles (" + std::to_string(expected) +
                                 " bytes): the file is truncated or not STL");
 }
 
@@ -87,8 +86,7 @@ struct PlyElement {
 int ply_type_size(const std::string &t) {
   if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
   if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" ||
-      t == "float32")
+  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32")
     return 4;
   if (t == "double" || t == "float64") return 8;
   return 0;
@@ -104,8 +102,8 @@ uint64_t read_uint(const std::string &d, size_t at, int size, bool big_endian) {
 }
 
 std::string truncated(const std::string &path, const PlyElement &e, uint64_t i) {
-  return path + ": truncated PLY: the header declares " + std::to_string(e.count) + " '" +
-         e.name + "' elements but the data ends at element " + std::to_string(i);
+  return path + ": truncated PLY: the header declares " + std::to_string(e.count) + " '" + e.name +
+         "' elements but the data ends at element " + std::to_string(i);
 }
 
 void walk_ply_binary(const std::string &d, size_t pos, const std::vector<PlyElement> &elems,
@@ -152,8 +150,8 @@ void walk_ply_ascii(const std::string &d, size_t pos, const std::vector<PlyEleme
         char *end = nullptr;
         const unsigned long long n = std::strtoull(tok.c_str(), &end, 10);
         require(*end == '\0' && tok[0] != '-', DP_ERR_PARSE,
-                path + ": PLY element '" + e.name + "' " + std::to_string(i) +
-                    ": list length '" + tok + "' is not a count");
+                path + ": PLY element '" + e.name + "' " + std::to_string(i) + ": list length '" +
+                    tok + "' is not a count");
         for (unsigned long long k = 0; k < n; ++k)
           if (!(in >> tok)) throw Error(DP_ERR_PARSE, truncated(path, e, i));
       }
@@ -213,8 +211,9 @@ void check_ply(const std::string &d, const std::string &path) {
   else if (format == "binary_little_endian" || format == "binary_big_endian")
     walk_ply_binary(d, data, elems, format == "binary_big_endian", path);
   else
-    throw Error(DP_ERR_PARSE, path + ": PLY format '" + format + "' is not ascii, "
-                                     "binary_little_endian or binary_big_endian");
+    throw Error(DP_ERR_PARSE, path + ": PLY format '" + format +
+                                  "' is not ascii, "
+                                  "binary_little_endian or binary_big_endian");
 }
 
 void check_glb(const std::string &d, const std::string &path) {

@@ -16,7 +16,6 @@ std::string read_mesh_file(const std::string &path);
 
 // Throws PARSE for an empty file, binary bytes in a text format (OBJ, COLLADA, glTF), or
 // broken STL / PLY / GLB framing (truncated, garbage). Does not parse geometry.
-void precheck_mesh_data(const std::string &data, const std::string &path,
-                        const std::string &ext);
+void precheck_mesh_data(const std::string &data, const std::string &path, const std::string &ext);
 
 }  // namespace dp

@@ -70,8 +70,8 @@ void Scene::set_bounds(const Eigen::Vector3d &min, const Eigen::Vector3d &max) {
     require(std::isfinite(min[i]) && std::isfinite(max[i]), DP_ERR_NOT_FINITE,
             std::string("bounds on ") + axis[i] + " are not finite");
     require(min[i] < max[i], DP_ERR_OUT_OF_RANGE,
-            std::string("bounds on ") + axis[i] + ": min " + fmt(min[i]) +
-                " is not below max " + fmt(max[i]));
+            std::string("bounds on ") + axis[i] + ": min " + fmt(min[i]) + " is not below max " +
+                fmt(max[i]));
   }
   bounds_ = Bounds{min, max};
 }
@@ -98,16 +98,19 @@ std::string Scene::bounds_violation(const Isometry &pose) const {
   const Eigen::Vector3d p = pose.translation();
   for (int i = 0; i < 3; ++i) {
     if (p[i] < bounds_->min[i])
-      return std::string(axis[i]) + " = " + fmt(p[i]) + " is below the minimum " + fmt(bounds_->min[i]);
+      return std::string(axis[i]) + " = " + fmt(p[i]) + " is below the minimum " +
+             fmt(bounds_->min[i]);
     if (p[i] > bounds_->max[i])
-      return std::string(axis[i]) + " = " + fmt(p[i]) + " is above the maximum " + fmt(bounds_->max[i]);
+      return std::string(axis[i]) + " = " + fmt(p[i]) + " is above the maximum " +
+             fmt(bounds_->max[i]);
   }
   return "";
 }
 
 void Scene::validate() const {
   const CollisionWorld &w = world();
-  const std::pair<const char *, const Isometry *> poses[] = {{"start", &*start_}, {"goal", &*goal_}};
+  const std::pair<const char *, const Isometry *> poses[] = {{"start", &*start_},
+                                                             {"goal", &*goal_}};
   for (const auto &[label, pose] : poses) {
     const std::string out = bounds_violation(*pose);
     require(out.empty(), DP_ERR_OUT_OF_BOUNDS,

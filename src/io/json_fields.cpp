@@ -89,8 +89,7 @@ Isometry as_pose(const json &j, const std::string &where, double unit) {
   static const char *const keys[] = {"xyz", "rpy", "rpy_deg", "quat_wxyz", "matrix"};
   require(j.is_object(), DP_ERR_PARSE, where + ": expected a pose object, got " + describe(j));
   for (const auto &kv : j.items())
-    require(std::find(std::begin(keys), std::end(keys), kv.key()) != std::end(keys),
-            DP_ERR_PARSE,
+    require(std::find(std::begin(keys), std::end(keys), kv.key()) != std::end(keys), DP_ERR_PARSE,
             where + ": unknown key \"" + kv.key() +
                 "\" (a pose has \"xyz\" with one of \"rpy\", \"rpy_deg\", \"quat_wxyz\"; or "
                 "\"matrix\")");

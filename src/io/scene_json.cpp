@@ -38,8 +38,8 @@ void warn_unknown_keys(const json &obj, std::initializer_list<const char *> know
     if (k.empty() || k[0] == '_' || k == "description" || k == "comment") continue;
     if (std::find_if(known.begin(), known.end(), [&](const char *s) { return k == s; }) ==
         known.end())
-      log(DP_LOG_WARNING, file + ": " + (where.empty() ? "" : where + ": ") +
-                              "ignoring unknown key \"" + k + "\"");
+      log(DP_LOG_WARNING,
+          file + ": " + (where.empty() ? "" : where + ": ") + "ignoring unknown key \"" + k + "\"");
   }
 }
 
@@ -67,7 +67,8 @@ class SceneReader {
       with_field(field(where, "name"), [&] { scene->add_obstacle(name, mesh, pose); });
     }
     const json &object = member(doc, "object", "");
-    require(object.is_object(), DP_ERR_PARSE, "object: expected an object, got " + describe(object));
+    require(object.is_object(), DP_ERR_PARSE,
+            "object: expected an object, got " + describe(object));
     warn_unknown_keys(object, {"name", "mesh", "mesh_pose", "scale", "up_axis"}, "object", path_);
     const std::string name = as_string(member(object, "name", "object"), "object.name");
     auto mesh = read_mesh(object, "object");
@@ -145,7 +146,8 @@ std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::stri
       // "[json.exception.parse_error.101] "; keep the rest.
       std::string msg = e.what();
       const size_t cut = msg.find("] ");
-      throw Error(DP_ERR_PARSE, "invalid JSON: " + (cut == std::string::npos ? msg : msg.substr(cut + 2)));
+      throw Error(DP_ERR_PARSE,
+                  "invalid JSON: " + (cut == std::string::npos ? msg : msg.substr(cut + 2)));
     }
     return SceneReader(path).read(doc);
   } catch (const Error &e) {

@@ -272,7 +272,8 @@ static void test_queries(void) {
   /* Collision: free between the cubes, hitting the right one, exact distance. */
   pose_at(p, 2, 0, 0);
   CHECK_STATUS(dp_scene_check_pose(s, p, &c), DP_OK);
-  CHECK(c.colliding == 0 && c.obstacle_index == -1 && isnan(c.distance) && isnan(c.point_object[0]));
+  CHECK(c.colliding == 0 && c.obstacle_index == -1 && isnan(c.distance) &&
+        isnan(c.point_object[0]));
   CHECK_STATUS(dp_scene_distance(s, p, &c), DP_OK);
   CHECK(c.colliding == 0);
   CHECK_NEAR(c.distance, 1.0, 1e-9);

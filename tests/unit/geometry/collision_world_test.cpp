@@ -1,14 +1,14 @@
 // Collision world: exact answers on unit cubes, rotated cases, the broad phase never
 // changing an answer, and concurrent queries matching sequential ones.
-#include <gtest/gtest.h>
+#include "geometry/collision_world.hpp"
 
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
+#include <gtest/gtest.h>
 
 #include <random>
 #include <thread>
 
-#include "geometry/collision_world.hpp"
 #include "geometry/fcl_bvh.hpp"
 #include "geometry/mesh_files.hpp"
 
@@ -36,7 +36,8 @@ Isometry at(double x, double y = 0, double z = 0, double yaw = 0, double pitch =
 }
 
 dp::CollisionWorld one_cube_world() {
-  return dp::CollisionWorld({{"block", cube(), Isometry::Identity()}}, cube(), Isometry::Identity());
+  return dp::CollisionWorld({{"block", cube(), Isometry::Identity()}}, cube(),
+                            Isometry::Identity());
 }
 
 TEST(CollisionWorld, CubesApartOverlappingAndNearlyTouching) {
@@ -122,15 +123,16 @@ TEST(CollisionWorld, MeshPoseAndObstaclePose) {
 }
 
 TEST(CollisionWorld, ObstacleOrderNearestAndEmpty) {
-  const dp::CollisionWorld w({{"left", cube(), at(-2)}, {"right", cube(), at(2)}, {"far", cube(), at(10)}},
-                             cube(), Isometry::Identity());
+  const dp::CollisionWorld w(
+      {{"left", cube(), at(-2)}, {"right", cube(), at(2)}, {"far", cube(), at(10)}}, cube(),
+      Isometry::Identity());
   EXPECT_EQ(w.obstacle_count(), 3u);
   EXPECT_EQ(w.first_collision(at(0)), -1);
   EXPECT_EQ(w.first_collision(at(1.5)), 1);
   EXPECT_EQ(w.first_collision(at(-1.5)), 0);
   // A long object touching both: the first in insertion order wins.
-  const dp::CollisionWorld bar({{"left", cube(), at(-2)}, {"right", cube(), at(2)}},
-                               cube(4.0), Isometry::Identity());
+  const dp::CollisionWorld bar({{"left", cube(), at(-2)}, {"right", cube(), at(2)}}, cube(4.0),
+                               Isometry::Identity());
   EXPECT_EQ(bar.first_collision(at(0)), 0);
   EXPECT_EQ(bar.distance(at(0)).obstacle, 0);
   // Nearest obstacle for distance queries.
@@ -192,10 +194,12 @@ struct RandomScene {
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int i = 0; i < 6; ++i)
-      obstacles.push_back({"o" + std::to_string(i), cube(0.4 + 0.1 * i),
-                           at(2 * u(rng), 2 * u(rng), 2 * u(rng), 3 * u(rng), 1.5 * u(rng), 3 * u(rng))});
+      obstacles.push_back(
+          {"o" + std::to_string(i), cube(0.4 + 0.1 * i),
+           at(2 * u(rng), 2 * u(rng), 2 * u(rng), 3 * u(rng), 1.5 * u(rng), 3 * u(rng))});
     for (size_t i = 0; i < n_poses; ++i)
-      poses.push_back(at(2.5 * u(rng), 2.5 * u(rng), 2.5 * u(rng), 3 * u(rng), 1.5 * u(rng), 3 * u(rng)));
+      poses.push_back(
+          at(2.5 * u(rng), 2.5 * u(rng), 2.5 * u(rng), 3 * u(rng), 1.5 * u(rng), 3 * u(rng)));
   }
 };
 

@@ -1,12 +1,13 @@
 #include "geometry/mesh_files.hpp"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace testfiles {
 
@@ -14,8 +15,8 @@ namespace fs = std::filesystem;
 
 TempDir::TempDir(const std::string &tag) {
   static std::atomic<int> counter{0};
-  dir_ = (fs::temp_directory_path() / ("demoplan_" + tag + "_" + std::to_string(getpid()) +
-                                       "_" + std::to_string(counter++)))
+  dir_ = (fs::temp_directory_path() /
+          ("demoplan_" + tag + "_" + std::to_string(getpid()) + "_" + std::to_string(counter++)))
              .string();
   fs::remove_all(dir_);
   fs::create_directories(dir_);
@@ -151,7 +152,8 @@ std::string ply_ascii_quads(const Box &b) {
        "property float x\nproperty float y\nproperty float z\nelement face 6\n"
        "property list uchar int vertex_indices\nend_header\n";
   for (const auto &c : b.corners) s << c.x() << " " << c.y() << " " << c.z() << "\n";
-  for (const auto &q : b.quads) s << "4 " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << "\n";
+  for (const auto &q : b.quads)
+    s << "4 " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << "\n";
   return s.str();
 }
 

@@ -27,8 +27,8 @@ void write_file(const std::string &path, const std::string &bytes);
 std::string read_file(const std::string &path);
 
 struct Box {
-  std::vector<Eigen::Vector3d> corners;          // 8
-  std::vector<std::array<uint32_t, 4>> quads;    // 6, outward
+  std::vector<Eigen::Vector3d> corners;            // 8
+  std::vector<std::array<uint32_t, 4>> quads;      // 6, outward
   std::vector<std::array<uint32_t, 3>> triangles;  // 12
 };
 Box make_box(double sx, double sy, double sz);

@@ -123,7 +123,8 @@ TEST_F(MeshFormats, ColladaNodeTransformsAndUpAxis) {
 
 TEST_F(MeshFormats, GltfEmbeddedAndGlb) {
   for (const auto &[name, bytes] :
-       {std::pair<std::string, std::string>{"box.gltf", gltf_embedded(box)}, {"box.glb", glb(box)}}) {
+       {std::pair<std::string, std::string>{"box.gltf", gltf_embedded(box)},
+        {"box.glb", glb(box)}}) {
     SCOPED_TRACE(name);
     const dp::Mesh m = dp::load_mesh(put(name, bytes), 1.0, DP_UP_AXIS_KEEP);
     EXPECT_EQ(m.triangles.size(), 12u);
@@ -139,7 +140,8 @@ TEST_F(MeshFormats, TrianglesMatchTheFile) {
   const dp::Mesh m = dp::load_mesh(put("box.stl", stl_binary(box)), 1.0, DP_UP_AXIS_KEEP);
   double area = 0;
   for (const auto &t : m.triangles)
-    area += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
+    area += 0.5 *
+            (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
   EXPECT_NEAR(area, 2 * (1 * 2 + 2 * 3 + 1 * 3), 1e-12);
 }
 
@@ -168,19 +170,25 @@ std::string cut(const std::string &s, double fraction) {
 
 std::vector<BadCase> bad_cases() {
   std::vector<BadCase> c;
-  const std::pair<std::string, std::string> good[] = {
-      {"stl", stl_binary(box)}, {"ascii.stl", stl_ascii(box)}, {"obj", obj_quads_and_line(box)},
-      {"ply", ply_ascii_quads(box)}, {"bin.ply", ply_binary_triangles(box)},
-      {"dae", collada(box, "Y_UP")}, {"gltf", gltf_embedded(box)}, {"glb", glb(box)}};
+  const std::pair<std::string, std::string> good[] = {{"stl", stl_binary(box)},
+                                                      {"ascii.stl", stl_ascii(box)},
+                                                      {"obj", obj_quads_and_line(box)},
+                                                      {"ply", ply_ascii_quads(box)},
+                                                      {"bin.ply", ply_binary_triangles(box)},
+                                                      {"dae", collada(box, "Y_UP")},
+                                                      {"gltf", gltf_embedded(box)},
+                                                      {"glb", glb(box)}};
   for (const auto &[ext, bytes] : good) {
     c.push_back({"empty." + ext, "", DP_ERR_PARSE, "empty"});
     c.push_back({"garbage." + ext, garbage(3000), DP_ERR_PARSE, ""});
     c.push_back({"text." + ext, "hello\nworld 1 2 3\n", DP_ERR_PARSE, ""});
     if (ext != "obj")  // a cut OBJ is a shorter valid OBJ; see the cases below
       for (double f : {0.3, 0.9, 0.99})
-        c.push_back({"cut" + std::to_string(int(f * 100)) + "." + ext, cut(bytes, f), DP_ERR_PARSE, ""});
+        c.push_back(
+            {"cut" + std::to_string(int(f * 100)) + "." + ext, cut(bytes, f), DP_ERR_PARSE, ""});
   }
-  c.push_back({"cut_stl_msg.stl", cut(stl_binary(box), 0.5), DP_ERR_PARSE, "declares 12 triangles"});
+  c.push_back(
+      {"cut_stl_msg.stl", cut(stl_binary(box), 0.5), DP_ERR_PARSE, "declares 12 triangles"});
   c.push_back({"cut_ascii_msg.stl", cut(stl_ascii(box), 0.5), DP_ERR_PARSE, "endsolid"});
   c.push_back({"cut_ply_msg.ply", cut(ply_ascii_quads(box), 0.9), DP_ERR_PARSE, "truncated PLY"});
   c.push_back({"cut_header.ply", cut(ply_binary_triangles(box), 0.1), DP_ERR_PARSE, "end_header"});
@@ -192,9 +200,10 @@ std::vector<BadCase> bad_cases() {
   c.push_back({"empty_solid.stl", "solid x\nendsolid x\n", DP_ERR_BAD_MESH, "no triangles"});
   c.push_back({"lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\np 1\n", DP_ERR_BAD_MESH,
                "only 3 line/point"});
-  c.push_back({"cut_faces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2", DP_ERR_BAD_MESH, "no triangles"});
-  c.push_back({"badindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", DP_ERR_BAD_MESH,
-               "out of range"});
+  c.push_back(
+      {"cut_faces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2", DP_ERR_BAD_MESH, "no triangles"});
+  c.push_back(
+      {"badindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", DP_ERR_BAD_MESH, "out of range"});
   c.push_back({"badindex.ply",
                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
@@ -243,7 +252,8 @@ TEST_F(MeshFormats, MissingDirectoryAndUnknownExtension) {
 
 TEST_F(MeshFormats, BadOptions) {
   const std::string p = put("box.stl", stl_binary(box));
-  for (double s : {0.0, -1.0, double(NAN), double(INFINITY)}) EXPECT_EQ(status_of(p, s), DP_ERR_OUT_OF_RANGE) << s;
+  for (double s : {0.0, -1.0, double(NAN), double(INFINITY)})
+    EXPECT_EQ(status_of(p, s), DP_ERR_OUT_OF_RANGE) << s;
   EXPECT_EQ(status_of(p, 1.0, 2), DP_ERR_UNKNOWN_NAME);
   EXPECT_EQ(status_of(p, 1.0, -1), DP_ERR_UNKNOWN_NAME);
 }

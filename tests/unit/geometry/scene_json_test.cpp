@@ -1,5 +1,7 @@
 // Scene JSON: valid scenes in every pose form and unit, and every missing or mistyped field
 // reported with its status and its path.
+#include "io/scene_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,7 +10,6 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "geometry/mesh_files.hpp"
-#include "io/scene_json.hpp"
 
 namespace {
 
@@ -21,7 +22,8 @@ class SceneJson : public ::testing::Test {
 
   void SetUp() override {
     std::filesystem::create_directory(dir.path("meshes"));
-    testfiles::write_file(dir.path("meshes/cube.stl"), testfiles::stl_binary(testfiles::make_box(1, 1, 1)));
+    testfiles::write_file(dir.path("meshes/cube.stl"),
+                          testfiles::stl_binary(testfiles::make_box(1, 1, 1)));
     testfiles::write_file(dir.path("meshes/cube_mm.stl"),
                           testfiles::stl_binary(testfiles::make_box(1000, 1000, 1000)));
   }
@@ -68,7 +70,7 @@ TEST_F(SceneJson, LoadsAValidScene) {
   EXPECT_EQ(s->obstacles()[1].name, "wall");
   EXPECT_EQ(s->obstacles()[0].mesh->triangles.size(), 12u);
   EXPECT_EQ(s->obstacles()[1].mesh->max, Eigen::Vector3d(2, 2, 2));  // scale 2
-  EXPECT_EQ(s->object()->mesh, s->obstacles()[0].mesh);  // same file and scale: shared
+  EXPECT_EQ(s->object()->mesh, s->obstacles()[0].mesh);              // same file and scale: shared
   const dp::Isometry wall = s->obstacles()[1].pose;
   EXPECT_TRUE(wall.translation().isApprox(Eigen::Vector3d(5, 0, 0)));
   EXPECT_TRUE(wall.linear().isApprox(dp::rpy_to_matrix(0, 0, M_PI / 2), 1e-12));
@@ -96,7 +98,8 @@ TEST_F(SceneJson, UnitsScalePositionsAndMeshes) {
     EXPECT_TRUE(s->obstacles()[0].mesh->max.isApprox(Eigen::Vector3d::Constant(factor)));
     EXPECT_TRUE(s->obstacles()[1].pose.translation().isApprox(Eigen::Vector3d(5 * factor, 0, 0)));
     EXPECT_TRUE(s->start()->translation().isApprox(Eigen::Vector3d(0.5, 0.5, 3) * factor));
-    EXPECT_TRUE(s->object()->mesh_pose.translation().isApprox(Eigen::Vector3d::Constant(-0.5 * factor)));
+    EXPECT_TRUE(
+        s->object()->mesh_pose.translation().isApprox(Eigen::Vector3d::Constant(-0.5 * factor)));
     EXPECT_NEAR(s->bounds()->max.x(), 9000 * factor, 1e-12);
   }
   // No "units" means metres.
@@ -156,7 +159,8 @@ TEST_F(SceneJson, StartAndGoalProblemsDoNotFailTheLoad) {
     FAIL() << "expected a validation error";
   } catch (const dp::Error &e) {
     EXPECT_EQ(e.status(), DP_ERR_OUT_OF_BOUNDS);
-    EXPECT_NE(std::string(e.what()).find("goal pose at (0.5, 0.5, 7)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("goal pose at (0.5, 0.5, 7)"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -178,54 +182,142 @@ std::vector<Mutation> mutations() {
     };
   };
   return {
-      {"units unknown", [](json &j) { j["units"] = "inch"; }, DP_ERR_UNKNOWN_NAME, "units: unknown unit \"inch\""},
-      {"units number", [](json &j) { j["units"] = 1; }, DP_ERR_PARSE, "units: expected a string, got a number"},
+      {"units unknown", [](json &j) { j["units"] = "inch"; }, DP_ERR_UNKNOWN_NAME,
+       "units: unknown unit \"inch\""},
+      {"units number", [](json &j) { j["units"] = 1; }, DP_ERR_PARSE,
+       "units: expected a string, got a number"},
       {"obstacles missing", rm({"obstacles"}), DP_ERR_PARSE, "obstacles: missing"},
-      {"obstacles object", [](json &j) { j["obstacles"] = json::object(); }, DP_ERR_PARSE, "obstacles: expected an array, got an object"},
-      {"obstacle not object", [](json &j) { j["obstacles"][1] = 3; }, DP_ERR_PARSE, "obstacles[1]: expected an object, got a number"},
-      {"obstacle name missing", rm({"obstacles", "1", "name"}), DP_ERR_PARSE, "obstacles[1].name: missing"},
-      {"obstacle name number", [](json &j) { j["obstacles"][1]["name"] = 7; }, DP_ERR_PARSE, "obstacles[1].name: expected a string, got a number"},
-      {"obstacle name empty", [](json &j) { j["obstacles"][1]["name"] = ""; }, DP_ERR_INVALID_ARGUMENT, "obstacles[1].name: obstacle name must be 1..63 bytes"},
-      {"obstacle name duplicate", [](json &j) { j["obstacles"][1]["name"] = "base"; }, DP_ERR_INVALID_ARGUMENT, "obstacles[1].name: an obstacle named 'base' already exists"},
+      {"obstacles object", [](json &j) { j["obstacles"] = json::object(); }, DP_ERR_PARSE,
+       "obstacles: expected an array, got an object"},
+      {"obstacle not object", [](json &j) { j["obstacles"][1] = 3; }, DP_ERR_PARSE,
+       "obstacles[1]: expected an object, got a number"},
+      {"obstacle name missing", rm({"obstacles", "1", "name"}), DP_ERR_PARSE,
+       "obstacles[1].name: missing"},
+      {"obstacle name number", [](json &j) { j["obstacles"][1]["name"] = 7; }, DP_ERR_PARSE,
+       "obstacles[1].name: expected a string, got a number"},
+      {"obstacle name empty", [](json &j) { j["obstacles"][1]["name"] = ""; },
+       DP_ERR_INVALID_ARGUMENT, "obstacles[1].name: obstacle name must be 1..63 bytes"},
+      {"obstacle name duplicate", [](json &j) { j["obstacles"][1]["name"] = "base"; },
+       DP_ERR_INVALID_ARGUMENT, "obstacles[1].name: an obstacle named 'base' already exists"},
       {"mesh missing", rm({"obstacles", "1", "mesh"}), DP_ERR_PARSE, "obstacles[1].mesh: missing"},
-      {"mesh array", [](json &j) { j["obstacles"][1]["mesh"] = json::array(); }, DP_ERR_PARSE, "obstacles[1].mesh: expected a string, got an array of 0"},
-      {"mesh empty", [](json &j) { j["obstacles"][1]["mesh"] = ""; }, DP_ERR_PARSE, "obstacles[1].mesh: empty path"},
-      {"mesh not found", [](json &j) { j["obstacles"][1]["mesh"] = "meshes/nope.stl"; }, DP_ERR_IO, "obstacles[1].mesh: "},
-      {"mesh unsupported", [](json &j) { j["obstacles"][1]["mesh"] = "scene.json"; }, DP_ERR_UNSUPPORTED, "obstacles[1].mesh: "},
-      {"mesh garbage", [](json &j) { j["obstacles"][0]["mesh"] = "garbage.stl"; }, DP_ERR_PARSE, "obstacles[0].mesh: "},
-      {"scale zero", [](json &j) { j["obstacles"][1]["scale"] = 0; }, DP_ERR_OUT_OF_RANGE, "obstacles[1].scale: must be > 0"},
-      {"scale string", [](json &j) { j["obstacles"][1]["scale"] = "2"; }, DP_ERR_PARSE, "obstacles[1].scale: expected a number, got a string"},
-      {"up_axis unknown", [](json &j) { j["obstacles"][1]["up_axis"] = "sideways"; }, DP_ERR_UNKNOWN_NAME, "obstacles[1].up_axis: unknown value \"sideways\""},
+      {"mesh array", [](json &j) { j["obstacles"][1]["mesh"] = json::array(); }, DP_ERR_PARSE,
+       "obstacles[1].mesh: expected a string, got an array of 0"},
+      {"mesh empty", [](json &j) { j["obstacles"][1]["mesh"] = ""; }, DP_ERR_PARSE,
+       "obstacles[1].mesh: empty path"},
+      {"mesh not found", [](json &j) { j["obstacles"][1]["mesh"] = "meshes/nope.stl"; }, DP_ERR_IO,
+       "obstacles[1].mesh: "},
+      {"mesh unsupported", [](json &j) { j["obstacles"][1]["mesh"] = "scene.json"; },
+       DP_ERR_UNSUPPORTED, "obstacles[1].mesh: "},
+      {"mesh garbage", [](json &j) { j["obstacles"][0]["mesh"] = "garbage.stl"; }, DP_ERR_PARSE,
+       "obstacles[0].mesh: "},
+      {"scale zero", [](json &j) { j["obstacles"][1]["scale"] = 0; }, DP_ERR_OUT_OF_RANGE,
+       "obstacles[1].scale: must be > 0"},
+      {"scale string", [](json &j) { j["obstacles"][1]["scale"] = "2"; }, DP_ERR_PARSE,
+       "obstacles[1].scale: expected a number, got a string"},
+      {"up_axis unknown", [](json &j) { j["obstacles"][1]["up_axis"] = "sideways"; },
+       DP_ERR_UNKNOWN_NAME, "obstacles[1].up_axis: unknown value \"sideways\""},
       {"pose missing", rm({"obstacles", "1", "pose"}), DP_ERR_PARSE, "obstacles[1].pose: missing"},
-      {"pose array", [](json &j) { j["obstacles"][1]["pose"] = {1, 2, 3}; }, DP_ERR_PARSE, "obstacles[1].pose: expected a pose object, got an array of 3"},
-      {"xyz missing", rm({"obstacles", "1", "pose", "xyz"}), DP_ERR_PARSE, "obstacles[1].pose.xyz: missing"},
-      {"xyz two numbers", [](json &j) { j["obstacles"][1]["pose"]["xyz"] = {1, 2}; }, DP_ERR_PARSE, "obstacles[1].pose.xyz: expected 3 numbers, got an array of 2"},
-      {"xyz string element", [](json &j) { j["obstacles"][1]["pose"]["xyz"] = {1, "2", 3}; }, DP_ERR_PARSE, "obstacles[1].pose.xyz: expected 3 numbers, got an array whose element 1 is a string"},
-      {"xyz null", [](json &j) { j["obstacles"][1]["pose"]["xyz"] = nullptr; }, DP_ERR_PARSE, "obstacles[1].pose.xyz: expected 3 numbers, got null"},
-      {"rpy_deg four", [](json &j) { j["obstacles"][1]["pose"]["rpy_deg"] = {0, 0, 0, 0}; }, DP_ERR_PARSE, "obstacles[1].pose.rpy_deg: expected 3 numbers, got an array of 4"},
-      {"two rotations", [](json &j) { j["obstacles"][1]["pose"]["rpy"] = {0, 0, 0}; }, DP_ERR_PARSE, "obstacles[1].pose: give only one of"},
-      {"unknown pose key", [](json &j) { j["obstacles"][1]["pose"]["rpy_degs"] = {0, 0, 0}; }, DP_ERR_PARSE, "obstacles[1].pose: unknown key \"rpy_degs\""},
-      {"quat not unit", [](json &j) { j["goal"]["quat_wxyz"] = {1, 1, 0, 0}; }, DP_ERR_BAD_QUATERNION, "goal.quat_wxyz: quaternion norm"},
-      {"quat three", [](json &j) { j["goal"]["quat_wxyz"] = {1, 0, 0}; }, DP_ERR_PARSE, "goal.quat_wxyz: expected 4 numbers"},
-      {"matrix not rotation", [](json &j) { j["start"] = {{"matrix", {2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}; }, DP_ERR_BAD_QUATERNION, "start.matrix: not a rotation"},
-      {"matrix mirror", [](json &j) { j["start"] = {{"matrix", {-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}; }, DP_ERR_BAD_QUATERNION, "start.matrix: not a rotation"},
-      {"matrix last row", [](json &j) { j["start"] = {{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1}}}; }, DP_ERR_PARSE, "start.matrix: the last row must be 0 0 0 1"},
-      {"matrix 12", [](json &j) { j["start"] = {{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}}}; }, DP_ERR_PARSE, "start.matrix: expected 16 numbers, got an array of 12"},
-      {"matrix and xyz", [](json &j) { j["start"]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }, DP_ERR_PARSE, "start: \"matrix\" cannot be combined"},
+      {"pose array",
+       [](json &j) {
+         j["obstacles"][1]["pose"] = {1, 2, 3};
+       },
+       DP_ERR_PARSE, "obstacles[1].pose: expected a pose object, got an array of 3"},
+      {"xyz missing", rm({"obstacles", "1", "pose", "xyz"}), DP_ERR_PARSE,
+       "obstacles[1].pose.xyz: missing"},
+      {"xyz two numbers",
+       [](json &j) {
+         j["obstacles"][1]["pose"]["xyz"] = {1, 2};
+       },
+       DP_ERR_PARSE, "obstacles[1].pose.xyz: expected 3 numbers, got an array of 2"},
+      {"xyz string element",
+       [](json &j) {
+         j["obstacles"][1]["pose"]["xyz"] = {1, "2", 3};
+       },
+       DP_ERR_PARSE,
+       "obstacles[1].pose.xyz: expected 3 numbers, got an array whose element 1 is a string"},
+      {"xyz null", [](json &j) { j["obstacles"][1]["pose"]["xyz"] = nullptr; }, DP_ERR_PARSE,
+       "obstacles[1].pose.xyz: expected 3 numbers, got null"},
+      {"rpy_deg four",
+       [](json &j) {
+         j["obstacles"][1]["pose"]["rpy_deg"] = {0, 0, 0, 0};
+       },
+       DP_ERR_PARSE, "obstacles[1].pose.rpy_deg: expected 3 numbers, got an array of 4"},
+      {"two rotations",
+       [](json &j) {
+         j["obstacles"][1]["pose"]["rpy"] = {0, 0, 0};
+       },
+       DP_ERR_PARSE, "obstacles[1].pose: give only one of"},
+      {"unknown pose key",
+       [](json &j) {
+         j["obstacles"][1]["pose"]["rpy_degs"] = {0, 0, 0};
+       },
+       DP_ERR_PARSE, "obstacles[1].pose: unknown key \"rpy_degs\""},
+      {"quat not unit",
+       [](json &j) {
+         j["goal"]["quat_wxyz"] = {1, 1, 0, 0};
+       },
+       DP_ERR_BAD_QUATERNION, "goal.quat_wxyz: quaternion norm"},
+      {"quat three",
+       [](json &j) {
+         j["goal"]["quat_wxyz"] = {1, 0, 0};
+       },
+       DP_ERR_PARSE, "goal.quat_wxyz: expected 4 numbers"},
+      {"matrix not rotation",
+       [](json &j) {
+         j["start"] = {{"matrix", {2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}};
+       },
+       DP_ERR_BAD_QUATERNION, "start.matrix: not a rotation"},
+      {"matrix mirror",
+       [](json &j) {
+         j["start"] = {{"matrix", {-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}};
+       },
+       DP_ERR_BAD_QUATERNION, "start.matrix: not a rotation"},
+      {"matrix last row",
+       [](json &j) {
+         j["start"] = {{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1}}};
+       },
+       DP_ERR_PARSE, "start.matrix: the last row must be 0 0 0 1"},
+      {"matrix 12",
+       [](json &j) {
+         j["start"] = {{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0}}};
+       },
+       DP_ERR_PARSE, "start.matrix: expected 16 numbers, got an array of 12"},
+      {"matrix and xyz",
+       [](json &j) { j["start"]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; },
+       DP_ERR_PARSE, "start: \"matrix\" cannot be combined"},
       {"object missing", rm({"object"}), DP_ERR_PARSE, "object: missing"},
-      {"object string", [](json &j) { j["object"] = "peg"; }, DP_ERR_PARSE, "object: expected an object, got a string"},
+      {"object string", [](json &j) { j["object"] = "peg"; }, DP_ERR_PARSE,
+       "object: expected an object, got a string"},
       {"object name missing", rm({"object", "name"}), DP_ERR_PARSE, "object.name: missing"},
       {"object mesh missing", rm({"object", "mesh"}), DP_ERR_PARSE, "object.mesh: missing"},
-      {"object mesh_pose bad", [](json &j) { j["object"]["mesh_pose"]["xyz"] = {0}; }, DP_ERR_PARSE, "object.mesh_pose.xyz: expected 3 numbers"},
+      {"object mesh_pose bad", [](json &j) { j["object"]["mesh_pose"]["xyz"] = {0}; }, DP_ERR_PARSE,
+       "object.mesh_pose.xyz: expected 3 numbers"},
       {"start missing", rm({"start"}), DP_ERR_PARSE, "start: missing"},
       {"goal missing", rm({"goal"}), DP_ERR_PARSE, "goal: missing"},
-      {"goal rpy bool", [](json &j) { j["goal"] = {{"xyz", {0, 0, 0}}, {"rpy", {0, true, 0}}}; }, DP_ERR_PARSE, "goal.rpy: expected 3 numbers, got an array whose element 1 is a boolean"},
+      {"goal rpy bool",
+       [](json &j) {
+         j["goal"] = {{"xyz", {0, 0, 0}}, {"rpy", {0, true, 0}}};
+       },
+       DP_ERR_PARSE, "goal.rpy: expected 3 numbers, got an array whose element 1 is a boolean"},
       {"bounds missing", rm({"bounds"}), DP_ERR_PARSE, "bounds: missing"},
-      {"bounds array", [](json &j) { j["bounds"] = {1, 2}; }, DP_ERR_PARSE, "bounds: expected an object, got an array of 2"},
+      {"bounds array",
+       [](json &j) {
+         j["bounds"] = {1, 2};
+       },
+       DP_ERR_PARSE, "bounds: expected an object, got an array of 2"},
       {"bounds min missing", rm({"bounds", "min"}), DP_ERR_PARSE, "bounds.min: missing"},
-      {"bounds max short", [](json &j) { j["bounds"]["max"] = {1, 2}; }, DP_ERR_PARSE, "bounds.max: expected 3 numbers"},
-      {"bounds inverted", [](json &j) { j["bounds"]["max"] = {5, -6, 5}; }, DP_ERR_OUT_OF_RANGE, "bounds: bounds on y: min -5 is not below max -6"},
-      {"document array", [](json &j) { j = json::array(); }, DP_ERR_PARSE, "the document must be a JSON object, got an array"},
+      {"bounds max short",
+       [](json &j) {
+         j["bounds"]["max"] = {1, 2};
+       },
+       DP_ERR_PARSE, "bounds.max: expected 3 numbers"},
+      {"bounds inverted",
+       [](json &j) {
+         j["bounds"]["max"] = {5, -6, 5};
+       },
+       DP_ERR_OUT_OF_RANGE, "bounds: bounds on y: min -5 is not below max -6"},
+      {"document array", [](json &j) { j = json::array(); }, DP_ERR_PARSE,
+       "the document must be a JSON object, got an array"},
   };
 }
 
@@ -238,7 +330,8 @@ TEST_F(SceneJson, EveryMissingOrMistypedField) {
     std::string msg;
     EXPECT_EQ(status_of(j, &msg), m.status) << msg;
     EXPECT_NE(msg.find(m.part), std::string::npos) << msg;
-    EXPECT_EQ(msg.rfind(dir.path("scene.json") + ": ", 0), 0u) << "message starts with the file: " << msg;
+    EXPECT_EQ(msg.rfind(dir.path("scene.json") + ": ", 0), 0u)
+        << "message starts with the file: " << msg;
   }
 }
 

@@ -1,8 +1,9 @@
 // The scene model: edits, commit rules, validation of start and goal.
+#include "geometry/scene.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "geometry/scene.hpp"
 
 namespace {
 
@@ -13,7 +14,8 @@ std::shared_ptr<const dp::Mesh> unit_cube() {
   std::vector<double> v;
   for (int i = 0; i < 8; ++i)
     for (int k = 0; k < 3; ++k) v.push_back(((i >> k) & 1) - 0.5);
-  const uint32_t q[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  const uint32_t q[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                            {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
   std::vector<uint32_t> idx;
   for (const auto &f : q) idx.insert(idx.end(), {f[0], f[1], f[2], f[0], f[2], f[3]});
   return std::make_shared<const dp::Mesh>(dp::mesh_from_arrays(v.data(), 8, idx.data(), 12));
@@ -87,9 +89,11 @@ TEST(Scene, Names) {
             DP_ERR_INVALID_ARGUMENT);
   EXPECT_NE(msg.find("1..63"), std::string::npos);
   EXPECT_EQ(status_of([&] { s.add_obstacle("", unit_cube(), at(0)); }), DP_ERR_INVALID_ARGUMENT);
-  EXPECT_EQ(status_of([&] { s.add_obstacle("a\nb", unit_cube(), at(0)); }), DP_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(status_of([&] { s.add_obstacle("a\nb", unit_cube(), at(0)); }),
+            DP_ERR_INVALID_ARGUMENT);
   s.add_obstacle("G", unit_cube(), at(0));
-  EXPECT_EQ(status_of([&] { s.add_obstacle("G", unit_cube(), at(1)); }, &msg), DP_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(status_of([&] { s.add_obstacle("G", unit_cube(), at(1)); }, &msg),
+            DP_ERR_INVALID_ARGUMENT);
   EXPECT_NE(msg.find("'G' already exists"), std::string::npos);
   EXPECT_EQ(status_of([&] { s.set_object("", unit_cube(), at(0)); }), DP_ERR_INVALID_ARGUMENT);
   EXPECT_EQ(s.obstacles().size(), 2u);  // failures changed nothing
@@ -118,10 +122,14 @@ TEST(Scene, ValidateStartAndGoal) {
     std::string part;
   };
   const Case cases[] = {
-      {at(0, 0, 6), at(1.5), DP_ERR_OUT_OF_BOUNDS, "start pose at (0, 0, 6) is outside the bounds: z = 6 is above the maximum 5"},
-      {at(0, 0, 2), at(-5.5), DP_ERR_OUT_OF_BOUNDS, "goal pose at (-5.5, 0, 0) is outside the bounds: x = -5.5 is below the minimum -5"},
-      {at(0.2, 0, 0.5), at(1.5), DP_ERR_IN_COLLISION, "start pose at (0.2, 0, 0.5): object 'peg' collides with obstacle 'table'"},
-      {at(0, 0, 2), at(2.5), DP_ERR_IN_COLLISION, "goal pose at (2.5, 0, 0): object 'peg' collides with obstacle 'post'"},
+      {at(0, 0, 6), at(1.5), DP_ERR_OUT_OF_BOUNDS,
+       "start pose at (0, 0, 6) is outside the bounds: z = 6 is above the maximum 5"},
+      {at(0, 0, 2), at(-5.5), DP_ERR_OUT_OF_BOUNDS,
+       "goal pose at (-5.5, 0, 0) is outside the bounds: x = -5.5 is below the minimum -5"},
+      {at(0.2, 0, 0.5), at(1.5), DP_ERR_IN_COLLISION,
+       "start pose at (0.2, 0, 0.5): object 'peg' collides with obstacle 'table'"},
+      {at(0, 0, 2), at(2.5), DP_ERR_IN_COLLISION,
+       "goal pose at (2.5, 0, 0): object 'peg' collides with obstacle 'post'"},
       {at(0, 0, 5), at(-5), DP_OK, ""},  // on the bounds is inside
   };
   for (const Case &c : cases) {
