@@ -1,0 +1,456 @@
+#include "plan/guided_planner.hpp"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/pose.hpp"
+#include "plan/ompl_log.hpp"
+#include "plan/planner_registry.hpp"
+#include "plan/rng.hpp"
+#include "plan/stop.hpp"
+
+namespace dp::plan {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+const char *to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::solved:
+      return "solved";
+    case PlanStatus::timeout:
+      return "timeout";
+    case PlanStatus::infeasible:
+      return "infeasible";
+    case PlanStatus::cancelled:
+      return "cancelled";
+  }
+  return "unknown";
+}
+
+namespace {
+
+constexpr int kStart = -1, kGoal = -2;
+// Stream tags for mix_seed, so planners, free-pose searches and post-processing never
+// share random numbers.
+constexpr std::uint64_t kPlannerStream = 0x100000000ull, kSearchStream = 0x200000000ull,
+                        kPostStream = 0x300000000ull;
+
+struct Waypoint {
+  int id;       // kStart, kGoal or the candidate's rank
+  double time;  // -inf for the start, +inf for the goal
+  std::size_t demo_index;
+  Eigen::Isometry3d pose;
+};
+
+bool before(const Waypoint &a, const Waypoint &b) {
+  return a.time < b.time || (a.time == b.time && a.demo_index < b.demo_index);
+}
+
+std::string label(const Waypoint &w) {
+  if (w.id == kStart) return "start";
+  if (w.id == kGoal) return "goal";
+  return "key " + std::to_string(w.demo_index);
+}
+
+struct Segment {
+  bool solved = false;
+  bool direct_tried = false;
+  bool final_attempt_done = false;  // attempted after the candidates ran out
+  Path path;
+  double time = 0;
+  int attempts = 0;
+  std::string planner_name;
+  ob::PlannerPtr planner;
+  ob::ProblemDefinitionPtr pdef;
+
+  Segment() = default;
+  Segment(Segment &&) = default;
+  Segment &operator=(Segment &&) = default;
+  // OMPL 1.5's LazyPRM frees its roadmap states in clear() only, not when destroyed.
+  ~Segment() {
+    if (planner) planner->clear();
+  }
+};
+
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+void require_pose(const Eigen::Isometry3d &T, const std::string &what) {
+  require_finite(T.matrix().data(), 16, what);
+  require_rotation(T.linear(), what);
+}
+
+void require_time(double v, const char *name, const char *hint) {
+  require(std::isfinite(v), DP_ERR_NOT_FINITE, std::string(name) + " must be finite");
+  std::ostringstream m;
+  m << name << " = " << v << " s must be > 0 (" << hint << ")";
+  require(v > 0, DP_ERR_OUT_OF_RANGE, m.str());
+}
+
+std::string describe_position(const Eigen::Vector3d &p, const Se3Options &o) {
+  std::ostringstream m;
+  m << "position (" << p.x() << ", " << p.y() << ", " << p.z() << ") m is outside the bounds ["
+    << o.position_min.x() << ", " << o.position_max.x() << "] x [" << o.position_min.y() << ", "
+    << o.position_max.y() << "] x [" << o.position_min.z() << ", " << o.position_max.z() << "]";
+  return m.str();
+}
+
+class GuidedRun {
+ public:
+  GuidedRun(Se3Setup &setup, const GuidedRequest &req, Clock::time_point t0, std::uint64_t checks0)
+      : setup_(setup),
+        req_(req),
+        t0_(t0),
+        stop_(t0 + seconds(req.time_limit), req.should_stop),
+        checks0_(checks0) {}
+
+  GuidedResult run();
+
+ private:
+  Segment &segment(const Waypoint &a, const Waypoint &b) { return segments_[{a.id, b.id}]; }
+  void attempt(Segment &s, const Waypoint &a, const Waypoint &b, double budget);
+  void create_planner(Segment &s, const Waypoint &a, const Waypoint &b);
+  bool insert_next(std::size_t failing);
+  bool prepare(std::size_t rank, Waypoint &w);
+  void forget_split_segments();
+  void finish(GuidedResult &r, PlanStatus status, const std::string &message);
+
+  Se3Setup &setup_;
+  const GuidedRequest &req_;
+  Clock::time_point t0_;
+  StopCheck stop_;
+  std::uint64_t checks0_;
+  std::vector<Waypoint> wps_;
+  std::vector<bool> used_;
+  std::map<std::pair<int, int>, Segment> segments_;
+  bool exhausted_ = false;
+  std::uint64_t planners_made_ = 0;
+  GuidedResult result_;
+};
+
+void GuidedRun::create_planner(Segment &s, const Waypoint &a, const Waypoint &b) {
+  const std::uint64_t seed = mix_seed(req_.seed, kPlannerStream + planners_made_++);
+  setup_.seed_samplers(mix_seed(seed, 1));
+  const ob::SpaceInformationPtr &si = setup_.si();
+  try {
+    s.planner = make_planner(result_.planner, si, seed);
+    s.pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::State *sa = si->allocState(), *sb = si->allocState();
+    write_pose(a.pose, sa);
+    write_pose(b.pose, sb);
+    s.pdef->setStartAndGoalStates(sa, sb);
+    si->freeState(sa);
+    si->freeState(sb);
+    configure_problem(*s.planner, *s.pdef);
+    if (req_.range > 0 && s.planner->params().hasParam("range"))
+      s.planner->params().setParam("range", std::to_string(req_.range));
+    s.planner->setProblemDefinition(s.pdef);
+    s.planner->setup();
+  } catch (const ompl::Exception &e) {
+    throw Error(DP_ERR_UNSUPPORTED,
+                "planner " + result_.planner + " cannot run on this problem: " + e.what());
+  }
+  s.planner_name = result_.planner;
+}
+
+void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double budget) {
+  const Clock::time_point begin = Clock::now();
+  const bool by_checks = req_.checks_per_second > 0;
+  const Clock::time_point until =
+      by_checks ? stop_.deadline() : std::min(begin + seconds(budget), stop_.deadline());
+  const std::uint64_t calls0 = setup_.validity_calls();
+  const std::uint64_t max_calls =
+      by_checks ? static_cast<std::uint64_t>(std::ceil(budget * req_.checks_per_second))
+                : std::numeric_limits<std::uint64_t>::max();
+  auto over = [this, until, calls0, max_calls] {
+    return stop_() || Clock::now() >= until || setup_.validity_calls() - calls0 >= max_calls;
+  };
+  InterruptScope scope(setup_.checker(), over);
+  std::string outcome = "not run (no budget left)";
+
+  if (!s.direct_tried) {  // many segments between neighbouring key poses are straight
+    if (setup_.check_motion(a.pose, b.pose)) {
+      s.solved = true;
+      s.path = {a.pose, b.pose};
+      s.planner_name = "straight edge";
+      outcome = "straight edge valid";
+    }
+    s.direct_tried = s.solved || !setup_.checker().interrupted();  // retry a cut-short check
+  }
+  if (!s.solved && !over()) {
+    if (!s.planner)
+      create_planner(s, a, b);
+    else
+      s.pdef->clearSolutionPaths();
+    ob::PlannerStatus status;
+    try {
+      const ob::PlannerTerminationCondition ptc(over);
+      status = s.planner->solve(ptc);
+      // Not every OMPL planner can continue a search (LBTRRT, BFMT refuse a second
+      // solve()); those start over.
+      if (s.attempts > 0 && status != ob::PlannerStatus::EXACT_SOLUTION &&
+          status != ob::PlannerStatus::TIMEOUT &&
+          status != ob::PlannerStatus::APPROXIMATE_SOLUTION && !over()) {
+        s.planner->clear();
+        status = s.planner->solve(ptc);
+      }
+    } catch (const ompl::Exception &e) {
+      throw Error(DP_ERR_UNSUPPORTED, "planner " + s.planner_name + " failed: " + e.what());
+    }
+    outcome = status.asString();
+    if (status == ob::PlannerStatus::EXACT_SOLUTION && s.pdef->hasExactSolution()) {
+      Path p;
+      for (const ob::State *st : s.pdef->getSolutionPath()->as<og::PathGeometric>()->getStates())
+        p.push_back(pose_of(st));
+      // Pin the exact waypoints: the states round-trip through quaternions (1e-16 off),
+      // and a planner may stop within its goal threshold (then the edge is added).
+      if (p.empty()) p.push_back(a.pose);
+      if (setup_.distance(p.front(), a.pose) <= 1e-9)
+        p.front() = a.pose;
+      else
+        p.insert(p.begin(), a.pose);
+      if (setup_.distance(p.back(), b.pose) <= 1e-9)
+        p.back() = b.pose;
+      else
+        p.push_back(b.pose);
+      bool complete = false;
+      if (validate_path(setup_, p, stop_, &complete)) {
+        s.solved = true;
+        s.path = std::move(p);
+      } else if (complete) {
+        outcome = "path rejected by the dense edge check";
+        dp::log(DP_LOG_WARNING, "planner " + s.planner_name + " returned a path from " + label(a) +
+                                    " to " + label(b) +
+                                    " that fails the dense edge check; "
+                                    "treating the segment as unsolved");
+      }
+    }
+  }
+  s.attempts++;
+  s.time += since(begin);
+  if (exhausted_) s.final_attempt_done = true;
+  result_.attempts.push_back({label(a), label(b),
+                              s.planner_name.empty() ? result_.planner : s.planner_name, budget,
+                              since(begin), s.solved, outcome});
+}
+
+// Makes candidate `rank` a waypoint, moved to a free pose nearby if it collides.
+bool GuidedRun::prepare(std::size_t rank, Waypoint &w) {
+  const Candidate &c = req_.candidates[rank];
+  w = Waypoint{static_cast<int>(rank), c.time, c.index, c.pose};
+  if (setup_.is_valid(c.pose)) return true;
+  const bool outside = !setup_.in_bounds(c.pose);
+  const FreePoseSearchResult found = find_free_pose_near(
+      setup_, c.pose, mix_seed(req_.seed, kSearchStream + rank), req_.free_pose, stop_);
+  if (found.stopped) return false;
+  if (!found.found) {
+    std::ostringstream m;
+    m << (outside ? describe_position(c.pose.translation(), setup_.options())
+                  : std::string("in collision"))
+      << "; no free pose within " << req_.free_pose.max_radius << " (distance |dp| + L theta)";
+    result_.skipped.push_back({c.index, m.str()});
+    return false;
+  }
+  result_.replaced.push_back(
+      {c.index, c.pose, found.pose, found.distance, found.translation_m, found.rotation_rad});
+  w.pose = found.pose;
+  return true;
+}
+
+// Inserts the next usable candidate for the failing segment wps_[failing] ->
+// wps_[failing + 1]; false when none is left.
+bool GuidedRun::insert_next(std::size_t failing) {
+  const Waypoint &lo = wps_[failing], &hi = wps_[failing + 1];
+  while (!stop_()) {
+    std::size_t pick = used_.size();
+    for (std::size_t r = 0; r < used_.size() && pick == used_.size(); ++r) {
+      if (used_[r]) continue;
+      const Waypoint probe{0, req_.candidates[r].time, req_.candidates[r].index, {}};
+      if (before(lo, probe) && before(probe, hi)) pick = r;
+    }
+    for (std::size_t r = 0; r < used_.size() && pick == used_.size(); ++r)
+      if (!used_[r]) pick = r;
+    if (pick == used_.size()) return false;
+    used_[pick] = true;
+    Waypoint w{};
+    if (!prepare(pick, w)) continue;
+    const auto at = std::upper_bound(wps_.begin() + 1, wps_.end() - 1, w, before);
+    wps_.insert(at, w);
+    result_.candidates_inserted++;
+    forget_split_segments();
+    return true;
+  }
+  return false;
+}
+
+// A segment whose ends are no longer neighbours will never be planned again.
+void GuidedRun::forget_split_segments() {
+  std::map<std::pair<int, int>, Segment> keep;
+  for (std::size_t i = 0; i + 1 < wps_.size(); ++i) {
+    const auto key = std::make_pair(wps_[i].id, wps_[i + 1].id);
+    const auto it = segments_.find(key);
+    if (it != segments_.end()) keep.emplace(key, std::move(it->second));
+  }
+  segments_.swap(keep);
+}
+
+void GuidedRun::finish(GuidedResult &r, PlanStatus status, const std::string &message) {
+  r.status = status;
+  r.message = message;
+  for (std::size_t i = 1; i + 1 < wps_.size(); ++i) r.used_key_poses.push_back(wps_[i].demo_index);
+  for (std::size_t i = 0; i + 1 < wps_.size(); ++i) {
+    const Segment &s = segment(wps_[i], wps_[i + 1]);
+    r.segments.push_back({label(wps_[i]), label(wps_[i + 1]),
+                          s.planner_name.empty() ? r.planner : s.planner_name, s.time, s.attempts,
+                          s.solved, s.path.size()});
+  }
+  r.validity_checks = setup_.validity_calls() - checks0_;
+  r.total_time = since(t0_);
+}
+
+GuidedResult GuidedRun::run() {
+  GuidedResult &r = result_;
+  r.seed = req_.seed;
+  r.planner = canonical_planner_name(req_.planner);
+  used_.assign(req_.candidates.size(), false);
+  const double inf = std::numeric_limits<double>::infinity();
+  wps_ = {Waypoint{kStart, -inf, 0, req_.start}, Waypoint{kGoal, inf, 0, req_.goal}};
+  const double first_budget =
+      std::min({req_.first_try_time, req_.segment_time, req_.first_try_fraction * req_.time_limit});
+  auto budget = [&] {
+    if (exhausted_) return req_.segment_time;
+    if (r.candidates_inserted == 0) return first_budget;
+    if (!req_.escalate_budgets) return req_.segment_time;
+    const double k = static_cast<double>(std::min<std::size_t>(r.candidates_inserted, 60));
+    return std::min(req_.segment_time, first_budget * std::pow(2.0, k));
+  };
+
+  std::string failing_label;
+  while (!stop_()) {
+    std::size_t failing = wps_.size();
+    for (std::size_t i = 0; i + 1 < wps_.size(); ++i) {
+      Segment &s = segment(wps_[i], wps_[i + 1]);
+      if (s.solved) continue;
+      attempt(s, wps_[i], wps_[i + 1], budget());
+      if (!s.solved) {
+        failing = i;
+        break;
+      }
+    }
+    if (stop_()) break;
+
+    if (failing == wps_.size()) {  // every segment solved
+      Path raw;
+      for (std::size_t i = 0; i + 1 < wps_.size(); ++i) {
+        const Path &p = segment(wps_[i], wps_[i + 1]).path;
+        raw.insert(raw.end(), p.begin() + (raw.empty() ? 0 : 1), p.end());
+      }
+      r.raw_path = raw;
+      r.path = raw;
+      if (req_.postprocess) {
+        const Clock::time_point pp0 = Clock::now();
+        PostprocessResult pp = postprocess_path(setup_, raw, mix_seed(req_.seed, kPostStream),
+                                                stop_, req_.postprocess_options);
+        r.postprocess_time = since(pp0);
+        r.postprocessed = pp.simplified;
+        r.postprocess_note = pp.note;
+        r.path = std::move(pp.path);
+      }
+      std::ostringstream m;
+      m << "solved with " << (wps_.size() - 2) << " key pose(s) of " << req_.candidates.size()
+        << " candidate(s)";
+      finish(r, PlanStatus::solved, m.str());
+      return r;
+    }
+
+    const Segment &s = segment(wps_[failing], wps_[failing + 1]);
+    failing_label = label(wps_[failing]) + " -> " + label(wps_[failing + 1]);
+    if (exhausted_ && s.final_attempt_done) {
+      std::ostringstream m;
+      if (req_.candidates.empty()) {
+        m << "no path from start to goal within " << req_.segment_time
+          << " s (t_e) and no candidate key poses to help";
+        finish(r, PlanStatus::infeasible, m.str());
+        return r;
+      }
+      m << "no path: segment " << failing_label << " still failed after a final attempt of "
+        << req_.segment_time << " s with every candidate used (" << r.candidates_inserted
+        << " inserted, " << r.skipped.size() << " skipped of " << req_.candidates.size() << ")";
+      if (!req_.candidates.empty() && r.skipped.size() == req_.candidates.size())
+        m << "; every candidate key pose is unusable (in collision or out of bounds with no free "
+             "pose within "
+          << req_.free_pose.max_radius << ")";
+      finish(r, PlanStatus::infeasible, m.str());
+      return r;
+    }
+    if (!exhausted_ && !insert_next(failing)) exhausted_ = !stop_();
+  }
+
+  std::ostringstream m;
+  if (stop_.cancelled()) {
+    m << "cancelled by should_stop";
+  } else {
+    m << "time limit of " << req_.time_limit << " s reached";
+  }
+  m << " after inserting " << r.candidates_inserted << " of " << req_.candidates.size()
+    << " candidate(s)";
+  if (!failing_label.empty()) m << "; last failing segment " << failing_label;
+  finish(r, stop_.cancelled() ? PlanStatus::cancelled : PlanStatus::timeout, m.str());
+  return r;
+}
+
+void validate_request(const Se3Setup &setup, const GuidedRequest &q) {
+  canonical_planner_name(q.planner);
+  require_time(q.time_limit, "time_limit", "the whole call's budget");
+  require_time(q.segment_time, "segment_time", "t_e, the budget of one segment attempt");
+  require_time(q.first_try_time, "first_try_time", "the unguided first try");
+  require(std::isfinite(q.checks_per_second) && q.checks_per_second >= 0 &&
+              q.checks_per_second * q.segment_time < 1e15,
+          DP_ERR_OUT_OF_RANGE, "checks_per_second must be >= 0 (0 = budgets in seconds)");
+  require(std::isfinite(q.range) && q.range >= 0, DP_ERR_OUT_OF_RANGE,
+          "range must be >= 0 (0 = the planner's default)");
+  require(
+      std::isfinite(q.first_try_fraction) && q.first_try_fraction > 0 && q.first_try_fraction <= 1,
+      DP_ERR_OUT_OF_RANGE, "first_try_fraction must be in (0, 1]");
+  validate_options(q.free_pose);
+  require_pose(q.start, "start");
+  require_pose(q.goal, "goal");
+  for (std::size_t i = 0; i < q.candidates.size(); ++i) {
+    const std::string what = "candidates[" + std::to_string(i) + "]";
+    require_pose(q.candidates[i].pose, what + ".pose");
+    require(std::isfinite(q.candidates[i].time), DP_ERR_NOT_FINITE, what + ".time must be finite");
+  }
+  for (const auto &[name, T] : {std::make_pair("start", q.start), std::make_pair("goal", q.goal)}) {
+    require(setup.in_bounds(T), DP_ERR_OUT_OF_BOUNDS,
+            std::string(name) + " " + describe_position(T.translation(), setup.options()));
+    require(setup.is_valid(T), DP_ERR_IN_COLLISION,
+            std::string(name) + " pose is in collision; move it clear of the obstacles");
+  }
+}
+
+}  // namespace
+
+GuidedResult plan_guided(Se3Setup &setup, const GuidedRequest &request) {
+  const Clock::time_point t0 = Clock::now();
+  const std::uint64_t checks0 = setup.validity_calls();
+  route_ompl_log_once();
+  validate_request(setup, request);
+  GuidedRun run(setup, request, t0, checks0);
+  return run.run();
+}
+
+}  // namespace dp::plan

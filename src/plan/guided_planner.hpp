@@ -1,0 +1,135 @@
+// Demonstration-guided object planning (paper, section IV.B), improved.
+//
+// 1. Start -> goal without key poses, for a short budget b0 = min(first_try_time, t_e,
+//    first_try_fraction x time limit): it catches easy problems, which need no
+//    demonstration and take milliseconds; a longer try only delays the guided search of
+//    hard ones.
+// 2. While a segment fails (no path within its budget), insert the next candidate.
+//    Budgets: the paper gives every attempt t_e. We escalate instead: after the k-th
+//    insertion new attempts get min(t_e, b0 2^k), so a hard segment gets a key pose
+//    after tens of milliseconds rather than seconds, while a segment that really needs
+//    time still gets up to t_e (escalate_budgets = false restores the paper's rule).
+//    Waypoints are
+//    visited in demonstration time order (start, inserted key poses by time, goal).
+//    Improvement: the next candidate is the best-ranked one whose time lies inside the
+//    failing segment (a key pose elsewhere cannot help it); if none does, the best-ranked
+//    one left.
+// 3. Segments are planned between consecutive waypoints. A solved segment is kept while
+//    both its waypoints stay neighbours; an unsolved one keeps its planner, so a retry
+//    continues the same trees instead of starting over. Each new segment first tries the
+//    straight edge. Every segment path is densely re-validated when it is solved.
+// 4. A candidate in collision (or out of bounds) is replaced by the nearest free pose
+//    found by an outward neighbourhood search (free_pose_search.hpp); if none lies within
+//    the search radius the candidate is skipped. Both are reported.
+// 5. Once every candidate is used or skipped, each still unsolved segment gets one last
+//    attempt of t_e; if one still fails the result is infeasible.
+// 6. The path is shortened and smoothed (path_postprocess.hpp) in the remaining time.
+//
+// Budgets: t_e per segment attempt and one time limit for the whole call (post-processing
+// included); should_stop is polled at least every millisecond on the calling thread.
+//
+// Reproducibility. The loop's decisions hang on attempts that run out of budget, so with
+// budgets in seconds (the paper's, and the default) the result depends on machine speed
+// and load. With checks_per_second > 0 every attempt budget b is b x checks_per_second
+// PoseValidity calls instead: then the same inputs and seed give the same path bit for
+// bit on any machine (with DDRRTConnect; OMPL planners sample through seeded streams but
+// some draw other numbers from OMPL's process-wide generator), unless the overall time
+// limit or should_stop cuts the call short.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "plan/free_pose_search.hpp"
+#include "plan/path_postprocess.hpp"
+#include "plan/se3_setup.hpp"
+
+namespace dp::plan {
+
+struct Candidate {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  double time = 0;        // demonstration time (s); inserted poses are visited by time
+  std::size_t index = 0;  // index into the demonstration, reported back
+};
+
+enum class PlanStatus { solved, timeout, infeasible, cancelled };
+const char *to_string(PlanStatus status);
+
+struct GuidedRequest {
+  Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
+  std::vector<Candidate> candidates;  // rank order, best first; empty = unguided
+  std::string planner = "DDRRTConnect";
+  // Extension step for planners that have a "range" parameter (distance units, see
+  // se3_setup.hpp); 0 keeps each planner's own default (OMPL: 0.2 x the space extent).
+  double range = 0;
+  std::uint64_t seed = 0;
+  double segment_time = 5.0;          // t_e (s)
+  double time_limit = 30.0;           // whole call (s)
+  double first_try_time = 0.005;      // s, the unguided first try (see above)
+  double first_try_fraction = 0.1;    // of time_limit, caps the first try too
+  bool escalate_budgets = true;       // false: every attempt after the first gets t_e
+  double checks_per_second = 0;       // > 0: attempt budgets in validity checks (see above)
+  std::function<bool()> should_stop;  // optional; true = cancel
+  FreePoseSearchOptions free_pose;
+  bool postprocess = true;
+  PostprocessOptions postprocess_options;
+};
+
+struct SegmentReport {
+  std::string from, to;  // "start", "goal" or "key <demo index>"
+  std::string planner;   // "straight edge" when the direct edge was valid
+  double time = 0;       // s, over all attempts
+  int attempts = 0;
+  bool solved = false;
+  std::size_t states = 0;  // poses of its path
+};
+
+struct AttemptReport {  // one planning attempt, in call order
+  std::string from, to, planner;
+  double budget = 0, time = 0;  // s (budget: in seconds even when counted in checks)
+  bool solved = false;
+  std::string outcome;  // OMPL's status, or what decided the attempt
+};
+
+struct ReplacedCandidate {
+  std::size_t index = 0;  // demonstration index
+  Eigen::Isometry3d original = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d replacement = Eigen::Isometry3d::Identity();
+  double distance = 0, translation_m = 0, rotation_rad = 0;
+};
+
+struct SkippedCandidate {
+  std::size_t index = 0;
+  std::string reason;
+};
+
+struct GuidedResult {
+  PlanStatus status = PlanStatus::infeasible;
+  std::string message;                      // what happened, in a sentence
+  std::vector<Eigen::Isometry3d> path;      // start ... goal, every edge validated
+  std::vector<Eigen::Isometry3d> raw_path;  // as planned, before post-processing
+  std::vector<std::size_t> used_key_poses;  // demonstration indices, in visiting order
+  std::vector<SegmentReport> segments;      // the final waypoint sequence's segments
+  std::vector<AttemptReport> attempts;
+  std::vector<ReplacedCandidate> replaced;
+  std::vector<SkippedCandidate> skipped;
+  std::size_t candidates_inserted = 0;
+  std::uint64_t validity_checks = 0;  // PoseValidity calls during this call
+  double total_time = 0;              // s
+  double postprocess_time = 0;        // s, included in total_time
+  bool postprocessed = false;         // the path is the post-processed one
+  std::string postprocess_note;
+  std::uint64_t seed = 0;
+  std::string planner;  // canonical name
+};
+
+// Throws dp::Error for bad requests: UNKNOWN_NAME (planner), OUT_OF_RANGE (times,
+// fractions), NOT_FINITE / BAD_QUATERNION (poses), OUT_OF_BOUNDS / IN_COLLISION (start
+// or goal). Planning outcomes are result.status, never exceptions.
+GuidedResult plan_guided(Se3Setup &setup, const GuidedRequest &request);
+
+}  // namespace dp::plan

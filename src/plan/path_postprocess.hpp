@@ -1,0 +1,44 @@
+// Shortening and smoothing of a valid path without ever accepting an edge that was not
+// checked at the motion validator's resolution, then a dense re-validation of the
+// result; if anything fails or time runs out, the (validated) input path is returned.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "plan/se3_setup.hpp"
+#include "plan/stop.hpp"
+
+namespace dp::plan {
+
+using Path = std::vector<Eigen::Isometry3d>;
+
+struct PostprocessOptions {
+  int shortcut_attempts = 200;  // random shortcuts between points on the path
+  int smoothing_passes = 2;     // corner cutting (Chaikin, 1/4 - 3/4), each edge checked
+};
+
+struct PostprocessResult {
+  Path path;
+  bool simplified = false;                     // false: the input path came back unchanged
+  std::string note;                            // why not, when not
+  double length_before = 0, length_after = 0;  // sum of |dp| + L theta
+};
+
+// Length of a path in the planning distance.
+double path_length(const Se3Setup &setup, const Path &path);
+
+// Every pose valid and every edge valid at the validator's resolution. `stop` may end
+// the check early: then *complete (if given) is false and the result is false.
+bool validate_path(const Se3Setup &setup, const Path &path, const StopCheck &stop,
+                   bool *complete = nullptr, std::size_t *bad_index = nullptr);
+
+// Shortcuts (greedy vertex skipping, then seeded random shortcuts between points inside
+// edges), corner cutting, and a final dense validation. `path` must already be valid.
+PostprocessResult postprocess_path(Se3Setup &setup, const Path &path, std::uint64_t seed,
+                                   const StopCheck &stop,
+                                   const PostprocessOptions &options = PostprocessOptions());
+
+}  // namespace dp::plan

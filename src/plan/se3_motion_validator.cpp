@@ -1,0 +1,121 @@
+#include "plan/se3_motion_validator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dp::plan {
+
+namespace {
+
+// Poses between two polls of the interrupt hook: a poll is a clock read, a pose check
+// is a collision query; 8 keeps the poll cost negligible and the latency tiny.
+constexpr std::size_t kPollEvery = 8;
+
+struct Edge {
+  Eigen::Vector3d p0, dp;
+  Eigen::Quaterniond q0, q1;  // q1 on q0's hemisphere: slerp takes the short way
+  std::size_t n;
+
+  Edge(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double step_m, double step_rad)
+      : p0(a.translation()),
+        dp(b.translation() - a.translation()),
+        q0(a.rotation()),
+        q1(b.rotation()),
+        n(edge_steps(a, b, step_m, step_rad)) {
+    if (q0.dot(q1) < 0) q1.coeffs() = -q1.coeffs();
+  }
+
+  Eigen::Isometry3d at(std::size_t i) const {
+    if (i == n) return compose(p0 + dp, q1);
+    const double t = static_cast<double>(i) / static_cast<double>(n);
+    return compose(p0 + t * dp, q0.slerp(t, q1));
+  }
+
+  static Eigen::Isometry3d compose(const Eigen::Vector3d &p, const Eigen::Quaterniond &q) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = q.normalized().toRotationMatrix();
+    T.translation() = p;
+    return T;
+  }
+};
+
+}  // namespace
+
+Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
+                                   double t) {
+  Eigen::Quaterniond q0(a.rotation()), q1(b.rotation());
+  if (q0.dot(q1) < 0) q1.coeffs() = -q1.coeffs();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = q0.slerp(t, q1).normalized().toRotationMatrix();
+  T.translation() = a.translation() + t * (b.translation() - a.translation());
+  return T;
+}
+
+std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double step_m,
+                       double step_rad) {
+  const double dt = (b.translation() - a.translation()).norm();
+  const double dr =
+      Eigen::Quaterniond(a.rotation()).angularDistance(Eigen::Quaterniond(b.rotation()));
+  const double n = std::max({1.0, std::ceil(dt / step_m), std::ceil(dr / step_rad)});
+  return static_cast<std::size_t>(n);
+}
+
+bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
+                bool ordered, double *last_valid_t) {
+  const Se3Options &o = checker.options();
+  const Edge e(a, b, o.max_step_m, o.max_step_rad);
+  std::size_t checked = 0;
+  auto ok = [&](std::size_t i) {
+    if (++checked % kPollEvery == 0 && checker.poll_interrupt()) return false;
+    return i == e.n ? checker.valid(e.at(i)) : checker.valid_inside(e.at(i));
+  };
+
+  if (ordered) {
+    for (std::size_t i = 1; i <= e.n; ++i) {
+      if (!ok(i)) {
+        if (last_valid_t) *last_valid_t = static_cast<double>(i - 1) / static_cast<double>(e.n);
+        return false;
+      }
+    }
+    if (last_valid_t) *last_valid_t = 1.0;
+    return true;
+  }
+
+  if (!ok(e.n)) return false;
+  // Interior coarse to fine: index i is visited at the stride of its lowest set bit,
+  // so each of 1..n-1 is checked exactly once, without a queue.
+  std::size_t stride = 1;
+  while (stride * 2 < e.n) stride *= 2;
+  for (; stride >= 1; stride /= 2) {
+    for (std::size_t i = stride; i < e.n; i += 2 * stride)
+      if (!ok(i)) return false;
+    if (stride == 1) break;
+  }
+  return true;
+}
+
+Se3MotionValidator::Se3MotionValidator(ompl::base::SpaceInformation *si,
+                                       std::shared_ptr<const PoseChecker> checker)
+    : ompl::base::MotionValidator(si), checker_(std::move(checker)) {}
+
+bool Se3MotionValidator::checkMotion(const ompl::base::State *s1,
+                                     const ompl::base::State *s2) const {
+  const bool ok = check_edge(*checker_, pose_of(s1), pose_of(s2), false);
+  ok ? ++valid_ : ++invalid_;
+  return ok;
+}
+
+bool Se3MotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                                     std::pair<ompl::base::State *, double> &lastValid) const {
+  const Eigen::Isometry3d a = pose_of(s1), b = pose_of(s2);
+  double t = 1.0;
+  const bool ok = check_edge(*checker_, a, b, true, &t);
+  if (!ok) {
+    lastValid.second = t;
+    if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
+  }
+  ok ? ++valid_ : ++invalid_;
+  return ok;
+}
+
+}  // namespace dp::plan

@@ -1,0 +1,172 @@
+#include "plan/se3_setup.hpp"
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "plan/ompl_log.hpp"
+#include "plan/rng.hpp"
+#include "plan/se3_motion_validator.hpp"
+#include "plan/seeded_sampler.hpp"
+
+namespace dp::plan {
+namespace ob = ompl::base;
+
+namespace {
+
+void require_positive(double v, const char *name, const char *hint) {
+  require(std::isfinite(v), DP_ERR_NOT_FINITE, std::string(name) + " must be finite");
+  std::ostringstream m;
+  m << name << " = " << v << " must be > 0 (" << hint << ")";
+  require(v > 0, DP_ERR_OUT_OF_RANGE, m.str());
+}
+
+class Checker : public ob::StateValidityChecker {
+ public:
+  Checker(ob::SpaceInformation *si, std::shared_ptr<const PoseChecker> c)
+      : ob::StateValidityChecker(si), c_(std::move(c)) {}
+  bool isValid(const ob::State *state) const override { return c_->valid(pose_of(state)); }
+
+ private:
+  std::shared_ptr<const PoseChecker> c_;
+};
+
+}  // namespace
+
+void validate_options(const Se3Options &o) {
+  for (int i = 0; i < 3; ++i) {
+    require(std::isfinite(o.position_min[i]) && std::isfinite(o.position_max[i]), DP_ERR_NOT_FINITE,
+            "position bounds must be finite (axis " + std::to_string(i) + ")");
+    std::ostringstream m;
+    m << "position bounds: min[" << i << "] = " << o.position_min[i] << " must be < max[" << i
+      << "] = " << o.position_max[i];
+    require(o.position_min[i] < o.position_max[i], DP_ERR_OUT_OF_RANGE, m.str());
+  }
+  require_positive(o.rotation_length, "rotation_length",
+                   "metres that one radian of rotation counts for; use the part's radius");
+  require_positive(o.max_step_m, "max_step_m", "translation between checked poses, e.g. 0.0005");
+  require_positive(o.max_step_rad, "max_step_rad", "rotation between checked poses, e.g. 0.0087");
+}
+
+PoseChecker::PoseChecker(const Se3Options &options, PoseValidity validity)
+    : options_(options), validity_(std::move(validity)) {}
+
+bool PoseChecker::in_bounds(const Eigen::Vector3d &p) const {
+  return (p.array() >= options_.position_min.array()).all() &&
+         (p.array() <= options_.position_max.array()).all();
+}
+
+bool PoseChecker::valid(const Eigen::Isometry3d &pose) const {
+  return in_bounds(pose.translation()) && valid_inside(pose);
+}
+
+bool PoseChecker::valid_inside(const Eigen::Isometry3d &pose) const {
+  calls_.fetch_add(1, std::memory_order_relaxed);
+  return validity_(pose);
+}
+
+void PoseChecker::set_interrupt(std::function<bool()> hook) {
+  interrupt_ = std::move(hook);
+  clear_interrupted();
+}
+
+bool PoseChecker::poll_interrupt() const {
+  if (!interrupt_ || !interrupt_()) return false;
+  interrupted_.store(true, std::memory_order_relaxed);
+  return true;
+}
+
+Eigen::Isometry3d pose_of(const ob::State *state) {
+  const auto *s = state->as<ob::SE3StateSpace::StateType>();
+  const auto &r = s->rotation();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(s->getX(), s->getY(), s->getZ());
+  return T;
+}
+
+void write_pose(const Eigen::Isometry3d &pose, ob::State *state) {
+  auto *s = state->as<ob::SE3StateSpace::StateType>();
+  const Eigen::Vector3d &p = pose.translation();
+  s->setXYZ(p.x(), p.y(), p.z());
+  Eigen::Quaterniond q(pose.rotation());
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // one representative per rotation
+  auto &r = s->rotation();
+  r.w = q.w();
+  r.x = q.x();
+  r.y = q.y();
+  r.z = q.z();
+}
+
+double se3_distance(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
+                    double rotation_length) {
+  const double dt = (b.translation() - a.translation()).norm();
+  const double dr =
+      Eigen::Quaterniond(a.rotation()).angularDistance(Eigen::Quaterniond(b.rotation()));
+  return dt + rotation_length * dr;
+}
+
+Se3Setup::Se3Setup(const Se3Options &options, PoseValidity validity) {
+  route_ompl_log_once();
+  validate_options(options);
+  require(static_cast<bool>(validity), DP_ERR_NULL_POINTER,
+          "Se3Setup: the validity function is empty");
+  checker_ = std::make_shared<PoseChecker>(options, std::move(validity));
+  seeds_ = std::make_shared<SamplerSeeds>();
+
+  space_ = std::make_shared<ob::SE3StateSpace>();
+  ob::RealVectorBounds bounds(3);
+  for (int i = 0; i < 3; ++i) {
+    bounds.setLow(i, options.position_min[i]);
+    bounds.setHigh(i, options.position_max[i]);
+  }
+  space_->setBounds(bounds);
+  // Subspace 0 is R^3, 1 is SO(3) whose distance is half the angle: 2 L makes L per rad.
+  space_->setSubspaceWeight(0, 1.0);
+  space_->setSubspaceWeight(1, 2.0 * options.rotation_length);
+  std::shared_ptr<SamplerSeeds> seeds = seeds_;
+  space_->setStateSamplerAllocator([seeds](const ob::StateSpace *s) -> ob::StateSamplerPtr {
+    const std::uint64_t k = seeds->next.fetch_add(1);
+    return std::make_shared<SeededStateSampler>(s, mix_seed(seeds->base.load(), k));
+  });
+
+  si_ = std::make_shared<ob::SpaceInformation>(space_);
+  si_->setStateValidityChecker(std::make_shared<Checker>(si_.get(), checker_));
+  si_->setMotionValidator(std::make_shared<Se3MotionValidator>(si_.get(), checker_));
+  si_->setup();
+}
+
+std::shared_ptr<ompl::geometric::SimpleSetup> Se3Setup::simple_setup() const {
+  return std::make_shared<ompl::geometric::SimpleSetup>(si_);
+}
+
+bool Se3Setup::in_bounds(const Eigen::Isometry3d &pose) const {
+  return checker_->in_bounds(pose.translation());
+}
+
+bool Se3Setup::is_valid(const Eigen::Isometry3d &pose) const { return checker_->valid(pose); }
+
+bool Se3Setup::check_motion(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const {
+  return check_edge(*checker_, a, b, false);
+}
+
+double Se3Setup::distance(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const {
+  return se3_distance(a, b, options().rotation_length);
+}
+
+void Se3Setup::seed_samplers(std::uint64_t seed) {
+  seeds_->base.store(seed);
+  seeds_->next.store(0);
+}
+
+InterruptScope::InterruptScope(PoseChecker &checker, std::function<bool()> hook)
+    : checker_(checker), previous_(checker.interrupt_hook()) {
+  checker_.set_interrupt(std::move(hook));
+}
+
+InterruptScope::~InterruptScope() { checker_.set_interrupt(std::move(previous_)); }
+
+}  // namespace dp::plan

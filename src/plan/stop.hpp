@@ -1,0 +1,44 @@
+// When to stop a planning call: a deadline and an optional user should_stop callback.
+// OMPL evaluates termination conditions from helper threads too (PRM checks for a
+// solution in a second thread), but a user's callback must only run on the thread that
+// called us, so it is polled there only and its answer is latched for everyone else.
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <thread>
+
+namespace dp::plan {
+
+using Clock = std::chrono::steady_clock;
+
+class StopCheck {
+ public:
+  // should_stop may be empty. It is polled at most every `poll_interval` (default
+  // 100 microseconds, well under the 1 ms the API promises) on the constructing thread.
+  StopCheck(Clock::time_point deadline, std::function<bool()> should_stop,
+            std::chrono::microseconds poll_interval = std::chrono::microseconds(100));
+
+  // True once the deadline has passed or should_stop returned true. Thread-safe.
+  bool operator()() const;
+
+  bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
+  bool expired() const { return Clock::now() >= deadline_; }
+  Clock::time_point deadline() const { return deadline_; }
+
+  // An OMPL termination condition: this check, or `until` (a tighter deadline) passed.
+  ompl::base::PlannerTerminationCondition ptc(Clock::time_point until) const;
+
+ private:
+  Clock::time_point deadline_;
+  std::function<bool()> should_stop_;
+  std::chrono::microseconds poll_interval_;
+  std::thread::id owner_;
+  mutable Clock::time_point last_poll_;  // owner thread only
+  mutable std::atomic<bool> cancelled_{false};
+};
+
+}  // namespace dp::plan

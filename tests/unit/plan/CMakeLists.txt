@@ -1,0 +1,9 @@
+dp_add_gtest(plan_tests
+  slot_world.cpp
+  slot_world_test.cpp
+  se3_setup_test.cpp
+  dd_rrt_connect_test.cpp
+  planner_registry_test.cpp
+  free_pose_search_test.cpp
+  path_postprocess_test.cpp
+  guided_planner_test.cpp)
