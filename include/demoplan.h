@@ -532,6 +532,420 @@ DP_API dp_status dp_scene_check_pose(const dp_scene *scene, const double pose[7]
 DP_API dp_status dp_scene_distance(const dp_scene *scene, const double pose[7],
                                    dp_contact *out);
 
+/* ------------------------------------------------------------------------------ */
+/* Robots: URDF models, kinematics, timing of joint paths                         */
+/* ------------------------------------------------------------------------------ */
+
+/** A robot: a URDF model and, optionally, one serial chain cut from it (base link ->
+ *  tip link, with a tool frame) that FK, IK and timing act on. The chain runs along the
+ *  tree, up from the base to the common ancestor and down to the tip; its variables are
+ *  the moving joints on that path in order (a mimic joint is driven by its leading
+ *  joint, which is then a variable even when it is off the path). At most 16 variables.
+ *  Immutable; share it across threads. */
+typedef struct dp_robot dp_robot;
+
+/** Joint types (dp_joint_info.type). */
+#define DP_JOINT_FIXED 0
+#define DP_JOINT_REVOLUTE 1
+#define DP_JOINT_CONTINUOUS 2
+#define DP_JOINT_PRISMATIC 3
+#define DP_JOINT_FLOATING 4 /* listed by dp_robot_joint_info; never on a chain */
+#define DP_JOINT_PLANAR 5   /* idem */
+
+typedef struct dp_robot_def {
+  uint32_t struct_size;
+  /** Base link of the chain (copied); NULL: the model's root link. */
+  const char *base_link;
+  /** Tip link of the chain (copied); NULL: no chain (only the model's information;
+   *  FK, IK and timing then return DP_ERR_INVALID_STATE). Default NULL. */
+  const char *tip_link;
+  /** tip_T_tool, the tool frame in the tip link's frame. Default identity. */
+  double tool_pose[7];
+  /** Folders searched, in order, for mesh paths package://<pkg>/<rest>: <dir>/<pkg>/<rest>,
+   *  or <dir>/<rest> when <dir> is itself named <pkg>; then the URDF's folder and its
+   *  ancestors. No environment variable is read. Strings copied; NULL with count 0. */
+  const char *const *package_dirs;
+  size_t package_dir_count;
+  /** 1 (default): a collision mesh file that cannot be found is DP_ERR_IO. 0: such a
+   *  shape is dropped with a DP_LOG_WARNING (for kinematics only). */
+  int32_t require_meshes;
+} dp_robot_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_robot_def_init(dp_robot_def *def);
+
+/** Loads a URDF file (parsed by urdfdom). xacro:* elements left in the file are skipped
+ *  with a DP_LOG_WARNING; ${...} or $(...) expressions are an error (run xacro first).
+ *  Box, cylinder, sphere and mesh collision shapes are read; mesh paths are resolved
+ *  (see def->package_dirs) but the meshes are not loaded here.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_IO (unreadable file, a
+ *  mesh that cannot be found), DP_ERR_PARSE (malformed XML with its line; no <robot>;
+ *  duplicate names; a joint naming a link that is not defined; a link with two parent
+ *  joints; several root links; cycles; mimic of an unknown joint; bad limits; anything
+ *  urdfdom rejects, with its message), DP_ERR_UNSUPPORTED (a mesh URI scheme other than
+ *  package:// and file://; a floating or planar joint on the chain), DP_ERR_UNKNOWN_NAME
+ *  (base or tip link not in the model; the message lists the links), DP_ERR_NOT_FINITE
+ *  and DP_ERR_BAD_QUATERNION (tool_pose), DP_ERR_INVALID_ARGUMENT (base without tip).
+ *  On success *out owns a new object: free it with dp_robot_destroy. */
+DP_API dp_status dp_robot_load_urdf(const char *path, const dp_robot_def *def, dp_robot **out);
+
+/** As dp_robot_load_urdf from URDF text (copied). base_dir (may be NULL) resolves
+ *  relative mesh paths and starts the package search. */
+DP_API dp_status dp_robot_from_urdf_string(const char *xml, const char *base_dir,
+                                           const dp_robot_def *def, dp_robot **out);
+
+/** Frees a robot; NULL is accepted. */
+DP_API void dp_robot_destroy(dp_robot *robot);
+
+/** The URDF's robot name (owned by the robot), or NULL for NULL. */
+DP_API const char *dp_robot_name(const dp_robot *robot);
+
+/** Links of the model, in file order; 0 / NULL for NULL or an index out of range. */
+DP_API size_t dp_robot_link_count(const dp_robot *robot);
+DP_API const char *dp_robot_link_name(const dp_robot *robot, size_t i);
+
+/** A joint of the model. Strings are owned by the robot. Layout fixed for this major
+ *  version. */
+typedef struct dp_joint_info {
+  const char *name;
+  const char *parent_link;
+  const char *child_link;
+  int32_t type;                /* DP_JOINT_*                                          */
+  int32_t has_position_limits; /* 1 for revolute and prismatic joints                 */
+  double lower, upper;         /* rad or m; 0 without position limits                 */
+  double max_velocity;         /* rad/s or m/s; 0 when the URDF gives none            */
+  double max_effort;           /* N m or N; 0 when the URDF gives none                */
+  const char *mimic_joint;     /* the leading joint, or NULL                          */
+  double mimic_multiplier;     /* value = multiplier * leader + offset (0 if no mimic) */
+  double mimic_offset;
+} dp_joint_info;
+
+/** Number of joints of the model (fixed ones included), in file order; 0 for NULL. */
+DP_API size_t dp_robot_joint_count(const dp_robot *robot);
+
+/** Describes model joint i. Errors: DP_ERR_NULL_POINTER, DP_ERR_OUT_OF_RANGE. */
+DP_API dp_status dp_robot_joint_info(const dp_robot *robot, size_t i, dp_joint_info *out);
+
+/** Number of chain variables (the length of every joint vector below); 0 without a
+ *  chain or for NULL. */
+DP_API size_t dp_robot_dof(const dp_robot *robot);
+
+/** Model joint index (for dp_robot_joint_info) of chain variable k, or -1. */
+DP_API int64_t dp_robot_chain_joint(const dp_robot *robot, size_t k);
+
+/** Forward kinematics: base_T_tool for the n = dof joint values q (rad or m), written
+ *  to pose. Errors: DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (no chain),
+ *  DP_ERR_INVALID_ARGUMENT (n != dof; the message lists the joints), DP_ERR_NOT_FINITE,
+ *  DP_ERR_OUT_OF_RANGE (a value outside its limits by more than 1e-9, naming the joint).
+ *  Thread-safe. */
+DP_API dp_status dp_robot_fk(const dp_robot *robot, const double *q, size_t n, double pose[7]);
+
+typedef struct dp_ik_def {
+  uint32_t struct_size;
+  /** Tolerances on |p - p_target| (m) and on the rotation angle (rad); > 0.
+   *  Defaults 1e-5 and 1e-5. */
+  double position_tolerance;
+  double orientation_tolerance;
+  /** Levenberg-Marquardt iterations per attempt, 1..100000. Default 60. */
+  int32_t max_iterations;
+  /** Attempts: the seed first, then random restarts within the limits, 1..1000000.
+   *  Default 200. */
+  int32_t max_attempts;
+  /** Seed of the restarts: same seed, same answer. Default 0. */
+  uint64_t random_seed;
+} dp_ik_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_ik_def_init(dp_ik_def *def);
+
+/** Outcome of dp_robot_ik. Layout fixed for this major version. */
+typedef struct dp_ik_result {
+  int32_t solved;           /* 1: q reaches the pose within both tolerances          */
+  int32_t attempts;         /* attempts made                                         */
+  int32_t iterations;       /* iterations over all attempts                          */
+  double position_error;    /* m, of the q returned                                  */
+  double orientation_error; /* rad, of the q returned                                */
+} dp_ik_result;
+
+/** Inverse kinematics: joint values q (n = dof doubles, out) within the limits with
+ *  base_T_tool = pose. Starts from seed (n values within the limits; the answer is the
+ *  one this seed leads to when it converges, else one from a random restart, revolute
+ *  joints shifted by 2 pi towards the seed where the limits allow). An unreachable pose
+ *  is not an error: result->solved is 0, q holds the closest configuration found and the
+ *  result its residual. def may be NULL.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_INVALID_STATE (no chain),
+ *  DP_ERR_INVALID_ARGUMENT (n != dof), DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION,
+ *  DP_ERR_OUT_OF_RANGE (seed outside its limits; a def field out of range). Thread-safe. */
+DP_API dp_status dp_robot_ik(const dp_robot *robot, const double pose[7], const double *seed,
+                             size_t n, const dp_ik_def *def, double *q, dp_ik_result *result);
+
+/* ------------------------------------------------------------------------------ */
+/* Trajectories                                                                   */
+/* ------------------------------------------------------------------------------ */
+
+/** A timed joint trajectory: points with times, positions, velocities, accelerations.
+ *  Immutable; share it across threads. */
+typedef struct dp_trajectory dp_trajectory;
+
+typedef struct dp_timing_def {
+  uint32_t struct_size;
+  /** Per-joint velocity limits (dof values, rad/s or m/s, > 0; copied). NULL (default):
+   *  the URDF's. */
+  const double *max_velocity;
+  /** Per-joint acceleration limits (dof values, > 0; copied). Required: URDF has none. */
+  const double *max_acceleration;
+  /** Corners of the joint path are rounded by circular blends that pass at most this
+   *  far from them (rad or m, joint-space norm); 0 stops at every corner. Default 0.01. */
+  double path_tolerance;
+  /** Sampling rate, (0, 1e6] Hz. Default 100. */
+  double rate_hz;
+} dp_timing_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_timing_def_init(dp_timing_def *def);
+
+/** Times the joint path through n waypoints (n * dof doubles, row-major, each within the
+ *  limits) as fast as the velocity and acceleration limits allow: time-optimal path
+ *  parameterization (reachability analysis) along the blended path, from rest to rest,
+ *  sampled every 1 / rate_hz seconds plus the end time. Every sample meets every limit
+ *  and lies on the blended path (within path_tolerance of the polyline).
+ *  Errors: DP_ERR_NULL_POINTER (also max_acceleration), DP_ERR_BAD_STRUCT_SIZE,
+ *  DP_ERR_INVALID_STATE (no chain), DP_ERR_TOO_FEW_POSES (n < 2), DP_ERR_NOT_FINITE,
+ *  DP_ERR_OUT_OF_RANGE (a waypoint outside the limits, naming it and the joint; a limit
+ *  <= 0 or a URDF joint without velocity limit; rate, tolerance; more than 10^8 samples).
+ *  On success *out owns a new object: free it with dp_trajectory_destroy. Thread-safe. */
+DP_API dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoints,
+                                            size_t n, const dp_timing_def *def,
+                                            dp_trajectory **out);
+
+/** Frees a trajectory; NULL is accepted. */
+DP_API void dp_trajectory_destroy(dp_trajectory *trajectory);
+
+/** Number of points, joints per point, duration (s); 0 for NULL. */
+DP_API size_t dp_trajectory_count(const dp_trajectory *trajectory);
+DP_API size_t dp_trajectory_dof(const dp_trajectory *trajectory);
+DP_API double dp_trajectory_duration(const dp_trajectory *trajectory);
+
+/** Name of joint i (owned by the trajectory), or NULL if out of range. */
+DP_API const char *dp_trajectory_joint_name(const dp_trajectory *trajectory, size_t i);
+
+/** Copies the times (count doubles, s) or the positions, velocities, accelerations
+ *  (count * dof doubles, row-major). capacity and *count are in points. Buffer rule: see
+ *  the top of the file. Errors: DP_ERR_NULL_POINTER (trajectory or count),
+ *  DP_ERR_BUFFER_TOO_SMALL. */
+DP_API dp_status dp_trajectory_times(const dp_trajectory *trajectory, double *out,
+                                     size_t capacity, size_t *count);
+DP_API dp_status dp_trajectory_positions(const dp_trajectory *trajectory, double *out,
+                                         size_t capacity, size_t *count);
+DP_API dp_status dp_trajectory_velocities(const dp_trajectory *trajectory, double *out,
+                                          size_t capacity, size_t *count);
+DP_API dp_status dp_trajectory_accelerations(const dp_trajectory *trajectory, double *out,
+                                             size_t capacity, size_t *count);
+
+/* ------------------------------------------------------------------------------ */
+/* Marker capture: detection, cameras, marker objects, multi-camera tracking      */
+/* ------------------------------------------------------------------------------ */
+
+/* File formats (docs/file-formats.md): cameras are OpenCV calibration files (YAML,
+ * XML or JSON with camera_matrix, distortion_coefficients, image_width, image_height);
+ * marker objects are JSON (object name, dictionary, markers with id, side and
+ * object_T_marker); a rig file lists the cameras with their world_T_camera and their
+ * frames (an image folder or a video). Pixel coordinates follow OpenCV: integer values
+ * at pixel centres. Dictionaries: any OpenCV predefined name ("DICT_6X6_250",
+ * "DICT_APRILTAG_36h11", also "6x6_250", "tag36h11"), or the path of a custom
+ * dictionary file. */
+
+#define DP_PIXEL_GRAY8 1
+#define DP_PIXEL_BGR8 2
+#define DP_PIXEL_RGB8 3
+
+/** A caller's image, read during the call only (copied if kept). Layout fixed for this
+ *  major version. */
+typedef struct dp_image {
+  const uint8_t *data; /* the first row                                           */
+  int32_t width;       /* pixels, 1..65536                                        */
+  int32_t height;
+  size_t stride;       /* bytes from one row to the next, >= width * channels      */
+  int32_t format;      /* DP_PIXEL_*                                               */
+} dp_image;
+
+/** Corner refinement. EDGES (default): line fits to the marker's four outer edges,
+ *  0.03-0.1 px on rendered 1080p frames and unbiased on real ones; the others are
+ *  OpenCV 4.6's own methods (APRILTAG corrected for its +0.5 px offset). */
+#define DP_CORNERS_EDGES 0
+#define DP_CORNERS_NONE 1
+#define DP_CORNERS_SUBPIX 2
+#define DP_CORNERS_CONTOUR 3
+#define DP_CORNERS_APRILTAG 4
+
+typedef struct dp_detect_def {
+  uint32_t struct_size;
+  /** Dictionary name or custom dictionary file (not copied; read during the call).
+   *  Default "DICT_6X6_250". */
+  const char *dictionary;
+  /** DP_CORNERS_*. Default DP_CORNERS_EDGES. */
+  int32_t refinement;
+  /** Optional calibration file: the image must have its size. Default NULL. */
+  const char *camera_file;
+  /** Marker side (m, the outer edge of the black square); with camera_file, each
+   *  marker's pose is computed. 0 (default): no poses. */
+  double marker_side;
+} dp_detect_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_detect_def_init(dp_detect_def *def);
+
+/** One detected marker. Layout fixed for this major version. */
+typedef struct dp_marker {
+  int32_t id;
+  int32_t refined;           /* 1: corners refined; 0: refinement refused (e.g. a
+                                grazing view), OpenCV's raw corners (~1-2 px)         */
+  double corners[8];         /* x0 y0 x1 y1 x2 y2 x3 y3 (px), clockwise from the
+                                marker's top-left, as cv::aruco::detectMarkers       */
+  int32_t has_pose;          /* 1 when camera_file and marker_side were given         */
+  double pose[7];            /* camera_T_marker: the better of the two solutions of a
+                                single square (SOLVEPNP_IPPE_SQUARE)                  */
+  double rms_px;             /* its reprojection RMS                                 */
+  double alternative_rms_px; /* the other solution's; close to rms_px = ambiguous    */
+} dp_marker;
+
+/** Detects the markers of a dictionary in one image (no tracking). Several markers may
+ *  share an id. Buffer rule: see the top of the file (out == NULL detects and counts).
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_UNKNOWN_NAME (dictionary,
+ *  format, refinement), DP_ERR_OUT_OF_RANGE (image size, stride, marker_side),
+ *  DP_ERR_IO / DP_ERR_PARSE (dictionary or calibration file), DP_ERR_INVALID_ARGUMENT
+ *  (image size differs from the calibration; both sizes named),
+ *  DP_ERR_BUFFER_TOO_SMALL. Thread-safe. */
+DP_API dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def,
+                                   dp_marker *out, size_t capacity, size_t *count);
+
+/** As dp_detect_markers, reading an image file. Errors also DP_ERR_IO (missing or
+ *  unreadable file), DP_ERR_PARSE (not decodable). */
+DP_API dp_status dp_detect_markers_file(const char *path, const dp_detect_def *def,
+                                        dp_marker *out, size_t capacity, size_t *count);
+
+/** A tracker: calibrated cameras and marker objects in, per multi-camera frame the pose
+ *  of every object, and demonstrations out. Images pushed with times within
+ *  sync_tolerance_s of the first image of the open frame form one frame; a later image,
+ *  or a second image of a camera already in it, closes the frame. An object no camera
+ *  saw in a frame is reported missing, never interpolated. A working object: one
+ *  thread at a time. */
+typedef struct dp_tracker dp_tracker;
+
+typedef struct dp_tracker_def {
+  uint32_t struct_size;
+  /** DP_CORNERS_*. Default DP_CORNERS_EDGES. */
+  int32_t refinement;
+  /** 1 (default): track markers from frame to frame (a full search every 10 frames);
+   *  0: search every image whole (~10x slower at 1080p). */
+  int32_t tracking;
+  /** Images of different cameras closer in time than this are one frame. Default
+   *  0.008 s; 0..1. */
+  double sync_tolerance_s;
+  /** Robust loss: reprojection residuals beyond this count linearly. Default 1.5 px. */
+  double huber_px;
+  /** A marker whose RMS after the fit exceeds this is dropped and the pose refitted
+   *  (partial occlusion). Default 4 px. */
+  double outlier_marker_px;
+} dp_tracker_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_tracker_def_init(dp_tracker_def *def);
+
+/** Makes a tracker from camera_count calibration files (strings read during the call),
+ *  their poses world_T_camera (camera_count * 7 doubles; NULL allowed for one camera:
+ *  identity) and a marker-object file. def may be NULL (defaults).
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_OUT_OF_RANGE
+ *  (camera_count 1..64, def fields), DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION (naming
+ *  the camera), DP_ERR_UNKNOWN_NAME (refinement, dictionary), DP_ERR_IO, DP_ERR_PARSE
+ *  (a file, naming the field), DP_ERR_INVALID_ARGUMENT (duplicate marker ids across
+ *  objects or duplicate names). On success free *out with dp_tracker_destroy. */
+DP_API dp_status dp_tracker_create(const char *const *camera_files,
+                                   const double *world_T_cameras7, size_t camera_count,
+                                   const char *objects_file, const dp_tracker_def *def,
+                                   dp_tracker **out);
+
+/** Progress of a capture: frames done, and the total (-1 if unknown). */
+typedef void (*dp_frame_progress_fn)(int64_t frames_done, int64_t frames_total, void *user);
+
+/** Runs a whole recording: the cameras, poses and frame sources of a rig file (image
+ *  folders, files in name order, or videos; times = index / fps) through a new tracker,
+ *  frame i of every camera forming one frame. progress and should_stop may be NULL;
+ *  should_stop is polled before every image. Errors: those of dp_tracker_create and of
+ *  the frames (DP_ERR_IO, DP_ERR_PARSE, DP_ERR_INVALID_ARGUMENT for an image size that
+ *  differs from its calibration, naming the camera and time), DP_ERR_CANCELLED.
+ *  On success free *out with dp_tracker_destroy. */
+DP_API dp_status dp_capture(const char *rig_file, const char *objects_file,
+                            const dp_tracker_def *def, dp_frame_progress_fn progress,
+                            dp_should_stop_fn should_stop, void *user, dp_tracker **out);
+
+/** Frees a tracker; NULL is accepted. */
+DP_API void dp_tracker_destroy(dp_tracker *tracker);
+
+/** Pushes one camera's image taken at time t (s). The image is converted and not kept.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_OUT_OF_RANGE (camera index, image size,
+ *  stride), DP_ERR_UNKNOWN_NAME (format), DP_ERR_NOT_FINITE (t),
+ *  DP_ERR_INVALID_ARGUMENT (size differs from the calibration), DP_ERR_BAD_TIMESTAMPS
+ *  (earlier than the open frame, not later than the last closed one, or a second image
+ *  of the camera in one frame). A failing call leaves the tracker unchanged. */
+DP_API dp_status dp_tracker_push_frame(dp_tracker *tracker, uint32_t camera, double t,
+                                       const dp_image *image);
+
+/** As dp_tracker_push_frame, reading an image file. Also DP_ERR_IO, DP_ERR_PARSE. */
+DP_API dp_status dp_tracker_push_file(dp_tracker *tracker, uint32_t camera, double t,
+                                      const char *path);
+
+/** Closes the open frame, if any (its poses are then available). Errors:
+ *  DP_ERR_NULL_POINTER. */
+DP_API dp_status dp_tracker_flush(dp_tracker *tracker);
+
+/** Counts; 0 for NULL. Frames are the closed ones. */
+DP_API size_t dp_tracker_camera_count(const dp_tracker *tracker);
+DP_API size_t dp_tracker_object_count(const dp_tracker *tracker);
+DP_API size_t dp_tracker_frame_count(const dp_tracker *tracker);
+
+/** Name of object i (owned by the tracker), or NULL if out of range. */
+DP_API const char *dp_tracker_object_name(const dp_tracker *tracker, size_t object);
+
+/** One object in one frame. Layout fixed for this major version. */
+typedef struct dp_object_pose {
+  int32_t found;            /* 0: not seen in this frame; every other field is 0      */
+  int32_t cameras;          /* cameras, markers and corners used in the fit           */
+  int32_t markers;
+  int32_t corners;
+  int32_t rejected_markers; /* dropped as outliers                                   */
+  int32_t ambiguous;        /* 1: a mirrored planar pose fitted almost as well; the one
+                               nearer the previous pose was taken                     */
+  double pose[7];           /* world_T_object                                        */
+  double rms_px;            /* reprojection RMS over all its corners                 */
+  double confidence;        /* 0..1: inlier fraction / (1 + (rms/huber)^2), halved
+                               when ambiguous                                        */
+  double sigma_position_m;  /* 1-sigma uncertainties from the fit                    */
+  double sigma_rotation_rad;
+} dp_object_pose;
+
+/** The pose of object `object` in closed frame `frame`, and the frame's time (t may be
+ *  NULL). Errors: DP_ERR_NULL_POINTER, DP_ERR_OUT_OF_RANGE. */
+DP_API dp_status dp_tracker_object_pose(const dp_tracker *tracker, size_t frame,
+                                        size_t object, double *t, dp_object_pose *out);
+
+/** Number of closed frames in which `camera` saw at least one marker of `object` (0
+ *  reveals a camera that never sees it). Errors: DP_ERR_NULL_POINTER,
+ *  DP_ERR_OUT_OF_RANGE. */
+DP_API dp_status dp_tracker_sightings(const dp_tracker *tracker, size_t camera,
+                                      size_t object, size_t *frames);
+
+/** The demonstration fixed_T_moving over the closed frames where both objects were
+ *  found, with the frames' times, optionally smoothed by a Gaussian of
+ *  smoothing_sigma_s seconds (0: none; gaps are never filled).
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_UNKNOWN_NAME (object names), DP_ERR_OUT_OF_RANGE
+ *  (negative sigma), DP_ERR_NOT_FINITE, DP_ERR_TOO_FEW_POSES (fewer than 2 such frames;
+ *  the message gives each object's count). On success free *out with
+ *  dp_demo_destroy; it does not refer to the tracker. */
+DP_API dp_status dp_tracker_demo(const dp_tracker *tracker, const char *moving,
+                                 const char *fixed, double smoothing_sigma_s,
+                                 dp_demo **out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,293 @@
+// C entry points for robots: URDF loading, chain information, FK, IK, and timing of
+// joint paths.
+#include <algorithm>
+#include <cstring>
+
+#include "capi/barrier.hpp"
+#include "capi/handles_robot.hpp"
+#include "robot/ik.hpp"
+#include "robot/kinematics.hpp"
+
+using dp::Error;
+using dp::capi::guard;
+using dp::capi::require_ptr;
+
+namespace {
+
+// First published sizes; older callers may pass no less.
+constexpr size_t robot_def_v1_size = sizeof(dp_robot_def);
+constexpr size_t ik_def_v1_size = sizeof(dp_ik_def);
+constexpr size_t timing_def_v1_size = sizeof(dp_timing_def);
+
+template <class T>
+void set_null(T **out) {
+  if (out) *out = nullptr;
+}
+
+int32_t joint_type_code(dp::JointType t) {
+  switch (t) {
+    case dp::JointType::fixed: return DP_JOINT_FIXED;
+    case dp::JointType::revolute: return DP_JOINT_REVOLUTE;
+    case dp::JointType::continuous: return DP_JOINT_CONTINUOUS;
+    case dp::JointType::prismatic: return DP_JOINT_PRISMATIC;
+    case dp::JointType::floating: return DP_JOINT_FLOATING;
+    case dp::JointType::planar: return DP_JOINT_PLANAR;
+  }
+  return DP_JOINT_FIXED;
+}
+
+dp::UrdfOptions urdf_options(const dp_robot_def &d) {
+  dp::UrdfOptions o;
+  dp::require(d.package_dirs != nullptr || d.package_dir_count == 0, DP_ERR_NULL_POINTER,
+              "def->package_dirs is NULL but def->package_dir_count is " +
+                  std::to_string(d.package_dir_count));
+  for (size_t i = 0; i < d.package_dir_count; ++i) {
+    dp::require(d.package_dirs[i] != nullptr, DP_ERR_NULL_POINTER,
+                "def->package_dirs[" + std::to_string(i) + "] is NULL");
+    o.package_dirs.emplace_back(d.package_dirs[i]);
+  }
+  dp::require(d.require_meshes == 0 || d.require_meshes == 1, DP_ERR_OUT_OF_RANGE,
+              "def->require_meshes must be 0 or 1");
+  o.require_meshes = d.require_meshes == 1;
+  return o;
+}
+
+// The chain the def asks for: base defaults to the root link; no tip, no chain.
+void attach_chain(dp_robot &r, const dp_robot_def &d) {
+  const dp::Isometry tool = dp::pose_from7(d.tool_pose, "def->tool_pose");
+  if (!d.tip_link) {
+    dp::require(d.base_link == nullptr, DP_ERR_INVALID_ARGUMENT,
+                "def->base_link is set but def->tip_link is NULL; give both or only tip_link");
+    return;
+  }
+  const std::string base = d.base_link ? d.base_link : r.model->links[r.model->root_link].name;
+  r.chain = dp::make_chain(*r.model, base, d.tip_link, tool);
+  r.has_chain = true;
+}
+
+const dp::Chain &chain_of(const dp_robot *robot) {
+  require_ptr(robot, "robot");
+  dp::require(robot->has_chain, DP_ERR_INVALID_STATE,
+              "the robot was loaded without a chain: set def->tip_link (and base_link)");
+  return robot->chain;
+}
+
+template <class Load>
+dp_status load_robot(const char *function, const dp_robot_def *def, dp_robot **out, Load &&load) {
+  set_null(out);
+  return guard(function, [&] {
+    require_ptr(out, "out");
+    const dp_robot_def d = dp::capi::read_def(def, dp_robot_def_init, robot_def_v1_size, "def");
+    auto r = std::make_unique<dp_robot>();
+    r->model = std::make_shared<const dp::RobotModel>(load(urdf_options(d)));
+    attach_chain(*r, d);
+    *out = r.release();
+  });
+}
+
+// Copies one of the trajectory's arrays (count rows of `width` doubles; width 0 means
+// the trajectory's dof) into the caller's buffer of `capacity` rows.
+dp_status copy_rows(const char *function, const dp_trajectory *t,
+                    std::vector<double> dp::Trajectory::*field, size_t width, double *out,
+                    size_t capacity, size_t *count) {
+  return guard(function, [&] {
+    require_ptr(t, "trajectory");
+    const std::vector<double> &v = t->trajectory.*field;
+    const size_t n = t->trajectory.count(), w = width ? width : t->joint_names.size();
+    if (dp::capi::buffer_ready(out, capacity, n, count, "out"))
+      std::copy(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n * w), out);
+  });
+}
+
+}  // namespace
+
+extern "C" {
+
+void dp_robot_def_init(dp_robot_def *def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  def->struct_size = sizeof *def;
+  def->tool_pose[3] = 1.0;
+  def->require_meshes = 1;
+}
+
+dp_status dp_robot_load_urdf(const char *path, const dp_robot_def *def, dp_robot **out) {
+  return load_robot(__func__, def, out, [&](const dp::UrdfOptions &o) {
+    require_ptr(path, "path");
+    return dp::load_urdf(path, o);
+  });
+}
+
+dp_status dp_robot_from_urdf_string(const char *xml, const char *base_dir, const dp_robot_def *def,
+                                    dp_robot **out) {
+  return load_robot(__func__, def, out, [&](const dp::UrdfOptions &o) {
+    require_ptr(xml, "xml");
+    return dp::parse_urdf(xml, base_dir ? base_dir : "", o);
+  });
+}
+
+void dp_robot_destroy(dp_robot *robot) { delete robot; }
+
+const char *dp_robot_name(const dp_robot *robot) { return robot ? robot->model->name.c_str() : nullptr; }
+
+size_t dp_robot_link_count(const dp_robot *robot) { return robot ? robot->model->links.size() : 0; }
+
+const char *dp_robot_link_name(const dp_robot *robot, size_t i) {
+  if (!robot || i >= robot->model->links.size()) return nullptr;
+  return robot->model->links[i].name.c_str();
+}
+
+size_t dp_robot_joint_count(const dp_robot *robot) { return robot ? robot->model->joints.size() : 0; }
+
+dp_status dp_robot_joint_info(const dp_robot *robot, size_t i, dp_joint_info *out) {
+  return guard(__func__, [&] {
+    require_ptr(robot, "robot");
+    require_ptr(out, "out");
+    const dp::RobotModel &m = *robot->model;
+    dp::require(i < m.joints.size(), DP_ERR_OUT_OF_RANGE,
+                "joint index " + std::to_string(i) + " >= joint count " + std::to_string(m.joints.size()));
+    const dp::UrdfJoint &j = m.joints[i];
+    std::memset(out, 0, sizeof *out);
+    out->name = j.name.c_str();
+    out->parent_link = m.links[j.parent_link].name.c_str();
+    out->child_link = m.links[j.child_link].name.c_str();
+    out->type = joint_type_code(j.type);
+    out->has_position_limits = j.limits.has_position ? 1 : 0;
+    out->lower = j.limits.has_position ? j.limits.lower : 0.0;
+    out->upper = j.limits.has_position ? j.limits.upper : 0.0;
+    out->max_velocity = j.limits.velocity;
+    out->max_effort = j.limits.effort;
+    out->mimic_joint = j.mimic.joint >= 0 ? m.joints[j.mimic.joint].name.c_str() : nullptr;
+    out->mimic_multiplier = j.mimic.joint >= 0 ? j.mimic.multiplier : 0.0;
+    out->mimic_offset = j.mimic.joint >= 0 ? j.mimic.offset : 0.0;
+  });
+}
+
+size_t dp_robot_dof(const dp_robot *robot) {
+  return robot && robot->has_chain ? robot->chain.variables.size() : 0;
+}
+
+int64_t dp_robot_chain_joint(const dp_robot *robot, size_t k) {
+  if (!robot || !robot->has_chain || k >= robot->chain.variables.size()) return -1;
+  return robot->chain.variables[k].model_joint;
+}
+
+dp_status dp_robot_fk(const dp_robot *robot, const double *q, size_t n, double pose[7]) {
+  return guard(__func__, [&] {
+    const dp::Chain &c = chain_of(robot);
+    require_ptr(pose, "pose");
+    dp::check_joint_vector(c, q, n, true, "q");
+    dp::pose_to7(dp::forward_kinematics(c, q).isometry(), pose);
+  });
+}
+
+void dp_ik_def_init(dp_ik_def *def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  def->struct_size = sizeof *def;
+  const dp::IkOptions o;
+  def->position_tolerance = o.position_tolerance;
+  def->orientation_tolerance = o.orientation_tolerance;
+  def->max_iterations = o.max_iterations;
+  def->max_attempts = o.max_attempts;
+  def->random_seed = o.random_seed;
+}
+
+dp_status dp_robot_ik(const dp_robot *robot, const double pose[7], const double *seed, size_t n,
+                      const dp_ik_def *def, double *q, dp_ik_result *result) {
+  return guard(__func__, [&] {
+    const dp::Chain &c = chain_of(robot);
+    require_ptr(pose, "pose");
+    require_ptr(q, "q");
+    require_ptr(result, "result");
+    const dp_ik_def d = dp::capi::read_def(def, dp_ik_def_init, ik_def_v1_size, "def");
+    dp::IkOptions o;
+    o.position_tolerance = d.position_tolerance;
+    o.orientation_tolerance = d.orientation_tolerance;
+    o.max_iterations = d.max_iterations;
+    o.max_attempts = d.max_attempts;
+    o.random_seed = d.random_seed;
+    const dp::IkResult r = dp::solve_ik(c, dp::pose_from7(pose, "pose"), seed, n, o);
+    std::copy_n(r.closest.q.data(), c.dof(), q);
+    std::memset(result, 0, sizeof *result);
+    result->solved = r.success ? 1 : 0;
+    result->attempts = r.attempts;
+    result->iterations = r.iterations;
+    result->position_error = r.closest.position_error;
+    result->orientation_error = r.closest.orientation_error;
+  });
+}
+
+void dp_timing_def_init(dp_timing_def *def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  def->struct_size = sizeof *def;
+  const dp::TimingOptions o;
+  def->path_tolerance = o.path_tolerance;
+  def->rate_hz = o.rate_hz;
+}
+
+dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoints, size_t n,
+                                     const dp_timing_def *def, dp_trajectory **out) {
+  set_null(out);
+  return guard(__func__, [&] {
+    require_ptr(out, "out");
+    const dp::Chain &c = chain_of(robot);
+    require_ptr(waypoints, "waypoints");
+    const dp_timing_def d = dp::capi::read_def(def, dp_timing_def_init, timing_def_v1_size, "def");
+    const size_t dof = c.variables.size();
+    for (size_t i = 0; i < n; ++i)
+      dp::check_joint_vector(c, waypoints + i * dof, dof, true, "waypoints[" + std::to_string(i) + "]");
+    dp::TimingOptions o;
+    o.path_tolerance = d.path_tolerance;
+    o.rate_hz = d.rate_hz;
+    dp::require(d.max_acceleration != nullptr, DP_ERR_NULL_POINTER,
+                "def->max_acceleration is NULL: URDF has no acceleration limits, so give one per joint");
+    o.max_acceleration.assign(d.max_acceleration, d.max_acceleration + dof);
+    if (d.max_velocity) {
+      o.max_velocity.assign(d.max_velocity, d.max_velocity + dof);
+    } else {
+      for (const dp::ChainVariable &v : c.variables) {
+        dp::require(v.limits.velocity > 0, DP_ERR_OUT_OF_RANGE,
+                    "joint '" + v.name + "' has no velocity limit in the URDF: give def->max_velocity");
+        o.max_velocity.push_back(v.limits.velocity);
+      }
+    }
+    auto t = std::make_unique<dp_trajectory>();
+    t->trajectory = dp::time_parameterize(waypoints, n, static_cast<int>(dof), o);
+    for (const dp::ChainVariable &v : c.variables) t->joint_names.push_back(v.name);
+    *out = t.release();
+  });
+}
+
+void dp_trajectory_destroy(dp_trajectory *trajectory) { delete trajectory; }
+
+size_t dp_trajectory_count(const dp_trajectory *t) { return t ? t->trajectory.count() : 0; }
+
+size_t dp_trajectory_dof(const dp_trajectory *t) { return t ? t->joint_names.size() : 0; }
+
+double dp_trajectory_duration(const dp_trajectory *t) { return t ? t->trajectory.duration : 0.0; }
+
+const char *dp_trajectory_joint_name(const dp_trajectory *t, size_t i) {
+  if (!t || i >= t->joint_names.size()) return nullptr;
+  return t->joint_names[i].c_str();
+}
+
+dp_status dp_trajectory_times(const dp_trajectory *t, double *out, size_t capacity, size_t *count) {
+  return copy_rows(__func__, t, &dp::Trajectory::times, 1, out, capacity, count);
+}
+
+dp_status dp_trajectory_positions(const dp_trajectory *t, double *out, size_t capacity, size_t *count) {
+  return copy_rows(__func__, t, &dp::Trajectory::positions, 0, out, capacity, count);
+}
+
+dp_status dp_trajectory_velocities(const dp_trajectory *t, double *out, size_t capacity, size_t *count) {
+  return copy_rows(__func__, t, &dp::Trajectory::velocities, 0, out, capacity, count);
+}
+
+dp_status dp_trajectory_accelerations(const dp_trajectory *t, double *out, size_t capacity,
+                                      size_t *count) {
+  return copy_rows(__func__, t, &dp::Trajectory::accelerations, 0, out, capacity, count);
+}
+
+}  // extern "C"

@@ -1,0 +1,309 @@
+// C entry points for marker detection and capture (the vision module).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "capi/barrier.hpp"
+#include "capi/handles_demo.hpp"
+#include "capi/handles_vision.hpp"
+#include "vision/capture.hpp"
+#include "vision/image_input.hpp"
+#include "vision/object_pose.hpp"
+
+using dp::Error;
+using dp::require;
+using dp::capi::guard;
+using dp::capi::require_ptr;
+namespace v = dp::vision;
+
+namespace {
+
+constexpr size_t detect_def_v1_size = sizeof(dp_detect_def);
+constexpr size_t tracker_def_v1_size = sizeof(dp_tracker_def);
+
+template <class T>
+void set_null(T **out) {
+  if (out) *out = nullptr;
+}
+
+v::CornerRefinement refinement_of(int32_t r) {
+  switch (r) {
+    case DP_CORNERS_EDGES: return v::CornerRefinement::edges;
+    case DP_CORNERS_NONE: return v::CornerRefinement::none;
+    case DP_CORNERS_SUBPIX: return v::CornerRefinement::subpix;
+    case DP_CORNERS_CONTOUR: return v::CornerRefinement::contour;
+    case DP_CORNERS_APRILTAG: return v::CornerRefinement::apriltag;
+    default:
+      throw Error(DP_ERR_UNKNOWN_NAME, "refinement " + std::to_string(r) + " is not one of DP_CORNERS_*");
+  }
+}
+
+cv::Mat gray_of(const dp_image *image) {
+  require_ptr(image, "image");
+  v::PixelFormat f;
+  switch (image->format) {
+    case DP_PIXEL_GRAY8: f = v::PixelFormat::gray8; break;
+    case DP_PIXEL_BGR8: f = v::PixelFormat::bgr8; break;
+    case DP_PIXEL_RGB8: f = v::PixelFormat::rgb8; break;
+    default:
+      throw Error(DP_ERR_UNKNOWN_NAME, "image->format " + std::to_string(image->format) + " is not one of DP_PIXEL_*");
+  }
+  return v::gray_from_buffer(image->data, image->width, image->height, image->stride, f);
+}
+
+v::Dictionary dictionary_of(const char *name) {
+  require_ptr(name, "def->dictionary");
+  // A name of OpenCV's, else a file: unknown names that are not files stay UNKNOWN_NAME.
+  try {
+    return v::dictionary_by_name(name);
+  } catch (const Error &) {
+    std::error_code ec;
+    if (!std::filesystem::exists(name, ec)) throw;
+    return v::dictionary_from_file(name);
+  }
+}
+
+void detect(const cv::Mat &gray, const dp_detect_def *user, dp_marker *out, size_t capacity, size_t *count) {
+  const dp_detect_def def = dp::capi::read_def(user, dp_detect_def_init, detect_def_v1_size, "def");
+  const v::Dictionary dict = dictionary_of(def.dictionary);
+  v::DetectorOptions o;
+  o.tracking = false;
+  o.refinement = refinement_of(def.refinement);
+  require(std::isfinite(def.marker_side) && def.marker_side >= 0, DP_ERR_OUT_OF_RANGE,
+          "def->marker_side must be finite and >= 0 m");
+  std::unique_ptr<v::Camera> camera;
+  if (def.camera_file) {
+    camera = std::make_unique<v::Camera>(v::load_camera(def.camera_file));
+    v::require_image_size(*camera, gray.size(), "the image");
+  }
+  v::MarkerDetector detector(dict, o);
+  const auto found = detector.detect(gray);
+  if (!dp::capi::buffer_ready(out, capacity, found.size(), count, "out")) return;
+  for (size_t i = 0; i < found.size(); ++i) {
+    dp_marker &m = out[i];
+    std::memset(&m, 0, sizeof m);
+    m.id = found[i].id;
+    m.refined = found[i].refined ? 1 : 0;
+    for (int k = 0; k < 4; ++k) m.corners[2 * k] = found[i].corners[k].x, m.corners[2 * k + 1] = found[i].corners[k].y;
+    if (!camera || def.marker_side <= 0) continue;
+    // One marker: both planar solutions; the better is reported, the other's RMS tells
+    // how ambiguous it is.
+    v::MarkerObject obj{"marker", 0, {v::Marker{m.id, def.marker_side, dp::Isometry::Identity(), v::marker_corners(def.marker_side)}}, true};
+    v::MarkerObservation obs{0, {}, true};
+    for (int k = 0; k < 4; ++k) obs.corners[k] = {found[i].corners[k].x, found[i].corners[k].y};
+    v::Camera local = *camera;
+    local.world_T_camera = dp::Isometry::Identity();
+    const auto cand = v::view_candidates(local, obj, {obs});
+    if (cand.empty()) continue;
+    const v::CameraCorners cc{&local, {obj.markers[0].corners.begin(), obj.markers[0].corners.end()},
+                              {obs.corners.begin(), obs.corners.end()}};
+    auto rms = [&](const dp::Isometry &T) {
+      double s = 0;
+      for (double r : v::corner_residuals({cc}, T)) s += r * r;
+      return std::sqrt(s / 4);
+    };
+    m.has_pose = 1;
+    dp::pose_to7(cand[0], m.pose);
+    m.rms_px = rms(cand[0]);
+    m.alternative_rms_px = cand.size() > 1 ? rms(cand[1]) : HUGE_VAL;
+  }
+}
+
+v::TrackerOptions options_of(const dp_tracker_def *user) {
+  const dp_tracker_def def = dp::capi::read_def(user, dp_tracker_def_init, tracker_def_v1_size, "def");
+  v::TrackerOptions o;
+  o.detector.refinement = refinement_of(def.refinement);
+  require(def.tracking == 0 || def.tracking == 1, DP_ERR_OUT_OF_RANGE, "def->tracking must be 0 or 1");
+  o.detector.tracking = def.tracking == 1;
+  const double values[] = {def.sync_tolerance_s, def.huber_px, def.outlier_marker_px};
+  dp::require_finite(values, 3, "def");
+  require(def.sync_tolerance_s >= 0 && def.sync_tolerance_s <= 1, DP_ERR_OUT_OF_RANGE, "def->sync_tolerance_s must be 0..1 s");
+  require(def.huber_px > 0, DP_ERR_OUT_OF_RANGE, "def->huber_px must be > 0");
+  require(def.outlier_marker_px > 0, DP_ERR_OUT_OF_RANGE, "def->outlier_marker_px must be > 0");
+  o.sync_tolerance_s = def.sync_tolerance_s;
+  o.pose.refine.huber_px = def.huber_px;
+  o.pose.outlier_marker_px = def.outlier_marker_px;
+  return o;
+}
+
+const v::Tracker &tracker_of(const dp_tracker *t) {
+  require_ptr(t, "tracker");
+  return *t->tracker;
+}
+
+}  // namespace
+
+extern "C" {
+
+void dp_detect_def_init(dp_detect_def *def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  def->struct_size = sizeof *def;
+  def->dictionary = "DICT_6X6_250";
+  def->refinement = DP_CORNERS_EDGES;
+}
+
+dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def, dp_marker *out, size_t capacity,
+                            size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(count, "count");
+    detect(gray_of(image), def, out, capacity, count);
+  });
+}
+
+dp_status dp_detect_markers_file(const char *path, const dp_detect_def *def, dp_marker *out, size_t capacity,
+                                 size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(path, "path");
+    require_ptr(count, "count");
+    detect(v::load_gray_image(path), def, out, capacity, count);
+  });
+}
+
+void dp_tracker_def_init(dp_tracker_def *def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  def->struct_size = sizeof *def;
+  def->refinement = DP_CORNERS_EDGES;
+  def->tracking = 1;
+  def->sync_tolerance_s = 0.008;
+  def->huber_px = 1.5;
+  def->outlier_marker_px = 4.0;
+}
+
+dp_status dp_tracker_create(const char *const *camera_files, const double *world_T_cameras7, size_t camera_count,
+                            const char *objects_file, const dp_tracker_def *def, dp_tracker **out) {
+  set_null(out);
+  return guard(__func__, [&] {
+    require_ptr(out, "out");
+    require_ptr(camera_files, "camera_files");
+    require_ptr(objects_file, "objects_file");
+    require(camera_count >= 1 && camera_count <= 64, DP_ERR_OUT_OF_RANGE,
+            "camera_count is " + std::to_string(camera_count) + "; expected 1..64");
+    require(world_T_cameras7 || camera_count == 1, DP_ERR_NULL_POINTER,
+            "world_T_cameras7 is NULL with " + std::to_string(camera_count) + " cameras (only one camera may omit its pose)");
+    const v::TrackerOptions o = options_of(def);
+    std::vector<v::Camera> cams;
+    for (size_t i = 0; i < camera_count; ++i) {
+      const std::string what = "camera_files[" + std::to_string(i) + "]";
+      require_ptr(camera_files[i], what.c_str());
+      v::Camera c = v::load_camera(camera_files[i]);
+      if (world_T_cameras7) c.world_T_camera = dp::pose_from7(world_T_cameras7 + 7 * i, "world_T_cameras7[" + std::to_string(i) + "]");
+      cams.push_back(std::move(c));
+    }
+    auto t = std::make_unique<dp_tracker>();
+    t->tracker = std::make_unique<v::Tracker>(std::move(cams), v::load_marker_layout(objects_file), o);
+    *out = t.release();
+  });
+}
+
+dp_status dp_capture(const char *rig_file, const char *objects_file, const dp_tracker_def *def,
+                     dp_frame_progress_fn progress, dp_should_stop_fn should_stop, void *user, dp_tracker **out) {
+  set_null(out);
+  return guard(__func__, [&] {
+    require_ptr(out, "out");
+    require_ptr(rig_file, "rig_file");
+    require_ptr(objects_file, "objects_file");
+    const v::TrackerOptions o = options_of(def);
+    v::CaptureCallbacks cb;
+    if (progress) cb.progress = [&](long done, long total) { progress(done, total, user); };
+    if (should_stop) cb.should_stop = [&] { return should_stop(user) != 0; };
+    auto t = std::make_unique<dp_tracker>();
+    t->tracker = v::run_capture(v::load_rig(rig_file), v::load_marker_layout(objects_file), o, cb);
+    *out = t.release();
+  });
+}
+
+void dp_tracker_destroy(dp_tracker *tracker) { delete tracker; }
+
+dp_status dp_tracker_push_frame(dp_tracker *tracker, uint32_t camera, double t, const dp_image *image) {
+  return guard(__func__, [&] {
+    require_ptr(tracker, "tracker");
+    tracker->tracker->push_frame(camera, t, gray_of(image));
+  });
+}
+
+dp_status dp_tracker_push_file(dp_tracker *tracker, uint32_t camera, double t, const char *path) {
+  return guard(__func__, [&] {
+    require_ptr(tracker, "tracker");
+    require_ptr(path, "path");
+    tracker->tracker->push_image_file(camera, t, path);
+  });
+}
+
+dp_status dp_tracker_flush(dp_tracker *tracker) {
+  return guard(__func__, [&] {
+    require_ptr(tracker, "tracker");
+    tracker->tracker->flush();
+  });
+}
+
+size_t dp_tracker_camera_count(const dp_tracker *tracker) { return tracker ? tracker->tracker->cameras().size() : 0; }
+
+size_t dp_tracker_object_count(const dp_tracker *tracker) {
+  return tracker ? tracker->tracker->layout().objects.size() : 0;
+}
+
+const char *dp_tracker_object_name(const dp_tracker *tracker, size_t object) {
+  if (!tracker || object >= tracker->tracker->layout().objects.size()) return nullptr;
+  return tracker->tracker->layout().objects[object].name.c_str();
+}
+
+size_t dp_tracker_frame_count(const dp_tracker *tracker) { return tracker ? tracker->tracker->frames().size() : 0; }
+
+dp_status dp_tracker_object_pose(const dp_tracker *tracker, size_t frame, size_t object, double *t,
+                                 dp_object_pose *out) {
+  return guard(__func__, [&] {
+    const v::Tracker &tr = tracker_of(tracker);
+    require_ptr(out, "out");
+    require(frame < tr.frames().size(), DP_ERR_OUT_OF_RANGE,
+            "frame " + std::to_string(frame) + " >= frame count " + std::to_string(tr.frames().size()) +
+                " (call dp_tracker_flush to close the last frame)");
+    require(object < tr.layout().objects.size(), DP_ERR_OUT_OF_RANGE,
+            "object " + std::to_string(object) + " >= object count " + std::to_string(tr.layout().objects.size()));
+    const v::FrameResult &fr = tr.frames()[frame];
+    const v::ObjectEstimate &e = fr.objects[object];
+    std::memset(out, 0, sizeof *out);
+    if (t) *t = fr.t;
+    if (!e.found) return;
+    out->found = 1;
+    out->cameras = e.cameras;
+    out->markers = e.markers;
+    out->corners = e.corners;
+    out->rejected_markers = e.rejected_markers;
+    out->ambiguous = e.ambiguous ? 1 : 0;
+    dp::pose_to7(e.world_T_object, out->pose);
+    out->rms_px = e.rms_px;
+    out->confidence = e.confidence;
+    out->sigma_position_m = e.sigma_position_m;
+    out->sigma_rotation_rad = e.sigma_rotation_rad;
+  });
+}
+
+dp_status dp_tracker_sightings(const dp_tracker *tracker, size_t camera, size_t object, size_t *frames) {
+  return guard(__func__, [&] {
+    const v::Tracker &tr = tracker_of(tracker);
+    require_ptr(frames, "frames");
+    require(camera < tr.cameras().size() && object < tr.layout().objects.size(), DP_ERR_OUT_OF_RANGE,
+            "camera " + std::to_string(camera) + " or object " + std::to_string(object) + " out of range");
+    *frames = tr.sightings(camera, object);
+  });
+}
+
+dp_status dp_tracker_demo(const dp_tracker *tracker, const char *moving, const char *fixed,
+                          double smoothing_sigma_s, dp_demo **out) {
+  set_null(out);
+  return guard(__func__, [&] {
+    const v::Tracker &tr = tracker_of(tracker);
+    require_ptr(out, "out");
+    require_ptr(moving, "moving");
+    require_ptr(fixed, "fixed");
+    require(std::isfinite(smoothing_sigma_s), DP_ERR_NOT_FINITE, "smoothing_sigma_s is not finite");
+    auto d = std::make_unique<dp_demo>();
+    d->demo = std::make_shared<const dp::Demo>(tr.demo(moving, fixed, smoothing_sigma_s));
+    *out = d.release();
+  });
+}
+
+}  // extern "C"

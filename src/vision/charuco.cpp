@@ -1,0 +1,86 @@
+#include "vision/charuco.hpp"
+
+#include <algorithm>
+#include <opencv2/calib3d.hpp>
+
+#include "core/error.hpp"
+
+namespace dp::vision {
+
+cv::Ptr<cv::aruco::CharucoBoard> make_charuco_board(const CharucoSpec &spec) {
+  require(spec.squares_x >= 2 && spec.squares_y >= 2 && spec.square > 0 && spec.marker > 0 &&
+              spec.marker < spec.square,
+          DP_ERR_OUT_OF_RANGE,
+          "ChArUco board needs at least 2x2 squares and 0 < marker < square length");
+  require(spec.dictionary.dict != nullptr, DP_ERR_INVALID_ARGUMENT, "ChArUco board without a dictionary");
+  const int markers = spec.squares_x * spec.squares_y / 2;
+  require(markers <= spec.dictionary.size(), DP_ERR_OUT_OF_RANGE,
+          "a " + std::to_string(spec.squares_x) + "x" + std::to_string(spec.squares_y) + " board needs " +
+              std::to_string(markers) + " markers; " + spec.dictionary.name + " has " +
+              std::to_string(spec.dictionary.size()));
+  return cv::aruco::CharucoBoard::create(spec.squares_x, spec.squares_y, static_cast<float>(spec.square),
+                                         static_cast<float>(spec.marker), spec.dictionary.dict);
+}
+
+CharucoView detect_charuco(const cv::Mat &gray, const CharucoSpec &spec, const Camera *camera,
+                           const DetectorOptions &options) {
+  const auto board = make_charuco_board(spec);
+  DetectorOptions single = options;
+  single.tracking = false;
+  MarkerDetector detector(spec.dictionary, single);
+  const std::vector<MarkerDetection> found = detector.detect(gray);
+  CharucoView view;
+  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<int> ids;
+  for (const MarkerDetection &d : found) {
+    if (std::find(board->ids.begin(), board->ids.end(), d.id) == board->ids.end()) continue;
+    corners.emplace_back(d.corners.begin(), d.corners.end());
+    ids.push_back(d.id);
+  }
+  view.markers = ids.size();
+  if (ids.empty()) return view;
+  std::vector<cv::Point2f> chess;
+  std::vector<int> chess_ids;
+  if (camera) {
+    cv::aruco::interpolateCornersCharuco(corners, ids, gray, board, chess, chess_ids, camera->K,
+                                         cv::Mat(camera->dist, true).reshape(1, 1));
+  } else {
+    cv::aruco::interpolateCornersCharuco(corners, ids, gray, board, chess, chess_ids);
+  }
+  for (size_t i = 0; i < chess_ids.size(); ++i) {
+    const cv::Point3f p = board->chessboardCorners[static_cast<size_t>(chess_ids[i])];
+    view.ids.push_back(chess_ids[i]);
+    view.object_points.emplace_back(p.x, p.y, p.z);
+    view.pixels.emplace_back(chess[i].x, chess[i].y);
+  }
+  return view;
+}
+
+RefinedPose charuco_pose(const Camera &camera, const CharucoView &view) {
+  require(view.pixels.size() >= 4, DP_ERR_TOO_FEW_POSES,
+          "a board pose needs at least 4 chessboard corners, found " + std::to_string(view.pixels.size()));
+  std::vector<cv::Point3d> obj;
+  std::vector<cv::Point2d> img;
+  for (size_t i = 0; i < view.pixels.size(); ++i) {
+    obj.emplace_back(view.object_points[i].x(), view.object_points[i].y(), view.object_points[i].z());
+    img.emplace_back(view.pixels[i].x(), view.pixels[i].y());
+  }
+  cv::Mat rvec, tvec;
+  // The board is planar: IPPE gives the (better) planar solution as the seed.
+  cv::solvePnP(obj, img, camera.K, cv::Mat(camera.dist, true).reshape(1, 1), rvec, tvec, false,
+               cv::SOLVEPNP_IPPE);
+  cv::Mat R;
+  cv::Rodrigues(rvec, R);
+  Isometry seed = Isometry::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) seed.linear()(r, c) = R.at<double>(r, c);
+    seed.translation()(r) = tvec.at<double>(r);
+  }
+  // With world = camera, world_T_object is camera_T_board.
+  Camera local = camera;
+  local.world_T_camera = Isometry::Identity();
+  CameraCorners cc{&local, view.object_points, view.pixels};
+  return refine_pose({cc}, seed);
+}
+
+}  // namespace dp::vision

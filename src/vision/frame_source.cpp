@@ -1,0 +1,90 @@
+#include "vision/frame_source.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "core/error.hpp"
+#include "vision/files.hpp"
+#include "vision/image_input.hpp"
+
+namespace dp::vision {
+
+namespace {
+
+bool is_image(const std::filesystem::path &p) {
+  std::string ext = p.extension().string();
+  for (char &c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char *e : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pgm", ".ppm"})
+    if (ext == e) return true;
+  return false;
+}
+
+class FolderSource : public FrameSource {
+ public:
+  FolderSource(const std::string &folder, double fps) : folder_(folder), fps_(fps) {
+    std::error_code ec;
+    require(std::filesystem::is_directory(folder, ec), DP_ERR_IO, "image folder '" + folder + "' does not exist");
+    for (const auto &e : std::filesystem::directory_iterator(folder, ec))
+      if (e.is_regular_file() && is_image(e.path())) files_.push_back(e.path().string());
+    require(!ec, DP_ERR_IO, "cannot list image folder '" + folder + "': " + ec.message());
+    require(!files_.empty(), DP_ERR_INVALID_ARGUMENT, "image folder '" + folder + "' holds no image files");
+    std::sort(files_.begin(), files_.end());
+  }
+  bool next(cv::Mat &gray, double &t) override {
+    if (index_ >= files_.size()) return false;
+    gray = load_gray_image(files_[index_]);
+    t = static_cast<double>(index_) / fps_;
+    ++index_;
+    return true;
+  }
+  long count() const override { return static_cast<long>(files_.size()); }
+  std::string name() const override { return folder_; }
+
+ private:
+  std::string folder_;
+  double fps_;
+  std::vector<std::string> files_;
+  size_t index_ = 0;
+};
+
+class VideoSource : public FrameSource {
+ public:
+  VideoSource(const std::string &path, double fps) : path_(path), fps_(fps) {
+    require_readable_file(path, "video");
+    require(capture_.open(path), DP_ERR_PARSE, "video '" + path + "' cannot be opened by any OpenCV backend");
+    count_ = static_cast<long>(capture_.get(cv::CAP_PROP_FRAME_COUNT));
+    if (count_ <= 0) count_ = -1;
+  }
+  bool next(cv::Mat &gray, double &t) override {
+    cv::Mat frame;
+    if (!capture_.read(frame) || frame.empty()) return false;
+    if (frame.channels() == 1) gray = frame;
+    else cv::cvtColor(frame, gray, frame.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    t = static_cast<double>(index_++) / fps_;
+    return true;
+  }
+  long count() const override { return count_; }
+  std::string name() const override { return path_; }
+
+ private:
+  std::string path_;
+  double fps_;
+  cv::VideoCapture capture_;
+  long count_ = -1;
+  size_t index_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> open_image_folder(const std::string &folder, double fps) {
+  return std::make_unique<FolderSource>(folder, fps);
+}
+
+std::unique_ptr<FrameSource> open_video(const std::string &path, double fps) {
+  return std::make_unique<VideoSource>(path, fps);
+}
+
+}  // namespace dp::vision

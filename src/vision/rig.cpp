@@ -1,0 +1,54 @@
+#include "vision/rig.hpp"
+
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "io/json_fields.hpp"
+#include "vision/files.hpp"
+
+namespace dp::vision {
+
+std::vector<RigCamera> load_rig(const std::string &path) {
+  namespace jf = json_fields;
+  const std::string text = read_text_file(path, "rig file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error &e) {
+    throw Error(DP_ERR_PARSE, "rig file '" + path + "' is not valid JSON: " + e.what());
+  }
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  auto resolve = [&](const std::string &p) {
+    const std::filesystem::path f(p);
+    return (f.is_relative() && !base.empty() ? base / f : f).string();
+  };
+  double unit = 1.0;
+  if (const auto *u = jf::optional_member(j, "units", "")) {
+    const std::string name = jf::as_string(*u, "units");
+    if (name == "mm") unit = 0.001;
+    else if (name == "cm") unit = 0.01;
+    else require(name == "m", DP_ERR_UNKNOWN_NAME, "rig file '" + path + "': unknown units '" + name + "'; expected m, cm or mm");
+  }
+  const nlohmann::json &cams = jf::member(j, "cameras", "");
+  require(cams.is_array() && !cams.empty(), DP_ERR_PARSE, "rig file '" + path + "': \"cameras\" must be a non-empty array");
+  std::vector<RigCamera> out;
+  for (size_t i = 0; i < cams.size(); ++i) {
+    const std::string where = jf::index("cameras", i);
+    RigCamera rc;
+    rc.camera = load_camera(resolve(jf::as_string(jf::member(cams[i], "calibration", where), jf::field(where, "calibration"))));
+    rc.camera.name = "camera " + std::to_string(i) + " (" + rc.camera.name + ")";
+    rc.camera.world_T_camera = jf::as_pose(jf::member(cams[i], "world_T_camera", where), jf::field(where, "world_T_camera"), unit);
+    const auto *images = jf::optional_member(cams[i], "images", where);
+    const auto *video = jf::optional_member(cams[i], "video", where);
+    require((images != nullptr) != (video != nullptr), DP_ERR_PARSE,
+            "rig file '" + path + "': " + where + " needs exactly one of \"images\" (a folder) or \"video\" (a file)");
+    if (images) rc.images = resolve(jf::as_string(*images, jf::field(where, "images")));
+    if (video) rc.video = resolve(jf::as_string(*video, jf::field(where, "video")));
+    if (const auto *fps = jf::optional_member(cams[i], "fps", where)) rc.fps = jf::as_number(*fps, jf::field(where, "fps"));
+    require(rc.fps > 0 && rc.fps <= 10000, DP_ERR_OUT_OF_RANGE, "rig file '" + path + "': " + where + ".fps must be in (0, 10000]");
+    out.push_back(std::move(rc));
+  }
+  return out;
+}
+
+}  // namespace dp::vision

@@ -1,0 +1,30 @@
+// A camera rig file for capture: per camera its calibration, its pose in the world and
+// where its frames come from (an image folder or a video file).
+//
+//   {"units": "m",                                   optional: m, cm, mm (poses)
+//    "cameras": [{"calibration": "cam0.yml",         relative to the rig file
+//                 "world_T_camera": {"xyz": [...], "quat_wxyz": [...]},
+//                 "images": "cam0/",                 a folder of images, or
+//                 "video": "cam0.mp4",               a video file (cv::VideoCapture)
+//                 "fps": 30}]}                       frame rate for the times (default 30)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vision/camera.hpp"
+
+namespace dp::vision {
+
+struct RigCamera {
+  Camera camera;       // calibration + world_T_camera
+  std::string images;  // folder, or "" when video
+  std::string video;   // file, or ""
+  double fps = 30.0;
+};
+
+// Throws IO, PARSE (naming the field), UNKNOWN_NAME (units), and the calibration
+// loader's errors (naming the camera).
+std::vector<RigCamera> load_rig(const std::string &path);
+
+}  // namespace dp::vision

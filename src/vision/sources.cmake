@@ -1,0 +1,28 @@
+# Sources of the vision module: cameras, marker layouts, detection, pose estimation,
+# multi-camera fusion and the capture tracker. OpenCV is linked here, not by the
+# library's common line, so that a build without this module needs no OpenCV.
+target_sources(demoplan_objects PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/camera.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/charuco.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/dictionary.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/detector.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/files.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/frame_source.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fusion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/image_input.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/marker_objects.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/object_pose.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/quad_refine.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/rig.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/smoothing.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/tracker.cpp)
+target_link_libraries(demoplan_objects PUBLIC ${OpenCV_LIBS})
+
+# The synthetic renderer (ground truth for tests, benchmarks and the example
+# recording). Not part of libdemoplan: a static library for those programs only.
+add_library(demoplan_render STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/render/renderer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render/scenario.cpp)
+target_link_libraries(demoplan_render PUBLIC demoplan_internal)
+target_compile_options(demoplan_render PRIVATE -Wall -Wextra -Wpedantic)
