@@ -519,8 +519,9 @@ typedef struct dp_contact {
 } dp_contact;
 
 /** Places the object at `pose` and tests it against every obstacle (boolean
- *  collision, exact on the mesh surfaces: touching counts as colliding; a part wholly
- *  inside another without touching its surface does not). Bounds are not checked here.
+ *  collision, exact on the mesh surfaces: touching counts as colliding; so does a part
+ *  wholly inside a closed obstacle mesh, or a closed part enclosing an obstacle; an open
+ *  mesh, such as a sheet or a mesh with holes, has no inside). Bounds are not checked.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (not committed),
  *  DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION. Thread-safe on a committed scene. */
 DP_API dp_status dp_scene_check_pose(const dp_scene *scene, const double pose[7],

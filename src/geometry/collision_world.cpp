@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "geometry/fcl_bvh.hpp"
+#include "geometry/solid.hpp"
 
 namespace dp {
 namespace {
@@ -36,6 +37,13 @@ Aabb place(const Aabb &local, const Isometry &T) {
   return {T * local.center, T.linear().cwiseAbs() * local.half};
 }
 
+// Whether box a fits inside box b (a necessary condition for a solid inside another).
+bool fits_inside(const Aabb &a, const Aabb &b) {
+  return ((a.center - b.center).cwiseAbs().array() + a.half.array() <= b.half.array()).all();
+}
+
+Aabb box_of(const ComponentProbe &c) { return {(c.min + c.max) / 2, (c.max - c.min) / 2}; }
+
 bool overlap(const Aabb &a, const Aabb &b) {
   return ((a.center - b.center).cwiseAbs().array() <= (a.half + b.half).array()).all();
 }
@@ -45,10 +53,35 @@ double gap(const Aabb &a, const Aabb &b) {
   return ((a.center - b.center).cwiseAbs() - (a.half + b.half)).cwiseMax(0.0).norm();
 }
 
+// A mesh's volume data: whether it bounds a solid, and a probe per connected component.
+struct Solid {
+  std::shared_ptr<const Mesh> mesh;
+  bool closed = false;
+  std::vector<ComponentProbe> probes;  // mesh frame
+};
+
+Solid solid_of(const std::shared_ptr<const Mesh> &mesh) {
+  return {mesh, mesh_is_closed(*mesh), component_probes(*mesh)};
+}
+
+// Whether some component of `inner` (placed by inner_tf) lies inside the closed `outer`
+// (placed by outer_tf), given that their surfaces do not touch.
+bool contained(const Solid &inner, const fcl::Transform3d &inner_tf, const Solid &outer,
+               const fcl::Transform3d &outer_tf, const Aabb &outer_box) {
+  if (!outer.closed) return false;
+  for (const ComponentProbe &c : inner.probes) {
+    if (!fits_inside(place(box_of(c), inner_tf), outer_box)) continue;
+    if (point_inside_closed_mesh(*outer.mesh, outer_tf.inverse() * (inner_tf * c.vertex)))
+      return true;
+  }
+  return false;
+}
+
 struct Obstacle {
   std::shared_ptr<const Bvh> bvh;
   fcl::Transform3d tf;
   Aabb box;  // world frame
+  Solid solid;
 };
 
 }  // namespace
@@ -56,6 +89,7 @@ struct Obstacle {
 struct CollisionWorld::Impl {
   std::vector<Obstacle> obstacles;
   std::shared_ptr<const Bvh> object;
+  Solid object_solid;
   fcl::Transform3d mesh_pose;  // object_T_mesh
   Aabb object_box;             // in the object frame
   fcl::CollisionRequestd boolean_request{1, false};
@@ -64,10 +98,15 @@ struct CollisionWorld::Impl {
   fcl::Transform3d mesh_in_world(const Isometry &world_T_object) const {
     return world_T_object * mesh_pose;
   }
-  bool collides(const Obstacle &o, const fcl::Transform3d &tf) const {
+  // Surfaces touching, or (closed meshes only) one solid inside the other. The containment
+  // tests run only when a bounding box fits inside the other's, which is rare, so the
+  // common query costs what FCL costs.
+  bool collides(const Obstacle &o, const fcl::Transform3d &tf, const Aabb &object_world) const {
     fcl::CollisionResultd result;
     fcl::collide(object.get(), tf, o.bvh.get(), o.tf, boolean_request, result);
-    return result.isCollision();
+    if (result.isCollision()) return true;
+    return contained(object_solid, tf, o.solid, o.tf, o.box) ||
+           contained(o.solid, o.tf, object_solid, tf, object_world);
   }
 };
 
@@ -86,9 +125,11 @@ CollisionWorld::CollisionWorld(const std::vector<WorldObstacle> &obstacles,
   impl->obstacles.reserve(obstacles.size());
   for (const WorldObstacle &o : obstacles) {
     require(o.mesh != nullptr, DP_ERR_INTERNAL, "obstacle '" + o.name + "' has no mesh");
-    impl->obstacles.push_back({bvh_of(o.mesh), o.pose, bounding_box(*o.mesh, o.pose)});
+    impl->obstacles.push_back(
+        {bvh_of(o.mesh), o.pose, bounding_box(*o.mesh, o.pose), solid_of(o.mesh)});
   }
   impl->object = bvh_of(object_mesh);
+  impl->object_solid = solid_of(object_mesh);
   impl->mesh_pose = object_mesh_pose;
   impl->object_box = bounding_box(*object_mesh, object_mesh_pose);
   impl_ = std::move(impl);
@@ -104,7 +145,7 @@ int CollisionWorld::first_collision(const Isometry &world_T_object) const {
   const Aabb box = place(w.object_box, world_T_object);
   for (size_t i = 0; i < w.obstacles.size(); ++i) {
     const Obstacle &o = w.obstacles[i];
-    if (overlap(box, o.box) && w.collides(o, tf)) return static_cast<int>(i);
+    if (overlap(box, o.box) && w.collides(o, tf, box)) return static_cast<int>(i);
   }
   return -1;
 }

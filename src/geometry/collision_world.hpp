@@ -40,9 +40,10 @@ class CollisionWorld {
   CollisionWorld(const CollisionWorld &) = delete;
   CollisionWorld &operator=(const CollisionWorld &) = delete;
 
-  // Index of the first obstacle (in the order given) whose surface touches the object's
-  // surface when the object is at world_T_object, or -1. A mesh entirely inside another,
-  // with no surface contact, does not count (FCL tests triangles, not volumes).
+  // Index of the first obstacle (in the order given) that collides with the object at
+  // world_T_object, or -1: their surfaces touch, or the object lies inside a closed
+  // obstacle, or a closed object encloses an obstacle (see solid.hpp). Open meshes (sheets,
+  // meshes with holes) have no inside: only their surfaces count.
   int first_collision(const Isometry &world_T_object) const;
 
   // Collision first; if free, the minimum distance over all obstacles.

@@ -201,7 +201,7 @@ class HandBuiltSceneTest(TestCase):
         d = self.scene.distance(at(0, 0.35, 0))
         self.assertEqual((d.obstacle_index, d.obstacle), (1, "wall"))
         self.assertAlmostEqual(d.distance, 0.1, places=6)
-        # Surfaces crossing (a part wholly inside a mesh touches no triangle of it).
+        # Surfaces crossing.
         touching = self.scene.distance(at(0.1, 0, 0))
         self.assertTrue(touching.colliding)
         self.assertEqual((touching.obstacle, touching.distance), ("block", 0.0))

@@ -151,13 +151,66 @@ TEST(CollisionWorld, ObstacleOrderNearestAndEmpty) {
   EXPECT_TRUE(q.point_object.hasNaN());
 }
 
-TEST(CollisionWorld, ContainedWithoutSurfaceContactIsNotACollision) {
-  // FCL tests triangles: a small cube floating inside a big one touches no surface.
+TEST(CollisionWorld, APartInsideAClosedObstacleCollides) {
+  // No surface touches here: FCL alone would call it free; the solid test does not.
   const dp::CollisionWorld w({{"big", cube(4.0), Isometry::Identity()}}, cube(0.5),
                              Isometry::Identity());
+  for (const Isometry &pose : {at(0), at(1.2, -1.0, 0.7, 0.3, 0.2, 0.1), at(-1.6, 1.6, 1.6)}) {
+    EXPECT_EQ(w.first_collision(pose), 0);
+    const dp::DistanceQuery q = w.distance(pose);
+    EXPECT_TRUE(q.colliding);
+    EXPECT_EQ(q.distance, 0);
+  }
+  EXPECT_EQ(w.first_collision(at(1.8)), 0);     // piercing the big cube's face
+  EXPECT_EQ(w.first_collision(at(2.3)), -1);    // outside, 0.05 from its face
+  EXPECT_NEAR(w.distance(at(2.3)).distance, 0.05, 1e-9);
+}
+
+TEST(CollisionWorld, AClosedPartEnclosingAnObstacleCollides) {
+  const dp::CollisionWorld w({{"small", cube(0.5), Isometry::Identity()}}, cube(4.0),
+                             Isometry::Identity());
+  EXPECT_EQ(w.first_collision(at(0)), 0);
+  EXPECT_EQ(w.first_collision(at(1.0, 0.5, -0.5, 0.4)), 0);
+  EXPECT_EQ(w.first_collision(at(4.0)), -1);
+}
+
+TEST(CollisionWorld, AnOpenObstacleHasNoInside) {
+  // The big cube without its top face (two triangles): a tray, not a solid.
+  const testfiles::Box b = testfiles::make_box(4, 4, 4);
+  std::vector<double> v;
+  for (const auto &c : b.corners)
+    for (int k = 0; k < 3; ++k) v.push_back(c[k] - 2);
+  std::vector<uint32_t> idx;
+  for (const auto &t : b.triangles) {
+    bool top = true;
+    for (uint32_t i : t) top = top && b.corners[i].z() > 3.9;
+    if (!top) idx.insert(idx.end(), t.begin(), t.end());
+  }
+  ASSERT_EQ(idx.size(), 30u);
+  auto tray = std::make_shared<const dp::Mesh>(dp::mesh_from_arrays(v.data(), 8, idx.data(), 10));
+  const dp::CollisionWorld w({{"tray", tray, Isometry::Identity()}}, cube(0.5),
+                             Isometry::Identity());
   EXPECT_EQ(w.first_collision(at(0)), -1);
-  EXPECT_NEAR(w.distance(at(0)).distance, 2 - 0.25, 1e-9);
-  EXPECT_EQ(w.first_collision(at(1.8)), 0);  // now it pierces the big cube's face
+  EXPECT_EQ(w.first_collision(at(0, 0, -1.9)), 0);  // through its floor
+}
+
+TEST(CollisionWorld, OneComponentInsideIsEnough) {
+  // An object of two separate cubes, one inside the obstacle and one far outside it.
+  const testfiles::Box b = testfiles::make_box(0.5, 0.5, 0.5);
+  std::vector<double> v;
+  std::vector<uint32_t> idx;
+  for (double shift : {-0.25, 9.75}) {
+    const uint32_t base = static_cast<uint32_t>(v.size() / 3);
+    for (const auto &c : b.corners)
+      for (int k = 0; k < 3; ++k) v.push_back(c[k] + (k == 0 ? shift : -0.25));
+    for (const auto &t : b.triangles)
+      for (uint32_t i : t) idx.push_back(base + i);
+  }
+  auto pair = std::make_shared<const dp::Mesh>(dp::mesh_from_arrays(v.data(), 16, idx.data(), 24));
+  const dp::CollisionWorld w({{"big", cube(4.0), Isometry::Identity()}}, pair,
+                             Isometry::Identity());
+  EXPECT_EQ(w.first_collision(at(0)), 0);
+  EXPECT_EQ(w.first_collision(at(0, 5)), -1);
 }
 
 // Reference answers without the broad phase or the seeded distance bound.
