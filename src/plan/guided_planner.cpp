@@ -61,6 +61,12 @@ std::string label(const Waypoint &w) {
   return "key " + std::to_string(w.demo_index);
 }
 
+std::int64_t waypoint_index(const Waypoint &w) {
+  if (w.id == kStart) return -1;
+  if (w.id == kGoal) return -2;
+  return static_cast<std::int64_t>(w.demo_index);
+}
+
 struct Segment {
   bool solved = false;
   bool direct_tried = false;
@@ -136,6 +142,7 @@ class GuidedRun {
   std::uint64_t checks0_;
   std::vector<Waypoint> wps_;
   std::vector<bool> used_;
+  std::vector<bool> moved_;  // by rank: replaced by a free pose nearby
   std::map<std::pair<int, int>, Segment> segments_;
   bool exhausted_ = false;
   std::uint64_t planners_made_ = 0;
@@ -246,6 +253,7 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
   result_.attempts.push_back({label(a), label(b),
                               s.planner_name.empty() ? result_.planner : s.planner_name, budget,
                               since(begin), s.solved, outcome});
+  if (req_.on_attempt) req_.on_attempt(result_.attempts.back(), result_.candidates_inserted);
 }
 
 // Makes candidate `rank` a waypoint, moved to a free pose nearby if it collides.
@@ -268,6 +276,7 @@ bool GuidedRun::prepare(std::size_t rank, Waypoint &w) {
   result_.replaced.push_back(
       {c.index, c.pose, found.pose, found.distance, found.translation_m, found.rotation_rad});
   w.pose = found.pose;
+  moved_[rank] = true;
   return true;
 }
 
@@ -281,6 +290,24 @@ bool GuidedRun::insert_next(std::size_t failing) {
       if (used_[r]) continue;
       const Waypoint probe{0, req_.candidates[r].time, req_.candidates[r].index, {}};
       if (before(lo, probe) && before(probe, hi)) pick = r;
+    }
+    if (pick == used_.size()) {
+      // Nothing left inside the failing segment. If one of its ends is a replaced
+      // candidate, its free pose may lie in a pocket that no path reaches: drop it from
+      // the waypoints (it stays used) rather than spend the other candidates elsewhere.
+      const std::size_t drop = wps_[failing + 1].id >= 0 && moved_[wps_[failing + 1].id]
+                                   ? failing + 1
+                               : wps_[failing].id >= 0 && moved_[wps_[failing].id] ? failing
+                                                                                    : 0;
+      if (drop != 0) {
+        result_.skipped.push_back(
+            {wps_[drop].demo_index,
+             "dropped: the segment " + label(wps_[failing]) + " -> " + label(wps_[failing + 1]) +
+                 " failed and its replacement pose may be unreachable"});
+        wps_.erase(wps_.begin() + static_cast<std::ptrdiff_t>(drop));
+        forget_split_segments();
+        return true;
+      }
     }
     for (std::size_t r = 0; r < used_.size() && pick == used_.size(); ++r)
       if (!used_[r]) pick = r;
@@ -314,7 +341,8 @@ void GuidedRun::finish(GuidedResult &r, PlanStatus status, const std::string &me
   for (std::size_t i = 1; i + 1 < wps_.size(); ++i) r.used_key_poses.push_back(wps_[i].demo_index);
   for (std::size_t i = 0; i + 1 < wps_.size(); ++i) {
     const Segment &s = segment(wps_[i], wps_[i + 1]);
-    r.segments.push_back({label(wps_[i]), label(wps_[i + 1]),
+    r.segments.push_back({label(wps_[i]), label(wps_[i + 1]), waypoint_index(wps_[i]),
+                          waypoint_index(wps_[i + 1]),
                           s.planner_name.empty() ? r.planner : s.planner_name, s.time, s.attempts,
                           s.solved, s.path.size()});
   }
@@ -327,6 +355,7 @@ GuidedResult GuidedRun::run() {
   r.seed = req_.seed;
   r.planner = canonical_planner_name(req_.planner);
   used_.assign(req_.candidates.size(), false);
+  moved_.assign(req_.candidates.size(), false);
   const double inf = std::numeric_limits<double>::infinity();
   wps_ = {Waypoint{kStart, -inf, 0, req_.start}, Waypoint{kGoal, inf, 0, req_.goal}};
   const double first_budget =
@@ -336,7 +365,7 @@ GuidedResult GuidedRun::run() {
     if (r.candidates_inserted == 0) return first_budget;
     if (!req_.escalate_budgets) return req_.segment_time;
     const double k = static_cast<double>(std::min<std::size_t>(r.candidates_inserted, 60));
-    return std::min(req_.segment_time, first_budget * std::pow(2.0, k));
+    return std::min(req_.segment_time, first_budget * std::pow(req_.budget_growth, k));
   };
 
   std::string failing_label;
@@ -426,6 +455,8 @@ void validate_request(const Se3Setup &setup, const GuidedRequest &q) {
   require(
       std::isfinite(q.first_try_fraction) && q.first_try_fraction > 0 && q.first_try_fraction <= 1,
       DP_ERR_OUT_OF_RANGE, "first_try_fraction must be in (0, 1]");
+  require(std::isfinite(q.budget_growth) && q.budget_growth >= 1 && q.budget_growth <= 1e3,
+          DP_ERR_OUT_OF_RANGE, "budget_growth must be in [1, 1000]");
   validate_options(q.free_pose);
   require_pose(q.start, "start");
   require_pose(q.goal, "goal");

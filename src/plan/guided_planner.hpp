@@ -58,6 +58,8 @@ struct Candidate {
 enum class PlanStatus { solved, timeout, infeasible, cancelled };
 const char *to_string(PlanStatus status);
 
+struct AttemptReport;
+
 struct GuidedRequest {
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
@@ -72,8 +74,12 @@ struct GuidedRequest {
   double first_try_time = 0.005;      // s, the unguided first try (see above)
   double first_try_fraction = 0.1;    // of time_limit, caps the first try too
   bool escalate_budgets = true;       // false: every attempt after the first gets t_e
+  double budget_growth = 2.0;         // the 2 of b0 2^k above (>= 1; 1: every attempt b0)
   double checks_per_second = 0;       // > 0: attempt budgets in validity checks (see above)
   std::function<bool()> should_stop;  // optional; true = cancel
+  // Optional; called on the calling thread after every attempt with its report and the
+  // number of key poses inserted so far (progress reports).
+  std::function<void(const AttemptReport &, std::size_t inserted)> on_attempt;
   FreePoseSearchOptions free_pose;
   bool postprocess = true;
   PostprocessOptions postprocess_options;
@@ -81,6 +87,7 @@ struct GuidedRequest {
 
 struct SegmentReport {
   std::string from, to;  // "start", "goal" or "key <demo index>"
+  std::int64_t from_index = -1, to_index = -2;  // demo indices; -1 start, -2 goal
   std::string planner;   // "straight edge" when the direct edge was valid
   double time = 0;       // s, over all attempts
   int attempts = 0;

@@ -29,7 +29,6 @@
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
 #include <ompl/geometric/planners/rrt/RRTsharp.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/geometric/planners/rrt/SORRTstar.h>
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
@@ -55,6 +54,9 @@ Factory make() {
   return [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); };
 }
 
+// SORRTstar is left out: Debian 12's OMPL 1.6 leaks about 40 bytes per state of its
+// informed sampler at every solve (LeakSanitizer, in the EveryPlanner test), so a cell
+// controller planning all day would grow without bound.
 const std::vector<std::pair<std::string, Factory>> &table() {
   static const std::vector<std::pair<std::string, Factory>> t = {
       {"DDRRTConnect", make<DDRRTConnect>()},
@@ -65,7 +67,6 @@ const std::vector<std::pair<std::string, Factory>> &table() {
       {"LazyRRT", make<og::LazyRRT>()},
       {"RRTstar", make<og::RRTstar>()},
       {"InformedRRTstar", make<og::InformedRRTstar>()},
-      {"SORRTstar", make<og::SORRTstar>()},
       {"RRTsharp", make<og::RRTsharp>()},
       {"RRTXstatic", make<og::RRTXstatic>()},
       {"KPIECE1", make<og::KPIECE1>()},

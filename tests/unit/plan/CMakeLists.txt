@@ -6,4 +6,5 @@ dp_add_gtest(plan_tests
   planner_registry_test.cpp
   free_pose_search_test.cpp
   path_postprocess_test.cpp
-  guided_planner_test.cpp)
+  guided_planner_test.cpp
+  object_planning_test.cpp)

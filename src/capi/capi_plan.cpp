@@ -1,0 +1,266 @@
+// C entry points for object planning: dp_plan_object, the dp_path accessors, path
+// export and the planner list.
+#include <algorithm>
+#include <cstring>
+
+#include "capi/barrier.hpp"
+#include "capi/handles_demo.hpp"
+#include "capi/handles_geometry.hpp"
+#include "capi/handles_plan.hpp"
+#include "core/pose.hpp"
+#include "plan/path_json.hpp"
+#include "plan/planner_registry.hpp"
+
+using dp::Error;
+using dp::capi::guard;
+using dp::capi::require_ptr;
+
+namespace {
+
+constexpr size_t plan_def_v1_size = sizeof(dp_plan_def);
+
+dp::plan::ObjectPlanOptions options_of(const dp_plan_def &d) {
+  dp::plan::ObjectPlanOptions o;
+  if (d.planner) o.planner = d.planner;
+  o.seed = d.seed;
+  o.segment_time = d.segment_time;
+  o.time_limit = d.time_limit;
+  o.first_try_time = d.first_try_time;
+  o.budget_growth = d.budget_growth;
+  o.range = d.range;
+  o.checks_per_second = d.checks_per_second;
+  o.max_step_m = d.max_step_m;
+  o.max_step_rad = d.max_step_rad;
+  o.rotation_length = d.rotation_length;
+  o.max_candidates = d.max_candidates;
+  o.min_separation_s = d.min_separation_s;
+  o.free_pose_radius = d.free_pose_radius;
+  if (d.rank) o.rank = dp::capi::read_def(d.rank, dp_rank_def_init, sizeof(dp_rank_def), "def->rank");
+  dp::require(d.postprocess == 0 || d.postprocess == 1, DP_ERR_OUT_OF_RANGE,
+              "postprocess must be 0 or 1");
+  o.postprocess = d.postprocess != 0;
+  dp::require(d.subdivide == 0 || d.subdivide == 1, DP_ERR_OUT_OF_RANGE,
+              "subdivide must be 0 or 1");
+  o.subdivide = d.subdivide != 0;
+  if (d.should_stop) {
+    const dp_should_stop_fn fn = d.should_stop;
+    void *user = d.user;
+    o.should_stop = [fn, user] { return fn(user) != 0; };
+  }
+  if (d.progress) {
+    const dp_plan_progress_fn fn = d.progress;
+    void *user = d.user;
+    auto attempts = std::make_shared<uint32_t>(0);
+    o.progress = [fn, user, attempts](const dp::plan::AttemptReport &, std::size_t inserted,
+                                      double elapsed) {
+      fn(++*attempts, static_cast<uint32_t>(inserted), elapsed, user);
+    };
+  }
+  return o;
+}
+
+void append7(const std::vector<Eigen::Isometry3d> &path, std::vector<double> &out) {
+  out.resize(7 * path.size());
+  for (size_t i = 0; i < path.size(); ++i) dp::pose_to7(path[i], &out[7 * i]);
+}
+
+// Builds the C views of a result.
+std::unique_ptr<dp_path> make_path(dp::plan::ObjectPlanResult &&result) {
+  auto p = std::make_unique<dp_path>();
+  p->result = std::move(result);
+  const dp::plan::GuidedResult &r = p->result.guided;
+  append7(r.path, p->poses7);
+  append7(r.raw_path, p->raw7);
+  p->used.assign(r.used_key_poses.begin(), r.used_key_poses.end());
+  p->candidates.assign(p->result.candidates.begin(), p->result.candidates.end());
+  p->segment_planners.reserve(r.segments.size());
+  for (const auto &s : r.segments) p->segment_planners.push_back(s.planner);
+  for (size_t i = 0; i < r.segments.size(); ++i) {
+    const auto &s = r.segments[i];
+    dp_path_segment c{};
+    c.from = s.from_index;
+    c.to = s.to_index;
+    c.planner = p->segment_planners[i].c_str();
+    c.time_s = s.time;
+    c.attempts = s.attempts;
+    c.solved = s.solved ? 1 : 0;
+    p->segments.push_back(c);
+  }
+  for (const auto &c : r.replaced) {
+    dp_replaced_keypose k{};
+    k.index = c.index;
+    dp::pose_to7(c.original, k.original);
+    dp::pose_to7(c.replacement, k.replacement);
+    k.distance = c.distance;
+    k.translation_m = c.translation_m;
+    k.rotation_rad = c.rotation_rad;
+    p->replaced.push_back(k);
+  }
+  return p;
+}
+
+template <class T>
+void copy_out(const std::vector<T> &v, size_t per_item, T *out, size_t capacity, size_t *count,
+              const char *what) {
+  if (dp::capi::buffer_ready(out, capacity, v.size() / per_item, count, what))
+    std::copy(v.begin(), v.end(), out);
+}
+
+int32_t status_code(dp::plan::PlanStatus s) {
+  switch (s) {
+    case dp::plan::PlanStatus::solved:
+      return DP_PLAN_SOLVED;
+    case dp::plan::PlanStatus::timeout:
+      return DP_PLAN_TIMEOUT;
+    case dp::plan::PlanStatus::infeasible:
+      return DP_PLAN_INFEASIBLE;
+    case dp::plan::PlanStatus::cancelled:
+      return DP_PLAN_CANCELLED;
+  }
+  return -1;
+}
+
+}  // namespace
+
+extern "C" {
+
+void dp_plan_def_init(dp_plan_def *def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  def->struct_size = sizeof *def;
+  def->planner = "DDRRTConnect";
+  def->seed = 1;
+  def->segment_time = 5.0;
+  def->time_limit = 30.0;
+  def->first_try_time = 0.005;
+  def->budget_growth = 1.0;
+  def->range = 0;
+  def->checks_per_second = 0;
+  def->max_step_m = 0.5e-3;
+  def->max_step_rad = 0.5 * M_PI / 180.0;
+  def->rotation_length = 0;
+  def->max_candidates = 10;
+  def->min_separation_s = 0.2;
+  def->free_pose_radius = 0.02;
+  def->rank = nullptr;
+  def->postprocess = 1;
+  def->subdivide = 1;
+  def->should_stop = nullptr;
+  def->progress = nullptr;
+  def->user = nullptr;
+}
+
+dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,
+                         const dp_plan_def *def, dp_path **out) {
+  if (out) *out = nullptr;
+  return guard(__func__, [&] {
+    require_ptr(out, "out");
+    require_ptr(scene, "scene");
+    const dp_plan_def d = dp::capi::read_def(def, dp_plan_def_init, plan_def_v1_size, "def");
+    const dp::plan::ObjectPlanOptions o = options_of(d);
+    const dp::Demo *demo = demo_or_null ? demo_or_null->demo.get() : nullptr;
+    *out = make_path(dp::plan::plan_object(*scene->scene, demo, o)).release();
+  });
+}
+
+void dp_path_destroy(dp_path *path) { delete path; }
+
+int32_t dp_path_status(const dp_path *path) {
+  return path ? status_code(path->result.guided.status) : -1;
+}
+
+const char *dp_plan_status_name(int32_t status) {
+  switch (status) {
+    case DP_PLAN_SOLVED:
+      return "solved";
+    case DP_PLAN_TIMEOUT:
+      return "timeout";
+    case DP_PLAN_INFEASIBLE:
+      return "infeasible";
+    case DP_PLAN_CANCELLED:
+      return "cancelled";
+    default:
+      return nullptr;
+  }
+}
+
+const char *dp_path_message(const dp_path *path) {
+  return path ? path->result.guided.message.c_str() : "";
+}
+
+dp_status dp_path_poses(const dp_path *path, double *out7, size_t capacity, size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(path, "path");
+    copy_out(path->poses7, 7, out7, capacity, count, "out7");
+  });
+}
+
+dp_status dp_path_raw_poses(const dp_path *path, double *out7, size_t capacity, size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(path, "path");
+    copy_out(path->raw7, 7, out7, capacity, count, "out7");
+  });
+}
+
+dp_status dp_path_used_keyposes(const dp_path *path, uint64_t *out, size_t capacity,
+                                size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(path, "path");
+    copy_out(path->used, 1, out, capacity, count, "out");
+  });
+}
+
+dp_status dp_path_candidates(const dp_path *path, uint64_t *out, size_t capacity,
+                             size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(path, "path");
+    copy_out(path->candidates, 1, out, capacity, count, "out");
+  });
+}
+
+dp_status dp_path_segments(const dp_path *path, dp_path_segment *out, size_t capacity,
+                           size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(path, "path");
+    copy_out(path->segments, 1, out, capacity, count, "out");
+  });
+}
+
+dp_status dp_path_replaced(const dp_path *path, dp_replaced_keypose *out, size_t capacity,
+                           size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(path, "path");
+    copy_out(path->replaced, 1, out, capacity, count, "out");
+  });
+}
+
+uint64_t dp_path_validity_checks(const dp_path *path) {
+  return path ? path->result.guided.validity_checks : 0;
+}
+
+double dp_path_total_time(const dp_path *path) {
+  return path ? path->result.guided.total_time : 0.0;
+}
+
+uint64_t dp_path_seed(const dp_path *path) { return path ? path->result.guided.seed : 0; }
+
+const char *dp_path_planner(const dp_path *path) {
+  return path ? path->result.guided.planner.c_str() : "";
+}
+
+dp_status dp_path_write_json(const dp_path *path, const char *file) {
+  return guard(__func__, [&] {
+    require_ptr(path, "path");
+    require_ptr(file, "file");
+    dp::plan::write_path_json(path->result, file);
+  });
+}
+
+size_t dp_planner_count(void) { return dp::plan::planner_names().size(); }
+
+const char *dp_planner_name(size_t i) {
+  const auto &names = dp::plan::planner_names();
+  return i < names.size() ? names[i].c_str() : nullptr;
+}
+
+}  // extern "C"

@@ -1,0 +1,18 @@
+// Handle struct behind the opaque dp_path: the planning result and its C views, built
+// once when the path is made (the path is immutable afterwards).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "demoplan.h"
+#include "plan/object_planning.hpp"
+
+struct dp_path {
+  dp::plan::ObjectPlanResult result;
+  std::vector<double> poses7, raw7;
+  std::vector<uint64_t> used, candidates;
+  std::vector<std::string> segment_planners;  // dp_path_segment.planner points here
+  std::vector<dp_path_segment> segments;
+  std::vector<dp_replaced_keypose> replaced;
+};

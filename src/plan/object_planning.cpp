@@ -1,0 +1,154 @@
+#include "plan/object_planning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/pose.hpp"
+#include "demo/ranking.hpp"
+
+namespace dp::plan {
+
+double part_radius(const SceneObject &object) {
+  double r = 0;
+  for (const Eigen::Vector3d &v : object.mesh->vertices)
+    r = std::max(r, (object.mesh_pose * v).norm());
+  return r;
+}
+
+std::vector<std::size_t> choose_candidates(const Demo &demo, const dp_rank_def &rank,
+                                           std::size_t max_candidates, double min_separation_s,
+                                           int *coordinate) {
+  const Ranking ranking = rank_demo(demo, rank);
+  if (coordinate) *coordinate = ranking.coordinate;
+  std::vector<std::size_t> kept;
+  for (const KeyPose &k : ranking.keyposes) {
+    if (max_candidates > 0 && kept.size() >= max_candidates) break;
+    const bool apart = std::all_of(kept.begin(), kept.end(), [&](std::size_t i) {
+      return std::fabs(demo.times[i] - k.t) >= min_separation_s;
+    });
+    if (apart) kept.push_back(k.index);
+  }
+  return kept;
+}
+
+std::vector<std::size_t> subdivision_order(std::size_t n, const std::vector<std::size_t> &taken) {
+  std::vector<bool> seen(n, false);
+  for (std::size_t i : taken)
+    if (i < n) seen[i] = true;
+  std::vector<std::size_t> order;
+  std::size_t left = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), false));
+  for (std::size_t parts = 2; left > 0 && n > 1; parts *= 2) {
+    for (std::size_t j = 1; j < parts && left > 0; j += 2) {
+      const std::size_t i = static_cast<std::size_t>(
+          std::llround(static_cast<double>(j) * static_cast<double>(n - 1) / static_cast<double>(parts)));
+      if (seen[i]) continue;
+      seen[i] = true;
+      order.push_back(i);
+      --left;
+    }
+    if (parts > 4 * n) {  // rounding skipped some: append them in index order
+      for (std::size_t i = 0; i < n; ++i)
+        if (!seen[i]) order.push_back(i);
+      break;
+    }
+  }
+  if (n == 1 && left == 1) order.push_back(0);
+  return order;
+}
+
+namespace {
+
+void require_positive(double v, const char *name) {
+  require(std::isfinite(v), DP_ERR_NOT_FINITE, std::string(name) + " must be finite");
+  std::ostringstream m;
+  m << name << " = " << v << " must be > 0";
+  require(v > 0, DP_ERR_OUT_OF_RANGE, m.str());
+}
+
+void validate(const ObjectPlanOptions &o) {
+  require_positive(o.max_step_m, "max_step_m");
+  require_positive(o.max_step_rad, "max_step_rad");
+  require_positive(o.free_pose_radius, "free_pose_radius");
+  require(std::isfinite(o.rotation_length) && o.rotation_length >= 0, DP_ERR_OUT_OF_RANGE,
+          "rotation_length must be >= 0 (0 = the part's radius)");
+  require(std::isfinite(o.min_separation_s) && o.min_separation_s >= 0, DP_ERR_OUT_OF_RANGE,
+          "min_separation_s must be >= 0");
+}
+
+dp_rank_def effective_rank_def(const ObjectPlanOptions &o) {
+  if (o.rank.struct_size != 0) return o.rank;
+  dp_rank_def d;
+  dp_rank_def_init(&d);
+  d.fit = DP_FIT_SPLINE;  // the polynomial ranks the ends of long demonstrations first
+  return d;
+}
+
+}  // namespace
+
+ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
+                             const ObjectPlanOptions &o) {
+  require(scene.committed(), DP_ERR_INVALID_STATE,
+          "the scene is not committed (call dp_scene_commit first)");
+  require(scene.object().has_value(), DP_ERR_INVALID_STATE, "the scene has no moving object");
+  validate(o);
+  const CollisionWorld &world = scene.world();
+
+  ObjectPlanResult out;
+  Se3Options so;
+  so.position_min = scene.bounds()->min;
+  so.position_max = scene.bounds()->max;
+  out.rotation_length = o.rotation_length > 0 ? o.rotation_length : part_radius(*scene.object());
+  // A point-like part: any positive L keeps the distance a metric.
+  if (!(out.rotation_length > 1e-6)) out.rotation_length = 1e-6;
+  so.rotation_length = out.rotation_length;
+  so.max_step_m = o.max_step_m;
+  so.max_step_rad = o.max_step_rad;
+  Se3Setup setup(so, [&world](const Eigen::Isometry3d &T) { return world.first_collision(T) < 0; });
+
+  GuidedRequest q;
+  q.start = *scene.start();
+  q.goal = *scene.goal();
+  q.planner = o.planner;
+  q.range = o.range;
+  q.seed = o.seed;
+  q.segment_time = o.segment_time;
+  q.time_limit = o.time_limit;
+  q.first_try_time = o.first_try_time;
+  q.budget_growth = o.budget_growth;
+  q.checks_per_second = o.checks_per_second;
+  q.should_stop = o.should_stop;
+  q.postprocess = o.postprocess;
+  q.free_pose.max_radius = o.free_pose_radius;
+  q.free_pose.first_radius = std::min(q.free_pose.first_radius, o.free_pose_radius);
+  if (o.progress) {
+    const Clock::time_point t0 = Clock::now();
+    q.on_attempt = [&o, t0](const AttemptReport &a, std::size_t inserted) {
+      o.progress(a, inserted, std::chrono::duration<double>(Clock::now() - t0).count());
+    };
+  }
+
+  if (demo) {
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < demo->size(); ++i)
+      inside += setup.in_bounds(pose_from7(&demo->poses7[7 * i], "demo pose"));
+    require(inside > 0, DP_ERR_OUT_OF_BOUNDS,
+            "demo: none of its " + std::to_string(demo->size()) +
+                " poses lies inside the scene bounds (is it in the scene frame and in metres?)");
+    out.candidates = choose_candidates(*demo, effective_rank_def(o), o.max_candidates,
+                                       o.min_separation_s, &out.rank_coordinate);
+    std::vector<std::size_t> offered = out.candidates;
+    if (o.subdivide) {
+      const std::vector<std::size_t> rest = subdivision_order(demo->size(), out.candidates);
+      out.subdivision_candidates = rest.size();
+      offered.insert(offered.end(), rest.begin(), rest.end());
+    }
+    for (std::size_t i : offered)
+      q.candidates.push_back({pose_from7(&demo->poses7[7 * i], "demo pose"), demo->times[i], i});
+  }
+  out.guided = plan_guided(setup, q);
+  return out;
+}
+
+}  // namespace dp::plan

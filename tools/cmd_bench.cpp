@@ -1,0 +1,210 @@
+// `demoplan bench plan --scene SCENE.json --demo DEMO.csv --runs N [--methods LIST]
+//  [--time-limit SECONDS] [--te SECONDS] [--seed0 N] [--json]`
+// Object planning benchmark in one process, on the same seeds for every method: by
+// default guided DD-RRT-Connect, guided RRTConnect, unguided DD-RRT-Connect, and
+// unguided RRTConnect, BiTRRT and KPIECE1. Per method: success rate, median and 90th
+// percentile of the time (failures counted at the time limit), used key poses,
+// collision checks; and the ratio of medians unguided RRTConnect / guided DDRRTConnect.
+// Progress goes to stderr.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+struct BenchOptions {
+  std::string scene, demo;
+  std::string methods =
+      "guided:DDRRTConnect,guided:RRTConnect,unguided:DDRRTConnect,unguided:RRTConnect,"
+      "unguided:BiTRRT,unguided:KPIECE1";
+  int runs = 100;
+  uint64_t seed0 = 1;
+  double time_limit = 5.0, te = 5.0, first_try = 0.005, growth = 1.0;
+  bool json = false, no_postprocess = false;
+};
+
+struct Method {
+  std::string label, planner;
+  bool guided;
+};
+
+struct Run {
+  uint64_t seed;
+  bool solved;
+  std::string status;
+  double time_s, counted_s;  // counted: the time limit for a failure
+  size_t used, candidates, poses;
+  uint64_t checks;
+};
+
+std::vector<Method> parse_methods(const std::string &text) {
+  std::vector<Method> m;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const size_t colon = item.find(':');
+    const std::string kind = item.substr(0, colon);
+    if (colon == std::string::npos || (kind != "guided" && kind != "unguided"))
+      throw CLI::ValidationError("--methods", "'" + item + "': expected guided:NAME or unguided:NAME");
+    m.push_back({item, item.substr(colon + 1), kind == "guided"});
+  }
+  if (m.empty()) throw CLI::ValidationError("--methods", "no method given");
+  return m;
+}
+
+double quantile(std::vector<double> v, double q) {  // linear interpolation between ranks
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return NAN;
+  const double x = q * static_cast<double>(v.size() - 1);
+  const size_t i = static_cast<size_t>(std::floor(x));
+  const double f = x - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+struct Summary {
+  int solved = 0;
+  double median = 0, p90 = 0, mean_used = 0, median_checks = 0;
+};
+
+Summary summarize(const std::vector<Run> &runs) {
+  Summary s;
+  std::vector<double> t, checks;
+  double used = 0;
+  for (const Run &r : runs) {
+    t.push_back(r.counted_s);
+    checks.push_back(static_cast<double>(r.checks));
+    if (r.solved) {
+      s.solved++;
+      used += static_cast<double>(r.used);
+    }
+  }
+  s.median = quantile(t, 0.5);
+  s.p90 = quantile(t, 0.9);
+  s.mean_used = s.solved ? used / s.solved : 0;
+  s.median_checks = quantile(checks, 0.5);
+  return s;
+}
+
+void run(const BenchOptions &o) {
+  const std::vector<Method> methods = parse_methods(o.methods);
+  if (o.runs < 1) throw CLI::ValidationError("--runs", "must be >= 1");
+  dp_scene *scene = nullptr;
+  dp_demo *demo = nullptr;
+  cli::check(dp_scene_load(o.scene.c_str(), &scene));
+  std::unique_ptr<dp_scene, void (*)(dp_scene *)> scene_owner(scene, dp_scene_destroy);
+  cli::check(dp_demo_load_csv(o.demo.c_str(), &demo));
+  std::unique_ptr<dp_demo, void (*)(dp_demo *)> demo_owner(demo, dp_demo_destroy);
+
+  json out = {{"scene", o.scene},       {"demo", o.demo},   {"runs", o.runs},
+              {"time_limit_s", o.time_limit}, {"te_s", o.te}, {"seed0", o.seed0},
+              {"first_try_s", o.first_try}, {"budget_growth", o.growth},
+              {"postprocess", !o.no_postprocess}};
+  json jm = json::array();
+  std::vector<std::pair<Method, Summary>> table;
+  for (const Method &m : methods) {
+    std::vector<Run> runs;
+    for (int i = 0; i < o.runs; ++i) {
+      dp_plan_def def;
+      dp_plan_def_init(&def);
+      def.planner = m.planner.c_str();
+      def.seed = o.seed0 + static_cast<uint64_t>(i);
+      def.time_limit = o.time_limit;
+      def.segment_time = o.te;
+      def.first_try_time = o.first_try;
+      def.budget_growth = o.growth;
+      def.postprocess = o.no_postprocess ? 0 : 1;
+      dp_path *p = nullptr;
+      cli::check(dp_plan_object(scene, m.guided ? demo : nullptr, &def, &p));
+      std::unique_ptr<dp_path, void (*)(dp_path *)> owner(p, dp_path_destroy);
+      Run r;
+      r.seed = def.seed;
+      r.solved = dp_path_status(p) == DP_PLAN_SOLVED;
+      r.status = dp_plan_status_name(dp_path_status(p));
+      r.time_s = dp_path_total_time(p);
+      r.counted_s = r.solved ? r.time_s : std::max(r.time_s, o.time_limit);
+      cli::check(dp_path_used_keyposes(p, nullptr, 0, &r.used));
+      cli::check(dp_path_candidates(p, nullptr, 0, &r.candidates));
+      cli::check(dp_path_poses(p, nullptr, 0, &r.poses));
+      r.checks = dp_path_validity_checks(p);
+      runs.push_back(r);
+      std::fprintf(stderr, "\r%-24s run %d/%d: %-10s %8.1f ms   ", m.label.c_str(), i + 1, o.runs,
+                   r.status.c_str(), 1e3 * r.time_s);
+      std::fflush(stderr);
+    }
+    std::fprintf(stderr, "\n");
+    const Summary s = summarize(runs);
+    table.push_back({m, s});
+    json jr = json::array();
+    for (const Run &r : runs)
+      jr.push_back({{"seed", r.seed},
+                    {"status", r.status},
+                    {"time_s", r.time_s},
+                    {"used_key_poses", r.used},
+                    {"candidates", r.candidates},
+                    {"poses", r.poses},
+                    {"validity_checks", r.checks}});
+    jm.push_back({{"method", m.label},
+                  {"planner", m.planner},
+                  {"guided", m.guided},
+                  {"solved", s.solved},
+                  {"success_rate", static_cast<double>(s.solved) / o.runs},
+                  {"median_time_s", s.median},
+                  {"p90_time_s", s.p90},
+                  {"mean_used_key_poses", s.mean_used},
+                  {"median_validity_checks", s.median_checks},
+                  {"runs", jr}});
+  }
+  out["methods"] = jm;
+  const Summary *guided_dd = nullptr, *unguided_rrtc = nullptr;
+  for (const auto &[m, s] : table) {
+    if (m.guided && m.planner == "DDRRTConnect") guided_dd = &s;
+    if (!m.guided && m.planner == "RRTConnect") unguided_rrtc = &s;
+  }
+  if (guided_dd && unguided_rrtc && guided_dd->median > 0)
+    out["ratio_median_unguided_rrtconnect_over_guided_ddrrtconnect"] =
+        unguided_rrtc->median / guided_dd->median;
+  if (o.json) {
+    cli::print_json(out);
+    return;
+  }
+  std::printf("%s, %d runs per method (seeds %llu..%llu), time limit %g s, t_e %g s\n",
+              o.scene.c_str(), o.runs, static_cast<unsigned long long>(o.seed0),
+              static_cast<unsigned long long>(o.seed0 + o.runs - 1), o.time_limit, o.te);
+  std::printf("%-24s %8s %12s %12s %10s %14s\n", "method", "success", "median [ms]", "p90 [ms]",
+              "key poses", "median checks");
+  for (const auto &[m, s] : table)
+    std::printf("%-24s %4d/%-3d %12.2f %12.2f %10.2f %14.0f\n", m.label.c_str(), s.solved, o.runs,
+                1e3 * s.median, 1e3 * s.p90, s.mean_used, s.median_checks);
+  if (out.contains("ratio_median_unguided_rrtconnect_over_guided_ddrrtconnect"))
+    std::printf("ratio of medians, unguided RRTConnect / guided DDRRTConnect: %.1f\n",
+                out["ratio_median_unguided_rrtconnect_over_guided_ddrrtconnect"].get<double>());
+}
+
+cli::Register reg([](CLI::App &app) {
+  auto o = std::make_shared<BenchOptions>();
+  auto *bench = app.add_subcommand("bench", "Benchmarks over the C API");
+  bench->require_subcommand(1);
+  auto *cmd = bench->add_subcommand("plan", "Object planning: guided and unguided planners on the same seeds");
+  cmd->add_option("--scene", o->scene, "Scene JSON file")->required();
+  cmd->add_option("--demo", o->demo, "Demonstration pose CSV")->required();
+  cmd->add_option("--runs", o->runs, "Runs (seeds) per method")->capture_default_str();
+  cmd->add_option("--methods", o->methods, "Comma-separated guided:NAME / unguided:NAME")->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit, "Time limit of every run (s)")->capture_default_str();
+  cmd->add_option("--te", o->te, "t_e (s)")->capture_default_str();
+  cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")->capture_default_str();
+  cmd->add_option("--growth", o->growth, "Attempt budget growth per inserted key pose")->capture_default_str();
+  cmd->add_flag("--no-postprocess", o->no_postprocess, "Skip shortcutting and smoothing");
+  cmd->add_option("--seed0", o->seed0, "First seed")->capture_default_str();
+  cmd->add_flag("--json", o->json, "Machine-readable output (every run)");
+  cmd->callback([o] { run(*o); });
+});
+
+}  // namespace

@@ -1,0 +1,168 @@
+// `demoplan plan --scene SCENE.json [--demo DEMO.csv] [--planner NAME] [--seed N]
+//  [--te SECONDS] [--time-limit SECONDS] [--out PATH.json] [--json]` and
+// `demoplan planners`: plan the scene's object from start to goal, guided by a
+// demonstration when one is given. Exit code 0 whatever the planning outcome (it is in
+// the output); 1 when a library call fails (bad input).
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+struct PlanOptions {
+  std::string scene, demo, planner = "DDRRTConnect", out;
+  uint64_t seed = 1;
+  double te = 5.0, time_limit = 30.0, checks_per_second = 0, min_separation = 0.2;
+  double first_try = 0.005, growth = 1.0;
+  uint32_t candidates = 10;
+  bool no_postprocess = false, json = false;
+};
+
+struct Handles {
+  dp_scene *scene = nullptr;
+  dp_demo *demo = nullptr;
+  dp_path *path = nullptr;
+  ~Handles() {
+    dp_path_destroy(path);
+    dp_demo_destroy(demo);
+    dp_scene_destroy(scene);
+  }
+};
+
+const char *waypoint(int64_t id, char *buf, size_t n) {
+  if (id == DP_WAYPOINT_START) return "start";
+  if (id == DP_WAYPOINT_GOAL) return "goal";
+  std::snprintf(buf, n, "key %lld", static_cast<long long>(id));
+  return buf;
+}
+
+// Copies a buffer out by the header's rule: `per_item` values per counted item.
+template <class T, class Get>
+std::vector<T> fetch(Get get, size_t per_item = 1) {
+  size_t n = 0;
+  cli::check(get(nullptr, 0, &n));
+  std::vector<T> v(n * per_item);
+  cli::check(get(v.data(), n, &n));
+  return v;
+}
+
+void run(const PlanOptions &o) {
+  Handles h;
+  cli::check(dp_scene_load(o.scene.c_str(), &h.scene));
+  if (!o.demo.empty()) cli::check(dp_demo_load_csv(o.demo.c_str(), &h.demo));
+  dp_plan_def def;
+  dp_plan_def_init(&def);
+  def.planner = o.planner.c_str();
+  def.seed = o.seed;
+  def.segment_time = o.te;
+  def.time_limit = o.time_limit;
+  def.checks_per_second = o.checks_per_second;
+  def.first_try_time = o.first_try;
+  def.budget_growth = o.growth;
+  def.max_candidates = o.candidates;
+  def.min_separation_s = o.min_separation;
+  def.postprocess = o.no_postprocess ? 0 : 1;
+  cli::check(dp_plan_object(h.scene, h.demo, &def, &h.path));
+  const dp_path *p = h.path;
+  if (!o.out.empty()) cli::check(dp_path_write_json(p, o.out.c_str()));
+
+  const auto poses = fetch<double>([p](double *b, size_t c, size_t *n) { return dp_path_poses(p, b, c, n); }, 7);
+  const auto raw = fetch<double>([p](double *b, size_t c, size_t *n) { return dp_path_raw_poses(p, b, c, n); }, 7);
+  const auto used = fetch<uint64_t>([p](uint64_t *b, size_t c, size_t *n) { return dp_path_used_keyposes(p, b, c, n); });
+  const auto cands = fetch<uint64_t>([p](uint64_t *b, size_t c, size_t *n) { return dp_path_candidates(p, b, c, n); });
+  const auto segs = fetch<dp_path_segment>([p](dp_path_segment *b, size_t c, size_t *n) { return dp_path_segments(p, b, c, n); });
+  const auto replaced = fetch<dp_replaced_keypose>([p](dp_replaced_keypose *b, size_t c, size_t *n) { return dp_path_replaced(p, b, c, n); });
+  const char *status = dp_plan_status_name(dp_path_status(p));
+  char a[32], b[32];
+
+  if (o.json) {
+    json j = {{"status", status},
+              {"message", dp_path_message(p)},
+              {"planner", dp_path_planner(p)},
+              {"seed", dp_path_seed(p)},
+              {"total_time_s", dp_path_total_time(p)},
+              {"validity_checks", dp_path_validity_checks(p)},
+              {"poses", poses.size() / 7},
+              {"raw_poses", raw.size() / 7},
+              {"candidates", cands},
+              {"used_key_poses", used}};
+    json s = json::array();
+    for (const auto &g : segs)
+      s.push_back({{"from", waypoint(g.from, a, sizeof a)},
+                   {"to", waypoint(g.to, b, sizeof b)},
+                   {"planner", g.planner},
+                   {"time_s", g.time_s},
+                   {"attempts", g.attempts},
+                   {"solved", g.solved == 1}});
+    j["segments"] = s;
+    json r = json::array();
+    for (const auto &k : replaced)
+      r.push_back({{"index", k.index}, {"translation_m", k.translation_m}, {"rotation_rad", k.rotation_rad}});
+    j["replaced"] = r;
+    if (!o.out.empty()) j["out"] = o.out;
+    cli::print_json(j);
+    return;
+  }
+  std::printf("%s: %s\n", status, dp_path_message(p));
+  std::printf("planner %s, seed %llu, %.1f ms, %llu collision checks\n", dp_path_planner(p),
+              static_cast<unsigned long long>(dp_path_seed(p)), 1e3 * dp_path_total_time(p),
+              static_cast<unsigned long long>(dp_path_validity_checks(p)));
+  if (h.demo) {
+    std::printf("candidates (rank order):");
+    for (uint64_t c : cands) std::printf(" %llu", static_cast<unsigned long long>(c));
+    std::printf("\nused key poses (visiting order):");
+    for (uint64_t u : used) std::printf(" %llu", static_cast<unsigned long long>(u));
+    std::printf("\n");
+  }
+  for (const auto &k : replaced)
+    std::printf("key %llu was in collision: moved %.2f mm and %.2f deg to a free pose\n",
+                static_cast<unsigned long long>(k.index), k.translation_m * 1e3,
+                k.rotation_rad * 180 / M_PI);
+  std::printf("%-10s %-10s %-14s %9s %8s\n", "from", "to", "planner", "time [ms]", "attempts");
+  for (const auto &g : segs)
+    std::printf("%-10s %-10s %-14s %9.2f %8d%s\n", waypoint(g.from, a, sizeof a),
+                waypoint(g.to, b, sizeof b), g.planner, 1e3 * g.time_s, g.attempts,
+                g.solved ? "" : "  (unsolved)");
+  std::printf("path: %zu poses (%zu as planned)%s\n", poses.size() / 7, raw.size() / 7,
+              o.out.empty() ? "" : (", written to " + o.out).c_str());
+}
+
+cli::Register reg([](CLI::App &app) {
+  auto o = std::make_shared<PlanOptions>();
+  auto *cmd = app.add_subcommand("plan", "Plan the scene's object from start to goal (guided by a demonstration)");
+  cmd->add_option("--scene", o->scene, "Scene JSON file")->required();
+  cmd->add_option("--demo", o->demo, "Demonstration pose CSV (scene frame); none: unguided");
+  cmd->add_option("--planner", o->planner, "Planner name (demoplan planners lists them)")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--te", o->te, "t_e: budget of one segment attempt (s)")->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit, "Budget of the whole call (s)")->capture_default_str();
+  cmd->add_option("--candidates", o->candidates, "Candidate key poses from the ranking (0: all)")->capture_default_str();
+  cmd->add_option("--min-separation", o->min_separation, "Minimum demonstration time between candidates (s)")->capture_default_str();
+  cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")->capture_default_str();
+  cmd->add_option("--growth", o->growth, "Attempt budgets grow by this factor per inserted key pose")->capture_default_str();
+  cmd->add_option("--checks-per-second", o->checks_per_second, "> 0: budgets in collision checks (reproducible)");
+  cmd->add_flag("--no-postprocess", o->no_postprocess, "Return the path as planned (no shortcuts, no smoothing)");
+  cmd->add_option("--out", o->out, "Write the path file (JSON, format demoplan.path)");
+  cmd->add_flag("--json", o->json, "Machine-readable output");
+  cmd->callback([o] { run(*o); });
+
+  auto json_flag = std::make_shared<bool>(false);
+  auto *list = app.add_subcommand("planners", "List the planners selectable by name");
+  list->add_flag("--json", *json_flag, "Machine-readable output");
+  list->callback([json_flag] {
+    std::vector<std::string> names;
+    for (size_t i = 0; i < dp_planner_count(); ++i) names.push_back(dp_planner_name(i));
+    if (*json_flag) {
+      cli::print_json(json(names));
+      return;
+    }
+    for (const auto &n : names) std::printf("%s\n", n.c_str());
+  });
+});
+
+}  // namespace
