@@ -52,6 +52,34 @@ dp::UrdfOptions urdf_options(const dp_robot_def &d) {
   return o;
 }
 
+// Values of every model joint for the joints off the chain: 0 clamped into the limits,
+// or the def's.
+std::vector<double> rest_values(const dp::RobotModel &m, const dp_robot_def &d) {
+  std::vector<double> v(m.joints.size(), 0.0);
+  for (size_t j = 0; j < v.size(); ++j)
+    if (m.joints[j].limits.has_position) v[j] = std::clamp(0.0, m.joints[j].limits.lower, m.joints[j].limits.upper);
+  if (d.rest_joint_count == 0) return v;
+  dp::require(d.rest_joint_names && d.rest_joint_values, DP_ERR_NULL_POINTER,
+              "def->rest_joint_names or def->rest_joint_values is NULL but def->rest_joint_count is " +
+                  std::to_string(d.rest_joint_count));
+  dp::require_finite(d.rest_joint_values, d.rest_joint_count, "def->rest_joint_values");
+  for (size_t i = 0; i < d.rest_joint_count; ++i) {
+    const std::string what = "def->rest_joint_names[" + std::to_string(i) + "]";
+    dp::require(d.rest_joint_names[i] != nullptr, DP_ERR_NULL_POINTER, what + " is NULL");
+    const int j = m.find_joint(d.rest_joint_names[i]);
+    dp::require(j >= 0, DP_ERR_UNKNOWN_NAME,
+                what + ": '" + d.rest_joint_names[i] + "' is not a joint of robot '" + m.name + "'");
+    const dp::JointLimits &l = m.joints[j].limits;
+    const double x = d.rest_joint_values[i];
+    dp::require(!l.has_position || (x >= l.lower - 1e-9 && x <= l.upper + 1e-9), DP_ERR_OUT_OF_RANGE,
+                "def->rest_joint_values[" + std::to_string(i) + "] (" + d.rest_joint_names[i] + ") is " +
+                    std::to_string(x) + ", outside its limits [" + std::to_string(l.lower) + ", " +
+                    std::to_string(l.upper) + "]");
+    v[j] = x;
+  }
+  return v;
+}
+
 // The chain the def asks for: base defaults to the root link; no tip, no chain.
 void attach_chain(dp_robot &r, const dp_robot_def &d) {
   const dp::Isometry tool = dp::pose_from7(d.tool_pose, "def->tool_pose");
@@ -81,6 +109,14 @@ dp_status load_robot(const char *function, const dp_robot_def *def, dp_robot **o
     auto r = std::make_unique<dp_robot>();
     r->model = std::make_shared<const dp::RobotModel>(load(urdf_options(d)));
     attach_chain(*r, d);
+    dp::require(d.self_collision_samples >= 10 && d.self_collision_samples <= 10000000,
+                DP_ERR_OUT_OF_RANGE, "def->self_collision_samples must be 10..10^7");
+    r->self_collision.samples = d.self_collision_samples;
+    r->rest = rest_values(*r->model, d);
+    if (d.srdf_path) {
+      r->self_collision.has_srdf = true;
+      r->self_collision.srdf_pairs = dp::load_srdf_disabled_pairs(d.srdf_path);
+    }
     *out = r.release();
   });
 }
@@ -109,6 +145,7 @@ void dp_robot_def_init(dp_robot_def *def) {
   def->struct_size = sizeof *def;
   def->tool_pose[3] = 1.0;
   def->require_meshes = 1;
+  def->self_collision_samples = 1000;
 }
 
 dp_status dp_robot_load_urdf(const char *path, const dp_robot_def *def, dp_robot **out) {

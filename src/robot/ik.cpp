@@ -222,6 +222,7 @@ IkResult solve_ik(const Chain &chain, const Isometry &target, const double *seed
   double closest_cost = INFINITY;
   JointVector start = q_seed;
   for (; result.attempts < options.max_attempts; ++result.attempts) {
+    if (result.attempts > 0 && options.should_stop && options.should_stop()) break;
     if (result.attempts > 0) {
       const Ranges &r = solver.ranges();
       for (int i = 0; i < chain.dof(); ++i) start[i] = r.lower[i] + (r.upper[i] - r.lower[i]) * uniform();

@@ -1,5 +1,6 @@
 /* C API: robots from the project's URDF models, FK, IK (solved and unreachable),
- * timing of a joint path, trajectory buffers, and bad inputs. */
+ * timing of a joint path, trajectory buffers, planning along the L insertion path,
+ * collision checks, and bad inputs. */
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -174,9 +175,148 @@ static void test_timing(void) {
   dp_robot_destroy(r);
 }
 
+static int stop_now(void *user) {
+  ++*(int *)user;
+  return 1;
+}
+
+/* The Nextage-like robot carrying L through the L insertion scene (placement, grasp
+ * and rest pose of examples/robots/README.md); every sample is checked again through
+ * dp_robot_check. Then the outcomes and bad inputs. */
+static void test_plan_robot(void) {
+  const char *rest_names[2] = {"LARM_JOINT1", "LARM_JOINT2"};
+  const double rest_values[2] = {-0.01, -1.57};
+  const double base[7] = {-0.45, 0.2, 0, 1, 0, 0, 0}, grasp[7] = {-0.046, 0, 0.15, 1, 0, 0, 0};
+  dp_robot_def rdef;
+  dp_robot *r = NULL;
+  dp_scene *scene = NULL;
+  dp_demo *demo = NULL;
+  dp_trajectory *t = (dp_trajectory *)1;
+  dp_robot_plan_def def;
+  dp_robot_plan_report rep;
+  dp_robot_contact contact;
+  double *poses, *q;
+  size_t n = 0, count = 0, i, checked = 0, disabled = 0;
+  int32_t pairs[2 * 200], reasons[200];
+  int stops = 0;
+
+  dp_robot_def_init(&rdef);
+  CHECK(rdef.self_collision_samples == 1000 && rdef.srdf_path == NULL);
+  rdef.base_link = "WAIST";
+  rdef.tip_link = "RARM_JOINT5_Link";
+  rdef.rest_joint_names = rest_names;
+  rdef.rest_joint_values = rest_values;
+  rdef.rest_joint_count = 2;
+  CHECK_STATUS(dp_robot_load_urdf(NEXTAGE, &rdef, &r), DP_OK);
+  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_OK);
+  CHECK_STATUS(dp_demo_load_csv(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/true_path.csv", &demo), DP_OK);
+  CHECK_STATUS(dp_demo_poses(demo, NULL, 0, &n), DP_OK);
+  poses = malloc(7 * n * sizeof *poses);
+  CHECK_STATUS(dp_demo_poses(demo, poses, n, &n), DP_OK);
+
+  /* Self-collision pairs: computed, each pair either checked or disabled. */
+  CHECK_STATUS(dp_robot_collision_pairs(r, 0, NULL, NULL, 0, &checked), DP_OK);
+  CHECK_STATUS(dp_robot_collision_pairs(r, 1, pairs, reasons, 200, &disabled), DP_OK);
+  CHECK(checked > 0 && disabled > 0 && checked + disabled == 120);
+  CHECK(reasons[0] >= DP_PAIR_ADJACENT && reasons[0] <= DP_PAIR_ALWAYS);
+  CHECK_STATUS(dp_robot_collision_pairs(r, 2, NULL, NULL, 0, &count), DP_ERR_OUT_OF_RANGE);
+
+  dp_robot_plan_def_init(&def);
+  CHECK(def.rate_hz == 100 && def.self_collision == 1 && def.check_held_object == 1);
+  memcpy(def.world_T_base, base, sizeof base);
+  memcpy(def.object_T_tool, grasp, sizeof grasp);
+  CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_OK);
+  CHECK_STATUS(dp_trajectory_plan_report(t, &rep), DP_OK);
+  CHECK(rep.outcome == DP_ROBOT_PLAN_SOLVED);
+  CHECK(rep.samples >= n && rep.followed > 0);
+  CHECK(strstr(dp_trajectory_message(t), "followed") != NULL);
+  CHECK(dp_trajectory_dof(t) == 7);
+  count = dp_trajectory_count(t);
+  CHECK(count > 100);
+  q = malloc(7 * count * sizeof *q);
+  CHECK_STATUS(dp_trajectory_positions(t, q, count, &count), DP_OK);
+  for (i = 0; i < count; ++i) {
+    CHECK_STATUS(dp_robot_check(r, scene, base, q + 7 * i, 7, &contact), DP_OK);
+    CHECK(contact.colliding == 0);
+  }
+  /* The last configuration puts L at the goal. */
+  {
+    double tool[7], goal[7], object_in_base[7], world_T_object[7], tool_T_object[7];
+    CHECK_STATUS(dp_robot_fk(r, q + 7 * (count - 1), 7, tool), DP_OK);
+    CHECK_STATUS(dp_pose_inverse(grasp, tool_T_object), DP_OK);
+    CHECK_STATUS(dp_pose_compose(tool, tool_T_object, object_in_base), DP_OK);
+    CHECK_STATUS(dp_pose_compose(base, object_in_base, world_T_object), DP_OK);
+    CHECK_STATUS(dp_scene_goal(scene, goal), DP_OK);
+    CHECK_NEAR(world_T_object[0], goal[0], 1e-5);
+    CHECK_NEAR(world_T_object[2], goal[2], 1e-5);
+  }
+  free(q);
+  dp_trajectory_destroy(t);
+
+  /* The scene's block where the hand is: dp_robot_check names the obstacle. */
+  {
+    const double here[7] = {0, 0, 0, -1.0, 0, -0.5, 0};
+    double hand[7];
+    CHECK_STATUS(dp_robot_fk(r, here, 7, hand), DP_OK);
+    {
+      const double moved[7] = {-hand[0], -hand[1], -hand[2], 1, 0, 0, 0};
+      CHECK_STATUS(dp_robot_check(r, scene, moved, here, 7, &contact), DP_OK);
+      CHECK(contact.colliding == 1);
+    }
+  }
+
+  /* Outcomes: cancelled, out of reach. */
+  def.should_stop = stop_now;
+  def.user = &stops;
+  CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_OK);
+  CHECK_STATUS(dp_trajectory_plan_report(t, &rep), DP_OK);
+  CHECK(rep.outcome == DP_ROBOT_PLAN_CANCELLED);
+  CHECK(stops > 0);
+  CHECK(dp_trajectory_count(t) == 0);
+  dp_trajectory_destroy(t);
+  def.should_stop = NULL;
+  def.world_T_base[0] = -3;
+  CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_OK);
+  CHECK_STATUS(dp_trajectory_plan_report(t, &rep), DP_OK);
+  CHECK(rep.outcome == DP_ROBOT_PLAN_NO_IK);
+  dp_trajectory_destroy(t);
+  def.world_T_base[0] = -0.45;
+
+  /* Bad inputs. */
+  CHECK_STATUS(dp_plan_robot(r, NULL, poses, n, &def, &t), DP_ERR_NULL_POINTER);
+  CHECK(t == NULL);
+  CHECK_STATUS(dp_plan_robot(r, scene, poses, 0, &def, &t), DP_ERR_TOO_FEW_POSES);
+  poses[7 * 3 + 3] = 2;
+  CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_ERR_BAD_QUATERNION);
+  CHECK_MESSAGE("object_poses7[3]");
+  poses[7 * 3 + 3] = 1;
+  def.max_joint_step = 0;
+  CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_ERR_OUT_OF_RANGE);
+  def.max_joint_step = 0.2;
+  def.default_max_acceleration = -1;
+  CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_ERR_OUT_OF_RANGE);
+  def.default_max_acceleration = 1;
+  def.struct_size = 5;
+  CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_ERR_BAD_STRUCT_SIZE);
+  CHECK_STATUS(dp_robot_check(r, scene, base, poses, 3, &contact), DP_ERR_INVALID_ARGUMENT);
+  dp_robot_destroy(r);
+
+  rest_names[1] = "NO_SUCH_JOINT";
+  CHECK_STATUS(dp_robot_load_urdf(NEXTAGE, &rdef, &r), DP_ERR_UNKNOWN_NAME);
+  CHECK_MESSAGE("NO_SUCH_JOINT");
+  rest_names[1] = "LARM_JOINT2";
+  rdef.srdf_path = "/nonexistent.srdf";
+  CHECK_STATUS(dp_robot_load_urdf(NEXTAGE, &rdef, &r), DP_ERR_IO);
+  CHECK(r == NULL);
+  free(poses);
+  dp_demo_destroy(demo);
+  dp_scene_destroy(scene);
+}
+
 int main(void) {
   test_load_and_info();
   test_fk_ik();
   test_timing();
+  test_plan_robot();
   return dp_test_finish("capi_robot");
 }

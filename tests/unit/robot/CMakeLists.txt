@@ -5,4 +5,5 @@ dp_add_gtest(robot_tests
   kinematics_test.cpp
   ik_test.cpp
   path_ik_test.cpp
-  time_parameterization_test.cpp)
+  time_parameterization_test.cpp
+  robot_plan_test.cpp)

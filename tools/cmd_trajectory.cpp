@@ -1,0 +1,259 @@
+// `demoplan trajectory --scene SCENE.json --path PATH.json --robot URDF --base B --tip T
+//  --grasp x,y,z,qw,qx,qy,qz [--base-pose x,y,z,qw,qx,qy,qz] [--rest-joints N=V,...]
+//  [--rate HZ] --out TRAJ.json [--json]`: the robot's joint trajectory carrying the scene's object along a planned
+// object path (dp_plan_robot). PATH.json is read for its "poses" only (the format that
+// `demoplan plan --out` writes). TRAJ.json is shaped like ROS
+// trajectory_msgs/JointTrajectory (docs/file-formats.md). Exits 1 when no trajectory
+// was found (nothing is written then), after printing the report.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
+
+namespace {
+
+struct Options {
+  std::string scene, path, robot, base, tip, tool, grasp, base_pose, seed, srdf, out;
+  std::string max_velocity, max_acceleration, rest;
+  std::vector<std::string> package_dirs;
+  double rate = 100, time_limit = 30;
+  uint64_t random_seed = 0;
+  bool no_meshes = false, json = false;
+};
+
+struct Handles {
+  dp_scene *scene = nullptr;
+  dp_robot *robot = nullptr;
+  dp_trajectory *trajectory = nullptr;
+  ~Handles() {
+    dp_trajectory_destroy(trajectory);
+    dp_robot_destroy(robot);
+    dp_scene_destroy(scene);
+  }
+};
+
+std::vector<double> parse_list(const std::string &text, const std::string &what) {
+  size_t n = text.empty() ? 0 : 1;
+  for (char c : text) n += c == ',';
+  return cli::parse_numbers(text, n, what);
+}
+
+// One value for every joint, or one per joint.
+std::vector<double> per_joint(const std::string &text, size_t dof, const std::string &what) {
+  std::vector<double> v = parse_list(text, what);
+  if (v.size() == 1) v.assign(dof, v[0]);
+  if (v.size() != dof)
+    throw CLI::ValidationError(what, "give one value or " + std::to_string(dof) + " (one per joint)");
+  return v;
+}
+
+std::vector<double> read_path(const std::string &file) {
+  std::ifstream in(file);
+  if (!in) throw cli::CallError(DP_ERR_IO, file + ": cannot be opened");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception &e) {
+    throw cli::CallError(DP_ERR_PARSE, file + ": not JSON: " + e.what());
+  }
+  if (!j.is_object() || !j.contains("poses") || !j["poses"].is_array())
+    throw cli::CallError(DP_ERR_PARSE, file + ": no \"poses\" array");
+  std::vector<double> poses;
+  for (size_t i = 0; i < j["poses"].size(); ++i) {
+    const nlohmann::json &p = j["poses"][i];
+    if (!p.is_array() || p.size() != 7)
+      throw cli::CallError(DP_ERR_PARSE, file + ": poses[" + std::to_string(i) +
+                                             "] is not an array of 7 numbers x,y,z,qw,qx,qy,qz");
+    for (const nlohmann::json &x : p) {
+      if (!x.is_number())
+        throw cli::CallError(DP_ERR_PARSE, file + ": poses[" + std::to_string(i) + "] holds a non-number");
+      poses.push_back(x.get<double>());
+    }
+  }
+  return poses;
+}
+
+const char *outcome_name(int32_t o) {
+  static const char *const names[] = {"solved", "no_ik", "planning_failed", "timeout", "cancelled", "in_collision"};
+  return o >= 0 && o <= 5 ? names[o] : "unknown";
+}
+
+std::vector<double> rows(dp_status (*get)(const dp_trajectory *, double *, size_t, size_t *),
+                         const dp_trajectory *t, size_t width) {
+  size_t count = 0;
+  cli::check(get(t, nullptr, 0, &count));
+  std::vector<double> v(count * width);
+  cli::check(get(t, v.data(), count, &count));
+  return v;
+}
+
+nlohmann::json trajectory_json(const dp_trajectory *t) {
+  const size_t dof = dp_trajectory_dof(t);
+  std::vector<std::string> names;
+  for (size_t i = 0; i < dof; ++i) names.emplace_back(dp_trajectory_joint_name(t, i));
+  const std::vector<double> times = rows(dp_trajectory_times, t, 1);
+  const std::vector<double> q = rows(dp_trajectory_positions, t, dof);
+  const std::vector<double> v = rows(dp_trajectory_velocities, t, dof);
+  const std::vector<double> a = rows(dp_trajectory_accelerations, t, dof);
+  nlohmann::json points = nlohmann::json::array();
+  for (size_t k = 0; k < times.size(); ++k) {
+    const auto row = [&](const std::vector<double> &x) {
+      return std::vector<double>(x.begin() + k * dof, x.begin() + (k + 1) * dof);
+    };
+    points.push_back({{"time_from_start", times[k]},
+                      {"positions", row(q)},
+                      {"velocities", row(v)},
+                      {"accelerations", row(a)}});
+  }
+  return {{"format", "demoplan.trajectory"}, {"version", 1}, {"joint_names", names}, {"points", points}};
+}
+
+nlohmann::json report_json(const dp_trajectory *t, const dp_robot_plan_report &r) {
+  return {{"outcome", outcome_name(r.outcome)},
+          {"message", dp_trajectory_message(t)},
+          {"samples", r.samples},
+          {"followed", r.followed},
+          {"breaks", r.breaks},
+          {"ik_failures", r.ik_failures},
+          {"blend_tolerance", r.blend_tolerance},
+          {"time_scaling", r.time_scaling},
+          {"seconds", r.seconds},
+          {"points", dp_trajectory_count(t)},
+          {"duration", dp_trajectory_duration(t)}};
+}
+
+bool run(const Options &o) {
+  Handles h;
+  cli::check(dp_scene_load(o.scene.c_str(), &h.scene));
+  const std::vector<double> poses = read_path(o.path);
+
+  dp_robot_def rdef;
+  dp_robot_def_init(&rdef);
+  rdef.base_link = o.base.c_str();
+  rdef.tip_link = o.tip.c_str();
+  if (!o.tool.empty()) {
+    const std::vector<double> t = cli::parse_numbers(o.tool, 7, "--tool");
+    std::copy(t.begin(), t.end(), rdef.tool_pose);
+  }
+  std::vector<const char *> dirs;
+  for (const std::string &d : o.package_dirs) dirs.push_back(d.c_str());
+  rdef.package_dirs = dirs.data();
+  rdef.package_dir_count = dirs.size();
+  rdef.require_meshes = o.no_meshes ? 0 : 1;
+  rdef.srdf_path = o.srdf.empty() ? nullptr : o.srdf.c_str();
+  // --rest-joints NAME=VALUE,...: where joints off the chain stay.
+  std::vector<std::string> rest_names;
+  std::vector<double> rest_values;
+  for (size_t start = 0; !o.rest.empty() && start <= o.rest.size();) {
+    const size_t end = std::min(o.rest.find(',', start), o.rest.size());
+    const std::string item = o.rest.substr(start, end - start);
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw CLI::ValidationError("--rest-joints", "'" + item + "' is not NAME=VALUE");
+    rest_names.push_back(item.substr(0, eq));
+    rest_values.push_back(cli::parse_numbers(item.substr(eq + 1), 1, "--rest-joints")[0]);
+    start = end + 1;
+  }
+  std::vector<const char *> rest_ptrs;
+  for (const std::string &s : rest_names) rest_ptrs.push_back(s.c_str());
+  rdef.rest_joint_names = rest_ptrs.data();
+  rdef.rest_joint_values = rest_values.data();
+  rdef.rest_joint_count = rest_ptrs.size();
+  cli::check(dp_robot_load_urdf(o.robot.c_str(), &rdef, &h.robot));
+  const size_t dof = dp_robot_dof(h.robot);
+
+  dp_robot_plan_def def;
+  dp_robot_plan_def_init(&def);
+  const std::vector<double> grasp = cli::parse_numbers(o.grasp, 7, "--grasp");
+  std::copy(grasp.begin(), grasp.end(), def.object_T_tool);
+  if (!o.base_pose.empty()) {
+    const std::vector<double> b = cli::parse_numbers(o.base_pose, 7, "--base-pose");
+    std::copy(b.begin(), b.end(), def.world_T_base);
+  }
+  std::vector<double> seed, vmax, amax;
+  if (!o.seed.empty()) {
+    seed = parse_list(o.seed, "--seed-joints");
+    def.seed = seed.data();
+    if (seed.size() != dof)
+      throw CLI::ValidationError("--seed-joints", "give " + std::to_string(dof) + " values (one per joint)");
+  }
+  if (!o.max_velocity.empty()) {
+    vmax = per_joint(o.max_velocity, dof, "--max-velocity");
+    def.max_velocity = vmax.data();
+  }
+  if (!o.max_acceleration.empty()) {
+    amax = per_joint(o.max_acceleration, dof, "--max-acceleration");
+    def.max_acceleration = amax.data();
+  }
+  def.rate_hz = o.rate;
+  def.time_limit_s = o.time_limit;
+  def.random_seed = o.random_seed;
+  cli::check(dp_plan_robot(h.robot, h.scene, poses.data(), poses.size() / 7, &def, &h.trajectory));
+
+  dp_robot_plan_report report;
+  cli::check(dp_trajectory_plan_report(h.trajectory, &report));
+  const bool solved = report.outcome == DP_ROBOT_PLAN_SOLVED;
+  if (solved) {
+    std::ofstream out(o.out);
+    if (!out) throw cli::CallError(DP_ERR_IO, o.out + ": cannot be written");
+    out << trajectory_json(h.trajectory).dump(1) << "\n";
+    if (!out) throw cli::CallError(DP_ERR_IO, o.out + ": write error");
+  }
+  if (o.json) {
+    nlohmann::json j = report_json(h.trajectory, report);
+    j["out"] = solved ? nlohmann::json(o.out) : nlohmann::json(nullptr);
+    cli::print_json(j);
+  } else {
+    std::printf("%s: %s\n", outcome_name(report.outcome), dp_trajectory_message(h.trajectory));
+    std::printf("%llu path samples, %llu followed, %llu break(s), %llu without IK; %.2f s of planning\n",
+                static_cast<unsigned long long>(report.samples), static_cast<unsigned long long>(report.followed),
+                static_cast<unsigned long long>(report.breaks),
+                static_cast<unsigned long long>(report.ik_failures), report.seconds);
+    if (solved)
+      std::printf("trajectory: %zu points over %.3f s, %zu joints -> %s\n", dp_trajectory_count(h.trajectory),
+                  dp_trajectory_duration(h.trajectory), dof, o.out.c_str());
+  }
+  return solved;
+}
+
+cli::Register reg([](CLI::App &app) {
+  auto o = std::make_shared<Options>();
+  auto *cmd = app.add_subcommand(
+      "trajectory", "Joint trajectory of a robot carrying the scene's object along an object path");
+  cmd->add_option("--scene", o->scene, "Scene JSON (obstacles and the held object)")->required();
+  cmd->add_option("--path", o->path, "Object path JSON with \"poses\": [[x,y,z,qw,qx,qy,qz], ...]")->required();
+  cmd->add_option("--robot", o->robot, "URDF file")->required();
+  cmd->add_option("--base", o->base, "Base link of the chain")->required();
+  cmd->add_option("--tip", o->tip, "Tip link of the chain")->required();
+  cmd->add_option("--grasp", o->grasp, "object_T_tool: x,y,z,qw,qx,qy,qz (the tool frame in the object frame)")
+      ->required();
+  cmd->add_option("--out", o->out, "Trajectory JSON to write")->required();
+  cmd->add_option("--base-pose", o->base_pose, "world_T_base: the base link in the scene, x,y,z,qw,qx,qy,qz");
+  cmd->add_option("--tool", o->tool, "Tool frame in the tip frame: x,y,z,qw,qx,qy,qz");
+  cmd->add_option("--seed-joints", o->seed, "Start configuration hint (default: middle of the limits)");
+  cmd->add_option("--rate", o->rate, "Sampling rate (Hz)")->capture_default_str();
+  cmd->add_option("--max-velocity", o->max_velocity, "rad/s: one value, or one per joint (default: URDF)");
+  cmd->add_option("--max-acceleration", o->max_acceleration,
+                  "rad/s^2: one value, or one per joint (default: 1 for every joint)");
+  cmd->add_option("--time-limit", o->time_limit, "Planning time limit (s)")->capture_default_str();
+  cmd->add_option("--random-seed", o->random_seed, "Seed of IK restarts and joint planning")->capture_default_str();
+  cmd->add_option("--rest-joints", o->rest,
+                  "Joints off the chain (e.g. the other arm): NAME=VALUE,... (rad or m; default 0)");
+  cmd->add_option("--srdf", o->srdf, "SRDF whose disable_collisions pairs are not checked");
+  cmd->add_option("--package-dir", o->package_dirs, "Folder searched for package:// paths (repeatable)");
+  cmd->add_flag("--no-meshes", o->no_meshes, "Drop collision meshes that cannot be found");
+  cmd->add_flag("--json", o->json, "Machine-readable report");
+  cmd->callback([o] {
+    if (!run(*o)) {
+      std::fflush(stdout);
+      std::exit(1);
+    }
+  });
+});
+
+}  // namespace
