@@ -54,14 +54,7 @@ cv::Mat gray_of(const dp_image *image) {
 
 v::Dictionary dictionary_of(const char *name) {
   require_ptr(name, "def->dictionary");
-  // A name of OpenCV's, else a file: unknown names that are not files stay UNKNOWN_NAME.
-  try {
-    return v::dictionary_by_name(name);
-  } catch (const Error &) {
-    std::error_code ec;
-    if (!std::filesystem::exists(name, ec)) throw;
-    return v::dictionary_from_file(name);
-  }
+  return v::dictionary_by_name_or_file(name);
 }
 
 void detect(const cv::Mat &gray, const dp_detect_def *user, dp_marker *out, size_t capacity, size_t *count) {

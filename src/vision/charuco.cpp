@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
 
@@ -46,6 +47,14 @@ CharucoView detect_charuco(const cv::Mat &gray, const CharucoSpec &spec, const C
                                          cv::Mat(camera->dist, true).reshape(1, 1));
   } else {
     cv::aruco::interpolateCornersCharuco(corners, ids, gray, board, chess, chess_ids);
+  }
+  // OpenCV 4.6 returns these saddle points +0.5 px off in x and y (measured on rendered
+  // boards with exact ground truth: mean (0.50, 0.50) px, while cv::cornerSubPix
+  // started at the true corner stays within 0.01 px of it). Refining them once more
+  // with cornerSubPix removes the offset.
+  if (!chess.empty()) {
+    cv::cornerSubPix(gray, chess, cv::Size(4, 4), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-4));
   }
   for (size_t i = 0; i < chess_ids.size(); ++i) {
     const cv::Point3f p = board->chessboardCorners[static_cast<size_t>(chess_ids[i])];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <opencv2/core/persistence.hpp>
 
 #include "core/error.hpp"
@@ -96,6 +97,16 @@ Dictionary dictionary_from_file(const std::string &path) {
   d.name = path;
   d.dict = cv::makePtr<cv::aruco::Dictionary>(bytes, marker_size, max_correction);
   return d;
+}
+
+Dictionary dictionary_by_name_or_file(const std::string &name) {
+  try {
+    return dictionary_by_name(name);
+  } catch (const Error &) {
+    std::error_code ec;
+    if (!std::filesystem::exists(name, ec)) throw;
+    return dictionary_from_file(name);
+  }
 }
 
 }  // namespace dp::vision

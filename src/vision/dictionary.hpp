@@ -22,6 +22,10 @@ Dictionary dictionary_by_name(const std::string &name);
 // Reads a custom dictionary file. Throws IO (missing) or PARSE (malformed).
 Dictionary dictionary_from_file(const std::string &path);
 
+// A predefined name, else an existing custom dictionary file; a name that is neither
+// stays UNKNOWN_NAME. (The C API's and the CLI's rule for a "dictionary" string.)
+Dictionary dictionary_by_name_or_file(const std::string &name);
+
 // The canonical names of all predefined dictionaries, in OpenCV's enum order.
 const std::vector<std::string> &dictionary_names();
 

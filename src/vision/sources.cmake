@@ -2,6 +2,8 @@
 # multi-camera fusion and the capture tracker. OpenCV is linked here, not by the
 # library's common line, so that a build without this module needs no OpenCV.
 target_sources(demoplan_objects PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/bundle_adjustment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration.cpp
   ${CMAKE_CURRENT_LIST_DIR}/camera.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capture.cpp
   ${CMAKE_CURRENT_LIST_DIR}/charuco.cpp
@@ -22,6 +24,7 @@ target_link_libraries(demoplan_objects PUBLIC ${OpenCV_LIBS})
 # The synthetic renderer (ground truth for tests, benchmarks and the example
 # recording). Not part of libdemoplan: a static library for those programs only.
 add_library(demoplan_render STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/render/recording.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/renderer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/scenario.cpp)
 target_link_libraries(demoplan_render PUBLIC demoplan_internal)

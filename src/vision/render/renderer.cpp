@@ -224,6 +224,28 @@ Plane marker_plane(const Dictionary &dictionary, int id, double side, const Isom
   return p;
 }
 
+Plane charuco_plane(const cv::Ptr<cv::aruco::CharucoBoard> &board, const Isometry &world_T_board, double margin,
+                    int pixels_per_square) {
+  const cv::Size squares = board->getChessboardSize();
+  const double square = board->getSquareLength();
+  const double w = squares.width * square, h = squares.height * square;
+  const int pad = static_cast<int>(std::lround(margin / square * pixels_per_square));
+  cv::Mat drawn, padded;
+  board->draw(cv::Size(squares.width * pixels_per_square, squares.height * pixels_per_square), drawn, 0, 1);
+  cv::copyMakeBorder(drawn, padded, pad, pad, pad, pad, cv::BORDER_CONSTANT, cv::Scalar(255));
+  Plane p;
+  p.width = w + 2.0 * pad * square / pixels_per_square;
+  p.height = h + 2.0 * pad * square / pixels_per_square;
+  padded.convertTo(p.texture, CV_32FC1, 0.8 / 255.0, 0.1);  // printed black and white
+  // The plane's frame (centre, x right, y up, z out of the printed face) in the board's
+  // frame: half a board along x and y, y and z flipped.
+  Isometry board_T_plane = Isometry::Identity();
+  board_T_plane.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  board_T_plane.translation() = Eigen::Vector3d(w / 2, h / 2, 0);
+  p.world_T_plane = world_T_board * board_T_plane;
+  return p;
+}
+
 Plane solid_plane(const Isometry &world_T_plane, double width, double height, float albedo) {
   Plane p;
   p.world_T_plane = world_T_plane;

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <opencv2/aruco/charuco.hpp>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -59,6 +60,12 @@ class Renderer {
 Plane marker_plane(const Dictionary &dictionary, int id, double side,
                    const Isometry &world_T_marker, int quiet_zone_bits = 1,
                    int pixels_per_bit = 16);
+
+// A printed ChArUco board with `margin` metres of white paper around it. world_T_board
+// is the pose of the board's own frame (OpenCV 4.6: origin at the top-left chessboard
+// corner, x along a row, y down the board, z into it; charuco.hpp).
+Plane charuco_plane(const cv::Ptr<cv::aruco::CharucoBoard> &board, const Isometry &world_T_board,
+                    double margin = 0.01, int pixels_per_square = 96);
 
 // An untextured rectangle.
 Plane solid_plane(const Isometry &world_T_plane, double width, double height, float albedo);

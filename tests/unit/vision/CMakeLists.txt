@@ -1,4 +1,6 @@
 dp_add_gtest(vision_tests
+  board_frames.cpp
+  calibration_test.cpp
   camera_test.cpp
   capi_vision_test.cpp
   detector_test.cpp
@@ -10,3 +12,28 @@ dp_add_gtest(vision_tests
   synthetic_frames.cpp
   tracker_test.cpp)
 target_link_libraries(vision_tests PRIVATE demoplan_render)
+
+# The example recording of the L insertion (issue 5, item 8): rendered at test time from
+# examples/scenes/l_insertion/demo.csv, captured with `demoplan capture`, ranked with
+# `demoplan rank`, and the captured poses checked against the demonstration.
+add_executable(vision_recording recording_tool.cpp)
+target_link_libraries(vision_recording PRIVATE demoplan_render)
+set(DEMOPLAN_RECORDING_DIR ${CMAKE_CURRENT_BINARY_DIR}/l_insertion_recording CACHE INTERNAL
+    "Where the tests write the example recording")
+add_test(NAME vision.recording.make
+  COMMAND vision_recording make ${PROJECT_SOURCE_DIR}/examples/scenes/l_insertion ${DEMOPLAN_RECORDING_DIR})
+set_tests_properties(vision.recording.make PROPERTIES FIXTURES_SETUP vision_recording TIMEOUT 900)
+if(TARGET demoplan_cli)
+  add_test(NAME vision.recording.capture
+    COMMAND demoplan_cli capture --rig ${DEMOPLAN_RECORDING_DIR}/rig.json
+            --objects ${DEMOPLAN_RECORDING_DIR}/objects.json --moving L --fixed G
+            --out ${DEMOPLAN_RECORDING_DIR}/captured.csv --json)
+  set_tests_properties(vision.recording.capture PROPERTIES
+    FIXTURES_REQUIRED vision_recording FIXTURES_SETUP vision_captured TIMEOUT 600)
+  add_test(NAME vision.recording.rank
+    COMMAND demoplan_cli rank --demo ${DEMOPLAN_RECORDING_DIR}/captured.csv --top 3 --json)
+  add_test(NAME vision.recording.accuracy
+    COMMAND vision_recording check ${DEMOPLAN_RECORDING_DIR}/captured.csv ${DEMOPLAN_RECORDING_DIR}/truth.csv)
+  set_tests_properties(vision.recording.rank vision.recording.accuracy PROPERTIES
+    FIXTURES_REQUIRED "vision_recording;vision_captured")
+endif()
