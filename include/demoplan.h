@@ -534,6 +534,193 @@ DP_API dp_status dp_scene_distance(const dp_scene *scene, const double pose[7],
                                    dp_contact *out);
 
 /* ------------------------------------------------------------------------------ */
+/* Object planning                                                                */
+/* ------------------------------------------------------------------------------ */
+
+/* Plans the moving object's 6-DOF path from the scene's start to its goal, guided by
+ * the ranked key poses of a demonstration (paper, section IV.B; docs/method.md):
+ * a short unguided try first, then, while a segment fails, the next candidate key pose
+ * is inserted (visited in demonstration time order); a candidate in collision is
+ * replaced by the nearest free pose around it. Every edge of the returned path is
+ * checked with at most max_step_m and max_step_rad between checked poses. */
+
+/** Planning outcomes (dp_path_status). They are results, not errors: dp_plan_object
+ *  returns DP_OK for each of them. */
+#define DP_PLAN_SOLVED 0
+#define DP_PLAN_TIMEOUT 1    /* time_limit ran out                                   */
+#define DP_PLAN_INFEASIBLE 2 /* every candidate used, the last attempts failed too   */
+#define DP_PLAN_CANCELLED 3  /* should_stop returned non-zero                        */
+
+/** A planned path and its report. Immutable; share it across threads. */
+typedef struct dp_path dp_path;
+
+/** Called on the planning thread after every planning attempt: attempts made so far,
+ *  key poses inserted so far, seconds since the call began. */
+typedef void (*dp_plan_progress_fn)(uint32_t attempts, uint32_t key_poses_inserted,
+                                    double elapsed_s, void *user);
+
+typedef struct dp_plan_def {
+  uint32_t struct_size;
+  /** Planner name (read during the call), see dp_planner_name; case, '-', '_' and
+   *  spaces are ignored ("dd-rrt-connect"). Default "DDRRTConnect". */
+  const char *planner;
+  /** Seed of every random choice. Default 1. */
+  uint64_t seed;
+  /** t_e: budget of one segment attempt (s, > 0). Default 5. */
+  double segment_time;
+  /** Budget of the whole call (s, > 0), post-processing included. Default 30. */
+  double time_limit;
+  /** Budget of the first, unguided start-to-goal try (s, > 0; capped by segment_time
+   *  and time_limit / 10), and of every later attempt (see budget_growth) until the
+   *  candidates run out; then each unsolved segment gets one last attempt of
+   *  segment_time. Default 0.005. */
+  double first_try_time;
+  /** Attempt budgets after k inserted key poses are first_try_time * budget_growth^k
+   *  (capped by segment_time); in [1, 1000]. Default 1: a failing segment gets a key
+   *  pose after first_try_time rather than more time (2 is the C++ loop's default;
+   *  on the L insertion it made the median 5x slower, docs/benchmarks.md). */
+  double budget_growth;
+  /** Extension step of planners with a "range" parameter (distance units below); 0
+   *  (default): each planner's own. */
+  double range;
+  /** 0 (default): budgets in seconds. > 0: every budget b counts b * checks_per_second
+   *  collision checks instead, so that the same inputs and seed give the same path bit
+   *  for bit on any machine (with DDRRTConnect), unless time_limit or should_stop
+   *  cuts the call short. */
+  double checks_per_second;
+  /** Edge checks: at most this translation (m) and rotation (rad) between checked
+   *  poses; > 0. Defaults 0.0005 m and 0.5 degree. */
+  double max_step_m;
+  double max_step_rad;
+  /** L in the planning distance |dp| + L * angle (m per rad, >= 0). 0 (default): the
+   *  part's radius, the largest distance of its mesh from its frame origin. */
+  double rotation_length;
+  /** Candidate key poses taken from the ranking, best first; 0: no limit. Default 10. */
+  uint32_t max_candidates;
+  /** A ranked pose closer in demonstration time than this (s, >= 0) to a candidate
+   *  already taken is passed over (neighbouring poses rank alike). Default 0.2. */
+  double min_separation_s;
+  /** How far (distance units, > 0) to look for a free pose around a colliding
+   *  candidate before skipping it. Default 0.02. */
+  double free_pose_radius;
+  /** Ranking of the demonstration (read during the call). NULL (default): the
+   *  defaults of dp_rank_def_init with fit = DP_FIT_SPLINE (a polynomial ranks the
+   *  ends of long demonstrations first). */
+  const dp_rank_def *rank;
+  /** 1 (default): shortcut and smooth the path (every edge checked); 0: as planned. */
+  int32_t postprocess;
+  /** 1 (default): once the ranked candidates are used, a failing segment gets the
+   *  demonstration pose nearest the middle of its time span (docs/method.md); 0: the
+   *  ranked candidates only, as in the paper. */
+  int32_t subdivide;
+  /** Optional: polled at least every millisecond; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Optional progress report. Default NULL. */
+  dp_plan_progress_fn progress;
+  /** Passed to should_stop and progress. */
+  void *user;
+} dp_plan_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_plan_def_init(dp_plan_def *def);
+
+/** Plans the scene's object from its start to its goal, guided by demo_or_null (poses
+ *  of the object in the scene frame; NULL plans without key poses). def may be NULL.
+ *  Returns DP_OK whenever planning ran, whatever its outcome: ask dp_path_status.
+ *  Errors: DP_ERR_NULL_POINTER (scene, out), DP_ERR_BAD_STRUCT_SIZE,
+ *  DP_ERR_INVALID_STATE (scene not committed), DP_ERR_UNKNOWN_NAME (planner, naming
+ *  the known ones), DP_ERR_OUT_OF_RANGE (a time <= 0, a step <= 0, other fields; the
+ *  field is named), DP_ERR_NOT_FINITE, DP_ERR_OUT_OF_BOUNDS (start or goal outside the
+ *  bounds, or a demonstration none of whose poses lies inside them),
+ *  DP_ERR_IN_COLLISION (start or goal), the errors of dp_demo_rank (def->rank),
+ *  DP_ERR_UNSUPPORTED (a planner that cannot run on this problem).
+ *  On success *out owns a new path: free it with dp_path_destroy. Thread-safe for
+ *  concurrent calls on the same committed scene and demonstration; callbacks run on
+ *  the calling thread. */
+DP_API dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,
+                                const dp_plan_def *def, dp_path **out);
+
+/** Frees a path; NULL is accepted. */
+DP_API void dp_path_destroy(dp_path *path);
+
+/** DP_PLAN_*; -1 for NULL. */
+DP_API int32_t dp_path_status(const dp_path *path);
+
+/** Static name of a DP_PLAN_* value ("solved", "timeout", "infeasible", "cancelled"),
+ *  or NULL if unknown. */
+DP_API const char *dp_plan_status_name(int32_t status);
+
+/** What happened, in a sentence (owned by the path); "" for NULL. */
+DP_API const char *dp_path_message(const dp_path *path);
+
+/** Copies the path, start to goal (count * 7 doubles, poses of the object in the scene
+ *  frame; empty unless solved), or the raw path as planned before post-processing.
+ *  Buffer rule: see the top of the file; capacity and *count in poses.
+ *  Errors: DP_ERR_NULL_POINTER (path or count), DP_ERR_BUFFER_TOO_SMALL. */
+DP_API dp_status dp_path_poses(const dp_path *path, double *out7, size_t capacity,
+                               size_t *count);
+DP_API dp_status dp_path_raw_poses(const dp_path *path, double *out7, size_t capacity,
+                                   size_t *count);
+
+/** Copies the demonstration indices of the key poses the path visits, in visiting
+ *  order, or of the candidates offered to the planner, in rank order. Buffer rule.
+ *  Errors as dp_path_poses. */
+DP_API dp_status dp_path_used_keyposes(const dp_path *path, uint64_t *out, size_t capacity,
+                                       size_t *count);
+DP_API dp_status dp_path_candidates(const dp_path *path, uint64_t *out, size_t capacity,
+                                    size_t *count);
+
+/** Waypoint ids in dp_path_segment: a demonstration index, or these. */
+#define DP_WAYPOINT_START (-1)
+#define DP_WAYPOINT_GOAL (-2)
+
+/** One segment between consecutive waypoints. Layout fixed for this major version. */
+typedef struct dp_path_segment {
+  int64_t from;        /* DP_WAYPOINT_START or a demonstration index                */
+  int64_t to;          /* DP_WAYPOINT_GOAL or a demonstration index                 */
+  const char *planner; /* owned by the path; "straight edge" when the direct edge
+                          was free                                                  */
+  double time_s;       /* over all its attempts                                     */
+  int32_t attempts;
+  int32_t solved;
+} dp_path_segment;
+
+/** Copies the segments of the final waypoint sequence. Buffer rule. Errors as
+ *  dp_path_poses. */
+DP_API dp_status dp_path_segments(const dp_path *path, dp_path_segment *out,
+                                  size_t capacity, size_t *count);
+
+/** A colliding candidate replaced by a free pose nearby. Layout fixed. */
+typedef struct dp_replaced_keypose {
+  uint64_t index;        /* demonstration index                                     */
+  double original[7];
+  double replacement[7];
+  double distance;       /* |dp| + L angle between them (m)                         */
+  double translation_m;
+  double rotation_rad;
+} dp_replaced_keypose;
+
+/** Copies the replaced candidates. Buffer rule. Errors as dp_path_poses. */
+DP_API dp_status dp_path_replaced(const dp_path *path, dp_replaced_keypose *out,
+                                  size_t capacity, size_t *count);
+
+/** Collision checks made, total time (s), seed and canonical planner name (owned by
+ *  the path); 0 / "" for NULL. */
+DP_API uint64_t dp_path_validity_checks(const dp_path *path);
+DP_API double dp_path_total_time(const dp_path *path);
+DP_API uint64_t dp_path_seed(const dp_path *path);
+DP_API const char *dp_path_planner(const dp_path *path);
+
+/** Writes the path and its report as JSON (format "demoplan.path", docs/file-formats.md).
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_IO (file not writable). */
+DP_API dp_status dp_path_write_json(const dp_path *path, const char *file);
+
+/** Planners selectable by name: DDRRTConnect first, then OMPL's geometric planners.
+ *  dp_planner_name returns a static string, or NULL if i >= dp_planner_count(). */
+DP_API size_t dp_planner_count(void);
+DP_API const char *dp_planner_name(size_t i);
+
+/* ------------------------------------------------------------------------------ */
 /* Robots: URDF models, kinematics, timing of joint paths                         */
 /* ------------------------------------------------------------------------------ */
 
@@ -570,6 +757,20 @@ typedef struct dp_robot_def {
   /** 1 (default): a collision mesh file that cannot be found is DP_ERR_IO. 0: such a
    *  shape is dropped with a DP_LOG_WARNING (for kinematics only). */
   int32_t require_meshes;
+  /** SRDF file (read at load; NULL default): its <disable_collisions> pairs are the
+   *  self-collision pairs not checked. Without it they are computed on first use: a
+   *  link and its nearest ancestor with geometry, and pairs that collide in none or in
+   *  all of self_collision_samples random configurations (seeded: always the same). */
+  const char *srdf_path;
+  /** 10..10^7. Default 1000. */
+  int32_t self_collision_samples;
+  /** Where joints that are not chain variables stay for collision checking and
+   *  planning (e.g. the other arm): rest_joint_count names (model joints) and values
+   *  (within their limits), copied. Joints not named stay at 0, clamped into their
+   *  limits. NULL, NULL, 0 (default): all of them. */
+  const char *const *rest_joint_names;
+  const double *rest_joint_values;
+  size_t rest_joint_count;
 } dp_robot_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -586,7 +787,10 @@ DP_API void dp_robot_def_init(dp_robot_def *def);
  *  urdfdom rejects, with its message), DP_ERR_UNSUPPORTED (a mesh URI scheme other than
  *  package:// and file://; a floating or planar joint on the chain), DP_ERR_UNKNOWN_NAME
  *  (base or tip link not in the model; the message lists the links), DP_ERR_NOT_FINITE
- *  and DP_ERR_BAD_QUATERNION (tool_pose), DP_ERR_INVALID_ARGUMENT (base without tip).
+ *  and DP_ERR_BAD_QUATERNION (tool_pose), DP_ERR_INVALID_ARGUMENT (base without tip),
+ *  DP_ERR_OUT_OF_RANGE (self_collision_samples, require_meshes, a rest joint value
+ *  outside its limits), DP_ERR_UNKNOWN_NAME also for a rest joint name, DP_ERR_IO and
+ *  DP_ERR_PARSE also for srdf_path.
  *  On success *out owns a new object: free it with dp_robot_destroy. */
 DP_API dp_status dp_robot_load_urdf(const char *path, const dp_robot_def *def, dp_robot **out);
 
@@ -742,6 +946,153 @@ DP_API dp_status dp_trajectory_velocities(const dp_trajectory *trajectory, doubl
                                           size_t capacity, size_t *count);
 DP_API dp_status dp_trajectory_accelerations(const dp_trajectory *trajectory, double *out,
                                              size_t capacity, size_t *count);
+
+/* ------------------------------------------------------------------------------ */
+/* Robot motion along an object path: collision, planning with a fixed grasp      */
+/* ------------------------------------------------------------------------------ */
+
+/** Where a robot configuration collides (dp_robot_check). Layout fixed for this major
+ *  version. */
+typedef struct dp_robot_contact {
+  int32_t colliding;  /* 1: in collision                                             */
+  int32_t link;       /* model link index (dp_robot_link_name) or -1                 */
+  int32_t other_link; /* self-collision: the second link; else -1                    */
+  int32_t obstacle;   /* scene obstacle index (dp_scene_obstacle_name) or -1         */
+} dp_robot_contact;
+
+/** Checks the chain configuration q (n = dof values within the limits) for collisions:
+ *  every link's collision shapes against the obstacles of a committed scene (NULL: no
+ *  obstacles) with the chain's base link at world_T_base (NULL: identity), and the
+ *  robot's self-collision pairs. Joints off the chain stay at their rest values
+ *  (dp_robot_def.rest_joint_names). The first call builds the robot's collision model
+ *  (meshes loaded, the self-collision pairs read from def->srdf_path or computed) and
+ *  keeps it: later calls and dp_plan_robot reuse it. The scene's obstacle hierarchies
+ *  are built per call (dp_plan_robot builds them once per plan).
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (no
+ *  chain; scene not committed), DP_ERR_INVALID_ARGUMENT (n != dof), DP_ERR_NOT_FINITE,
+ *  DP_ERR_BAD_QUATERNION, DP_ERR_OUT_OF_RANGE (q outside its limits), DP_ERR_IO,
+ *  DP_ERR_PARSE, DP_ERR_BAD_MESH (a mesh that cannot be loaded). Thread-safe. */
+DP_API dp_status dp_robot_check(const dp_robot *robot, const dp_scene *scene,
+                                const double world_T_base[7], const double *q, size_t n,
+                                dp_robot_contact *out);
+
+/** Why a self-collision pair is not checked (dp_robot_collision_pairs). */
+#define DP_PAIR_SRDF 0     /* listed in the SRDF's disable_collisions               */
+#define DP_PAIR_ADJACENT 1 /* a link and its nearest ancestor with geometry          */
+#define DP_PAIR_NEVER 2    /* in collision in none of the random configurations      */
+#define DP_PAIR_ALWAYS 3   /* in collision in all of them                            */
+
+/** Self-collision pairs of the collision model (built as by dp_robot_check): pairs of
+ *  link indices, 2 int32 per pair. which = 0: the pairs checked; 1: the pairs disabled.
+ *  reasons (may be NULL, else capacity entries) receives DP_PAIR_* per disabled pair
+ *  (-1 for checked pairs). Buffer rule: see the top of the file (capacity and *count in
+ *  pairs). Errors: DP_ERR_NULL_POINTER, DP_ERR_OUT_OF_RANGE (which),
+ *  DP_ERR_BUFFER_TOO_SMALL, and those of building the model (see dp_robot_check). */
+DP_API dp_status dp_robot_collision_pairs(const dp_robot *robot, int32_t which, int32_t *pairs,
+                                          int32_t *reasons, size_t capacity, size_t *count);
+
+/** Outcomes of dp_plan_robot (dp_robot_plan_report.outcome). */
+#define DP_ROBOT_PLAN_SOLVED 0          /* the trajectory is timed and checked        */
+#define DP_ROBOT_PLAN_NO_IK 1           /* some path poses have no collision-free IK  */
+#define DP_ROBOT_PLAN_PLANNING_FAILED 2 /* a break could not be bridged in joint space */
+#define DP_ROBOT_PLAN_TIMEOUT 3         /* def->time_limit_s ran out                  */
+#define DP_ROBOT_PLAN_CANCELLED 4       /* def->should_stop asked to stop             */
+#define DP_ROBOT_PLAN_IN_COLLISION 5    /* the timed trajectory could not be made free */
+
+typedef struct dp_robot_plan_def {
+  uint32_t struct_size;
+  /** world_T_base: the chain's base link in the scene frame. Default identity. */
+  double world_T_base[7];
+  /** The grasp object_T_tool: the tool frame (dp_robot_def.tool_pose on the tip) in the
+   *  object's frame, fixed for the whole motion. Default identity. */
+  double object_T_tool[7];
+  /** Start configuration (dof values within the limits; copied): the first pose's
+   *  collision-free IK solution nearest to it is taken. NULL (default): the middle of
+   *  every joint's range. */
+  const double *seed;
+  /** Per-joint velocity limits (dof values, > 0; copied). NULL (default): the URDF's. */
+  const double *max_velocity;
+  /** Per-joint acceleration limits (dof values, > 0; copied). NULL (default):
+   *  default_max_acceleration for every joint (URDF has no acceleration limits). */
+  const double *max_acceleration;
+  /** Default 1.0 (rad/s^2 or m/s^2), > 0. */
+  double default_max_acceleration;
+  /** The object path is densified so that no step exceeds these. Defaults 0.002 m and
+   *  0.02 rad; > 0. */
+  double max_translation_step;
+  double max_rotation_step;
+  /** A larger joint change between neighbouring samples is a break (rad or m).
+   *  Default 0.2; > 0. */
+  double max_joint_step;
+  /** Largest joint change between collision checks along joint segments. Default
+   *  0.01; > 0. */
+  double check_resolution;
+  /** Blend tolerance of the timing (see dp_timing_def.path_tolerance); reduced
+   *  automatically if a blend collides. Default 1e-4; >= 0. */
+  double path_tolerance;
+  /** Sampling rate of the trajectory, (0, 1e6] Hz. Default 100. */
+  double rate_hz;
+  /** Wall-clock limit of the whole call (s, > 0). Default 10. */
+  double time_limit_s;
+  /** Polled at least every millisecond while planning; may be NULL (default). */
+  dp_should_stop_fn should_stop;
+  void *user;
+  /** Seed of the IK restarts and the joint-space planner. Default 0. */
+  uint64_t random_seed;
+  /** 1 (default): check self-collision; 0: not. */
+  int32_t self_collision;
+  /** 1 (default): check the scene's object, carried by the grasp, against the
+   *  obstacles; 0: not. */
+  int32_t check_held_object;
+} dp_robot_plan_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_robot_plan_def_init(dp_robot_plan_def *def);
+
+/** The joint motion of the robot carrying the scene's object along object_poses7 (n >= 1
+ *  poses world_T_object, n * 7 doubles, e.g. a planned object path): the path is
+ *  densified; at every sample the tool must be at world_T_object * object_T_tool; IK is
+ *  warm-started from the previous sample; where IK fails, a joint jumps by more than
+ *  max_joint_step, or the joint segment collides, the next reachable sample is joined by
+ *  a joint-space path (DD-RRT-Connect, the object carried along). Collision: links
+ *  against the obstacles, self-collision, the held object against the obstacles. Then
+ *  the joint path is timed (as dp_robot_time_parameterize, from rest to rest) and every
+ *  sample is checked against the limits and for collision.
+ *  Planning outcomes are not errors: on DP_OK *out holds a trajectory whose report
+ *  (dp_trajectory_plan_report) says whether it is solved; an unsolved one has no
+ *  points, and dp_trajectory_message says why.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_INVALID_STATE (no chain;
+ *  scene not committed), DP_ERR_TOO_FEW_POSES (n = 0), DP_ERR_NOT_FINITE,
+ *  DP_ERR_BAD_QUATERNION (naming the pose), DP_ERR_INVALID_ARGUMENT, DP_ERR_OUT_OF_RANGE
+ *  (seed outside the limits; a def field; a limit <= 0 or a URDF joint without velocity
+ *  limit), and those of building the collision model (see dp_robot_check). On success
+ *  free *out with dp_trajectory_destroy. The robot and scene may be shared with other
+ *  threads during the call. */
+DP_API dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene,
+                               const double *object_poses7, size_t n,
+                               const dp_robot_plan_def *def, dp_trajectory **out);
+
+/** What dp_plan_robot did. Layout fixed for this major version. */
+typedef struct dp_robot_plan_report {
+  int32_t outcome;          /* DP_ROBOT_PLAN_*                                       */
+  int32_t reserved;
+  uint64_t samples;         /* path samples after densification                       */
+  uint64_t followed;        /* samples reached by following the path                  */
+  uint64_t breaks;          /* gaps handed to joint-space planning                    */
+  uint64_t ik_failures;     /* samples without a collision-free IK solution           */
+  double blend_tolerance;   /* path tolerance the timing finally used                 */
+  double time_scaling;      /* >= 1, the timing's final uniform stretch               */
+  double seconds;           /* wall time of the call                                  */
+} dp_robot_plan_report;
+
+/** The report of a trajectory made by dp_plan_robot. A trajectory from
+ *  dp_robot_time_parameterize reports DP_ROBOT_PLAN_SOLVED and zero counts.
+ *  Errors: DP_ERR_NULL_POINTER. */
+DP_API dp_status dp_trajectory_plan_report(const dp_trajectory *trajectory,
+                                           dp_robot_plan_report *out);
+
+/** A sentence on the outcome (owned by the trajectory; "" if none); NULL for NULL. */
+DP_API const char *dp_trajectory_message(const dp_trajectory *trajectory);
 
 /* ------------------------------------------------------------------------------ */
 /* Marker capture: detection, cameras, marker objects, multi-camera tracking      */
@@ -946,6 +1297,61 @@ DP_API dp_status dp_tracker_sightings(const dp_tracker *tracker, size_t camera,
 DP_API dp_status dp_tracker_demo(const dp_tracker *tracker, const char *moving,
                                  const char *fixed, double smoothing_sigma_s,
                                  dp_demo **out);
+
+/* Rig calibration from views of a ChArUco board. Per camera an image folder (files in
+ * name order); the f-th image of every folder is taken at the same instant (a still
+ * board or synchronised cameras). Each camera's intrinsics come from OpenCV's
+ * calibrateCamera on its own views (5 distortion coefficients); the rig's extrinsics
+ * world_T_camera (world = camera 0's frame) are seeded from views two cameras share and
+ * refined, with every board pose, by a sparse bundle adjustment (SuiteSparse CHOLMOD)
+ * of all corners' reprojection errors; the intrinsics are kept. */
+
+typedef struct dp_calibration_def {
+  uint32_t struct_size;
+  /** Board squares along x and y. Default 5 x 7 (OpenCV's tutorial board). */
+  int32_t squares_x;
+  int32_t squares_y;
+  /** Square and marker side (m). Default 0.04, 0.02; 0 < marker < square. */
+  double square_m;
+  double marker_m;
+  /** Dictionary name or file (read during the call). Default "DICT_6X6_250". */
+  const char *dictionary;
+  /** Views with fewer chessboard corners are not used. Default 8; at least 6. */
+  int32_t min_corners;
+} dp_calibration_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_calibration_def_init(dp_calibration_def *def);
+
+/** One camera's result. Layout fixed for this major version. */
+typedef struct dp_camera_calibration {
+  int32_t width;              /* image size (px)                                     */
+  int32_t height;
+  int32_t views;              /* images whose board was used                          */
+  int32_t corners;            /* chessboard corners in them                           */
+  double camera_matrix[9];    /* row-major [fx 0 cx; 0 fy cy; 0 0 1]                  */
+  double distortion[5];       /* k1 k2 p1 p2 k3                                       */
+  double intrinsic_rms_px;    /* calibrateCamera's RMS over the camera's own views    */
+  double rig_rms_px;          /* RMS after the bundle adjustment                      */
+  double world_T_camera[7];   /* world = camera 0's frame                             */
+} dp_camera_calibration;
+
+/** Calibrates camera_count cameras (1..64) from their image folders (strings read
+ *  during the call) and fills out[0 .. camera_count-1]. output_dir (may be NULL: no
+ *  files) is created if needed and receives camera<i>.yml (OpenCV calibration files)
+ *  and rig.json (calibration, world_T_camera, and the folder as "images"), the rig file
+ *  of dp_capture. progress (may be NULL) gets images read / images in all folders.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_OUT_OF_RANGE
+ *  (camera_count, board sizes, min_corners), DP_ERR_UNKNOWN_NAME (dictionary),
+ *  DP_ERR_IO (a missing folder or unwritable output), DP_ERR_PARSE (an undecodable
+ *  image), DP_ERR_INVALID_ARGUMENT (a folder without images or with images of different
+ *  sizes; a camera that never sees the board together with the cameras linked to
+ *  camera 0), DP_ERR_TOO_FEW_POSES (a camera with fewer than 3 usable views; the
+ *  message names it and the counts). Thread-safe. */
+DP_API dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count,
+                                  const dp_calibration_def *def, const char *output_dir,
+                                  dp_frame_progress_fn progress, void *user,
+                                  dp_camera_calibration *out);
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,5 @@
 # Tests of the public C API, written in C99 and linked against the shared library only.
-foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot)
+foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot capi_plan capi_vision)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.c)
     add_executable(${test} ${test}.c)
     target_link_libraries(${test} PRIVATE demoplan m)
@@ -8,3 +8,9 @@ foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot)
     add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endforeach()
+
+# capi_vision runs on the example recording that the vision tests render (fixture).
+if(TARGET capi_vision AND TARGET vision_recording)
+  target_compile_definitions(capi_vision PRIVATE DEMOPLAN_RECORDING_DIR="${DEMOPLAN_RECORDING_DIR}")
+  set_tests_properties(capi_vision PROPERTIES FIXTURES_REQUIRED vision_recording)
+endif()
