@@ -11,17 +11,6 @@ namespace dp::vision {
 
 namespace {
 
-Isometry isometry_of(const cv::Mat &rvec, const cv::Mat &tvec) {
-  cv::Mat R;
-  cv::Rodrigues(rvec, R);
-  Isometry T = Isometry::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) T.linear()(r, c) = R.at<double>(r, c);
-    T.translation()(r) = tvec.at<double>(r);
-  }
-  return T;
-}
-
 struct CameraViews {
   std::vector<size_t> frames;            // frames whose view is used
   std::vector<Isometry> camera_T_board;  // per used frame, from cv::calibrateCamera
@@ -68,7 +57,7 @@ CameraCalibration calibrate_intrinsics(const std::vector<CharucoView> &views, cv
   out.views = used.frames.size();
   out.corners = corners;
   validate_camera(out.camera);  // a degenerate solve (NaN, fx <= 0) ends here
-  for (size_t i = 0; i < rvecs.size(); ++i) used.camera_T_board.push_back(isometry_of(rvecs[i], tvecs[i]));
+  for (size_t i = 0; i < rvecs.size(); ++i) used.camera_T_board.push_back(isometry_from_rvec_tvec(rvecs[i], tvecs[i]));
   return out;
 }
 

@@ -158,4 +158,15 @@ std::vector<Eigen::Vector2d> undistort(const Camera &camera,
   return out;
 }
 
+Isometry isometry_from_rvec_tvec(const cv::Mat &rvec, const cv::Mat &tvec) {
+  cv::Mat R;
+  cv::Rodrigues(rvec, R);
+  Isometry T = Isometry::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) T.linear()(r, c) = R.at<double>(r, c);
+    T.translation()(r) = tvec.at<double>(r);
+  }
+  return T;
+}
+
 }  // namespace dp::vision

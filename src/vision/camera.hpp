@@ -37,6 +37,9 @@ void validate_camera(const Camera &camera);
 // Throws INVALID_ARGUMENT naming both sizes when an image does not match the calibration.
 void require_image_size(const Camera &camera, cv::Size image, const std::string &what);
 
+// The pose an OpenCV solver returns (Rodrigues rotation vector, translation; CV_64F 3x1).
+Isometry isometry_from_rvec_tvec(const cv::Mat &rvec, const cv::Mat &tvec);
+
 // Projects points given in the camera frame (z > 0 expected) to pixels.
 std::vector<Eigen::Vector2d> project(const Camera &camera,
                                      const std::vector<Eigen::Vector3d> &points_camera);

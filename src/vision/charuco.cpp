@@ -78,13 +78,7 @@ RefinedPose charuco_pose(const Camera &camera, const CharucoView &view) {
   // The board is planar: IPPE gives the (better) planar solution as the seed.
   cv::solvePnP(obj, img, camera.K, cv::Mat(camera.dist, true).reshape(1, 1), rvec, tvec, false,
                cv::SOLVEPNP_IPPE);
-  cv::Mat R;
-  cv::Rodrigues(rvec, R);
-  Isometry seed = Isometry::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) seed.linear()(r, c) = R.at<double>(r, c);
-    seed.translation()(r) = tvec.at<double>(r);
-  }
+  const Isometry seed = isometry_from_rvec_tvec(rvec, tvec);
   // With world = camera, world_T_object is camera_T_board.
   Camera local = camera;
   local.world_T_camera = Isometry::Identity();

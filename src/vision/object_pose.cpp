@@ -14,17 +14,6 @@ cv::Mat dist_of(const Camera &c) {
   return c.dist.empty() ? cv::Mat() : cv::Mat(c.dist, true).reshape(1, 1);
 }
 
-Isometry from_rt(const cv::Mat &rvec, const cv::Mat &tvec) {
-  cv::Mat R;
-  cv::Rodrigues(rvec, R);
-  Isometry T = Isometry::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) T.linear()(r, c) = R.at<double>(r, c);
-    T.translation()(r) = tvec.at<double>(r);
-  }
-  return T;
-}
-
 // Runs solvePnPGeneric; returns the finite solutions ordered by reprojection error.
 std::vector<Isometry> solve(const Camera &camera, const std::vector<cv::Point3d> &obj,
                             const std::vector<cv::Point2d> &img, cv::SolvePnPMethod method) {
@@ -43,7 +32,7 @@ std::vector<Isometry> solve(const Camera &camera, const std::vector<cv::Point3d>
     tvecs[i].convertTo(t, CV_64F);
     if (!cv::checkRange(r) || !cv::checkRange(t)) continue;
     const double e = errors.empty() ? 0.0 : errors.at<double>(static_cast<int>(i));
-    sols.emplace_back(std::isfinite(e) ? e : HUGE_VAL, from_rt(r, t));
+    sols.emplace_back(std::isfinite(e) ? e : HUGE_VAL, isometry_from_rvec_tvec(r, t));
   }
   std::stable_sort(sols.begin(), sols.end(),
                    [](const auto &a, const auto &b) { return a.first < b.first; });
