@@ -11,16 +11,7 @@
 
 namespace {
 
-template <class F>
-void expect_error(F &&f, dp_status status, const std::string &fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected status " << status << " with '" << fragment << "'";
-  } catch (const dp::Error &e) {
-    EXPECT_EQ(e.status(), status) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using dp_test::expect_error;
 
 dp::RobotModel nextage() { return dp::load_urdf(dp_test::project_robot("nextage_like.urdf"), {}); }
 

@@ -15,16 +15,7 @@ namespace {
 
 constexpr double pi = 3.141592653589793;
 
-template <class F>
-void expect_error(F &&f, dp_status status, const std::string &fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected status " << status << " with '" << fragment << "'";
-  } catch (const dp::Error &e) {
-    EXPECT_EQ(e.status(), status) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using dp_test::expect_error;
 
 dp::JointVector random_q(const dp::Chain &c, std::mt19937_64 &rng) {
   dp::JointVector q(c.dof());

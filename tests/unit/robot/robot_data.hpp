@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include "core/error.hpp"
+
 namespace dp_test {
 
 inline bool under_ci() {
@@ -31,6 +33,18 @@ inline std::string vendor_nextage() {
 }
 inline std::string project_robot(const std::string &name) {
   return std::string(DEMOPLAN_SOURCE_DIR) + "/examples/robots/" + name;
+}
+
+// Expects f() to throw dp::Error with this status and a message containing fragment.
+template <class F>
+void expect_error(F &&f, dp_status status, const std::string &fragment) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected status " << status << " with '" << fragment << "'";
+  } catch (const dp::Error &e) {
+    EXPECT_EQ(e.status(), status) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace dp_test

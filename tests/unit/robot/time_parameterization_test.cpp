@@ -11,18 +11,11 @@
 #include "robot/joint_path.hpp"
 #include "robot/time_parameterization.hpp"
 
+#include "robot_data.hpp"
+
 namespace {
 
-template <class F>
-void expect_error(F &&f, dp_status status, const std::string &fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected status " << status << " with '" << fragment << "'";
-  } catch (const dp::Error &e) {
-    EXPECT_EQ(e.status(), status) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using dp_test::expect_error;
 
 dp::TimingOptions limits(int dof, double v, double a) {
   dp::TimingOptions o;

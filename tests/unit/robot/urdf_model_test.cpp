@@ -45,16 +45,7 @@ dp::RobotModel parse(const std::string &xml, const dp::UrdfOptions &o = {}) {
 }
 
 // Runs f, expects a dp::Error with `status` whose message contains `fragment`.
-template <class F>
-void expect_error(F &&f, dp_status status, const std::string &fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no error; expected status " << status << " with '" << fragment << "'";
-  } catch (const dp::Error &e) {
-    EXPECT_EQ(e.status(), status) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
+using dp_test::expect_error;
 
 const char *const two_links = R"(<robot name="r">
   <link name="a"/>
