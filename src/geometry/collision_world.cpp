@@ -1,12 +1,15 @@
 #include "geometry/collision_world.hpp"
 
+#include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 #include "core/error.hpp"
+#include "geometry/box_pieces.hpp"
 #include "geometry/fcl_bvh.hpp"
 #include "geometry/solid.hpp"
 
@@ -77,11 +80,31 @@ bool contained(const Solid &inner, const fcl::Transform3d &inner_tf, const Solid
   return false;
 }
 
+// A mesh's boxes (box_pieces.hpp), each with FCL's shape and its pose in some frame.
+struct PlacedBox {
+  fcl::Boxd shape;
+  fcl::Transform3d tf;
+  Eigen::Vector3d half;
+};
+
+std::vector<PlacedBox> place_boxes(const std::vector<BoxPiece> &pieces, const Isometry &T) {
+  std::vector<PlacedBox> out;
+  out.reserve(pieces.size());
+  for (const BoxPiece &b : pieces) out.push_back({fcl::Boxd(2 * b.half), T * b.pose, b.half});
+  return out;
+}
+
+Aabb box_around(const PlacedBox &b, const fcl::Transform3d &T) {
+  return place({Eigen::Vector3d::Zero(), b.half}, T);
+}
+
 struct Obstacle {
   std::shared_ptr<const Bvh> bvh;
   fcl::Transform3d tf;
   Aabb box;  // world frame
   Solid solid;
+  std::vector<PlacedBox> boxes;  // world frame; empty unless the mesh is all boxes
+  std::vector<Aabb> box_boxes;   // their bounding boxes
 };
 
 }  // namespace
@@ -92,6 +115,7 @@ struct CollisionWorld::Impl {
   Solid object_solid;
   fcl::Transform3d mesh_pose;  // object_T_mesh
   Aabb object_box;             // in the object frame
+  std::vector<PlacedBox> object_boxes;  // mesh frame; empty unless the mesh is all boxes
   fcl::CollisionRequestd boolean_request{1, false};
   fcl::DistanceRequestd distance_request{true};
 
@@ -102,17 +126,33 @@ struct CollisionWorld::Impl {
   // tests run only when a bounding box fits inside the other's, which is rare, so the
   // common query costs what FCL costs.
   bool collides(const Obstacle &o, const fcl::Transform3d &tf, const Aabb &object_world) const {
+    if (!object_boxes.empty() && !o.boxes.empty()) return boxes_collide(o, tf);
     fcl::CollisionResultd result;
     fcl::collide(object.get(), tf, o.bvh.get(), o.tf, boolean_request, result);
     if (result.isCollision()) return true;
     return contained(object_solid, tf, o.solid, o.tf, o.box) ||
            contained(o.solid, o.tf, object_solid, tf, object_world);
   }
+  // Both meshes are unions of boxes: FCL's exact box-box test on the pairs whose bounding
+  // boxes overlap. Touching counts, as on the surfaces; so does one box inside another.
+  bool boxes_collide(const Obstacle &o, const fcl::Transform3d &tf) const {
+    for (const PlacedBox &a : object_boxes) {
+      const fcl::Transform3d ta = tf * a.tf;
+      const Aabb box_a = box_around(a, ta);
+      for (size_t j = 0; j < o.boxes.size(); ++j) {
+        if (!overlap(box_a, o.box_boxes[j])) continue;
+        fcl::CollisionResultd result;
+        fcl::collide(&a.shape, ta, &o.boxes[j].shape, o.boxes[j].tf, boolean_request, result);
+        if (result.isCollision()) return true;
+      }
+    }
+    return false;
+  }
 };
 
 CollisionWorld::CollisionWorld(const std::vector<WorldObstacle> &obstacles,
                                const std::shared_ptr<const Mesh> &object_mesh,
-                               const Isometry &object_mesh_pose) {
+                               const Isometry &object_mesh_pose, bool box_test) {
   require(object_mesh != nullptr, DP_ERR_INVALID_STATE, "the collision world has no object");
   auto impl = std::make_unique<Impl>();
   // One hierarchy per distinct mesh: scenes often reuse a part.
@@ -122,12 +162,20 @@ CollisionWorld::CollisionWorld(const std::vector<WorldObstacle> &obstacles,
     if (!slot) slot = build_bvh(*m);
     return slot;
   };
+  auto boxes_of = [box_test](const Mesh &m, const Isometry &T) {
+    std::optional<std::vector<BoxPiece>> pieces;
+    if (box_test) pieces = decompose_into_boxes(m);
+    return pieces ? place_boxes(*pieces, T) : std::vector<PlacedBox>();
+  };
   impl->obstacles.reserve(obstacles.size());
   for (const WorldObstacle &o : obstacles) {
     require(o.mesh != nullptr, DP_ERR_INTERNAL, "obstacle '" + o.name + "' has no mesh");
-    impl->obstacles.push_back(
-        {bvh_of(o.mesh), o.pose, bounding_box(*o.mesh, o.pose), solid_of(o.mesh)});
+    Obstacle ob{bvh_of(o.mesh), o.pose, bounding_box(*o.mesh, o.pose), solid_of(o.mesh),
+                boxes_of(*o.mesh, o.pose), {}};
+    for (const PlacedBox &b : ob.boxes) ob.box_boxes.push_back(box_around(b, b.tf));
+    impl->obstacles.push_back(std::move(ob));
   }
+  impl->object_boxes = boxes_of(*object_mesh, object_mesh_pose);
   impl->object = bvh_of(object_mesh);
   impl->object_solid = solid_of(object_mesh);
   impl->mesh_pose = object_mesh_pose;

@@ -33,9 +33,13 @@ struct DistanceQuery {
 class CollisionWorld {
  public:
   // object_mesh_pose: object frame -> mesh frame (object_T_mesh). Builds one hierarchy per
-  // distinct mesh. Throws OUT_OF_MEMORY / BAD_MESH / INTERNAL from FCL.
+  // distinct mesh. box_test: a pair of meshes that are both unions of closed boxes
+  // (box_pieces.hpp) is tested box against box, about 100 times faster near contact;
+  // false keeps the triangle test for every pair (tests compare the two). Throws
+  // OUT_OF_MEMORY / BAD_MESH / INTERNAL from FCL.
   CollisionWorld(const std::vector<WorldObstacle> &obstacles,
-                 const std::shared_ptr<const Mesh> &object_mesh, const Isometry &object_mesh_pose);
+                 const std::shared_ptr<const Mesh> &object_mesh, const Isometry &object_mesh_pose,
+                 bool box_test = true);
   ~CollisionWorld();
   CollisionWorld(const CollisionWorld &) = delete;
   CollisionWorld &operator=(const CollisionWorld &) = delete;
@@ -43,7 +47,8 @@ class CollisionWorld {
   // Index of the first obstacle (in the order given) that collides with the object at
   // world_T_object, or -1: their surfaces touch, or the object lies inside a closed
   // obstacle, or a closed object encloses an obstacle (see solid.hpp). Open meshes (sheets,
-  // meshes with holes) have no inside: only their surfaces count.
+  // meshes with holes) have no inside: only their surfaces count. Meshes made of boxes are
+  // solid unions of their boxes (box_pieces.hpp).
   int first_collision(const Isometry &world_T_object) const;
 
   // Collision first; if free, the minimum distance over all obstacles.

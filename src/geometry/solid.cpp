@@ -91,37 +91,52 @@ bool point_inside_closed_mesh(const Mesh &mesh, const Eigen::Vector3d &p) {
   return decided > 0 && 2 * inside_votes > decided;
 }
 
-std::vector<ComponentProbe> component_probes(const Mesh &mesh) {
+WeldedComponents weld_components(const Mesh &mesh) {
   const double extent = (mesh.max - mesh.min).cwiseAbs().maxCoeff();
   const double cell = std::max(extent, 1e-300) * 1e-12;
-  // Union-find over vertices; coincident positions (unwelded triangles) join too.
-  std::vector<size_t> parent(mesh.vertices.size());
+  WeldedComponents w;
+  w.vertex_id.resize(mesh.vertices.size());
+  std::map<Key, size_t> id_at;
+  for (size_t i = 0; i < mesh.vertices.size(); ++i)
+    w.vertex_id[i] = id_at.emplace(key_of(mesh.vertices[i], cell), id_at.size()).first->second;
+  w.positions = id_at.size();
+  // Union-find over positions, joined along the triangles' edges.
+  std::vector<size_t> parent(w.positions);
   for (size_t i = 0; i < parent.size(); ++i) parent[i] = i;
   auto find = [&](size_t i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  auto join = [&](size_t a, size_t b) { parent[find(a)] = find(b); };
-  std::map<Key, size_t> first_at;
-  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const auto [it, fresh] = first_at.emplace(key_of(mesh.vertices[i], cell), i);
-    if (!fresh) join(i, it->second);
-  }
   for (const auto &t : mesh.triangles) {
-    join(t[0], t[1]);
-    join(t[1], t[2]);
+    parent[find(w.vertex_id[t[0]])] = find(w.vertex_id[t[1]]);
+    parent[find(w.vertex_id[t[1]])] = find(w.vertex_id[t[2]]);
   }
-  std::map<size_t, size_t> slot_of_root;
-  std::vector<ComponentProbe> probes;
+  std::map<size_t, size_t> number_of_root;
+  w.triangle_component.reserve(mesh.triangles.size());
   for (const auto &t : mesh.triangles)
-    for (uint32_t v : t) {
-      const auto [it, fresh] = slot_of_root.emplace(find(v), probes.size());
+    w.triangle_component.push_back(
+        number_of_root.emplace(find(w.vertex_id[t[0]]), number_of_root.size()).first->second);
+  w.components = number_of_root.size();
+  return w;
+}
+
+std::vector<ComponentProbe> component_probes(const Mesh &mesh) {
+  const WeldedComponents w = weld_components(mesh);
+  std::vector<ComponentProbe> probes;
+  std::vector<bool> seen(w.components, false);
+  probes.resize(w.components);
+  for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+    ComponentProbe &c = probes[w.triangle_component[i]];
+    for (uint32_t v : mesh.triangles[i]) {
       const Eigen::Vector3d &x = mesh.vertices[v];
-      if (fresh) probes.push_back({x, x, x});
-      ComponentProbe &c = probes[it->second];
+      if (!seen[w.triangle_component[i]]) {
+        seen[w.triangle_component[i]] = true;
+        c = {x, x, x};
+      }
       c.min = c.min.cwiseMin(x);
       c.max = c.max.cwiseMax(x);
     }
+  }
   return probes;
 }
 

@@ -24,6 +24,16 @@ bool point_inside_closed_mesh(const Mesh &mesh, const Eigen::Vector3d &p);
 // One vertex of each connected component of a mesh (mesh frame) with that component's
 // bounding box: without surface contact, a component lies wholly inside a solid or wholly
 // outside it, so one vertex decides, and only when its box fits in the solid's box.
+// Vertices joined by position (unwelded STL triangles share bit-identical corners) and
+// the connected components of the triangles over those joined vertices.
+struct WeldedComponents {
+  std::vector<size_t> vertex_id;           // per mesh vertex: index of its position
+  size_t positions = 0;                    // distinct positions
+  std::vector<size_t> triangle_component;  // per triangle, numbered by first appearance
+  size_t components = 0;
+};
+WeldedComponents weld_components(const Mesh &mesh);
+
 struct ComponentProbe {
   Eigen::Vector3d vertex;
   Eigen::Vector3d min, max;

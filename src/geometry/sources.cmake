@@ -5,5 +5,6 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/mesh_load.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fcl_bvh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/solid.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/box_pieces.cpp
   ${CMAKE_CURRENT_LIST_DIR}/collision_world.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene.cpp)

@@ -4,5 +4,6 @@ dp_add_gtest(geometry_tests
   mesh_arrays_test.cpp
   collision_world_test.cpp
   solid_test.cpp
+  box_pieces_test.cpp
   scene_test.cpp
   scene_json_test.cpp)
