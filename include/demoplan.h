@@ -619,6 +619,13 @@ typedef struct dp_plan_def {
   dp_plan_progress_fn progress;
   /** Passed to should_stop and progress. */
   void *user;
+  /** Budget (s, >= 0) of a planning attempt on a segment that still has an unused
+   *  candidate inside its demonstration time span (after the first try); when it
+   *  fails, that candidate is inserted. 0 (default): insert as soon as the straight edge
+   *  fails, so sampling runs only where the demonstration has nothing more to offer
+   *  (docs/method.md). (Appended after user: callers built against the smaller struct get
+   *  the default.) */
+  double split_try_time;
 } dp_plan_def;
 
 /** Fills def with the defaults above. NULL is ignored. */

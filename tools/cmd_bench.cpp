@@ -27,7 +27,7 @@ struct BenchOptions {
       "unguided:BiTRRT,unguided:KPIECE1";
   int runs = 100;
   uint64_t seed0 = 1;
-  double time_limit = 5.0, te = 5.0, first_try = 0.005, growth = 1.0;
+  double time_limit = 5.0, te = 5.0, first_try = 0.005, growth = 1.0, split_try = 0;
   bool json = false, no_postprocess = false;
 };
 
@@ -105,7 +105,7 @@ void run(const BenchOptions &o) {
 
   json out = {{"scene", o.scene},       {"demo", o.demo},   {"runs", o.runs},
               {"time_limit_s", o.time_limit}, {"te_s", o.te}, {"seed0", o.seed0},
-              {"first_try_s", o.first_try}, {"budget_growth", o.growth},
+              {"first_try_s", o.first_try}, {"budget_growth", o.growth}, {"split_try_s", o.split_try},
               {"postprocess", !o.no_postprocess}};
   json jm = json::array();
   std::vector<std::pair<Method, Summary>> table;
@@ -120,6 +120,7 @@ void run(const BenchOptions &o) {
       def.segment_time = o.te;
       def.first_try_time = o.first_try;
       def.budget_growth = o.growth;
+      def.split_try_time = o.split_try;
       def.postprocess = o.no_postprocess ? 0 : 1;
       dp_path *p = nullptr;
       cli::check(dp_plan_object(scene, m.guided ? demo : nullptr, &def, &p));
@@ -201,6 +202,7 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--te", o->te, "t_e (s)")->capture_default_str();
   cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")->capture_default_str();
   cmd->add_option("--growth", o->growth, "Attempt budget growth per inserted key pose")->capture_default_str();
+  cmd->add_option("--split-try", o->split_try, "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")->capture_default_str();
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Skip shortcutting and smoothing");
   cmd->add_option("--seed0", o->seed0, "First seed")->capture_default_str();
   cmd->add_flag("--json", o->json, "Machine-readable output (every run)");

@@ -18,7 +18,7 @@ struct PlanOptions {
   std::string scene, demo, planner = "DDRRTConnect", out;
   uint64_t seed = 1;
   double te = 5.0, time_limit = 30.0, checks_per_second = 0, min_separation = 0.2;
-  double first_try = 0.005, growth = 1.0;
+  double first_try = 0.005, growth = 1.0, split_try = 0;
   uint32_t candidates = 10;
   bool no_postprocess = false, json = false;
 };
@@ -64,6 +64,7 @@ void run(const PlanOptions &o) {
   def.checks_per_second = o.checks_per_second;
   def.first_try_time = o.first_try;
   def.budget_growth = o.growth;
+  def.split_try_time = o.split_try;
   def.max_candidates = o.candidates;
   def.min_separation_s = o.min_separation;
   def.postprocess = o.no_postprocess ? 0 : 1;
@@ -145,6 +146,7 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--min-separation", o->min_separation, "Minimum demonstration time between candidates (s)")->capture_default_str();
   cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")->capture_default_str();
   cmd->add_option("--growth", o->growth, "Attempt budgets grow by this factor per inserted key pose")->capture_default_str();
+  cmd->add_option("--split-try", o->split_try, "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")->capture_default_str();
   cmd->add_option("--checks-per-second", o->checks_per_second, "> 0: budgets in collision checks (reproducible)");
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Return the path as planned (no shortcuts, no smoothing)");
   cmd->add_option("--out", o->out, "Write the path file (JSON, format demoplan.path)");

@@ -1,6 +1,7 @@
 // C entry points for object planning: dp_plan_object, the dp_path accessors, path
 // export and the planner list.
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include "capi/barrier.hpp"
@@ -17,7 +18,8 @@ using dp::capi::require_ptr;
 
 namespace {
 
-constexpr size_t plan_def_v1_size = sizeof(dp_plan_def);
+// Callers built before split_try_time was appended pass the smaller struct.
+constexpr size_t plan_def_v1_size = offsetof(dp_plan_def, split_try_time);
 
 dp::plan::ObjectPlanOptions options_of(const dp_plan_def &d) {
   dp::plan::ObjectPlanOptions o;
@@ -27,6 +29,7 @@ dp::plan::ObjectPlanOptions options_of(const dp_plan_def &d) {
   o.time_limit = d.time_limit;
   o.first_try_time = d.first_try_time;
   o.budget_growth = d.budget_growth;
+  o.split_try_time = d.split_try_time;
   o.range = d.range;
   o.checks_per_second = d.checks_per_second;
   o.max_step_m = d.max_step_m;
@@ -148,6 +151,7 @@ void dp_plan_def_init(dp_plan_def *def) {
   def->should_stop = nullptr;
   def->progress = nullptr;
   def->user = nullptr;
+  def->split_try_time = 0;
 }
 
 dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,

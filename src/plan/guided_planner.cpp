@@ -131,6 +131,7 @@ class GuidedRun {
   void attempt(Segment &s, const Waypoint &a, const Waypoint &b, double budget);
   void create_planner(Segment &s, const Waypoint &a, const Waypoint &b);
   bool insert_next(std::size_t failing);
+  bool candidate_inside(std::size_t failing) const;
   bool prepare(std::size_t rank, Waypoint &w);
   void forget_split_segments();
   void finish(GuidedResult &r, PlanStatus status, const std::string &message);
@@ -187,9 +188,13 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
     return stop_() || Clock::now() >= until || setup_.validity_calls() - calls0 >= max_calls;
   };
   InterruptScope scope(setup_.checker(), over);
-  std::string outcome = "not run (no budget left)";
+  std::string outcome = budget > 0 ? "not run (no budget left)"
+                                   : "not run: straight edge blocked, a candidate lies inside";
 
   if (!s.direct_tried) {  // many segments between neighbouring key poses are straight
+    // Bounded by the edge's length, so only the call's stop applies, not the budget:
+    // a split-only attempt (budget 0) still gets its straight edge checked.
+    InterruptScope edge_scope(setup_.checker(), [this] { return stop_(); });
     if (setup_.check_motion(a.pose, b.pose)) {
       s.solved = true;
       s.path = {a.pose, b.pose};
@@ -280,6 +285,16 @@ bool GuidedRun::prepare(std::size_t rank, Waypoint &w) {
   return true;
 }
 
+// An unused candidate lies inside the time span of segment wps_[i] -> wps_[i + 1].
+bool GuidedRun::candidate_inside(std::size_t i) const {
+  for (std::size_t r = 0; r < used_.size(); ++r) {
+    if (used_[r]) continue;
+    const Waypoint probe{0, req_.candidates[r].time, req_.candidates[r].index, {}};
+    if (before(wps_[i], probe) && before(probe, wps_[i + 1])) return true;
+  }
+  return false;
+}
+
 // Inserts the next usable candidate for the failing segment wps_[failing] ->
 // wps_[failing + 1]; false when none is left.
 bool GuidedRun::insert_next(std::size_t failing) {
@@ -360,8 +375,10 @@ GuidedResult GuidedRun::run() {
   wps_ = {Waypoint{kStart, -inf, 0, req_.start}, Waypoint{kGoal, inf, 0, req_.goal}};
   const double first_budget =
       std::min({req_.first_try_time, req_.segment_time, req_.first_try_fraction * req_.time_limit});
-  auto budget = [&] {
+  auto budget = [&](std::size_t i) {
     if (exhausted_) return req_.segment_time;
+    if (r.candidates_inserted > 0 && candidate_inside(i))
+      return std::min(req_.split_try_time, req_.segment_time);
     if (r.candidates_inserted == 0) return first_budget;
     if (!req_.escalate_budgets) return req_.segment_time;
     const double k = static_cast<double>(std::min<std::size_t>(r.candidates_inserted, 60));
@@ -374,7 +391,7 @@ GuidedResult GuidedRun::run() {
     for (std::size_t i = 0; i + 1 < wps_.size(); ++i) {
       Segment &s = segment(wps_[i], wps_[i + 1]);
       if (s.solved) continue;
-      attempt(s, wps_[i], wps_[i + 1], budget());
+      attempt(s, wps_[i], wps_[i + 1], budget(i));
       if (!s.solved) {
         failing = i;
         break;
@@ -447,6 +464,9 @@ void validate_request(const Se3Setup &setup, const GuidedRequest &q) {
   require_time(q.time_limit, "time_limit", "the whole call's budget");
   require_time(q.segment_time, "segment_time", "t_e, the budget of one segment attempt");
   require_time(q.first_try_time, "first_try_time", "the unguided first try");
+  require(std::isfinite(q.split_try_time) && q.split_try_time >= 0, DP_ERR_OUT_OF_RANGE,
+          "split_try_time must be >= 0 (0: a segment with a candidate inside is split as soon "
+          "as its straight edge fails)");
   require(std::isfinite(q.checks_per_second) && q.checks_per_second >= 0 &&
               q.checks_per_second * q.segment_time < 1e15,
           DP_ERR_OUT_OF_RANGE, "checks_per_second must be >= 0 (0 = budgets in seconds)");

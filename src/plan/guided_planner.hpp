@@ -9,6 +9,9 @@
 //    insertion new attempts get min(t_e, b0 2^k), so a hard segment gets a key pose
 //    after tens of milliseconds rather than seconds, while a segment that really needs
 //    time still gets up to t_e (escalate_budgets = false restores the paper's rule).
+//    A segment that still has an unused candidate inside its time span gets only
+//    split_try_time (default 0: no sampling at all) before that candidate is inserted:
+//    sampling runs where the demonstration has nothing more to offer.
 //    Waypoints are
 //    visited in demonstration time order (start, inserted key poses by time, goal).
 //    Improvement: the next candidate is the best-ranked one whose time lies inside the
@@ -73,6 +76,11 @@ struct GuidedRequest {
   double time_limit = 30.0;           // whole call (s)
   double first_try_time = 0.005;      // s, the unguided first try (see above)
   double first_try_fraction = 0.1;    // of time_limit, caps the first try too
+  // Budget of an attempt on a segment that still has an unused candidate inside its
+  // time span (after the first try): the demonstration has more to offer there, so a
+  // long search is wasted. 0: split as soon as the straight edge fails. The paper's loop
+  // is escalate_budgets = false with split_try_time = segment_time.
+  double split_try_time = 0;
   bool escalate_budgets = true;       // false: every attempt after the first gets t_e
   double budget_growth = 2.0;         // the 2 of b0 2^k above (>= 1; 1: every attempt b0)
   double checks_per_second = 0;       // > 0: attempt budgets in validity checks (see above)

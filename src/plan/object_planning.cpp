@@ -117,6 +117,7 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   q.time_limit = o.time_limit;
   q.first_try_time = o.first_try_time;
   q.budget_growth = o.budget_growth;
+  q.split_try_time = o.split_try_time;
   q.checks_per_second = o.checks_per_second;
   q.should_stop = o.should_stop;
   q.postprocess = o.postprocess;

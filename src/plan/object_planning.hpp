@@ -37,6 +37,7 @@ struct ObjectPlanOptions {
   double time_limit = 30.0;   // s
   double first_try_time = 0.005;
   double budget_growth = 1.0;  // see guided_planner.hpp and dp_plan_def
+  double split_try_time = 0;    // see guided_planner.hpp and dp_plan_def
   double range = 0;              // 0: the planner's own (DDRRTConnect: see dd_rrt_connect.hpp)
   double checks_per_second = 0;  // > 0: budgets in validity checks (reproducible)
   double max_step_m = 0.5e-3;

@@ -84,7 +84,9 @@ bool random_shortcuts(const Se3Setup &setup, const EdgeChecker &edges, Path &p, 
     const double old_len = s2 - s1;
     const double new_len = setup.distance(q1, q2);
     if (new_len >= old_len - 1e-9) continue;
-    if (!edges.ok(p[a], q1) || !edges.ok(q1, q2) || !edges.ok(q2, p[b + 1])) {
+    // The new edge first: it is the one that usually fails; the other two lie on
+    // valid edges and are re-checked only because their checked poses differ.
+    if (!edges.ok(q1, q2) || !edges.ok(p[a], q1) || !edges.ok(q2, p[b + 1])) {
       if (edges.stopped()) return false;
       continue;
     }

@@ -3,6 +3,7 @@
  * is re-checked with dp_scene_check_pose; a fixed seed with budgets counted in checks
  * gives the same path bit for bit; bad inputs get their statuses; should_stop cancels;
  * the path file is written. */
+#include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <time.h>
@@ -114,6 +115,7 @@ static void test_defaults(void) {
   CHECK(def.seed == 1);
   CHECK_NEAR(def.segment_time, 5.0, 0);
   CHECK_NEAR(def.budget_growth, 1.0, 0);
+  CHECK_NEAR(def.split_try_time, 0.0, 0);
   CHECK(def.subdivide == 1 && def.max_candidates == 10);
   CHECK_NEAR(def.max_step_m, 0.5e-3, 1e-15);
   CHECK_NEAR(def.max_step_rad, 0.5 * DEG, 1e-15);
@@ -338,6 +340,20 @@ static void test_bad_input(const dp_scene *scene, const dp_demo *demo) {
   dp_plan_def_init(&def);
   def.struct_size = 3;
   CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_BAD_STRUCT_SIZE);
+  dp_plan_def_init(&def);
+  def.split_try_time = -0.001;
+  CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_OUT_OF_RANGE);
+  CHECK_MESSAGE("split_try_time");
+  /* A caller built before split_try_time was appended passes the shorter struct: the
+   * field it does not know keeps its default (the garbage here is never read). */
+  dp_plan_def_init(&def);
+  def.struct_size = (uint32_t)offsetof(dp_plan_def, split_try_time);
+  def.split_try_time = -5;
+  def.time_limit = 10;
+  CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_OK);
+  CHECK(p != NULL && dp_path_status(p) == DP_PLAN_SOLVED);
+  dp_path_destroy(p);
+  p = NULL;
   dp_plan_def_init(&def);
   dp_rank_def_init(&rank);
   rank.degree = 0;

@@ -12,6 +12,10 @@ L_DIR = os.path.join(SOURCE_DIR, "examples", "scenes", "l_insertion")
 
 @requires_symbols("dp_plan_object", "dp_path_poses", "dp_planner_count")
 class PlanTest(TestCase):
+    def test_exported_at_the_package_top(self):
+        self.assertIs(demoplan.plan_object, plan_object)
+        self.assertIs(demoplan.Path, Path)
+
     def test_planner_names(self):
         names = planner_names()
         self.assertEqual(names[0], "DDRRTConnect")
@@ -40,6 +44,7 @@ class PlanTest(TestCase):
         with demoplan.Scene.load(os.path.join(L_DIR, "scene.json")) as scene:
             self.assertStatus("DP_ERR_UNKNOWN_NAME", plan_object, scene, planner="nope")
             self.assertStatus("DP_ERR_OUT_OF_RANGE", plan_object, scene, time_limit=0)
+            self.assertStatus("DP_ERR_OUT_OF_RANGE", plan_object, scene, split_try_time=-1)
             p = plan_object(scene, None, time_limit=20, should_stop=lambda: True)
             self.assertEqual(p.status, "cancelled")
             self.assertEqual(len(p.poses), 0)

@@ -369,6 +369,7 @@ class PlanDef(ctypes.Structure):
         ("should_stop", ctypes.c_void_p),
         ("progress", ctypes.c_void_p),
         ("user", ctypes.c_void_p),
+        ("split_try_time", c_double),
     ]
 
 

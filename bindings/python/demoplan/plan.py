@@ -122,7 +122,8 @@ class Path(Handle):
 
 def plan_object(scene, demo=None, *, planner="DDRRTConnect", seed=1, segment_time=5.0,
                 time_limit=30.0, checks_per_second=0.0, max_candidates=10,
-                min_separation_s=0.2, postprocess=True, subdivide=True, should_stop=None):
+                min_separation_s=0.2, postprocess=True, subdivide=True, split_try_time=0.0,
+                should_stop=None):
     """Plans the scene's object from start to goal, guided by `demo` (poses in the scene
     frame) when given. Returns a :class:`Path` whatever the outcome (see ``.status``);
     bad input raises DemoplanError (see dp_plan_object in demoplan.h). `should_stop`, a
@@ -142,6 +143,7 @@ def plan_object(scene, demo=None, *, planner="DDRRTConnect", seed=1, segment_tim
     d.min_separation_s = min_separation_s
     d.postprocess = 1 if postprocess else 0
     d.subdivide = 1 if subdivide else 0
+    d.split_try_time = split_try_time
     callback = None
     if should_stop is not None:
         callback = PLAN_SHOULD_STOP_FN(lambda user: 1 if should_stop() else 0)

@@ -279,7 +279,9 @@ TEST(GuidedPlanner, InfeasibleWhenEveryCandidateIsUnusable) {
 TEST(GuidedPlanner, ReportsStraightSegmentsAndEscalatingBudgets) {
   const test::SlotWorld world;
   plan::Se3Setup setup(world.options(), world.validity());
-  const plan::GuidedResult r = plan::plan_guided(setup, counted(slot_request(world, 7)));
+  plan::GuidedRequest q = counted(slot_request(world, 7));
+  q.split_try_time = 0.005;  // every attempt may sample (the default 0 splits at once)
+  const plan::GuidedResult r = plan::plan_guided(setup, q);
   ASSERT_EQ(r.status, plan::PlanStatus::solved) << r.message;
   bool straight = false;
   for (const auto &s : r.segments) straight |= s.planner == "straight edge";
@@ -290,12 +292,42 @@ TEST(GuidedPlanner, ReportsStraightSegmentsAndEscalatingBudgets) {
     EXPECT_LE(a.budget, 1.0);
   }
   // The paper's rule: every attempt after the first gets t_e.
-  plan::GuidedRequest flat = counted(slot_request(world, 7));
+  plan::GuidedRequest flat = q;
   flat.escalate_budgets = false;
+  flat.split_try_time = flat.segment_time;
   plan::Se3Setup setup2(world.options(), world.validity());
   const plan::GuidedResult f = plan::plan_guided(setup2, flat);
   ASSERT_EQ(f.status, plan::PlanStatus::solved) << f.message;
   for (std::size_t i = 1; i < f.attempts.size(); ++i) EXPECT_DOUBLE_EQ(f.attempts[i].budget, 1.0);
+}
+
+TEST(GuidedPlanner, SplitsAtOnceWhereACandidateLiesInsideTheFailingSegment) {
+  const test::SlotWorld world;
+  plan::Se3Setup setup(world.options(), world.validity());
+  const plan::GuidedRequest q = counted(slot_request(world, 3));
+  ASSERT_EQ(q.split_try_time, 0.0);  // the default
+  const plan::GuidedResult r = plan::plan_guided(setup, q);
+  expect_valid_path(world, q, r);
+  // The first try samples; later attempts either split without sampling (budget 0) or
+  // sample a segment that has no unused candidate inside.
+  ASSERT_FALSE(r.attempts.empty());
+  EXPECT_GT(r.attempts.front().budget, 0);
+  int splits = 0;
+  for (std::size_t i = 1; i < r.attempts.size(); ++i) {
+    const plan::AttemptReport &a = r.attempts[i];
+    if (a.budget > 0) continue;
+    ++splits;
+    // A split attempt only checks the straight edge.
+    if (a.solved)
+      EXPECT_EQ(a.planner, "straight edge");
+    else
+      EXPECT_NE(a.outcome.find("candidate lies inside"), std::string::npos) << a.outcome;
+  }
+  EXPECT_GT(splits, 0);
+  // A negative split budget is rejected.
+  plan::GuidedRequest bad = q;
+  bad.split_try_time = -1e-3;
+  EXPECT_THROW(plan::plan_guided(setup, bad), Error);
 }
 
 dp_status status_of(plan::Se3Setup &setup, const plan::GuidedRequest &q,
