@@ -2,13 +2,18 @@
 // against raw FCL calls on the same meshes and the same seeded poses, in one run.
 // Prints JSON. Usage: bench_collision [SCENE.json ...] [--generated] [--poses N] [--repeats R]
 // Without scene arguments it uses examples/scenes/*/scene.json when present, else (or with
-// --generated, also) a generated L part and grooved block.
+// --generated, also) a generated L part and grooved block. A scene with a true_path.csv
+// next to it gets a second case near contact: poses of that path, each moved by up to
+// 0.5 mm and 0.5 degree (where planning spends its checks; uniform poses are mostly far
+// from the obstacles or deep inside them).
 #include <fcl/narrowphase/collision.h>
 
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -126,6 +131,40 @@ std::vector<double> sample_poses(const dp::Scene &s, size_t n, uint32_t seed) {
   return p;
 }
 
+// Poses of the scene's true_path.csv (t,x,y,z,qw,qx,qy,qz), drawn with replacement and
+// moved by up to 0.5 mm per axis and 0.5 degree about a random axis; empty without a file.
+std::vector<double> near_contact_poses(const std::string &scene_path, size_t n, uint32_t seed) {
+  std::ifstream in(std::filesystem::path(scene_path).parent_path() / "true_path.csv");
+  std::vector<Eigen::Isometry3d> path;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+    std::stringstream ss(line);
+    std::vector<double> v;
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    if (v.size() != 8) continue;
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Quaterniond(v[4], v[5], v[6], v[7]).normalized().toRotationMatrix();
+    T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    path.push_back(T);
+  }
+  std::vector<double> p;
+  if (path.empty()) return p;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<size_t> pick(0, path.size() - 1);
+  for (size_t i = 0; i < n; ++i) {
+    Eigen::Isometry3d T = path[pick(rng)];
+    const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    T.linear() = Eigen::AngleAxisd(0.5 * M_PI / 180 * u(rng), axis).toRotationMatrix() * T.linear();
+    T.translation() += 0.5e-3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Eigen::Quaterniond q(T.linear());
+    p.insert(p.end(), {T.translation().x(), T.translation().y(), T.translation().z(), q.w(), q.x(),
+                       q.y(), q.z()});
+  }
+  return p;
+}
+
 template <class F>
 double seconds(F &&run) {
   const auto t0 = Clock::now();
@@ -134,7 +173,7 @@ double seconds(F &&run) {
 }
 
 nlohmann::json measure(const std::string &label, std::unique_ptr<dp::Scene> scene, size_t n,
-                       int repeats) {
+                       int repeats, std::vector<double> poses = {}) {
   Raw raw;
   size_t obstacle_triangles = 0;
   for (const auto &o : scene->obstacles()) {
@@ -144,7 +183,7 @@ nlohmann::json measure(const std::string &label, std::unique_ptr<dp::Scene> scen
   }
   raw.object = raw_bvh(*scene->object()->mesh);
   raw.mesh_pose = scene->object()->mesh_pose;
-  const std::vector<double> poses = sample_poses(*scene, n, 20240611);
+  if (poses.empty()) poses = sample_poses(*scene, n, 20240611);
   const dp::CollisionWorld &world = scene->world();
   dp_scene handle;  // the C API's view of the same scene
   handle.scene = std::move(scene);
@@ -213,8 +252,13 @@ int main(int argc, char **argv) {
   try {
     if (scenes.empty() || generated)
       cases.push_back(measure("generated L part and grooved block", generated_scene(), n, repeats));
-    for (const std::string &s : scenes)
+    for (const std::string &s : scenes) {
       cases.push_back(measure(s, dp::load_scene_json(s), n, repeats));
+      std::vector<double> near = near_contact_poses(s, n, 20240612);
+      if (!near.empty())
+        cases.push_back(measure(s + " near contact", dp::load_scene_json(s), n, repeats,
+                                std::move(near)));
+    }
   } catch (const std::exception &e) {
     std::cerr << "bench_collision: " << e.what() << "\n";
     return 1;
