@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <random>
 
 #include "core/pose.hpp"
@@ -140,9 +139,7 @@ TEST(BoxPieces, AnythingButBoxesFallsBackToTriangles) {
 void expect_same_answers(const std::string &scene_dir, const std::vector<std::string> &obstacles,
                          const std::string &object, const Eigen::Vector3d &lo,
                          const Eigen::Vector3d &hi) {
-  const char *src = std::getenv("DEMOPLAN_SOURCE_DIR");
-  ASSERT_NE(src, nullptr) << "DEMOPLAN_SOURCE_DIR is not set (ctest sets it)";
-  const std::string dir = std::string(src) + "/examples/scenes/" + scene_dir + "/";
+  const std::string dir = std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/" + scene_dir + "/";
   std::vector<dp::WorldObstacle> world;
   for (const std::string &name : obstacles) {
     auto mesh = std::make_shared<const dp::Mesh>(dp::load_mesh(dir + name, 1.0, 0));
