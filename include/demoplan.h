@@ -722,6 +722,22 @@ DP_API const char *dp_path_planner(const dp_path *path);
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_IO (file not writable). */
 DP_API dp_status dp_path_write_json(const dp_path *path, const char *file);
 
+/** Reads a path file written by dp_path_write_json (format "demoplan.path", version 1)
+ *  into a new path: every dp_path_* accessor then returns what the writer's path
+ *  returned (poses bit for bit). Keys the accessors do not need may be absent; unknown
+ *  keys are ignored. The message of every error names the file, and the field with its
+ *  index (e.g. "poses[3][4]").
+ *  Errors: DP_ERR_NULL_POINTER (file, out), DP_ERR_IO (missing, a directory,
+ *  unreadable), DP_ERR_PARSE (not JSON, with line and column; "format" other than
+ *  "demoplan.path"; a missing or mistyped key; a pose not of 7 numbers; a solved path
+ *  of fewer than 2 poses; a bad segment waypoint), DP_ERR_UNSUPPORTED ("version" other
+ *  than 1, "units" other than "m", another "pose_layout"),
+ *  DP_ERR_UNKNOWN_NAME (status), DP_ERR_NOT_FINITE (null, as NaN and infinity are
+ *  written), DP_ERR_BAD_QUATERNION (a non-unit quaternion), DP_ERR_OUT_OF_RANGE (a
+ *  negative time). On success *out owns the new path: free it with dp_path_destroy;
+ *  on failure *out is NULL. Thread-safe. */
+DP_API dp_status dp_path_load_json(const char *file, dp_path **out);
+
 /** Planners selectable by name: DDRRTConnect first, then OMPL's geometric planners.
  *  dp_planner_name returns a static string, or NULL if i >= dp_planner_count(). */
 DP_API size_t dp_planner_count(void);

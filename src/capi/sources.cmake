@@ -6,6 +6,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/capi_robot_plan.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_mesh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_plan.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capi_path_load.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_vision.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_calibration.cpp)

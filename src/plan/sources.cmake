@@ -5,6 +5,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/object_planning.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ompl_log.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path_json.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/path_json_read.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path_postprocess.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planner_registry.cpp
   ${CMAKE_CURRENT_LIST_DIR}/se3_motion_validator.cpp

@@ -138,6 +138,8 @@ _PROTOTYPES = {
     "dp_path_seed": (c_uint64, [POINTER(PathC)]),
     "dp_path_planner": (c_char_p, [POINTER(PathC)]),
     "dp_path_write_json": (_status, [POINTER(PathC), c_char_p]),
+    # path files read back (plan module, src/capi/capi_path_load.cpp)
+    "dp_path_load_json": (_status, [c_char_p, POINTER(POINTER(PathC))]),
     "dp_planner_count": (c_size_t, []),
     "dp_planner_name": (c_char_p, [c_size_t]),
     # robots (robot module): models, kinematics, collision, planning along a path

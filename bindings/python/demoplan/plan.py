@@ -24,7 +24,19 @@ class Path(Handle):
     """A planned object path and its report (immutable)."""
 
     _destroy = lib.dp_path_destroy
-    _factories = "plan_object()"
+    _factories = "plan_object() or Path.load()"
+
+    @classmethod
+    def load(cls, path):
+        """Reads a path file written by :meth:`write_json` (format "demoplan.path").
+
+        Raises DemoplanError: DP_ERR_IO, DP_ERR_PARSE (naming the field, or the line and
+        column of bad JSON), DP_ERR_UNSUPPORTED (another version), DP_ERR_NOT_FINITE,
+        DP_ERR_BAD_QUATERNION (naming the pose); see dp_path_load_json in demoplan.h.
+        """
+        out = POINTER(PathC)()
+        lib.dp_path_load_json(path_in(path, "path"), byref(out))
+        return cls._adopt(out)
 
     @property
     def status(self):

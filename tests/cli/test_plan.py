@@ -1,0 +1,76 @@
+"""`demoplan plan`: the L insertion planned from its demonstration, the path file it
+writes, and bad input reported with what is wrong."""
+
+import json
+import os
+import unittest
+
+from _cli import L_DEMO, L_SCENE, CliTestCase, read_json, run
+
+
+class PlanTest(CliTestCase):
+    def test_l_insertion_is_solved_and_the_path_file_goes_from_start_to_goal(self):
+        out = self.tmp_path("path.json")
+        r = run("plan", "--scene", L_SCENE, "--demo", L_DEMO, "--seed", 1, "--json", "--out", out)
+        self.assertSucceeded(r)
+        report = json.loads(r.stdout)
+        self.assertEqual(report["status"], "solved", report["message"])
+        self.assertEqual(report["seed"], 1)
+        self.assertEqual(report["planner"], "DDRRTConnect")
+        self.assertEqual(report["out"], out)
+        self.assertGreaterEqual(len(report["used_key_poses"]), 1)
+        self.assertGreater(report["validity_checks"], 0)
+
+        path = read_json(out)
+        self.assertEqual(path["format"], "demoplan.path")
+        self.assertEqual(path["version"], 1)
+        self.assertEqual(path["status"], "solved")
+        scene = read_json(L_SCENE)
+        start = scene["start"]["xyz"] + scene["start"]["quat_wxyz"]
+        goal = scene["goal"]["xyz"] + scene["goal"]["quat_wxyz"]
+        poses = path["poses"]
+        self.assertGreaterEqual(len(poses), 2)
+        for i, p in enumerate(poses):
+            self.assertEqual(len(p), 7, "poses[%d]" % i)
+            self.assertAlmostEqual(sum(q * q for q in p[3:]), 1.0, delta=1e-9, msg="poses[%d]" % i)
+        for k in range(7):
+            self.assertAlmostEqual(poses[0][k], start[k], delta=1e-9, msg="first pose [%d]" % k)
+            self.assertAlmostEqual(poses[-1][k], goal[k], delta=1e-9, msg="last pose [%d]" % k)
+        # The report on stdout and the file agree.
+        self.assertEqual(len(poses), report["poses"])
+        self.assertEqual(len(path["raw_poses"]), report["raw_poses"])
+        self.assertEqual(path["used_key_poses"], report["used_key_poses"])
+        self.assertEqual(path["candidates"], report["candidates"])
+        self.assertEqual(path["validity_checks"], report["validity_checks"])
+        # Key poses are visited in demonstration order, and the segments chain start ->
+        # key poses -> goal.
+        used = path["used_key_poses"]
+        self.assertEqual(used, sorted(used))
+        waypoints = ["start"] + ["key %d" % k for k in used] + ["goal"]
+        self.assertEqual([s["from"] for s in path["segments"]], waypoints[:-1])
+        self.assertEqual([s["to"] for s in path["segments"]], waypoints[1:])
+        self.assertTrue(all(s["solved"] for s in path["segments"]))
+
+    def test_unknown_planner_names_the_known_ones(self):
+        r = run("plan", "--scene", L_SCENE, "--planner", "NoSuchPlanner")
+        self.assertFailedWith(r, "NoSuchPlanner", "DDRRTConnect", "RRTConnect", "PRM",
+                              "DP_ERR_UNKNOWN_NAME")
+
+    def test_missing_scene_file_is_named(self):
+        missing = self.tmp_path("no_such_scene.json")
+        r = run("plan", "--scene", missing, "--demo", L_DEMO)
+        self.assertFailedWith(r, missing, "DP_ERR_IO")
+
+    def test_zero_time_limit_names_the_field(self):
+        out = self.tmp_path("path.json")
+        r = run("plan", "--scene", L_SCENE, "--demo", L_DEMO, "--time-limit", 0, "--out", out)
+        self.assertFailedWith(r, "time_limit", "DP_ERR_OUT_OF_RANGE")
+        self.assertFalse(os.path.exists(out))
+
+    def test_missing_required_option_is_a_usage_error(self):
+        r = run("plan", "--demo", L_DEMO)
+        self.assertFailedWith(r, "--scene", code=2)
+
+
+if __name__ == "__main__":
+    unittest.main()
