@@ -18,10 +18,17 @@ struct CalibrateOptions {
   bool json = false;
 };
 
+struct Progress {
+  bool show = false;     // print progress (not with --json)
+  bool printed = false;  // a progress line is open and needs its newline
+};
+
 void progress(int64_t done, int64_t total, void *user) {
-  if (!*static_cast<bool *>(user) || (done % 10 != 0 && done != total)) return;
+  Progress &p = *static_cast<Progress *>(user);
+  if (!p.show || (done % 10 != 0 && done != total)) return;
   std::fprintf(stderr, "\rcalibrate: image %lld of %lld", static_cast<long long>(done), static_cast<long long>(total));
   std::fflush(stderr);
+  p.printed = true;
 }
 
 void run(const CalibrateOptions &o) {
@@ -40,10 +47,13 @@ void run(const CalibrateOptions &o) {
   std::vector<const char *> folders;
   for (const std::string &f : o.images) folders.push_back(f.c_str());
   std::vector<dp_camera_calibration> cams(folders.size());
-  bool show = !o.json;
-  cli::check(dp_calibrate_rig(folders.data(), folders.size(), &def, o.out.empty() ? nullptr : o.out.c_str(), progress,
-                              &show, cams.data()));
-  if (show) std::fprintf(stderr, "\n");
+  Progress shown;
+  shown.show = !o.json;
+  const dp_status status = dp_calibrate_rig(folders.data(), folders.size(), &def,
+                                            o.out.empty() ? nullptr : o.out.c_str(), progress,
+                                            &shown, cams.data());
+  if (shown.printed) std::fprintf(stderr, "\n");  // end the progress line, also before an error
+  cli::check(status);
 
   nlohmann::json list = nlohmann::json::array();
   for (size_t c = 0; c < cams.size(); ++c) {
