@@ -67,39 +67,20 @@ void append7(const std::vector<Eigen::Isometry3d> &path, std::vector<double> &ou
   for (size_t i = 0; i < path.size(); ++i) dp::pose_to7(path[i], &out[7 * i]);
 }
 
-// Builds the C views of a result.
-std::unique_ptr<dp_path> make_path(dp::plan::ObjectPlanResult &&result) {
-  auto p = std::make_unique<dp_path>();
-  p->result = std::move(result);
-  const dp::plan::GuidedResult &r = p->result.guided;
-  append7(r.path, p->poses7);
-  append7(r.raw_path, p->raw7);
-  p->used.assign(r.used_key_poses.begin(), r.used_key_poses.end());
-  p->candidates.assign(p->result.candidates.begin(), p->result.candidates.end());
-  p->segment_planners.reserve(r.segments.size());
-  for (const auto &s : r.segments) p->segment_planners.push_back(s.planner);
-  for (size_t i = 0; i < r.segments.size(); ++i) {
-    const auto &s = r.segments[i];
-    dp_path_segment c{};
-    c.from = s.from_index;
-    c.to = s.to_index;
-    c.planner = p->segment_planners[i].c_str();
-    c.time_s = s.time;
-    c.attempts = s.attempts;
-    c.solved = s.solved ? 1 : 0;
-    p->segments.push_back(c);
-  }
+// A fresh result with its pose numbers made from its isometries.
+dp::plan::PathFile numbered(dp::plan::ObjectPlanResult &&result) {
+  dp::plan::PathFile f;
+  f.result = std::move(result);
+  const dp::plan::GuidedResult &r = f.result.guided;
+  append7(r.path, f.poses7);
+  append7(r.raw_path, f.raw7);
   for (const auto &c : r.replaced) {
-    dp_replaced_keypose k{};
-    k.index = c.index;
-    dp::pose_to7(c.original, k.original);
-    dp::pose_to7(c.replacement, k.replacement);
-    k.distance = c.distance;
-    k.translation_m = c.translation_m;
-    k.rotation_rad = c.rotation_rad;
-    p->replaced.push_back(k);
+    std::array<double, 14> both{};
+    dp::pose_to7(c.original, both.data());
+    dp::pose_to7(c.replacement, both.data() + 7);
+    f.replaced7.push_back(both);
   }
-  return p;
+  return f;
 }
 
 template <class T>
@@ -124,6 +105,45 @@ int32_t status_code(dp::plan::PlanStatus s) {
 }
 
 }  // namespace
+
+namespace dp::capi {
+
+std::unique_ptr<dp_path> make_path(dp::plan::PathFile &&file) {
+  auto p = std::make_unique<dp_path>();
+  p->result = std::move(file.result);
+  p->poses7 = std::move(file.poses7);
+  p->raw7 = std::move(file.raw7);
+  const dp::plan::GuidedResult &r = p->result.guided;
+  p->used.assign(r.used_key_poses.begin(), r.used_key_poses.end());
+  p->candidates.assign(p->result.candidates.begin(), p->result.candidates.end());
+  p->segment_planners.reserve(r.segments.size());  // no reallocation: the views point in
+  for (const auto &s : r.segments) p->segment_planners.push_back(s.planner);
+  for (size_t i = 0; i < r.segments.size(); ++i) {
+    const auto &s = r.segments[i];
+    dp_path_segment c{};
+    c.from = s.from_index;
+    c.to = s.to_index;
+    c.planner = p->segment_planners[i].c_str();
+    c.time_s = s.time;
+    c.attempts = s.attempts;
+    c.solved = s.solved ? 1 : 0;
+    p->segments.push_back(c);
+  }
+  for (size_t i = 0; i < r.replaced.size(); ++i) {
+    const auto &c = r.replaced[i];
+    dp_replaced_keypose k{};
+    k.index = c.index;
+    std::copy(file.replaced7[i].begin(), file.replaced7[i].begin() + 7, k.original);
+    std::copy(file.replaced7[i].begin() + 7, file.replaced7[i].end(), k.replacement);
+    k.distance = c.distance;
+    k.translation_m = c.translation_m;
+    k.rotation_rad = c.rotation_rad;
+    p->replaced.push_back(k);
+  }
+  return p;
+}
+
+}  // namespace dp::capi
 
 extern "C" {
 
@@ -163,7 +183,7 @@ dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,
     const dp_plan_def d = dp::capi::read_def(def, dp_plan_def_init, plan_def_v1_size, "def");
     const dp::plan::ObjectPlanOptions o = options_of(d);
     const dp::Demo *demo = demo_or_null ? demo_or_null->demo.get() : nullptr;
-    *out = make_path(dp::plan::plan_object(*scene->scene, demo, o)).release();
+    *out = dp::capi::make_path(numbered(dp::plan::plan_object(*scene->scene, demo, o))).release();
   });
 }
 

@@ -2,11 +2,13 @@
 // once when the path is made (the path is immutable afterwards).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "demoplan.h"
 #include "plan/object_planning.hpp"
+#include "plan/path_json.hpp"
 
 struct dp_path {
   dp::plan::ObjectPlanResult result;
@@ -16,3 +18,11 @@ struct dp_path {
   std::vector<dp_path_segment> segments;
   std::vector<dp_replaced_keypose> replaced;
 };
+
+namespace dp::capi {
+
+// Builds a path's C views once (capi_plan.cpp). The pose arrays are taken as given:
+// planning makes them from the isometries, a loaded file keeps its numbers exactly.
+std::unique_ptr<dp_path> make_path(dp::plan::PathFile &&file);
+
+}  // namespace dp::capi
