@@ -131,7 +131,7 @@ class GuidedRun {
   void attempt(Segment &s, const Waypoint &a, const Waypoint &b, double budget);
   void create_planner(Segment &s, const Waypoint &a, const Waypoint &b);
   bool insert_next(std::size_t failing);
-  bool candidate_inside(std::size_t failing) const;
+  std::size_t best_inside(std::size_t i) const;
   bool prepare(std::size_t rank, Waypoint &w);
   void forget_split_segments();
   void finish(GuidedResult &r, PlanStatus status, const std::string &message);
@@ -285,27 +285,22 @@ bool GuidedRun::prepare(std::size_t rank, Waypoint &w) {
   return true;
 }
 
-// An unused candidate lies inside the time span of segment wps_[i] -> wps_[i + 1].
-bool GuidedRun::candidate_inside(std::size_t i) const {
+// The best-ranked unused candidate inside the time span of segment wps_[i] -> wps_[i + 1],
+// or used_.size() when there is none.
+std::size_t GuidedRun::best_inside(std::size_t i) const {
   for (std::size_t r = 0; r < used_.size(); ++r) {
     if (used_[r]) continue;
     const Waypoint probe{0, req_.candidates[r].time, req_.candidates[r].index, {}};
-    if (before(wps_[i], probe) && before(probe, wps_[i + 1])) return true;
+    if (before(wps_[i], probe) && before(probe, wps_[i + 1])) return r;
   }
-  return false;
+  return used_.size();
 }
 
 // Inserts the next usable candidate for the failing segment wps_[failing] ->
 // wps_[failing + 1]; false when none is left.
 bool GuidedRun::insert_next(std::size_t failing) {
-  const Waypoint &lo = wps_[failing], &hi = wps_[failing + 1];
   while (!stop_()) {
-    std::size_t pick = used_.size();
-    for (std::size_t r = 0; r < used_.size() && pick == used_.size(); ++r) {
-      if (used_[r]) continue;
-      const Waypoint probe{0, req_.candidates[r].time, req_.candidates[r].index, {}};
-      if (before(lo, probe) && before(probe, hi)) pick = r;
-    }
+    std::size_t pick = best_inside(failing);
     if (pick == used_.size()) {
       // Nothing left inside the failing segment. If one of its ends is a replaced
       // candidate, its free pose may lie in a pocket that no path reaches: drop it from
@@ -377,7 +372,7 @@ GuidedResult GuidedRun::run() {
       std::min({req_.first_try_time, req_.segment_time, req_.first_try_fraction * req_.time_limit});
   auto budget = [&](std::size_t i) {
     if (exhausted_) return req_.segment_time;
-    if (r.candidates_inserted > 0 && candidate_inside(i))
+    if (r.candidates_inserted > 0 && best_inside(i) < used_.size())
       return std::min(req_.split_try_time, req_.segment_time);
     if (r.candidates_inserted == 0) return first_budget;
     if (!req_.escalate_budgets) return req_.segment_time;
