@@ -12,8 +12,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -23,6 +21,8 @@
 #include "capi/handles_geometry.hpp"
 #include "demoplan.h"
 #include "geometry/collision_world.hpp"
+#include "core/pose.hpp"
+#include "io/pose_csv.hpp"
 #include "io/scene_json.hpp"
 
 namespace {
@@ -131,36 +131,23 @@ std::vector<double> sample_poses(const dp::Scene &s, size_t n, uint32_t seed) {
   return p;
 }
 
-// Poses of the scene's true_path.csv (t,x,y,z,qw,qx,qy,qz), drawn with replacement and
-// moved by up to 0.5 mm per axis and 0.5 degree about a random axis; empty without a file.
+// Poses of the scene's true_path.csv (a pose CSV), drawn with replacement and moved by up
+// to 0.5 mm per axis and 0.5 degree about a random axis; empty without a file.
 std::vector<double> near_contact_poses(const std::string &scene_path, size_t n, uint32_t seed) {
-  std::ifstream in(std::filesystem::path(scene_path).parent_path() / "true_path.csv");
-  std::vector<Eigen::Isometry3d> path;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
-    std::stringstream ss(line);
-    std::vector<double> v;
-    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
-    if (v.size() != 8) continue;
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(v[4], v[5], v[6], v[7]).normalized().toRotationMatrix();
-    T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
-    path.push_back(T);
-  }
+  const auto file = std::filesystem::path(scene_path).parent_path() / "true_path.csv";
   std::vector<double> p;
-  if (path.empty()) return p;
+  if (!std::filesystem::exists(file)) return p;
+  const dp::Demo path = dp::load_pose_csv(file.string());
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   std::uniform_int_distribution<size_t> pick(0, path.size() - 1);
   for (size_t i = 0; i < n; ++i) {
-    Eigen::Isometry3d T = path[pick(rng)];
+    Eigen::Isometry3d T = dp::pose_from7(&path.poses7[7 * pick(rng)], "true path pose");
     const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
     T.linear() = Eigen::AngleAxisd(0.5 * M_PI / 180 * u(rng), axis).toRotationMatrix() * T.linear();
     T.translation() += 0.5e-3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-    const Eigen::Quaterniond q(T.linear());
-    p.insert(p.end(), {T.translation().x(), T.translation().y(), T.translation().z(), q.w(), q.x(),
-                       q.y(), q.z()});
+    p.resize(p.size() + 7);
+    dp::pose_to7(T, &p[p.size() - 7]);
   }
   return p;
 }
