@@ -1,3 +1,6 @@
 # Difficulty and feasibility of the project's own scenes (examples/scenes/), through the
 # public C API only: scene loading, validation and collision queries, pose CSV loading.
 dp_add_gtest(scene_tests scene_test.cpp)
+# The harder scenes of scripts/make_hard_scenes.py: single-shell meshes, sub-mm clearance,
+# human-like demonstrations, and unguided RRTConnect failing within a counted budget.
+dp_add_gtest(hard_scene_tests hard_scene_test.cpp)
