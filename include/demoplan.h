@@ -467,6 +467,50 @@ DP_API dp_status dp_scene_set_goal(dp_scene *scene, const double pose[7]);
 DP_API dp_status dp_scene_set_bounds(dp_scene *scene, const double min_xyz[3],
                                      const double max_xyz[3]);
 
+/** Task constraints: what the task allows the object beyond the position bounds
+ *  (docs/file-formats.md, "constraints"). Rotation ranges apply to R_rel = R_ref^T R,
+ *  R_ref the start's rotation (DP_FRAME_START: about the start pose's own axes) or the
+ *  identity (DP_FRAME_SCENE), as roll, pitch, yaw with R_rel = Rz(yaw) Ry(pitch) Rx(roll);
+ *  a locked translation axis keeps the start's value, a locked rotation axis stays at 0.
+ *  The planner samples inside them and rejects states outside them; start and goal
+ *  must satisfy them (dp_scene_validate); key poses outside them are projected. */
+#define DP_AXIS_X 1u
+#define DP_AXIS_Y 2u
+#define DP_AXIS_Z 4u
+#define DP_AXIS_ROLL 8u
+#define DP_AXIS_PITCH 16u
+#define DP_AXIS_YAW 32u
+#define DP_FRAME_START 0
+#define DP_FRAME_SCENE 1
+
+typedef struct dp_scene_constraints {
+  uint32_t struct_size;
+  /** DP_FRAME_START (default) or DP_FRAME_SCENE. */
+  int32_t frame;
+  /** Which of rpy_min/rpy_max apply: DP_AXIS_ROLL | DP_AXIS_PITCH | DP_AXIS_YAW; 0
+   *  (default): no rotation range. */
+  uint32_t bounded;
+  /** Locked axes, any DP_AXIS_*; 0 (default): none. */
+  uint32_t locked;
+  /** Roll, pitch, yaw ranges (rad), min <= max, roll and yaw within [-pi, pi], pitch
+   *  within [-pi/2, pi/2]. */
+  double rpy_min[3];
+  double rpy_max[3];
+} dp_scene_constraints;
+
+/** Fills c with "no constraints". NULL is ignored. */
+DP_API void dp_scene_constraints_init(dp_scene_constraints *c);
+
+/** Sets (replaces) the scene's task constraints; NULL clears them. Errors:
+ *  DP_ERR_NULL_POINTER (scene), DP_ERR_INVALID_STATE (committed), DP_ERR_BAD_STRUCT_SIZE,
+ *  DP_ERR_NOT_FINITE, DP_ERR_OUT_OF_RANGE (min > max, a range outside the coordinate's,
+ *  unknown bits in bounded or locked, an unknown frame; the axis is named). */
+DP_API dp_status dp_scene_set_constraints(dp_scene *scene, const dp_scene_constraints *c);
+
+/** Copies the scene's task constraints (all zero without any). out->struct_size must be
+ *  set. Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE. */
+DP_API dp_status dp_scene_get_constraints(const dp_scene *scene, dp_scene_constraints *out);
+
 /** Builds the collision structures and freezes the scene. Zero obstacles is allowed.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (already committed, or no object,
  *  start, goal or bounds; names what is missing), DP_ERR_OUT_OF_MEMORY. A failed commit
@@ -476,9 +520,9 @@ DP_API dp_status dp_scene_commit(dp_scene *scene);
 /** 1 if committed, 0 otherwise (or NULL). */
 DP_API int32_t dp_scene_is_committed(const dp_scene *scene);
 
-/** Checks that start and goal lie inside the bounds (inclusive) and are collision-free,
- *  start first. Returns DP_OK, DP_ERR_OUT_OF_BOUNDS (the message names start or goal
- *  and the axis), DP_ERR_IN_COLLISION (the message names start or goal and the first
+/** Checks that start and goal lie inside the bounds (inclusive), satisfy the task
+ *  constraints and are collision-free, start first. Returns DP_OK, DP_ERR_OUT_OF_BOUNDS
+ *  (the message names start or goal and the axis or the violated constraint), DP_ERR_IN_COLLISION (the message names start or goal and the first
  *  colliding obstacle), DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (not committed).
  *  Thread-safe on a committed scene. */
 DP_API dp_status dp_scene_validate(const dp_scene *scene);
@@ -542,7 +586,8 @@ DP_API dp_status dp_scene_distance(const dp_scene *scene, const double pose[7],
  * a short unguided try first, then, while a segment fails, the next candidate key pose
  * is inserted (visited in demonstration time order); a candidate in collision is
  * replaced by the nearest free pose around it. Every edge of the returned path is
- * checked with at most max_step_m and max_step_rad between checked poses. */
+ * certified: checked at poses between which no point of the part moves more than
+ * `resolution` (dp_path_get_certificate). */
 
 /** Planning outcomes (dp_path_status). They are results, not errors: dp_plan_object
  *  returns DP_OK for each of them. */
@@ -588,8 +633,8 @@ typedef struct dp_plan_def {
    *  for bit on any machine (with DDRRTConnect), unless time_limit or should_stop
    *  cuts the call short. */
   double checks_per_second;
-  /** Edge checks: at most this translation (m) and rotation (rad) between checked
-   *  poses; > 0. Defaults 0.0005 m and 0.5 degree. */
+  /** Optional extra caps on edge checks: at most this translation (m) and rotation
+   *  (rad) between checked poses; >= 0, 0 (default) = no cap beyond `resolution`. */
   double max_step_m;
   double max_step_rad;
   /** L in the planning distance |dp| + L * angle (m per rad, >= 0). 0 (default): the
@@ -626,6 +671,22 @@ typedef struct dp_plan_def {
    *  (docs/method.md). (Appended after user: callers built against the smaller struct get
    *  the default.) */
   double split_try_time;
+  /** Certified edge checks (m, > 0): every edge the planner accepts and every edge of
+   *  the returned path is checked at poses so close that no point of the part moves more
+   *  than this between two of them (from the part's radius about its origin and the
+   *  edge's rotation). Keep it well under the smallest clearance of the task. Default
+   *  0.0001 (0.1 mm). (Appended: callers built against a smaller struct get the default.) */
+  double resolution;
+  /** Distance (m, >= 0) that every edge made by post-processing (shortcuts, cut
+   *  corners) keeps from the obstacles, so the robot that follows the path never touches
+   *  what the planned path only grazed; edges kept from the planned path are certified
+   *  collision-free only. Default 0.0001. */
+  double clearance_margin;
+  /** > 0: the call also ends (DP_PLAN_TIMEOUT) after this many collision checks; with
+   *  checks_per_second > 0 the whole call is then reproducible bit for bit on any
+   *  machine, whatever its speed (unless time_limit or should_stop ends it first).
+   *  0 (default): no such limit. */
+  uint64_t max_checks;
 } dp_plan_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -713,6 +774,23 @@ DP_API dp_status dp_path_replaced(const dp_path *path, dp_replaced_keypose *out,
 
 /** Collision checks made, total time (s), seed and canonical planner name (owned by
  *  the path); 0 / "" for NULL. */
+/** How safe the path is. Layout fixed for this major version. */
+typedef struct dp_path_certificate {
+  double resolution;       /* no point of the part moved more than this (m) between two
+                              checked poses of any edge of the path                     */
+  double part_radius;      /* the part's radius about its origin the bound used (m)     */
+  double min_clearance;    /* smallest distance to the obstacles (m, dp_scene_distance)
+                              over the path's poses sampled every clearance_step of
+                              point motion, vertices included; the true minimum along
+                              the path is at least min_clearance - clearance_step / 2.
+                              NaN without a path                                        */
+  double clearance_step;   /* m                                                         */
+  double clearance_margin; /* kept by the edges post-processing made (m)                */
+} dp_path_certificate;
+
+/** Copies the path's certificate. Errors: DP_ERR_NULL_POINTER. */
+DP_API dp_status dp_path_get_certificate(const dp_path *path, dp_path_certificate *out);
+
 DP_API uint64_t dp_path_validity_checks(const dp_path *path);
 DP_API double dp_path_total_time(const dp_path *path);
 DP_API uint64_t dp_path_seed(const dp_path *path);

@@ -15,6 +15,11 @@ std::vector<Registrar> &registrars() {
   return r;
 }
 
+int &exit_code() {
+  static int code = 0;
+  return code;
+}
+
 void print_json(const nlohmann::json &j) { std::cout << j.dump(2) << "\n"; }
 
 std::vector<double> parse_numbers(const std::string &text, size_t n, const std::string &what) {

@@ -28,6 +28,11 @@ struct Register {
   explicit Register(Registrar r) { registrars().push_back(std::move(r)); }
 };
 
+// The process's exit code when the command returns normally (default 0; a command sets
+// kNotReached when it ran but did not reach its goal, e.g. planning found no path).
+int &exit_code();
+constexpr int kNotReached = 3;
+
 // Prints JSON (2-space indent) to stdout.
 void print_json(const nlohmann::json &j);
 

@@ -1,8 +1,10 @@
 // `demoplan plan --scene SCENE.json [--demo DEMO.csv] [--planner NAME] [--seed N]
 //  [--te SECONDS] [--time-limit SECONDS] [--out PATH.json] [--json]` and
 // `demoplan planners`: plan the scene's object from start to goal, guided by a
-// demonstration when one is given. Exit code 0 whatever the planning outcome (it is in
-// the output); 1 when a library call fails (bad input).
+// demonstration when one is given. Exit code 0 when solved, 3 when planning ran but found
+// no path (timeout, cancelled; the output and the path file say what was tried), 1 when
+// a library call fails (bad input).
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -18,8 +20,9 @@ struct PlanOptions {
   std::string scene, demo, planner = "DDRRTConnect", out;
   uint64_t seed = 1;
   double te = 5.0, time_limit = 30.0, checks_per_second = 0, min_separation = 0.2;
-  double first_try = 0.005, growth = 1.0, split_try = 0;
+  double first_try = 0.005, growth = 1.0, split_try = 0, resolution = 1e-4, margin = 1e-4;
   uint32_t candidates = 10;
+  uint64_t max_checks = 0;
   bool no_postprocess = false, json = false;
 };
 
@@ -62,14 +65,20 @@ void run(const PlanOptions &o) {
   def.segment_time = o.te;
   def.time_limit = o.time_limit;
   def.checks_per_second = o.checks_per_second;
+  def.max_checks = o.max_checks;
   def.first_try_time = o.first_try;
   def.budget_growth = o.growth;
   def.split_try_time = o.split_try;
   def.max_candidates = o.candidates;
   def.min_separation_s = o.min_separation;
   def.postprocess = o.no_postprocess ? 0 : 1;
+  def.resolution = o.resolution;
+  def.clearance_margin = o.margin;
   cli::check(dp_plan_object(h.scene, h.demo, &def, &h.path));
   const dp_path *p = h.path;
+  if (dp_path_status(p) != DP_PLAN_SOLVED) cli::exit_code() = cli::kNotReached;
+  dp_path_certificate cert{};
+  cli::check(dp_path_get_certificate(p, &cert));
   if (!o.out.empty()) cli::check(dp_path_write_json(p, o.out.c_str()));
 
   const auto poses = fetch<double>([p](double *b, size_t c, size_t *n) { return dp_path_poses(p, b, c, n); }, 7);
@@ -105,6 +114,11 @@ void run(const PlanOptions &o) {
     for (const auto &k : replaced)
       r.push_back({{"index", k.index}, {"translation_m", k.translation_m}, {"rotation_rad", k.rotation_rad}});
     j["replaced"] = r;
+    j["certification"] = {{"resolution_m", cert.resolution},
+                          {"part_radius_m", cert.part_radius},
+                          {"min_clearance_m", std::isfinite(cert.min_clearance) ? json(cert.min_clearance) : json(nullptr)},
+                          {"clearance_step_m", cert.clearance_step},
+                          {"clearance_margin_m", cert.clearance_margin}};
     if (!o.out.empty()) j["out"] = o.out;
     cli::print_json(j);
     return;
@@ -121,7 +135,7 @@ void run(const PlanOptions &o) {
     std::printf("\n");
   }
   for (const auto &k : replaced)
-    std::printf("key %llu was in collision: moved %.2f mm and %.2f deg to a free pose\n",
+    std::printf("key %llu was not usable as recorded: moved %.2f mm and %.2f deg to a free pose\n",
                 static_cast<unsigned long long>(k.index), k.translation_m * 1e3,
                 k.rotation_rad * 180 / M_PI);
   std::printf("%-10s %-10s %-14s %9s %8s\n", "from", "to", "planner", "time [ms]", "attempts");
@@ -131,6 +145,10 @@ void run(const PlanOptions &o) {
                 g.solved ? "" : "  (unsolved)");
   std::printf("path: %zu poses (%zu as planned)%s\n", poses.size() / 7, raw.size() / 7,
               o.out.empty() ? "" : (", written to " + o.out).c_str());
+  if (std::isfinite(cert.min_clearance))
+    std::printf("certified: no point of the part moves more than %.3f mm between checked poses; "
+                "smallest clearance %.3f mm (sampled every %.2f mm of motion)\n",
+                1e3 * cert.resolution, 1e3 * cert.min_clearance, 1e3 * cert.clearance_step);
 }
 
 cli::Register reg([](CLI::App &app) {
@@ -148,6 +166,9 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--growth", o->growth, "Attempt budgets grow by this factor per inserted key pose")->capture_default_str();
   cmd->add_option("--split-try", o->split_try, "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")->capture_default_str();
   cmd->add_option("--checks-per-second", o->checks_per_second, "> 0: budgets in collision checks (reproducible)");
+  cmd->add_option("--max-checks", o->max_checks, "> 0: end the call after this many collision checks (reproducible to its end)");
+  cmd->add_option("--resolution", o->resolution, "Certified edge checks: largest motion of any point of the part between checked poses (m)")->capture_default_str();
+  cmd->add_option("--clearance-margin", o->margin, "Clearance kept by post-processing's new edges (m; 0: none)")->capture_default_str();
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Return the path as planned (no shortcuts, no smoothing)");
   cmd->add_option("--out", o->out, "Write the path file (JSON, format demoplan.path)");
   cmd->add_flag("--json", o->json, "Machine-readable output");

@@ -1,5 +1,6 @@
 // demoplan: command-line front end over the C API. Exit codes: 0 success, 1 a library
-// call failed (message on stderr), 2 bad command line.
+// call failed (message on stderr), 2 bad command line, 3 the command ran but did not
+// reach its goal (plan: no path; the output says why).
 #include <iostream>
 
 #include "cli_util.hpp"
@@ -16,5 +17,5 @@ int main(int argc, char **argv) {
     std::cerr << "demoplan: " << e.what() << " (" << dp_status_string(e.status) << ")\n";
     return 1;
   }
-  return 0;
+  return cli::exit_code();
 }

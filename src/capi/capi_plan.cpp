@@ -32,6 +32,9 @@ dp::plan::ObjectPlanOptions options_of(const dp_plan_def &d) {
   o.split_try_time = d.split_try_time;
   o.range = d.range;
   o.checks_per_second = d.checks_per_second;
+  o.max_checks = d.max_checks;
+  o.resolution = d.resolution;
+  o.clearance_margin = d.clearance_margin;
   o.max_step_m = d.max_step_m;
   o.max_step_rad = d.max_step_rad;
   o.rotation_length = d.rotation_length;
@@ -159,8 +162,8 @@ void dp_plan_def_init(dp_plan_def *def) {
   def->budget_growth = 1.0;
   def->range = 0;
   def->checks_per_second = 0;
-  def->max_step_m = 0.5e-3;
-  def->max_step_rad = 0.5 * M_PI / 180.0;
+  def->max_step_m = 0;
+  def->max_step_rad = 0;
   def->rotation_length = 0;
   def->max_candidates = 10;
   def->min_separation_s = 0.2;
@@ -172,6 +175,9 @@ void dp_plan_def_init(dp_plan_def *def) {
   def->progress = nullptr;
   def->user = nullptr;
   def->split_try_time = 0;
+  def->resolution = 1e-4;
+  def->clearance_margin = 1e-4;
+  def->max_checks = 0;
 }
 
 dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,
@@ -255,6 +261,19 @@ dp_status dp_path_replaced(const dp_path *path, dp_replaced_keypose *out, size_t
   return guard(__func__, [&] {
     require_ptr(path, "path");
     copy_out(path->replaced, 1, out, capacity, count, "out");
+  });
+}
+
+dp_status dp_path_get_certificate(const dp_path *path, dp_path_certificate *out) {
+  return guard(__func__, [&] {
+    require_ptr(path, "path");
+    require_ptr(out, "out");
+    const dp::plan::ObjectPlanResult &r = path->result;
+    out->resolution = r.resolution;
+    out->part_radius = r.part_radius;
+    out->min_clearance = r.min_clearance;
+    out->clearance_step = r.clearance_step;
+    out->clearance_margin = r.clearance_margin;
   });
 }
 

@@ -1,5 +1,6 @@
 // C entry points for scenes and collision queries.
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "capi/barrier.hpp"
@@ -127,6 +128,61 @@ dp_status dp_scene_set_bounds(dp_scene *scene, const double min_xyz[3], const do
     dp::require_finite(max_xyz, 3, "max_xyz");
     s.set_bounds(Eigen::Vector3d(min_xyz[0], min_xyz[1], min_xyz[2]),
                  Eigen::Vector3d(max_xyz[0], max_xyz[1], max_xyz[2]));
+  });
+}
+
+void dp_scene_constraints_init(dp_scene_constraints *c) {
+  if (!c) return;
+  std::memset(c, 0, sizeof *c);
+  c->struct_size = sizeof *c;
+  c->frame = DP_FRAME_START;
+}
+
+dp_status dp_scene_set_constraints(dp_scene *scene, const dp_scene_constraints *c) {
+  return guard(__func__, [&] {
+    dp::Scene &s = editable(scene);
+    if (!c) {
+      s.set_constraints(dp::TaskConstraints());
+      return;
+    }
+    const dp_scene_constraints d = dp::capi::read_def(c, dp_scene_constraints_init, sizeof *c, "c");
+    dp::require(d.frame == DP_FRAME_START || d.frame == DP_FRAME_SCENE, DP_ERR_OUT_OF_RANGE,
+                "frame must be DP_FRAME_START (0) or DP_FRAME_SCENE (1), got " +
+                    std::to_string(d.frame));
+    dp::require((d.bounded & ~(DP_AXIS_ROLL | DP_AXIS_PITCH | DP_AXIS_YAW)) == 0,
+                DP_ERR_OUT_OF_RANGE,
+                "bounded takes DP_AXIS_ROLL, DP_AXIS_PITCH and DP_AXIS_YAW only");
+    dp::require((d.locked & ~63u) == 0, DP_ERR_OUT_OF_RANGE,
+                "locked takes DP_AXIS_* bits only (X, Y, Z, ROLL, PITCH, YAW)");
+    dp::TaskConstraints t;
+    t.frame = d.frame == DP_FRAME_START ? dp::TaskConstraints::Frame::start
+                                        : dp::TaskConstraints::Frame::scene;
+    for (int i = 0; i < 3; ++i) {
+      t.rotation_bounded[i] = (d.bounded & (DP_AXIS_ROLL << i)) != 0;
+      t.rpy_min[i] = d.rpy_min[i];
+      t.rpy_max[i] = d.rpy_max[i];
+    }
+    for (int i = 0; i < 6; ++i) t.locked[i] = (d.locked & (1u << i)) != 0;
+    s.set_constraints(t);
+  });
+}
+
+dp_status dp_scene_get_constraints(const dp_scene *scene, dp_scene_constraints *out) {
+  return guard(__func__, [&] {
+    require_ptr(scene, "scene");
+    require_ptr(out, "out");
+    const uint32_t size = out->struct_size;
+    dp::capi::check_struct_size(size, sizeof *out, sizeof *out, "out");
+    dp_scene_constraints_init(out);
+    const dp::TaskConstraints &t = scene->scene->constraints();
+    out->frame = t.frame == dp::TaskConstraints::Frame::start ? DP_FRAME_START : DP_FRAME_SCENE;
+    for (int i = 0; i < 3; ++i) {
+      if (t.rotation_bounded[i]) out->bounded |= DP_AXIS_ROLL << i;
+      out->rpy_min[i] = t.rotation_bounded[i] ? t.rpy_min[i] : 0;
+      out->rpy_max[i] = t.rotation_bounded[i] ? t.rpy_max[i] : 0;
+    }
+    for (int i = 0; i < 6; ++i)
+      if (t.locked[i]) out->locked |= 1u << i;
   });
 }
 

@@ -76,6 +76,17 @@ void Scene::set_bounds(const Eigen::Vector3d &min, const Eigen::Vector3d &max) {
   bounds_ = Bounds{min, max};
 }
 
+void Scene::set_constraints(const TaskConstraints &constraints) {
+  require_editable();
+  constraints.validate();
+  constraints_ = constraints;
+}
+
+std::shared_ptr<const ConstraintFrame> Scene::constraint_frame() const {
+  if (!constraints_.any() || !start_) return nullptr;
+  return std::make_shared<const ConstraintFrame>(constraints_, *start_);
+}
+
 void Scene::commit() {
   require_editable();
   std::string missing;
@@ -115,6 +126,12 @@ void Scene::validate() const {
     const std::string out = bounds_violation(*pose);
     require(out.empty(), DP_ERR_OUT_OF_BOUNDS,
             std::string(label) + " pose at " + position(*pose) + " is outside the bounds: " + out);
+    if (const auto frame = constraint_frame()) {
+      const std::string why = frame->violation(*pose);
+      require(why.empty(), DP_ERR_OUT_OF_BOUNDS,
+              std::string(label) + " pose at " + position(*pose) +
+                  " violates the task constraints: " + why);
+    }
     const int hit = w.first_collision(*pose);
     require(hit < 0, DP_ERR_IN_COLLISION,
             std::string(label) + " pose at " + position(*pose) + ": object '" + object_->name +

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "geometry/collision_world.hpp"
+#include "geometry/task_constraints.hpp"
 
 namespace dp {
 
@@ -33,13 +34,15 @@ class Scene {
   void set_goal(const Isometry &pose);
   // Throws NOT_FINITE, OUT_OF_RANGE (min >= max on an axis).
   void set_bounds(const Eigen::Vector3d &min, const Eigen::Vector3d &max);
+  // Throws what TaskConstraints::validate throws.
+  void set_constraints(const TaskConstraints &constraints);
 
   // Requires object, start, goal and bounds (INVALID_STATE names what is missing).
   void commit();
   bool committed() const { return world_ != nullptr; }
 
-  // Throws OUT_OF_BOUNDS or IN_COLLISION naming start/goal (and the obstacle); requires a
-  // committed scene.
+  // Throws OUT_OF_BOUNDS (also for a pose outside the task constraints) or IN_COLLISION
+  // naming start/goal (and the obstacle or the constraint); requires a committed scene.
   void validate() const;
   // "" if the pose is inside the bounds, else a sentence saying which axis is out.
   std::string bounds_violation(const Isometry &pose) const;
@@ -49,6 +52,9 @@ class Scene {
   const std::optional<Isometry> &start() const { return start_; }
   const std::optional<Isometry> &goal() const { return goal_; }
   const std::optional<Bounds> &bounds() const { return bounds_; }
+  const TaskConstraints &constraints() const { return constraints_; }
+  // The constraints bound to the start pose; null when there are none (or no start).
+  std::shared_ptr<const ConstraintFrame> constraint_frame() const;
   // Throws INVALID_STATE if not committed.
   const CollisionWorld &world() const;
 
@@ -58,6 +64,7 @@ class Scene {
   std::optional<SceneObject> object_;
   std::optional<Isometry> start_, goal_;
   std::optional<Bounds> bounds_;
+  TaskConstraints constraints_;
   std::unique_ptr<const CollisionWorld> world_;
 };
 

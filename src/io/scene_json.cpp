@@ -1,6 +1,7 @@
 #include "io/scene_json.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -43,6 +44,51 @@ void warn_unknown_keys(const json &obj, std::initializer_list<const char *> know
   }
 }
 
+// The "constraints" object (docs/file-formats.md). Unknown keys are errors here: a typo
+// must not silently free an axis the task forbids.
+TaskConstraints constraints_of(const json &c) {
+  require(c.is_object(), DP_ERR_PARSE, "expected an object, got " + describe(c));
+  static const char *known[] = {"frame", "roll_deg", "pitch_deg", "yaw_deg", "locked"};
+  for (auto it = c.begin(); it != c.end(); ++it)
+    require(std::find_if(std::begin(known), std::end(known),
+                         [&](const char *k) { return it.key() == k; }) != std::end(known),
+            DP_ERR_PARSE,
+            "unknown key \"" + it.key() +
+                "\" (expected frame, roll_deg, pitch_deg, yaw_deg, locked)");
+  TaskConstraints t;
+  if (const json *f = optional_member(c, "frame", "constraints")) {
+    const std::string v = as_string(*f, "constraints.frame");
+    require(v == "start" || v == "scene", DP_ERR_UNKNOWN_NAME,
+            "constraints.frame: unknown frame \"" + v + "\" (expected \"start\" or \"scene\")");
+    t.frame = v == "start" ? TaskConstraints::Frame::start : TaskConstraints::Frame::scene;
+  }
+  const char *ranges[] = {"roll_deg", "pitch_deg", "yaw_deg"};
+  for (int i = 0; i < 3; ++i) {
+    const json *r = optional_member(c, ranges[i], "constraints");
+    if (!r) continue;
+    const std::vector<double> v =
+        as_numbers(*r, 2, std::string("constraints.") + ranges[i]);
+    t.rotation_bounded[i] = true;
+    t.rpy_min[i] = v[0] * M_PI / 180.0;
+    t.rpy_max[i] = v[1] * M_PI / 180.0;
+  }
+  if (const json *l = optional_member(c, "locked", "constraints")) {
+    require(l->is_array(), DP_ERR_PARSE,
+            "constraints.locked: expected an array of axis names, got " + describe(*l));
+    for (size_t k = 0; k < l->size(); ++k) {
+      const std::string where = index("constraints.locked", k);
+      const std::string name = as_string((*l)[k], where);
+      int axis = -1;
+      for (int a = 0; a < 6; ++a)
+        if (name == constraint_axis_name(a)) axis = a;
+      require(axis >= 0, DP_ERR_UNKNOWN_NAME,
+              where + ": unknown axis \"" + name + "\" (expected x, y, z, roll, pitch or yaw)");
+      t.locked[axis] = true;
+    }
+  }
+  return t;
+}
+
 class SceneReader {
  public:
   SceneReader(const std::string &path) : path_(path), dir_(fs::path(path).parent_path()) {}
@@ -50,7 +96,8 @@ class SceneReader {
   std::unique_ptr<Scene> read(const json &doc) {
     require(doc.is_object(), DP_ERR_PARSE,
             "the document must be a JSON object, got " + describe(doc));
-    warn_unknown_keys(doc, {"units", "obstacles", "object", "start", "goal", "bounds"}, "", path_);
+    warn_unknown_keys(doc, {"units", "obstacles", "object", "start", "goal", "bounds", "constraints"},
+                      "", path_);
     unit_ = unit_of(doc);
     auto scene = std::make_unique<Scene>();
     const json &obstacles = member(doc, "obstacles", "");
@@ -85,6 +132,8 @@ class SceneReader {
       scene->set_bounds(Eigen::Vector3d(lo[0], lo[1], lo[2]) * unit_,
                         Eigen::Vector3d(hi[0], hi[1], hi[2]) * unit_);
     });
+    if (const json *c = optional_member(doc, "constraints", ""))
+      with_field("constraints", [&] { scene->set_constraints(constraints_of(*c)); });
     scene->commit();
     return scene;
   }

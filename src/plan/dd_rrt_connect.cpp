@@ -210,10 +210,15 @@ ob::PlannerStatus DDRRTConnect::solve(const ob::PlannerTerminationCondition &ptc
 
   if (!sampler_) {
     const ob::StateSpace *space = si_->getStateSpace().get();
-    if (SeededStateSampler::supports(space))
+    // A space that allocates seeded samplers itself (Se3Setup: seeded streams, task
+    // constraints) keeps them; otherwise our own seeded sampler where it applies.
+    // Either way the stream starts from this planner's seed.
+    sampler_ = si_->allocStateSampler();
+    if (auto *seeded = dynamic_cast<SeededStateSampler *>(sampler_.get()))
+      seeded->reseed(mix_seed(seed_, 1));
+    else if (SeededStateSampler::supports(space))
       sampler_ = std::make_shared<SeededStateSampler>(space, mix_seed(seed_, 1));
-    else
-      sampler_ = si_->allocStateSampler();  // reproducible only through OMPL's seed
+    // (else: reproducible only through OMPL's seed)
   }
 
   StateGuard target{si_, si_->allocState()};

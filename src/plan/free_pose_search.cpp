@@ -34,18 +34,24 @@ FreePoseSearchResult find_free_pose_near(const Se3Setup &setup, const Eigen::Iso
   FreePoseSearchResult best;
   double inner = 0.0, outer = std::min(o.first_radius, o.max_radius);
   // Tries T = pose moved by dp and turned by `angle` about the part's `axis`.
+  // With task constraints every probe is projected into them first (a locked axis
+  // cannot help), and its distance is measured after the projection.
+  const std::shared_ptr<const ConstraintFrame> &constraints = setup.options().constraints;
   auto consider = [&](const Eigen::Vector3d &dp, double angle, const Eigen::Vector3d &axis) {
-    const double d = dp.norm() + L * angle;
-    if (best.found && d >= best.distance) return;
+    if (best.found && dp.norm() + L * angle >= best.distance) return;
     Eigen::Isometry3d T = pose;
     T.translation() += dp;
     T.linear() = pose.linear() * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+    if (constraints) T = constraints->project(T);
+    const double d = se3_distance(pose, T, L);
+    if (best.found && d >= best.distance) return;
     if (!setup.is_valid(T)) return;
     best.found = true;
     best.pose = T;
     best.distance = d;
-    best.translation_m = dp.norm();
-    best.rotation_rad = angle;
+    best.translation_m = (T.translation() - pose.translation()).norm();
+    best.rotation_rad =
+        Eigen::Quaterniond(pose.rotation()).angularDistance(Eigen::Quaterniond(T.rotation()));
   };
   while (true) {
     ++best.shells;

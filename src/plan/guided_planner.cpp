@@ -16,6 +16,7 @@
 #include "plan/ompl_log.hpp"
 #include "plan/planner_registry.hpp"
 #include "plan/rng.hpp"
+#include "plan/key_pose_repair.hpp"
 #include "plan/stop.hpp"
 
 namespace dp::plan {
@@ -115,13 +116,20 @@ std::string describe_position(const Eigen::Vector3d &p, const Se3Options &o) {
   return m.str();
 }
 
+std::function<bool()> work_limit(const Se3Setup &setup, std::uint64_t max_checks,
+                                 std::uint64_t checks0) {
+  if (max_checks == 0) return {};
+  return [&setup, max_checks, checks0] { return setup.validity_calls() - checks0 >= max_checks; };
+}
+
 class GuidedRun {
  public:
   GuidedRun(Se3Setup &setup, const GuidedRequest &req, Clock::time_point t0, std::uint64_t checks0)
       : setup_(setup),
         req_(req),
         t0_(t0),
-        stop_(t0 + seconds(req.time_limit), req.should_stop),
+        stop_(t0 + seconds(req.time_limit), req.should_stop, std::chrono::microseconds(100),
+              work_limit(setup, req.max_checks, checks0)),
         checks0_(checks0) {}
 
   GuidedResult run();
@@ -135,6 +143,9 @@ class GuidedRun {
   bool prepare(std::size_t rank, Waypoint &w);
   void forget_split_segments();
   void finish(GuidedResult &r, PlanStatus status, const std::string &message);
+  GuidedResult finish_solved(GuidedResult &r);
+  bool recover(std::size_t failing);
+  double recovery_budget() const;
 
   Se3Setup &setup_;
   const GuidedRequest &req_;
@@ -147,6 +158,8 @@ class GuidedRun {
   std::map<std::pair<int, int>, Segment> segments_;
   bool exhausted_ = false;
   std::uint64_t planners_made_ = 0;
+  int recovery_rounds_ = 0, fresh_planners_ = 0, dropped_in_recovery_ = 0, fallback_attempts_ = 0;
+  Segment fallback_;  // unguided start -> goal, tried in recovery rounds
   GuidedResult result_;
 };
 
@@ -261,26 +274,28 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
   if (req_.on_attempt) req_.on_attempt(result_.attempts.back(), result_.candidates_inserted);
 }
 
-// Makes candidate `rank` a waypoint, moved to a free pose nearby if it collides.
+// Makes candidate `rank` a waypoint, repaired (key_pose_repair.hpp) if it collides or
+// lies outside the bounds or the task constraints.
 bool GuidedRun::prepare(std::size_t rank, Waypoint &w) {
   const Candidate &c = req_.candidates[rank];
   w = Waypoint{static_cast<int>(rank), c.time, c.index, c.pose};
-  if (setup_.is_valid(c.pose)) return true;
-  const bool outside = !setup_.in_bounds(c.pose);
-  const FreePoseSearchResult found = find_free_pose_near(
-      setup_, c.pose, mix_seed(req_.seed, kSearchStream + rank), req_.free_pose, stop_);
-  if (found.stopped) return false;
-  if (!found.found) {
+  const KeyPoseRepair fix =
+      repair_key_pose(setup_, c.pose, req_.demonstration, c.index,
+                      mix_seed(req_.seed, kSearchStream + rank), req_.free_pose, stop_);
+  if (fix.stopped && !fix.found) return false;
+  if (!fix.found) {
     std::ostringstream m;
-    m << (outside ? describe_position(c.pose.translation(), setup_.options())
-                  : std::string("in collision"))
-      << "; no free pose within " << req_.free_pose.max_radius << " (distance |dp| + L theta)";
+    m << (!setup_.in_bounds(c.pose) ? describe_position(c.pose.translation(), setup_.options())
+                                    : std::string("in collision"))
+      << "; no free pose found by projection, the demonstration's neighbours or a search within "
+      << req_.free_pose.max_radius << " (distance |dp| + L theta)";
     result_.skipped.push_back({c.index, m.str()});
     return false;
   }
-  result_.replaced.push_back(
-      {c.index, c.pose, found.pose, found.distance, found.translation_m, found.rotation_rad});
-  w.pose = found.pose;
+  if (!fix.changed) return true;
+  result_.replaced.push_back({c.index, c.pose, fix.pose, fix.distance, fix.translation_m,
+                              fix.rotation_rad, fix.method});
+  w.pose = fix.pose;
   moved_[rank] = true;
   return true;
 }
@@ -360,6 +375,74 @@ void GuidedRun::finish(GuidedResult &r, PlanStatus status, const std::string &me
   r.total_time = since(t0_);
 }
 
+// Once every candidate is used and a segment failed its final attempt: one recovery
+// step. A replaced key pose at an end of the failing segment is dropped first (its free
+// pose may lie in a pocket); otherwise the rounds alternate between an unguided
+// start-to-goal attempt (its own planner, continued across rounds) and a fresh planner
+// (new seed) on the failing segment; the budgets of both grow with the rounds.
+// True when the unguided attempt solved the whole problem.
+bool GuidedRun::recover(std::size_t failing) {
+  ++recovery_rounds_;
+  for (const std::size_t end : {failing + 1, failing}) {
+    const Waypoint &w = wps_[end];
+    if (w.id >= 0 && moved_[w.id]) {
+      result_.skipped.push_back({w.demo_index, "dropped in recovery: the segment " +
+                                                   label(wps_[failing]) + " -> " +
+                                                   label(wps_[failing + 1]) + " kept failing"});
+      wps_.erase(wps_.begin() + static_cast<std::ptrdiff_t>(end));
+      forget_split_segments();
+      ++dropped_in_recovery_;
+      return false;
+    }
+  }
+  if (recovery_rounds_ % 2 == 0) {
+    if (wps_.size() <= 2) return false;  // unguided: continue the same trees this round
+    ++fallback_attempts_;
+    attempt(fallback_, wps_.front(), wps_.back(), recovery_budget());
+    if (!fallback_.solved) return false;
+    wps_ = {wps_.front(), wps_.back()};
+    segments_.clear();
+    segments_[{kStart, kGoal}] = std::move(fallback_);
+    fallback_ = Segment();
+    return true;
+  }
+  Segment &s = segment(wps_[failing], wps_[failing + 1]);
+  if (s.planner) s.planner->clear();
+  s.planner.reset();
+  s.pdef.reset();
+  ++fresh_planners_;
+  return false;
+}
+
+double GuidedRun::recovery_budget() const {
+  const double k = static_cast<double>(std::min(recovery_rounds_, 30));
+  return req_.segment_time * std::pow(std::max(req_.budget_growth, 2.0), k / 2.0);
+}
+
+GuidedResult GuidedRun::finish_solved(GuidedResult &r) {
+  Path raw;
+  for (std::size_t i = 0; i + 1 < wps_.size(); ++i) {
+    const Path &p = segment(wps_[i], wps_[i + 1]).path;
+    raw.insert(raw.end(), p.begin() + (raw.empty() ? 0 : 1), p.end());
+  }
+  r.raw_path = raw;
+  r.path = raw;
+  if (req_.postprocess) {
+    const Clock::time_point pp0 = Clock::now();
+    PostprocessResult pp = postprocess_path(setup_, raw, mix_seed(req_.seed, kPostStream),
+                                            stop_, req_.postprocess_options);
+    r.postprocess_time = since(pp0);
+    r.postprocessed = pp.simplified;
+    r.postprocess_note = pp.note;
+    r.path = std::move(pp.path);
+  }
+  std::ostringstream m;
+  m << "solved with " << (wps_.size() - 2) << " key pose(s) of " << req_.candidates.size()
+    << " candidate(s)";
+  finish(r, PlanStatus::solved, m.str());
+  return r;
+}
+
 GuidedResult GuidedRun::run() {
   GuidedResult &r = result_;
   r.seed = req_.seed;
@@ -371,7 +454,7 @@ GuidedResult GuidedRun::run() {
   const double first_budget =
       std::min({req_.first_try_time, req_.segment_time, req_.first_try_fraction * req_.time_limit});
   auto budget = [&](std::size_t i) {
-    if (exhausted_) return req_.segment_time;
+    if (exhausted_) return recovery_rounds_ > 0 ? recovery_budget() : req_.segment_time;
     if (r.candidates_inserted > 0 && best_inside(i) < used_.size())
       return std::min(req_.split_try_time, req_.segment_time);
     if (r.candidates_inserted == 0) return first_budget;
@@ -394,49 +477,15 @@ GuidedResult GuidedRun::run() {
     }
     if (stop_()) break;
 
-    if (failing == wps_.size()) {  // every segment solved
-      Path raw;
-      for (std::size_t i = 0; i + 1 < wps_.size(); ++i) {
-        const Path &p = segment(wps_[i], wps_[i + 1]).path;
-        raw.insert(raw.end(), p.begin() + (raw.empty() ? 0 : 1), p.end());
-      }
-      r.raw_path = raw;
-      r.path = raw;
-      if (req_.postprocess) {
-        const Clock::time_point pp0 = Clock::now();
-        PostprocessResult pp = postprocess_path(setup_, raw, mix_seed(req_.seed, kPostStream),
-                                                stop_, req_.postprocess_options);
-        r.postprocess_time = since(pp0);
-        r.postprocessed = pp.simplified;
-        r.postprocess_note = pp.note;
-        r.path = std::move(pp.path);
-      }
-      std::ostringstream m;
-      m << "solved with " << (wps_.size() - 2) << " key pose(s) of " << req_.candidates.size()
-        << " candidate(s)";
-      finish(r, PlanStatus::solved, m.str());
-      return r;
-    }
+    if (failing == wps_.size()) return finish_solved(r);
 
     const Segment &s = segment(wps_[failing], wps_[failing + 1]);
     failing_label = label(wps_[failing]) + " -> " + label(wps_[failing + 1]);
     if (exhausted_ && s.final_attempt_done) {
-      std::ostringstream m;
-      if (req_.candidates.empty()) {
-        m << "no path from start to goal within " << req_.segment_time
-          << " s (t_e) and no candidate key poses to help";
-        finish(r, PlanStatus::infeasible, m.str());
-        return r;
-      }
-      m << "no path: segment " << failing_label << " still failed after a final attempt of "
-        << req_.segment_time << " s with every candidate used (" << r.candidates_inserted
-        << " inserted, " << r.skipped.size() << " skipped of " << req_.candidates.size() << ")";
-      if (!req_.candidates.empty() && r.skipped.size() == req_.candidates.size())
-        m << "; every candidate key pose is unusable (in collision or out of bounds with no free "
-             "pose within "
-          << req_.free_pose.max_radius << ")";
-      finish(r, PlanStatus::infeasible, m.str());
-      return r;
+      // Nothing proves the problem infeasible (start and goal were checked): keep
+      // trying other things until the time limit.
+      if (recover(failing)) return finish_solved(r);
+      continue;
     }
     if (!exhausted_ && !insert_next(failing)) exhausted_ = !stop_();
   }
@@ -444,12 +493,19 @@ GuidedResult GuidedRun::run() {
   std::ostringstream m;
   if (stop_.cancelled()) {
     m << "cancelled by should_stop";
+  } else if (stop_.out_of_work()) {
+    m << "work limit of " << req_.max_checks << " collision checks reached";
   } else {
     m << "time limit of " << req_.time_limit << " s reached";
   }
   m << " after inserting " << r.candidates_inserted << " of " << req_.candidates.size()
     << " candidate(s)";
   if (!failing_label.empty()) m << "; last failing segment " << failing_label;
+  if (recovery_rounds_ > 0)
+    m << "; then " << recovery_rounds_ << " recovery round(s): " << fresh_planners_
+      << " fresh planner(s) with growing budgets, " << dropped_in_recovery_
+      << " replaced key pose(s) dropped, " << fallback_attempts_
+      << " unguided start-to-goal attempt(s)";
   finish(r, stop_.cancelled() ? PlanStatus::cancelled : PlanStatus::timeout, m.str());
   return r;
 }
@@ -483,6 +539,11 @@ void validate_request(const Se3Setup &setup, const GuidedRequest &q) {
   for (const auto &[name, T] : {std::make_pair("start", q.start), std::make_pair("goal", q.goal)}) {
     require(setup.in_bounds(T), DP_ERR_OUT_OF_BOUNDS,
             std::string(name) + " " + describe_position(T.translation(), setup.options()));
+    if (const auto &c = setup.options().constraints) {
+      const std::string why = c->violation(T);
+      require(why.empty(), DP_ERR_OUT_OF_BOUNDS,
+              std::string(name) + " pose violates the task constraints: " + why);
+    }
     require(setup.is_valid(T), DP_ERR_IN_COLLISION,
             std::string(name) + " pose is in collision; move it clear of the obstacles");
   }

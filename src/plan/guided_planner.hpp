@@ -21,11 +21,16 @@
 //    both its waypoints stay neighbours; an unsolved one keeps its planner, so a retry
 //    continues the same trees instead of starting over. Each new segment first tries the
 //    straight edge. Every segment path is densely re-validated when it is solved.
-// 4. A candidate in collision (or out of bounds) is replaced by the nearest free pose
-//    found by an outward neighbourhood search (free_pose_search.hpp); if none lies within
-//    the search radius the candidate is skipped. Both are reported.
+// 4. A candidate in collision, out of bounds or outside the task constraints is
+//    repaired: projected, then its demonstration neighbours, its direction of motion
+//    and an outward neighbourhood search (key_pose_repair.hpp); if nothing frees it
+//    the candidate is skipped. Both are reported.
 // 5. Once every candidate is used or skipped, each still unsolved segment gets one last
-//    attempt of t_e; if one still fails the result is infeasible.
+//    attempt of t_e. If one still fails, recovery rounds run until the time limit: a
+//    replaced key pose at an end of the failing segment is dropped, fresh planners (new
+//    seeds) and an unguided start-to-goal attempt alternate, with growing budgets. The
+//    outcome is never "infeasible" while time remains: start and goal were checked, and
+//    nothing else proves a problem unsolvable; the timeout message says what was tried.
 // 6. The path is shortened and smoothed (path_postprocess.hpp) in the remaining time.
 //
 // Budgets: t_e per segment attempt and one time limit for the whole call (post-processing
@@ -67,6 +72,9 @@ struct GuidedRequest {
   Eigen::Isometry3d start = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
   std::vector<Candidate> candidates;  // rank order, best first; empty = unguided
+  // Every demonstration pose by index (optional): the repair of a colliding candidate
+  // tries its neighbours and its direction of motion first (key_pose_repair.hpp).
+  std::vector<Eigen::Isometry3d> demonstration;
   std::string planner = "DDRRTConnect";
   // Extension step for planners that have a "range" parameter (distance units, see
   // se3_setup.hpp); 0 keeps each planner's own default (OMPL: 0.2 x the space extent).
@@ -84,6 +92,9 @@ struct GuidedRequest {
   bool escalate_budgets = true;       // false: every attempt after the first gets t_e
   double budget_growth = 2.0;         // the 2 of b0 2^k above (>= 1; 1: every attempt b0)
   double checks_per_second = 0;       // > 0: attempt budgets in validity checks (see above)
+  // > 0: the whole call also ends (timeout) after this many validity checks, so a call
+  // with checks_per_second is reproducible to its end, whatever the machine's speed.
+  std::uint64_t max_checks = 0;
   std::function<bool()> should_stop;  // optional; true = cancel
   // Optional; called on the calling thread after every attempt with its report and the
   // number of key poses inserted so far (progress reports).
@@ -115,6 +126,7 @@ struct ReplacedCandidate {
   Eigen::Isometry3d original = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d replacement = Eigen::Isometry3d::Identity();
   double distance = 0, translation_m = 0, rotation_rad = 0;
+  std::string method;  // which repair step found it (key_pose_repair.hpp)
 };
 
 struct SkippedCandidate {

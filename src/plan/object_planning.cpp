@@ -7,6 +7,9 @@
 #include "core/error.hpp"
 #include "core/pose.hpp"
 #include "demo/ranking.hpp"
+#include "plan/se3_motion_validator.hpp"
+
+#include <limits>
 
 namespace dp::plan {
 
@@ -68,8 +71,13 @@ void require_positive(double v, const char *name) {
 }
 
 void validate(const ObjectPlanOptions &o) {
-  require_positive(o.max_step_m, "max_step_m");
-  require_positive(o.max_step_rad, "max_step_rad");
+  require_positive(o.resolution, "resolution");
+  require(std::isfinite(o.clearance_margin) && o.clearance_margin >= 0, DP_ERR_OUT_OF_RANGE,
+          "clearance_margin must be >= 0 (m kept free by shortcut edges; 0: none)");
+  require(std::isfinite(o.max_step_m) && o.max_step_m >= 0, DP_ERR_OUT_OF_RANGE,
+          "max_step_m must be >= 0 (0: no extra cap)");
+  require(std::isfinite(o.max_step_rad) && o.max_step_rad >= 0, DP_ERR_OUT_OF_RANGE,
+          "max_step_rad must be >= 0 (0: no extra cap)");
   require_positive(o.free_pose_radius, "free_pose_radius");
   require(std::isfinite(o.rotation_length) && o.rotation_length >= 0, DP_ERR_OUT_OF_RANGE,
           "rotation_length must be >= 0 (0 = the part's radius)");
@@ -105,7 +113,14 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   so.rotation_length = out.rotation_length;
   so.max_step_m = o.max_step_m;
   so.max_step_rad = o.max_step_rad;
-  Se3Setup setup(so, [&world](const Eigen::Isometry3d &T) { return world.first_collision(T) < 0; });
+  so.resolution = o.resolution;
+  out.part_radius = part_radius(*scene.object());
+  so.part_radius = std::max(out.part_radius, 1e-9);
+  out.resolution = o.resolution;
+  so.constraints = scene.constraint_frame();
+  Se3Setup setup(
+      so, [&world](const Eigen::Isometry3d &T) { return world.first_collision(T) < 0; },
+      [&world](const Eigen::Isometry3d &T) { return world.distance(T).distance; });
 
   GuidedRequest q;
   q.start = *scene.start();
@@ -119,8 +134,10 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   q.budget_growth = o.budget_growth;
   q.split_try_time = o.split_try_time;
   q.checks_per_second = o.checks_per_second;
+  q.max_checks = o.max_checks;
   q.should_stop = o.should_stop;
   q.postprocess = o.postprocess;
+  q.postprocess_options.clearance_margin = o.clearance_margin;
   q.free_pose.max_radius = o.free_pose_radius;
   q.free_pose.first_radius = std::min(q.free_pose.first_radius, o.free_pose_radius);
   if (o.progress) {
@@ -147,9 +164,34 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
     }
     for (std::size_t i : offered)
       q.candidates.push_back({pose_from7(&demo->poses7[7 * i], "demo pose"), demo->times[i], i});
+    q.demonstration.reserve(demo->size());
+    for (std::size_t i = 0; i < demo->size(); ++i)
+      q.demonstration.push_back(pose_from7(&demo->poses7[7 * i], "demo pose"));
   }
   out.guided = plan_guided(setup, q);
+  // Sampled at ten resolutions of point motion: a few hundred distance queries on an
+  // insertion path, and the bound min - step / 2 stays within 0.5 mm of the truth.
+  out.clearance_step = 10 * o.resolution;
+  out.clearance_margin = o.postprocess ? o.clearance_margin : 0;
+  out.min_clearance = path_min_clearance(world, out.guided.path, so.part_radius, out.clearance_step);
   return out;
+}
+
+double path_min_clearance(const CollisionWorld &world, const std::vector<Eigen::Isometry3d> &path,
+                          double radius, double step) {
+  if (path.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double best = world.distance(path.front()).distance;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double sweep = edge_sweep(path[i], path[i + 1], radius);
+    const std::size_t n = static_cast<std::size_t>(std::max(1.0, std::ceil(sweep / step)));
+    for (std::size_t k = 1; k <= n; ++k) {
+      const Eigen::Isometry3d T =
+          k == n ? path[i + 1]
+                 : interpolate_pose(path[i], path[i + 1], static_cast<double>(k) / n);
+      best = std::min(best, world.distance(T).distance);
+    }
+  }
+  return best;
 }
 
 }  // namespace dp::plan

@@ -40,8 +40,11 @@ struct ObjectPlanOptions {
   double split_try_time = 0;    // see guided_planner.hpp and dp_plan_def
   double range = 0;              // 0: the planner's own (DDRRTConnect: see dd_rrt_connect.hpp)
   double checks_per_second = 0;  // > 0: budgets in validity checks (reproducible)
-  double max_step_m = 0.5e-3;
-  double max_step_rad = 0.5 * M_PI / 180.0;
+  std::uint64_t max_checks = 0;  // > 0: the call ends after this many checks
+  double resolution = 1e-4;        // m: certified edge checks (se3_setup.hpp)
+  double clearance_margin = 1e-4;  // m: kept by shortcut edges (path_postprocess.hpp)
+  double max_step_m = 0;           // optional extra caps per checked step; 0 = none
+  double max_step_rad = 0;
   double rotation_length = 0;  // m per rad; 0: the part's radius from its mesh
   std::size_t max_candidates = 10;  // 0: no limit
   double min_separation_s = 0.2;
@@ -59,7 +62,20 @@ struct ObjectPlanResult {
   std::size_t subdivision_candidates = 0;  // offered after them (see above)
   double rotation_length = 0;           // the L used (m per rad)
   int rank_coordinate = 0;              // DP_COORD_* fitted (0 without a demonstration)
+  double part_radius = 0;               // R of the certification (m)
+  double resolution = 0;                // certified: no point moved more between checks (m)
+  // Smallest distance to the obstacles over the returned path's poses sampled every
+  // clearance_step of point motion (vertices included); the true minimum along the path
+  // is at least min_clearance - clearance_step / 2. NaN when there is no path.
+  double min_clearance = 0;
+  double clearance_step = 0;
+  double clearance_margin = 0;          // kept by post-processing's edges (m)
 };
+
+// Samples a path every `step` of point motion (vertices included) and returns the
+// smallest clearance; NaN for an empty path.
+double path_min_clearance(const CollisionWorld &world, const std::vector<Eigen::Isometry3d> &path,
+                          double radius, double step);
 
 // Largest distance of a vertex of the part's mesh from the part's frame origin (m).
 double part_radius(const SceneObject &object);

@@ -1,5 +1,7 @@
 #include "plan/path_json.hpp"
 
+#include <cmath>
+
 #include <fstream>
 
 #include "core/error.hpp"
@@ -65,7 +67,8 @@ nlohmann::ordered_json path_to_json(const ObjectPlanResult &result) {
                         {"replacement", pose_json(c.replacement)},
                         {"distance", c.distance},
                         {"translation_m", c.translation_m},
-                        {"rotation_rad", c.rotation_rad}});
+                        {"rotation_rad", c.rotation_rad},
+                        {"method", c.method}});
   j["replaced"] = replaced;
   nlohmann::ordered_json skipped = nlohmann::ordered_json::array();
   for (const SkippedCandidate &c : r.skipped)
@@ -76,6 +79,16 @@ nlohmann::ordered_json path_to_json(const ObjectPlanResult &result) {
   j["postprocess_time_s"] = r.postprocess_time;
   j["postprocessed"] = r.postprocessed;
   j["rotation_length_m"] = result.rotation_length;
+  nlohmann::ordered_json cert;
+  cert["resolution_m"] = result.resolution;
+  cert["part_radius_m"] = result.part_radius;
+  if (std::isfinite(result.min_clearance))
+    cert["min_clearance_m"] = result.min_clearance;
+  else
+    cert["min_clearance_m"] = nullptr;
+  cert["clearance_step_m"] = result.clearance_step;
+  cert["clearance_margin_m"] = result.clearance_margin;
+  j["certification"] = cert;
   return j;
 }
 

@@ -170,6 +170,7 @@ ReplacedCandidate replaced_of(const json &c, const std::string &where, double *o
   r.distance = number_of(member(c, "distance", where), field(where, "distance"));
   r.translation_m = number_of(member(c, "translation_m", where), field(where, "translation_m"));
   r.rotation_rad = number_of(member(c, "rotation_rad", where), field(where, "rotation_rad"));
+  if (const json *m = optional_member(c, "method", where)) r.method = text_of(*m, field(where, "method"));
   return r;
 }
 
@@ -248,6 +249,21 @@ PathFile read(const json &doc) {
   if (const json *v = optional_member(doc, "postprocessed", "")) g.postprocessed = bool_of(*v, "postprocessed");
   if (const json *v = optional_member(doc, "rotation_length_m", ""))
     o.rotation_length = number_of(*v, "rotation_length_m");
+  o.min_clearance = std::numeric_limits<double>::quiet_NaN();
+  if (const json *c = optional_member(doc, "certification", "")) {
+    require(c->is_object(), DP_ERR_PARSE, "certification: expected an object, got " + describe(*c));
+    auto read = [&](const char *key, double &to) {
+      if (const json *v = optional_member(*c, key, "certification")) {
+        if (v->is_null()) return;  // min_clearance_m without a path
+        to = number_of(*v, field("certification", key));
+      }
+    };
+    read("resolution_m", o.resolution);
+    read("part_radius_m", o.part_radius);
+    read("min_clearance_m", o.min_clearance);
+    read("clearance_step_m", o.clearance_step);
+    read("clearance_margin_m", o.clearance_margin);
+  }
   return f;
 }
 

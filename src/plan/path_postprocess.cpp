@@ -13,16 +13,24 @@ namespace {
 // collision.
 class EdgeChecker {
  public:
-  EdgeChecker(const Se3Setup &setup, const StopCheck &stop)
-      : setup_(setup), stop_(stop), scope_(setup.checker(), [&stop] { return stop(); }) {}
+  EdgeChecker(const Se3Setup &setup, const StopCheck &stop, double margin = 0)
+      : setup_(setup), stop_(stop), margin_(margin),
+        scope_(setup.checker(), [&stop] { return stop(); }) {}
+  // An edge on (a piece of) the path as planned: the certified check.
   bool ok(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const {
     return check_edge(setup_.checker(), a, b, false);
+  }
+  // A new edge a shortcut creates: also keeps the clearance margin, so shortcuts never
+  // graze what the planned path did not (the robot that follows them deviates a little).
+  bool ok_new(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const {
+    return setup_.check_motion_clear(a, b, margin_);
   }
   bool stopped() const { return stop_(); }
 
  private:
   const Se3Setup &setup_;
   const StopCheck &stop_;
+  double margin_;
   InterruptScope scope_;
 };
 
@@ -43,7 +51,7 @@ bool skip_vertices(const EdgeChecker &edges, Path &p) {
   while (i + 1 < p.size()) {
     std::size_t next = i + 1;
     for (std::size_t gap = p.size() - 1 - i; gap >= 2; gap /= 2) {
-      if (edges.ok(p[i], p[i + gap])) {
+      if (edges.ok_new(p[i], p[i + gap])) {
         next = i + gap;
         break;
       }
@@ -86,7 +94,7 @@ bool random_shortcuts(const Se3Setup &setup, const EdgeChecker &edges, Path &p, 
     if (new_len >= old_len - 1e-9) continue;
     // The new edge first: it is the one that usually fails; the other two lie on
     // valid edges and are re-checked only because their checked poses differ.
-    if (!edges.ok(q1, q2) || !edges.ok(p[a], q1) || !edges.ok(q2, p[b + 1])) {
+    if (!edges.ok_new(q1, q2) || !edges.ok(p[a], q1) || !edges.ok(q2, p[b + 1])) {
       if (edges.stopped()) return false;
       continue;
     }
@@ -112,7 +120,7 @@ bool cut_corners(const Se3Setup &setup, const EdgeChecker &edges, Path &p, int p
       }
       const Eigen::Isometry3d qa = interpolate_pose(p[j - 1], p[j], 0.75);
       const Eigen::Isometry3d qb = interpolate_pose(p[j], p[j + 1], 0.25);
-      if (edges.ok(p[j - 1], qa) && edges.ok(qa, qb) && edges.ok(qb, p[j + 1])) {
+      if (edges.ok(p[j - 1], qa) && edges.ok_new(qa, qb) && edges.ok(qb, p[j + 1])) {
         p[j] = qa;
         p.insert(p.begin() + static_cast<std::ptrdiff_t>(j) + 1, qb);
         j += 2;
@@ -168,7 +176,7 @@ PostprocessResult postprocess_path(Se3Setup &setup, const Path &path, std::uint6
   }
   Path p = dedupe(setup, path);
   {
-    const EdgeChecker edges(setup, stop);
+    const EdgeChecker edges(setup, stop, options.clearance_margin);
     if (!skip_vertices(edges, p) ||
         !random_shortcuts(setup, edges, p, seed, options.shortcut_attempts) ||
         !cut_corners(setup, edges, p, options.smoothing_passes)) {

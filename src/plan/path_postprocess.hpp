@@ -18,6 +18,10 @@ using Path = std::vector<Eigen::Isometry3d>;
 struct PostprocessOptions {
   int shortcut_attempts = 200;  // random shortcuts between points on the path
   int smoothing_passes = 2;     // corner cutting (Chaikin, 1/4 - 3/4), each edge checked
+  // Every edge a shortcut or a cut corner creates keeps at least this distance (m) from
+  // the obstacles (check_edge_clear); the edges kept from the planned path are only
+  // certified collision-free. 0: shortcuts may graze like the planned path.
+  double clearance_margin = 1e-4;
 };
 
 struct PostprocessResult {

@@ -16,20 +16,20 @@ struct Edge {
   Eigen::Quaterniond q0, q1;  // q1 on q0's hemisphere: slerp takes the short way
   std::size_t n;
 
-  Edge(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double step_m, double step_rad)
+  Edge(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, const Se3Options &o)
       : p0(a.translation()),
         dp(b.translation() - a.translation()),
         q0(a.rotation()),
         q1(b.rotation()),
-        n(edge_steps(a, b, step_m, step_rad)) {
+        n(edge_steps(a, b, o)) {
     if (q0.dot(q1) < 0) q1.coeffs() = -q1.coeffs();
   }
 
   Eigen::Isometry3d at(std::size_t i) const {
     if (i == n) return compose(p0 + dp, q1);
-    const double t = static_cast<double>(i) / static_cast<double>(n);
-    return compose(p0 + t * dp, q0.slerp(t, q1));
+    return at_t(static_cast<double>(i) / static_cast<double>(n));
   }
+  Eigen::Isometry3d at_t(double t) const { return compose(p0 + t * dp, q0.slerp(t, q1)); }
 
   static Eigen::Isometry3d compose(const Eigen::Vector3d &p, const Eigen::Quaterniond &q) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -51,19 +51,30 @@ Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d &a, const Eigen::Isom
   return T;
 }
 
-std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double step_m,
-                       double step_rad) {
+double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double radius) {
   const double dt = (b.translation() - a.translation()).norm();
   const double dr =
       Eigen::Quaterniond(a.rotation()).angularDistance(Eigen::Quaterniond(b.rotation()));
-  const double n = std::max({1.0, std::ceil(dt / step_m), std::ceil(dr / step_rad)});
-  return static_cast<std::size_t>(n);
+  return dt + radius * dr;
+}
+
+std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
+                       const Se3Options &o) {
+  const double dt = (b.translation() - a.translation()).norm();
+  const double dr =
+      Eigen::Quaterniond(a.rotation()).angularDistance(Eigen::Quaterniond(b.rotation()));
+  double n = std::max(1.0, std::ceil((dt + certified_radius(o) * dr) / o.resolution));
+  if (o.max_step_m > 0) n = std::max(n, std::ceil(dt / o.max_step_m));
+  if (o.max_step_rad > 0) n = std::max(n, std::ceil(dr / o.max_step_rad));
+  // An edge longer than the bounds' diagonal times 1e9 steps cannot be meant: clamp so
+  // the count stays representable (the interrupt hook still ends such a check).
+  return static_cast<std::size_t>(std::min(n, 1e15));
 }
 
 bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
                 bool ordered, double *last_valid_t) {
   const Se3Options &o = checker.options();
-  const Edge e(a, b, o.max_step_m, o.max_step_rad);
+  const Edge e(a, b, o);
   std::size_t checked = 0;
   auto ok = [&](std::size_t i) {
     if (++checked % kPollEvery == 0 && checker.poll_interrupt()) return false;
@@ -92,6 +103,28 @@ bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Ei
     if (stride == 1) break;
   }
   return true;
+}
+
+bool check_edge_clear(const PoseChecker &checker, const Eigen::Isometry3d &a,
+                      const Eigen::Isometry3d &b, double margin) {
+  const Se3Options &o = checker.options();
+  const Edge e(a, b, o);
+  const double sweep = edge_sweep(a, b, certified_radius(o));
+  // t advances in edge parameter; a point moves at most sweep * dt for a step dt.
+  double t = 0;
+  std::size_t checked = 0;
+  while (true) {
+    if (++checked % kPollEvery == 0 && checker.poll_interrupt()) return false;
+    const Eigen::Isometry3d T = t >= 1.0 ? e.at(e.n) : e.at_t(t);
+    if (!checker.in_bounds(T.translation())) return false;
+    const double d = checker.clearance(T);
+    if (!(d >= margin)) return false;
+    if (t >= 1.0 || sweep <= 0) return true;
+    // Within the resolution step the certified discrete rule applies; beyond it only
+    // what the clearance proves free of the margin.
+    const double step = std::max(o.resolution, d - margin);
+    t = std::min(1.0, t + step / sweep);
+  }
 }
 
 Se3MotionValidator::Se3MotionValidator(ompl::base::SpaceInformation *si,

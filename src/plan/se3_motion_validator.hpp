@@ -1,6 +1,7 @@
-// Edge checking for SE(3) at a resolution in metres and radians: consecutive checked
-// poses are at most max_step_m apart in position and max_step_rad in rotation, whatever
-// the size of the bounds (OMPL's DiscreteMotionValidator uses a fraction of the space
+// Certified edge checking for SE(3): consecutive checked poses of an edge are so close
+// that no point of the part moves more than the options' resolution between them (a
+// bound from the part's radius and the edge's rotation, see Se3Options), whatever the
+// size of the bounds (OMPL's DiscreteMotionValidator uses a fraction of the space
 // extent instead, which makes the resolution depend on the scene size).
 #pragma once
 
@@ -19,9 +20,13 @@ namespace dp::plan {
 Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
                                    double t);
 
-// Number of intervals the edge is cut into: max(1, ceil(|dp| / step_m), ceil(theta / step_rad)).
-std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double step_m,
-                       double step_rad);
+// Number of intervals the edge is cut into: max(1, ceil((|dp| + R theta) / resolution)),
+// and the optional caps ceil(|dp| / max_step_m), ceil(theta / max_step_rad).
+std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
+                       const Se3Options &options);
+
+// Largest motion of any point of the part (m) along the whole edge: |dp| + R theta.
+double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double radius);
 
 // Checks the poses at i / n, i = 1..n, of edge a -> b (a is assumed valid, as in OMPL).
 // ordered = false: b first, then the interior coarse to fine (finds collisions sooner).
@@ -29,6 +34,15 @@ std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, d
 // Returns false on a collision or when the checker's interrupt hook fires.
 bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
                 bool ordered, double *last_valid_t = nullptr);
+
+// The edge a -> b keeps clear of the obstacles by a margin > 0: conservative
+// advancement on the checker's clearance function. Every checked pose (both ends
+// included) has clearance >= margin; from a pose with clearance d the next one lies
+// max(resolution, d - margin) of point motion further, so every pose in between keeps
+// at least margin - resolution (and at least margin where d - margin > resolution).
+// False on a pose closer than margin, out of bounds, or an interrupt.
+bool check_edge_clear(const PoseChecker &checker, const Eigen::Isometry3d &a,
+                      const Eigen::Isometry3d &b, double margin);
 
 class Se3MotionValidator : public ompl::base::MotionValidator {
  public:

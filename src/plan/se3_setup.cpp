@@ -9,6 +9,7 @@
 #include "plan/ompl_log.hpp"
 #include "plan/rng.hpp"
 #include "plan/se3_motion_validator.hpp"
+#include "plan/constrained_sampler.hpp"
 #include "plan/seeded_sampler.hpp"
 
 namespace dp::plan {
@@ -27,7 +28,10 @@ class Checker : public ob::StateValidityChecker {
  public:
   Checker(ob::SpaceInformation *si, std::shared_ptr<const PoseChecker> c)
       : ob::StateValidityChecker(si), c_(std::move(c)) {}
-  bool isValid(const ob::State *state) const override { return c_->valid(pose_of(state)); }
+  bool isValid(const ob::State *state) const override {
+    const Eigen::Isometry3d T = pose_of(state);
+    return c_->state_allowed(T) && c_->valid(T);
+  }
 
  private:
   std::shared_ptr<const PoseChecker> c_;
@@ -46,12 +50,29 @@ void validate_options(const Se3Options &o) {
   }
   require_positive(o.rotation_length, "rotation_length",
                    "metres that one radian of rotation counts for; use the part's radius");
-  require_positive(o.max_step_m, "max_step_m", "translation between checked poses, e.g. 0.0005");
-  require_positive(o.max_step_rad, "max_step_rad", "rotation between checked poses, e.g. 0.0087");
+  require_positive(o.resolution, "resolution",
+                   "largest motion of any point of the part between checked poses, e.g. 1e-4 m");
+  require(std::isfinite(o.part_radius) && o.part_radius >= 0, DP_ERR_OUT_OF_RANGE,
+          "part_radius must be >= 0 (0: rotation_length)");
+  require(std::isfinite(o.max_step_m) && std::isfinite(o.max_step_rad), DP_ERR_NOT_FINITE,
+          "max_step_m and max_step_rad must be finite");
+  require(o.max_step_m >= 0, DP_ERR_OUT_OF_RANGE,
+          "max_step_m must be >= 0 (0: no extra cap on the translation per checked step)");
+  require(o.max_step_rad >= 0, DP_ERR_OUT_OF_RANGE,
+          "max_step_rad must be >= 0 (0: no extra cap on the rotation per checked step)");
 }
 
-PoseChecker::PoseChecker(const Se3Options &options, PoseValidity validity)
-    : options_(options), validity_(std::move(validity)) {}
+double certified_radius(const Se3Options &o) {
+  return o.part_radius > 0 ? o.part_radius : o.rotation_length;
+}
+
+PoseChecker::PoseChecker(const Se3Options &options, PoseValidity validity, PoseClearance clearance)
+    : options_(options), validity_(std::move(validity)), clearance_(std::move(clearance)) {}
+
+double PoseChecker::clearance(const Eigen::Isometry3d &pose) const {
+  calls_.fetch_add(1, std::memory_order_relaxed);
+  return clearance_(pose);
+}
 
 bool PoseChecker::in_bounds(const Eigen::Vector3d &p) const {
   return (p.array() >= options_.position_min.array()).all() &&
@@ -109,12 +130,12 @@ double se3_distance(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
   return dt + rotation_length * dr;
 }
 
-Se3Setup::Se3Setup(const Se3Options &options, PoseValidity validity) {
+Se3Setup::Se3Setup(const Se3Options &options, PoseValidity validity, PoseClearance clearance) {
   route_ompl_log_once();
   validate_options(options);
   require(static_cast<bool>(validity), DP_ERR_NULL_POINTER,
           "Se3Setup: the validity function is empty");
-  checker_ = std::make_shared<PoseChecker>(options, std::move(validity));
+  checker_ = std::make_shared<PoseChecker>(options, std::move(validity), std::move(clearance));
   seeds_ = std::make_shared<SamplerSeeds>();
 
   space_ = std::make_shared<ob::SE3StateSpace>();
@@ -128,10 +149,17 @@ Se3Setup::Se3Setup(const Se3Options &options, PoseValidity validity) {
   space_->setSubspaceWeight(0, 1.0);
   space_->setSubspaceWeight(1, 2.0 * options.rotation_length);
   std::shared_ptr<SamplerSeeds> seeds = seeds_;
-  space_->setStateSamplerAllocator([seeds](const ob::StateSpace *s) -> ob::StateSamplerPtr {
-    const std::uint64_t k = seeds->next.fetch_add(1);
-    return std::make_shared<SeededStateSampler>(s, mix_seed(seeds->base.load(), k));
-  });
+  std::shared_ptr<const ConstraintFrame> constraints = options.constraints;
+  space_->setStateSamplerAllocator(
+      [seeds, constraints](const ob::StateSpace *s) -> ob::StateSamplerPtr {
+        const std::uint64_t k = seeds->next.fetch_add(1);
+        const std::uint64_t seed = mix_seed(seeds->base.load(), k);
+        if (constraints) return std::make_shared<ConstrainedSe3Sampler>(s, seed, constraints);
+        return std::make_shared<SeededStateSampler>(s, seed);
+      });
+  if (constraints)
+    checker_->set_state_filter(
+        [constraints](const Eigen::Isometry3d &T) { return constraints->allows(T); });
 
   si_ = std::make_shared<ob::SpaceInformation>(space_);
   si_->setStateValidityChecker(std::make_shared<Checker>(si_.get(), checker_));
@@ -147,10 +175,18 @@ bool Se3Setup::in_bounds(const Eigen::Isometry3d &pose) const {
   return checker_->in_bounds(pose.translation());
 }
 
-bool Se3Setup::is_valid(const Eigen::Isometry3d &pose) const { return checker_->valid(pose); }
+bool Se3Setup::is_valid(const Eigen::Isometry3d &pose) const {
+  return checker_->state_allowed(pose) && checker_->valid(pose);
+}
 
 bool Se3Setup::check_motion(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const {
   return check_edge(*checker_, a, b, false);
+}
+
+bool Se3Setup::check_motion_clear(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
+                                  double margin) const {
+  if (!(margin > 0) || !checker_->has_clearance()) return check_edge(*checker_, a, b, false);
+  return check_edge_clear(*checker_, a, b, margin);
 }
 
 double Se3Setup::distance(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const {

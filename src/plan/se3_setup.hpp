@@ -24,6 +24,8 @@
 #include <functional>
 #include <memory>
 
+#include "geometry/task_constraints.hpp"
+
 namespace dp::plan {
 
 // True if the part at this pose is collision-free. Called from one thread at a time.
@@ -32,10 +34,27 @@ using PoseValidity = std::function<bool(const Eigen::Isometry3d &)>;
 struct Se3Options {
   Eigen::Vector3d position_min{-1.0, -1.0, -1.0};  // bounds of the part's origin (m)
   Eigen::Vector3d position_max{1.0, 1.0, 1.0};
-  double rotation_length = 0.05;             // L (m per rad), see above
-  double max_step_m = 0.5e-3;                // motion check: translation between poses
-  double max_step_rad = 0.5 * M_PI / 180.0;  // and rotation between poses
+  double rotation_length = 0.05;  // L (m per rad), see above
+  // Certified edge checks: consecutive checked poses of an edge are so close that no
+  // point of the part moves more than `resolution` (m) between them. With linear
+  // position and constant-speed slerp, a point at distance <= R from the part's origin
+  // moves at most (|dp| + R theta) / n per step of an edge cut into n steps, so
+  // n = ceil((|dp| + R theta) / resolution). R = part_radius (0: rotation_length).
+  double resolution = 1e-4;
+  double part_radius = 0;
+  // Optional extra caps (0 = none): translation (m) and rotation (rad) per step.
+  double max_step_m = 0;
+  double max_step_rad = 0;
+  // Optional task constraints (rotation ranges, locked axes): states outside them are
+  // invalid and samplers draw inside them.
+  std::shared_ptr<const ConstraintFrame> constraints;
 };
+
+// The part radius the certification uses: part_radius, or rotation_length when 0.
+double certified_radius(const Se3Options &options);
+
+// Distance from the part at a pose to the nearest obstacle (m, 0 when colliding).
+using PoseClearance = std::function<double(const Eigen::Isometry3d &)>;
 
 // Throws dp::Error (OUT_OF_RANGE / NOT_FINITE) naming the bad field.
 void validate_options(const Se3Options &options);
@@ -44,7 +63,7 @@ void validate_options(const Se3Options &options);
 // count of its calls, and an interrupt hook that lets long edge checks end early.
 class PoseChecker {
  public:
-  PoseChecker(const Se3Options &options, PoseValidity validity);
+  PoseChecker(const Se3Options &options, PoseValidity validity, PoseClearance clearance = {});
 
   bool in_bounds(const Eigen::Vector3d &p) const;
   // Bounds, then the user function (counted). Out of bounds costs no call.
@@ -53,6 +72,18 @@ class PoseChecker {
   bool valid_inside(const Eigen::Isometry3d &pose) const;
 
   std::uint64_t calls() const { return calls_.load(std::memory_order_relaxed); }
+
+  // The clearance function (distance queries, counted as calls); empty if not given.
+  bool has_clearance() const { return static_cast<bool>(clearance_); }
+  double clearance(const Eigen::Isometry3d &pose) const;
+
+  // Extra validity of a whole state (task constraints); poses on edges are not asked.
+  void set_state_filter(std::function<bool(const Eigen::Isometry3d &)> filter) {
+    state_filter_ = std::move(filter);
+  }
+  bool state_allowed(const Eigen::Isometry3d &pose) const {
+    return !state_filter_ || state_filter_(pose);
+  }
 
   // While set, edge checks poll `hook` every few poses and fail when it returns true
   // (planning is ending). interrupted() tells such a failure from a collision.
@@ -67,6 +98,8 @@ class PoseChecker {
  private:
   Se3Options options_;
   PoseValidity validity_;
+  PoseClearance clearance_;
+  std::function<bool(const Eigen::Isometry3d &)> state_filter_;
   std::function<bool()> interrupt_;
   mutable std::atomic<std::uint64_t> calls_{0};
   mutable std::atomic<bool> interrupted_{false};
@@ -79,7 +112,7 @@ void write_pose(const Eigen::Isometry3d &pose, ompl::base::State *state);
 class Se3Setup {
  public:
   // Throws dp::Error for bad options or an empty validity function.
-  Se3Setup(const Se3Options &options, PoseValidity validity);
+  Se3Setup(const Se3Options &options, PoseValidity validity, PoseClearance clearance = {});
 
   const ompl::base::SpaceInformationPtr &si() const { return si_; }
   const std::shared_ptr<ompl::base::SE3StateSpace> &space() const { return space_; }
@@ -93,6 +126,10 @@ class Se3Setup {
   bool is_valid(const Eigen::Isometry3d &pose) const;  // bounds + validity, counted
   // The straight edge (linear position, slerp rotation) at the validator's resolution.
   bool check_motion(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const;
+  // As check_motion, and every pose of the edge keeps at least `margin` (m) from the
+  // obstacles (needs a clearance function; margin 0 is check_motion).
+  bool check_motion_clear(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
+                          double margin) const;
   double distance(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const;
 
   std::uint64_t validity_calls() const { return checker_->calls(); }

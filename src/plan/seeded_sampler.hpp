@@ -25,7 +25,7 @@ class SeededStateSampler : public ompl::base::StateSampler {
   void sampleGaussian(ompl::base::State *state, const ompl::base::State *mean,
                       double stdDev) override;
 
-  void reseed(std::uint64_t seed) { rng_own_.reseed(seed); }
+  virtual void reseed(std::uint64_t seed) { rng_own_.reseed(seed); }
 
   // True if every leaf of the space is a RealVector, SO(2) or SO(3) space.
   static bool supports(const ompl::base::StateSpace *space);

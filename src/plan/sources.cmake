@@ -1,7 +1,9 @@
 target_sources(demoplan_objects PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/constrained_sampler.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dd_rrt_connect.cpp
   ${CMAKE_CURRENT_LIST_DIR}/free_pose_search.cpp
   ${CMAKE_CURRENT_LIST_DIR}/guided_planner.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/key_pose_repair.cpp
   ${CMAKE_CURRENT_LIST_DIR}/object_planning.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ompl_log.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path_json.cpp

@@ -5,9 +5,10 @@
 namespace dp::plan {
 
 StopCheck::StopCheck(Clock::time_point deadline, std::function<bool()> should_stop,
-                     std::chrono::microseconds poll_interval)
+                     std::chrono::microseconds poll_interval, std::function<bool()> work_done)
     : deadline_(deadline),
       should_stop_(std::move(should_stop)),
+      work_done_(std::move(work_done)),
       poll_interval_(poll_interval),
       owner_(std::this_thread::get_id()),
       last_poll_(Clock::now() - poll_interval) {}  // the first call polls
@@ -22,7 +23,7 @@ bool StopCheck::operator()() const {
       return true;
     }
   }
-  return now >= deadline_;
+  return now >= deadline_ || out_of_work();
 }
 
 ompl::base::PlannerTerminationCondition StopCheck::ptc(Clock::time_point until) const {

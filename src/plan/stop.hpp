@@ -19,14 +19,19 @@ class StopCheck {
  public:
   // should_stop may be empty. It is polled at most every `poll_interval` (default
   // 100 microseconds, well under the 1 ms the API promises) on the constructing thread.
+  // work_done (optional, thread-safe, cheap) ends the call like the deadline: a budget
+  // of work, e.g. collision checks, that makes a call reproducible on any machine.
   StopCheck(Clock::time_point deadline, std::function<bool()> should_stop,
-            std::chrono::microseconds poll_interval = std::chrono::microseconds(100));
+            std::chrono::microseconds poll_interval = std::chrono::microseconds(100),
+            std::function<bool()> work_done = {});
 
-  // True once the deadline has passed or should_stop returned true. Thread-safe.
+  // True once the deadline has passed, the work is done or should_stop returned true.
+  // Thread-safe.
   bool operator()() const;
 
   bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
-  bool expired() const { return Clock::now() >= deadline_; }
+  bool expired() const { return Clock::now() >= deadline_ || out_of_work(); }
+  bool out_of_work() const { return work_done_ && work_done_(); }
   Clock::time_point deadline() const { return deadline_; }
 
   // An OMPL termination condition: this check, or `until` (a tighter deadline) passed.
@@ -35,6 +40,7 @@ class StopCheck {
  private:
   Clock::time_point deadline_;
   std::function<bool()> should_stop_;
+  std::function<bool()> work_done_;
   std::chrono::microseconds poll_interval_;
   std::thread::id owner_;
   mutable Clock::time_point last_poll_;  // owner thread only

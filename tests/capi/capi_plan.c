@@ -117,8 +117,11 @@ static void test_defaults(void) {
   CHECK_NEAR(def.budget_growth, 1.0, 0);
   CHECK_NEAR(def.split_try_time, 0.0, 0);
   CHECK(def.subdivide == 1 && def.max_candidates == 10);
-  CHECK_NEAR(def.max_step_m, 0.5e-3, 1e-15);
-  CHECK_NEAR(def.max_step_rad, 0.5 * DEG, 1e-15);
+  CHECK_NEAR(def.max_step_m, 0.0, 0);
+  CHECK_NEAR(def.max_step_rad, 0.0, 0);
+  CHECK_NEAR(def.resolution, 1e-4, 0);
+  CHECK_NEAR(def.clearance_margin, 1e-4, 0);
+  CHECK(def.max_checks == 0);
   CHECK(def.postprocess == 1 && def.should_stop == NULL && def.rank == NULL);
   dp_plan_def_init(NULL);
   CHECK(dp_path_status(NULL) == -1);
@@ -173,6 +176,19 @@ static void test_guided(const dp_scene *scene, const dp_demo *demo) {
     CHECK_NEAR(pa[7 * (na - 1) + k], goal[k], 1e-12);
   }
   CHECK(first_bad(scene, pa, na, 0.5e-3, 0.5 * DEG) == 0);
+  {
+    /* The certificate: the default resolution, the L's radius, a positive clearance. */
+    dp_path_certificate cert;
+    CHECK_STATUS(dp_path_get_certificate(a, &cert), DP_OK);
+    CHECK_NEAR(cert.resolution, 1e-4, 0);
+    CHECK(cert.part_radius > 0.05 && cert.part_radius < 0.2);
+    CHECK(cert.min_clearance >= 0 && cert.min_clearance < 0.01);
+    CHECK_NEAR(cert.clearance_step, 1e-3, 1e-15);
+    CHECK_STATUS(dp_path_get_certificate(NULL, &cert), DP_ERR_NULL_POINTER);
+    CHECK_STATUS(dp_path_get_certificate(a, NULL), DP_ERR_NULL_POINTER);
+    printf("certificate: resolution %.3f mm, R %.1f mm, min clearance %.3f mm\n",
+           1e3 * cert.resolution, 1e3 * cert.part_radius, 1e3 * cert.min_clearance);
+  }
   free(pb);
   n = 0;
   CHECK_STATUS(dp_path_raw_poses(a, NULL, 0, &n), DP_OK);
@@ -329,9 +345,17 @@ static void test_bad_input(const dp_scene *scene, const dp_demo *demo) {
   def.time_limit = NAN;
   CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_NOT_FINITE);
   dp_plan_def_init(&def);
-  def.max_step_m = 0;
+  def.max_step_m = -1;
   CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_OUT_OF_RANGE);
   CHECK_MESSAGE("max_step_m");
+  dp_plan_def_init(&def);
+  def.resolution = 0;
+  CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_OUT_OF_RANGE);
+  CHECK_MESSAGE("resolution");
+  dp_plan_def_init(&def);
+  def.clearance_margin = -1e-3;
+  CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_OUT_OF_RANGE);
+  CHECK_MESSAGE("clearance_margin");
   dp_plan_def_init(&def);
   def.planner = "NoSuchPlanner";
   CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_UNKNOWN_NAME);
@@ -401,7 +425,9 @@ static void test_bad_input(const dp_scene *scene, const dp_demo *demo) {
   dp_demo_destroy(d);
   d = NULL;
 
-  /* Every candidate deep in collision with no free pose near it: infeasible. */
+  /* Every candidate deep in collision with no free pose near it: reported as skipped, and
+   * planning goes on (unguided recovery rounds) until the work limit: timeout, never a
+   * premature "infeasible". */
   for (k = 0; k < 2; ++k) {
     poses[7 * k + 0] = 0.06 + 0.001 * k;
     poses[7 * k + 2] = -0.004;
@@ -410,14 +436,16 @@ static void test_bad_input(const dp_scene *scene, const dp_demo *demo) {
   dp_plan_def_init(&def);
   def.free_pose_radius = 0.001;
   def.segment_time = 0.05;
+  def.checks_per_second = 1e5;
+  def.max_checks = 30000;
   def.rank = &rank;
   dp_rank_def_init(&rank);
   rank.coordinate = DP_COORD_X;
   rank.fit = DP_FIT_POLYNOMIAL;
   rank.degree = 1;
   CHECK_STATUS(dp_plan_object(scene, d, &def, &p), DP_OK);
-  CHECK(dp_path_status(p) == DP_PLAN_INFEASIBLE);
-  CHECK(strstr(dp_path_message(p), "unusable") != NULL);
+  CHECK(dp_path_status(p) == DP_PLAN_TIMEOUT || dp_path_status(p) == DP_PLAN_SOLVED);
+  if (dp_path_status(p) == DP_PLAN_TIMEOUT) CHECK(strstr(dp_path_message(p), "work limit") != NULL);
   printf("every candidate colliding: %s\n", dp_path_message(p));
   dp_path_destroy(p);
   dp_demo_destroy(d);

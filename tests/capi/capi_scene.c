@@ -344,8 +344,90 @@ static void test_load(void) {
   }
 }
 
+static void test_constraints(void) {
+  dp_scene *s = NULL;
+  dp_scene_constraints c, got;
+  const double DEG = 3.14159265358979323846 / 180.0;
+  write_file("capi_tri2.stl",
+             "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 0\n"
+             "vertex 0 4 0\nendloop\nendfacet\nendsolid t\n");
+  /* In the file: y locked, roll and yaw within 2 degrees, pitch within [-30, 10]. */
+  write_file("capi_constrained.json",
+             "{\"units\": \"mm\", \"obstacles\": [],"
+             " \"object\": {\"name\": \"chip\", \"mesh\": \"capi_tri2.stl\"},"
+             " \"start\": {\"xyz\": [0, 3, 10], \"rpy_deg\": [0, 0, 0]},"
+             " \"goal\": {\"xyz\": [0, 3, 5], \"rpy_deg\": [1, -20, 0]},"
+             " \"bounds\": {\"min\": [-100, -100, -100], \"max\": [100, 100, 100]},"
+             " \"constraints\": {\"roll_deg\": [-2, 2], \"pitch_deg\": [-30, 10],"
+             " \"yaw_deg\": [-2, 2], \"locked\": [\"y\"]}}");
+  CHECK_STATUS(dp_scene_load("capi_constrained.json", &s), DP_OK);
+  CHECK_STATUS(dp_scene_validate(s), DP_OK);
+  memset(&got, 0, sizeof got);
+  got.struct_size = sizeof got;
+  CHECK_STATUS(dp_scene_get_constraints(s, &got), DP_OK);
+  CHECK(got.frame == DP_FRAME_START);
+  CHECK(got.locked == DP_AXIS_Y);
+  CHECK(got.bounded == (DP_AXIS_ROLL | DP_AXIS_PITCH | DP_AXIS_YAW));
+  CHECK(fabs(got.rpy_min[1] + 30 * DEG) < 1e-12 && fabs(got.rpy_max[1] - 10 * DEG) < 1e-12);
+  dp_scene_destroy(s);
+  s = NULL;
+  /* A goal outside them: reported by validate, naming goal and the axis. */
+  write_file("capi_constrained_bad.json",
+             "{\"units\": \"mm\", \"obstacles\": [],"
+             " \"object\": {\"name\": \"chip\", \"mesh\": \"capi_tri2.stl\"},"
+             " \"start\": {\"xyz\": [0, 3, 10]}, \"goal\": {\"xyz\": [0, 4, 5]},"
+             " \"bounds\": {\"min\": [-100, -100, -100], \"max\": [100, 100, 100]},"
+             " \"constraints\": {\"locked\": [\"y\"]}}");
+  CHECK_STATUS(dp_scene_load("capi_constrained_bad.json", &s), DP_OK);
+  CHECK_STATUS(dp_scene_validate(s), DP_ERR_OUT_OF_BOUNDS);
+  CHECK_MESSAGE("goal");
+  CHECK_MESSAGE("y is locked");
+  dp_scene_destroy(s);
+  s = NULL;
+  /* A misspelt key or axis is an error, not a silently free axis. */
+  write_file("capi_constrained_typo.json",
+             "{\"obstacles\": [], \"object\": {\"name\": \"c\", \"mesh\": \"capi_tri2.stl\"},"
+             " \"start\": {\"xyz\": [0, 0, 0]}, \"goal\": {\"xyz\": [0, 0, 0]},"
+             " \"bounds\": {\"min\": [-1, -1, -1], \"max\": [1, 1, 1]},"
+             " \"constraints\": {\"yaw_degrees\": [-2, 2]}}");
+  CHECK_STATUS(dp_scene_load("capi_constrained_typo.json", &s), DP_ERR_PARSE);
+  CHECK_MESSAGE("yaw_degrees");
+  write_file("capi_constrained_axis.json",
+             "{\"obstacles\": [], \"object\": {\"name\": \"c\", \"mesh\": \"capi_tri2.stl\"},"
+             " \"start\": {\"xyz\": [0, 0, 0]}, \"goal\": {\"xyz\": [0, 0, 0]},"
+             " \"bounds\": {\"min\": [-1, -1, -1], \"max\": [1, 1, 1]},"
+             " \"constraints\": {\"locked\": [\"w\"]}}");
+  CHECK_STATUS(dp_scene_load("capi_constrained_axis.json", &s), DP_ERR_UNKNOWN_NAME);
+  CHECK_MESSAGE("locked[0]");
+  /* Setters: bad bits, bad ranges, a committed scene. */
+  CHECK_STATUS(dp_scene_create(NULL, &s), DP_OK);
+  dp_scene_constraints_init(&c);
+  c.locked = 64;
+  CHECK_STATUS(dp_scene_set_constraints(s, &c), DP_ERR_OUT_OF_RANGE);
+  dp_scene_constraints_init(&c);
+  c.bounded = DP_AXIS_YAW;
+  c.rpy_min[2] = 0.2;
+  c.rpy_max[2] = 0.1;
+  CHECK_STATUS(dp_scene_set_constraints(s, &c), DP_ERR_OUT_OF_RANGE);
+  CHECK_MESSAGE("yaw");
+  c.rpy_max[2] = NAN;
+  CHECK_STATUS(dp_scene_set_constraints(s, &c), DP_ERR_NOT_FINITE);
+  c.rpy_min[2] = -0.1;
+  c.rpy_max[2] = 0.1;
+  CHECK_STATUS(dp_scene_set_constraints(s, &c), DP_OK);
+  CHECK_STATUS(dp_scene_set_constraints(NULL, &c), DP_ERR_NULL_POINTER);
+  got.struct_size = 3;
+  CHECK_STATUS(dp_scene_get_constraints(s, &got), DP_ERR_BAD_STRUCT_SIZE);
+  CHECK_STATUS(dp_scene_set_constraints(s, NULL), DP_OK); /* clears them */
+  got.struct_size = sizeof got;
+  CHECK_STATUS(dp_scene_get_constraints(s, &got), DP_OK);
+  CHECK(got.bounded == 0 && got.locked == 0);
+  dp_scene_destroy(s);
+}
+
 int main(void) {
   make_cube();
+  test_constraints();
   test_meshes();
   test_editing();
   test_queries();

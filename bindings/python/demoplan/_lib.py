@@ -18,7 +18,8 @@ from ._structs import (IkDef, IkResultC, JointInfoC, RobotC, RobotContactC, Robo
 from ._structs import (FRAME_PROGRESS_FN, VISION_SHOULD_STOP_FN, CalibrationDef,
                        CameraCalibrationC, DetectDef, ImageC, MarkerC, ObjectPoseC, TrackerC,
                        TrackerDef)
-from ._structs import (PathC, PathSegmentC, PlanDef, ReplacedKeyPoseC)  # object planning
+from ._structs import (PathC, PathCertificateC, PathSegmentC, PlanDef,  # object planning
+                       ReplacedKeyPoseC, SceneConstraintsC)
 from .errors import DemoplanError, Status
 
 _dll, library_path = _loader.load()
@@ -102,6 +103,9 @@ _PROTOTYPES = {
     "dp_scene_set_start": (_status, [POINTER(SceneC), _pd]),
     "dp_scene_set_goal": (_status, [POINTER(SceneC), _pd]),
     "dp_scene_set_bounds": (_status, [POINTER(SceneC), _pd, _pd]),
+    "dp_scene_constraints_init": (None, [POINTER(SceneConstraintsC)]),
+    "dp_scene_set_constraints": (_status, [POINTER(SceneC), POINTER(SceneConstraintsC)]),
+    "dp_scene_get_constraints": (_status, [POINTER(SceneC), POINTER(SceneConstraintsC)]),
     "dp_scene_commit": (_status, [POINTER(SceneC)]),
     "dp_scene_is_committed": (c_int32, [POINTER(SceneC)]),
     "dp_scene_validate": (_status, [POINTER(SceneC)]),
@@ -134,6 +138,7 @@ _PROTOTYPES = {
     "dp_path_replaced": (_status, [POINTER(PathC), POINTER(ReplacedKeyPoseC), c_size_t,
                                    POINTER(c_size_t)]),
     "dp_path_validity_checks": (c_uint64, [POINTER(PathC)]),
+    "dp_path_get_certificate": (_status, [POINTER(PathC), POINTER(PathCertificateC)]),
     "dp_path_total_time": (c_double, [POINTER(PathC)]),
     "dp_path_seed": (c_uint64, [POINTER(PathC)]),
     "dp_path_planner": (c_char_p, [POINTER(PathC)]),

@@ -370,6 +370,34 @@ class PlanDef(ctypes.Structure):
         ("progress", ctypes.c_void_p),
         ("user", ctypes.c_void_p),
         ("split_try_time", c_double),
+        ("resolution", c_double),
+        ("clearance_margin", c_double),
+        ("max_checks", c_uint64),
+    ]
+
+
+class PathCertificateC(ctypes.Structure):
+    """``dp_path_certificate``."""
+
+    _fields_ = [
+        ("resolution", c_double),
+        ("part_radius", c_double),
+        ("min_clearance", c_double),
+        ("clearance_step", c_double),
+        ("clearance_margin", c_double),
+    ]
+
+
+class SceneConstraintsC(ctypes.Structure):
+    """``dp_scene_constraints``; fill with ``dp_scene_constraints_init``."""
+
+    _fields_ = [
+        ("struct_size", c_uint32),
+        ("frame", c_int32),
+        ("bounded", c_uint32),
+        ("locked", c_uint32),
+        ("rpy_min", c_double * 3),
+        ("rpy_max", c_double * 3),
     ]
 
 

@@ -7,7 +7,8 @@ from ._args import name_in, path_in
 from ._arrays import OutDoubles
 from ._handle import Handle
 from ._lib import lib
-from ._structs import (PLAN_SHOULD_STOP_FN, PathC, PathSegmentC, PlanDef, ReplacedKeyPoseC)
+from ._structs import (PLAN_SHOULD_STOP_FN, PathC, PathCertificateC, PathSegmentC, PlanDef,
+                       ReplacedKeyPoseC)
 from .demo import Demo
 from .errors import argument_error
 from .scene import Scene
@@ -104,6 +105,14 @@ class Path(Handle):
         buf = (ReplacedKeyPoseC * max(n.value, 1))()
         lib.dp_path_replaced(self._handle, buf, n.value, byref(n))
         return [(int(r.index), r.translation_m, r.rotation_rad) for r in buf[:n.value]]
+
+    @property
+    def certificate(self):
+        """dict: resolution, part_radius, min_clearance, clearance_step, clearance_margin
+        (metres; see dp_path_certificate)."""
+        c = PathCertificateC()
+        lib.dp_path_get_certificate(self._handle, byref(c))
+        return {name: getattr(c, name) for name, _ in PathCertificateC._fields_}
 
     @property
     def validity_checks(self):

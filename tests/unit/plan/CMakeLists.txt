@@ -7,4 +7,5 @@ dp_add_gtest(plan_tests
   free_pose_search_test.cpp
   path_postprocess_test.cpp
   guided_planner_test.cpp
-  object_planning_test.cpp)
+  object_planning_test.cpp
+  task_constraints_test.cpp)

@@ -121,12 +121,13 @@ TEST(GuidedPlanner, KeyPosesBeatNoKeyPosesForTheSameWork) {
       plan::GuidedRequest q = counted(slot_request(world, seed));
       q.planner = "RRTConnect";
       q.segment_time = 2.0;  // 200 000 checks
+      q.max_checks = 400000;  // the same work for both: two attempts' worth
       if (!with_keys) q.candidates.clear();
       const plan::GuidedResult r = plan::plan_guided(setup, q);
       (with_keys ? guided : unguided) += r.status == plan::PlanStatus::solved;
       if (!with_keys)
         EXPECT_TRUE(r.status == plan::PlanStatus::solved ||
-                    r.status == plan::PlanStatus::infeasible);
+                    r.status == plan::PlanStatus::timeout);
     }
   }
   EXPECT_EQ(guided, 5);
@@ -176,20 +177,49 @@ TEST(GuidedPlanner, HonoursTheTimeLimitWhenThereIsNoPath) {
   }
 }
 
-TEST(GuidedPlanner, InfeasibleWhenEveryCandidateIsUsed) {
+TEST(GuidedPlanner, KeepsTryingUntilTheLimitWhenEveryCandidateIsUsed) {
+  // A closed wall: no path exists, but nothing proves it, so the loop must not give up
+  // after the final attempts (it used to say "infeasible" with most of the time left).
   const test::SlotWorld world = closed_world();
   plan::Se3Setup setup(world.options(), world.validity());
   plan::GuidedRequest q;
   q.start = world.start();
   q.goal = world.goal();
   q.candidates = {{pose(-0.1, 0.05, 0, 0, 0, 0), 0.1, 3}, {pose(-0.1, -0.05, 0, 0, 1, 0), 0.2, 4}};
-  q.segment_time = 0.05;
-  q.time_limit = 20;
+  q.segment_time = 0.01;
+  q.checks_per_second = 1e5;
+  q.max_checks = 300000;  // the work limit ends it, reproducibly
   const plan::GuidedResult r = plan::plan_guided(setup, q);
-  EXPECT_EQ(r.status, plan::PlanStatus::infeasible) << r.message;
-  EXPECT_LT(r.total_time, 2.0);
+  EXPECT_EQ(r.status, plan::PlanStatus::timeout) << r.message;
   EXPECT_EQ(r.candidates_inserted, 2u);
-  EXPECT_NE(r.message.find("final attempt"), std::string::npos) << r.message;
+  EXPECT_GE(r.validity_checks, 300000u);
+  EXPECT_NE(r.message.find("work limit"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("recovery round"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("unguided start-to-goal"), std::string::npos) << r.message;
+}
+
+TEST(GuidedPlanner, RecoveryRoundsSolveWhatTheFinalAttemptCouldNot) {
+  // Every candidate unusable and budgets far too small: before the no-early-stop rule
+  // this ended "infeasible" after the final attempt; the recovery rounds' growing
+  // budgets find the path. A wider slot (7 cm for the 10 cm bar) keeps the search short.
+  test::SlotWorld world;
+  const double w = world.wall_half_thickness, sw = world.slot_half_width, sh = 0.035;
+  world.blocks = {{{-w, -1, sh}, {w, 1, 1}},
+                  {{-w, -1, -1}, {w, 1, -sh}},
+                  {{-w, -1, -sh}, {w, -sw, sh}},
+                  {{-w, sw, -sh}, {w, 1, sh}}};
+  plan::Se3Setup setup(world.options(), world.validity());
+  plan::GuidedRequest q = counted(slot_request(world, 3));
+  q.candidates = {{pose(0, 0, 0.08, 0, 0, 0), 0.5, 7}};  // inside the wall
+  q.first_try_time = 0.001;
+  q.segment_time = 0.002;  // 200 checks per attempt
+  q.max_checks = 20000000;
+  const plan::GuidedResult r = plan::plan_guided(setup, q);
+  ASSERT_EQ(r.status, plan::PlanStatus::solved) << r.message;
+  EXPECT_EQ(r.skipped.size(), 1u);
+  EXPECT_GT(r.attempts.size(), 3u);
+  const auto valid = [&](const Eigen::Isometry3d &T) { return world.valid_with_margin(T, 0); };
+  EXPECT_EQ(test::recheck(r.path, valid, kStepM / 5, kStepRad / 5), "");
 }
 
 TEST(GuidedPlanner, ShouldStopCancelsWithinAFewMilliseconds) {
@@ -264,16 +294,18 @@ TEST(GuidedPlanner, SkipsACandidateWithNoFreePoseNearby) {
             r.used_key_poses.end());
 }
 
-TEST(GuidedPlanner, InfeasibleWhenEveryCandidateIsUnusable) {
-  const test::SlotWorld world;
+TEST(GuidedPlanner, UnusableCandidatesAreReportedAndPlanningGoesOn) {
+  const test::SlotWorld world = closed_world();
   plan::Se3Setup setup(world.options(), world.validity());
   plan::GuidedRequest q = counted(slot_request(world, 6));
   q.segment_time = 0.2;
+  q.max_checks = 200000;
   q.candidates = {{pose(0, 0, 0.08, 0, 0, 0), 0.5, 7}, {pose(0, 0.1, 0, 0, 0, 0), 0.6, 8}};
   const plan::GuidedResult r = plan::plan_guided(setup, q);
-  EXPECT_EQ(r.status, plan::PlanStatus::infeasible) << r.message;
-  EXPECT_EQ(r.skipped.size(), 2u);
-  EXPECT_NE(r.message.find("every candidate key pose is unusable"), std::string::npos) << r.message;
+  EXPECT_EQ(r.status, plan::PlanStatus::timeout) << r.message;
+  ASSERT_EQ(r.skipped.size(), 2u);
+  for (const auto &k : r.skipped)
+    EXPECT_NE(k.reason.find("no free pose"), std::string::npos) << k.reason;
 }
 
 TEST(GuidedPlanner, ReportsStraightSegmentsAndEscalatingBudgets) {

@@ -114,22 +114,36 @@ struct Recorder {
   }
 };
 
-TEST(Se3MotionValidator, ChecksAtMostHalfAMillimetreAndHalfADegreeApart) {
+// The corners of a box of half extents h (its radius about the origin is |h|).
+std::vector<Eigen::Vector3d> corners(const Eigen::Vector3d &h) {
+  std::vector<Eigen::Vector3d> c;
+  for (int k = 0; k < 8; ++k)
+    c.emplace_back(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z());
+  return c;
+}
+
+TEST(Se3MotionValidator, NoPointOfThePartMovesMoreThanTheResolutionBetweenCheckedPoses) {
+  // A part of radius R = |h| = 0.0906 m (a corner 89 mm out, as in the issue): checked
+  // poses so close that no corner moves more than 0.1 mm between two of them.
+  const Eigen::Vector3d h(0.05, 0.075, 0.0075);
+  plan::Se3Options o = open_box();
+  o.part_radius = h.norm();
+  o.rotation_length = 0.03;  // the planning distance's L does not change the bound
   std::mt19937 rng(17);
   for (int c = 0; c < 60; ++c) {
     Recorder rec;
-    plan::Se3Setup setup(open_box(), rec.fn());
+    plan::Se3Setup setup(o, rec.fn());
     const Eigen::Isometry3d A = random_pose(rng, 0.05);
     Eigen::Isometry3d B = random_pose(rng, 0.05);
     if (c % 3 == 0) B.linear() = A.linear();            // pure translation
     if (c % 3 == 1) B.translation() = A.translation();  // pure rotation
     ASSERT_TRUE(setup.check_motion(A, B));
-    // The checked poses, ordered along the edge, with A and B added as the ends.
+    // Order the checked poses along the edge by their parameter (position or angle).
     std::vector<std::pair<double, Eigen::Isometry3d>> along;
-    const double len = (B.translation() - A.translation()).norm() + test::rotation_angle(A, B);
+    const double dt = (B.translation() - A.translation()).norm(), dr = test::rotation_angle(A, B);
     for (const auto &T : rec.poses) {
-      const double t =
-          ((T.translation() - A.translation()).norm() + test::rotation_angle(A, T)) / len;
+      const double t = dt > 0 ? (T.translation() - A.translation()).norm() / dt
+                              : test::rotation_angle(A, T) / dr;
       along.push_back({t, T});
     }
     std::sort(along.begin(), along.end(),
@@ -137,31 +151,84 @@ TEST(Se3MotionValidator, ChecksAtMostHalfAMillimetreAndHalfADegreeApart) {
     EXPECT_TRUE(along.back().second.isApprox(B, 1e-9)) << "the end pose is checked";
     EXPECT_GT(along.front().first, 0.0) << "the start pose is not re-checked";
     Eigen::Isometry3d prev = A;
+    double worst = 0;
     for (const auto &[t, T] : along) {
-      EXPECT_LE((T.translation() - prev.translation()).norm(), 0.5e-3 + 1e-12) << c;
-      EXPECT_LE(test::rotation_angle(prev, T), 0.5 * M_PI / 180 + 1e-9) << c;
+      for (const Eigen::Vector3d &p : corners(h)) worst = std::max(worst, (T * p - prev * p).norm());
       prev = T;
     }
-    // And no more poses than the resolution needs.
-    const double dt = (B.translation() - A.translation()).norm(), dr = test::rotation_angle(A, B);
-    const std::size_t need =
-        std::max({1.0, std::ceil(dt / 0.5e-3), std::ceil(dr / (0.5 * M_PI / 180))});
+    EXPECT_LE(worst, o.resolution + 1e-12) << c;
+    // And no more poses than the bound needs.
+    const std::size_t need = static_cast<std::size_t>(
+        std::max(1.0, std::ceil((dt + o.part_radius * dr) / o.resolution)));
     EXPECT_EQ(rec.poses.size(), need) << c;
     EXPECT_EQ(setup.validity_calls(), need);
   }
 }
 
-TEST(Se3MotionValidator, ResolutionIsConfigurable) {
+TEST(Se3MotionValidator, ResolutionAndOptionalCapsAreConfigurable) {
   Recorder rec;
   plan::Se3Options o = open_box();
-  o.max_step_m = 2e-3;
-  o.max_step_rad = 2 * M_PI / 180;
+  o.resolution = 2e-3;
+  o.part_radius = 0.05;
   plan::Se3Setup setup(o, rec.fn());
   EXPECT_TRUE(setup.check_motion(pose(0, 0, 0, 0, 0, 0), pose(0.1, 0, 0, 0, 0, 0)));
   EXPECT_EQ(rec.poses.size(), 50u);  // 100 mm / 2 mm
   rec.poses.clear();
   EXPECT_TRUE(setup.check_motion(pose(0, 0, 0, 0, 0, 0), pose(0, 0, 0, 0, 0, M_PI / 2)));
-  EXPECT_EQ(rec.poses.size(), 45u);  // 90 deg / 2 deg
+  EXPECT_EQ(rec.poses.size(), 40u);  // 50 mm x pi/2 = 78.5 mm of corner motion / 2 mm
+  // A cap on the rotation per step adds poses where it is tighter.
+  o.max_step_rad = 1 * M_PI / 180;
+  Recorder capped;
+  plan::Se3Setup setup2(o, capped.fn());
+  EXPECT_TRUE(setup2.check_motion(pose(0, 0, 0, 0, 0, 0), pose(0, 0, 0, 0, 0, M_PI / 2)));
+  EXPECT_EQ(capped.poses.size(), 90u);
+}
+
+TEST(Se3MotionValidator, RejectsAnEdgeThatGrazesACornerBetweenCoarseChecks) {
+  // A thin post 0.15 mm across at 80 mm from the rotation axis: a 10 degree turn about
+  // z sweeps the tip of a 90 mm arm through it. Checked every 0.5 degree (the old rule)
+  // the tip jumps 0.79 mm per step and can miss the post; certified at 0.1 mm it cannot.
+  const double arm = 0.09, post_angle = 9.5 * 0.5 * M_PI / 180;  // between two 0.5 degree steps
+  const Eigen::Vector2d post(0.08 * std::cos(post_angle), 0.08 * std::sin(post_angle));
+  auto valid = [&](const Eigen::Isometry3d &T) {
+    // The arm is the segment from the origin to (arm, 0, 0) in the part frame.
+    const Eigen::Vector3d tip = T * Eigen::Vector3d(arm, 0, 0), o = T.translation();
+    const Eigen::Vector2d a(o.x(), o.y()), b(tip.x(), tip.y());
+    const double t = std::clamp((post - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    return (a + t * (b - a) - post).norm() > 0.075e-3;
+  };
+  plan::Se3Options coarse = open_box();
+  coarse.resolution = 1.0;  // effectively off: only the old caps
+  coarse.max_step_m = 0.5e-3;
+  coarse.max_step_rad = 0.5 * M_PI / 180;
+  coarse.part_radius = arm;
+  plan::Se3Setup old_rule(coarse, valid);
+  const Eigen::Isometry3d A = pose(0, 0, 0, 0, 0, 0), B = pose(0, 0, 0, 0, 0, 10 * M_PI / 180);
+  ASSERT_TRUE(valid(A) && valid(B));
+  EXPECT_TRUE(old_rule.check_motion(A, B)) << "the coarse rule misses the post (the bug)";
+  plan::Se3Options fine = open_box();
+  fine.part_radius = arm;  // default resolution 0.1 mm
+  plan::Se3Setup certified(fine, valid);
+  EXPECT_FALSE(certified.check_motion(A, B));
+}
+
+TEST(Se3MotionValidator, ClearanceMarginHoldsAlongTheWholeEdge) {
+  // A wall at x = 0.05; the part is a point (radius 0): clearance = 0.05 - x.
+  plan::Se3Options o = open_box();
+  o.part_radius = 0.01;
+  Recorder rec;
+  auto clearance = [&](const Eigen::Isometry3d &T) {
+    rec.poses.push_back(T);
+    return std::max(0.0, 0.05 - T.translation().x());
+  };
+  plan::Se3Setup setup(o, [](const Eigen::Isometry3d &T) { return T.translation().x() < 0.05; },
+                       clearance);
+  // Up to 1 mm before the wall: keeps a 0.5 mm margin; up to 0.3 mm before: does not.
+  EXPECT_TRUE(setup.check_motion_clear(pose(-0.1, 0, 0, 0, 0, 0), pose(0.049, 0, 0, 0, 0, 0), 0.5e-3));
+  // Far from the wall the steps are long (conservative advancement), not 0.1 mm.
+  EXPECT_LT(rec.poses.size(), 100u);
+  EXPECT_FALSE(setup.check_motion_clear(pose(-0.1, 0, 0, 0, 0, 0), pose(0.0497, 0, 0, 0, 0, 0), 0.5e-3));
+  EXPECT_TRUE(setup.check_motion(pose(-0.1, 0, 0, 0, 0, 0), pose(0.0497, 0, 0, 0, 0, 0)));
 }
 
 TEST(Se3MotionValidator, CatchesAnObstacleThinnerThanTheEdge) {
@@ -196,7 +263,7 @@ TEST(Se3MotionValidator, LastValidStopsBeforeTheObstacle) {
   EXPECT_LT(lv.second, 0.5);
   const double x = plan::pose_of(last).translation().x();
   EXPECT_LT(x, 0.05);
-  EXPECT_GT(x, 0.05 - 0.5e-3 - 1e-9);  // within one step of the wall
+  EXPECT_GT(x, 0.05 - 0.1e-3 - 1e-9);  // within one step (the 0.1 mm resolution) of the wall
   std::pair<ompl::base::State *, double> no_state(nullptr, -1.0);
   EXPECT_FALSE(si->getMotionValidator()->checkMotion(a, b, no_state));
   EXPECT_DOUBLE_EQ(no_state.second, lv.second);

@@ -409,7 +409,8 @@ TEST_P(HardScene, UnguidedRRTConnectDoesNotSolveItWithin40000Checks) {
     def.planner = "RRTConnect";
     def.seed = seed;
     def.checks_per_second = 20000;  // budgets counted in collision checks: deterministic
-    def.time_limit = 2.0;
+    def.time_limit = 20.0;  // a safety net: the work limit ends the call
+    def.max_checks = 40000;
     def.segment_time = 2.0;
     def.postprocess = 0;
     PathHandle path;
