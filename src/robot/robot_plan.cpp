@@ -3,12 +3,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <optional>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "plan/free_pose_search.hpp"
+#include "plan/object_planning.hpp"
 #include "plan/rng.hpp"
+#include "plan/se3_motion_validator.hpp"
+#include "plan/se3_setup.hpp"
 #include "plan/stop.hpp"
+#include "robot/joint_path.hpp"
 #include "robot/joint_planner.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/path_ik.hpp"
@@ -31,9 +38,18 @@ void check_options(const Chain &chain, const RobotPlanOptions &o) {
   positive(o.max_joint_step, "max_joint_step");
   positive(o.check_resolution, "check_resolution");
   positive(o.time_limit, "time_limit");
+  positive(o.min_clearance, "min_clearance");
+  positive(o.detour_clearance, "detour_clearance");
+  positive(o.max_deviation, "max_deviation");
   require(o.world_T_base.matrix().allFinite() && o.object_T_tool.matrix().allFinite(), DP_ERR_NOT_FINITE,
           "world_T_base or object_T_tool is not finite");
   if (!o.seed.empty()) check_joint_vector(chain, o.seed.data(), o.seed.size(), true, "seed");
+}
+
+double largest_step(const Config &a, const Config &b) {
+  double s = 0;
+  for (size_t i = 0; i < a.size(); ++i) s = std::max(s, std::abs(a[i] - b[i]));
+  return s;
 }
 
 // Everything a validity check needs, and the reason of the last failure for messages.
@@ -70,6 +86,34 @@ class Checker {
   const std::string &reason() const { return reason_; }
   size_t checks() const { return checks_; }
 
+  // Where the robot at q holds the object (world_T_object).
+  Isometry object_pose(const double *q) const {
+    return options_.world_T_base * forward_kinematics(chain_, q).isometry() * tool_T_object_;
+  }
+  // The held object alone, at a pose (no robot links).
+  bool object_free(const Isometry &world_T_object) {
+    ++object_checks_;
+    const int hit = scene_.world().first_collision(world_T_object);
+    if (hit < 0) return true;
+    reason_ = "the held object with obstacle '" + scene_.obstacles()[hit].name + "'";
+    return false;
+  }
+  size_t object_checks() const { return object_checks_; }
+  // Distance of the held object at a pose to the nearest obstacle (0 when colliding).
+  double clearance(const Isometry &world_T_object) {
+    ++object_checks_;
+    const DistanceQuery d = scene_.world().distance(world_T_object);
+    if (d.colliding || d.distance <= 0) {
+      reason_ = d.obstacle >= 0 ? "the held object with obstacle '" + scene_.obstacles()[d.obstacle].name + "'"
+                                : "the held object with an obstacle";
+      return 0.0;
+    } else if (d.distance < options_.min_clearance) {
+      reason_ = "the held object closer than " + std::to_string(options_.min_clearance * 1e6) +
+                " um to obstacle '" + scene_.obstacles()[d.obstacle].name + "'";
+    }
+    return d.distance;
+  }
+
  private:
   const Chain &chain_;
   const RobotCollision &collision_;
@@ -80,13 +124,125 @@ class Checker {
   int base_link_;
   std::vector<Isometry> links_;
   std::string reason_;
-  size_t checks_ = 0;
+  size_t checks_ = 0, object_checks_ = 0;
 };
 
-double largest_step(const Config &a, const Config &b) {
-  double s = 0;
-  for (size_t i = 0; i < a.size(); ++i) s = std::max(s, std::abs(a[i] - b[i]));
-  return s;
+// |dp| + L theta: with L the part's radius this bounds how far any point of it moves.
+struct Metric {
+  double rotation_length;
+  double operator()(const Isometry &a, const Isometry &b) const {
+    return plan::se3_distance(a, b, rotation_length);
+  }
+};
+
+std::vector<double> lerp(const Config &a, const Config &b, double t) {
+  Config q(a.size());
+  for (size_t i = 0; i < a.size(); ++i) q[i] = a[i] + t * (b[i] - a[i]);
+  return q;
+}
+
+// A point of a curve of configurations c(u), u in [0, 1], with the held object's pose
+// and its clearance (distance to the nearest obstacle; infinite when not checked).
+struct CurvePoint {
+  double u;
+  Config q;
+  Isometry T;
+  double clearance;
+};
+
+enum class Follow { ok, deviates, too_close, collides };
+
+// The robot and the held object along c(u). The robot: full checks wherever neighbouring
+// points differ by more than check_resolution in a joint. The held object: certified by
+// its clearance. The metric |dp| + L theta bounds how far any point of the object moves,
+// so an interval whose end clearances add up to more than the move between its ends
+// (with 10 % for the curvature of c) cannot touch an obstacle; other intervals are
+// bisected, and a point closer than min_clearance fails (*hit gets it). With
+// `deviation`, every point is also compared with the object path and intervals are cut
+// until the object moves at most deviation_step between points.
+template <class Eval, class Deviation>
+Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviation, const Metric &metric,
+                     const RobotPlanOptions &o, const ConfigValid &valid, CurvePoint *hit) {
+  constexpr double deviation_step = 2e-4;  // m: a chord of 0.2 mm bends sub-micrometre
+  const auto point = [&](double u) {
+    CurvePoint p{u, eval(u), Isometry::Identity(), INFINITY};
+    p.T = checker.object_pose(p.q.data());
+    if (o.held_object) p.clearance = checker.clearance(p.T);
+    return p;
+  };
+  const auto judge = [&](const CurvePoint &p) {
+    if (p.clearance < o.min_clearance) {
+      if (hit) *hit = p;
+      return Follow::too_close;
+    }
+    if (deviation && (*deviation)(p.u, p.T) > o.max_deviation) return Follow::deviates;
+    return Follow::ok;
+  };
+  CurvePoint a = point(0.0), b = point(1.0);
+  for (const CurvePoint *p : {&a, &b})
+    if (const Follow f = judge(*p); f != Follow::ok) return f;
+  std::vector<std::pair<CurvePoint, CurvePoint>> stack;
+  stack.emplace_back(std::move(a), std::move(b));
+  while (!stack.empty()) {
+    std::pair<CurvePoint, CurvePoint> e = std::move(stack.back());
+    stack.pop_back();
+    const CurvePoint &l = e.first, &r = e.second;
+    const double move = metric(l.T, r.T);
+    const bool joints_fine = largest_step(l.q, r.q) <= o.check_resolution;
+    const bool object_fine = l.clearance + r.clearance > 1.1 * move && (!deviation || move <= deviation_step);
+    if (joints_fine && object_fine) continue;
+    if (r.u - l.u < 1e-12) {  // cannot be cut further: not certified
+      if (hit) *hit = l;
+      return Follow::too_close;
+    }
+    CurvePoint m = point((l.u + r.u) / 2);
+    if (const Follow f = judge(m); f != Follow::ok) return f;
+    if (!joints_fine && !valid(m.q.data())) return Follow::collides;
+    CurvePoint l2 = l, r2 = r;
+    stack.emplace_back(m, std::move(r2));
+    stack.emplace_back(std::move(l2), std::move(m));
+  }
+  return Follow::ok;
+}
+
+// The straight joint segment qa -> qb, meant to carry the object from pose A to pose B
+// of the object path (straight in SE(3): linear position, slerp rotation), compared
+// with the path at the same fraction u.
+Follow follow_segment(Checker &checker, const Config &qa, const Config &qb, const Isometry &A,
+                      const Isometry &B, const Metric &metric, const RobotPlanOptions &o,
+                      const ConfigValid &valid, CurvePoint *hit) {
+  if (!segment_valid(qa, qb, o.check_resolution, valid)) return Follow::collides;
+  const auto eval = [&](double u) { return lerp(qa, qb, u); };
+  const auto deviation = [&](double u, const Isometry &T) {
+    return metric(T, plan::interpolate_pose(A, B, u));
+  };
+  return certify_curve(checker, eval, &deviation, metric, o, valid, hit);
+}
+
+// The robot and the held object along the blended joint path that the timing follows
+// (its samples lie on it), piece by piece. Returns the first failing configuration.
+std::optional<Config> joint_path_collision(Checker &checker, const JointPath &jp, const Metric &metric,
+                                           const RobotPlanOptions &o, const ConfigValid &valid,
+                                           const std::function<bool()> &stop) {
+  const int n = jp.dof();
+  const auto no_deviation = [](double, const Isometry &) { return 0.0; };
+  for (size_t p = 0; p < jp.pieces().size(); ++p) {
+    if (stop()) return std::nullopt;  // the caller polls stop() again and reports it
+    const JointPath::Piece &piece = jp.pieces()[p];
+    const auto eval = [&](double u) {
+      Config q(n);
+      jp.evaluate(p, piece.s0 + u * piece.length, q.data(), nullptr, nullptr);
+      return q;
+    };
+    const Config a = eval(0.0), b = eval(1.0);
+    if (!valid(a.data())) return a;
+    if (!valid(b.data())) return b;
+    CurvePoint hit{0, {}, Isometry::Identity(), 0};
+    const Follow f = certify_curve(checker, eval, static_cast<const decltype(no_deviation) *>(nullptr), metric,
+                                   o, valid, &hit);
+    if (f != Follow::ok) return hit.q.empty() ? a : hit.q;
+  }
+  return std::nullopt;
 }
 
 // Position, velocity and acceleration limits of every sample, with a relative margin.
@@ -136,9 +292,11 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
   };
 
   RobotPlanResult result;
-  const std::vector<Isometry> samples =
+  // Grows where the follow step inserts poses (see robot_plan.hpp).
+  std::vector<Isometry> samples =
       densify_poses(world_T_object, options.max_translation_step, options.max_rotation_step);
   result.samples = samples.size();
+  const Metric metric{scene.object() ? plan::part_radius(*scene.object()) : 0.0};
   const Isometry base_T_world = options.world_T_base.inverse();
   const auto target = [&](size_t i) { return base_T_world * samples[i] * options.object_T_tool; };
 
@@ -167,6 +325,9 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
       seed.push_back(v.limits.has_position ? (v.limits.lower + v.limits.upper) / 2 : 0.0);
 
   std::vector<Config> path;
+  std::unique_ptr<plan::Se3Setup> free_search;  // made at the first detour
+  // Inserted poses of either kind, at most (a guard; the tests need a few dozen).
+  const size_t max_insertions = 10000;
   try {
     // The first sample: where the motion starts.
     std::optional<Config> first = solve_free(0, seed);
@@ -192,12 +353,62 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
       const IkResult r = solve_ik(chain, target(i), prev.data(), prev.size(), o);
       if (r.success) {
         Config q(r.solutions[0].q.data(), r.solutions[0].q.data() + dof);
-        if (largest_step(prev, q) <= options.max_joint_step && valid(q.data()) &&
-            segment_valid(prev, q, options.check_resolution, valid)) {
-          path.push_back(std::move(q));
-          ++result.followed;
-          ++i;
-          continue;
+        if (largest_step(prev, q) <= options.max_joint_step && valid(q.data())) {
+          CurvePoint hit{0, {}, Isometry::Identity(), 0};
+          const Follow f =
+              follow_segment(checker, prev, q, samples[i - 1], samples[i], metric, options, valid, &hit);
+          if (f == Follow::ok) {
+            path.push_back(std::move(q));
+            ++result.followed;
+            ++i;
+            continue;
+          }
+          const bool splittable = metric(samples[i - 1], samples[i]) > options.max_deviation;
+          const bool room = result.refinements + result.detours < max_insertions;
+          // Where the held object strays from the object path, or comes too close to an
+          // obstacle while the path there keeps its distance: a sample of the path there.
+          if ((f == Follow::deviates || f == Follow::too_close) && splittable && room) {
+            const double u = f == Follow::deviates ? 0.5 : std::clamp(hit.u, 0.25, 0.75);
+            const Isometry on_path = plan::interpolate_pose(samples[i - 1], samples[i], u);
+            if (f == Follow::deviates || checker.clearance(on_path) >= 2 * options.min_clearance) {
+              samples.insert(samples.begin() + static_cast<std::ptrdiff_t>(i), on_path);
+              ++result.refinements;
+              continue;
+            }
+          }
+          // The object path itself comes closer to an obstacle than min_clearance between
+          // two of its poses (closer than the object planner's edge checks resolve): go
+          // round through the nearest pose with room (twice detour_clearance... see hpp).
+          if (f == Follow::too_close && room && options.held_object) {
+            if (!free_search) {
+              plan::Se3Options so;
+              so.position_min = scene.bounds()->min;
+              so.position_max = scene.bounds()->max;
+              so.rotation_length = std::max(metric.rotation_length, 1e-3);
+              const double want = options.detour_clearance;
+              free_search = std::make_unique<plan::Se3Setup>(
+                  so, [&checker, want](const Isometry &T) { return checker.clearance(T) >= want; });
+            }
+            const bool at_end = hit.u >= 1.0 && i + 1 < samples.size();
+            const Isometry near = hit.u > 0.0 && hit.u < 1.0
+                                      ? plan::interpolate_pose(samples[i - 1], samples[i], hit.u)
+                                      : samples[i];
+            plan::FreePoseSearchOptions fo;
+            fo.first_radius = options.detour_clearance;
+            fo.max_radius = 2e-3;
+            const plan::FreePoseSearchResult fr = plan::find_free_pose_near(
+                *free_search, near, plan::mix_seed(options.random_seed, 2000003 + result.detours), fo, stop);
+            if (fr.stopped) interrupted();
+            if (fr.found && (hit.u < 1.0 || at_end)) {
+              if (at_end)
+                samples[i] = fr.pose;  // the sample itself has no room: replaced
+              else
+                samples.insert(samples.begin() + static_cast<std::ptrdiff_t>(i), fr.pose);
+              ++result.detours;
+              result.largest_detour = std::max(result.largest_detour, fr.distance);
+              continue;
+            }
+          }
         }
       }
       // A break: the next sample with a collision-free solution, and a joint path to it.
@@ -237,6 +448,7 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
     result.message = e.outcome == RobotPlanOutcome::cancelled ? "cancelled by should_stop"
                                                               : "the time limit ran out";
   }
+  result.samples = samples.size();
   for (const Config &q : path) result.waypoints.insert(result.waypoints.end(), q.begin(), q.end());
   if (!result.message.empty()) {
     result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
@@ -252,6 +464,19 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
     result.blend_tolerance = timing.path_tolerance;
     const Trajectory &t = result.trajectory;
     size_t bad = t.count();
+    // The geometric path first (between the samples too), then every sample.
+    const JointPath jp(waypoints.data(), waypoints.size() / dof, dof, timing.path_tolerance);
+    if (const std::optional<Config> hit = joint_path_collision(checker, jp, metric, options, valid, stop_fn)) {
+      // Report the time of the sample nearest to where it collides.
+      double nearest = INFINITY;
+      for (size_t k = 0; k < t.count(); ++k) {
+        const double d = largest_step(*hit, Config(&t.positions[k * dof], &t.positions[(k + 1) * dof]));
+        if (d < nearest) {
+          nearest = d;
+          bad = k;
+        }
+      }
+    }
     for (size_t k = 0; k < t.count() && bad == t.count(); ++k) {
       if (stop()) {
         result.outcome = stop.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout;
@@ -278,6 +503,15 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
   result.outcome = RobotPlanOutcome::solved;
   result.message = "followed " + std::to_string(result.followed) + " of " + std::to_string(result.samples) +
                    " path samples, " + std::to_string(result.breaks) + " break(s) bridged in joint space";
+  if (result.refinements > 0)
+    result.message += ", " + std::to_string(result.refinements) + " sample(s) inserted to follow the path closely";
+  if (result.detours > 0) {
+    char um[32];
+    std::snprintf(um, sizeof um, "%.0f", result.largest_detour * 1e6);
+    result.message += ", " + std::to_string(result.detours) +
+                      " detour pose(s) where the object path touches an obstacle between its poses (up to " +
+                      um + " um off it)";
+  }
   result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
   return result;
 }

@@ -43,6 +43,15 @@ struct RobotPlanOptions {
   double max_rotation_step = 0.02;      // rad
   double max_joint_step = 0.2;          // rad or m: a larger jump is a break
   double check_resolution = 0.01;       // rad or m: joint steps between collision checks
+  // The held object is checked continuously, certified by its clearance (see
+  // robot_plan.cpp): it must stay at least min_clearance from every obstacle. Between
+  // two samples it must stay within max_deviation (|dp| + L theta, L the part's radius:
+  // a bound on how far any point of it is off) of the object path's straight edge, else
+  // a sample is inserted. Where the object path itself comes closer than min_clearance,
+  // a detour pose with detour_clearance is inserted. All in m, > 0.
+  double min_clearance = 2e-6;
+  double detour_clearance = 1e-5;
+  double max_deviation = 1e-5;
   IkOptions ik;                         // per sample (attempts: the warm start + restarts)
   TimingOptions timing;                 // limits (dof values each), blend, rate
   bool self_collision = true;
@@ -64,6 +73,9 @@ struct RobotPlanResult {
   size_t followed = 0;      // samples reached by following the path
   size_t breaks = 0;        // gaps bridged (or not) by joint-space planning
   size_t ik_failures = 0;   // samples without a collision-free IK solution
+  size_t refinements = 0;   // samples inserted on the object path to follow it closely
+  size_t detours = 0;       // poses inserted off the path where it touches an obstacle
+  double largest_detour = 0.0;  // m, |dp| + L theta of the farthest detour pose
   double blend_tolerance = 0.0;  // path_tolerance finally used by the timing
   double seconds = 0.0;     // wall time
 };
