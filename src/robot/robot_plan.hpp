@@ -7,12 +7,17 @@
 //    seed, the collision-free solution nearest to it). A sample is followed when IK
 //    converges, the configuration is collision-free, no joint moves more than
 //    max_joint_step, and the straight joint segment from the previous sample is
-//    collision-free at check_resolution.
+//    collision-free: the robot at check_resolution, the held object continuously
+//    (certified by its clearance, at least min_clearance) and within max_deviation of
+//    the object path. Otherwise a path pose is inserted there (refinement), or, where
+//    the object path itself is too close to an obstacle, the nearest pose with
+//    detour_clearance (a detour); docs/method.md, robot stage.
 // 3. Otherwise the samples from there on are solved from several restarts until one has
 //    a collision-free solution, and DD-RRT-Connect plans a joint path to it (the held
 //    object leaves the path there; it is carried by the robot and checked as such).
 // 4. The joint path is timed (robot/time_parameterization.hpp) and every delivered
-//    sample is checked again: against the limits, and for collisions. If a blend cuts a
+//    sample is checked again: against the limits, and for collisions; the blended path
+//    between the samples too, as in step 2. If a blend cuts a
 //    corner into an obstacle, timing is redone with a smaller blend tolerance.
 //
 // Collision: every link against the scene's obstacles, the checked self-collision pairs

@@ -6,4 +6,5 @@ dp_add_gtest(robot_tests
   ik_test.cpp
   path_ik_test.cpp
   time_parameterization_test.cpp
-  robot_plan_test.cpp)
+  robot_plan_test.cpp
+  robot_follow_test.cpp)
