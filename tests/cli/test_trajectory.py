@@ -14,10 +14,7 @@ from _cli import (L_DEMO, L_SCENE, NEXTAGE, NEXTAGE_BASE, NEXTAGE_BASE_POSE, NEX
 DEFAULT_MAX_ACCELERATION = 1.0  # dp_robot_plan_def.default_max_acceleration (rad/s^2)
 LIMIT_SLACK = 1e-6              # relative: sampling must not overshoot a limit
 # The object path: budgets in collision checks give the same path on every run and
-# machine; not post-processed, as in `make demo`: the timed trajectory follows the object
-# path within tens of micrometres, and shortcut paths that pass closer than that to G make
-# the held L touch it (outcome in_collision, seeds 1, 5, 7 of 1..8) -- a limit of the
-# robot stage, named in its docs.
+# machine; post-processed (the default), as in `make demo`.
 PATH_SEED = 1
 PATH_CHECKS_PER_SECOND = 1e6
 
@@ -27,7 +24,7 @@ class TrajectoryTest(CliTestCase):
         super().setUp()
         self.path = self.tmp_path("path.json")
         self.assertSucceeded(run("plan", "--scene", L_SCENE, "--demo", L_DEMO, "--seed", PATH_SEED,
-                                 "--checks-per-second", PATH_CHECKS_PER_SECOND, "--no-postprocess",
+                                 "--checks-per-second", PATH_CHECKS_PER_SECOND,
                                  "--out", self.path))
 
     def trajectory(self, *extra, tip=NEXTAGE_TIP, out=None):
