@@ -18,6 +18,12 @@ struct CallError : std::runtime_error {
   CallError(dp_status s, const std::string &m) : std::runtime_error(m), status(s) {}
 };
 
+// Ends the command with this exit code after its output (main() catches it): e.g. 3 when
+// a re-checked path collides (`demoplan bench`).
+struct ExitCode {
+  int code;
+};
+
 // Throws CallError with dp_last_error() when s is not DP_OK.
 void check(dp_status s);
 

@@ -1,11 +1,18 @@
 // `demoplan bench plan --scene SCENE.json --demo DEMO.csv --runs N [--methods LIST]
-//  [--time-limit SECONDS] [--te SECONDS] [--seed0 N] [--json]`
+//  [--time-limit SECONDS] [--te SECONDS] [--seed0 N] [--recheck-resolution METRES]
+//  [--fail-on-collision] [--json]`
 // Object planning benchmark in one process, on the same seeds for every method: by
 // default guided DD-RRT-Connect, guided RRTConnect, unguided DD-RRT-Connect, and
 // unguided RRTConnect, BiTRRT and KPIECE1. Per method: success rate, median and 90th
 // percentile of the time (failures counted at the time limit), used key poses,
 // collision checks; and the ratio of medians unguided RRTConnect / guided DDRRTConnect.
-// Progress goes to stderr.
+// Every solved path is re-checked independently (tools/path_recheck.hpp: plain FCL, every
+// edge at poses no part point moves more than the recheck resolution between); per method
+// the paths that fail it are counted, and the re-check's time is reported apart from the
+// planning times. Progress goes to stderr.
+//
+// `demoplan bench recheck --scene SCENE.json --path PATH.json [--recheck-resolution M]
+//  [--json]` re-checks one path file (`demoplan plan --out`); exit code 3 if it collides.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +22,7 @@
 #include <vector>
 
 #include "cli_util.hpp"
+#include "path_recheck.hpp"
 
 namespace {
 
@@ -28,8 +36,20 @@ struct BenchOptions {
   int runs = 100;
   uint64_t seed0 = 1;
   double time_limit = 5.0, te = 5.0, first_try = 0.005, growth = 1.0, split_try = 0;
-  bool json = false, no_postprocess = false;
+  double recheck_resolution = 1e-5;
+  bool json = false, no_postprocess = false, fail_on_collision = false;
 };
+
+struct RecheckOptions {
+  std::string scene, path;
+  double resolution = 1e-5;
+  bool json = false;
+};
+
+void check_resolution(double r) {
+  if (!(r > 0) || !std::isfinite(r))
+    throw CLI::ValidationError("--recheck-resolution", "must be a positive number of metres");
+}
 
 struct Method {
   std::string label, planner;
@@ -43,6 +63,8 @@ struct Run {
   double time_s, counted_s;  // counted: the time limit for a failure
   size_t used, candidates, poses;
   uint64_t checks;
+  bool rechecked = false;  // solved paths only
+  recheck::Result recheck;
 };
 
 std::vector<Method> parse_methods(const std::string &text) {
@@ -72,6 +94,8 @@ double quantile(std::vector<double> v, double q) {  // linear interpolation betw
 struct Summary {
   int solved = 0;
   double median = 0, p90 = 0, mean_used = 0, median_checks = 0;
+  int recheck_failures = 0;  // solved paths that collide in the independent re-check
+  double recheck_time_s = 0;
 };
 
 Summary summarize(const std::vector<Run> &runs) {
@@ -84,6 +108,10 @@ Summary summarize(const std::vector<Run> &runs) {
     if (r.solved) {
       s.solved++;
       used += static_cast<double>(r.used);
+    }
+    if (r.rechecked) {
+      s.recheck_failures += r.recheck.colliding ? 1 : 0;
+      s.recheck_time_s += r.recheck.seconds;
     }
   }
   s.median = quantile(t, 0.5);
@@ -102,11 +130,14 @@ void run(const BenchOptions &o) {
   std::unique_ptr<dp_scene, void (*)(dp_scene *)> scene_owner(scene, dp_scene_destroy);
   cli::check(dp_demo_load_csv(o.demo.c_str(), &demo));
   std::unique_ptr<dp_demo, void (*)(dp_demo *)> demo_owner(demo, dp_demo_destroy);
+  check_resolution(o.recheck_resolution);
+  const recheck::PathChecker checker(o.scene, scene);
 
   json out = {{"scene", o.scene},       {"demo", o.demo},   {"runs", o.runs},
               {"time_limit_s", o.time_limit}, {"te_s", o.te}, {"seed0", o.seed0},
               {"first_try_s", o.first_try}, {"budget_growth", o.growth}, {"split_try_s", o.split_try},
-              {"postprocess", !o.no_postprocess}};
+              {"postprocess", !o.no_postprocess},
+              {"recheck_resolution_m", o.recheck_resolution}};
   json jm = json::array();
   std::vector<std::pair<Method, Summary>> table;
   for (const Method &m : methods) {
@@ -135,9 +166,16 @@ void run(const BenchOptions &o) {
       cli::check(dp_path_candidates(p, nullptr, 0, &r.candidates));
       cli::check(dp_path_poses(p, nullptr, 0, &r.poses));
       r.checks = dp_path_validity_checks(p);
+      if (r.solved) {
+        std::vector<double> poses(7 * r.poses);
+        cli::check(dp_path_poses(p, poses.data(), r.poses, &r.poses));
+        r.recheck = checker.check(poses.data(), r.poses, o.recheck_resolution);
+        r.rechecked = true;
+      }
       runs.push_back(r);
-      std::fprintf(stderr, "\r%-24s run %d/%d: %-10s %8.1f ms   ", m.label.c_str(), i + 1, o.runs,
-                   r.status.c_str(), 1e3 * r.time_s);
+      std::fprintf(stderr, "\r%-24s run %d/%d: %-10s %8.1f ms  recheck %-8s", m.label.c_str(), i + 1,
+                   o.runs, r.status.c_str(), 1e3 * r.time_s,
+                   !r.rechecked ? "-" : r.recheck.colliding ? "COLLIDES" : "clean");
       std::fflush(stderr);
     }
     std::fprintf(stderr, "\n");
@@ -151,7 +189,8 @@ void run(const BenchOptions &o) {
                     {"used_key_poses", r.used},
                     {"candidates", r.candidates},
                     {"poses", r.poses},
-                    {"validity_checks", r.checks}});
+                    {"validity_checks", r.checks},
+                    {"recheck", r.rechecked ? recheck::to_json(r.recheck, checker) : json(nullptr)}});
     jm.push_back({{"method", m.label},
                   {"planner", m.planner},
                   {"guided", m.guided},
@@ -161,9 +200,27 @@ void run(const BenchOptions &o) {
                   {"p90_time_s", s.p90},
                   {"mean_used_key_poses", s.mean_used},
                   {"median_validity_checks", s.median_checks},
+                  {"recheck_failures", s.recheck_failures},
+                  {"recheck_resolution_m", o.recheck_resolution},
+                  {"recheck_time_s", s.recheck_time_s},
                   {"runs", jr}});
   }
   out["methods"] = jm;
+  int solved = 0, failures = 0;
+  double recheck_time = 0;
+  for (const auto &[m, s] : table) {
+    solved += s.solved;
+    failures += s.recheck_failures;
+    recheck_time += s.recheck_time_s;
+  }
+  // The verdict: any returned path that collides shows here, in both outputs.
+  out["recheck"] = {{"checker", "plain FCL (tools/path_recheck.cpp): BVHModel<OBBRSSd> per mesh, fcl::collide"},
+                    {"resolution_m", o.recheck_resolution},
+                    {"part_radius_m", checker.radius()},
+                    {"paths_checked", solved},
+                    {"failures", failures},
+                    {"all_clean", failures == 0},
+                    {"time_s", recheck_time}};
   const Summary *guided_dd = nullptr, *unguided_rrtc = nullptr;
   for (const auto &[m, s] : table) {
     if (m.guided && m.planner == "DDRRTConnect") guided_dd = &s;
@@ -172,21 +229,64 @@ void run(const BenchOptions &o) {
   if (guided_dd && unguided_rrtc && guided_dd->median > 0)
     out["ratio_median_unguided_rrtconnect_over_guided_ddrrtconnect"] =
         unguided_rrtc->median / guided_dd->median;
+  const bool fail = o.fail_on_collision && failures > 0;
   if (o.json) {
     cli::print_json(out);
+    if (fail) throw cli::ExitCode{3};
     return;
   }
   std::printf("%s, %d runs per method (seeds %llu..%llu), time limit %g s, t_e %g s\n",
               o.scene.c_str(), o.runs, static_cast<unsigned long long>(o.seed0),
               static_cast<unsigned long long>(o.seed0 + o.runs - 1), o.time_limit, o.te);
-  std::printf("%-24s %8s %12s %12s %10s %14s\n", "method", "success", "median [ms]", "p90 [ms]",
-              "key poses", "median checks");
+  std::printf("%-24s %8s %12s %12s %10s %14s %16s\n", "method", "success", "median [ms]", "p90 [ms]",
+              "key poses", "median checks", "recheck failures");
   for (const auto &[m, s] : table)
-    std::printf("%-24s %4d/%-3d %12.2f %12.2f %10.2f %14.0f\n", m.label.c_str(), s.solved, o.runs,
-                1e3 * s.median, 1e3 * s.p90, s.mean_used, s.median_checks);
+    std::printf("%-24s %4d/%-3d %12.2f %12.2f %10.2f %14.0f %8d/%-7d\n", m.label.c_str(), s.solved, o.runs,
+                1e3 * s.median, 1e3 * s.p90, s.mean_used, s.median_checks, s.recheck_failures, s.solved);
   if (out.contains("ratio_median_unguided_rrtconnect_over_guided_ddrrtconnect"))
     std::printf("ratio of medians, unguided RRTConnect / guided DDRRTConnect: %.1f\n",
                 out["ratio_median_unguided_rrtconnect_over_guided_ddrrtconnect"].get<double>());
+  if (failures == 0)
+    std::printf("recheck: all %d solved paths clean (plain FCL, every edge at %g mm, part radius %.2f mm; %.2f s, "
+                "not in the times above)\n",
+                solved, 1e3 * o.recheck_resolution, 1e3 * checker.radius(), recheck_time);
+  else
+    std::printf("RECHECK FAILED: %d of %d solved paths collide (plain FCL, every edge at %g mm, part radius "
+                "%.2f mm; %.2f s, not in the times above)\n",
+                failures, solved, 1e3 * o.recheck_resolution, 1e3 * checker.radius(), recheck_time);
+  if (fail) throw cli::ExitCode{3};
+}
+
+// `demoplan bench recheck`: one path file.
+void run_recheck(const RecheckOptions &o) {
+  check_resolution(o.resolution);
+  dp_scene *scene = nullptr;
+  cli::check(dp_scene_load(o.scene.c_str(), &scene));
+  std::unique_ptr<dp_scene, void (*)(dp_scene *)> scene_owner(scene, dp_scene_destroy);
+  dp_path *p = nullptr;
+  cli::check(dp_path_load_json(o.path.c_str(), &p));
+  std::unique_ptr<dp_path, void (*)(dp_path *)> owner(p, dp_path_destroy);
+  if (dp_path_status(p) != DP_PLAN_SOLVED)
+    throw std::runtime_error(o.path + ": status \"" + std::string(dp_plan_status_name(dp_path_status(p))) +
+                             "\": no path to re-check");
+  size_t n = 0;
+  cli::check(dp_path_poses(p, nullptr, 0, &n));
+  std::vector<double> poses(7 * n);
+  cli::check(dp_path_poses(p, poses.data(), n, &n));
+  const recheck::PathChecker checker(o.scene, scene);
+  const recheck::Result r = checker.check(poses.data(), n, o.resolution);
+  if (o.json) {
+    json j = recheck::to_json(r, checker);
+    j["scene"] = o.scene;
+    j["path"] = o.path;
+    j["poses"] = n;
+    j["resolution_m"] = o.resolution;
+    j["part_radius_m"] = checker.radius();
+    cli::print_json(j);
+  } else {
+    std::printf("%s: %s\n", o.path.c_str(), recheck::describe(r, checker, o.resolution).c_str());
+  }
+  if (r.colliding) throw cli::ExitCode{3};
 }
 
 cli::Register reg([](CLI::App &app) {
@@ -205,8 +305,23 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--split-try", o->split_try, "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")->capture_default_str();
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Skip shortcutting and smoothing");
   cmd->add_option("--seed0", o->seed0, "First seed")->capture_default_str();
+  cmd->add_option("--recheck-resolution", o->recheck_resolution,
+                  "Independent re-check of every solved path: largest motion of any part point between checked poses (m)")
+      ->capture_default_str();
+  cmd->add_flag("--fail-on-collision", o->fail_on_collision, "Exit with code 3 if any solved path fails the re-check");
   cmd->add_flag("--json", o->json, "Machine-readable output (every run)");
   cmd->callback([o] { run(*o); });
+
+  auto r = std::make_shared<RecheckOptions>();
+  auto *rc = bench->add_subcommand(
+      "recheck", "Re-checks one path file with plain FCL (exit code 3 if it collides)");
+  rc->add_option("--scene", r->scene, "Scene JSON file")->required();
+  rc->add_option("--path", r->path, "Path JSON file (demoplan plan --out)")->required();
+  rc->add_option("--recheck-resolution", r->resolution,
+                 "Largest motion of any part point between checked poses (m)")
+      ->capture_default_str();
+  rc->add_flag("--json", r->json, "Machine-readable output");
+  rc->callback([r] { run_recheck(*r); });
 });
 
 }  // namespace

@@ -1,5 +1,6 @@
 // demoplan: command-line front end over the C API. Exit codes: 0 success, 1 a library
-// call failed (message on stderr), 2 bad command line.
+// call failed or another error (message on stderr), 2 bad command line, 3 a path that
+// `demoplan bench` re-checked collides.
 #include <iostream>
 
 #include "cli_util.hpp"
@@ -14,6 +15,11 @@ int main(int argc, char **argv) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const cli::CallError &e) {
     std::cerr << "demoplan: " << e.what() << " (" << dp_status_string(e.status) << ")\n";
+    return 1;
+  } catch (const cli::ExitCode &e) {
+    return e.code;
+  } catch (const std::exception &e) {
+    std::cerr << "demoplan: " << e.what() << "\n";
     return 1;
   }
   return 0;
