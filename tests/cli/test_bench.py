@@ -3,9 +3,12 @@ plain FCL (tools/path_recheck.cpp) at 0.01 mm; a planned L insertion path is cle
 whose edge goes straight through the groove block is reported colliding with exit code 3."""
 
 import json
+import math
+import os
+import random
 import unittest
 
-from _cli import L_DEMO, L_SCENE, CliTestCase, read_json, run
+from _cli import L_DEMO, L_DIR, L_SCENE, CliTestCase, compose, inverse, read_json, run
 
 # Exit code of a re-checked path that collides (tools/main.cpp).
 COLLIDES = 3
@@ -108,6 +111,97 @@ class RecheckTest(CliTestCase):
         missing = self.tmp_path("no_such_path.json")
         r = run("bench", "recheck", "--scene", L_SCENE, "--path", missing)
         self.assertFailedWith(r, missing, "DP_ERR_IO")
+
+
+def rpy_of(q):
+    w, x, y, z = q
+    return [math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)),
+            math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x)))),
+            math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))]
+
+
+class RecheckSceneReadingTest(CliTestCase):
+    """The checker reads the scene JSON itself: in a scene in millimetres, with a mesh
+    scale, an obstacle pose given as a matrix and a rotated, shifted object mesh_pose, its
+    verdicts agree pose by pose with its own and the library's (`demoplan scene check`) on
+    the same placements in the original scene (metres, identity poses).
+
+    Not compared: the library's verdicts in the transformed scene. Its box-box test places
+    a box-made part at world_T_object * mesh_pose * mesh_pose (object_boxes are placed with
+    mesh_pose, then moved by mesh_in_world(), which applies it again; collision_world.cpp),
+    so with this mesh_pose it reports collisions that are not there."""
+
+    # World change W (90 degrees about z, then (100, 20, 5) mm) and object_T_mesh M.
+    W = [0.1, 0.02, 0.005, math.sqrt(0.5), 0.0, 0.0, math.sqrt(0.5)]
+    M = [-0.03, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]  # xyz (-30, 0, 0) mm, yaw 180 degrees
+
+    def write_scene(self):
+        orig = read_json(L_SCENE)
+
+        def moved(pose):  # an original object pose, as a pose of the new object frame, in mm
+            x = compose(compose(self.W, pose["xyz"] + pose["quat_wxyz"]), inverse(self.M))
+            return {"xyz": [1000 * v for v in x[:3]], "quat_wxyz": x[3:]}
+
+        scene = {
+            "units": "mm",
+            "obstacles": [{"name": "G", "mesh": os.path.join(L_DIR, "G.stl"), "scale": 1000,
+                           "pose": {"matrix": [0, -1, 0, 100, 1, 0, 0, 20, 0, 0, 1, 5, 0, 0, 0, 1]}}],
+            "object": {"name": "L", "mesh": os.path.join(L_DIR, "L.stl"), "scale": 1000,
+                       "mesh_pose": {"xyz": [-30, 0, 0], "rpy_deg": [0, 0, 180]}},
+            "start": moved(orig["start"]),
+            "goal": moved(orig["goal"]),
+            "bounds": {"min": [-100, -100, -100], "max": [300, 300, 300]},
+        }
+        path = self.tmp_path("scene_mm.json")
+        with open(path, "w") as f:
+            json.dump(scene, f)
+        return path
+
+    def recheck(self, scene, pose, template):
+        """The re-check's verdict on the object at `pose` in `scene`."""
+        path = self.tmp_path("one_pose.json")
+        p = read_json(template)
+        p["poses"] = p["raw_poses"] = [pose, pose]
+        with open(path, "w") as f:
+            json.dump(p, f)
+        r = run("bench", "recheck", "--scene", scene, "--path", path, "--json")
+        self.assertIn(r.returncode, (0, COLLIDES), r.stderr)
+        return json.loads(r.stdout)["colliding"]
+
+    def library(self, scene, pose):
+        """dp_scene_check_pose's verdict, through `demoplan scene check`."""
+        arg = ",".join(repr(v) for v in pose[:3] + rpy_of(pose[3:]))
+        r = run("scene", "check", scene, "--pose", arg, "--json")
+        self.assertSucceeded(r)
+        return json.loads(r.stdout)["colliding"]
+
+    def test_verdicts_agree_with_the_library_in_a_transformed_mm_scene(self):
+        scene = self.write_scene()
+        template = self.tmp_path("template.json")
+        self.assertSucceeded(run("plan", "--scene", L_SCENE, "--demo", L_DEMO, "--out", template))
+        goal = read_json(L_SCENE)["goal"]
+        goal = goal["xyz"] + goal["quat_wxyz"]
+        rng = random.Random(1)
+        seen = set()
+        for i in range(8):
+            # Near the goal, inside the groove (L's foot has 0.5 mm each side and sits
+            # 0.9 mm above the floor): some placements touch G, some do not.
+            axis = [rng.uniform(-1, 1) for _ in range(3)]
+            n = math.sqrt(sum(a * a for a in axis))
+            angle = math.radians(rng.uniform(0, 1))
+            dq = [math.cos(angle / 2)] + [math.sin(angle / 2) * a / n for a in axis]
+            offset = [rng.uniform(-0.003, 0.003), rng.uniform(-0.0008, 0.0008), rng.uniform(-0.0012, 0.002)]
+            original = compose(goal, offset + dq)
+            moved = compose(compose(self.W, original), inverse(self.M))
+            mine = self.recheck(scene, moved, template)
+            mine_orig = self.recheck(L_SCENE, original, template)
+            lib_orig = self.library(L_SCENE, original)
+            msg = "pose %d: recheck %s (mm scene), %s (original); library %s (original)" % (
+                i, mine, mine_orig, lib_orig)
+            self.assertEqual(mine_orig, lib_orig, msg)
+            self.assertEqual(mine, mine_orig, msg)
+            seen.add(mine)
+        self.assertEqual(seen, {True, False}, "the poses should both collide and not")
 
 
 class BenchPlanRecheckTest(CliTestCase):
