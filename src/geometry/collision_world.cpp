@@ -118,6 +118,33 @@ struct CollisionWorld::Impl {
   std::vector<PlacedBox> object_boxes;  // mesh frame; empty unless the mesh is all boxes
   fcl::CollisionRequestd boolean_request{1, false};
   fcl::DistanceRequestd distance_request{true};
+  // Clearance bounds: no nearest points, and FCL prunes a pair of bounding volumes once
+  // their lower bound is within a factor (1 + rel_err) of the best distance found.
+  fcl::DistanceRequestd clearance_request{false, false, kClearanceRelErr, 1e9};
+
+  // Lower bound of the distance between the object (mesh at tf) and obstacle o, or
+  // `best` when o cannot be nearer than it.
+  double clearance_to(const Obstacle &o, const fcl::Transform3d &tf, double best) const {
+    if (!object_boxes.empty() && !o.boxes.empty()) {
+      for (const PlacedBox &a : object_boxes) {
+        const fcl::Transform3d ta = tf * a.tf;
+        const Aabb box_a = box_around(a, ta);
+        for (size_t j = 0; j < o.boxes.size(); ++j) {
+          if (gap(box_a, o.box_boxes[j]) >= best) continue;
+          fcl::DistanceResultd result(best);
+          fcl::distance(&a.shape, ta, &o.boxes[j].shape, o.boxes[j].tf, clearance_exact, result);
+          // GJK's answer is exact to about 1e-9 m; keep the bound below it.
+          best = std::min(best, std::max(0.0, result.min_distance - 1e-8));
+        }
+      }
+      return best;
+    }
+    fcl::DistanceResultd result(best * (1 + kClearanceRelErr));
+    fcl::distance(object.get(), tf, o.bvh.get(), o.tf, clearance_request, result);
+    if (result.o1 == nullptr) return best;
+    return std::min(best, std::max(0.0, result.min_distance) / (1 + kClearanceRelErr));
+  }
+  fcl::DistanceRequestd clearance_exact{false};
 
   fcl::Transform3d mesh_in_world(const Isometry &world_T_object) const {
     return world_T_object * mesh_pose;
@@ -175,7 +202,9 @@ CollisionWorld::CollisionWorld(const std::vector<WorldObstacle> &obstacles,
     for (const PlacedBox &b : ob.boxes) ob.box_boxes.push_back(box_around(b, b.tf));
     impl->obstacles.push_back(std::move(ob));
   }
-  impl->object_boxes = boxes_of(*object_mesh, object_mesh_pose);
+  // In the mesh frame: mesh_in_world() adds the mesh pose (placing them with it here
+  // applied it twice).
+  impl->object_boxes = boxes_of(*object_mesh, Isometry::Identity());
   impl->object = bvh_of(object_mesh);
   impl->object_solid = solid_of(object_mesh);
   impl->mesh_pose = object_mesh_pose;
@@ -196,6 +225,24 @@ int CollisionWorld::first_collision(const Isometry &world_T_object) const {
     if (overlap(box, o.box) && w.collides(o, tf, box)) return static_cast<int>(i);
   }
   return -1;
+}
+
+double CollisionWorld::clearance(const Isometry &world_T_object) const {
+  const Impl &w = *impl_;
+  if (first_collision(world_T_object) >= 0) return 0;
+  const fcl::Transform3d tf = w.mesh_in_world(world_T_object);
+  const Aabb box = place(w.object_box, world_T_object);
+  std::vector<std::pair<double, size_t>> order;
+  order.reserve(w.obstacles.size());
+  for (size_t i = 0; i < w.obstacles.size(); ++i)
+    order.emplace_back(gap(box, w.obstacles[i].box), i);
+  std::sort(order.begin(), order.end());
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto &[bound, i] : order) {
+    if (bound >= best) break;
+    best = w.clearance_to(w.obstacles[i], tf, best);
+  }
+  return best;
 }
 
 DistanceQuery CollisionWorld::distance(const Isometry &world_T_object) const {

@@ -54,6 +54,13 @@ class CollisionWorld {
   // Collision first; if free, the minimum distance over all obstacles.
   DistanceQuery distance(const Isometry &world_T_object) const;
 
+  // A lower bound on that distance (m), at least distance / (1 + kClearanceRelErr); 0 when
+  // colliding, +infinity without obstacles. Several times cheaper than distance() near
+  // contact (no nearest points, boxes against boxes, FCL's relative-error pruning): what
+  // certified edge checks and clearance margins need.
+  double clearance(const Isometry &world_T_object) const;
+  static constexpr double kClearanceRelErr = 0.2;
+
   size_t obstacle_count() const;
 
  private:

@@ -120,7 +120,7 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   so.constraints = scene.constraint_frame();
   Se3Setup setup(
       so, [&world](const Eigen::Isometry3d &T) { return world.first_collision(T) < 0; },
-      [&world](const Eigen::Isometry3d &T) { return world.distance(T).distance; });
+      [&world](const Eigen::Isometry3d &T) { return world.clearance(T); });
 
   GuidedRequest q;
   q.start = *scene.start();

@@ -15,13 +15,15 @@ struct Edge {
   Eigen::Vector3d p0, dp;
   Eigen::Quaterniond q0, q1;  // q1 on q0's hemisphere: slerp takes the short way
   std::size_t n;
+  double sweep;  // largest point motion along the edge (m)
 
   Edge(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, const Se3Options &o)
       : p0(a.translation()),
         dp(b.translation() - a.translation()),
         q0(a.rotation()),
         q1(b.rotation()),
-        n(edge_steps(a, b, o)) {
+        n(edge_steps(a, b, o)),
+        sweep(edge_sweep(a, b, certified_radius(o))) {
     if (q0.dot(q1) < 0) q1.coeffs() = -q1.coeffs();
   }
 
@@ -38,6 +40,75 @@ struct Edge {
     return T;
   }
 };
+
+
+// The finest interval (m of point motion) the clearance certification splits: below it
+// two free end poses are accepted as the discrete rule at resolution / 8.
+double finest_interval(const Se3Options &o) { return o.resolution / 8; }
+
+// Certifies the edge by the clearance at its poses: an interval whose end clearances
+// add up to more than the largest point motion across it is free (no point can reach
+// an obstacle from either end); other intervals are halved, coarse first, down to
+// finest_interval(). Exact wherever the clearance exceeds that, and never looser than
+// the discrete rule at the resolution. b (at e.n) was found valid by the caller.
+bool certify_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen::Isometry3d &a,
+                          std::size_t &checked) {
+  const Se3Options &o = checker.options();
+  const double sweep = e.sweep;
+  if (!(sweep > 0)) return true;
+  const double finest = finest_interval(o);
+  struct Interval {
+    double ta, da, tb, db;
+  };
+  const double d0 = checker.clearance(a), d1 = checker.clearance(e.at(e.n));
+  if (!(d0 > 0) || !(d1 > 0)) return false;
+  std::vector<Interval> todo{{0.0, d0, 1.0, d1}};
+  while (!todo.empty()) {
+    const Interval v = todo.back();
+    todo.pop_back();
+    const double motion = sweep * (v.tb - v.ta);
+    if (v.da + v.db > motion || motion <= finest) continue;
+    if (++checked % kPollEvery == 0 && checker.poll_interrupt()) return false;
+    const double tm = 0.5 * (v.ta + v.tb);
+    const double dm = checker.clearance(e.at_t(tm));
+    if (!(dm > 0)) return false;
+    // Depth first, the later half pushed first: the stack stays O(log n).
+    todo.push_back({tm, dm, v.tb, v.db});
+    todo.push_back({v.ta, v.da, tm, dm});
+  }
+  return true;
+}
+
+// From a towards b by conservative advancement: from a pose with clearance d the next
+// one lies max(d, finest_interval()) of point motion further. *last_valid_t gets the
+// last pose known free.
+bool advance_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen::Isometry3d &a,
+                          const Eigen::Isometry3d &b, double *last_valid_t, std::size_t &checked) {
+  const Se3Options &o = checker.options();
+  const double finest = finest_interval(o);
+  double t = 0, d = checker.clearance(a);
+  while (true) {
+    if (!(d > 0)) break;
+    if (e.sweep <= 0) {
+      t = 1.0;
+    } else {
+      const double next = std::min(1.0, t + std::max(d, finest) / e.sweep);
+      if (++checked % kPollEvery == 0 && checker.poll_interrupt()) break;
+      const Eigen::Isometry3d T = next >= 1.0 ? b : e.at_t(next);
+      if (next >= 1.0 && !checker.in_bounds(T.translation())) break;
+      const double dn = checker.clearance(T);
+      if (!(dn > 0)) break;
+      t = next;
+      d = dn;
+    }
+    if (t >= 1.0) {
+      if (last_valid_t) *last_valid_t = 1.0;
+      return true;
+    }
+  }
+  if (last_valid_t) *last_valid_t = t;
+  return false;
+}
 
 }  // namespace
 
@@ -81,6 +152,8 @@ bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Ei
     return i == e.n ? checker.valid(e.at(i)) : checker.valid_inside(e.at(i));
   };
 
+  if (ordered && checker.has_clearance())
+    return advance_by_clearance(checker, e, a, b, last_valid_t, checked);
   if (ordered) {
     for (std::size_t i = 1; i <= e.n; ++i) {
       if (!ok(i)) {
@@ -93,6 +166,7 @@ bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Ei
   }
 
   if (!ok(e.n)) return false;
+  if (checker.has_clearance()) return certify_by_clearance(checker, e, a, checked);
   // Interior coarse to fine: index i is visited at the stride of its lowest set bit,
   // so each of 1..n-1 is checked exactly once, without a queue.
   std::size_t stride = 1;

@@ -28,9 +28,14 @@ std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
 // Largest motion of any point of the part (m) along the whole edge: |dp| + R theta.
 double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double radius);
 
-// Checks the poses at i / n, i = 1..n, of edge a -> b (a is assumed valid, as in OMPL).
-// ordered = false: b first, then the interior coarse to fine (finds collisions sooner).
-// ordered = true: from a towards b; *last_valid_t (if given) gets the last valid i / n.
+// Checks edge a -> b (a is assumed valid, as in OMPL). Without a clearance function: the
+// poses at i / n, i = 1..n, n = edge_steps(). With one (the object planner's case): by
+// the clearance, which is exact where it exceeds resolution / 8 and never looser than
+// the discrete rule: unordered, b first, then intervals halved coarse to fine until the
+// clearances at their ends prove them free (sum > the largest point motion across
+// them); ordered, conservative advancement from a.
+// ordered = false finds collisions sooner; ordered = true gives *last_valid_t (if
+// given), the last pose parameter known free.
 // Returns false on a collision or when the checker's interrupt hook fires.
 bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
                 bool ordered, double *last_valid_t = nullptr);

@@ -53,7 +53,10 @@ struct Se3Options {
 // The part radius the certification uses: part_radius, or rotation_length when 0.
 double certified_radius(const Se3Options &options);
 
-// Distance from the part at a pose to the nearest obstacle (m, 0 when colliding).
+// A lower bound on the distance from the part at a pose to the nearest obstacle (m, 0
+// when colliding). With one, edge checks are certified by the clearance (conservative
+// advancement, se3_motion_validator.hpp), exact wherever the clearance exceeds
+// resolution / 8, and shortcuts can keep a margin.
 using PoseClearance = std::function<double(const Eigen::Isometry3d &)>;
 
 // Throws dp::Error (OUT_OF_RANGE / NOT_FINITE) naming the bad field.

@@ -138,7 +138,8 @@ TEST(BoxPieces, AnythingButBoxesFallsBackToTriangles) {
 // L insertion and tenon insertion scenes (all boxes), box-box equals triangle-triangle.
 void expect_same_answers(const std::string &scene_dir, const std::vector<std::string> &obstacles,
                          const std::string &object, const Eigen::Vector3d &lo,
-                         const Eigen::Vector3d &hi) {
+                         const Eigen::Vector3d &hi,
+                         const Isometry &mesh_pose = Isometry::Identity()) {
   const std::string dir = std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/" + scene_dir + "/";
   std::vector<dp::WorldObstacle> world;
   for (const std::string &name : obstacles) {
@@ -148,8 +149,8 @@ void expect_same_answers(const std::string &scene_dir, const std::vector<std::st
   }
   auto part = std::make_shared<const dp::Mesh>(dp::load_mesh(dir + object, 1.0, 0));
   ASSERT_TRUE(dp::decompose_into_boxes(*part).has_value()) << object;
-  const dp::CollisionWorld boxes(world, part, Isometry::Identity(), true);
-  const dp::CollisionWorld triangles(world, part, Isometry::Identity(), false);
+  const dp::CollisionWorld boxes(world, part, mesh_pose, true);
+  const dp::CollisionWorld triangles(world, part, mesh_pose, false);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   int colliding = 0;
@@ -163,6 +164,16 @@ void expect_same_answers(const std::string &scene_dir, const std::vector<std::st
     const int a = boxes.first_collision(T), b = triangles.first_collision(T);
     ASSERT_EQ(a >= 0, b >= 0) << "pose " << i << " at " << p.transpose();
     colliding += a >= 0;
+    // The clearance bound of both paths lies between distance / (1 + rel_err) and the
+    // exact distance (which certified edge checks rely on).
+    if (i % 8 == 0) {
+      const double exact = triangles.distance(T).distance;
+      for (const dp::CollisionWorld *w : {&boxes, &triangles}) {
+        const double c = w->clearance(T);
+        ASSERT_LE(c, exact + 1e-9) << "pose " << i;
+        ASSERT_GE(c, exact / (1 + dp::CollisionWorld::kClearanceRelErr) - 1e-7) << "pose " << i;
+      }
+    }
   }
   // Both outcomes well represented, or the comparison means little.
   EXPECT_GT(colliding, n / 10);
@@ -172,6 +183,14 @@ void expect_same_answers(const std::string &scene_dir, const std::vector<std::st
 TEST(BoxPieces, BoxPathAgreesWithTrianglesOnTheLInsertion) {
   expect_same_answers("l_insertion", {"G.stl"}, "L.stl", {-0.02, -0.012, -0.004},
                       {0.13, 0.012, 0.03});
+}
+
+TEST(BoxPieces, BoxPathAgreesWithTrianglesWithAMeshPose) {
+  // The part's mesh placed in its frame by a rotation and a shift: the box path used to
+  // apply the mesh pose twice.
+  Isometry mesh_pose = at(0.004, -0.002, 0.003, 0.05, -0.1, 0.2);
+  expect_same_answers("l_insertion", {"G.stl"}, "L.stl", {-0.02, -0.012, -0.004},
+                      {0.13, 0.012, 0.03}, mesh_pose);
 }
 
 TEST(BoxPieces, BoxPathAgreesWithTrianglesOnTheTenonInsertion) {
