@@ -429,8 +429,27 @@ GuidedResult GuidedRun::finish_solved(GuidedResult &r) {
   r.path = raw;
   if (req_.postprocess) {
     const Clock::time_point pp0 = Clock::now();
-    PostprocessResult pp = postprocess_path(setup_, raw, mix_seed(req_.seed, kPostStream),
-                                            stop_, req_.postprocess_options);
+    const PostprocessOptions &po = req_.postprocess_options;
+    // Its budget: time_factor x the planning so far, in seconds, or in validity checks
+    // when budgets are counted (reproducible). Cut short by it, post-processing keeps its
+    // best certified path; only the call's stop (time limit, cancel) discards it.
+    const bool by_checks = req_.checks_per_second > 0;
+    const std::uint64_t calls0 = setup_.validity_calls();
+    const double planned = by_checks ? static_cast<double>(calls0 - checks0_) / req_.checks_per_second
+                                     : since(t0_);
+    const double pp_seconds = std::max(po.min_time, po.time_factor * planned);
+    const Clock::time_point pp_deadline =
+        po.time_factor > 0 && !by_checks ? std::min(stop_.deadline(), pp0 + seconds(pp_seconds))
+                                         : stop_.deadline();
+    std::function<bool()> pp_work;
+    if (po.time_factor > 0 && by_checks) {
+      const auto max_calls = static_cast<std::uint64_t>(pp_seconds * req_.checks_per_second);
+      pp_work = [this, calls0, max_calls] { return setup_.validity_calls() - calls0 >= max_calls; };
+    }
+    const StopCheck pp_budget(pp_deadline, [this] { return stop_(); },
+                              std::chrono::microseconds(100), pp_work);
+    PostprocessResult pp =
+        postprocess_path(setup_, raw, mix_seed(req_.seed, kPostStream), stop_, po, &pp_budget);
     r.postprocess_time = since(pp0);
     r.postprocessed = pp.simplified;
     r.postprocess_note = pp.note;

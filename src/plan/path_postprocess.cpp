@@ -25,6 +25,10 @@ class EdgeChecker {
   bool ok_new(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const {
     return setup_.check_motion_clear(a, b, margin_);
   }
+  // A piece of an edge of the (certified) path.
+  bool ok_piece(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const {
+    return setup_.checker().has_clearance() || ok(a, b);
+  }
   bool stopped() const { return stop_(); }
 
  private:
@@ -92,9 +96,10 @@ bool random_shortcuts(const Se3Setup &setup, const EdgeChecker &edges, Path &p, 
     const double old_len = s2 - s1;
     const double new_len = setup.distance(q1, q2);
     if (new_len >= old_len - 1e-9) continue;
-    // The new edge first: it is the one that usually fails; the other two lie on
-    // valid edges and are re-checked only because their checked poses differ.
-    if (!edges.ok_new(q1, q2) || !edges.ok(p[a], q1) || !edges.ok(q2, p[b + 1])) {
+    // The new edge first: it is the one that usually fails. The other two are pieces
+    // of certified edges; a discrete check samples them at other poses, so it re-checks
+    // them, a clearance certificate covers every pose of the edge already.
+    if (!edges.ok_new(q1, q2) || !edges.ok_piece(p[a], q1) || !edges.ok_piece(q2, p[b + 1])) {
       if (edges.stopped()) return false;
       continue;
     }
@@ -120,7 +125,7 @@ bool cut_corners(const Se3Setup &setup, const EdgeChecker &edges, Path &p, int p
       }
       const Eigen::Isometry3d qa = interpolate_pose(p[j - 1], p[j], 0.75);
       const Eigen::Isometry3d qb = interpolate_pose(p[j], p[j + 1], 0.25);
-      if (edges.ok(p[j - 1], qa) && edges.ok_new(qa, qb) && edges.ok(qb, p[j + 1])) {
+      if (edges.ok_piece(p[j - 1], qa) && edges.ok_new(qa, qb) && edges.ok_piece(qb, p[j + 1])) {
         p[j] = qa;
         p.insert(p.begin() + static_cast<std::ptrdiff_t>(j) + 1, qb);
         j += 2;
@@ -166,7 +171,8 @@ bool validate_path(const Se3Setup &setup, const Path &path, const StopCheck &sto
 }
 
 PostprocessResult postprocess_path(Se3Setup &setup, const Path &path, std::uint64_t seed,
-                                   const StopCheck &stop, const PostprocessOptions &options) {
+                                   const StopCheck &stop, const PostprocessOptions &options,
+                                   const StopCheck *budget) {
   PostprocessResult r;
   r.path = path;
   r.length_before = r.length_after = path_length(setup, path);
@@ -176,16 +182,26 @@ PostprocessResult postprocess_path(Se3Setup &setup, const Path &path, std::uint6
   }
   Path p = dedupe(setup, path);
   {
-    const EdgeChecker edges(setup, stop, options.clearance_margin);
+    // Every change a stage applies was certified first, so when the budget ends a stage
+    // p is still a valid path: keep it. The call's own stop discards it.
+    const StopCheck &stage_stop = budget ? *budget : stop;
+    const EdgeChecker edges(setup, stage_stop, options.clearance_margin);
     if (!skip_vertices(edges, p) ||
         !random_shortcuts(setup, edges, p, seed, options.shortcut_attempts) ||
         !cut_corners(setup, edges, p, options.smoothing_passes)) {
-      r.note = "post-processing cut short by the time limit or a cancel; path returned as planned";
-      return r;
+      if (stop()) {
+        r.note = "post-processing cut short by the time limit or a cancel; path returned as planned";
+        return r;
+      }
+      r.note = "post-processing stopped at its time budget (PostprocessOptions::time_factor)";
     }
   }
-  bool complete = false;
-  if (!validate_path(setup, p, stop, &complete)) {
+  // With clearance certificates every edge of p is certified already: the edges a stage
+  // made by check_motion_clear, the others pieces of certified edges (a piece of a
+  // certified edge is certified: every pose on it was proven free). The discrete rule
+  // samples pieces at other poses, so without a clearance function p is re-checked.
+  bool complete = true;
+  if (!setup.checker().has_clearance() && !validate_path(setup, p, stop, &complete)) {
     r.note = complete ? "simplified path failed the final dense check; path returned as planned"
                       : "final dense check cut short by the time limit or a cancel; path returned "
                         "as planned";

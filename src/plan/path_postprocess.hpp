@@ -22,6 +22,11 @@ struct PostprocessOptions {
   // the obstacles (check_edge_clear); the edges kept from the planned path are only
   // certified collision-free. 0: shortcuts may graze like the planned path.
   double clearance_margin = 1e-4;
+  // Post-processing polishes a path that is already valid, so it gets at most this
+  // multiple of the planning time (but at least min_time, s) before it stops and
+  // returns what it has (every intermediate path is certified). 0: no such cap.
+  double time_factor = 1.0;
+  double min_time = 0.05;
 };
 
 struct PostprocessResult {
@@ -41,8 +46,11 @@ bool validate_path(const Se3Setup &setup, const Path &path, const StopCheck &sto
 
 // Shortcuts (greedy vertex skipping, then seeded random shortcuts between points inside
 // edges), corner cutting, and a final dense validation. `path` must already be valid.
+// `budget` (optional) ends the simplification early, keeping what it achieved; `stop`
+// (the call's limit or cancel) returns the input path.
 PostprocessResult postprocess_path(Se3Setup &setup, const Path &path, std::uint64_t seed,
                                    const StopCheck &stop,
-                                   const PostprocessOptions &options = PostprocessOptions());
+                                   const PostprocessOptions &options = PostprocessOptions(),
+                                   const StopCheck *budget = nullptr);
 
 }  // namespace dp::plan

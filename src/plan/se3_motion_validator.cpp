@@ -42,6 +42,28 @@ struct Edge {
 };
 
 
+// Point motion between the poses of the boolean pre-pass that runs before a clearance
+// certification: a collision query costs a fraction of a distance query near contact,
+// so an edge that collides is usually rejected without any distance query.
+constexpr double kPrepassSpacing = 2e-3;
+
+// Boolean checks of the interior of e at spacing kPrepassSpacing, coarse to fine.
+bool prepass(const PoseChecker &checker, const Edge &e, std::size_t &checked) {
+  const std::size_t n = static_cast<std::size_t>(std::ceil(e.sweep / kPrepassSpacing));
+  if (n < 2) return true;
+  std::size_t stride = 1;
+  while (stride * 2 < n) stride *= 2;
+  for (; stride >= 1; stride /= 2) {
+    for (std::size_t i = stride; i < n; i += 2 * stride) {
+      if (++checked % kPollEvery == 0 && checker.poll_interrupt()) return false;
+      if (!checker.valid_inside(e.at_t(static_cast<double>(i) / static_cast<double>(n))))
+        return false;
+    }
+    if (stride == 1) break;
+  }
+  return true;
+}
+
 // The finest interval (m of point motion) the clearance certification splits: below it
 // two free end poses are accepted as the discrete rule at resolution / 8.
 double finest_interval(const Se3Options &o) { return o.resolution / 8; }
@@ -60,6 +82,7 @@ bool certify_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen
   struct Interval {
     double ta, da, tb, db;
   };
+  if (!prepass(checker, e, checked)) return false;
   const double d0 = checker.clearance(a), d1 = checker.clearance(e.at(e.n));
   if (!(d0 > 0) || !(d1 > 0)) return false;
   std::vector<Interval> todo{{0.0, d0, 1.0, d1}};
@@ -183,22 +206,31 @@ bool check_edge_clear(const PoseChecker &checker, const Eigen::Isometry3d &a,
                       const Eigen::Isometry3d &b, double margin) {
   const Se3Options &o = checker.options();
   const Edge e(a, b, o);
-  const double sweep = edge_sweep(a, b, certified_radius(o));
-  // t advances in edge parameter; a point moves at most sweep * dt for a step dt.
-  double t = 0;
+  if (!checker.in_bounds(b.translation())) return false;
+  // As certify_by_clearance, with every clearance reduced by the margin: an interval is
+  // clear when (d_a - margin) + (d_b - margin) exceeds the point motion across it.
+  const double finest = finest_interval(o);
+  struct Interval {
+    double ta, da, tb, db;
+  };
   std::size_t checked = 0;
-  while (true) {
+  if (!checker.valid_inside(b) || !prepass(checker, e, checked)) return false;
+  const double d0 = checker.clearance(a) - margin, d1 = checker.clearance(b) - margin;
+  if (!(d0 >= 0) || !(d1 >= 0)) return false;
+  std::vector<Interval> todo{{0.0, d0, 1.0, d1}};
+  while (!todo.empty()) {
+    const Interval v = todo.back();
+    todo.pop_back();
+    const double motion = e.sweep * (v.tb - v.ta);
+    if (v.da + v.db > motion || motion <= finest) continue;
     if (++checked % kPollEvery == 0 && checker.poll_interrupt()) return false;
-    const Eigen::Isometry3d T = t >= 1.0 ? e.at(e.n) : e.at_t(t);
-    if (!checker.in_bounds(T.translation())) return false;
-    const double d = checker.clearance(T);
-    if (!(d >= margin)) return false;
-    if (t >= 1.0 || sweep <= 0) return true;
-    // Within the resolution step the certified discrete rule applies; beyond it only
-    // what the clearance proves free of the margin.
-    const double step = std::max(o.resolution, d - margin);
-    t = std::min(1.0, t + step / sweep);
+    const double tm = 0.5 * (v.ta + v.tb);
+    const double dm = checker.clearance(e.at_t(tm)) - margin;
+    if (!(dm >= 0)) return false;
+    todo.push_back({tm, dm, v.tb, v.db});
+    todo.push_back({v.ta, v.da, tm, dm});
   }
+  return true;
 }
 
 Se3MotionValidator::Se3MotionValidator(ompl::base::SpaceInformation *si,

@@ -40,12 +40,11 @@ double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double
 bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
                 bool ordered, double *last_valid_t = nullptr);
 
-// The edge a -> b keeps clear of the obstacles by a margin > 0: conservative
-// advancement on the checker's clearance function. Every checked pose (both ends
-// included) has clearance >= margin; from a pose with clearance d the next one lies
-// max(resolution, d - margin) of point motion further, so every pose in between keeps
-// at least margin - resolution (and at least margin where d - margin > resolution).
-// False on a pose closer than margin, out of bounds, or an interrupt.
+// The edge a -> b keeps clear of the obstacles by a margin > 0, certified as by the
+// clearance check of check_edge with every clearance reduced by the margin: every pose
+// keeps at least the margin, except within intervals of resolution / 8 of point motion
+// whose end poses both keep it. False on a pose closer than the margin, out of bounds,
+// or an interrupt.
 bool check_edge_clear(const PoseChecker &checker, const Eigen::Isometry3d &a,
                       const Eigen::Isometry3d &b, double margin);
 
