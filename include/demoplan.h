@@ -620,10 +620,11 @@ typedef struct dp_plan_def {
    *  candidates run out; then each unsolved segment gets one last attempt of
    *  segment_time. Default 0.005. */
   double first_try_time;
-  /** Attempt budgets after k inserted key poses are first_try_time * budget_growth^k
-   *  (capped by segment_time); in [1, 1000]. Default 1: a failing segment gets a key
-   *  pose after first_try_time rather than more time (2 is the C++ loop's default;
-   *  on the L insertion it made the median 5x slower, docs/benchmarks.md). */
+  /** A failing segment with no candidate left inside its demonstration time span gets
+   *  first_try_time, then budget_growth times its previous budget per failed attempt,
+   *  up to segment_time; then recovery rounds (docs/method.md). In [1, 1000]; 1 keeps
+   *  every attempt at first_try_time (the segment's trees still grow across attempts).
+   *  Default 2. */
   double budget_growth;
   /** Extension step of planners with a "range" parameter (distance units below); 0
    *  (default): each planner's own. */

@@ -35,7 +35,7 @@ struct BenchOptions {
       "unguided:BiTRRT,unguided:KPIECE1";
   int runs = 100;
   uint64_t seed0 = 1;
-  double time_limit = 5.0, te = 5.0, first_try = 0.005, growth = 1.0, split_try = 0;
+  double time_limit = 5.0, te = 5.0, first_try = 0.005, growth = 2.0, split_try = 0;
   double recheck_resolution = 1e-5;
   bool json = false, no_postprocess = false, fail_on_collision = false;
 };
@@ -301,7 +301,7 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--time-limit", o->time_limit, "Time limit of every run (s)")->capture_default_str();
   cmd->add_option("--te", o->te, "t_e (s)")->capture_default_str();
   cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")->capture_default_str();
-  cmd->add_option("--growth", o->growth, "Attempt budget growth per inserted key pose")->capture_default_str();
+  cmd->add_option("--growth", o->growth, "Attempt budget growth per failed attempt of a segment with nothing to insert")->capture_default_str();
   cmd->add_option("--split-try", o->split_try, "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")->capture_default_str();
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Skip shortcutting and smoothing");
   cmd->add_option("--seed0", o->seed0, "First seed")->capture_default_str();

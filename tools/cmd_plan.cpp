@@ -20,7 +20,7 @@ struct PlanOptions {
   std::string scene, demo, planner = "DDRRTConnect", out;
   uint64_t seed = 1;
   double te = 5.0, time_limit = 30.0, checks_per_second = 0, min_separation = 0.2;
-  double first_try = 0.005, growth = 1.0, split_try = 0, resolution = 1e-4, margin = 1e-4;
+  double first_try = 0.005, growth = 2.0, split_try = 0, resolution = 1e-4, margin = 1e-4;
   uint32_t candidates = 10;
   uint64_t max_checks = 0;
   bool no_postprocess = false, json = false;
@@ -163,7 +163,7 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--candidates", o->candidates, "Candidate key poses from the ranking (0: all)")->capture_default_str();
   cmd->add_option("--min-separation", o->min_separation, "Minimum demonstration time between candidates (s)")->capture_default_str();
   cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")->capture_default_str();
-  cmd->add_option("--growth", o->growth, "Attempt budgets grow by this factor per inserted key pose")->capture_default_str();
+  cmd->add_option("--growth", o->growth, "Attempt budgets of a segment with nothing to insert grow by this factor per failed attempt")->capture_default_str();
   cmd->add_option("--split-try", o->split_try, "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")->capture_default_str();
   cmd->add_option("--checks-per-second", o->checks_per_second, "> 0: budgets in collision checks (reproducible)");
   cmd->add_option("--max-checks", o->max_checks, "> 0: end the call after this many collision checks (reproducible to its end)");

@@ -159,7 +159,7 @@ void dp_plan_def_init(dp_plan_def *def) {
   def->segment_time = 5.0;
   def->time_limit = 30.0;
   def->first_try_time = 0.005;
-  def->budget_growth = 1.0;
+  def->budget_growth = 2.0;
   def->range = 0;
   def->checks_per_second = 0;
   def->max_step_m = 0;

@@ -16,6 +16,7 @@
 #include "plan/ompl_log.hpp"
 #include "plan/planner_registry.hpp"
 #include "plan/rng.hpp"
+#include "plan/bisection_bridge.hpp"
 #include "plan/key_pose_repair.hpp"
 #include "plan/stop.hpp"
 
@@ -43,7 +44,7 @@ constexpr int kStart = -1, kGoal = -2;
 // Stream tags for mix_seed, so planners, free-pose searches and post-processing never
 // share random numbers.
 constexpr std::uint64_t kPlannerStream = 0x100000000ull, kSearchStream = 0x200000000ull,
-                        kPostStream = 0x300000000ull;
+                        kPostStream = 0x300000000ull, kBridgeStream = 0x400000000ull;
 
 struct Waypoint {
   int id;       // kStart, kGoal or the candidate's rank
@@ -71,7 +72,9 @@ std::int64_t waypoint_index(const Waypoint &w) {
 struct Segment {
   bool solved = false;
   bool direct_tried = false;
-  bool final_attempt_done = false;  // attempted after the candidates ran out
+  bool bridge_tried = false;
+  int escalations = 0;     // attempts that had a budget (not split-only ones)
+  double last_budget = 0;  // s
   Path path;
   double time = 0;
   int attempts = 0;
@@ -156,8 +159,7 @@ class GuidedRun {
   std::vector<bool> used_;
   std::vector<bool> moved_;  // by rank: replaced by a free pose nearby
   std::map<std::pair<int, int>, Segment> segments_;
-  bool exhausted_ = false;
-  std::uint64_t planners_made_ = 0;
+  std::uint64_t planners_made_ = 0, bridges_ = 0;
   int recovery_rounds_ = 0, fresh_planners_ = 0, dropped_in_recovery_ = 0, fallback_attempts_ = 0;
   Segment fallback_;  // unguided start -> goal, tried in recovery rounds
   GuidedResult result_;
@@ -216,6 +218,32 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
     }
     s.direct_tried = s.solved || !setup_.checker().interrupted();  // retry a cut-short check
   }
+  if (!s.solved && !s.bridge_tried && budget > 0 && req_.bridge && !stop_()) {
+    // Bisection through repaired midpoints (bisection_bridge.hpp), once per segment,
+    // with a budget of t_e of its own: it is bounded, and usually far cheaper than a
+    // sampling planner in a narrow passage.
+    const Clock::time_point bridge_until = std::min(Clock::now() + seconds(req_.segment_time), stop_.deadline());
+    const std::uint64_t bridge_calls0 = setup_.validity_calls();
+    const std::uint64_t bridge_max =
+        by_checks ? static_cast<std::uint64_t>(std::ceil(req_.segment_time * req_.checks_per_second))
+                  : std::numeric_limits<std::uint64_t>::max();
+    auto bridge_over = [this, bridge_until, bridge_calls0, bridge_max, by_checks] {
+      return stop_() || (!by_checks && Clock::now() >= bridge_until) ||
+             setup_.validity_calls() - bridge_calls0 >= bridge_max;
+    };
+    InterruptScope bridge_scope(setup_.checker(), bridge_over);
+    const StopCheck bridge_stop(stop_.deadline(), bridge_over);
+    std::optional<Path> p =
+        bridge_by_bisection(setup_, a.pose, b.pose, mix_seed(req_.seed, kBridgeStream + bridges_++),
+                            bridge_stop, req_.bridge_options);
+    if (p) {
+      s.solved = true;
+      s.path = std::move(*p);
+      s.planner_name = "bisection bridge";
+      outcome = "bridged by bisection through repaired midpoints";
+    }
+    s.bridge_tried = s.solved || !setup_.checker().interrupted() || stop_();
+  }
   if (!s.solved && !over()) {
     if (!s.planner)
       create_planner(s, a, b);
@@ -266,8 +294,11 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
     }
   }
   s.attempts++;
+  if (budget > 0) {
+    ++s.escalations;
+    s.last_budget = budget;
+  }
   s.time += since(begin);
-  if (exhausted_) s.final_attempt_done = true;
   result_.attempts.push_back({label(a), label(b),
                               s.planner_name.empty() ? result_.planner : s.planner_name, budget,
                               since(begin), s.solved, outcome});
@@ -279,9 +310,14 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
 bool GuidedRun::prepare(std::size_t rank, Waypoint &w) {
   const Candidate &c = req_.candidates[rank];
   w = Waypoint{static_cast<int>(rank), c.time, c.index, c.pose};
+  // The free waypoints it would sit between lend their rotations to the repair.
+  std::vector<Eigen::Isometry3d> anchors;
+  const auto at = std::upper_bound(wps_.begin() + 1, wps_.end() - 1, w, before);
+  anchors.push_back(std::prev(at)->pose);
+  anchors.push_back(at->pose);
   const KeyPoseRepair fix =
       repair_key_pose(setup_, c.pose, req_.demonstration, c.index,
-                      mix_seed(req_.seed, kSearchStream + rank), req_.free_pose, stop_);
+                      mix_seed(req_.seed, kSearchStream + rank), req_.free_pose, stop_, anchors);
   if (fix.stopped && !fix.found) return false;
   if (!fix.found) {
     std::ostringstream m;
@@ -319,7 +355,7 @@ bool GuidedRun::insert_next(std::size_t failing) {
     if (pick == used_.size()) {
       // Nothing left inside the failing segment. If one of its ends is a replaced
       // candidate, its free pose may lie in a pocket that no path reaches: drop it from
-      // the waypoints (it stays used) rather than spend the other candidates elsewhere.
+      // the waypoints (it stays used).
       const std::size_t drop = wps_[failing + 1].id >= 0 && moved_[wps_[failing + 1].id]
                                    ? failing + 1
                                : wps_[failing].id >= 0 && moved_[wps_[failing].id] ? failing
@@ -334,8 +370,8 @@ bool GuidedRun::insert_next(std::size_t failing) {
         return true;
       }
     }
-    for (std::size_t r = 0; r < used_.size() && pick == used_.size(); ++r)
-      if (!used_[r]) pick = r;
+    // A candidate outside the failing segment cannot help it (the paper takes the next
+    // in rank order wherever it lies): the segment's budget escalates instead.
     if (pick == used_.size()) return false;
     used_[pick] = true;
     Waypoint w{};
@@ -472,14 +508,19 @@ GuidedResult GuidedRun::run() {
   wps_ = {Waypoint{kStart, -inf, 0, req_.start}, Waypoint{kGoal, inf, 0, req_.goal}};
   const double first_budget =
       std::min({req_.first_try_time, req_.segment_time, req_.first_try_fraction * req_.time_limit});
+  // A segment with an unused candidate inside is split (after split_try_time); one with
+  // nothing inside gets first_budget, then budget_growth times its last budget per
+  // failed attempt up to t_e (escalate_budgets = false: t_e at once), then recovery budgets.
   auto budget = [&](std::size_t i) {
-    if (exhausted_) return recovery_rounds_ > 0 ? recovery_budget() : req_.segment_time;
+    const Segment &s = segment(wps_[i], wps_[i + 1]);
+    if (recovery_rounds_ > 0) return recovery_budget();
     if (r.candidates_inserted > 0 && best_inside(i) < used_.size())
       return std::min(req_.split_try_time, req_.segment_time);
-    if (r.candidates_inserted == 0) return first_budget;
+    if (s.escalations == 0) return first_budget;
     if (!req_.escalate_budgets) return req_.segment_time;
-    const double k = static_cast<double>(std::min<std::size_t>(r.candidates_inserted, 60));
-    return std::min(req_.segment_time, first_budget * std::pow(req_.budget_growth, k));
+    const double k = static_cast<double>(std::min(s.escalations, 60));
+    return std::min(req_.segment_time,
+                    first_budget * std::pow(req_.budget_growth, k));
   };
 
   std::string failing_label;
@@ -500,13 +541,14 @@ GuidedResult GuidedRun::run() {
 
     const Segment &s = segment(wps_[failing], wps_[failing + 1]);
     failing_label = label(wps_[failing]) + " -> " + label(wps_[failing + 1]);
-    if (exhausted_ && s.final_attempt_done) {
-      // Nothing proves the problem infeasible (start and goal were checked): keep
-      // trying other things until the time limit.
+    if (insert_next(failing)) continue;  // a candidate inside it, or a dropped pocket pose
+    if (stop_()) break;
+    // Nothing to insert into this segment: its budget escalates (see budget()); once an
+    // attempt of t_e failed too, recovery rounds run. Nothing proves the problem
+    // infeasible (start and goal were checked): keep trying until the time limit.
+    if (s.last_budget >= req_.segment_time || recovery_rounds_ > 0) {
       if (recover(failing)) return finish_solved(r);
-      continue;
     }
-    if (!exhausted_ && !insert_next(failing)) exhausted_ = !stop_();
   }
 
   std::ostringstream m;

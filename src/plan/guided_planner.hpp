@@ -4,19 +4,16 @@
 //    first_try_fraction x time limit): it catches easy problems, which need no
 //    demonstration and take milliseconds; a longer try only delays the guided search of
 //    hard ones.
-// 2. While a segment fails (no path within its budget), insert the next candidate.
-//    Budgets: the paper gives every attempt t_e. We escalate instead: after the k-th
-//    insertion new attempts get min(t_e, b0 2^k), so a hard segment gets a key pose
-//    after tens of milliseconds rather than seconds, while a segment that really needs
-//    time still gets up to t_e (escalate_budgets = false restores the paper's rule).
-//    A segment that still has an unused candidate inside its time span gets only
-//    split_try_time (default 0: no sampling at all) before that candidate is inserted:
-//    sampling runs where the demonstration has nothing more to offer.
-//    Waypoints are
-//    visited in demonstration time order (start, inserted key poses by time, goal).
-//    Improvement: the next candidate is the best-ranked one whose time lies inside the
-//    failing segment (a key pose elsewhere cannot help it); if none does, the best-ranked
-//    one left.
+// 2. While a segment fails, insert the best-ranked unused candidate whose demonstration
+//    time lies inside it (a key pose elsewhere cannot help it; the paper takes the next
+//    in rank order wherever it lies). A segment that still has such a candidate gets
+//    only split_try_time (default 0: its straight edge, then the split) before that
+//    candidate is inserted: sampling runs where the demonstration has nothing more to
+//    offer. A segment with nothing left inside gets the bisection bridge once
+//    (bisection_bridge.hpp), then sampling attempts of first_budget, growing by
+//    budget_growth per failed attempt up to t_e (escalate_budgets = false: t_e at once).
+//    Waypoints are visited in demonstration time order (start, inserted key poses by
+//    time, goal).
 // 3. Segments are planned between consecutive waypoints. A solved segment is kept while
 //    both its waypoints stay neighbours; an unsolved one keeps its planner, so a retry
 //    continues the same trees instead of starting over. Each new segment first tries the
@@ -25,8 +22,8 @@
 //    repaired: projected, then its demonstration neighbours, its direction of motion
 //    and an outward neighbourhood search (key_pose_repair.hpp); if nothing frees it
 //    the candidate is skipped. Both are reported.
-// 5. Once every candidate is used or skipped, each still unsolved segment gets one last
-//    attempt of t_e. If one still fails, recovery rounds run until the time limit: a
+// 5. Once a segment with nothing left inside failed an attempt of t_e, recovery rounds
+//    run until the time limit: a
 //    replaced key pose at an end of the failing segment is dropped, fresh planners (new
 //    seeds) and an unguided start-to-goal attempt alternate, with growing budgets. The
 //    outcome is never "infeasible" while time remains: start and goal were checked, and
@@ -51,6 +48,7 @@
 #include <string>
 #include <vector>
 
+#include "plan/bisection_bridge.hpp"
 #include "plan/free_pose_search.hpp"
 #include "plan/path_postprocess.hpp"
 #include "plan/se3_setup.hpp"
@@ -100,6 +98,10 @@ struct GuidedRequest {
   // number of key poses inserted so far (progress reports).
   std::function<void(const AttemptReport &, std::size_t inserted)> on_attempt;
   FreePoseSearchOptions free_pose;
+  // Before a sampling planner runs on a segment whose straight edge is blocked, try the
+  // bisection bridge once (bisection_bridge.hpp).
+  bool bridge = true;
+  BridgeOptions bridge_options;
   bool postprocess = true;
   PostprocessOptions postprocess_options;
 };

@@ -33,7 +33,8 @@ Eigen::Isometry3d nominal(const Se3Setup &setup, const Eigen::Isometry3d &T) {
 KeyPoseRepair repair_key_pose(const Se3Setup &setup, const Eigen::Isometry3d &pose,
                               const std::vector<Eigen::Isometry3d> &demo, std::size_t index,
                               std::uint64_t seed, const FreePoseSearchOptions &options,
-                              const StopCheck &stop) {
+                              const StopCheck &stop,
+                              const std::vector<Eigen::Isometry3d> &anchors) {
   const double L = setup.options().rotation_length;
   // T as the repair's answer if it is free; found = false otherwise.
   auto attempt = [&](const Eigen::Isometry3d &T, const std::string &method) {
@@ -94,6 +95,13 @@ KeyPoseRepair repair_key_pose(const Se3Setup &setup, const Eigen::Isometry3d &po
         }
       }
     }
+  }
+
+  for (const Eigen::Isometry3d &anchor : anchors) {
+    Eigen::Isometry3d Q = P;
+    Q.linear() = anchor.linear();
+    if ((r = attempt(project_into_task(setup, Q), "rotation of the neighbouring waypoint")).found)
+      return r;
   }
 
   const FreePoseSearchResult found = find_free_pose_near(setup, P, seed, options, stop);

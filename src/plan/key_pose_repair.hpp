@@ -11,6 +11,8 @@
 //      the same way (tremor differs frame to frame, the strategy does not);
 //   4. motion direction: the projected pose moved back and forth along the
 //      demonstration's local direction of motion (a part pressed ahead of the contact);
+//      then the projected position with the rotation of an anchor (the free waypoints
+//      it will sit between): in a straight tunnel wobble, not position, is what collides;
 //   5. neighbourhood search around the projected pose (free_pose_search.hpp), inside the
 //      constraints.
 // How far the result lies from the original demonstration pose is reported.
@@ -44,9 +46,11 @@ Eigen::Isometry3d project_into_task(const Se3Setup &setup, const Eigen::Isometry
 
 // demo: every demonstration pose by index (may be empty: steps 3 and 4 are skipped);
 // index: the pose's index in it.
+// anchors: free poses whose rotation may be borrowed (step 4; may be empty).
 KeyPoseRepair repair_key_pose(const Se3Setup &setup, const Eigen::Isometry3d &pose,
                               const std::vector<Eigen::Isometry3d> &demo, std::size_t index,
                               std::uint64_t seed, const FreePoseSearchOptions &options,
-                              const StopCheck &stop);
+                              const StopCheck &stop,
+                              const std::vector<Eigen::Isometry3d> &anchors = {});
 
 }  // namespace dp::plan

@@ -36,7 +36,7 @@ struct ObjectPlanOptions {
   double segment_time = 5.0;  // t_e (s)
   double time_limit = 30.0;   // s
   double first_try_time = 0.005;
-  double budget_growth = 1.0;  // see guided_planner.hpp and dp_plan_def
+  double budget_growth = 2.0;  // see guided_planner.hpp and dp_plan_def
   double split_try_time = 0;    // see guided_planner.hpp and dp_plan_def
   double range = 0;              // 0: the planner's own (DDRRTConnect: see dd_rrt_connect.hpp)
   double checks_per_second = 0;  // > 0: budgets in validity checks (reproducible)

@@ -114,7 +114,7 @@ static void test_defaults(void) {
   CHECK(strcmp(def.planner, "DDRRTConnect") == 0);
   CHECK(def.seed == 1);
   CHECK_NEAR(def.segment_time, 5.0, 0);
-  CHECK_NEAR(def.budget_growth, 1.0, 0);
+  CHECK_NEAR(def.budget_growth, 2.0, 0);
   CHECK_NEAR(def.split_try_time, 0.0, 0);
   CHECK(def.subdivide == 1 && def.max_candidates == 10);
   CHECK_NEAR(def.max_step_m, 0.0, 0);
