@@ -695,12 +695,16 @@ DP_API void dp_plan_def_init(dp_plan_def *def);
 
 /** Plans the scene's object from its start to its goal, guided by demo_or_null (poses
  *  of the object in the scene frame; NULL plans without key poses). def may be NULL.
- *  Returns DP_OK whenever planning ran, whatever its outcome: ask dp_path_status.
+ *  Returns DP_OK whenever planning ran, whatever its outcome: ask dp_path_status. The
+ *  call never gives up while time (and max_checks) remain: without a path it ends in
+ *  DP_PLAN_TIMEOUT (or DP_PLAN_CANCELLED), with the message saying what was tried;
+ *  start or goal in collision, out of bounds or outside the constraints are errors.
  *  Errors: DP_ERR_NULL_POINTER (scene, out), DP_ERR_BAD_STRUCT_SIZE,
  *  DP_ERR_INVALID_STATE (scene not committed), DP_ERR_UNKNOWN_NAME (planner, naming
  *  the known ones), DP_ERR_OUT_OF_RANGE (a time <= 0, a step <= 0, other fields; the
  *  field is named), DP_ERR_NOT_FINITE, DP_ERR_OUT_OF_BOUNDS (start or goal outside the
- *  bounds, or a demonstration none of whose poses lies inside them),
+ *  bounds or the scene's task constraints, or a demonstration none of whose poses lies
+ *  inside the bounds),
  *  DP_ERR_IN_COLLISION (start or goal), the errors of dp_demo_rank (def->rank),
  *  DP_ERR_UNSUPPORTED (a planner that cannot run on this problem).
  *  On success *out owns a new path: free it with dp_path_destroy. Thread-safe for

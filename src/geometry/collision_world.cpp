@@ -149,6 +149,15 @@ struct CollisionWorld::Impl {
   fcl::Transform3d mesh_in_world(const Isometry &world_T_object) const {
     return world_T_object * mesh_pose;
   }
+  // (lower bound of the gap between bounding boxes, obstacle index), nearest first.
+  std::vector<std::pair<double, size_t>> nearest_first(const Isometry &world_T_object) const {
+    const Aabb box = place(object_box, world_T_object);
+    std::vector<std::pair<double, size_t>> order;
+    order.reserve(obstacles.size());
+    for (size_t i = 0; i < obstacles.size(); ++i) order.emplace_back(gap(box, obstacles[i].box), i);
+    std::sort(order.begin(), order.end());
+    return order;
+  }
   // Surfaces touching, or (closed meshes only) one solid inside the other. The containment
   // tests run only when a bounding box fits inside the other's, which is rare, so the
   // common query costs what FCL costs.
@@ -231,14 +240,8 @@ double CollisionWorld::clearance(const Isometry &world_T_object) const {
   const Impl &w = *impl_;
   if (first_collision(world_T_object) >= 0) return 0;
   const fcl::Transform3d tf = w.mesh_in_world(world_T_object);
-  const Aabb box = place(w.object_box, world_T_object);
-  std::vector<std::pair<double, size_t>> order;
-  order.reserve(w.obstacles.size());
-  for (size_t i = 0; i < w.obstacles.size(); ++i)
-    order.emplace_back(gap(box, w.obstacles[i].box), i);
-  std::sort(order.begin(), order.end());
   double best = std::numeric_limits<double>::infinity();
-  for (const auto &[bound, i] : order) {
+  for (const auto &[bound, i] : w.nearest_first(world_T_object)) {
     if (bound >= best) break;
     best = w.clearance_to(w.obstacles[i], tf, best);
   }
@@ -260,13 +263,7 @@ DistanceQuery CollisionWorld::distance(const Isometry &world_T_object) const {
   }
   q.distance = std::numeric_limits<double>::infinity();
   // Nearest boxes first, and stop once a box is farther than the best distance found.
-  const Aabb box = place(w.object_box, world_T_object);
-  std::vector<std::pair<double, size_t>> order;
-  order.reserve(w.obstacles.size());
-  for (size_t i = 0; i < w.obstacles.size(); ++i)
-    order.emplace_back(gap(box, w.obstacles[i].box), i);
-  std::sort(order.begin(), order.end());
-  for (const auto &[bound, i] : order) {
+  for (const auto &[bound, i] : w.nearest_first(world_T_object)) {
     if (bound >= q.distance) break;
     const Obstacle &o = w.obstacles[i];
     // Seeding the result with the best distance so far lets FCL prune against it; o1 stays

@@ -21,67 +21,17 @@
 #include <vector>
 
 #include "demoplan.h"
+#include "scene_support.hpp"
 
 namespace {
 
-using Pose = std::array<double, 7>;  // x y z qw qx qy qz (m)
 
 constexpr double kMm = 1e-3;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kStep = 0.01 * kMm;  // no point of the part moves more between checks
 
-std::string scene_file(const std::string &scene, const std::string &file) {
-  return std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/" + scene + "/" + file;
-}
+using namespace scene_test_support;
 
-struct SceneHandle {
-  dp_scene *p = nullptr;
-  ~SceneHandle() { dp_scene_destroy(p); }
-};
-struct DemoHandle {
-  dp_demo *p = nullptr;
-  ~DemoHandle() { dp_demo_destroy(p); }
-};
-struct MeshHandle {
-  dp_mesh *p = nullptr;
-  ~MeshHandle() { dp_mesh_destroy(p); }
-};
-struct PathHandle {
-  dp_path *p = nullptr;
-  ~PathHandle() { dp_path_destroy(p); }
-};
-
-double quat_dot(const Pose &a, const Pose &b) {
-  return a[3] * b[3] + a[4] * b[4] + a[5] * b[5] + a[6] * b[6];
-}
-double turn_angle(const Pose &a, const Pose &b) {
-  return 2.0 * std::acos(std::min(1.0, std::fabs(quat_dot(a, b))));
-}
-double distance(const Pose &a, const Pose &b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                   (a[2] - b[2]) * (a[2] - b[2]));
-}
-
-Pose interpolate(const Pose &a, const Pose &b, double s) {
-  Pose out;
-  for (int k = 0; k < 3; ++k) out[k] = a[k] + (b[k] - a[k]) * s;
-  double d = quat_dot(a, b);
-  const double sign = d < 0 ? -1.0 : 1.0;
-  d = std::fabs(d);
-  double wa = 1.0 - s, wb = s;
-  if (d < 1.0 - 1e-12) {
-    const double th = std::acos(d);
-    wa = std::sin((1.0 - s) * th) / std::sin(th);
-    wb = std::sin(s * th) / std::sin(th);
-  }
-  double n = 0;
-  for (int k = 3; k < 7; ++k) {
-    out[k] = wa * a[k] + wb * sign * b[k];
-    n += out[k] * out[k];
-  }
-  for (int k = 3; k < 7; ++k) out[k] /= std::sqrt(n);
-  return out;
-}
 
 // q = a * b (w x y z in elements 3..6 of a Pose, or plain arrays)
 std::array<double, 4> qmul(const std::array<double, 4> &a, const std::array<double, 4> &b) {
