@@ -68,38 +68,47 @@ bool prepass(const PoseChecker &checker, const Edge &e, std::size_t &checked) {
 // two free end poses are accepted as the discrete rule at resolution / 8.
 double finest_interval(const Se3Options &o) { return o.resolution / 8; }
 
-// Certifies the edge by the clearance at its poses: an interval whose end clearances
-// add up to more than the largest point motion across it is free (no point can reach
-// an obstacle from either end); other intervals are halved, coarse first, down to
-// finest_interval(). Exact wherever the clearance exceeds that, and never looser than
-// the discrete rule at the resolution. b (at e.n) was found valid by the caller.
-bool certify_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen::Isometry3d &a,
-                          std::size_t &checked) {
-  const Se3Options &o = checker.options();
-  const double sweep = e.sweep;
-  if (!(sweep > 0)) return true;
-  const double finest = finest_interval(o);
+// Certifies the edge by the clearance at its poses, each reduced by `margin`: an
+// interval whose end clearances add up to more than the largest point motion across it
+// is free (no point can come closer than the margin from either end); other intervals
+// are halved, coarse first, down to finest_interval(). Exact wherever the clearance
+// exceeds that, and never looser than the discrete rule at the resolution. A pose is
+// admissible with clearance > 0 (margin 0) or >= margin (margin > 0).
+bool bisect_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen::Isometry3d &a,
+                         const Eigen::Isometry3d &b, double margin, std::size_t &checked) {
+  const double finest = finest_interval(checker.options());
+  auto reduced = [&](const Eigen::Isometry3d &T, double &d) {
+    d = checker.clearance(T) - margin;
+    return margin > 0 ? d >= 0 : d > 0;
+  };
   struct Interval {
     double ta, da, tb, db;
   };
   if (!prepass(checker, e, checked)) return false;
-  const double d0 = checker.clearance(a), d1 = checker.clearance(e.at(e.n));
-  if (!(d0 > 0) || !(d1 > 0)) return false;
+  double d0 = 0, d1 = 0;
+  if (!reduced(a, d0) || !reduced(b, d1)) return false;
   std::vector<Interval> todo{{0.0, d0, 1.0, d1}};
   while (!todo.empty()) {
     const Interval v = todo.back();
     todo.pop_back();
-    const double motion = sweep * (v.tb - v.ta);
+    const double motion = e.sweep * (v.tb - v.ta);
     if (v.da + v.db > motion || motion <= finest) continue;
     if (++checked % kPollEvery == 0 && checker.poll_interrupt()) return false;
     const double tm = 0.5 * (v.ta + v.tb);
-    const double dm = checker.clearance(e.at_t(tm));
-    if (!(dm > 0)) return false;
+    double dm = 0;
+    if (!reduced(e.at_t(tm), dm)) return false;
     // Depth first, the later half pushed first: the stack stays O(log n).
     todo.push_back({tm, dm, v.tb, v.db});
     todo.push_back({v.ta, v.da, tm, dm});
   }
   return true;
+}
+
+// The clearance certification of check_edge: b (at e.n) was found valid by the caller.
+bool certify_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen::Isometry3d &a,
+                          std::size_t &checked) {
+  if (!(e.sweep > 0)) return true;
+  return bisect_by_clearance(checker, e, a, e.at(e.n), 0.0, checked);
 }
 
 // From a towards b by conservative advancement: from a pose with clearance d the next
@@ -204,33 +213,11 @@ bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Ei
 
 bool check_edge_clear(const PoseChecker &checker, const Eigen::Isometry3d &a,
                       const Eigen::Isometry3d &b, double margin) {
-  const Se3Options &o = checker.options();
-  const Edge e(a, b, o);
+  const Edge e(a, b, checker.options());
   if (!checker.in_bounds(b.translation())) return false;
-  // As certify_by_clearance, with every clearance reduced by the margin: an interval is
-  // clear when (d_a - margin) + (d_b - margin) exceeds the point motion across it.
-  const double finest = finest_interval(o);
-  struct Interval {
-    double ta, da, tb, db;
-  };
   std::size_t checked = 0;
-  if (!checker.valid_inside(b) || !prepass(checker, e, checked)) return false;
-  const double d0 = checker.clearance(a) - margin, d1 = checker.clearance(b) - margin;
-  if (!(d0 >= 0) || !(d1 >= 0)) return false;
-  std::vector<Interval> todo{{0.0, d0, 1.0, d1}};
-  while (!todo.empty()) {
-    const Interval v = todo.back();
-    todo.pop_back();
-    const double motion = e.sweep * (v.tb - v.ta);
-    if (v.da + v.db > motion || motion <= finest) continue;
-    if (++checked % kPollEvery == 0 && checker.poll_interrupt()) return false;
-    const double tm = 0.5 * (v.ta + v.tb);
-    const double dm = checker.clearance(e.at_t(tm)) - margin;
-    if (!(dm >= 0)) return false;
-    todo.push_back({tm, dm, v.tb, v.db});
-    todo.push_back({v.ta, v.da, tm, dm});
-  }
-  return true;
+  if (!checker.valid_inside(b)) return false;
+  return bisect_by_clearance(checker, e, a, b, margin, checked);
 }
 
 Se3MotionValidator::Se3MotionValidator(ompl::base::SpaceInformation *si,
