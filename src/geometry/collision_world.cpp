@@ -12,6 +12,7 @@
 #include "geometry/box_pieces.hpp"
 #include "geometry/fcl_bvh.hpp"
 #include "geometry/solid.hpp"
+#include "geometry/triangle_pairs.hpp"
 
 namespace dp {
 namespace {
@@ -105,6 +106,7 @@ struct Obstacle {
   Solid solid;
   std::vector<PlacedBox> boxes;  // world frame; empty unless the mesh is all boxes
   std::vector<Aabb> box_boxes;   // their bounding boxes
+  PlacedTriangles triangles;     // world frame; empty unless the pair test is used
 };
 
 }  // namespace
@@ -120,12 +122,22 @@ struct CollisionWorld::Impl {
   fcl::DistanceRequestd distance_request{true};
   // Clearance bounds: no nearest points, and FCL prunes a pair of bounding volumes once
   // their lower bound is within a factor (1 + rel_err) of the best distance found.
-  fcl::DistanceRequestd clearance_request{false, false, kClearanceRelErr, 1e9};
+  // Exact (rel_err 0): near contact a pruned answer costs more queries (smaller certified
+  // intervals) than it saves per query (measured on the CAD-like L insertion).
+  fcl::DistanceRequestd clearance_request{false, false, 0.0, 0.0};
+  // The object's triangle clusters, when some obstacle uses the pair test.
+  std::unique_ptr<const TriangleGroups> object_groups;
+  // The last nearest triangle pair per obstacle (triangle_pairs.hpp).
+  std::unique_ptr<std::atomic<std::uint64_t>[]> hints;
 
-  // Lower bound of the distance between the object (mesh at tf) and obstacle o, or
+  // Lower bound of the distance between the object (mesh at tf, its triangles placed in
+  // `placed` when an obstacle uses the pair test) and obstacle o: 0 when they collide,
   // `best` when o cannot be nearer than it.
-  double clearance_to(const Obstacle &o, const fcl::Transform3d &tf, double best) const {
+  double clearance_to(size_t index, const fcl::Transform3d &tf, const Aabb &object_world,
+                      const PlacedTriangles &placed, double best) const {
+    const Obstacle &o = obstacles[index];
     if (!object_boxes.empty() && !o.boxes.empty()) {
+      if (boxes_collide(o, tf)) return 0;
       for (const PlacedBox &a : object_boxes) {
         const fcl::Transform3d ta = tf * a.tf;
         const Aabb box_a = box_around(a, ta);
@@ -139,11 +151,24 @@ struct CollisionWorld::Impl {
       }
       return best;
     }
-    fcl::DistanceResultd result(best * (1 + kClearanceRelErr));
-    fcl::distance(object.get(), tf, o.bvh.get(), o.tf, clearance_request, result);
-    if (result.o1 == nullptr) return best;
-    return std::min(best, std::max(0.0, result.min_distance) / (1 + kClearanceRelErr));
+    // Surfaces first: their distance is 0 when they touch or cross, so no separate
+    // collision query is needed (it would cost half a distance query near contact).
+    double d = best;
+    if (o.triangles.size() > 0) {
+      d = triangle_pairs_distance(placed, o.triangles, best, &hints[index]);
+    } else {
+      fcl::DistanceResultd result(best);
+      fcl::distance(object.get(), tf, o.bvh.get(), o.tf, clearance_request, result);
+      if (result.o1 != nullptr) d = std::min(best, result.min_distance);
+    }
+    // Both answers are exact to rounding; a gap within kTouching counts as contact.
+    if (!(d > kTouching)) return 0;
+    if (contained(object_solid, tf, o.solid, o.tf, o.box) ||
+        contained(o.solid, o.tf, object_solid, tf, object_world))
+      return 0;
+    return d >= best ? best : d - kTouching;
   }
+  static constexpr double kTouching = 1e-9;
   fcl::DistanceRequestd clearance_exact{false};
 
   fcl::Transform3d mesh_in_world(const Isometry &world_T_object) const {
@@ -161,11 +186,17 @@ struct CollisionWorld::Impl {
   // Surfaces touching, or (closed meshes only) one solid inside the other. The containment
   // tests run only when a bounding box fits inside the other's, which is rare, so the
   // common query costs what FCL costs.
-  bool collides(const Obstacle &o, const fcl::Transform3d &tf, const Aabb &object_world) const {
+  bool collides(size_t index, const fcl::Transform3d &tf, const Aabb &object_world,
+                const PlacedTriangles &placed) const {
+    const Obstacle &o = obstacles[index];
     if (!object_boxes.empty() && !o.boxes.empty()) return boxes_collide(o, tf);
-    fcl::CollisionResultd result;
-    fcl::collide(object.get(), tf, o.bvh.get(), o.tf, boolean_request, result);
-    if (result.isCollision()) return true;
+    if (o.triangles.size() > 0) {
+      if (triangle_pairs_touch(placed, o.triangles, &hints[index])) return true;
+    } else {
+      fcl::CollisionResultd result;
+      fcl::collide(object.get(), tf, o.bvh.get(), o.tf, boolean_request, result);
+      if (result.isCollision()) return true;
+    }
     return contained(object_solid, tf, o.solid, o.tf, o.box) ||
            contained(o.solid, o.tf, object_solid, tf, object_world);
   }
@@ -207,7 +238,7 @@ CollisionWorld::CollisionWorld(const std::vector<WorldObstacle> &obstacles,
   for (const WorldObstacle &o : obstacles) {
     require(o.mesh != nullptr, DP_ERR_INTERNAL, "obstacle '" + o.name + "' has no mesh");
     Obstacle ob{bvh_of(o.mesh), o.pose, bounding_box(*o.mesh, o.pose), solid_of(o.mesh),
-                boxes_of(*o.mesh, o.pose), {}};
+                boxes_of(*o.mesh, o.pose), {}, {}};
     for (const PlacedBox &b : ob.boxes) ob.box_boxes.push_back(box_around(b, b.tf));
     impl->obstacles.push_back(std::move(ob));
   }
@@ -218,6 +249,17 @@ CollisionWorld::CollisionWorld(const std::vector<WorldObstacle> &obstacles,
   impl->object_solid = solid_of(object_mesh);
   impl->mesh_pose = object_mesh_pose;
   impl->object_box = bounding_box(*object_mesh, object_mesh_pose);
+  // Small meshes (not made of boxes) are measured pair by pair (triangle_pairs.hpp).
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    Obstacle &ob = impl->obstacles[i];
+    const bool boxes = !impl->object_boxes.empty() && !ob.boxes.empty();
+    if (!boxes && object_mesh->triangles.size() * obstacles[i].mesh->triangles.size() <=
+                      kMaxTrianglePairs) {
+      ob.triangles.place(*obstacles[i].mesh, TriangleGroups(*obstacles[i].mesh), obstacles[i].pose);
+      if (!impl->object_groups) impl->object_groups = std::make_unique<TriangleGroups>(*object_mesh);
+    }
+  }
+  impl->hints = std::make_unique<std::atomic<std::uint64_t>[]>(obstacles.size());
   impl_ = std::move(impl);
 }
 
@@ -229,21 +271,36 @@ int CollisionWorld::first_collision(const Isometry &world_T_object) const {
   const Impl &w = *impl_;
   const fcl::Transform3d tf = w.mesh_in_world(world_T_object);
   const Aabb box = place(w.object_box, world_T_object);
+  thread_local PlacedTriangles placed;
+  bool is_placed = false;
   for (size_t i = 0; i < w.obstacles.size(); ++i) {
     const Obstacle &o = w.obstacles[i];
-    if (overlap(box, o.box) && w.collides(o, tf, box)) return static_cast<int>(i);
+    if (!overlap(box, o.box)) continue;
+    if (o.triangles.size() > 0 && !is_placed) {
+      placed.place(*w.object_solid.mesh, *w.object_groups, tf);
+      is_placed = true;
+    }
+    if (w.collides(i, tf, box, placed)) return static_cast<int>(i);
   }
   return -1;
 }
 
 double CollisionWorld::clearance(const Isometry &world_T_object) const {
   const Impl &w = *impl_;
-  if (first_collision(world_T_object) >= 0) return 0;
   const fcl::Transform3d tf = w.mesh_in_world(world_T_object);
+  const Aabb box = place(w.object_box, world_T_object);
+  thread_local PlacedTriangles placed;
+  bool is_placed = false;
   double best = std::numeric_limits<double>::infinity();
+  // An obstacle whose box lies at least `best` away can neither be nearer nor collide.
   for (const auto &[bound, i] : w.nearest_first(world_T_object)) {
     if (bound >= best) break;
-    best = w.clearance_to(w.obstacles[i], tf, best);
+    if (w.obstacles[i].triangles.size() > 0 && !is_placed) {
+      placed.place(*w.object_solid.mesh, *w.object_groups, tf);
+      is_placed = true;
+    }
+    best = w.clearance_to(i, tf, box, placed, best);
+    if (!(best > 0)) return 0;
   }
   return best;
 }

@@ -54,12 +54,13 @@ class CollisionWorld {
   // Collision first; if free, the minimum distance over all obstacles.
   DistanceQuery distance(const Isometry &world_T_object) const;
 
-  // A lower bound on that distance (m), at least distance / (1 + kClearanceRelErr); 0 when
-  // colliding, +infinity without obstacles. Several times cheaper than distance() near
-  // contact (no nearest points, boxes against boxes, FCL's relative-error pruning): what
-  // certified edge checks and clearance margins need.
+  // That distance (m) without nearest points, as a lower bound for certified edge checks
+  // and clearance margins: exact up to 1e-8 m below it, 0 when colliding (or within 1e-9 m),
+  // +infinity without obstacles. Cheaper than distance() near contact: boxes against
+  // boxes, small meshes by their triangle pairs (triangle_pairs.hpp), no separate
+  // collision query. kClearanceRelErr is the relative error it may have (none now).
   double clearance(const Isometry &world_T_object) const;
-  static constexpr double kClearanceRelErr = 0.2;
+  static constexpr double kClearanceRelErr = 0.0;
 
   size_t obstacle_count() const;
 

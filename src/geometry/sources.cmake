@@ -6,6 +6,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/fcl_bvh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/solid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/box_pieces.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/triangle_pairs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/collision_world.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/task_constraints.cpp)

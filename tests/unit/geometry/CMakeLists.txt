@@ -5,5 +5,6 @@ dp_add_gtest(geometry_tests
   collision_world_test.cpp
   solid_test.cpp
   box_pieces_test.cpp
+  triangle_pairs_test.cpp
   scene_test.cpp
   scene_json_test.cpp)
