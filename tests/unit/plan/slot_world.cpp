@@ -1,5 +1,10 @@
 #include "slot_world.hpp"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -97,6 +102,27 @@ std::vector<plan::Candidate> SlotWorld::ranked_candidates() const {
 
 plan::PoseValidity SlotWorld::validity() const {
   return [this](const Eigen::Isometry3d &T) { return valid(T); };
+}
+
+double SlotWorld::clearance(const Eigen::Isometry3d &T) const {
+  if (!valid_with_margin(T, 0.0)) return 0;
+  const fcl::Boxd bar(2 * bar_half);
+  const fcl::DistanceRequestd request(false);
+  double best = std::numeric_limits<double>::infinity();
+  for (const Aabb &b : blocks) {
+    const fcl::Boxd block(b.hi - b.lo);
+    fcl::Transform3d at = fcl::Transform3d::Identity();
+    at.translation() = (b.lo + b.hi) / 2;
+    fcl::DistanceResultd r;
+    fcl::distance(&bar, fcl::Transform3d(T.matrix()), &block, at, request, r);
+    // GJK is exact to about 1e-9 m: keep a lower bound, as the library does.
+    best = std::min(best, std::max(0.0, r.min_distance - 1e-8));
+  }
+  return best;
+}
+
+plan::PoseClearance SlotWorld::clearance_fn() const {
+  return [this](const Eigen::Isometry3d &T) { return clearance(T); };
 }
 
 }  // namespace dp::test

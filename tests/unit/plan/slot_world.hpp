@@ -43,6 +43,10 @@ struct SlotWorld {
   // The demonstration's poses in a plausible rank order (see the definition).
   std::vector<plan::Candidate> ranked_candidates() const;
   plan::PoseValidity validity() const;
+  // The exact distance between the bar and the wall (FCL's box-box distance, less 1e-8 m):
+  // with it, edges are certified by clearance as in the object planner.
+  double clearance(const Eigen::Isometry3d &T) const;
+  plan::PoseClearance clearance_fn() const;
 };
 
 Eigen::Isometry3d pose(double x, double y, double z, double roll, double pitch, double yaw);
