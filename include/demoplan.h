@@ -746,11 +746,15 @@ DP_API dp_status dp_path_candidates(const dp_path *path, uint64_t *out, size_t c
 /** Waypoint ids in dp_path_segment: a demonstration index, or these. */
 #define DP_WAYPOINT_START (-1)
 #define DP_WAYPOINT_GOAL (-2)
+/** The end of the longest free straight slide out of the goal (out of the start), added
+ *  when a segment ending at the goal (starting at the start) keeps failing. */
+#define DP_WAYPOINT_GOAL_APPROACH (-3)
+#define DP_WAYPOINT_START_DEPARTURE (-4)
 
 /** One segment between consecutive waypoints. Layout fixed for this major version. */
 typedef struct dp_path_segment {
-  int64_t from;        /* DP_WAYPOINT_START or a demonstration index                */
-  int64_t to;          /* DP_WAYPOINT_GOAL or a demonstration index                 */
+  int64_t from;        /* a demonstration index or a DP_WAYPOINT_* value            */
+  int64_t to;          /* a demonstration index or a DP_WAYPOINT_* value            */
   const char *planner; /* owned by the path; "straight edge" when the direct edge
                           was free                                                  */
   double time_s;       /* over all its attempts                                     */

@@ -40,6 +40,8 @@ struct Handles {
 const char *waypoint(int64_t id, char *buf, size_t n) {
   if (id == DP_WAYPOINT_START) return "start";
   if (id == DP_WAYPOINT_GOAL) return "goal";
+  if (id == DP_WAYPOINT_GOAL_APPROACH) return "approach";
+  if (id == DP_WAYPOINT_START_DEPARTURE) return "departure";
   std::snprintf(buf, n, "key %lld", static_cast<long long>(id));
   return buf;
 }

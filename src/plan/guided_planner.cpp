@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -40,7 +41,7 @@ const char *to_string(PlanStatus s) {
 
 namespace {
 
-constexpr int kStart = -1, kGoal = -2;
+constexpr int kStart = -1, kGoal = -2, kGoalApproach = -3, kStartDeparture = -4;
 // Stream tags for mix_seed, so planners, free-pose searches and post-processing never
 // share random numbers.
 constexpr std::uint64_t kPlannerStream = 0x100000000ull, kSearchStream = 0x200000000ull,
@@ -60,12 +61,13 @@ bool before(const Waypoint &a, const Waypoint &b) {
 std::string label(const Waypoint &w) {
   if (w.id == kStart) return "start";
   if (w.id == kGoal) return "goal";
+  if (w.id == kGoalApproach) return "goal approach";
+  if (w.id == kStartDeparture) return "start departure";
   return "key " + std::to_string(w.demo_index);
 }
 
 std::int64_t waypoint_index(const Waypoint &w) {
-  if (w.id == kStart) return -1;
-  if (w.id == kGoal) return -2;
+  if (w.id < 0) return w.id;  // the DP_WAYPOINT_* values
   return static_cast<std::int64_t>(w.demo_index);
 }
 
@@ -142,6 +144,7 @@ class GuidedRun {
   void attempt(Segment &s, const Waypoint &a, const Waypoint &b, double budget);
   void create_planner(Segment &s, const Waypoint &a, const Waypoint &b);
   bool insert_next(std::size_t failing);
+  bool offer_approach(std::size_t failing);
   std::size_t best_inside(std::size_t i) const;
   bool prepare(std::size_t rank, Waypoint &w);
   void forget_split_segments();
@@ -161,6 +164,7 @@ class GuidedRun {
   std::map<std::pair<int, int>, Segment> segments_;
   std::uint64_t planners_made_ = 0, bridges_ = 0;
   int recovery_rounds_ = 0, fresh_planners_ = 0, dropped_in_recovery_ = 0, fallback_attempts_ = 0;
+  bool goal_approach_tried_ = false, start_departure_tried_ = false;
   Segment fallback_;  // unguided start -> goal, tried in recovery rounds
   GuidedResult result_;
 };
@@ -385,6 +389,49 @@ bool GuidedRun::insert_next(std::size_t failing) {
   return false;
 }
 
+// The goal's approach slide (the start's departure) as a waypoint, for a failing
+// segment that ends at the goal (starts at the start); once each per run. The slide is
+// a certified straight edge, so its segment is solved at once.
+bool GuidedRun::offer_approach(std::size_t failing) {
+  if (!req_.approach) return false;
+  const bool to_goal = wps_[failing + 1].id == kGoal && !goal_approach_tried_;
+  const bool from_start = !to_goal && wps_[failing].id == kStart && !start_departure_tried_;
+  if (!to_goal && !from_start) return false;
+  (to_goal ? goal_approach_tried_ : start_departure_tried_) = true;
+  const Clock::time_point begin = Clock::now();
+  const Waypoint end = to_goal ? wps_[failing + 1] : wps_[failing];
+  std::optional<Approach> a;
+  {
+    InterruptScope scope(setup_.checker(), [this] { return stop_(); });
+    a = find_approach(setup_, end.pose, req_.approach_options);
+  }
+  const double inf = std::numeric_limits<double>::max();
+  Waypoint w{to_goal ? kGoalApproach : kStartDeparture, to_goal ? inf : -inf, 0,
+             a ? a->pose : end.pose};
+  std::ostringstream outcome;
+  if (a)
+    outcome << "straight slide of " << a->free_distance * 1e3 << " mm free along ("
+            << a->direction.x() << ", " << a->direction.y() << ", " << a->direction.z() << ")";
+  else
+    outcome << "no straight slide of at least " << req_.approach_options.min_distance * 1e3
+            << " mm out of the " << label(end);
+  const Waypoint &from = to_goal ? w : end;
+  const Waypoint &to = to_goal ? end : w;
+  result_.attempts.push_back({label(from), label(to), "approach slide", 0.0, since(begin),
+                              a.has_value(), outcome.str()});
+  if (req_.on_attempt) req_.on_attempt(result_.attempts.back(), result_.candidates_inserted);
+  if (!a) return false;
+  Segment &s = segment(from, to);
+  s.solved = s.direct_tried = true;
+  s.path = {from.pose, to.pose};
+  s.planner_name = "approach slide";
+  s.time = since(begin);
+  s.attempts = 1;
+  wps_.insert(wps_.begin() + static_cast<std::ptrdiff_t>(failing + 1), w);
+  forget_split_segments();
+  return true;
+}
+
 // A segment whose ends are no longer neighbours will never be planned again.
 void GuidedRun::forget_split_segments() {
   std::map<std::pair<int, int>, Segment> keep;
@@ -399,7 +446,8 @@ void GuidedRun::forget_split_segments() {
 void GuidedRun::finish(GuidedResult &r, PlanStatus status, const std::string &message) {
   r.status = status;
   r.message = message;
-  for (std::size_t i = 1; i + 1 < wps_.size(); ++i) r.used_key_poses.push_back(wps_[i].demo_index);
+  for (std::size_t i = 1; i + 1 < wps_.size(); ++i)
+    if (wps_[i].id >= 0) r.used_key_poses.push_back(wps_[i].demo_index);
   for (std::size_t i = 0; i + 1 < wps_.size(); ++i) {
     const Segment &s = segment(wps_[i], wps_[i + 1]);
     r.segments.push_back({label(wps_[i]), label(wps_[i + 1]), waypoint_index(wps_[i]),
@@ -491,9 +539,10 @@ GuidedResult GuidedRun::finish_solved(GuidedResult &r) {
     r.postprocess_note = pp.note;
     r.path = std::move(pp.path);
   }
+  const auto keys = std::count_if(wps_.begin(), wps_.end(), [](const Waypoint &w) { return w.id >= 0; });
   std::ostringstream m;
-  m << "solved with " << (wps_.size() - 2) << " key pose(s) of " << req_.candidates.size()
-    << " candidate(s)";
+  m << "solved with " << keys << " key pose(s) of " << req_.candidates.size() << " candidate(s)";
+  if (wps_.size() - 2 > static_cast<std::size_t>(keys)) m << " and the approach slide(s)";
   finish(r, PlanStatus::solved, m.str());
   return r;
 }
@@ -542,6 +591,8 @@ GuidedResult GuidedRun::run() {
     const Segment &s = segment(wps_[failing], wps_[failing + 1]);
     failing_label = label(wps_[failing]) + " -> " + label(wps_[failing + 1]);
     if (insert_next(failing)) continue;  // a candidate inside it, or a dropped pocket pose
+    if (stop_()) break;
+    if (offer_approach(failing)) continue;
     if (stop_()) break;
     // Nothing to insert into this segment: its budget escalates (see budget()); once an
     // attempt of t_e failed too, recovery rounds run. Nothing proves the problem

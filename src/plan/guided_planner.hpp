@@ -48,6 +48,7 @@
 #include <string>
 #include <vector>
 
+#include "plan/approach_pose.hpp"
 #include "plan/bisection_bridge.hpp"
 #include "plan/free_pose_search.hpp"
 #include "plan/path_postprocess.hpp"
@@ -102,6 +103,11 @@ struct GuidedRequest {
   // bisection bridge once (bisection_bridge.hpp).
   bool bridge = true;
   BridgeOptions bridge_options;
+  // When a segment ending at the goal (starting at the start) fails and nothing is left
+  // to insert into it: the end of the longest free straight slide out of the goal (start)
+  // becomes a waypoint, once per run (approach_pose.hpp).
+  bool approach = true;
+  ApproachOptions approach_options;
   bool postprocess = true;
   PostprocessOptions postprocess_options;
 };

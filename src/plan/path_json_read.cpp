@@ -120,11 +120,13 @@ std::vector<std::size_t> indices_of(const json &obj, const std::string &key) {
 std::int64_t waypoint_of(const std::string &label, const std::string &where) {
   if (label == "start") return -1;
   if (label == "goal") return -2;
+  if (label == "goal approach") return -3;
+  if (label == "start departure") return -4;
   const std::string digits = label.rfind("key ", 0) == 0 ? label.substr(4) : std::string();
   bool ok = !digits.empty() && digits.size() <= 18;  // fits int64
   for (char c : digits) ok = ok && c >= '0' && c <= '9';
   require(ok, DP_ERR_PARSE,
-          where + ": \"" + label + "\" is not a waypoint (expected \"start\", \"goal\" or \"key <index>\")");
+          where + ": \"" + label + "\" is not a waypoint (expected \"start\", \"goal\", \"goal approach\", \"start departure\" or \"key <index>\")");
   return std::stoll(digits);
 }
 

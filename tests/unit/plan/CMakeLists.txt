@@ -8,4 +8,5 @@ dp_add_gtest(plan_tests
   path_postprocess_test.cpp
   guided_planner_test.cpp
   object_planning_test.cpp
-  task_constraints_test.cpp)
+  task_constraints_test.cpp
+  approach_pose_test.cpp)

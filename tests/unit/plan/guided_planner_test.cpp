@@ -142,14 +142,29 @@ TEST(GuidedPlanner, SameSeedSamePathBitForBit) {
     plan::Se3Setup setup(world.options(), world.validity());
     return plan::plan_guided(setup, counted(slot_request(world, seed)));
   };
-  const plan::GuidedResult a = run(11), b = run(11), c = run(12);
+  const plan::GuidedResult a = run(11), b = run(11);
   ASSERT_EQ(a.status, plan::PlanStatus::solved) << a.message;
-  ASSERT_EQ(c.status, plan::PlanStatus::solved) << c.message;
   EXPECT_TRUE(test::same_bits(a.path, b.path));
   EXPECT_TRUE(test::same_bits(a.raw_path, b.raw_path));
   EXPECT_EQ(a.used_key_poses, b.used_key_poses);
   EXPECT_EQ(a.validity_checks, b.validity_checks);
-  EXPECT_FALSE(test::same_bits(a.path, c.path));
+  // The guided plan can be all straight edges (nothing random left), so whether the seed
+  // matters is shown where the planner samples: unguided, around a block in the open.
+  test::SlotWorld open;
+  open.blocks = {{{-0.05, -0.05, -0.05}, {0.05, 0.05, 0.05}}};
+  auto around = [&](std::uint64_t seed) {
+    plan::Se3Setup setup(open.options(), open.validity(), open.clearance_fn());
+    plan::GuidedRequest q = counted(slot_request(open, seed));
+    q.candidates.clear();
+    q.planner = "RRTConnect";
+    q.postprocess = false;
+    return plan::plan_guided(setup, q);
+  };
+  const plan::GuidedResult u = around(11), v = around(11), w = around(12);
+  ASSERT_EQ(u.status, plan::PlanStatus::solved) << u.message;
+  ASSERT_EQ(w.status, plan::PlanStatus::solved) << w.message;
+  EXPECT_TRUE(test::same_bits(u.path, v.path));
+  EXPECT_FALSE(test::same_bits(u.path, w.path));
 }
 
 TEST(GuidedPlanner, HonoursTheTimeLimitWhenThereIsNoPath) {

@@ -89,7 +89,9 @@ TEST_P(EveryPlanner, SolvesAnEasyProblemWithAValidPath) {
   q.goal = test::pose(0.15, 0, 0, 0.5, 0, 0);
   q.planner = GetParam();
   q.seed = 1;
-  q.time_limit = 5.0;
+  // Batch planners (FMT, BFMT) need ~300k checks here, 3 s under sanitizers on an idle
+  // machine; the limit leaves room for a loaded one (the others return in milliseconds).
+  q.time_limit = 30.0;
   q.segment_time = 5.0;
   const plan::GuidedResult r = plan::plan_guided(setup, q);
   std::string attempts;
@@ -123,11 +125,12 @@ TEST_P(EveryPlanner, EndsWithinTheTimeLimitWhenThereIsNoPath) {
   // the bound applies to the time before clean-up.
   const bool slow_cleanup = GetParam() == "SBL" || GetParam() == "PDST";
   const double limit = 0.3;
-  // OMPL's FMT computes the nearest neighbours of a node's whole neighbourhood (GNAT
-  // k-nearest queries, 3/4 of its time here) between two polls of its termination
-  // condition: 60-80 ms over on this machine, more under sanitizers. Its bound is the
-  // limit itself; every other planner gets 50 ms.
-  const double bound = GetParam() == "FMT" ? limit : 0.05;
+  // OMPL's FMT and BFMT compute the nearest neighbours of a node's whole neighbourhood
+  // (GNAT k-nearest queries, 3/4 of FMT's time here) between two polls of their
+  // termination condition: 50-100 ms over on this machine, more under sanitizers. Their
+  // bound is the limit itself; every other planner gets 50 ms.
+  const bool batch = GetParam() == "FMT" || GetParam() == "BFMT";
+  const double bound = batch ? limit : 0.05;
   double before_cleanup = 0;
   const auto overshoots = test::measure_until_within(bound, 3, [&] {
     plan::Se3Setup setup(closed.options(), closed.validity(), closed.clearance_fn());
