@@ -877,6 +877,14 @@ typedef struct dp_robot_def {
   const char *const *rest_joint_names;
   const double *rest_joint_values;
   size_t rest_joint_count;
+  /** MoveIt's joint_limits.yaml (read at load; NULL default; docs/file-formats.md): for
+   *  each joint listed, has_velocity_limits: true with max_velocity replaces the URDF's
+   *  velocity limit and has_acceleration_limits: true with max_acceleration gives the
+   *  acceleration limit the URDF lacks (dp_robot_chain_limits; used by
+   *  dp_robot_time_parameterize and dp_plan_robot when their def gives none).
+   *  default_velocity_scaling_factor and default_acceleration_scaling_factor are kept
+   *  for dp_robot_default_scaling; they are not applied by themselves. */
+  const char *joint_limits_path;
 } dp_robot_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -896,7 +904,11 @@ DP_API void dp_robot_def_init(dp_robot_def *def);
  *  and DP_ERR_BAD_QUATERNION (tool_pose), DP_ERR_INVALID_ARGUMENT (base without tip),
  *  DP_ERR_OUT_OF_RANGE (self_collision_samples, require_meshes, a rest joint value
  *  outside its limits), DP_ERR_UNKNOWN_NAME also for a rest joint name, DP_ERR_IO and
- *  DP_ERR_PARSE also for srdf_path.
+ *  DP_ERR_PARSE also for srdf_path. joint_limits_path: DP_ERR_IO (unreadable),
+ *  DP_ERR_PARSE (outside the YAML subset of MoveIt's files, an unknown or duplicate key,
+ *  a value of the wrong kind, has_*_limits: true without its max_*; the message names
+ *  the file, line and key), DP_ERR_NOT_FINITE, DP_ERR_OUT_OF_RANGE (a limit <= 0, a
+ *  scaling factor outside (0, 1]), DP_ERR_UNKNOWN_NAME (a joint not in the model).
  *  On success *out owns a new object: free it with dp_robot_destroy. */
 DP_API dp_status dp_robot_load_urdf(const char *path, const dp_robot_def *def, dp_robot **out);
 
@@ -943,6 +955,22 @@ DP_API size_t dp_robot_dof(const dp_robot *robot);
 
 /** Model joint index (for dp_robot_joint_info) of chain variable k, or -1. */
 DP_API int64_t dp_robot_chain_joint(const dp_robot *robot, size_t k);
+
+/** The chain's limits as loaded, n = dof values each (out; either may be NULL):
+ *  max_velocity from the URDF or def->joint_limits_path, max_acceleration from
+ *  joint_limits_path (0 for a joint it does not give: URDF has no acceleration limits).
+ *  Errors: DP_ERR_NULL_POINTER (robot), DP_ERR_INVALID_STATE (no chain),
+ *  DP_ERR_INVALID_ARGUMENT (n != dof). Thread-safe. */
+DP_API dp_status dp_robot_chain_limits(const dp_robot *robot, double *max_velocity,
+                                       double *max_acceleration, size_t n);
+
+/** The default_velocity_scaling_factor and default_acceleration_scaling_factor of
+ *  def->joint_limits_path (1 when absent or without such a file), for the caller to put
+ *  into dp_timing_def / dp_robot_plan_def (MoveIt applies them to requests that give no
+ *  scaling; demoplan applies only the def's). Either output may be NULL.
+ *  Errors: DP_ERR_NULL_POINTER (robot). Thread-safe. */
+DP_API dp_status dp_robot_default_scaling(const dp_robot *robot, double *velocity_scaling,
+                                          double *acceleration_scaling);
 
 /** Forward kinematics: base_T_tool for the n = dof joint values q (rad or m), written
  *  to pose. Errors: DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (no chain),
@@ -1001,29 +1029,37 @@ typedef struct dp_trajectory dp_trajectory;
 typedef struct dp_timing_def {
   uint32_t struct_size;
   /** Per-joint velocity limits (dof values, rad/s or m/s, > 0; copied). NULL (default):
-   *  the URDF's. */
+   *  the robot's (the URDF's, or its joint_limits_path's). */
   const double *max_velocity;
-  /** Per-joint acceleration limits (dof values, > 0; copied). Required: URDF has none. */
+  /** Per-joint acceleration limits (dof values, > 0; copied). NULL (default): the
+   *  robot's from dp_robot_def.joint_limits_path, which must then give every chain
+   *  joint one (URDF has none). */
   const double *max_acceleration;
   /** Corners of the joint path are rounded by circular blends that pass at most this
    *  far from them (rad or m, joint-space norm); 0 stops at every corner. Default 0.01. */
   double path_tolerance;
   /** Sampling rate, (0, 1e6] Hz. Default 100. */
   double rate_hz;
+  /** Velocity and acceleration scaling factors, (0, 1] (MoveIt's meaning): the timing
+   *  keeps every joint within scaling * its limit. Defaults 1. */
+  double velocity_scaling;
+  double acceleration_scaling;
 } dp_timing_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
 DP_API void dp_timing_def_init(dp_timing_def *def);
 
 /** Times the joint path through n waypoints (n * dof doubles, row-major, each within the
- *  limits) as fast as the velocity and acceleration limits allow: time-optimal path
+ *  limits) as fast as the scaled velocity and acceleration limits allow: time-optimal path
  *  parameterization (reachability analysis) along the blended path, from rest to rest,
  *  sampled every 1 / rate_hz seconds plus the end time. Every sample meets every limit
  *  and lies on the blended path (within path_tolerance of the polyline).
- *  Errors: DP_ERR_NULL_POINTER (also max_acceleration), DP_ERR_BAD_STRUCT_SIZE,
+ *  Errors: DP_ERR_NULL_POINTER (also max_acceleration NULL when the robot has no
+ *  acceleration limit for some joint, naming it), DP_ERR_BAD_STRUCT_SIZE,
  *  DP_ERR_INVALID_STATE (no chain), DP_ERR_TOO_FEW_POSES (n < 2), DP_ERR_NOT_FINITE,
  *  DP_ERR_OUT_OF_RANGE (a waypoint outside the limits, naming it and the joint; a limit
- *  <= 0 or a URDF joint without velocity limit; rate, tolerance; more than 10^8 samples).
+ *  <= 0 or a URDF joint without velocity limit; rate, tolerance, a scaling factor outside
+ *  (0, 1]; more than 10^8 samples).
  *  On success *out owns a new object: free it with dp_trajectory_destroy. Thread-safe. */
 DP_API dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoints,
                                             size_t n, const dp_timing_def *def,
@@ -1052,6 +1088,24 @@ DP_API dp_status dp_trajectory_velocities(const dp_trajectory *trajectory, doubl
                                           size_t capacity, size_t *count);
 DP_API dp_status dp_trajectory_accelerations(const dp_trajectory *trajectory, double *out,
                                              size_t capacity, size_t *count);
+
+/** Writes the trajectory as JSON for a controller (format "demoplan.trajectory",
+ *  version 2, docs/file-formats.md): shaped like ROS trajectory_msgs/JointTrajectory
+ *  (header, joint_names, points with positions, velocities, accelerations, effort and
+ *  time_from_start as {sec, nanosec}, plus "seconds"), and naming the robot, the chain
+ *  (base and tip links, tool frame), the base pose and grasp (dp_plan_robot; null for a
+ *  dp_robot_time_parameterize trajectory), each joint's velocity and acceleration limit
+ *  and where it came from, and the scaling used. file is replaced.
+ *  Errors: DP_ERR_NULL_POINTER (trajectory, file), DP_ERR_INVALID_STATE (no points: an
+ *  unsolved dp_plan_robot result), DP_ERR_IO (file cannot be created or written).
+ *  Thread-safe. */
+DP_API dp_status dp_trajectory_write_json(const dp_trajectory *trajectory, const char *file);
+
+/** Writes the trajectory as CSV: a header row "time_from_start,position.<joint>...,
+ *  velocity.<joint>...,acceleration.<joint>..." (the chain's joints in order), then one
+ *  row per point, numbers with 17 significant digits (s, rad or m and their
+ *  derivatives). file is replaced. Errors as dp_trajectory_write_json. Thread-safe. */
+DP_API dp_status dp_trajectory_write_csv(const dp_trajectory *trajectory, const char *file);
 
 /* ------------------------------------------------------------------------------ */
 /* Robot motion along an object path: collision, planning with a fixed grasp      */
@@ -1116,10 +1170,12 @@ typedef struct dp_robot_plan_def {
    *  collision-free IK solution nearest to it is taken. NULL (default): the middle of
    *  every joint's range. */
   const double *seed;
-  /** Per-joint velocity limits (dof values, > 0; copied). NULL (default): the URDF's. */
+  /** Per-joint velocity limits (dof values, > 0; copied). NULL (default): the robot's
+   *  (the URDF's, or its joint_limits_path's). */
   const double *max_velocity;
-  /** Per-joint acceleration limits (dof values, > 0; copied). NULL (default):
-   *  default_max_acceleration for every joint (URDF has no acceleration limits). */
+  /** Per-joint acceleration limits (dof values, > 0; copied). NULL (default): the
+   *  robot's from dp_robot_def.joint_limits_path, and default_max_acceleration for the
+   *  joints it does not give (URDF has no acceleration limits). */
   const double *max_acceleration;
   /** Default 1.0 (rad/s^2 or m/s^2), > 0. */
   double default_max_acceleration;
@@ -1150,6 +1206,10 @@ typedef struct dp_robot_plan_def {
   /** 1 (default): check the scene's object, carried by the grasp, against the
    *  obstacles; 0: not. */
   int32_t check_held_object;
+  /** Velocity and acceleration scaling factors, (0, 1] (as dp_timing_def's): the
+   *  trajectory keeps every joint within scaling * its limit. Defaults 1. */
+  double velocity_scaling;
+  double acceleration_scaling;
 } dp_robot_plan_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1170,8 +1230,8 @@ DP_API void dp_robot_plan_def_init(dp_robot_plan_def *def);
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_INVALID_STATE (no chain;
  *  scene not committed), DP_ERR_TOO_FEW_POSES (n = 0), DP_ERR_NOT_FINITE,
  *  DP_ERR_BAD_QUATERNION (naming the pose), DP_ERR_INVALID_ARGUMENT, DP_ERR_OUT_OF_RANGE
- *  (seed outside the limits; a def field; a limit <= 0 or a URDF joint without velocity
- *  limit), and those of building the collision model (see dp_robot_check). On success
+ *  (seed outside the limits; a def field, a scaling factor outside (0, 1]; a limit <= 0
+ *  or a URDF joint without velocity limit), and those of building the collision model (see dp_robot_check). On success
  *  free *out with dp_trajectory_destroy. The robot and scene may be shared with other
  *  threads during the call. */
 DP_API dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene,

@@ -1,10 +1,13 @@
 // C entry points for robots: URDF loading, chain information, FK, IK, and timing of
 // joint paths.
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include "capi/barrier.hpp"
 #include "capi/handles_robot.hpp"
+#include "capi/trajectory_info.hpp"
+#include "io/joint_limits_yaml.hpp"
 #include "robot/ik.hpp"
 #include "robot/kinematics.hpp"
 
@@ -14,10 +17,11 @@ using dp::capi::require_ptr;
 
 namespace {
 
-// First published sizes; older callers may pass no less.
-constexpr size_t robot_def_v1_size = sizeof(dp_robot_def);
+// First published sizes; older callers may pass no less (later fields keep their
+// defaults).
+constexpr size_t robot_def_v1_size = offsetof(dp_robot_def, joint_limits_path);
 constexpr size_t ik_def_v1_size = sizeof(dp_ik_def);
-constexpr size_t timing_def_v1_size = sizeof(dp_timing_def);
+constexpr size_t timing_def_v1_size = offsetof(dp_timing_def, velocity_scaling);
 
 template <class T>
 void set_null(T **out) {
@@ -80,6 +84,28 @@ std::vector<double> rest_values(const dp::RobotModel &m, const dp_robot_def &d) 
   return v;
 }
 
+// def->joint_limits_path onto the model (velocity overrides) and the robot (acceleration
+// limits, default scaling factors). Unknown joints are UNKNOWN_NAME naming file and line.
+void apply_joint_limits(dp::RobotModel &m, dp_robot &r, const char *path) {
+  r.max_acceleration.assign(m.joints.size(), 0.0);
+  r.velocity_from_file.assign(m.joints.size(), false);
+  if (!path) return;
+  const dp::io::JointLimitsFile f = dp::io::read_joint_limits_yaml(path);
+  for (const dp::io::JointLimitsEntry &e : f.joints) {
+    const int j = m.find_joint(e.joint);
+    dp::require(j >= 0, DP_ERR_UNKNOWN_NAME,
+                f.source + ":" + std::to_string(e.line) + ": '" + e.joint + "' is not a joint of robot '" + m.name +
+                    "'");
+    if (e.has_velocity) {
+      m.joints[j].limits.velocity = e.max_velocity;
+      r.velocity_from_file[j] = true;
+    }
+    if (e.has_acceleration) r.max_acceleration[j] = e.max_acceleration;
+  }
+  r.default_velocity_scaling = f.default_velocity_scaling;
+  r.default_acceleration_scaling = f.default_acceleration_scaling;
+}
+
 // The chain the def asks for: base defaults to the root link; no tip, no chain.
 void attach_chain(dp_robot &r, const dp_robot_def &d) {
   const dp::Isometry tool = dp::pose_from7(d.tool_pose, "def->tool_pose");
@@ -107,7 +133,9 @@ dp_status load_robot(const char *function, const dp_robot_def *def, dp_robot **o
     require_ptr(out, "out");
     const dp_robot_def d = dp::capi::read_def(def, dp_robot_def_init, robot_def_v1_size, "def");
     auto r = std::make_unique<dp_robot>();
-    r->model = std::make_shared<const dp::RobotModel>(load(urdf_options(d)));
+    dp::RobotModel model = load(urdf_options(d));
+    apply_joint_limits(model, *r, d.joint_limits_path);
+    r->model = std::make_shared<const dp::RobotModel>(std::move(model));
     attach_chain(*r, d);
     dp::require(d.self_collision_samples >= 10 && d.self_collision_samples <= 10000000,
                 DP_ERR_OUT_OF_RANGE, "def->self_collision_samples must be 10..10^7");
@@ -209,6 +237,26 @@ int64_t dp_robot_chain_joint(const dp_robot *robot, size_t k) {
   return robot->chain.variables[k].model_joint;
 }
 
+dp_status dp_robot_chain_limits(const dp_robot *robot, double *max_velocity, double *max_acceleration, size_t n) {
+  return guard(__func__, [&] {
+    const dp::Chain &c = chain_of(robot);
+    dp::require(n == c.variables.size(), DP_ERR_INVALID_ARGUMENT,
+                "n is " + std::to_string(n) + " but the chain has " + std::to_string(c.variables.size()) + " joints");
+    for (size_t k = 0; k < n; ++k) {
+      if (max_velocity) max_velocity[k] = c.variables[k].limits.velocity;
+      if (max_acceleration) max_acceleration[k] = dp::capi::chain_acceleration(*robot, k);
+    }
+  });
+}
+
+dp_status dp_robot_default_scaling(const dp_robot *robot, double *velocity_scaling, double *acceleration_scaling) {
+  return guard(__func__, [&] {
+    require_ptr(robot, "robot");
+    if (velocity_scaling) *velocity_scaling = robot->default_velocity_scaling;
+    if (acceleration_scaling) *acceleration_scaling = robot->default_acceleration_scaling;
+  });
+}
+
 dp_status dp_robot_fk(const dp_robot *robot, const double *q, size_t n, double pose[7]) {
   return guard(__func__, [&] {
     const dp::Chain &c = chain_of(robot);
@@ -262,6 +310,8 @@ void dp_timing_def_init(dp_timing_def *def) {
   const dp::TimingOptions o;
   def->path_tolerance = o.path_tolerance;
   def->rate_hz = o.rate_hz;
+  def->velocity_scaling = 1.0;
+  def->acceleration_scaling = 1.0;
 }
 
 dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoints, size_t n,
@@ -278,19 +328,12 @@ dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoi
     dp::TimingOptions o;
     o.path_tolerance = d.path_tolerance;
     o.rate_hz = d.rate_hz;
-    dp::require(d.max_acceleration != nullptr, DP_ERR_NULL_POINTER,
-                "def->max_acceleration is NULL: URDF has no acceleration limits, so give one per joint");
-    o.max_acceleration.assign(d.max_acceleration, d.max_acceleration + dof);
-    if (d.max_velocity) {
-      o.max_velocity.assign(d.max_velocity, d.max_velocity + dof);
-    } else {
-      for (const dp::ChainVariable &v : c.variables) {
-        dp::require(v.limits.velocity > 0, DP_ERR_OUT_OF_RANGE,
-                    "joint '" + v.name + "' has no velocity limit in the URDF: give def->max_velocity");
-        o.max_velocity.push_back(v.limits.velocity);
-      }
-    }
     auto t = std::make_unique<dp_trajectory>();
+    dp::TrajectoryInfo &info = t->info;
+    dp::capi::fill_chain_info(*robot, info);
+    dp::capi::resolve_limits(*robot, d.max_velocity, d.max_acceleration, nullptr, info);
+    dp::capi::apply_scaling(d.velocity_scaling, d.acceleration_scaling, info, o);
+    info.rate_hz = d.rate_hz;
     t->trajectory = dp::time_parameterize(waypoints, n, static_cast<int>(dof), o);
     for (const dp::ChainVariable &v : c.variables) t->joint_names.push_back(v.name);
     *out = t.release();
@@ -325,6 +368,22 @@ dp_status dp_trajectory_velocities(const dp_trajectory *t, double *out, size_t c
 dp_status dp_trajectory_accelerations(const dp_trajectory *t, double *out, size_t capacity,
                                       size_t *count) {
   return copy_rows(__func__, t, &dp::Trajectory::accelerations, 0, out, capacity, count);
+}
+
+dp_status dp_trajectory_write_json(const dp_trajectory *t, const char *file) {
+  return guard(__func__, [&] {
+    require_ptr(t, "trajectory");
+    require_ptr(file, "file");
+    dp::write_trajectory_json(t->trajectory, t->joint_names, t->info, file);
+  });
+}
+
+dp_status dp_trajectory_write_csv(const dp_trajectory *t, const char *file) {
+  return guard(__func__, [&] {
+    require_ptr(t, "trajectory");
+    require_ptr(file, "file");
+    dp::write_trajectory_csv(t->trajectory, t->joint_names, file);
+  });
 }
 
 }  // extern "C"

@@ -7,6 +7,8 @@
 #include "capi/barrier.hpp"
 #include "capi/handles_geometry.hpp"
 #include "capi/handles_robot.hpp"
+#include "capi/trajectory_info.hpp"
+#include <cstddef>
 #include "robot/robot_plan.hpp"
 
 using dp::capi::guard;
@@ -14,7 +16,8 @@ using dp::capi::require_ptr;
 
 namespace {
 
-constexpr size_t plan_def_v1_size = sizeof(dp_robot_plan_def);
+// The first published size; later fields keep their defaults for older callers.
+constexpr size_t plan_def_v1_size = offsetof(dp_robot_plan_def, velocity_scaling);
 
 const dp::Chain &chain_of(const dp_robot *robot) {
   require_ptr(robot, "robot");
@@ -121,6 +124,8 @@ void dp_robot_plan_def_init(dp_robot_plan_def *def) {
   def->time_limit_s = o.time_limit;
   def->self_collision = 1;
   def->check_held_object = 1;
+  def->velocity_scaling = 1.0;
+  def->acceleration_scaling = 1.0;
 }
 
 dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const double *object_poses7, size_t n,
@@ -130,7 +135,9 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
     require_ptr(out, "out");
     const dp::Chain &c = chain_of(robot);
     const dp::Scene &s = *committed_scene(scene, true);
-    dp::require(n >= 1, DP_ERR_TOO_FEW_POSES, "object_poses7 has no pose (n = 0)");
+    dp::require(n >= 1, DP_ERR_TOO_FEW_POSES,
+                "the object path is empty (n = 0): give at least one pose world_T_object (a path that "
+                "dp_plan_object did not solve has none)");
     require_ptr(object_poses7, "object_poses7");
     const dp_robot_plan_def d = dp::capi::read_def(def, dp_robot_plan_def_init, plan_def_v1_size, "def");
     std::vector<dp::Isometry> poses;
@@ -143,22 +150,16 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
     o.world_T_base = dp::pose_from7(d.world_T_base, "def->world_T_base");
     o.object_T_tool = dp::pose_from7(d.object_T_tool, "def->object_T_tool");
     if (d.seed) o.seed = per_joint(d.seed, dof, "def->seed");
-    if (d.max_velocity) {
-      o.timing.max_velocity = per_joint(d.max_velocity, dof, "def->max_velocity");
-    } else {
-      for (const dp::ChainVariable &v : c.variables) {
-        dp::require(v.limits.velocity > 0, DP_ERR_OUT_OF_RANGE,
-                    "joint '" + v.name + "' has no velocity limit in the URDF: give def->max_velocity");
-        o.timing.max_velocity.push_back(v.limits.velocity);
-      }
-    }
-    if (d.max_acceleration) {
-      o.timing.max_acceleration = per_joint(d.max_acceleration, dof, "def->max_acceleration");
-    } else {
-      dp::require(std::isfinite(d.default_max_acceleration) && d.default_max_acceleration > 0,
-                  DP_ERR_OUT_OF_RANGE, "def->default_max_acceleration must be finite and > 0");
-      o.timing.max_acceleration.assign(dof, d.default_max_acceleration);
-    }
+    dp::TrajectoryInfo info;
+    dp::capi::fill_chain_info(*robot, info);
+    info.placed = true;
+    dp::pose_to7(o.world_T_base, info.world_T_base.data());
+    dp::pose_to7(o.object_T_tool, info.object_T_tool.data());
+    dp::require(std::isfinite(d.default_max_acceleration) && d.default_max_acceleration > 0, DP_ERR_OUT_OF_RANGE,
+                "def->default_max_acceleration must be finite and > 0");
+    dp::capi::resolve_limits(*robot, d.max_velocity, d.max_acceleration, &d.default_max_acceleration, info);
+    dp::capi::apply_scaling(d.velocity_scaling, d.acceleration_scaling, info, o.timing);
+    info.rate_hz = d.rate_hz;
     o.timing.path_tolerance = d.path_tolerance;
     o.timing.rate_hz = d.rate_hz;
     // The timing checks its own fields; check them here too so that a bad def fails
@@ -192,6 +193,7 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
     const dp::RobotCollision &rc = robot->collision_model();
     dp::RobotPlanResult r = dp::plan_robot_along_path(c, rc, s, poses, o);
     auto t = std::make_unique<dp_trajectory>();
+    t->info = std::move(info);
     for (const dp::ChainVariable &v : c.variables) t->joint_names.push_back(v.name);
     t->trajectory = std::move(r.trajectory);
     if (t->trajectory.dof == 0) t->trajectory.dof = static_cast<int>(dof);

@@ -4,6 +4,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/capi_demo.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_robot.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_robot_plan.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trajectory_info.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_mesh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_plan.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_path_load.cpp

@@ -2,4 +2,5 @@
 target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/pose_csv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/json_fields.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/scene_json.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/joint_limits_yaml.cpp)

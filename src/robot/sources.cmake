@@ -11,6 +11,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/path_ik.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_path.cpp
   ${CMAKE_CURRENT_LIST_DIR}/time_parameterization.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trajectory_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/link_poses.cpp
   ${CMAKE_CURRENT_LIST_DIR}/robot_collision.cpp
   ${CMAKE_CURRENT_LIST_DIR}/joint_planner.cpp

@@ -160,6 +160,8 @@ _PROTOTYPES = {
     "dp_robot_joint_info": (_status, [POINTER(RobotC), c_size_t, POINTER(JointInfoC)]),
     "dp_robot_dof": (c_size_t, [POINTER(RobotC)]),
     "dp_robot_chain_joint": (c_int64, [POINTER(RobotC), c_size_t]),
+    "dp_robot_chain_limits": (_status, [POINTER(RobotC), _pd, _pd, c_size_t]),
+    "dp_robot_default_scaling": (_status, [POINTER(RobotC), _pd, _pd]),
     "dp_robot_fk": (_status, [POINTER(RobotC), _pd, c_size_t, _pd]),
     "dp_ik_def_init": (None, [POINTER(IkDef)]),
     "dp_robot_ik": (_status, [POINTER(RobotC), _pd, _pd, c_size_t, POINTER(IkDef), _pd,
@@ -187,6 +189,8 @@ _PROTOTYPES = {
                                            POINTER(c_size_t)]),
     "dp_trajectory_accelerations": (_status, [POINTER(TrajectoryC), _pd, c_size_t,
                                               POINTER(c_size_t)]),
+    "dp_trajectory_write_json": (_status, [POINTER(TrajectoryC), c_char_p]),
+    "dp_trajectory_write_csv": (_status, [POINTER(TrajectoryC), c_char_p]),
     "dp_trajectory_plan_report": (_status, [POINTER(TrajectoryC), POINTER(RobotPlanReportC)]),
     "dp_trajectory_message": (c_char_p, [POINTER(TrajectoryC)]),
     # vision: marker detection, tracker, capture (src/capi/capi_vision.cpp)

@@ -217,6 +217,7 @@ class RobotDef(ctypes.Structure):
         ("rest_joint_names", ctypes.POINTER(ctypes.c_char_p)),
         ("rest_joint_values", ctypes.POINTER(c_double)),
         ("rest_joint_count", ctypes.c_size_t),
+        ("joint_limits_path", ctypes.c_char_p),
     ]
 
 
@@ -273,6 +274,8 @@ class TimingDef(ctypes.Structure):
         ("max_acceleration", ctypes.POINTER(c_double)),
         ("path_tolerance", c_double),
         ("rate_hz", c_double),
+        ("velocity_scaling", c_double),
+        ("acceleration_scaling", c_double),
     ]
 
 
@@ -310,6 +313,8 @@ class RobotPlanDef(ctypes.Structure):
         ("random_seed", c_uint64),
         ("self_collision", c_int32),
         ("check_held_object", c_int32),
+        ("velocity_scaling", c_double),
+        ("acceleration_scaling", c_double),
     ]
 
 
