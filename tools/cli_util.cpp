@@ -20,6 +20,34 @@ int &exit_code() {
   return code;
 }
 
+bool &json_mode() {
+  static bool on = false;
+  return on;
+}
+
+bool &progress_enabled() {
+  static bool on = false;
+  return on;
+}
+
+void progress(const std::string &command, const std::string &text) {
+  if (!progress_enabled()) return;
+  std::fprintf(stderr, "demoplan %s: %s\n", command.c_str(), text.c_str());
+  std::fflush(stderr);
+}
+
+std::string status_name(dp_status s) {
+  const std::string text = dp_status_string(s);
+  const size_t colon = text.find(':');
+  return colon == std::string::npos ? text : text.substr(0, colon);
+}
+
+nlohmann::json error_json(int exit_code, const std::string &kind, dp_status status, const std::string &message) {
+  return {{"ok", false},
+          {"exit_code", exit_code},
+          {"error", {{"kind", kind}, {"status", status_name(status)}, {"code", status}, {"message", message}}}};
+}
+
 void print_json(const nlohmann::json &j) { std::cout << j.dump(2) << "\n"; }
 
 std::vector<double> parse_numbers(const std::string &text, size_t n, const std::string &what) {

@@ -34,10 +34,34 @@ struct Register {
   explicit Register(Registrar r) { registrars().push_back(std::move(r)); }
 };
 
+// Exit codes of every command (documented in `demoplan --help` and the README).
+constexpr int kSolved = 0;      // done; for plan / trajectory / ik: a solution was found
+constexpr int kError = 1;       // bad input or a failed library call (message says which)
+constexpr int kUsage = 2;       // bad command line (unknown option, malformed value)
+constexpr int kNotReached = 3;  // the command ran but found no solution within the limits
+                                // (timeout, infeasible, no IK, a re-checked path collides)
+
 // The process's exit code when the command returns normally (default 0; a command sets
 // kNotReached when it ran but did not reach its goal, e.g. planning found no path).
 int &exit_code();
-constexpr int kNotReached = 3;
+
+// Whether the command line asked for --json (set by main() before parsing): errors are
+// then also printed as JSON on stdout.
+bool &json_mode();
+
+// Whether progress lines go to stderr: with --progress, or when stderr is a terminal
+// and --json is not given (set by main() before the command runs).
+bool &progress_enabled();
+
+// One progress line on stderr ("demoplan <command>: <text>") when progress is enabled.
+void progress(const std::string &command, const std::string &text);
+
+// The JSON printed on stdout for a failure under --json:
+// {"ok": false, "exit_code": N, "error": {"kind", "status", "code", "message"}}.
+nlohmann::json error_json(int exit_code, const std::string &kind, dp_status status, const std::string &message);
+
+// "DP_ERR_PARSE" for DP_ERR_PARSE (the name part of dp_status_string).
+std::string status_name(dp_status s);
 
 // Prints JSON (2-space indent) to stdout.
 void print_json(const nlohmann::json &j);

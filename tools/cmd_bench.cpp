@@ -9,7 +9,7 @@
 // Every solved path is re-checked independently (tools/path_recheck.hpp: plain FCL, every
 // edge at poses no part point moves more than the recheck resolution between); per method
 // the paths that fail it are counted, and the re-check's time is reported apart from the
-// planning times. Progress goes to stderr.
+// planning times. Progress goes to stderr (a terminal, or with --progress).
 //
 // `demoplan bench recheck --scene SCENE.json --path PATH.json [--recheck-resolution M]
 //  [--json]` re-checks one path file (`demoplan plan --out`); exit code 3 if it collides.
@@ -173,12 +173,14 @@ void run(const BenchOptions &o) {
         r.rechecked = true;
       }
       runs.push_back(r);
-      std::fprintf(stderr, "\r%-24s run %d/%d: %-10s %8.1f ms  recheck %-8s", m.label.c_str(), i + 1,
-                   o.runs, r.status.c_str(), 1e3 * r.time_s,
-                   !r.rechecked ? "-" : r.recheck.colliding ? "COLLIDES" : "clean");
-      std::fflush(stderr);
+      if (cli::progress_enabled()) {
+        std::fprintf(stderr, "\r%-24s run %d/%d: %-10s %8.1f ms  recheck %-8s", m.label.c_str(), i + 1,
+                     o.runs, r.status.c_str(), 1e3 * r.time_s,
+                     !r.rechecked ? "-" : r.recheck.colliding ? "COLLIDES" : "clean");
+        std::fflush(stderr);
+      }
     }
-    std::fprintf(stderr, "\n");
+    if (cli::progress_enabled()) std::fprintf(stderr, "\n");
     const Summary s = summarize(runs);
     table.push_back({m, s});
     json jr = json::array();

@@ -48,7 +48,7 @@ void run(const CalibrateOptions &o) {
   for (const std::string &f : o.images) folders.push_back(f.c_str());
   std::vector<dp_camera_calibration> cams(folders.size());
   Progress shown;
-  shown.show = !o.json;
+  shown.show = cli::progress_enabled();
   const dp_status status = dp_calibrate_rig(folders.data(), folders.size(), &def,
                                             o.out.empty() ? nullptr : o.out.c_str(), progress,
                                             &shown, cams.data());

@@ -24,8 +24,8 @@ struct DemoHandle {
   ~DemoHandle() { dp_demo_destroy(d); }
 };
 
-// A progress line on stderr, rewritten in place; only when stderr is a terminal-ish
-// stream and not in --json mode (so pipes get clean output).
+// A progress line on stderr, rewritten in place; only when stderr is a terminal (and
+// not --json) or with --progress, so pipes get clean output.
 void progress(int64_t done, int64_t total, void *user) {
   if (!*static_cast<bool *>(user) || done % 10 != 0) return;
   if (total > 0) std::fprintf(stderr, "\rcapture: frame %lld of %lld", static_cast<long long>(done), static_cast<long long>(total));
@@ -34,7 +34,7 @@ void progress(int64_t done, int64_t total, void *user) {
 }
 
 void run(const CaptureOptions &o) {
-  bool show = !o.json;
+  bool show = cli::progress_enabled();
   TrackerHandle tracker;
   cli::check(dp_capture(o.rig.c_str(), o.objects.c_str(), nullptr, progress, nullptr, &show, &tracker.t));
   if (show) std::fprintf(stderr, "\n");

@@ -54,10 +54,29 @@ std::vector<T> fetch(Get get, size_t per_item = 1) {
   return v;
 }
 
+// Progress of the planning call on stderr, at most twice a second.
+struct PlanProgress {
+  double last_s = -1.0;
+};
+
+void plan_progress(uint32_t attempts, uint32_t inserted, double elapsed_s, void *user) {
+  PlanProgress &p = *static_cast<PlanProgress *>(user);
+  if (p.last_s >= 0 && elapsed_s - p.last_s < 0.5) return;
+  p.last_s = elapsed_s;
+  char line[128];
+  std::snprintf(line, sizeof line, "%.1f s: %u planning attempts, %u key poses inserted", elapsed_s, attempts,
+                inserted);
+  cli::progress("plan", line);
+}
+
 void run(const PlanOptions &o) {
   Handles h;
+  cli::progress("plan", "reading the scene " + o.scene);
   cli::check(dp_scene_load(o.scene.c_str(), &h.scene));
-  if (!o.demo.empty()) cli::check(dp_demo_load_csv(o.demo.c_str(), &h.demo));
+  if (!o.demo.empty()) {
+    cli::progress("plan", "reading the demonstration " + o.demo);
+    cli::check(dp_demo_load_csv(o.demo.c_str(), &h.demo));
+  }
   dp_plan_def def;
   dp_plan_def_init(&def);
   def.planner = o.planner.c_str();
@@ -74,8 +93,16 @@ void run(const PlanOptions &o) {
   def.postprocess = o.no_postprocess ? 0 : 1;
   def.resolution = o.resolution;
   def.clearance_margin = o.margin;
+  PlanProgress shown;
+  if (cli::progress_enabled()) {
+    def.progress = plan_progress;
+    def.user = &shown;
+  }
+  cli::progress("plan", "planning (time limit " + std::to_string(o.time_limit) + " s)");
   cli::check(dp_plan_object(h.scene, h.demo, &def, &h.path));
   const dp_path *p = h.path;
+  cli::progress("plan", std::string(dp_plan_status_name(dp_path_status(p))) + " after " +
+                            std::to_string(dp_path_total_time(p)) + " s");
   if (dp_path_status(p) != DP_PLAN_SOLVED) cli::exit_code() = cli::kNotReached;
   dp_path_certificate cert{};
   cli::check(dp_path_get_certificate(p, &cert));

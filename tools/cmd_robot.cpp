@@ -1,7 +1,7 @@
 // `demoplan robot info URDF [--base B] [--tip T] [--json]`
 // `demoplan robot fk URDF --base B --tip T --joints q1,q2,... [--json]`
 // `demoplan robot ik URDF --base B --tip T --pose x,y,z,qw,qx,qy,qz [--seed-joints ...]
-//  [--json]`: exits 1 when IK finds no solution (after printing the closest one).
+//  [--json]`: exits 3 when IK finds no solution (after printing the closest one).
 // Common: --tool x,y,z,qw,qx,qy,qz (tip_T_tool), --package-dir DIR (repeatable),
 // --no-meshes (kinematics only: missing mesh files are dropped).
 #include <cstdio>
@@ -210,10 +210,7 @@ cli::Register reg([](CLI::App &app) {
   ik_cmd->add_option("--random-seed", o->random_seed, "Seed of the restarts")->capture_default_str();
   ik_cmd->callback([o] {
     // No solution is not a library error; the exit code still tells scripts.
-    if (!ik(*o)) {
-      std::fflush(stdout);
-      std::exit(1);
-    }
+    if (!ik(*o)) cli::exit_code() = cli::kNotReached;
   });
 });
 

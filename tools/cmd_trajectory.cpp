@@ -1,11 +1,16 @@
 // `demoplan trajectory --scene SCENE.json --path PATH.json --robot URDF --base B --tip T
 //  --grasp x,y,z,qw,qx,qy,qz [--base-pose x,y,z,qw,qx,qy,qz] [--rest-joints N=V,...]
-//  [--rate HZ] --out TRAJ.json [--json]`: the robot's joint trajectory carrying the scene's object along a planned
-// object path (dp_plan_robot). PATH.json is read for its "poses" only (the format that
-// `demoplan plan --out` writes). TRAJ.json is shaped like ROS
-// trajectory_msgs/JointTrajectory (docs/file-formats.md). Exits 1 when no trajectory
-// was found (nothing is written then), after printing the report.
+//  [--joint-limits joint_limits.yaml] [--velocity-scaling S] [--acceleration-scaling S]
+//  [--rate HZ] --out TRAJ.json [--csv TRAJ.csv] [--json] [--progress]`: the robot's joint
+// trajectory carrying the scene's object along a planned object path (dp_plan_robot).
+// PATH.json is read for its "poses" (and "status", the format that `demoplan plan --out`
+// writes). TRAJ.json is written by dp_trajectory_write_json (shaped like ROS
+// trajectory_msgs/JointTrajectory, docs/file-formats.md), TRAJ.csv by
+// dp_trajectory_write_csv. Exits 3 when no trajectory was found (nothing is written
+// then), after printing the report; 1 for bad input (an empty path file among them).
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -19,9 +24,11 @@ namespace {
 
 struct Options {
   std::string scene, path, robot, base, tip, tool, grasp, base_pose, seed, srdf, out;
-  std::string max_velocity, max_acceleration, rest;
+  std::string max_velocity, max_acceleration, rest, joint_limits, csv;
   std::vector<std::string> package_dirs;
   double rate = 100, time_limit = 30;
+  double velocity_scaling = 1, acceleration_scaling = 1;
+  bool velocity_scaling_given = false, acceleration_scaling_given = false;
   uint64_t random_seed = 0;
   bool no_meshes = false, json = false;
 };
@@ -49,6 +56,8 @@ std::vector<double> per_joint(const std::string &text, size_t dof, const std::st
   if (v.size() == 1) v.assign(dof, v[0]);
   if (v.size() != dof)
     throw CLI::ValidationError(what, "give one value or " + std::to_string(dof) + " (one per joint)");
+  for (double x : v)
+    if (!(x > 0) || !std::isfinite(x)) throw CLI::ValidationError(what, "every value must be finite and > 0");
   return v;
 }
 
@@ -63,6 +72,20 @@ std::vector<double> read_path(const std::string &file) {
   }
   if (!j.is_object() || !j.contains("poses") || !j["poses"].is_array())
     throw cli::CallError(DP_ERR_PARSE, file + ": no \"poses\" array");
+  if (j["poses"].empty()) {
+    std::string why = "\"poses\" is empty";
+    if (j.contains("status") && j["status"].is_string()) {
+      why += " (status \"" + j["status"].get<std::string>() + "\"";
+      if (j.contains("message") && j["message"].is_string() && !j["message"].get<std::string>().empty())
+        why += ": " + j["message"].get<std::string>();
+      why += ")";
+    }
+    throw cli::CallError(DP_ERR_TOO_FEW_POSES,
+                         file + ": " + why +
+                             ": the object path has no pose for the robot to follow. `demoplan plan` exits 3 "
+                             "when it finds no path; plan again (e.g. with a larger --time-limit) and use its "
+                             "--out only when it exits 0");
+  }
   std::vector<double> poses;
   for (size_t i = 0; i < j["poses"].size(); ++i) {
     const nlohmann::json &p = j["poses"][i];
@@ -83,36 +106,6 @@ const char *outcome_name(int32_t o) {
   return o >= 0 && o <= 5 ? names[o] : "unknown";
 }
 
-std::vector<double> rows(dp_status (*get)(const dp_trajectory *, double *, size_t, size_t *),
-                         const dp_trajectory *t, size_t width) {
-  size_t count = 0;
-  cli::check(get(t, nullptr, 0, &count));
-  std::vector<double> v(count * width);
-  cli::check(get(t, v.data(), count, &count));
-  return v;
-}
-
-nlohmann::json trajectory_json(const dp_trajectory *t) {
-  const size_t dof = dp_trajectory_dof(t);
-  std::vector<std::string> names;
-  for (size_t i = 0; i < dof; ++i) names.emplace_back(dp_trajectory_joint_name(t, i));
-  const std::vector<double> times = rows(dp_trajectory_times, t, 1);
-  const std::vector<double> q = rows(dp_trajectory_positions, t, dof);
-  const std::vector<double> v = rows(dp_trajectory_velocities, t, dof);
-  const std::vector<double> a = rows(dp_trajectory_accelerations, t, dof);
-  nlohmann::json points = nlohmann::json::array();
-  for (size_t k = 0; k < times.size(); ++k) {
-    const auto row = [&](const std::vector<double> &x) {
-      return std::vector<double>(x.begin() + k * dof, x.begin() + (k + 1) * dof);
-    };
-    points.push_back({{"time_from_start", times[k]},
-                      {"positions", row(q)},
-                      {"velocities", row(v)},
-                      {"accelerations", row(a)}});
-  }
-  return {{"format", "demoplan.trajectory"}, {"version", 1}, {"joint_names", names}, {"points", points}};
-}
-
 nlohmann::json report_json(const dp_trajectory *t, const dp_robot_plan_report &r) {
   return {{"outcome", outcome_name(r.outcome)},
           {"message", dp_trajectory_message(t)},
@@ -127,8 +120,46 @@ nlohmann::json report_json(const dp_trajectory *t, const dp_robot_plan_report &r
           {"duration", dp_trajectory_duration(t)}};
 }
 
+// Library messages name the def's fields; the user gave flags.
+std::string in_user_terms(std::string m) {
+  static const std::pair<const char *, const char *> names[] = {
+      {"def->max_velocity", "--max-velocity"},         {"def->max_acceleration", "--max-acceleration"},
+      {"def->seed", "--seed-joints"},                  {"def->rest_joint_values", "--rest-joints"},
+      {"def->rest_joint_names", "--rest-joints"},      {"def->world_T_base", "--base-pose"},
+      {"def->object_T_tool", "--grasp"},               {"def->tool_pose", "--tool"},
+      {"def->velocity_scaling", "--velocity-scaling"}, {"def->acceleration_scaling", "--acceleration-scaling"},
+      {"def->rate_hz", "--rate"},                      {"def->time_limit_s", "--time-limit"},
+      {"def->base_link", "--base"},                    {"def->tip_link", "--tip"},
+      {"dp_robot_def.joint_limits_path", "--joint-limits"}, {": seed[", ": --seed-joints["},
+      {"give def->max_velocity or a joint_limits.yaml", "give --max-velocity or --joint-limits"}};
+  for (const auto &[from, to] : names)
+    for (size_t at = m.find(from); at != std::string::npos; at = m.find(from, at + std::strlen(to)))
+      m.replace(at, std::strlen(from), to);
+  return m;
+}
+
+bool run_checked(const Options &o);
+
 bool run(const Options &o) {
+  try {
+    return run_checked(o);
+  } catch (const cli::CallError &e) {
+    throw cli::CallError(e.status, in_user_terms(e.what()));
+  }
+}
+
+void check_scaling(double s, const char *flag) {
+  if (!(s > 0 && s <= 1)) throw CLI::ValidationError(flag, "a scaling factor must be in (0, 1]");
+}
+
+bool run_checked(const Options &o) {
+  if (!(o.rate > 0 && o.rate <= 1e6)) throw CLI::ValidationError("--rate", "must be in (0, 1e6] Hz");
+  if (!(o.time_limit > 0) || !std::isfinite(o.time_limit))
+    throw CLI::ValidationError("--time-limit", "must be finite and > 0 seconds");
+  if (o.velocity_scaling_given) check_scaling(o.velocity_scaling, "--velocity-scaling");
+  if (o.acceleration_scaling_given) check_scaling(o.acceleration_scaling, "--acceleration-scaling");
   Handles h;
+  cli::progress("trajectory", "reading the scene " + o.scene);
   cli::check(dp_scene_load(o.scene.c_str(), &h.scene));
   const std::vector<double> poses = read_path(o.path);
 
@@ -164,8 +195,12 @@ bool run(const Options &o) {
   rdef.rest_joint_names = rest_ptrs.data();
   rdef.rest_joint_values = rest_values.data();
   rdef.rest_joint_count = rest_ptrs.size();
+  rdef.joint_limits_path = o.joint_limits.empty() ? nullptr : o.joint_limits.c_str();
+  cli::progress("trajectory", "loading the robot " + o.robot);
   cli::check(dp_robot_load_urdf(o.robot.c_str(), &rdef, &h.robot));
   const size_t dof = dp_robot_dof(h.robot);
+  double default_vs = 1, default_as = 1;
+  cli::check(dp_robot_default_scaling(h.robot, &default_vs, &default_as));
 
   dp_robot_plan_def def;
   dp_robot_plan_def_init(&def);
@@ -193,20 +228,28 @@ bool run(const Options &o) {
   def.rate_hz = o.rate;
   def.time_limit_s = o.time_limit;
   def.random_seed = o.random_seed;
+  // Without the flags, the joint_limits file's default scaling factors (MoveIt's rule).
+  def.velocity_scaling = o.velocity_scaling_given ? o.velocity_scaling : default_vs;
+  def.acceleration_scaling = o.acceleration_scaling_given ? o.acceleration_scaling : default_as;
+  cli::progress("trajectory", "planning the robot's motion along " + std::to_string(poses.size() / 7) +
+                                  " path poses (time limit " + std::to_string(o.time_limit) + " s)");
   cli::check(dp_plan_robot(h.robot, h.scene, poses.data(), poses.size() / 7, &def, &h.trajectory));
 
   dp_robot_plan_report report;
   cli::check(dp_trajectory_plan_report(h.trajectory, &report));
   const bool solved = report.outcome == DP_ROBOT_PLAN_SOLVED;
+  cli::progress("trajectory", std::string(outcome_name(report.outcome)) + " after " +
+                                  std::to_string(report.seconds) + " s");
   if (solved) {
-    std::ofstream out(o.out);
-    if (!out) throw cli::CallError(DP_ERR_IO, o.out + ": cannot be written");
-    out << trajectory_json(h.trajectory).dump(1) << "\n";
-    if (!out) throw cli::CallError(DP_ERR_IO, o.out + ": write error");
+    cli::check(dp_trajectory_write_json(h.trajectory, o.out.c_str()));
+    if (!o.csv.empty()) cli::check(dp_trajectory_write_csv(h.trajectory, o.csv.c_str()));
   }
   if (o.json) {
     nlohmann::json j = report_json(h.trajectory, report);
+    j["velocity_scaling"] = def.velocity_scaling;
+    j["acceleration_scaling"] = def.acceleration_scaling;
     j["out"] = solved ? nlohmann::json(o.out) : nlohmann::json(nullptr);
+    j["csv"] = solved && !o.csv.empty() ? nlohmann::json(o.csv) : nlohmann::json(nullptr);
     cli::print_json(j);
   } else {
     std::printf("%s: %s\n", outcome_name(report.outcome), dp_trajectory_message(h.trajectory));
@@ -232,14 +275,24 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--tip", o->tip, "Tip link of the chain")->required();
   cmd->add_option("--grasp", o->grasp, "object_T_tool: x,y,z,qw,qx,qy,qz (the tool frame in the object frame)")
       ->required();
-  cmd->add_option("--out", o->out, "Trajectory JSON to write")->required();
+  cmd->add_option("--out", o->out, "Trajectory JSON to write (ROS JointTrajectory-shaped, format demoplan.trajectory)")
+      ->required();
   cmd->add_option("--base-pose", o->base_pose, "world_T_base: the base link in the scene, x,y,z,qw,qx,qy,qz");
   cmd->add_option("--tool", o->tool, "Tool frame in the tip frame: x,y,z,qw,qx,qy,qz");
   cmd->add_option("--seed-joints", o->seed, "Start configuration hint (default: middle of the limits)");
   cmd->add_option("--rate", o->rate, "Sampling rate (Hz)")->capture_default_str();
   cmd->add_option("--max-velocity", o->max_velocity, "rad/s: one value, or one per joint (default: URDF)");
   cmd->add_option("--max-acceleration", o->max_acceleration,
-                  "rad/s^2: one value, or one per joint (default: 1 for every joint)");
+                  "rad/s^2: one value, or one per joint (default: --joint-limits, else 1 for every joint)");
+  cmd->add_option("--joint-limits", o->joint_limits,
+                  "MoveIt joint_limits.yaml: max_velocity / max_acceleration per joint (overrides the URDF)");
+  auto *vs = cmd->add_option("--velocity-scaling", o->velocity_scaling,
+                  "Scale the velocity limits, (0, 1] (default: the --joint-limits file's "
+                  "default_velocity_scaling_factor, else 1)");
+  auto *as = cmd->add_option("--acceleration-scaling", o->acceleration_scaling,
+                  "Scale the acceleration limits, (0, 1] (default: the --joint-limits file's "
+                  "default_acceleration_scaling_factor, else 1)");
+  cmd->add_option("--csv", o->csv, "Also write the trajectory as CSV (one row per point)");
   cmd->add_option("--time-limit", o->time_limit, "Planning time limit (s)")->capture_default_str();
   cmd->add_option("--random-seed", o->random_seed, "Seed of IK restarts and joint planning")->capture_default_str();
   cmd->add_option("--rest-joints", o->rest,
@@ -248,11 +301,10 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--package-dir", o->package_dirs, "Folder searched for package:// paths (repeatable)");
   cmd->add_flag("--no-meshes", o->no_meshes, "Drop collision meshes that cannot be found");
   cmd->add_flag("--json", o->json, "Machine-readable report");
-  cmd->callback([o] {
-    if (!run(*o)) {
-      std::fflush(stdout);
-      std::exit(1);
-    }
+  cmd->callback([o, vs, as] {
+    o->velocity_scaling_given = vs->count() > 0;
+    o->acceleration_scaling_given = as->count() > 0;
+    if (!run(*o)) cli::exit_code() = cli::kNotReached;
   });
 });
 
