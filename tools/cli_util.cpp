@@ -1,5 +1,6 @@
 #include "cli_util.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -46,6 +47,24 @@ nlohmann::json error_json(int exit_code, const std::string &kind, dp_status stat
   return {{"ok", false},
           {"exit_code", exit_code},
           {"error", {{"kind", kind}, {"status", status_name(status)}, {"code", status}, {"message", message}}}};
+}
+
+std::string rename(std::string m, const Renames &names) {
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (const auto &[from, to] : names) {
+    for (size_t at = m.find(from); at != std::string::npos; at = m.find(from, at)) {
+      const size_t end = at + from.size();
+      const bool whole = (at == 0 || !word(m[at - 1]) || !word(from.front())) &&
+                         (end == m.size() || !word(m[end]) || !word(from.back()));
+      if (!whole) {
+        at = end;
+        continue;
+      }
+      m.replace(at, from.size(), to);
+      at += to.size();
+    }
+  }
+  return m;
 }
 
 void print_json(const nlohmann::json &j) { std::cout << j.dump(2) << "\n"; }

@@ -63,6 +63,20 @@ nlohmann::json error_json(int exit_code, const std::string &kind, dp_status stat
 // "DP_ERR_PARSE" for DP_ERR_PARSE (the name part of dp_status_string).
 std::string status_name(dp_status s);
 
+// Library messages name the C def's fields; the CLI user gave flags. rename() replaces
+// each whole-word occurrence of a field name by the flag; user_terms() runs a command
+// body and rethrows its CallError with the message renamed.
+using Renames = std::vector<std::pair<std::string, std::string>>;
+std::string rename(std::string message, const Renames &names);
+template <class Body>
+auto user_terms(const Renames &names, Body &&body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const CallError &e) {
+    throw CallError(e.status, rename(e.what(), names));
+  }
+}
+
 // Prints JSON (2-space indent) to stdout.
 void print_json(const nlohmann::json &j);
 

@@ -69,7 +69,22 @@ void plan_progress(uint32_t attempts, uint32_t inserted, double elapsed_s, void 
   cli::progress("plan", line);
 }
 
+// Library messages name dp_plan_def's fields; the user gave these flags.
+const cli::Renames flag_names = {
+    {"segment_time", "--te"},           {"time_limit", "--time-limit"},
+    {"first_try_time", "--first-try"},  {"budget_growth", "--growth"},
+    {"split_try_time", "--split-try"},  {"checks_per_second", "--checks-per-second"},
+    {"max_checks", "--max-checks"},     {"min_separation_s", "--min-separation"},
+    {"max_candidates", "--candidates"}, {"clearance_margin", "--clearance-margin"},
+    {"resolution", "--resolution"},     {"def->planner", "--planner"}};
+
+void run_checked(const PlanOptions &o);
+
 void run(const PlanOptions &o) {
+  cli::user_terms(flag_names, [&] { run_checked(o); });
+}
+
+void run_checked(const PlanOptions &o) {
   Handles h;
   cli::progress("plan", "reading the scene " + o.scene);
   cli::check(dp_scene_load(o.scene.c_str(), &h.scene));

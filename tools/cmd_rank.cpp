@@ -130,7 +130,13 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--top", o->top, "Show only the K best (0: all)");
   cmd->add_option("--curve", o->curve, "With --json: also sample the fitted curve at N times");
   cmd->add_flag("--json", o->json, "Machine-readable output");
-  cmd->callback([o] { run(*o); });
+  // Library messages name dp_rank_def's fields; the user gave these flags.
+  static const cli::Renames flag_names = {{"def->degree", "the degree N of --fit poly:N"},
+                                          {"def->smoothing", "the smoothing S of --fit spline:S"},
+                                          {"def->derivative", "--derivative"},
+                                          {"def->coordinate", "--coordinate"},
+                                          {"def->fit", "--fit"}};
+  cmd->callback([o] { cli::user_terms(flag_names, [&] { run(*o); }); });
 });
 
 }  // namespace

@@ -121,31 +121,21 @@ nlohmann::json report_json(const dp_trajectory *t, const dp_robot_plan_report &r
 }
 
 // Library messages name the def's fields; the user gave flags.
-std::string in_user_terms(std::string m) {
-  static const std::pair<const char *, const char *> names[] = {
-      {"def->max_velocity", "--max-velocity"},         {"def->max_acceleration", "--max-acceleration"},
-      {"def->seed", "--seed-joints"},                  {"def->rest_joint_values", "--rest-joints"},
-      {"def->rest_joint_names", "--rest-joints"},      {"def->world_T_base", "--base-pose"},
-      {"def->object_T_tool", "--grasp"},               {"def->tool_pose", "--tool"},
-      {"def->velocity_scaling", "--velocity-scaling"}, {"def->acceleration_scaling", "--acceleration-scaling"},
-      {"def->rate_hz", "--rate"},                      {"def->time_limit_s", "--time-limit"},
-      {"def->base_link", "--base"},                    {"def->tip_link", "--tip"},
-      {"dp_robot_def.joint_limits_path", "--joint-limits"}, {": seed[", ": --seed-joints["},
-      {"give def->max_velocity or a joint_limits.yaml", "give --max-velocity or --joint-limits"}};
-  for (const auto &[from, to] : names)
-    for (size_t at = m.find(from); at != std::string::npos; at = m.find(from, at + std::strlen(to)))
-      m.replace(at, std::strlen(from), to);
-  return m;
-}
+const cli::Renames flag_names = {
+    {"give def->max_velocity or a joint_limits.yaml", "give --max-velocity or --joint-limits"},
+    {"def->max_velocity", "--max-velocity"},         {"def->max_acceleration", "--max-acceleration"},
+    {"def->seed", "--seed-joints"},                  {"def->rest_joint_values", "--rest-joints"},
+    {"def->rest_joint_names", "--rest-joints"},      {"def->world_T_base", "--base-pose"},
+    {"def->object_T_tool", "--grasp"},               {"def->tool_pose", "--tool"},
+    {"def->velocity_scaling", "--velocity-scaling"}, {"def->acceleration_scaling", "--acceleration-scaling"},
+    {"def->rate_hz", "--rate"},                      {"def->time_limit_s", "--time-limit"},
+    {"def->base_link", "--base"},                    {"def->tip_link", "--tip"},
+    {"dp_robot_def.joint_limits_path", "--joint-limits"}, {"seed[", "--seed-joints["}};
 
 bool run_checked(const Options &o);
 
 bool run(const Options &o) {
-  try {
-    return run_checked(o);
-  } catch (const cli::CallError &e) {
-    throw cli::CallError(e.status, in_user_terms(e.what()));
-  }
+  return cli::user_terms(flag_names, [&] { return run_checked(o); });
 }
 
 void check_scaling(double s, const char *flag) {

@@ -76,6 +76,14 @@ class ExitCodeTest(CliTestCase):
         self.assertIn(r.returncode, (1, 2))
         self.assertJsonError(r, r.returncode, None, "nonsense")
 
+    def test_messages_name_the_flags_not_the_def_fields(self):
+        r = run("plan", "--scene", L_SCENE, "--te", "-1", "--json")
+        err = self.assertJsonError(r, 1, "DP_ERR_OUT_OF_RANGE", "--te")
+        self.assertNotIn("segment_time", err["message"])
+        r = run("rank", "--demo", L_DEMO, "--fit", "poly:-3", "--json")
+        err = self.assertJsonError(r, 1, "DP_ERR_OUT_OF_RANGE", "--fit poly:N")
+        self.assertNotIn("def->", err["message"])
+
     # --- 2: bad command line ----------------------------------------------------------
 
     def test_bad_command_lines_exit_2_with_a_json_usage_error(self):
