@@ -61,10 +61,11 @@ class PlanTest(CliTestCase):
         r = run("plan", "--scene", missing, "--demo", L_DEMO)
         self.assertFailedWith(r, missing, "DP_ERR_IO")
 
-    def test_zero_time_limit_names_the_field(self):
+    def test_zero_time_limit_names_the_flag(self):
         out = self.tmp_path("path.json")
         r = run("plan", "--scene", L_SCENE, "--demo", L_DEMO, "--time-limit", 0, "--out", out)
-        self.assertFailedWith(r, "time_limit", "DP_ERR_OUT_OF_RANGE")
+        self.assertFailedWith(r, "--time-limit", "DP_ERR_OUT_OF_RANGE")
+        self.assertNotIn(" time_limit", r.stderr)  # the flag, not dp_plan_def's field
         self.assertFalse(os.path.exists(out))
 
     def test_missing_required_option_is_a_usage_error(self):
