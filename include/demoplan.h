@@ -128,6 +128,21 @@ DP_API dp_status dp_set_log_callback(dp_log_fn fn, void *user, int32_t min_level
 typedef int (*dp_should_stop_fn)(void *user);
 
 /* ------------------------------------------------------------------------------ */
+/* Input files                                                                    */
+/* ------------------------------------------------------------------------------ */
+
+/* Every file the library reads must be a regular file (symbolic links are followed):
+ * a directory, FIFO, socket or device is DP_ERR_IO naming the file, found before the
+ * file is opened for reading, so a FIFO without a writer never blocks a call. A file
+ * larger than the limit of its kind below is DP_ERR_IO too, found before it is read. */
+#define DP_MAX_CSV_BYTES (256ull << 20)         /* pose CSV                              */
+#define DP_MAX_JSON_BYTES (256ull << 20)        /* scene, path, marker-object, rig JSON  */
+#define DP_MAX_XML_BYTES (64ull << 20)          /* URDF, SRDF                            */
+#define DP_MAX_MESH_BYTES (1024ull << 20)       /* STL, OBJ, PLY, COLLADA, glTF          */
+#define DP_MAX_CALIBRATION_BYTES (16ull << 20)  /* camera calibration, dictionary files  */
+#define DP_MAX_IMAGE_BYTES (1024ull << 20)      /* one image file                        */
+
+/* ------------------------------------------------------------------------------ */
 /* Pose helpers (pure functions, thread-safe)                                     */
 /* ------------------------------------------------------------------------------ */
 
@@ -178,7 +193,9 @@ typedef struct dp_demo dp_demo;
  *  seconds, copied) may be NULL: then t_i = i / DP_DEMO_DEFAULT_RATE_HZ.
  *  Errors: DP_ERR_NULL_POINTER (poses7 or out), DP_ERR_TOO_FEW_POSES (n < 2),
  *  DP_ERR_NOT_FINITE and DP_ERR_BAD_QUATERNION (naming the pose index),
- *  DP_ERR_BAD_TIMESTAMPS (a time not greater than the previous one, naming the index).
+ *  DP_ERR_BAD_TIMESTAMPS (a time not greater than the previous one, naming the index),
+ *  DP_ERR_OUT_OF_RANGE (n so large that n * 8 doubles overflow size_t),
+ *  DP_ERR_OUT_OF_MEMORY.
  *  On success *out owns a new object: free it with dp_demo_destroy. */
 DP_API dp_status dp_demo_from_poses(const double *poses7, const double *times, size_t n,
                                     dp_demo **out);
@@ -190,8 +207,13 @@ DP_API dp_status dp_demo_from_poses(const double *poses7, const double *times, s
  *    qw,qx,qy,qz  or  roll,pitch,yaw  or  roll_deg,pitch_deg,yaw_deg  or  r11..r33
  *  Columns with other names are ignored. Blank lines and lines starting with '#' are
  *  skipped. Exactly one position form and one orientation form must be present.
- *  Errors: DP_ERR_NULL_POINTER, DP_ERR_IO (missing/unreadable file),
- *  DP_ERR_PARSE (empty file, ragged row, non-number; message names row and column),
+ *  A UTF-8 byte-order mark at the start is skipped. Numbers are read whole (a NUL byte in
+ *  a cell is not a number); denormals such as 5e-324 are numbers, 1e400 is not. Messages
+ *  quote at most 80 bytes of a cell.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_IO (missing, unreadable, not a regular file --
+ *  a directory, FIFO or device -- or larger than DP_MAX_CSV_BYTES),
+ *  DP_ERR_PARSE (empty file, ragged row, non-number, a number beyond the range of a
+ *  double; message names row and column),
  *  DP_ERR_UNKNOWN_NAME (no known position or orientation columns, or two forms of one),
  *  plus every error of dp_demo_from_poses (with the CSV row number). */
 DP_API dp_status dp_demo_load_csv(const char *path, dp_demo **out);

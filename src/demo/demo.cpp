@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.hpp"
@@ -23,6 +24,11 @@ bool pose_ok(const double *p, double *norm) {
 Demo make_demo(const double *poses7, const double *times, size_t n, const char *index_label) {
   require(n >= 2, DP_ERR_TOO_FEW_POSES,
           "a demonstration needs at least 2 poses, got " + std::to_string(n));
+  // n * 7 doubles must be a size at all (n = SIZE_MAX wraps around).
+  constexpr size_t max_poses = std::numeric_limits<size_t>::max() / (8 * sizeof(double));
+  require(n <= max_poses, DP_ERR_OUT_OF_RANGE,
+          "n = " + std::to_string(n) + " poses is more than any buffer can hold (at most " +
+              std::to_string(max_poses) + ")");
   Demo d;
   d.poses7.resize(n * 7);
   d.times.resize(n);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace dp {
 namespace {
@@ -19,16 +20,7 @@ namespace fs = std::filesystem;
 }  // namespace
 
 std::string read_mesh_file(const std::string &path) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  require(fs::exists(st), DP_ERR_IO, path + ": file not found");
-  require(!fs::is_directory(st), DP_ERR_IO, path + ": is a directory, not a mesh file");
-  std::ifstream in(path, std::ios::binary);
-  require(in.good(), DP_ERR_IO, path + ": cannot be opened for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  require(!in.bad(), DP_ERR_IO, path + ": read error");
-  return ss.str();
+  return read_input_file(path, "mesh file", DP_MAX_MESH_BYTES);
 }
 
 namespace {

@@ -7,6 +7,89 @@
 
 namespace dp::json_fields {
 
+namespace {
+
+// The DOM parser, plus the path of the value being parsed, for messages: nlohmann
+// reports a number overflow without saying where it stands.
+class PathSax : public nlohmann::detail::json_sax_dom_parser<json> {
+  using Base = nlohmann::detail::json_sax_dom_parser<json>;
+  struct Frame {
+    bool array;
+    std::size_t index;
+    std::string key;
+  };
+
+ public:
+  PathSax(json &root, const std::string &syntax_label) : Base(root, true), label_(syntax_label) {}
+
+  bool null() { return value(Base::null()); }
+  bool boolean(bool v) { return value(Base::boolean(v)); }
+  bool number_integer(json::number_integer_t v) { return value(Base::number_integer(v)); }
+  bool number_unsigned(json::number_unsigned_t v) { return value(Base::number_unsigned(v)); }
+  bool number_float(json::number_float_t v, const json::string_t &s) {
+    return value(Base::number_float(v, s));
+  }
+  bool string(json::string_t &v) { return value(Base::string(v)); }
+  bool binary(json::binary_t &v) { return value(Base::binary(v)); }
+  bool start_object(std::size_t n) {
+    stack_.push_back({false, 0, ""});
+    return Base::start_object(n);
+  }
+  bool key(json::string_t &k) {
+    stack_.back().key = k;
+    return Base::key(k);
+  }
+  bool end_object() {
+    stack_.pop_back();
+    return value(Base::end_object());
+  }
+  bool start_array(std::size_t n) {
+    stack_.push_back({true, 0, ""});
+    return Base::start_array(n);
+  }
+  bool end_array() {
+    stack_.pop_back();
+    return value(Base::end_array());
+  }
+  template <class Exception>
+  bool parse_error(std::size_t pos, const std::string &token, const Exception &ex) {
+    if (ex.id == 406)  // out_of_range.406: number overflow
+      throw Error(DP_ERR_PARSE, (stack_.empty() ? std::string("the document") : path()) +
+                                    ": the number " + excerpt(token) +
+                                    " is beyond the range of a double");
+    std::string msg = ex.what();
+    // "[json.exception.parse_error.101] parse error at line L, column C: ..."; keep the
+    // rest, whose "last read: '...'" quotes user data.
+    const std::size_t cut = msg.find("] ");
+    if (cut != std::string::npos) msg = msg.substr(cut + 2);
+    throw Error(DP_ERR_PARSE, label_ + ": " + excerpt(msg, 240));
+    (void)pos;
+  }
+
+ private:
+  bool value(bool ok) {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+    return ok;
+  }
+  std::string path() const {
+    std::string p;
+    for (const Frame &f : stack_)
+      p = f.array ? index(p, f.index) : field(p, excerpt(f.key, 40));
+    return p;
+  }
+  std::vector<Frame> stack_;
+  std::string label_;
+};
+
+}  // namespace
+
+json parse_json(const std::string &text, const std::string &syntax_label) {
+  json root;
+  PathSax sax(root, syntax_label);
+  json::sax_parse(text, &sax);
+  return root;
+}
+
 std::string describe(const json &j) {
   switch (j.type()) {
     case json::value_t::object: return "an object";

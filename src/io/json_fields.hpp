@@ -12,6 +12,12 @@ namespace dp::json_fields {
 
 using nlohmann::json;
 
+// Parses a JSON document. Throws PARSE: a syntax error (nlohmann's line and column, the
+// quoted token cut to a short excerpt), or a number beyond the range of a double (1e400)
+// naming the field where it stands ("cameras[0].world_T_camera.xyz[2]"). A syntax
+// error's message starts with syntax_label.
+json parse_json(const std::string &text, const std::string &syntax_label = "invalid JSON");
+
 // "object", "array", "string", "number", "boolean" or "null", with an article.
 std::string describe(const json &j);
 

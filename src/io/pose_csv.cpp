@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace dp {
 namespace {
@@ -70,7 +71,7 @@ Layout read_header(const std::vector<std::string> &header, const std::string &so
   for (size_t i = 0; i < header.size(); ++i) {
     if (header[i].empty()) continue;
     if (!cols.emplace(header[i], static_cast<int>(i)).second)
-      throw Error(DP_ERR_PARSE, source + ": column '" + header[i] + "' appears twice in the header");
+      throw Error(DP_ERR_PARSE, source + ": column '" + excerpt(header[i]) + "' appears twice in the header");
   }
   Layout L;
   if (cols.count("t")) L.t = cols["t"];
@@ -113,13 +114,17 @@ double cell_number(const std::vector<std::string> &cells, int col, const std::ve
                    const std::string &where) {
   const std::string &s = cells[static_cast<size_t>(col)];
   const std::string what = where + ", column " + std::to_string(col + 1) + " '" +
-                           header[static_cast<size_t>(col)] + "'";
+                           excerpt(header[static_cast<size_t>(col)]) + "'";
   require(!s.empty(), DP_ERR_PARSE, what + ": empty cell");
   char *end = nullptr;
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
-  require(end && *end == '\0' && errno != ERANGE, DP_ERR_PARSE, what + ": '" + s + "' is not a number");
-  require(std::isfinite(v), DP_ERR_NOT_FINITE, what + ": '" + s + "' is not finite");
+  // The whole cell: strtod stops at a NUL byte, which must not hide what follows it.
+  require(end == s.c_str() + s.size(), DP_ERR_PARSE, what + ": '" + excerpt(s) + "' is not a number");
+  // ERANGE is overflow (+-HUGE_VAL) or underflow; a denormal such as 5e-324 is a value.
+  require(!(errno == ERANGE && std::isinf(v)), DP_ERR_PARSE,
+          what + ": '" + excerpt(s) + "' is beyond the range of a double");
+  require(std::isfinite(v), DP_ERR_NOT_FINITE, what + ": '" + excerpt(s) + "' is not finite");
   return v;
 }
 
@@ -154,7 +159,9 @@ void row_pose(const Layout &L, const std::vector<std::string> &cells,
 }  // namespace
 
 Demo parse_pose_csv(const std::string &text, const std::string &source) {
-  std::stringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheet exports) is not part of the first column's name.
+  const bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+  std::stringstream in(bom ? text.substr(3) : text);
   std::string line;
   size_t line_no = 0;
   std::vector<std::string> header;
@@ -211,12 +218,7 @@ Demo parse_pose_csv(const std::string &text, const std::string &source) {
 }
 
 Demo load_pose_csv(const std::string &path) {
-  std::ifstream f(path, std::ios::binary);
-  require(f.good(), DP_ERR_IO, "cannot open '" + path + "': " + std::strerror(errno));
-  std::stringstream ss;
-  ss << f.rdbuf();
-  require(!f.bad(), DP_ERR_IO, "cannot read '" + path + "'");
-  return parse_pose_csv(ss.str(), path);
+  return parse_pose_csv(read_input_file(path, "pose CSV", DP_MAX_CSV_BYTES), path);
 }
 
 }  // namespace dp

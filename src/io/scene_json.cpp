@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/log.hpp"
 #include "io/json_fields.hpp"
 
@@ -187,17 +188,7 @@ class SceneReader {
 
 std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::string &path) {
   try {
-    json doc;
-    try {
-      doc = json::parse(text);
-    } catch (const json::exception &e) {
-      // Syntax errors and number overflow. nlohmann's text starts with
-      // "[json.exception.parse_error.101] "; keep the rest.
-      std::string msg = e.what();
-      const size_t cut = msg.find("] ");
-      throw Error(DP_ERR_PARSE,
-                  "invalid JSON: " + (cut == std::string::npos ? msg : msg.substr(cut + 2)));
-    }
+    const json doc = json_fields::parse_json(text);  // syntax errors and number overflow
     return SceneReader(path).read(doc);
   } catch (const Error &e) {
     throw Error(e.status(), path + ": " + e.what());
@@ -205,14 +196,7 @@ std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::stri
 }
 
 std::unique_ptr<Scene> load_scene_json(const std::string &path) {
-  std::error_code ec;
-  require(fs::exists(path, ec), DP_ERR_IO, path + ": scene file not found");
-  require(!fs::is_directory(path, ec), DP_ERR_IO, path + ": is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  require(in.good(), DP_ERR_IO, path + ": cannot be opened for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_scene_json(ss.str(), path);
+  return parse_scene_json(read_input_file(path, "scene file", DP_MAX_JSON_BYTES), path);
 }
 
 }  // namespace dp

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/pose.hpp"
 #include "io/json_fields.hpp"
 #include "plan/path_json.hpp"
@@ -26,29 +27,10 @@ using json_fields::member;
 using json_fields::optional_member;
 
 std::string read_text(const std::string &file) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  require(fs::exists(file, ec), DP_ERR_IO, "path file not found");
-  require(!fs::is_directory(file, ec), DP_ERR_IO, "is a directory, not a path file");
-  std::ifstream in(file, std::ios::binary);
-  require(in.good(), DP_ERR_IO, "cannot be opened for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  require(!in.bad(), DP_ERR_IO, "read error");
-  return ss.str();
+  return read_input_file(file, "path file", DP_MAX_JSON_BYTES);
 }
 
-json parse(const std::string &text) {
-  try {
-    return json::parse(text);
-  } catch (const json::exception &e) {
-    // nlohmann's text starts with "[json.exception.parse_error.101] " and then says
-    // "parse error at line L, column C: ..."; keep that part.
-    const std::string msg = e.what();
-    const size_t cut = msg.find("] ");
-    throw Error(DP_ERR_PARSE, "not JSON: " + (cut == std::string::npos ? msg : msg.substr(cut + 2)));
-  }
-}
+json parse(const std::string &text) { return json_fields::parse_json(text, "not JSON"); }
 
 std::string text_of(const json &j, const std::string &where) {
   require(j.is_string(), DP_ERR_PARSE, where + ": expected a string, got " + describe(j));

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/log.hpp"
 #include "geometry/fcl_bvh.hpp"
 
@@ -47,12 +48,9 @@ const char *pair_reason_name(PairReason reason) {
 }
 
 std::vector<std::pair<std::string, std::string>> load_srdf_disabled_pairs(const std::string &path) {
-  std::ifstream in(path, std::ios::binary);
-  require(in.good(), DP_ERR_IO, path + ": SRDF file cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_input_file(path, "SRDF file", DP_MAX_XML_BYTES);
   TiXmlDocument doc;
-  doc.Parse(text.str().c_str());
+  doc.Parse(text.c_str());
   require(!doc.Error(), DP_ERR_PARSE,
           path + ": line " + std::to_string(doc.ErrorRow()) + ": " + doc.ErrorDesc());
   const TiXmlElement *robot = doc.FirstChildElement("robot");

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/log.hpp"
 #include "robot/resource_path.hpp"
 #include "robot/urdf_xml.hpp"
@@ -256,16 +257,9 @@ RobotModel parse_urdf(const std::string &xml, const std::string &base_dir,
 
 RobotModel load_urdf(const std::string &path, const UrdfOptions &options) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  require(fs::exists(path, ec), DP_ERR_IO, path + ": file not found");
-  require(!fs::is_directory(path, ec), DP_ERR_IO, path + ": is a directory, not a URDF file");
-  std::ifstream in(path, std::ios::binary);
-  require(in.good(), DP_ERR_IO, path + ": cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  require(!in.bad(), DP_ERR_IO, path + ": read error");
+  const std::string text = read_input_file(path, "URDF file", DP_MAX_XML_BYTES);
   const std::string dir = fs::path(path).parent_path().string();
-  return parse_urdf(text.str(), dir.empty() ? "." : dir, options, path);
+  return parse_urdf(text, dir.empty() ? "." : dir, options, path);
 }
 
 }  // namespace dp

@@ -41,12 +41,17 @@ cv::Mat dist_mat(const Camera &c) {
 }  // namespace
 
 Camera load_camera(const std::string &path) {
-  require_readable_file(path, "calibration file");
+  // Read once, here: the checks of read_text_file (regular file, size cap) then hold
+  // for what OpenCV parses, and a NUL byte, which OpenCV's parsers mishandle, is ours.
+  const std::string text = read_text_file(path, "calibration file", DP_MAX_CALIBRATION_BYTES);
   const std::string where = "calibration file '" + path + "'";
+  require(text.find('\0') == std::string::npos, DP_ERR_PARSE,
+          where + ": contains a NUL byte at offset " + std::to_string(text.find('\0')) +
+              " (not a text file)");
   Camera c;
   c.name = path;
   try {
-    cv::FileStorage fs(path, cv::FileStorage::READ);
+    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     require(fs.isOpened(), DP_ERR_PARSE, where + " is not valid YAML/XML/JSON");
     const cv::Mat K = read_matrix(fs, "camera_matrix", where);
     require(K.rows == 3 && K.cols == 3, DP_ERR_PARSE,

@@ -62,12 +62,15 @@ Dictionary dictionary_by_name(const std::string &name) {
 // Parsed here rather than with Dictionary::readDictionary, which writes past its buffer
 // when a marker string is longer than markersize^2.
 Dictionary dictionary_from_file(const std::string &path) {
-  require_readable_file(path, "dictionary file");
+  const std::string text = read_text_file(path, "dictionary file", DP_MAX_CALIBRATION_BYTES);
   const std::string where = "dictionary file '" + path + "'";
+  require(text.find('\0') == std::string::npos, DP_ERR_PARSE,
+          where + ": contains a NUL byte at offset " + std::to_string(text.find('\0')) +
+              " (not a text file)");
   cv::Mat bytes;
   int marker_size = 0, max_correction = 0;
   try {
-    cv::FileStorage fs(path, cv::FileStorage::READ);
+    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     require(fs.isOpened(), DP_ERR_PARSE, where + " is not valid YAML/XML/JSON");
     const cv::FileNode n = fs["nmarkers"], m = fs["markersize"];
     require(n.isInt() && m.isInt(), DP_ERR_PARSE, where + " lacks integer nmarkers and markersize");

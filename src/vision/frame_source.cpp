@@ -53,7 +53,7 @@ class FolderSource : public FrameSource {
 class VideoSource : public FrameSource {
  public:
   VideoSource(const std::string &path, double fps) : path_(path), fps_(fps) {
-    require_readable_file(path, "video");
+    require_readable_file(path, "video", UINT64_MAX);  // streamed: no cap
     require(capture_.open(path), DP_ERR_PARSE, "video '" + path + "' cannot be opened by any OpenCV backend");
     count_ = static_cast<long>(capture_.get(cv::CAP_PROP_FRAME_COUNT));
     if (count_ <= 0) count_ = -1;

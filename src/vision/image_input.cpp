@@ -9,7 +9,7 @@
 namespace dp::vision {
 
 cv::Mat load_gray_image(const std::string &path) {
-  require_readable_file(path, "image");
+  require_readable_file(path, "image", DP_MAX_IMAGE_BYTES);
   cv::Mat img;
   try {
     img = cv::imread(path, cv::IMREAD_GRAYSCALE);

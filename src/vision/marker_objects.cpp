@@ -162,12 +162,12 @@ MarkerLayout parse_marker_layout(const nlohmann::json &j, const std::string &sou
 }
 
 MarkerLayout load_marker_layout(const std::string &path) {
-  const std::string text = read_text_file(path, "marker layout");
+  const std::string text = read_text_file(path, "marker layout", DP_MAX_JSON_BYTES);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error &e) {
-    throw Error(DP_ERR_PARSE, "marker layout '" + path + "' is not valid JSON: " + e.what());
+    j = json_fields::parse_json(text, "not valid JSON");  // syntax errors and numbers beyond a double
+  } catch (const Error &e) {
+    throw Error(e.status(), "marker layout '" + path + "': " + e.what());
   }
   const std::string base = std::filesystem::path(path).parent_path().string();
   return parse_marker_layout(j, "'" + path + "'", base.empty() ? "." : base);

@@ -10,12 +10,12 @@ namespace dp::vision {
 
 std::vector<RigCamera> load_rig(const std::string &path) {
   namespace jf = json_fields;
-  const std::string text = read_text_file(path, "rig file");
+  const std::string text = read_text_file(path, "rig file", DP_MAX_JSON_BYTES);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error &e) {
-    throw Error(DP_ERR_PARSE, "rig file '" + path + "' is not valid JSON: " + e.what());
+    j = jf::parse_json(text, "not valid JSON");  // syntax errors and numbers beyond a double
+  } catch (const Error &e) {
+    throw Error(e.status(), "rig file '" + path + "': " + e.what());
   }
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   auto resolve = [&](const std::string &p) {

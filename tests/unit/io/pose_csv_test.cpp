@@ -120,4 +120,54 @@ TEST(PoseCsv, MissingFileIsIo) {
   }
 }
 
+// Issue 16: defects an integrator met with real exports and odd but legal input.
+TEST(PoseCsv, ByteOrderMarkKeepsTheTimeColumn) {
+  const dp::Demo d =
+      dp::parse_pose_csv("\xEF\xBB\xBFt,x,y,z,qw,qx,qy,qz\n0.5,0,0,0,1,0,0,0\n0.75,1,0,0,1,0,0,0\n", "bom.csv");
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_TRUE(d.has_times);
+  EXPECT_EQ(d.times[0], 0.5);
+  EXPECT_EQ(d.times[1], 0.75);
+}
+
+TEST(PoseCsv, NulInsideACellIsNotANumber) {
+  std::string msg;
+  const std::string text = std::string("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n0,0,1") + '\0' +
+                           "23,1,0,0,0\n";
+  EXPECT_EQ(status_of(text, &msg), DP_ERR_PARSE);
+  EXPECT_NE(msg.find("line 3, column 3 'z'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("1\\x0023"), std::string::npos) << msg;  // quoted, NUL escaped
+  EXPECT_EQ(std::string(msg.c_str()), msg);                  // no NUL in the message
+}
+
+TEST(PoseCsv, DenormalsAreNumbersOverflowIsNot) {
+  const dp::Demo d = dp::parse_pose_csv("x,y,z,qw,qx,qy,qz\n5e-324,0,0,1,0,0,0\n1,0,0,1,0,0,0\n", "d.csv");
+  EXPECT_EQ(d.poses7[0], 5e-324);
+  std::string msg;
+  EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz\n1e400,0,0,1,0,0,0\n1,0,0,1,0,0,0\n", &msg), DP_ERR_PARSE);
+  EXPECT_NE(msg.find("beyond the range of a double"), std::string::npos) << msg;
+}
+
+TEST(PoseCsv, HugeCellIsQuotedShort) {
+  std::string msg;
+  const std::string cell(8 << 20, '7');
+  EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n0,0," + cell + "x,1,0,0,0\n", &msg),
+            DP_ERR_PARSE);
+  EXPECT_LT(msg.size(), 400u);
+  EXPECT_NE(msg.find("(8388609 bytes)"), std::string::npos) << msg;
+}
+
+TEST(PoseCsv, OnlyRegularFilesAreRead) {
+  for (const char *path : {"/tmp", "/dev/zero", "/dev/null"}) {
+    try {
+      dp::load_pose_csv(path);
+      ADD_FAILURE() << path;
+    } catch (const dp::Error &e) {
+      EXPECT_EQ(e.status(), DP_ERR_IO) << path;
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
