@@ -127,6 +127,10 @@ DP_API dp_status dp_set_log_callback(dp_log_fn fn, void *user, int32_t min_level
 /** Polled by long calls; returning non-zero asks the call to stop soon. */
 typedef int (*dp_should_stop_fn)(void *user);
 
+/** Time limits (seconds) at or above this, +INFINITY and DBL_MAX included, mean "no
+ *  limit" (about 31.7 years); they never overflow the clock. */
+#define DP_NO_TIME_LIMIT 1e9
+
 /* ------------------------------------------------------------------------------ */
 /* Input files                                                                    */
 /* ------------------------------------------------------------------------------ */
@@ -287,6 +291,16 @@ typedef struct dp_rank_def {
   /** Thresholds for DP_COORD_AUTO; defaults 0.005 m and 0.05 rad. */
   double min_range_m;
   double min_range_rad;
+  /** Wall-clock limit of dp_demo_rank (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. dp_plan_object ignores this and
+   *  the two fields below: its own time_limit and should_stop cover its ranking.
+   *  (Appended: callers built against the smaller struct get the default.) */
+  double time_limit_s;
+  /** Polled between the fit's phases and every few thousand poses; non-zero cancels.
+   *  Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_rank_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -310,7 +324,9 @@ typedef struct dp_ranking dp_ranking;
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_UNKNOWN_NAME (coordinate
  *  or fit not one of the macros), DP_ERR_OUT_OF_RANGE (degree, derivative order,
  *  smoothing, thresholds; names the field), DP_ERR_TOO_FEW_POSES (degree >= count, or a
- *  spline with fewer than 3 poses), DP_ERR_NOT_FINITE (a field is NaN/Inf).
+ *  spline with fewer than 3 poses), DP_ERR_NOT_FINITE (a field is NaN/Inf), DP_ERR_TIMEOUT (def->time_limit_s ran out;
+ *  a spline solver phase is not interrupted, about 0.15 s at 10^6 poses),
+ *  DP_ERR_CANCELLED (def->should_stop).
  *  On success *out owns a new object: free with dp_ranking_destroy. Thread-safe for
  *  concurrent calls on the same demo. */
 DP_API dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def,
@@ -986,6 +1002,14 @@ typedef struct dp_ik_def {
   int32_t max_attempts;
   /** Seed of the restarts: same seed, same answer. Default 0. */
   uint64_t random_seed;
+  /** Wall-clock limit of the call (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. (Appended: callers built against
+   *  the smaller struct get the default.) */
+  double time_limit_s;
+  /** Polled at least every millisecond; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_ik_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1008,7 +1032,10 @@ typedef struct dp_ik_result {
  *  result its residual. def may be NULL.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_INVALID_STATE (no chain),
  *  DP_ERR_INVALID_ARGUMENT (n != dof), DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION,
- *  DP_ERR_OUT_OF_RANGE (seed outside its limits; a def field out of range). Thread-safe. */
+ *  DP_ERR_OUT_OF_RANGE (seed outside its limits; a def field out of range).
+ *  DP_ERR_TIMEOUT (def->time_limit_s ran out) and DP_ERR_CANCELLED (def->should_stop)
+ *  before a solution was found: q and *result still hold the closest configuration
+ *  found so far (result->attempts may be 0 after a very short limit). Thread-safe. */
 DP_API dp_status dp_robot_ik(const dp_robot *robot, const double pose[7], const double *seed,
                              size_t n, const dp_ik_def *def, double *q, dp_ik_result *result);
 

@@ -1,9 +1,13 @@
 // C entry points for demonstrations and key-pose ranking.
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstring>
+#include <functional>
 
 #include "capi/barrier.hpp"
 #include "capi/handles_demo.hpp"
+#include "core/deadline.hpp"
 #include "io/pose_csv.hpp"
 
 using dp::Error;
@@ -15,7 +19,7 @@ namespace {
 const char *const coordinate_names[] = {"auto", "x", "y", "z", "roll", "pitch", "yaw", "angle"};
 
 // The size of dp_rank_def in the first release; older callers may pass no less.
-constexpr size_t rank_def_v1_size = sizeof(dp_rank_def);
+constexpr size_t rank_def_v1_size = offsetof(dp_rank_def, time_limit_s);
 
 template <class T>
 void set_null(T **out) {
@@ -95,6 +99,9 @@ void dp_rank_def_init(dp_rank_def *def) {
   def->derivative = 1;
   def->min_range_m = 0.005;
   def->min_range_rad = 0.05;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
+  def->should_stop = nullptr;
+  def->user = nullptr;
 }
 
 dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def, dp_ranking **out) {
@@ -103,9 +110,19 @@ dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def, dp_ranking *
     require_ptr(out, "out");
     require_ptr(demo, "demo");
     const dp_rank_def d = dp::capi::read_def(def, dp_rank_def_init, rank_def_v1_size, "def");
+    dp::require(!std::isnan(d.time_limit_s), DP_ERR_NOT_FINITE, "def->time_limit_s is NaN");
+    dp::require(d.time_limit_s > 0, DP_ERR_OUT_OF_RANGE,
+                "def->time_limit_s must be > 0 (s; DP_NO_TIME_LIMIT or +inf: no limit)");
+    std::function<bool()> user_stop;
+    if (d.should_stop) {
+      const dp_should_stop_fn fn = d.should_stop;
+      void *user = d.user;
+      user_stop = [fn, user] { return fn(user) != 0; };
+    }
+    dp::CallLimits limits(dp::deadline_after(dp::SteadyClock::now(), d.time_limit_s), user_stop);
     auto r = std::make_unique<dp_ranking>();
     r->demo = demo->demo;
-    r->ranking = dp::rank_demo(*demo->demo, d);
+    r->ranking = dp::rank_demo(*demo->demo, d, &limits);
     *out = r.release();
   });
 }
@@ -135,7 +152,7 @@ dp_status dp_coordinate_from_name(const char *name, int32_t *coordinate) {
         return;
       }
     }
-    throw Error(DP_ERR_UNKNOWN_NAME, std::string("unknown coordinate '") + name +
+    throw Error(DP_ERR_UNKNOWN_NAME, "unknown coordinate '" + dp::excerpt(name) +
                                          "'; expected auto, x, y, z, roll, pitch, yaw or angle");
   });
 }

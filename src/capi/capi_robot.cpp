@@ -1,10 +1,14 @@
 // C entry points for robots: URDF loading, chain information, FK, IK, and timing of
 // joint paths.
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <functional>
 #include <cstring>
 
 #include "capi/barrier.hpp"
 #include "capi/handles_robot.hpp"
+#include "core/deadline.hpp"
 #include "robot/ik.hpp"
 #include "robot/kinematics.hpp"
 
@@ -16,7 +20,7 @@ namespace {
 
 // First published sizes; older callers may pass no less.
 constexpr size_t robot_def_v1_size = sizeof(dp_robot_def);
-constexpr size_t ik_def_v1_size = sizeof(dp_ik_def);
+constexpr size_t ik_def_v1_size = offsetof(dp_ik_def, time_limit_s);
 constexpr size_t timing_def_v1_size = sizeof(dp_timing_def);
 
 template <class T>
@@ -228,6 +232,9 @@ void dp_ik_def_init(dp_ik_def *def) {
   def->max_iterations = o.max_iterations;
   def->max_attempts = o.max_attempts;
   def->random_seed = o.random_seed;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
+  def->should_stop = nullptr;
+  def->user = nullptr;
 }
 
 dp_status dp_robot_ik(const dp_robot *robot, const double pose[7], const double *seed, size_t n,
@@ -244,6 +251,17 @@ dp_status dp_robot_ik(const dp_robot *robot, const double pose[7], const double 
     o.max_iterations = d.max_iterations;
     o.max_attempts = d.max_attempts;
     o.random_seed = d.random_seed;
+    dp::require(!std::isnan(d.time_limit_s), DP_ERR_NOT_FINITE, "def->time_limit_s is NaN");
+    dp::require(d.time_limit_s > 0, DP_ERR_OUT_OF_RANGE,
+                "def->time_limit_s must be > 0 (s; DP_NO_TIME_LIMIT or +inf: no limit)");
+    std::function<bool()> user_stop;
+    if (d.should_stop) {
+      const dp_should_stop_fn fn = d.should_stop;
+      void *user = d.user;
+      user_stop = [fn, user] { return fn(user) != 0; };
+    }
+    dp::CallLimits limits(dp::deadline_after(dp::SteadyClock::now(), d.time_limit_s), user_stop);
+    o.should_stop = [&limits] { return limits.poll() != DP_OK; };
     const dp::IkResult r = dp::solve_ik(c, dp::pose_from7(pose, "pose"), seed, n, o);
     std::copy_n(r.closest.q.data(), c.dof(), q);
     std::memset(result, 0, sizeof *result);
@@ -252,6 +270,11 @@ dp_status dp_robot_ik(const dp_robot *robot, const double pose[7], const double 
     result->iterations = r.iterations;
     result->position_error = r.closest.position_error;
     result->orientation_error = r.closest.orientation_error;
+    // Stopped before a solution: the outputs hold what was found, the status says why.
+    if (!r.success && limits.status() != DP_OK)
+      throw Error(limits.status(), limits.status() == DP_ERR_CANCELLED
+                                       ? "cancelled by should_stop after " + std::to_string(r.attempts) + " attempts"
+                                       : "def->time_limit_s ran out after " + std::to_string(r.attempts) + " attempts");
   });
 }
 

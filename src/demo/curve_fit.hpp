@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -36,8 +37,11 @@ std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
 // splines with knots at t. lambda >= 0 (0 interpolates); t.size() >= 3. O(n) time.
 // Throws dp::Error: OUT_OF_RANGE (lambda negative or not finite, or so large for this
 // many points that the system is numerically singular), TOO_FEW_POSES, INVALID_ARGUMENT,
-// NOT_FINITE, BAD_TIMESTAMPS, OUT_OF_MEMORY.
+// NOT_FINITE, BAD_TIMESTAMPS, OUT_OF_MEMORY. checkpoint (optional) is called between
+// the solver's phases (assembly, analysis, factorization, solve, result), each O(n):
+// about 0.1 s at 10^6 points; it may throw to end the fit.
 std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
-                                                  const std::vector<double> &y, double lambda);
+                                                  const std::vector<double> &y, double lambda,
+                                                  const std::function<void()> &checkpoint = {});
 
 }  // namespace dp

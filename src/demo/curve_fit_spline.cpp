@@ -95,7 +95,8 @@ struct QColumn {
 // Assembles (wr R + wq Q'Q) w = Q'y straight into CHOLMOD's arrays (no intermediate
 // copies: at 10^5 poses every extra array is page faults) and solves it.
 std::vector<double> solve_reinsch(const std::vector<double> &t, const std::vector<double> &y,
-                                  double wr, double wq, double lambda) {
+                                  double wr, double wq, double lambda,
+                                  const std::function<void()> &checkpoint) {
   const size_t m = t.size() - 2;
   const size_t nnz = m + (m > 1 ? m - 1 : 0) + (m > 2 ? m - 2 : 0);
   // The int API halves CHOLMOD's index arrays; it holds up to ~7e8 poses.
@@ -133,8 +134,10 @@ std::vector<double> solve_reinsch(const std::vector<double> &t, const std::vecto
   }
   colp[m] = k;
 
+  checkpoint();
   s.factor = cholmod_analyze(s.a, &s.c);
   s.check(s.factor, "analyze");
+  checkpoint();
   cholmod_factorize(s.a, s.factor, &s.c);
   if (s.c.status == CHOLMOD_NOT_POSDEF)
     throw Error(DP_ERR_OUT_OF_RANGE,
@@ -143,6 +146,7 @@ std::vector<double> solve_reinsch(const std::vector<double> &t, const std::vecto
                     ") for smoothing " + num(lambda) +
                     "; use a smaller smoothing or the polynomial fit");
   s.check(s.factor, "factorize");
+  checkpoint();
   s.x = cholmod_solve(CHOLMOD_A, s.factor, s.b, &s.c);
   s.check(s.x, "solve");
   const auto *xv = static_cast<const double *>(s.x->x);
@@ -210,10 +214,14 @@ class SplineCurve final : public FittedCurve {
 }  // namespace
 
 std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
-                                                  const std::vector<double> &y, double lambda) {
+                                                  const std::vector<double> &y, double lambda,
+                                                  const std::function<void()> &checkpoint_or_empty) {
+  const std::function<void()> checkpoint =
+      checkpoint_or_empty ? checkpoint_or_empty : std::function<void()>([] {});
   require(std::isfinite(lambda) && lambda >= 0, DP_ERR_OUT_OF_RANGE,
           "spline smoothing is " + num(lambda) + "; expected a finite value >= 0");
   require_fit_data(t, y);
+  checkpoint();
   const size_t n = t.size();
   require(n >= 3, DP_ERR_TOO_FEW_POSES,
           "a smoothing spline needs at least 3 points, got " + std::to_string(n));
@@ -222,7 +230,8 @@ std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
   // huge lambda tends to the least-squares line instead of overflowing.
   const double wr = lambda > 1 ? 1 / lambda : 1.0;  // weight of R
   const double wq = lambda > 1 ? 1.0 : lambda;      // weight of Q'Q
-  const std::vector<double> w = solve_reinsch(t, y, wr, wq, lambda);
+  const std::vector<double> w = solve_reinsch(t, y, wr, wq, lambda, checkpoint);
+  checkpoint();
 
   // gamma = wr w at the interior knots; f = y - wq Q w.
   std::vector<double> f(y), g(n, 0.0);

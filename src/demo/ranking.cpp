@@ -25,6 +25,26 @@ std::string num(double v) {
   return buf;
 }
 
+// Polls the call's limits; throws once they say stop.
+class Poll {
+ public:
+  explicit Poll(CallLimits *limits) : limits_(limits) {}
+  void now() const {
+    if (!limits_) return;
+    const dp_status s = limits_->poll();
+    if (s != DP_OK)
+      throw Error(s, s == DP_ERR_CANCELLED ? "ranking cancelled by should_stop"
+                                           : "the time limit ran out while ranking");
+  }
+  // Every 4096th call: for loops over poses.
+  void every(size_t i) const {
+    if ((i & 4095) == 0) now();
+  }
+
+ private:
+  CallLimits *limits_;
+};
+
 const char *coordinate_label(int c) {
   static const char *const names[] = {"auto", "x", "y", "z", "roll", "pitch", "yaw", "angle"};
   return names[c];
@@ -97,8 +117,8 @@ void validate(const dp_rank_def &def, size_t n) {
 }
 
 std::shared_ptr<const FittedCurve> fit(const std::vector<double> &t, const std::vector<double> &y,
-                                       const dp_rank_def &def) {
-  if (def.fit == DP_FIT_SPLINE) return fit_smoothing_spline(t, y, def.smoothing);
+                                       const dp_rank_def &def, const Poll &poll) {
+  if (def.fit == DP_FIT_SPLINE) return fit_smoothing_spline(t, y, def.smoothing, [&poll] { poll.now(); });
   return fit_polynomial(t, y, def.degree);
 }
 
@@ -109,22 +129,26 @@ struct Candidate {
   std::vector<double> fitted;
 };
 
-Candidate make_candidate(const Demo &demo, int coordinate, const dp_rank_def &def) {
+Candidate make_candidate(const Demo &demo, int coordinate, const dp_rank_def &def, const Poll &poll) {
+  poll.now();
   Candidate c{coordinate, coordinate_series(demo, coordinate), nullptr, {}};
-  c.curve = fit(demo.times, c.values, def);
+  poll.now();
+  c.curve = fit(demo.times, c.values, def, poll);
+  poll.now();
   c.fitted.resize(demo.size());
   c.curve->evaluate(demo.times.data(), demo.size(), 0, c.fitted.data());
+  poll.now();
   return c;
 }
 
 // DP_COORD_AUTO as documented in dp_rank_def: the coordinate whose change is most
 // concentrated in time, among those that move enough to matter.
-Candidate resolve_auto(const Demo &demo, const dp_rank_def &def) {
+Candidate resolve_auto(const Demo &demo, const dp_rank_def &def, const Poll &poll) {
   Candidate best, widest;
   double best_score = -1, widest_span = -1;
   std::vector<double> slope(demo.size());
   for (int c = DP_COORD_X; c <= DP_COORD_YAW; ++c) {
-    Candidate cand = make_candidate(demo, c, def);
+    Candidate cand = make_candidate(demo, c, def, poll);
     const auto mm = std::minmax_element(cand.fitted.begin(), cand.fitted.end());
     const double span = *mm.second - *mm.first;
     const bool angle = c >= DP_COORD_ROLL;
@@ -179,16 +203,18 @@ std::vector<double> coordinate_series(const Demo &demo, int coordinate) {
   }
 }
 
-Ranking rank_demo(const Demo &demo, const dp_rank_def &def) {
+Ranking rank_demo(const Demo &demo, const dp_rank_def &def, CallLimits *limits) {
   const size_t n = demo.size();
   validate(def, n);
-  Candidate chosen = def.coordinate == DP_COORD_AUTO ? resolve_auto(demo, def)
-                                                     : make_candidate(demo, def.coordinate, def);
+  const Poll poll(limits);
+  Candidate chosen = def.coordinate == DP_COORD_AUTO ? resolve_auto(demo, def, poll)
+                                                     : make_candidate(demo, def.coordinate, def, poll);
 
   std::vector<double> d(n);
   chosen.curve->evaluate(demo.times.data(), n, def.derivative, d.data());
   double sq = 0;
   for (size_t i = 0; i < n; ++i) {
+    poll.every(i);
     if (!std::isfinite(d[i]) || !std::isfinite(chosen.fitted[i]))
       throw Error(DP_ERR_NOT_FINITE, std::string("the fitted ") +
                                          coordinate_label(chosen.coordinate) +
@@ -200,8 +226,12 @@ Ranking rank_demo(const Demo &demo, const dp_rank_def &def) {
 
   std::vector<size_t> order(n);
   std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return std::abs(d[a]) > std::abs(d[b]); });
+  // The sort (n log n comparisons) polls too; throwing out of it is allowed.
+  size_t comparisons = 0;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    poll.every(++comparisons);
+    return std::abs(d[a]) > std::abs(d[b]);
+  });
 
   Ranking r;
   r.coordinate = chosen.coordinate;
@@ -209,8 +239,10 @@ Ranking rank_demo(const Demo &demo, const dp_rank_def &def) {
   r.times = demo.times;
   r.fit_rms = std::sqrt(sq / static_cast<double>(n));
   r.keyposes.reserve(n);
-  for (size_t i : order)
+  for (size_t i : order) {
+    poll.every(r.keyposes.size());
     r.keyposes.push_back(KeyPose{i, demo.times[i], chosen.values[i], chosen.fitted[i], d[i]});
+  }
   r.values = std::move(chosen.values);
   r.curve = std::move(chosen.curve);
   return r;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/deadline.hpp"
 #include "demo/curve_fit.hpp"
 #include "demo/demo.hpp"
 #include "demoplan.h"
@@ -32,6 +33,10 @@ struct Ranking {
 std::vector<double> coordinate_series(const Demo &demo, int coordinate);
 
 // Validates def (already defaulted) and ranks. Throws dp::Error naming the field.
-Ranking rank_demo(const Demo &demo, const dp_rank_def &def);
+// limits (optional) are polled between the fits and every few thousand poses of every
+// loop, and between the spline solver's phases; once they say stop, throws
+// Error(DP_ERR_TIMEOUT or DP_ERR_CANCELLED). A phase is not interrupted: up to about
+// 0.15 s at 10^6 poses (so is the polynomial's QR), which bounds the overshoot there.
+Ranking rank_demo(const Demo &demo, const dp_rank_def &def, CallLimits *limits = nullptr);
 
 }  // namespace dp

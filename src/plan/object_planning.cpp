@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/deadline.hpp"
 #include "core/error.hpp"
 #include "core/pose.hpp"
 #include "demo/ranking.hpp"
@@ -12,6 +13,18 @@
 #include <limits>
 
 namespace dp::plan {
+
+namespace {
+
+// Throws TIMEOUT or CANCELLED once the call's limits say stop.
+void stop_if(CallLimits &limits, const char *doing) {
+  const dp_status s = limits.poll();
+  if (s == DP_OK) return;
+  throw Error(s, std::string(s == DP_ERR_CANCELLED ? "cancelled by should_stop" : "the time limit ran out") +
+                     " while " + doing);
+}
+
+}  // namespace
 
 double part_radius(const SceneObject &object) {
   double r = 0;
@@ -22,12 +35,18 @@ double part_radius(const SceneObject &object) {
 
 std::vector<std::size_t> choose_candidates(const Demo &demo, const dp_rank_def &rank,
                                            std::size_t max_candidates, double min_separation_s,
-                                           int *coordinate) {
-  const Ranking ranking = rank_demo(demo, rank);
+                                           int *coordinate, CallLimits *limits) {
+  const Ranking ranking = rank_demo(demo, rank, limits);
   if (coordinate) *coordinate = ranking.coordinate;
   std::vector<std::size_t> kept;
+  std::size_t work = 0;  // comparisons: O(n k), so polled by work, not by rank
   for (const KeyPose &k : ranking.keyposes) {
     if (max_candidates > 0 && kept.size() >= max_candidates) break;
+    work += kept.size() + 1;
+    if (limits && work >= 4096) {
+      work = 0;
+      stop_if(*limits, "choosing candidate key poses");
+    }
     const bool apart = std::all_of(kept.begin(), kept.end(), [&](std::size_t i) {
       return std::fabs(demo.times[i] - k.t) >= min_separation_s;
     });
@@ -83,7 +102,17 @@ void validate(const ObjectPlanOptions &o) {
           "rotation_length must be >= 0 (0 = the part's radius)");
   require(std::isfinite(o.min_separation_s) && o.min_separation_s >= 0, DP_ERR_OUT_OF_RANGE,
           "min_separation_s must be >= 0");
+  // Checked here too (the guided loop checks the others), before any ranking.
+  require(!std::isnan(o.time_limit), DP_ERR_NOT_FINITE, "time_limit must be a number, not NaN");
+  std::ostringstream m;
+  m << "time_limit = " << o.time_limit << " s must be > 0 (the whole call's budget; +inf: no limit)";
+  require(o.time_limit > 0, DP_ERR_OUT_OF_RANGE, m.str());
 }
+
+// The guided loop turns seconds into clock durations itself: a limit of 1e10 s or more
+// (DBL_MAX, +inf) would overflow there, so "no limit" arrives as kNoTimeLimitSeconds.
+// NaN and non-positive values pass unchanged, for its validation to name them.
+double no_overflow(double s) { return s >= kNoTimeLimitSeconds ? kNoTimeLimitSeconds : s; }
 
 dp_rank_def effective_rank_def(const ObjectPlanOptions &o) {
   if (o.rank.struct_size != 0) return o.rank;
@@ -97,6 +126,9 @@ dp_rank_def effective_rank_def(const ObjectPlanOptions &o) {
 
 ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
                              const ObjectPlanOptions &o) {
+  // The call's clock starts here: ranking and candidate choice (O(n k) on an n-pose
+  // demonstration) spend the same time_limit as planning, and poll should_stop too.
+  const Clock::time_point t0 = Clock::now();
   require(scene.committed(), DP_ERR_INVALID_STATE,
           "the scene is not committed (call dp_scene_commit first)");
   require(scene.object().has_value(), DP_ERR_INVALID_STATE, "the scene has no moving object");
@@ -128,11 +160,11 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   q.planner = o.planner;
   q.range = o.range;
   q.seed = o.seed;
-  q.segment_time = o.segment_time;
-  q.time_limit = o.time_limit;
-  q.first_try_time = o.first_try_time;
+  q.segment_time = no_overflow(o.segment_time);
+  q.time_limit = no_overflow(o.time_limit);
+  q.first_try_time = no_overflow(o.first_try_time);
   q.budget_growth = o.budget_growth;
-  q.split_try_time = o.split_try_time;
+  q.split_try_time = no_overflow(o.split_try_time);
   q.checks_per_second = o.checks_per_second;
   q.max_checks = o.max_checks;
   q.should_stop = o.should_stop;
@@ -141,34 +173,63 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   q.free_pose.max_radius = o.free_pose_radius;
   q.free_pose.first_radius = std::min(q.free_pose.first_radius, o.free_pose_radius);
   if (o.progress) {
-    const Clock::time_point t0 = Clock::now();
     q.on_attempt = [&o, t0](const AttemptReport &a, std::size_t inserted) {
       o.progress(a, inserted, std::chrono::duration<double>(Clock::now() - t0).count());
     };
   }
 
+  CallLimits limits(deadline_after(t0, o.time_limit), o.should_stop);
+  std::string cut_short;  // why the demonstration's preparation stopped, if it did
   if (demo) {
-    std::size_t inside = 0;
-    for (std::size_t i = 0; i < demo->size(); ++i)
-      inside += setup.in_bounds(pose_from7(&demo->poses7[7 * i], "demo pose"));
-    require(inside > 0, DP_ERR_OUT_OF_BOUNDS,
-            "demo: none of its " + std::to_string(demo->size()) +
-                " poses lies inside the scene bounds (is it in the scene frame and in metres?)");
-    out.candidates = choose_candidates(*demo, effective_rank_def(o), o.max_candidates,
-                                       o.min_separation_s, &out.rank_coordinate);
-    std::vector<std::size_t> offered = out.candidates;
-    if (o.subdivide) {
-      const std::vector<std::size_t> rest = subdivision_order(demo->size(), out.candidates);
-      out.subdivision_candidates = rest.size();
-      offered.insert(offered.end(), rest.begin(), rest.end());
+    try {
+      std::size_t inside = 0;
+      for (std::size_t i = 0; i < demo->size(); ++i) {
+        if ((i & 4095) == 0) stop_if(limits, "checking the demonstration against the bounds");
+        inside += setup.in_bounds(pose_from7(&demo->poses7[7 * i], "demo pose"));
+      }
+      require(inside > 0, DP_ERR_OUT_OF_BOUNDS,
+              "demo: none of its " + std::to_string(demo->size()) +
+                  " poses lies inside the scene bounds (is it in the scene frame and in metres?)");
+      out.candidates = choose_candidates(*demo, effective_rank_def(o), o.max_candidates,
+                                         o.min_separation_s, &out.rank_coordinate, &limits);
+      std::vector<std::size_t> offered = out.candidates;
+      if (o.subdivide) {
+        stop_if(limits, "ordering the subdivision candidates");
+        const std::vector<std::size_t> rest = subdivision_order(demo->size(), out.candidates);
+        out.subdivision_candidates = rest.size();
+        offered.insert(offered.end(), rest.begin(), rest.end());
+      }
+      for (std::size_t k = 0; k < offered.size(); ++k) {
+        if ((k & 4095) == 0) stop_if(limits, "collecting the candidate key poses");
+        const std::size_t i = offered[k];
+        q.candidates.push_back({pose_from7(&demo->poses7[7 * i], "demo pose"), demo->times[i], i});
+      }
+      q.demonstration.reserve(demo->size());
+      for (std::size_t i = 0; i < demo->size(); ++i) {
+        if ((i & 4095) == 0) stop_if(limits, "collecting the demonstration");
+        q.demonstration.push_back(pose_from7(&demo->poses7[7 * i], "demo pose"));
+      }
+    } catch (const Error &e) {
+      if (e.status() != DP_ERR_TIMEOUT && e.status() != DP_ERR_CANCELLED) throw;
+      // Not an error: the planner still validates start and goal, then reports the
+      // timeout or cancel as its outcome, at once.
+      cut_short = std::string(e.what()) + " (" + std::to_string(demo->size()) + " poses)";
+      out.candidates.clear();
+      out.subdivision_candidates = 0;
+      q.candidates.clear();
+      q.demonstration.clear();
+      q.time_limit = 1e-9;
+      if (e.status() == DP_ERR_CANCELLED) q.should_stop = [] { return true; };
     }
-    for (std::size_t i : offered)
-      q.candidates.push_back({pose_from7(&demo->poses7[7 * i], "demo pose"), demo->times[i], i});
-    q.demonstration.reserve(demo->size());
-    for (std::size_t i = 0; i < demo->size(); ++i)
-      q.demonstration.push_back(pose_from7(&demo->poses7[7 * i], "demo pose"));
+  }
+  if (cut_short.empty()) {
+    // What the preparation took comes out of the planner's budget.
+    const double used = std::chrono::duration<double>(Clock::now() - t0).count();
+    q.time_limit = std::max(q.time_limit - used, 1e-9);
   }
   out.guided = plan_guided(setup, q);
+  if (!cut_short.empty() && out.guided.status != PlanStatus::solved)
+    out.guided.message = cut_short + "; " + out.guided.message;
   // Sampled at ten resolutions of point motion: a few hundred distance queries on an
   // insertion path, and the bound min - step / 2 stays within 0.5 mm of the truth.
   out.clearance_step = 10 * o.resolution;

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "core/deadline.hpp"
 #include "demo/demo.hpp"
 #include "demoplan.h"
 #include "geometry/scene.hpp"
@@ -82,9 +83,11 @@ double part_radius(const SceneObject &object);
 
 // Ranks the demonstration and picks the candidates as described above. Returns the
 // demonstration indices in rank order.
+// limits (optional): polled during the ranking and the choice; throws TIMEOUT or
+// CANCELLED once they say stop.
 std::vector<std::size_t> choose_candidates(const Demo &demo, const dp_rank_def &rank,
                                            std::size_t max_candidates, double min_separation_s,
-                                           int *coordinate = nullptr);
+                                           int *coordinate = nullptr, CallLimits *limits = nullptr);
 
 // The demonstration indices 0..n-1 not in `taken`, in binary-subdivision order of
 // index (n/2, n/4, 3n/4, n/8, ...), each once.

@@ -89,6 +89,7 @@ class Solver {
     int stalled = 0;
     for (; a.iterations < options_.max_iterations; ++a.iterations) {
       if (converged(a.error)) break;
+      if ((a.iterations & 31) == 31 && options_.should_stop && options_.should_stop()) break;
       JointVector trial = a.q + step(J[cur], a.q, a.error, a.cost + bias);
       ranges_.project(trial);
       const int next = 1 - cur;

@@ -24,8 +24,9 @@ struct IkOptions {
   // out); they are returned nearest to the seed first.
   int max_solutions = 1;
   double distinct_distance = 1e-3;  // solutions closer than this (joint-space norm) are one
-  // Polled before every attempt (an attempt is at most max_iterations LM steps, well
-  // under a millisecond); true ends the search with what was found. May be empty.
+  // Polled before every attempt after the seed's and every 32 LM steps inside one (an
+  // attempt may take up to max_iterations steps, far more than a millisecond); true
+  // ends the search with what was found. May be empty.
   std::function<bool()> should_stop;
 };
 

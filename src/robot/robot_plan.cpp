@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/deadline.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "plan/free_pose_search.hpp"
@@ -37,7 +38,7 @@ void check_options(const Chain &chain, const RobotPlanOptions &o) {
   positive(o.max_rotation_step, "max_rotation_step");
   positive(o.max_joint_step, "max_joint_step");
   positive(o.check_resolution, "check_resolution");
-  positive(o.time_limit, "time_limit");
+  require(o.time_limit > 0, DP_ERR_OUT_OF_RANGE, "time_limit must be > 0 (+inf: no limit)");
   positive(o.min_clearance, "min_clearance");
   positive(o.detour_clearance, "detour_clearance");
   positive(o.max_deviation, "max_deviation");
@@ -283,8 +284,7 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
   require(chain.dof() > 0, DP_ERR_INVALID_ARGUMENT, "the chain has no moving joint");
   check_options(chain, options);
   const int dof = chain.dof();
-  const auto deadline = started + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(options.time_limit));
+  const auto deadline = deadline_after(started, options.time_limit);  // +inf: no limit
   const plan::StopCheck stop(deadline, options.should_stop);
   const auto stop_fn = [&stop] { return stop(); };
   const auto interrupted = [&stop] {

@@ -3,6 +3,7 @@
  * is re-checked with dp_scene_check_pose; a fixed seed with budgets counted in checks
  * gives the same path bit for bit; bad inputs get their statuses; should_stop cancels;
  * the path file is written. */
+#include <float.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -294,6 +295,30 @@ static void test_limits(const dp_scene *scene) {
   CHECK(first_true > 0 && latency < 0.5); /* generous: the machine is shared */
   CHECK(strstr(dp_path_message(p), "cancel") != NULL);
   dp_path_destroy(p);
+  p = NULL;
+
+  /* Huge time limits mean "no limit": the seconds-to-clock conversion saturates instead
+   * of overflowing (which timed out at once), so only should_stop ends these calls. */
+  {
+    const double huge[4] = {1e10, 1e300, DBL_MAX, INFINITY};
+    int i;
+    for (i = 0; i < 4; ++i) {
+      dp_plan_def_init(&def);
+      def.time_limit = huge[i];
+      def.segment_time = huge[i];
+      def.should_stop = stop_after;
+      stop_after_s = 0.1;
+      first_true = 0;
+      stop_started = now_s();
+      CHECK_STATUS(dp_plan_object(scene, NULL, &def, &p), DP_OK);
+      printf("time_limit %g: %s after %.1f ms\n", huge[i], dp_path_message(p),
+             1e3 * (now_s() - stop_started));
+      CHECK(dp_path_status(p) == DP_PLAN_CANCELLED || dp_path_status(p) == DP_PLAN_SOLVED);
+      CHECK(now_s() - stop_started >= 0.1 || dp_path_status(p) == DP_PLAN_SOLVED);
+      dp_path_destroy(p);
+      p = NULL;
+    }
+  }
 }
 
 static void load_scene_with(const char *dir, const double *start, dp_scene **out) {

@@ -2,6 +2,7 @@
  * timing of a joint path, trajectory buffers, planning along the L insertion path,
  * collision checks, and bad inputs. */
 #include <stdint.h>
+#include <float.h>
 #include <stdlib.h>
 
 #include "check.h"
@@ -263,6 +264,22 @@ static void test_plan_robot(void) {
       CHECK_STATUS(dp_robot_check(r, scene, moved, here, 7, &contact), DP_OK);
       CHECK(contact.colliding == 1);
     }
+  }
+
+  /* Huge time limits mean "no limit": they neither time out at once nor overflow. */
+  {
+    const double huge[3] = {1e10, DBL_MAX, INFINITY};
+    for (i = 0; i < 3; ++i) {
+      def.time_limit_s = huge[i];
+      CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_OK);
+      CHECK_STATUS(dp_trajectory_plan_report(t, &rep), DP_OK);
+      CHECK(rep.outcome == DP_ROBOT_PLAN_SOLVED);
+      dp_trajectory_destroy(t);
+    }
+    def.time_limit_s = NAN;
+    CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_ERR_OUT_OF_RANGE);
+    CHECK_MESSAGE("time_limit");
+    def.time_limit_s = 10;
   }
 
   /* Outcomes: cancelled, out of reach. */

@@ -20,6 +20,9 @@ class RankDef(ctypes.Structure):
         ("derivative", c_int32),
         ("min_range_m", c_double),
         ("min_range_rad", c_double),
+        ("time_limit_s", c_double),  # appended (issue 16)
+        ("should_stop", ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p)),
+        ("user", ctypes.c_void_p),
     ]
 
 
@@ -249,6 +252,9 @@ class IkDef(ctypes.Structure):
         ("max_iterations", c_int32),
         ("max_attempts", c_int32),
         ("random_seed", c_uint64),
+        ("time_limit_s", c_double),  # appended (issue 16)
+        ("should_stop", STOP_FN),
+        ("user", ctypes.c_void_p),
     ]
 
 
