@@ -1067,7 +1067,8 @@ DP_API void dp_timing_def_init(dp_timing_def *def);
 /** Times the joint path through n waypoints (n * dof doubles, row-major, each within the
  *  limits) as fast as the velocity and acceleration limits allow: time-optimal path
  *  parameterization (reachability analysis) along the blended path, from rest to rest,
- *  sampled every 1 / rate_hz seconds plus the end time. Every sample meets every limit
+ *  sampled every 1 / rate_hz seconds plus the end time (at least t = 0 and the end time,
+ *  whatever the rate). Every sample meets every limit
  *  and lies on the blended path (within path_tolerance of the polyline).
  *  Errors: DP_ERR_NULL_POINTER (also max_acceleration), DP_ERR_BAD_STRUCT_SIZE,
  *  DP_ERR_INVALID_STATE (no chain), DP_ERR_TOO_FEW_POSES (n < 2), DP_ERR_NOT_FINITE,
@@ -1380,7 +1381,10 @@ typedef void (*dp_frame_progress_fn)(int64_t frames_done, int64_t frames_total, 
  *  frame i of every camera forming one frame. progress and should_stop may be NULL;
  *  should_stop is polled before every image. Errors: those of dp_tracker_create and of
  *  the frames (DP_ERR_IO, DP_ERR_PARSE, DP_ERR_INVALID_ARGUMENT for an image size that
- *  differs from its calibration, naming the camera and time), DP_ERR_CANCELLED.
+ *  differs from its calibration, naming the camera and time), DP_ERR_OUT_OF_RANGE (more
+ *  than 64 cameras in the rig file, found before any file it names is opened),
+ *  DP_ERR_PARSE also for a frame source that yields no frame at all (an undecodable or
+ *  empty video), DP_ERR_CANCELLED.
  *  On success free *out with dp_tracker_destroy. */
 DP_API dp_status dp_capture(const char *rig_file, const char *objects_file,
                             const dp_tracker_def *def, dp_frame_progress_fn progress,

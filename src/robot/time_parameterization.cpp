@@ -183,9 +183,12 @@ double sample(const JointPath &path, const Grid &g, const Profile &p, const Timi
               " Hz that is more than 10^8 samples");
   out = Trajectory();
   out.dof = n;
+  // The first sample is t = 0 at any rate: at 1e-300 Hz the tolerance 1e-9 dt alone
+  // would exceed T (no t = 0), and dt = inf would make 0 * dt NaN.
+  const double tolerance = 1e-9 * std::min(dt, T);
   for (size_t j = 0;; ++j) {
-    const double t = static_cast<double>(j) * dt;
-    if (t >= T - 1e-9 * dt) break;
+    const double t = j == 0 ? 0.0 : static_cast<double>(j) * dt;
+    if (j > 0 && t >= T - tolerance) break;
     out.times.push_back(t);
   }
   out.times.push_back(T);

@@ -20,6 +20,7 @@ std::unique_ptr<Tracker> run_capture(const std::vector<RigCamera> &rig, const Ma
   }
   auto tracker = std::make_unique<Tracker>(cameras, layout, options);
   std::vector<bool> done(sources.size(), false);
+  std::vector<long> delivered(sources.size(), 0);
   cv::Mat gray;
   double t = 0;
   for (long frame = 0;; ++frame) {
@@ -33,11 +34,18 @@ std::unique_ptr<Tracker> run_capture(const std::vector<RigCamera> &rig, const Ma
         continue;
       }
       tracker->push_frame(c, t, gray);
+      ++delivered[c];
       any = true;
     }
     if (!any) break;
     if (callbacks.progress) callbacks.progress(frame + 1, total);
   }
+  // A source that gave nothing (an undecodable or empty video) is an error, not a
+  // capture of 0 frames.
+  for (size_t c = 0; c < sources.size(); ++c)
+    require(delivered[c] > 0, DP_ERR_PARSE,
+            "camera " + std::to_string(c) + ": no frame could be read from '" + sources[c]->name() +
+                "' (undecodable, empty or not a video OpenCV reads)");
   tracker->flush();
   return tracker;
 }

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "io/json_fields.hpp"
 #include "vision/files.hpp"
+#include "vision/tracker.hpp"
 
 namespace dp::vision {
 
@@ -31,6 +32,10 @@ std::vector<RigCamera> load_rig(const std::string &path) {
   }
   const nlohmann::json &cams = jf::member(j, "cameras", "");
   require(cams.is_array() && !cams.empty(), DP_ERR_PARSE, "rig file '" + path + "': \"cameras\" must be a non-empty array");
+  // Before any calibration file or frame source is opened.
+  require(cams.size() <= kMaxCameras, DP_ERR_OUT_OF_RANGE,
+          "rig file '" + path + "': " + std::to_string(cams.size()) + " cameras; a tracker takes 1.." +
+              std::to_string(kMaxCameras));
   std::vector<RigCamera> out;
   for (size_t i = 0; i < cams.size(); ++i) {
     const std::string where = jf::index("cameras", i);

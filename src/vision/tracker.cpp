@@ -23,6 +23,8 @@ std::string num(double v) {
 Tracker::Tracker(std::vector<Camera> cameras, MarkerLayout layout, const TrackerOptions &options)
     : cameras_(std::move(cameras)), layout_(std::move(layout)), options_(options) {
   require(!cameras_.empty(), DP_ERR_INVALID_ARGUMENT, "a tracker needs at least one camera");
+  require(cameras_.size() <= kMaxCameras, DP_ERR_OUT_OF_RANGE,
+          std::to_string(cameras_.size()) + " cameras; a tracker takes 1.." + std::to_string(kMaxCameras));
   for (const Camera &c : cameras_) validate_camera(c);
   require(!layout_.objects.empty() && !layout_.dictionaries.empty(), DP_ERR_INVALID_ARGUMENT,
           "a tracker needs a marker layout with at least one object");

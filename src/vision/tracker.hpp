@@ -43,10 +43,14 @@ struct RelativePoses {
   size_t missing = 0;          // frames where either object was not found
 };
 
+// Cameras one tracker takes (dp_tracker_create, dp_capture, dp_calibrate_rig: 1..64).
+constexpr size_t kMaxCameras = 64;
+
 class Tracker {
  public:
   // Validates the cameras (distinct names are not required) and the layout.
-  // Throws INVALID_ARGUMENT for no cameras, or as validate_camera.
+  // Throws INVALID_ARGUMENT for no cameras, OUT_OF_RANGE for more than kMaxCameras, or
+  // as validate_camera.
   Tracker(std::vector<Camera> cameras, MarkerLayout layout, const TrackerOptions &options = {});
 
   // One image of `camera` taken at time t (s). 8-bit grey, BGR or BGRA. Throws
