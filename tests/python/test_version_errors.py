@@ -86,9 +86,13 @@ class StructLayoutTest(TestCase):
         d = _structs.RankDef()
         lib.dp_rank_def_init(byref(d))
         self.assertEqual(d.struct_size, ctypes.sizeof(_structs.RankDef))
-        self.assertEqual(ctypes.sizeof(_structs.RankDef), 48)
+        # 48 bytes in the first release; time_limit_s, should_stop, user appended.
+        self.assertEqual(ctypes.sizeof(_structs.RankDef), 72)
         self.assertEqual(_structs.RankDef.smoothing.offset, 16)
         self.assertEqual(_structs.RankDef.min_range_rad.offset, 40)
+        self.assertEqual(_structs.RankDef.time_limit_s.offset, 48)
+        self.assertEqual(_structs.RankDef.user.offset, 64)
+        self.assertEqual(d.time_limit_s, 1e9)  # DP_NO_TIME_LIMIT
         # The documented defaults.
         self.assertEqual((d.coordinate, d.fit, d.degree, d.derivative), (0, 1, 7, 1))
         self.assertAlmostEqual(d.smoothing, 1e-2)
