@@ -127,6 +127,25 @@ DP_API dp_status dp_set_log_callback(dp_log_fn fn, void *user, int32_t min_level
 /** Polled by long calls; returning non-zero asks the call to stop soon. */
 typedef int (*dp_should_stop_fn)(void *user);
 
+/** Time limits (seconds) at or above this, +INFINITY and DBL_MAX included, mean "no
+ *  limit" (about 31.7 years); they never overflow the clock. */
+#define DP_NO_TIME_LIMIT 1e9
+
+/* ------------------------------------------------------------------------------ */
+/* Input files                                                                    */
+/* ------------------------------------------------------------------------------ */
+
+/* Every file the library reads must be a regular file (symbolic links are followed):
+ * a directory, FIFO, socket or device is DP_ERR_IO naming the file, found before the
+ * file is opened for reading, so a FIFO without a writer never blocks a call. A file
+ * larger than the limit of its kind below is DP_ERR_IO too, found before it is read. */
+#define DP_MAX_CSV_BYTES (256ull << 20)         /* pose CSV                              */
+#define DP_MAX_JSON_BYTES (256ull << 20)        /* scene, path, marker-object, rig JSON  */
+#define DP_MAX_XML_BYTES (64ull << 20)          /* URDF, SRDF                            */
+#define DP_MAX_MESH_BYTES (1024ull << 20)       /* STL, OBJ, PLY, COLLADA, glTF          */
+#define DP_MAX_CALIBRATION_BYTES (16ull << 20)  /* camera calibration, dictionary files  */
+#define DP_MAX_IMAGE_BYTES (1024ull << 20)      /* one image file                        */
+
 /* ------------------------------------------------------------------------------ */
 /* Pose helpers (pure functions, thread-safe)                                     */
 /* ------------------------------------------------------------------------------ */
@@ -178,7 +197,9 @@ typedef struct dp_demo dp_demo;
  *  seconds, copied) may be NULL: then t_i = i / DP_DEMO_DEFAULT_RATE_HZ.
  *  Errors: DP_ERR_NULL_POINTER (poses7 or out), DP_ERR_TOO_FEW_POSES (n < 2),
  *  DP_ERR_NOT_FINITE and DP_ERR_BAD_QUATERNION (naming the pose index),
- *  DP_ERR_BAD_TIMESTAMPS (a time not greater than the previous one, naming the index).
+ *  DP_ERR_BAD_TIMESTAMPS (a time not greater than the previous one, naming the index),
+ *  DP_ERR_OUT_OF_RANGE (n so large that n * 8 doubles overflow size_t),
+ *  DP_ERR_OUT_OF_MEMORY.
  *  On success *out owns a new object: free it with dp_demo_destroy. */
 DP_API dp_status dp_demo_from_poses(const double *poses7, const double *times, size_t n,
                                     dp_demo **out);
@@ -190,8 +211,13 @@ DP_API dp_status dp_demo_from_poses(const double *poses7, const double *times, s
  *    qw,qx,qy,qz  or  roll,pitch,yaw  or  roll_deg,pitch_deg,yaw_deg  or  r11..r33
  *  Columns with other names are ignored. Blank lines and lines starting with '#' are
  *  skipped. Exactly one position form and one orientation form must be present.
- *  Errors: DP_ERR_NULL_POINTER, DP_ERR_IO (missing/unreadable file),
- *  DP_ERR_PARSE (empty file, ragged row, non-number; message names row and column),
+ *  A UTF-8 byte-order mark at the start is skipped. Numbers are read whole (a NUL byte in
+ *  a cell is not a number); denormals such as 5e-324 are numbers, 1e400 is not. Messages
+ *  quote at most 80 bytes of a cell.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_IO (missing, unreadable, not a regular file --
+ *  a directory, FIFO or device -- or larger than DP_MAX_CSV_BYTES),
+ *  DP_ERR_PARSE (empty file, ragged row, non-number, a number beyond the range of a
+ *  double; message names row and column),
  *  DP_ERR_UNKNOWN_NAME (no known position or orientation columns, or two forms of one),
  *  plus every error of dp_demo_from_poses (with the CSV row number). */
 DP_API dp_status dp_demo_load_csv(const char *path, dp_demo **out);
@@ -265,6 +291,16 @@ typedef struct dp_rank_def {
   /** Thresholds for DP_COORD_AUTO; defaults 0.005 m and 0.05 rad. */
   double min_range_m;
   double min_range_rad;
+  /** Wall-clock limit of dp_demo_rank (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. dp_plan_object ignores this and
+   *  the two fields below: its own time_limit and should_stop cover its ranking.
+   *  (Appended: callers built against the smaller struct get the default.) */
+  double time_limit_s;
+  /** Polled between the fit's phases and every few thousand poses; non-zero cancels.
+   *  Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_rank_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -288,7 +324,9 @@ typedef struct dp_ranking dp_ranking;
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_UNKNOWN_NAME (coordinate
  *  or fit not one of the macros), DP_ERR_OUT_OF_RANGE (degree, derivative order,
  *  smoothing, thresholds; names the field), DP_ERR_TOO_FEW_POSES (degree >= count, or a
- *  spline with fewer than 3 poses), DP_ERR_NOT_FINITE (a field is NaN/Inf).
+ *  spline with fewer than 3 poses), DP_ERR_NOT_FINITE (a field is NaN/Inf), DP_ERR_TIMEOUT (def->time_limit_s ran out;
+ *  a spline solver phase is not interrupted, about 0.15 s at 10^6 poses),
+ *  DP_ERR_CANCELLED (def->should_stop).
  *  On success *out owns a new object: free with dp_ranking_destroy. Thread-safe for
  *  concurrent calls on the same demo. */
 DP_API dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def,
@@ -996,6 +1034,14 @@ typedef struct dp_ik_def {
   int32_t max_attempts;
   /** Seed of the restarts: same seed, same answer. Default 0. */
   uint64_t random_seed;
+  /** Wall-clock limit of the call (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. (Appended: callers built against
+   *  the smaller struct get the default.) */
+  double time_limit_s;
+  /** Polled at least every millisecond; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_ik_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1018,7 +1064,10 @@ typedef struct dp_ik_result {
  *  result its residual. def may be NULL.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_INVALID_STATE (no chain),
  *  DP_ERR_INVALID_ARGUMENT (n != dof), DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION,
- *  DP_ERR_OUT_OF_RANGE (seed outside its limits; a def field out of range). Thread-safe. */
+ *  DP_ERR_OUT_OF_RANGE (seed outside its limits; a def field out of range).
+ *  DP_ERR_TIMEOUT (def->time_limit_s ran out) and DP_ERR_CANCELLED (def->should_stop)
+ *  before a solution was found: q and *result still hold the closest configuration
+ *  found so far (result->attempts may be 0 after a very short limit). Thread-safe. */
 DP_API dp_status dp_robot_ik(const dp_robot *robot, const double pose[7], const double *seed,
                              size_t n, const dp_ik_def *def, double *q, dp_ik_result *result);
 
@@ -1056,7 +1105,8 @@ DP_API void dp_timing_def_init(dp_timing_def *def);
 /** Times the joint path through n waypoints (n * dof doubles, row-major, each within the
  *  limits) as fast as the scaled velocity and acceleration limits allow: time-optimal path
  *  parameterization (reachability analysis) along the blended path, from rest to rest,
- *  sampled every 1 / rate_hz seconds plus the end time. Every sample meets every limit
+ *  sampled every 1 / rate_hz seconds plus the end time (at least t = 0 and the end time,
+ *  whatever the rate). Every sample meets every limit
  *  and lies on the blended path (within path_tolerance of the polyline).
  *  Errors: DP_ERR_NULL_POINTER (also max_acceleration NULL when the robot has no
  *  acceleration limit for some joint, naming it), DP_ERR_BAD_STRUCT_SIZE,
@@ -1395,7 +1445,10 @@ typedef void (*dp_frame_progress_fn)(int64_t frames_done, int64_t frames_total, 
  *  frame i of every camera forming one frame. progress and should_stop may be NULL;
  *  should_stop is polled before every image. Errors: those of dp_tracker_create and of
  *  the frames (DP_ERR_IO, DP_ERR_PARSE, DP_ERR_INVALID_ARGUMENT for an image size that
- *  differs from its calibration, naming the camera and time), DP_ERR_CANCELLED.
+ *  differs from its calibration, naming the camera and time), DP_ERR_OUT_OF_RANGE (more
+ *  than 64 cameras in the rig file, found before any file it names is opened),
+ *  DP_ERR_PARSE also for a frame source that yields no frame at all (an undecodable or
+ *  empty video), DP_ERR_CANCELLED.
  *  On success free *out with dp_tracker_destroy. */
 DP_API dp_status dp_capture(const char *rig_file, const char *objects_file,
                             const dp_tracker_def *def, dp_frame_progress_fn progress,

@@ -5,17 +5,18 @@
 #include "core/error.hpp"
 #include "io/json_fields.hpp"
 #include "vision/files.hpp"
+#include "vision/tracker.hpp"
 
 namespace dp::vision {
 
 std::vector<RigCamera> load_rig(const std::string &path) {
   namespace jf = json_fields;
-  const std::string text = read_text_file(path, "rig file");
+  const std::string text = read_text_file(path, "rig file", DP_MAX_JSON_BYTES);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error &e) {
-    throw Error(DP_ERR_PARSE, "rig file '" + path + "' is not valid JSON: " + e.what());
+    j = jf::parse_json(text, "not valid JSON");  // syntax errors and numbers beyond a double
+  } catch (const Error &e) {
+    throw Error(e.status(), "rig file '" + path + "': " + e.what());
   }
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   auto resolve = [&](const std::string &p) {
@@ -31,6 +32,10 @@ std::vector<RigCamera> load_rig(const std::string &path) {
   }
   const nlohmann::json &cams = jf::member(j, "cameras", "");
   require(cams.is_array() && !cams.empty(), DP_ERR_PARSE, "rig file '" + path + "': \"cameras\" must be a non-empty array");
+  // Before any calibration file or frame source is opened.
+  require(cams.size() <= kMaxCameras, DP_ERR_OUT_OF_RANGE,
+          "rig file '" + path + "': " + std::to_string(cams.size()) + " cameras; a tracker takes 1.." +
+              std::to_string(kMaxCameras));
   std::vector<RigCamera> out;
   for (size_t i = 0; i < cams.size(); ++i) {
     const std::string where = jf::index("cameras", i);
