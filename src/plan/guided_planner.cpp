@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "core/deadline.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/pose.hpp"
@@ -93,8 +94,14 @@ struct Segment {
   }
 };
 
-Clock::duration seconds(double s) {
-  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+// Budgets in seconds as deadlines, saturating (core/deadline.hpp): recovery budgets
+// grow without bound, and a caller of the C++ API may pass 1e300 for "no limit".
+Clock::time_point after(Clock::time_point start, double s) { return deadline_after(start, s); }
+
+// Budget b (s) as a count of validity checks at cps per second, saturating.
+std::uint64_t checks_for(double b, double cps) {
+  const double v = std::ceil(b * cps);
+  return v < 1.8e19 ? static_cast<std::uint64_t>(v) : std::numeric_limits<std::uint64_t>::max();
 }
 
 double since(Clock::time_point t) {
@@ -133,7 +140,7 @@ class GuidedRun {
       : setup_(setup),
         req_(req),
         t0_(t0),
-        stop_(t0 + seconds(req.time_limit), req.should_stop, std::chrono::microseconds(100),
+        stop_(after(t0, req.time_limit), req.should_stop, std::chrono::microseconds(100),
               work_limit(setup, req.max_checks, checks0)),
         checks0_(checks0) {}
 
@@ -198,10 +205,10 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
   const Clock::time_point begin = Clock::now();
   const bool by_checks = req_.checks_per_second > 0;
   const Clock::time_point until =
-      by_checks ? stop_.deadline() : std::min(begin + seconds(budget), stop_.deadline());
+      by_checks ? stop_.deadline() : std::min(after(begin, budget), stop_.deadline());
   const std::uint64_t calls0 = setup_.validity_calls();
   const std::uint64_t max_calls =
-      by_checks ? static_cast<std::uint64_t>(std::ceil(budget * req_.checks_per_second))
+      by_checks ? checks_for(budget, req_.checks_per_second)
                 : std::numeric_limits<std::uint64_t>::max();
   auto over = [this, until, calls0, max_calls] {
     return stop_() || Clock::now() >= until || setup_.validity_calls() - calls0 >= max_calls;
@@ -226,10 +233,10 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
     // Bisection through repaired midpoints (bisection_bridge.hpp), once per segment,
     // with a budget of t_e of its own: it is bounded, and usually far cheaper than a
     // sampling planner in a narrow passage.
-    const Clock::time_point bridge_until = std::min(Clock::now() + seconds(req_.segment_time), stop_.deadline());
+    const Clock::time_point bridge_until = std::min(after(Clock::now(), req_.segment_time), stop_.deadline());
     const std::uint64_t bridge_calls0 = setup_.validity_calls();
     const std::uint64_t bridge_max =
-        by_checks ? static_cast<std::uint64_t>(std::ceil(req_.segment_time * req_.checks_per_second))
+        by_checks ? checks_for(req_.segment_time, req_.checks_per_second)
                   : std::numeric_limits<std::uint64_t>::max();
     auto bridge_over = [this, bridge_until, bridge_calls0, bridge_max, by_checks] {
       return stop_() || (!by_checks && Clock::now() >= bridge_until) ||
@@ -523,11 +530,11 @@ GuidedResult GuidedRun::finish_solved(GuidedResult &r) {
                                      : since(t0_);
     const double pp_seconds = std::max(po.min_time, po.time_factor * planned);
     const Clock::time_point pp_deadline =
-        po.time_factor > 0 && !by_checks ? std::min(stop_.deadline(), pp0 + seconds(pp_seconds))
+        po.time_factor > 0 && !by_checks ? std::min(stop_.deadline(), after(pp0, pp_seconds))
                                          : stop_.deadline();
     std::function<bool()> pp_work;
     if (po.time_factor > 0 && by_checks) {
-      const auto max_calls = static_cast<std::uint64_t>(pp_seconds * req_.checks_per_second);
+      const std::uint64_t max_calls = checks_for(pp_seconds, req_.checks_per_second);
       pp_work = [this, calls0, max_calls] { return setup_.validity_calls() - calls0 >= max_calls; };
     }
     const StopCheck pp_budget(pp_deadline, [this] { return stop_(); },

@@ -3,6 +3,8 @@
 // honoured, colliding candidates replaced or skipped, bad requests rejected.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -165,6 +167,29 @@ TEST(GuidedPlanner, SameSeedSamePathBitForBit) {
   ASSERT_EQ(w.status, plan::PlanStatus::solved) << w.message;
   EXPECT_TRUE(test::same_bits(u.path, v.path));
   EXPECT_FALSE(test::same_bits(u.path, w.path));
+}
+
+TEST(GuidedPlanner, AHugeTimeLimitMeansNoLimit) {
+  // 1e300 s used to overflow the seconds-to-clock conversion (undefined behaviour; in
+  // practice an immediate timeout). Counted budgets near the checks limit saturate too.
+  const test::SlotWorld world;
+  for (const double limit : {1e10, 1e300, std::numeric_limits<double>::max()}) {
+    plan::Se3Setup setup(world.options(), world.validity());
+    plan::GuidedRequest q = slot_request(world, 5);
+    q.time_limit = limit;
+    const plan::GuidedResult r = plan::plan_guided(setup, q);
+    EXPECT_EQ(r.status, plan::PlanStatus::solved) << limit << ": " << r.message;
+  }
+  plan::Se3Setup setup(world.options(), world.validity());
+  plan::GuidedRequest q = counted(slot_request(world, 5));
+  // segment_time 1 s: just inside the validated range. Recovery budgets grow past 2^64
+  // checks; with every attempt that large, the first try runs into the work limit.
+  q.checks_per_second = 9.9e14;
+  q.time_limit = 60;
+  q.max_checks = 200000;
+  const plan::GuidedResult r = plan::plan_guided(setup, q);
+  EXPECT_EQ(r.status, plan::PlanStatus::timeout);
+  EXPECT_NE(r.message.find("work limit"), std::string::npos) << r.message;
 }
 
 TEST(GuidedPlanner, HonoursTheTimeLimitWhenThereIsNoPath) {
