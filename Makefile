@@ -33,7 +33,7 @@ test-asan: deps
 	  -DDEMOPLAN_BUILD_BENCH=OFF $(CMAKE_FLAGS)
 	cmake --build $(ASAN_DIR) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp OPENCV_VIDEOIO_PRIORITY_GSTREAMER=0 \
 	  ctest --test-dir $(ASAN_DIR) --output-on-failure -j $(JOBS) -E '^(python|consumer)'
 
 bench: build

@@ -9,6 +9,14 @@ foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot capi_trajectory_
     add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endforeach()
+# capi_limits opens an undecodable video: OpenCV's videoio then loads and unloads backend
+# plugins, one of which leaks 2502 one-byte callocs that LeakSanitizer cannot name (an
+# unloaded module, so no suppression can match it). Under the sanitizers that test runs
+# with ASan's memory checks but without leak detection.
+if(DEMOPLAN_SANITIZE)
+  set_tests_properties(capi_limits PROPERTIES ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 
 # capi_vision runs on the example recording that the vision tests render (fixture).
 if(TARGET capi_vision AND TARGET vision_recording)

@@ -228,6 +228,8 @@ static void test_scaling(void) {
   def.struct_size = (uint32_t)offsetof(dp_timing_def, velocity_scaling);
   CHECK_STATUS(dp_robot_time_parameterize(r, path, 3, &def, &old), DP_OK);
   CHECK_NEAR(dp_trajectory_duration(old), dp_trajectory_duration(full), 1e-12);
+  dp_trajectory_destroy(old); /* the failing calls below set old to NULL */
+  old = NULL;
   def.struct_size = sizeof def;
   def.velocity_scaling = -0.5;
   CHECK_STATUS(dp_robot_time_parameterize(r, path, 3, &def, &old), DP_ERR_OUT_OF_RANGE);
