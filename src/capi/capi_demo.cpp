@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "capi/barrier.hpp"
+#include "capi/call_limits.hpp"
 #include "capi/handles_demo.hpp"
 #include "core/deadline.hpp"
 #include "io/pose_csv.hpp"
@@ -110,16 +111,7 @@ dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def, dp_ranking *
     require_ptr(out, "out");
     require_ptr(demo, "demo");
     const dp_rank_def d = dp::capi::read_def(def, dp_rank_def_init, rank_def_v1_size, "def");
-    dp::require(!std::isnan(d.time_limit_s), DP_ERR_NOT_FINITE, "def->time_limit_s is NaN");
-    dp::require(d.time_limit_s > 0, DP_ERR_OUT_OF_RANGE,
-                "def->time_limit_s must be > 0 (s; DP_NO_TIME_LIMIT or +inf: no limit)");
-    std::function<bool()> user_stop;
-    if (d.should_stop) {
-      const dp_should_stop_fn fn = d.should_stop;
-      void *user = d.user;
-      user_stop = [fn, user] { return fn(user) != 0; };
-    }
-    dp::CallLimits limits(dp::deadline_after(dp::SteadyClock::now(), d.time_limit_s), user_stop);
+    dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     auto r = std::make_unique<dp_ranking>();
     r->demo = demo->demo;
     r->ranking = dp::rank_demo(*demo->demo, d, &limits);

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "capi/barrier.hpp"
+#include "capi/call_limits.hpp"
 #include "capi/handles_robot.hpp"
 #include "capi/trajectory_info.hpp"
 #include "core/deadline.hpp"
@@ -298,16 +299,7 @@ dp_status dp_robot_ik(const dp_robot *robot, const double pose[7], const double 
     o.max_iterations = d.max_iterations;
     o.max_attempts = d.max_attempts;
     o.random_seed = d.random_seed;
-    dp::require(!std::isnan(d.time_limit_s), DP_ERR_NOT_FINITE, "def->time_limit_s is NaN");
-    dp::require(d.time_limit_s > 0, DP_ERR_OUT_OF_RANGE,
-                "def->time_limit_s must be > 0 (s; DP_NO_TIME_LIMIT or +inf: no limit)");
-    std::function<bool()> user_stop;
-    if (d.should_stop) {
-      const dp_should_stop_fn fn = d.should_stop;
-      void *user = d.user;
-      user_stop = [fn, user] { return fn(user) != 0; };
-    }
-    dp::CallLimits limits(dp::deadline_after(dp::SteadyClock::now(), d.time_limit_s), user_stop);
+    dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     o.should_stop = [&limits] { return limits.poll() != DP_OK; };
     const dp::IkResult r = dp::solve_ik(c, dp::pose_from7(pose, "pose"), seed, n, o);
     std::copy_n(r.closest.q.data(), c.dof(), q);
