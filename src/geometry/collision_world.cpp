@@ -106,7 +106,8 @@ struct Obstacle {
   Solid solid;
   std::vector<PlacedBox> boxes;  // world frame; empty unless the mesh is all boxes
   std::vector<Aabb> box_boxes;   // their bounding boxes
-  PlacedTriangles triangles;     // world frame; empty unless the pair test is used
+  PlacedTriangles triangles;     // world frame; empty for meshes too large for pairs
+  bool pair_test = false;        // clearance and collision by `triangles` (not boxes, FCL)
 };
 
 }  // namespace
@@ -154,7 +155,7 @@ struct CollisionWorld::Impl {
     // Surfaces first: their distance is 0 when they touch or cross, so no separate
     // collision query is needed (it would cost half a distance query near contact).
     double d = best;
-    if (o.triangles.size() > 0) {
+    if (o.pair_test) {
       d = triangle_pairs_distance(placed, o.triangles, best, &hints[index]);
     } else {
       fcl::DistanceResultd result(best);
@@ -190,7 +191,7 @@ struct CollisionWorld::Impl {
                 const PlacedTriangles &placed) const {
     const Obstacle &o = obstacles[index];
     if (!object_boxes.empty() && !o.boxes.empty()) return boxes_collide(o, tf);
-    if (o.triangles.size() > 0) {
+    if (o.pair_test) {
       if (triangle_pairs_touch(placed, o.triangles, &hints[index])) return true;
     } else {
       fcl::CollisionResultd result;
@@ -249,13 +250,14 @@ CollisionWorld::CollisionWorld(const std::vector<WorldObstacle> &obstacles,
   impl->object_solid = solid_of(object_mesh);
   impl->mesh_pose = object_mesh_pose;
   impl->object_box = bounding_box(*object_mesh, object_mesh_pose);
-  // Small meshes (not made of boxes) are measured pair by pair (triangle_pairs.hpp).
+  // Small meshes (not made of boxes) are measured pair by pair (triangle_pairs.hpp);
+  // box unions keep their triangles too, for near_points().
   for (size_t i = 0; i < obstacles.size(); ++i) {
     Obstacle &ob = impl->obstacles[i];
     const bool boxes = !impl->object_boxes.empty() && !ob.boxes.empty();
-    if (!boxes && object_mesh->triangles.size() * obstacles[i].mesh->triangles.size() <=
-                      kMaxTrianglePairs) {
+    if (object_mesh->triangles.size() * obstacles[i].mesh->triangles.size() <= kMaxTrianglePairs) {
       ob.triangles.place(*obstacles[i].mesh, TriangleGroups(*obstacles[i].mesh), obstacles[i].pose);
+      ob.pair_test = !boxes;
       if (!impl->object_groups) impl->object_groups = std::make_unique<TriangleGroups>(*object_mesh);
     }
   }
@@ -276,7 +278,7 @@ int CollisionWorld::first_collision(const Isometry &world_T_object) const {
   for (size_t i = 0; i < w.obstacles.size(); ++i) {
     const Obstacle &o = w.obstacles[i];
     if (!overlap(box, o.box)) continue;
-    if (o.triangles.size() > 0 && !is_placed) {
+    if (o.pair_test && !is_placed) {
       placed.place(*w.object_solid.mesh, *w.object_groups, tf);
       is_placed = true;
     }
@@ -295,7 +297,7 @@ double CollisionWorld::clearance(const Isometry &world_T_object) const {
   // An obstacle whose box lies at least `best` away can neither be nearer nor collide.
   for (const auto &[bound, i] : w.nearest_first(world_T_object)) {
     if (bound >= best) break;
-    if (w.obstacles[i].triangles.size() > 0 && !is_placed) {
+    if (w.obstacles[i].pair_test && !is_placed) {
       placed.place(*w.object_solid.mesh, *w.object_groups, tf);
       is_placed = true;
     }
@@ -303,6 +305,41 @@ double CollisionWorld::clearance(const Isometry &world_T_object) const {
     if (!(best > 0)) return 0;
   }
   return best;
+}
+
+bool CollisionWorld::near_points(const Isometry &world_T_object, double reach, size_t max_points,
+                                 std::vector<NearPoints> &out) const {
+  out.clear();
+  if (first_collision(world_T_object) >= 0) return false;
+  const Impl &w = *impl_;
+  const fcl::Transform3d tf = w.mesh_in_world(world_T_object);
+  thread_local PlacedTriangles placed;
+  thread_local std::vector<NearPair> pairs;
+  bool is_placed = false;
+  for (const auto &[bound, i] : w.nearest_first(world_T_object)) {
+    if (bound >= reach) break;
+    const Obstacle &o = w.obstacles[i];
+    if (o.triangles.size() > 0) {
+      if (!is_placed) {
+        placed.place(*w.object_solid.mesh, *w.object_groups, tf);
+        is_placed = true;
+      }
+      pairs.clear();
+      triangle_pairs_within(placed, o.triangles, reach, pairs);
+      for (const NearPair &p : pairs)
+        if (p.distance > 0) out.push_back({static_cast<int>(i), p.distance, p.point_a, p.point_b});
+      continue;
+    }
+    fcl::DistanceResultd result(reach);
+    fcl::distance(w.object.get(), tf, o.bvh.get(), o.tf, w.distance_request, result);
+    if (result.o1 != nullptr && result.min_distance > 0 && result.min_distance < reach)
+      out.push_back({static_cast<int>(i), result.min_distance, result.nearest_points[0],
+                     result.nearest_points[1]});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const NearPoints &a, const NearPoints &b) { return a.distance < b.distance; });
+  if (out.size() > max_points) out.resize(max_points);
+  return true;
 }
 
 DistanceQuery CollisionWorld::distance(const Isometry &world_T_object) const {

@@ -30,6 +30,15 @@ struct DistanceQuery {
       Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
+// Nearest points of a pair of surface patches of the object and an obstacle that lie
+// within some reach of each other (world frame).
+struct NearPoints {
+  int obstacle = -1;
+  double distance = 0;  // m, > 0
+  Eigen::Vector3d point_object = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point_obstacle = Eigen::Vector3d::Zero();
+};
+
 class CollisionWorld {
  public:
   // object_mesh_pose: object frame -> mesh frame (object_T_mesh). Builds one hierarchy per
@@ -61,6 +70,14 @@ class CollisionWorld {
   // collision query. kClearanceRelErr is the relative error it may have (none now).
   double clearance(const Isometry &world_T_object) const;
   static constexpr double kClearanceRelErr = 0.0;
+
+  // Where the object at world_T_object nears the obstacles: the nearest points of every
+  // pair of object and obstacle triangles within `reach` (m), at most max_points of them,
+  // nearest first (meshes too large for the pair test give one pair per obstacle, its
+  // nearest). False, with `out` empty, when the object collides. For contact-following
+  // motions (plan/compliant_slide.hpp): each pair is a constraint on the next step.
+  bool near_points(const Isometry &world_T_object, double reach, size_t max_points,
+                   std::vector<NearPoints> &out) const;
 
   size_t obstacle_count() const;
 

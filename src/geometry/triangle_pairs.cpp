@@ -197,4 +197,16 @@ bool triangle_pairs_touch(const PlacedTriangles &a, const PlacedTriangles &b,
   return found;
 }
 
+void triangle_pairs_within(const PlacedTriangles &a, const PlacedTriangles &b, double reach,
+                           std::vector<NearPair> &out) {
+  for_near_pairs(a, b, [reach] { return reach; }, [&](std::size_t i, std::size_t j) {
+    if (!may_be_within(a[i], b[j], reach)) return true;
+    NearPair p;
+    p.distance = fcl::detail::TriangleDistance<double>::triDistance(a[i].v.data(), b[j].v.data(),
+                                                                     p.point_a, p.point_b);
+    if (p.distance < reach) out.push_back(p);
+    return true;
+  });
+}
+
 }  // namespace dp

@@ -82,4 +82,15 @@ double triangle_pairs_distance(const PlacedTriangles &a, const PlacedTriangles &
 bool triangle_pairs_touch(const PlacedTriangles &a, const PlacedTriangles &b,
                           std::atomic<std::uint64_t> *hint);
 
+// A pair of surface points, one on a's triangle and one on b's, at the pair's distance.
+struct NearPair {
+  Eigen::Vector3d point_a, point_b;
+  double distance = 0;
+};
+
+// Appends the nearest points of every pair of a's and b's triangles nearer than `reach`
+// (touching pairs included, at distance 0): what a contact-following motion must respect.
+void triangle_pairs_within(const PlacedTriangles &a, const PlacedTriangles &b, double reach,
+                           std::vector<NearPair> &out);
+
 }  // namespace dp

@@ -76,6 +76,7 @@ struct Segment {
   bool solved = false;
   bool direct_tried = false;
   bool bridge_tried = false;
+  bool slide_tried = false;
   int escalations = 0;     // attempts that had a budget (not split-only ones)
   double last_budget = 0;  // s
   Path path;
@@ -150,6 +151,7 @@ class GuidedRun {
   Segment &segment(const Waypoint &a, const Waypoint &b) { return segments_[{a.id, b.id}]; }
   void attempt(Segment &s, const Waypoint &a, const Waypoint &b, double budget);
   void create_planner(Segment &s, const Waypoint &a, const Waypoint &b);
+  void try_slide(Segment &s, const Waypoint &a, const Waypoint &b, bool by_checks, double budget);
   bool insert_next(std::size_t failing);
   bool offer_approach(std::size_t failing);
   std::size_t best_inside(std::size_t i) const;
@@ -201,6 +203,35 @@ void GuidedRun::create_planner(Segment &s, const Waypoint &a, const Waypoint &b)
   s.planner_name = result_.planner;
 }
 
+// The compliant slide a -> b, then b -> a (reversed), with a budget of its own.
+void GuidedRun::try_slide(Segment &s, const Waypoint &a, const Waypoint &b, bool by_checks,
+                          double budget) {
+  const Clock::time_point until = std::min(after(Clock::now(), budget), stop_.deadline());
+  const std::uint64_t calls0 = setup_.validity_calls();
+  const std::uint64_t max_calls = by_checks ? checks_for(budget, req_.checks_per_second)
+                                            : std::numeric_limits<std::uint64_t>::max();
+  auto over = [this, until, calls0, max_calls, by_checks] {
+    return stop_() || (!by_checks && Clock::now() >= until) ||
+           setup_.validity_calls() - calls0 >= max_calls;
+  };
+  InterruptScope scope(setup_.checker(), over);
+  const StopCheck slide_stop(stop_.deadline(), over);
+  SlideResult forward = slide_toward(setup_, a.pose, b.pose, slide_stop, req_.slide_options);
+  if (!forward.reached && !forward.stopped && !setup_.checker().interrupted()) {
+    SlideResult back = slide_toward(setup_, b.pose, a.pose, slide_stop, req_.slide_options);
+    if (back.reached) {
+      std::reverse(back.path.begin(), back.path.end());
+      forward = std::move(back);
+    }
+  }
+  if (forward.reached) {
+    s.solved = true;
+    s.path = std::move(forward.path);
+    s.planner_name = "compliant slide";
+  }
+  s.slide_tried = s.solved || !setup_.checker().interrupted() || stop_();
+}
+
 void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double budget) {
   const Clock::time_point begin = Clock::now();
   const bool by_checks = req_.checks_per_second > 0;
@@ -228,6 +259,13 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
       outcome = "straight edge valid";
     }
     s.direct_tried = s.solved || !setup_.checker().interrupted();  // retry a cut-short check
+  }
+  if (!s.solved && !s.slide_tried && budget > 0 && req_.slide &&
+      setup_.checker().has_near_points() && !stop_()) {
+    // The unguided first try keeps its short budget; a segment between waypoints gets t_e.
+    const bool first_try = wps_.size() == 2 && result_.attempts.empty();
+    try_slide(s, a, b, by_checks, first_try ? budget : req_.segment_time);
+    if (s.solved) outcome = "slid along the contacts (compliant slide)";
   }
   if (!s.solved && !s.bridge_tried && budget > 0 && req_.bridge && !stop_()) {
     // Bisection through repaired midpoints (bisection_bridge.hpp), once per segment,

@@ -50,6 +50,7 @@
 
 #include "plan/approach_pose.hpp"
 #include "plan/bisection_bridge.hpp"
+#include "plan/compliant_slide.hpp"
 #include "plan/free_pose_search.hpp"
 #include "plan/path_postprocess.hpp"
 #include "plan/se3_setup.hpp"
@@ -103,6 +104,10 @@ struct GuidedRequest {
   // bisection bridge once (bisection_bridge.hpp).
   bool bridge = true;
   BridgeOptions bridge_options;
+  // Before the bridge: the compliant slide (compliant_slide.hpp) from each end of the
+  // segment toward the other, once per segment; needs the setup's near-points function.
+  bool slide = true;
+  SlideOptions slide_options;
   // When a segment ending at the goal (starting at the start) fails and nothing is left
   // to insert into it: the end of the longest free straight slide out of the goal (start)
   // becomes a waypoint, once per run (approach_pose.hpp).

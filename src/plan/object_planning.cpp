@@ -153,6 +153,11 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   Se3Setup setup(
       so, [&world](const Eigen::Isometry3d &T) { return world.first_collision(T) < 0; },
       [&world](const Eigen::Isometry3d &T) { return world.clearance(T); });
+  // Contact pairs for the compliant slide (compliant_slide.hpp); at most 256 per pose.
+  setup.checker().set_near_points(
+      [&world](const Eigen::Isometry3d &T, double reach, std::vector<NearPoints> &out) {
+        return world.near_points(T, reach, 256, out);
+      });
 
   GuidedRequest q;
   q.start = *scene.start();

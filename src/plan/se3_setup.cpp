@@ -74,6 +74,12 @@ double PoseChecker::clearance(const Eigen::Isometry3d &pose) const {
   return clearance_(pose);
 }
 
+bool PoseChecker::near_points(const Eigen::Isometry3d &pose, double reach,
+                              std::vector<NearPoints> &out) const {
+  calls_.fetch_add(1, std::memory_order_relaxed);
+  return near_points_(pose, reach, out);
+}
+
 bool PoseChecker::in_bounds(const Eigen::Vector3d &p) const {
   return (p.array() >= options_.position_min.array()).all() &&
          (p.array() <= options_.position_max.array()).all();

@@ -24,6 +24,7 @@
 #include <functional>
 #include <memory>
 
+#include "geometry/collision_world.hpp"
 #include "geometry/task_constraints.hpp"
 
 namespace dp::plan {
@@ -59,6 +60,12 @@ double certified_radius(const Se3Options &options);
 // resolution / 8, and shortcuts can keep a margin.
 using PoseClearance = std::function<double(const Eigen::Isometry3d &)>;
 
+// Where the part at a pose nears the obstacles (CollisionWorld::near_points): the pairs
+// of nearest points within `reach` (m); false when the pose collides. Optional: it lets
+// compliant_slide.hpp follow contacts.
+using PoseNearPoints =
+    std::function<bool(const Eigen::Isometry3d &, double reach, std::vector<NearPoints> &)>;
+
 // Throws dp::Error (OUT_OF_RANGE / NOT_FINITE) naming the bad field.
 void validate_options(const Se3Options &options);
 
@@ -79,6 +86,10 @@ class PoseChecker {
   // The clearance function (distance queries, counted as calls); empty if not given.
   bool has_clearance() const { return static_cast<bool>(clearance_); }
   double clearance(const Eigen::Isometry3d &pose) const;
+  // The near-points function (counted as a call); empty if not set.
+  void set_near_points(PoseNearPoints f) { near_points_ = std::move(f); }
+  bool has_near_points() const { return static_cast<bool>(near_points_); }
+  bool near_points(const Eigen::Isometry3d &pose, double reach, std::vector<NearPoints> &out) const;
 
   // Extra validity of a whole state (task constraints); poses on edges are not asked.
   void set_state_filter(std::function<bool(const Eigen::Isometry3d &)> filter) {
@@ -102,6 +113,7 @@ class PoseChecker {
   Se3Options options_;
   PoseValidity validity_;
   PoseClearance clearance_;
+  PoseNearPoints near_points_;
   std::function<bool(const Eigen::Isometry3d &)> state_filter_;
   std::function<bool()> interrupt_;
   mutable std::atomic<std::uint64_t> calls_{0};

@@ -302,3 +302,38 @@ TEST(CollisionWorld, ConcurrentQueriesMatchSequential) {
 }
 
 }  // namespace
+
+// near_points: every pair within reach, nearest first, its points on the two surfaces;
+// the nearest pair's gap is the clearance; a colliding pose gives none. Box unions and
+// plain triangles answer alike.
+TEST(CollisionWorld, NearPointsAreTheConstraintsOfAContactStep) {
+  for (const bool box_test : {true, false}) {
+    SCOPED_TRACE(box_test ? "box test" : "triangle pairs");
+    const dp::CollisionWorld w({{"left", cube(), at(-1.0004)}, {"right", cube(), at(1.0007)},
+                                {"far", cube(), at(0, 5)}},
+                               cube(), Isometry::Identity(), box_test);
+    std::vector<dp::NearPoints> near;
+    ASSERT_TRUE(w.near_points(Isometry::Identity(), 1e-3, 256, near));
+    ASSERT_FALSE(near.empty());
+    EXPECT_NEAR(near.front().distance, 4e-4, 1e-9);
+    EXPECT_NEAR(near.front().distance, w.clearance(Isometry::Identity()), 1e-8);
+    bool left = false, right = false;
+    for (std::size_t i = 0; i < near.size(); ++i) {
+      const dp::NearPoints &p = near[i];
+      if (i > 0) EXPECT_LE(near[i - 1].distance, p.distance);
+      EXPECT_NE(p.obstacle, 2);  // 4 m away
+      EXPECT_NEAR((p.point_object - p.point_obstacle).norm(), p.distance, 1e-12);
+      const double face = p.obstacle == 0 ? -0.5 : 0.5;
+      EXPECT_NEAR(p.point_object.x(), face, 1e-12);  // on the object's facing face
+      EXPECT_NEAR(p.distance, p.obstacle == 0 ? 4e-4 : 7e-4, 1e-9);
+      (p.obstacle == 0 ? left : right) = true;
+    }
+    EXPECT_TRUE(left && right);
+    ASSERT_TRUE(w.near_points(Isometry::Identity(), 5e-4, 256, near));
+    for (const dp::NearPoints &p : near) EXPECT_EQ(p.obstacle, 0);  // right is beyond reach
+    ASSERT_TRUE(w.near_points(Isometry::Identity(), 1e-3, 3, near));
+    EXPECT_EQ(near.size(), 3u);
+    EXPECT_FALSE(w.near_points(at(-0.0005), 1e-3, 256, near));  // overlaps the left cube
+    EXPECT_TRUE(near.empty());
+  }
+}

@@ -9,4 +9,5 @@ dp_add_gtest(plan_tests
   guided_planner_test.cpp
   object_planning_test.cpp
   task_constraints_test.cpp
-  approach_pose_test.cpp)
+  approach_pose_test.cpp
+  compliant_slide_test.cpp)
