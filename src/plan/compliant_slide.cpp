@@ -17,6 +17,15 @@ struct Step {
   double size() const { return u.head<3>().norm() + u.tail<3>().norm(); }
 };
 
+// The largest motion of a point of the part by step s from pose q (m): the rotation
+// counts by the part's radius about its axis (radius_about), not by R.
+double motion(const Step &s, const Eigen::Isometry3d &q, const Se3Options &o, double R) {
+  const Eigen::Vector3d w = s.u.tail<3>() / R;
+  const double angle = w.norm();
+  const double turn = angle > 0 ? radius_about(o, q.linear().transpose() * (w / angle)) * angle : 0.0;
+  return s.u.head<3>().norm() + turn;
+}
+
 Step step_toward(const Eigen::Isometry3d &q, const Eigen::Isometry3d &target, double R) {
   Step s;
   s.u.head<3>() = target.translation() - q.translation();
@@ -72,7 +81,8 @@ SlideResult slide_toward(const Se3Setup &setup, const Eigen::Isometry3d &from,
     r.why = "no near-points function";
     return r;
   }
-  const double R = certified_radius(setup.options());
+  const Se3Options &opts = setup.options();
+  const double R = certified_radius(opts);
   const double L = setup.options().rotation_length;
   const bool target_valid = setup.is_valid(target) && checker.state_allowed(target);
   std::vector<NearPoints> near;
@@ -131,16 +141,19 @@ SlideResult slide_toward(const Se3Setup &setup, const Eigen::Isometry3d &from,
       if (part == 1) want.u.head<3>().setZero();
       if (part == 2) want.u.tail<3>().setZero();
       if (want.size() < 1e-12) continue;
-      if (want.size() > o.step) want.u *= o.step / want.size();
+      const double wanted = motion(want, q, opts, R);
+      if (wanted > o.step) want.u *= o.step / wanted;
       Step got;
       got.u = project(want.u, a, b);
       // What the contacts left of it, at full length once more (projected again: the
       // constraints hold along the way from 0, which is feasible, not beyond).
-      if (got.size() > 1e-3 * o.step && got.size() < 0.5 * o.step) {
-        got.u = project(got.u * (o.step / got.size()), a, b);
+      double moves = motion(got, q, opts, R);
+      if (moves > 1e-3 * o.step && moves < 0.5 * o.step) {
+        got.u = project(got.u * (o.step / moves), a, b);
+        moves = motion(got, q, opts, R);
       }
-      if (got.size() > o.step) got.u *= o.step / got.size();
-      if (got.size() <= 1e-3 * o.step) continue;
+      if (moves > o.step) got.u *= o.step / moves;
+      if (moves <= 1e-3 * o.step) continue;
       tries.emplace_back(se3_distance(apply(q, got, R), target, L), got);
     }
     std::stable_sort(tries.begin(), tries.end(),

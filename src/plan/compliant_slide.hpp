@@ -11,9 +11,9 @@
 // the step's translation v and rotation w (n the pair's direction from obstacle to
 // object, d its gap, r the object point from the part's origin); the step is the
 // least-squares projection of the whole way to the target onto those half-spaces (a QP, solved
-// by dual coordinate ascent), capped at `step` (|v| + R |w|, R the certified part
-// radius, so no point moves farther than `step` < `reach`: a pair beyond reach cannot
-// close in one step). Every step is a certified edge (Se3Setup::check_motion) inside the
+// by dual coordinate ascent), cut so that no point of the part moves farther than `step`
+// (|v| + rho |w|, rho the part's radius about the rotation axis, radius_about()); with
+// step < reach a pair beyond reach cannot close in one step. Every step is a certified edge (Se3Setup::check_motion) inside the
 // bounds and task constraints; a step the linearisation got wrong is halved. The slide
 // ends at the target (its last edge straight to it), or when it makes no progress for
 // `patience` steps, or at the stop.

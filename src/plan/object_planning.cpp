@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "core/deadline.hpp"
 #include "core/error.hpp"
@@ -31,6 +32,16 @@ double part_radius(const SceneObject &object) {
   for (const Eigen::Vector3d &v : object.mesh->vertices)
     r = std::max(r, (object.mesh_pose * v).norm());
   return r;
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> part_box(const SceneObject &object) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = lo;  // the origin too: a box about it
+  for (const Eigen::Vector3d &v : object.mesh->vertices) {
+    const Eigen::Vector3d p = object.mesh_pose * v;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return {lo, hi};
 }
 
 std::vector<std::size_t> choose_candidates(const Demo &demo, const dp_rank_def &rank,
@@ -148,6 +159,7 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   so.resolution = o.resolution;
   out.part_radius = part_radius(*scene.object());
   so.part_radius = std::max(out.part_radius, 1e-9);
+  std::tie(so.part_min, so.part_max) = part_box(*scene.object());
   out.resolution = o.resolution;
   so.constraints = scene.constraint_frame();
   Se3Setup setup(

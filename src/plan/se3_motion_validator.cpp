@@ -23,7 +23,7 @@ struct Edge {
         q0(a.rotation()),
         q1(b.rotation()),
         n(edge_steps(a, b, o)),
-        sweep(edge_sweep(a, b, certified_radius(o))) {
+        sweep(edge_sweep(a, b, o)) {
     if (q0.dot(q1) < 0) q1.coeffs() = -q1.coeffs();
   }
 
@@ -161,12 +161,20 @@ double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double
   return dt + radius * dr;
 }
 
+double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, const Se3Options &o) {
+  const double dt = (b.translation() - a.translation()).norm();
+  // Slerp turns about one axis, fixed in the part's frame.
+  const Eigen::AngleAxisd turn(a.linear().transpose() * b.linear());
+  const double dr = turn.angle();
+  return dt + (dr > 0 ? radius_about(o, turn.axis()) * dr : 0.0);
+}
+
 std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
                        const Se3Options &o) {
   const double dt = (b.translation() - a.translation()).norm();
   const double dr =
       Eigen::Quaterniond(a.rotation()).angularDistance(Eigen::Quaterniond(b.rotation()));
-  double n = std::max(1.0, std::ceil((dt + certified_radius(o) * dr) / o.resolution));
+  double n = std::max(1.0, std::ceil(edge_sweep(a, b, o) / o.resolution));
   if (o.max_step_m > 0) n = std::max(n, std::ceil(dt / o.max_step_m));
   if (o.max_step_rad > 0) n = std::max(n, std::ceil(dr / o.max_step_rad));
   // An edge longer than the bounds' diagonal times 1e9 steps cannot be meant: clamp so

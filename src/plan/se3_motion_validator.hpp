@@ -20,13 +20,16 @@ namespace dp::plan {
 Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
                                    double t);
 
-// Number of intervals the edge is cut into: max(1, ceil((|dp| + R theta) / resolution)),
-// and the optional caps ceil(|dp| / max_step_m), ceil(theta / max_step_rad).
+// Number of intervals the edge is cut into: max(1, ceil(edge_sweep / resolution)), and
+// the optional caps ceil(|dp| / max_step_m), ceil(theta / max_step_rad).
 std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
                        const Se3Options &options);
 
 // Largest motion of any point of the part (m) along the whole edge: |dp| + R theta.
 double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double radius);
+// The same with R = radius_about(options, the edge's rotation axis): what the
+// certification uses.
+double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, const Se3Options &options);
 
 // Checks edge a -> b (a is assumed valid, as in OMPL). Without a clearance function: the
 // poses at i / n, i = 1..n, n = edge_steps(). With one (the object planner's case): by

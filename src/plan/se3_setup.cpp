@@ -54,6 +54,9 @@ void validate_options(const Se3Options &o) {
                    "largest motion of any point of the part between checked poses, e.g. 1e-4 m");
   require(std::isfinite(o.part_radius) && o.part_radius >= 0, DP_ERR_OUT_OF_RANGE,
           "part_radius must be >= 0 (0: rotation_length)");
+  require(o.part_min.allFinite() && o.part_max.allFinite() &&
+              (o.part_min.array() <= o.part_max.array()).all(),
+          DP_ERR_OUT_OF_RANGE, "part box: part_min must be finite and <= part_max on every axis");
   require(std::isfinite(o.max_step_m) && std::isfinite(o.max_step_rad), DP_ERR_NOT_FINITE,
           "max_step_m and max_step_rad must be finite");
   require(o.max_step_m >= 0, DP_ERR_OUT_OF_RANGE,
@@ -64,6 +67,20 @@ void validate_options(const Se3Options &o) {
 
 double certified_radius(const Se3Options &o) {
   return o.part_radius > 0 ? o.part_radius : o.rotation_length;
+}
+
+double radius_about(const Se3Options &o, const Eigen::Vector3d &axis) {
+  const double whole = certified_radius(o);
+  if (!(o.part_max.array() > o.part_min.array()).any()) return whole;
+  // The distance from a line is convex, so over a box it peaks at a corner.
+  double r2 = 0;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner(c & 1 ? o.part_max.x() : o.part_min.x(),
+                                 c & 2 ? o.part_max.y() : o.part_min.y(),
+                                 c & 4 ? o.part_max.z() : o.part_min.z());
+    r2 = std::max(r2, axis.cross(corner).squaredNorm());
+  }
+  return std::min(whole, std::sqrt(r2));
 }
 
 PoseChecker::PoseChecker(const Se3Options &options, PoseValidity validity, PoseClearance clearance)

@@ -43,6 +43,12 @@ struct Se3Options {
   // n = ceil((|dp| + R theta) / resolution). R = part_radius (0: rotation_length).
   double resolution = 1e-4;
   double part_radius = 0;
+  // Optional: the box (object frame) around every point of the part. When set (not
+  // empty), a point's motion by a rotation is bounded by its distance from the rotation's
+  // axis, at most that of the farthest box corner, instead of part_radius: a long shaft
+  // turned about its own axis sweeps its few millimetres of radius, not its length.
+  Eigen::Vector3d part_min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d part_max = Eigen::Vector3d::Zero();
   // Optional extra caps (0 = none): translation (m) and rotation (rad) per step.
   double max_step_m = 0;
   double max_step_rad = 0;
@@ -53,6 +59,12 @@ struct Se3Options {
 
 // The part radius the certification uses: part_radius, or rotation_length when 0.
 double certified_radius(const Se3Options &options);
+
+// The largest distance of a point of the part from the line through its origin along
+// `body_axis` (unit, object frame): by the part box's corners when it is set, never more
+// than certified_radius(). A rotation by theta about that axis moves no point farther
+// than this times theta.
+double radius_about(const Se3Options &options, const Eigen::Vector3d &body_axis);
 
 // A lower bound on the distance from the part at a pose to the nearest obstacle (m, 0
 // when colliding). With one, edge checks are certified by the clearance (conservative

@@ -165,6 +165,50 @@ TEST(Se3MotionValidator, NoPointOfThePartMovesMoreThanTheResolutionBetweenChecke
   }
 }
 
+TEST(Se3MotionValidator, APartBoxBoundsARotationByTheRadiusAboutItsAxis) {
+  // A key 150 mm long and 28 mm wide: rolled about its own axis its corners sweep
+  // 14.6 mm of radius, not 75 mm. The checked poses thin out accordingly, and still no
+  // corner moves more than the resolution between two of them, on any edge.
+  const Eigen::Vector3d h(0.075, 0.014, 0.004);
+  plan::Se3Options o = open_box();
+  o.part_radius = h.norm();
+  o.part_min = -h;
+  o.part_max = h;
+  const double about_x = std::hypot(h.y(), h.z());
+  EXPECT_NEAR(plan::radius_about(o, Eigen::Vector3d::UnitX()), about_x, 1e-15);
+  EXPECT_NEAR(plan::radius_about(o, Eigen::Vector3d::UnitZ()), std::hypot(h.x(), h.y()), 1e-15);
+  plan::Se3Options no_box = o;
+  no_box.part_min = no_box.part_max = Eigen::Vector3d::Zero();
+  EXPECT_EQ(plan::radius_about(no_box, Eigen::Vector3d::UnitX()), h.norm());
+  std::mt19937 rng(5);
+  for (int c = 0; c < 40; ++c) {
+    Recorder rec;
+    plan::Se3Setup setup(o, rec.fn());
+    const Eigen::Isometry3d A = random_pose(rng, 0.05);
+    Eigen::Isometry3d B = random_pose(rng, 0.05);
+    if (c % 2 == 0) {  // a roll about the key's own axis by up to 90 degrees
+      B = A;
+      B.linear() = A.linear() * Eigen::AngleAxisd(0.04 * c, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    }
+    ASSERT_TRUE(setup.check_motion(A, B));
+    const double dr = test::rotation_angle(A, B);
+    std::vector<std::pair<double, Eigen::Isometry3d>> along;
+    for (const auto &T : rec.poses) along.push_back({plan::edge_sweep(A, T, o), T});
+    std::sort(along.begin(), along.end(),
+              [](const auto &x, const auto &y) { return x.first < y.first; });
+    Eigen::Isometry3d prev = A;
+    double worst = 0;
+    for (const auto &[t, T] : along) {
+      for (const Eigen::Vector3d &p : corners(h)) worst = std::max(worst, (T * p - prev * p).norm());
+      prev = T;
+    }
+    EXPECT_LE(worst, o.resolution + 1e-12) << c;
+    if (c % 2 == 0 && c > 0)
+      EXPECT_EQ(rec.poses.size(), static_cast<std::size_t>(std::ceil(about_x * dr / o.resolution)))
+          << c;
+  }
+}
+
 TEST(Se3MotionValidator, ResolutionAndOptionalCapsAreConfigurable) {
   Recorder rec;
   plan::Se3Options o = open_box();
