@@ -111,3 +111,17 @@ class TestCase(unittest.TestCase):
         np.testing.assert_allclose(a[:3], b[:3], atol=tol)
         sign = 1.0 if np.dot(a[3:], b[3:]) >= 0 else -1.0
         np.testing.assert_allclose(a[3:], sign * b[3:], atol=tol)
+
+
+SHARED_DIR = os.environ.get("DEMOPLAN_SHARED_DIR", "")
+
+
+def shared_path(*parts):
+    """A file of ../shared (DEMOPLAN_SHARED_DIR); skips the test without it, fails under CI."""
+    path = os.path.join(SHARED_DIR, *parts)
+    if not SHARED_DIR or not os.path.exists(path):
+        reason = "%s is missing (set DEMOPLAN_SHARED_DIR)" % path
+        if UNDER_CI:
+            raise AssertionError(reason + "; CI=true: shared data is required")
+        raise unittest.SkipTest(reason)
+    return path

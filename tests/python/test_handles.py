@@ -24,8 +24,8 @@ class CountingDestroy:
         original = self.original
 
         def destroy(ptr):
-            from ctypes import addressof
-            self.calls.append(addressof(ptr.contents))
+            from demoplan._lib import ffi
+            self.calls.append(int(ffi.cast("uintptr_t", ptr)))
             original(ptr)
         self.cls._destroy = staticmethod(destroy)
         return self

@@ -1,14 +1,11 @@
 """Version, status strings, DemoplanError and the struct layouts."""
 
-import ctypes
 import pickle
 import re
 import unittest
-from ctypes import byref
 
 import demoplan
-from demoplan import _structs
-from demoplan._lib import lib
+from demoplan._lib import MACROS, lib
 
 from _support import TestCase, requires_symbols
 
@@ -79,61 +76,40 @@ class ErrorTest(TestCase):
                           [0, 0, 0, "1", 0, 0, 0])
 
 
-class StructLayoutTest(TestCase):
-    """The ctypes mirrors must match demoplan.h byte for byte."""
+class DefaultsTest(TestCase):
+    """The library's documented defaults reach Python through the generated structs
+    (layouts themselves: test_cdecl)."""
 
-    def test_rank_def_size_is_what_the_library_writes(self):
-        d = _structs.RankDef()
-        lib.dp_rank_def_init(byref(d))
-        self.assertEqual(d.struct_size, ctypes.sizeof(_structs.RankDef))
-        # 48 bytes in the first release; time_limit_s, should_stop, user appended.
-        self.assertEqual(ctypes.sizeof(_structs.RankDef), 72)
-        self.assertEqual(_structs.RankDef.smoothing.offset, 16)
-        self.assertEqual(_structs.RankDef.min_range_rad.offset, 40)
-        self.assertEqual(_structs.RankDef.time_limit_s.offset, 48)
-        self.assertEqual(_structs.RankDef.user.offset, 64)
-        self.assertEqual(d.time_limit_s, 1e9)  # DP_NO_TIME_LIMIT
-        # The documented defaults.
-        self.assertEqual((d.coordinate, d.fit, d.degree, d.derivative), (0, 1, 7, 1))
-        self.assertAlmostEqual(d.smoothing, 1e-2)
-        self.assertAlmostEqual(d.min_range_m, 0.005)
-        self.assertAlmostEqual(d.min_range_rad, 0.05)
+    def test_rank_def_defaults(self):
+        d = demoplan.default_options("rank")
+        self.assertEqual(d["time_limit_s"], MACROS["DP_NO_TIME_LIMIT"])
+        self.assertEqual((d["coordinate"], d["fit"], d["degree"], d["derivative"]),
+                         (demoplan.COORD_AUTO, demoplan.FIT_POLYNOMIAL, 7, 1))
+        self.assertAlmostEqual(d["smoothing"], 1e-2)
+        self.assertAlmostEqual(d["min_range_m"], 0.005)
+        self.assertAlmostEqual(d["min_range_rad"], 0.05)
+        self.assertIsNone(d["should_stop"])
 
-    def test_fixed_layouts(self):
-        self.assertEqual(ctypes.sizeof(_structs.KeyPoseC), 96)
-        self.assertEqual(_structs.KeyPoseC.t.offset, 8)
-        self.assertEqual(_structs.KeyPoseC.pose.offset, 40)
-        self.assertEqual(ctypes.sizeof(_structs.ContactC), 64)
-        self.assertEqual(_structs.ContactC.distance.offset, 8)
-        self.assertEqual(_structs.ContactC.point_obstacle.offset, 40)
-        self.assertEqual(ctypes.sizeof(_structs.MeshLoadDef), 24)
-        self.assertEqual(ctypes.sizeof(_structs.SceneDef), 8)
-
-    @requires_symbols("dp_mesh_load_def_init")
-    def test_mesh_load_def_size_is_what_the_library_writes(self):
-        d = _structs.MeshLoadDef()
-        lib.dp_mesh_load_def_init(byref(d))
-        self.assertEqual(d.struct_size, ctypes.sizeof(d))
-        self.assertEqual((d.scale, d.up_axis), (1.0, demoplan.UP_AXIS_KEEP))
-
-    @requires_symbols("dp_scene_def_init")
-    def test_scene_def_size_is_what_the_library_writes(self):
-        d = _structs.SceneDef()
-        lib.dp_scene_def_init(byref(d))
-        self.assertEqual(d.struct_size, ctypes.sizeof(d))
+    def test_mesh_load_and_plan_defaults(self):
+        self.assertEqual(demoplan.default_options("mesh_load"),
+                         {"scale": 1.0, "up_axis": demoplan.UP_AXIS_KEEP})
+        plan = demoplan.default_options("plan")
+        self.assertEqual((plan["planner"], plan["seed"], plan["budget_growth"]),
+                         ("DDRRTConnect", 1, 2.0))
+        self.assertStatus("DP_ERR_UNKNOWN_NAME", demoplan.default_options, "nope")
 
 
 class ApiCoverageTest(TestCase):
-    def test_every_function_of_the_header_has_a_prototype(self):
+    def test_every_function_of_the_header_is_bound(self):
         import os
         from _support import SOURCE_DIR
         with open(os.path.join(SOURCE_DIR, "include", "demoplan.h")) as f:
             header = f.read()
         declared = set(re.findall(r"\bDP_API\s+[^;(]*?\b(dp_\w+)\s*\(", header))
         self.assertGreater(len(declared), 50)
-        from demoplan._lib import _PROTOTYPES
-        self.assertEqual(declared - set(_PROTOTYPES), set(), "header functions without a prototype")
-        self.assertEqual(set(_PROTOTYPES) - declared, set(), "prototypes of unknown functions")
+        bound = set(n for n in vars(lib) if n.startswith("dp_"))
+        self.assertEqual(declared - bound, set(), "header functions not bound")
+        self.assertEqual(bound - declared, set(), "bound functions the header does not declare")
 
 
 if __name__ == "__main__":

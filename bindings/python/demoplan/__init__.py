@@ -1,6 +1,7 @@
 """demoplan: human assembly demonstrations to robot motion (Python binding).
 
-A ctypes binding of the demoplan C library (demoplan.h). The library is found
+A binding of the demoplan C library through cffi, its declarations generated from
+demoplan.h (_cdecl.py). The library is found
 through the ``DEMOPLAN_LIBRARY`` environment variable, else the install location
 (see :mod:`demoplan._loader`). numpy arrays are accepted everywhere numbers are, and
 arrays are returned when numpy is importable; without numpy, plain lists.
@@ -28,7 +29,12 @@ from .poses import (IDENTITY, compose, inverse, matrix_to_pose, pose_from_xyz_rp
                     pose_to_matrix, quat_to_rpy, relative, rpy_to_quat)
 from .ranking import (COORD_ANGLE, COORD_AUTO, COORD_PITCH, COORD_ROLL, COORD_X, COORD_Y,
                       COORD_YAW, COORD_Z, KeyPose, Ranking, coordinate_name, rank)
-from .scene import Contact, Obstacle, Scene
+from .scene import AXES, FRAMES, Contact, Obstacle, Scene
+from .robot import IkResult, JointInfo, Robot, RobotContact
+from .trajectory import Trajectory, plan_robot
+from .vision import (CameraCalibration, Marker, ObjectPose, Tracker, calibrate_rig, capture,
+                     detect_markers)
+from ._defs import default_options
 from .version import (HEADER_VERSION, clear_error, last_error, library_path, status_string,
                       version_number, version_string, version_tuple)
 
@@ -48,5 +54,8 @@ __all__ = [
     "COORD_ANGLE", "FIT_POLYNOMIAL", "FIT_SPLINE",
     "Mesh", "UP_AXIS_KEEP", "UP_AXIS_CONVERT",
     "Scene", "Contact", "Obstacle",
-    "plan_object", "Path", "planner_names",
+    "plan_object", "Path", "planner_names", "AXES", "FRAMES",
+    "Robot", "JointInfo", "IkResult", "RobotContact", "Trajectory", "plan_robot",
+    "detect_markers", "Marker", "Tracker", "ObjectPose", "capture", "calibrate_rig",
+    "CameraCalibration", "default_options",
 ]

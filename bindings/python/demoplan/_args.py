@@ -1,21 +1,22 @@
 """Scalar arguments for the C library: paths, names, ints and doubles.
 
-These checks are light (types, and int32 overflow that ctypes would truncate
+These checks are light (types, and int32 overflow that C would truncate
 silently); the library validates the values themselves and names the field.
 """
 
 import numbers
 import os
 
+from ._cdecl import ffi
 from .errors import Status, argument_error
 
 _INT32 = (-2 ** 31, 2 ** 31 - 1)
 
 
 def path_in(path, name="path"):
-    """A str or os.PathLike as bytes for a ``const char *``; None stays None (NULL)."""
+    """A str or os.PathLike as bytes for a ``const char *``; None is NULL."""
     if path is None:
-        return None
+        return ffi.NULL
     try:
         return os.fsencode(path)
     except TypeError:
@@ -23,9 +24,9 @@ def path_in(path, name="path"):
 
 
 def name_in(text, name="name"):
-    """A str name as UTF-8 bytes; None stays None (NULL)."""
+    """A str name as UTF-8 bytes; None is NULL."""
     if text is None:
-        return None
+        return ffi.NULL
     if not isinstance(text, str):
         raise argument_error("%s: expected a str, got %s" % (name, type(text).__name__))
     return text.encode("utf-8")
@@ -61,3 +62,14 @@ def index_in(i, n, what):
                                  Status.ERR_OUT_OF_RANGE)
         i += n
     return i
+
+
+def strings_in(values, name, keep):
+    """A ``const char *const *`` array of str/paths (kept alive in ``keep``)."""
+    if isinstance(values, (str, bytes)):
+        raise argument_error("%s: expected a list of strings, got one string" % name)
+    items = [ffi.new("char[]", path_in(v, "%s[%d]" % (name, i))) for i, v in enumerate(values)]
+    arr = ffi.new("char *[]", items)
+    keep.extend(items)
+    keep.append(arr)
+    return arr, len(items)

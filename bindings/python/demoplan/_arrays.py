@@ -5,11 +5,10 @@ Inputs may be numpy arrays (when numpy is importable) or nested sequences of num
 itself. Outputs are numpy arrays when numpy is importable, nested lists otherwise.
 """
 
-import ctypes
 import math
 import numbers
-from ctypes import POINTER, c_double, c_uint32
 
+from ._cdecl import ffi
 from .errors import Status, argument_error
 
 try:
@@ -26,7 +25,7 @@ def _shape_text(shape):
 
 
 class InArray:
-    """A C view of an input value: ``.ptr`` (NULL for None) and ``.rows``."""
+    """A C view of an input value: ``.ptr`` (a cdata; NULL for None) and ``.rows``."""
 
     __slots__ = ("ptr", "rows", "_keep")
 
@@ -37,6 +36,7 @@ class InArray:
 
 
 def _numpy_in(value, shape, name, ctype, kinds):
+    """``ctype`` is "double" or "uint32_t"."""
     try:
         arr = np.asarray(value)
     except (TypeError, ValueError) as e:
@@ -49,9 +49,8 @@ def _numpy_in(value, shape, name, ctype, kinds):
     if arr.ndim != len(shape) or any(d is not None and d != s for d, s in zip(shape, arr.shape)):
         raise argument_error("%s: expected shape %s, got %s"
                              % (name, _shape_text(shape), arr.shape))
-    dtype = np.float64 if ctype is c_double else np.uint32
-    arr = np.ascontiguousarray(arr, dtype=dtype)
-    return InArray(arr.ctypes.data_as(POINTER(ctype)), arr.shape[0] if arr.ndim else 1, arr)
+    arr = np.ascontiguousarray(arr, dtype=np.float64 if ctype == "double" else np.uint32)
+    return InArray(ffi.from_buffer(ctype + "[]", arr), arr.shape[0] if arr.ndim else 1, arr)
 
 
 def _sequence(value, name):
@@ -87,18 +86,18 @@ def _flatten(value, shape, name):
 def doubles_in(value, shape, name):
     """Input doubles of ``shape`` (a tuple; None for any length) as an InArray."""
     if value is None:
-        return InArray(None, 0, None)
+        return InArray(ffi.NULL, 0, None)
     if np is not None:
-        return _numpy_in(value, shape, name, c_double, "biuf")
+        return _numpy_in(value, shape, name, "double", "biuf")
     flat, rows = _flatten(value, shape, name)
-    buf = (c_double * len(flat))(*flat)
-    return InArray(ctypes.cast(buf, POINTER(c_double)), rows, buf)
+    buf = ffi.new("double[]", flat)
+    return InArray(buf, rows, buf)
 
 
 def indices_in(value, name):
     """Input triangle indices, shape (n, 3), as uint32; negative or fractional is an error."""
     if value is None:
-        return InArray(None, 0, None)
+        return InArray(ffi.NULL, 0, None)
     if np is not None:
         arr = np.asarray(value)
         if arr.dtype.kind == "f":
@@ -108,31 +107,31 @@ def indices_in(value, name):
         if arr.dtype.kind in "iuf" and arr.size and (arr.min() < 0 or arr.max() > 0xFFFFFFFF):
             raise argument_error("%s: indices must be in 0..4294967295" % name,
                                  Status.ERR_BAD_MESH)
-        return _numpy_in(arr, (None, 3), name, c_uint32, "iuf")
+        return _numpy_in(arr, (None, 3), name, "uint32_t", "iuf")
     flat, rows = _flatten(value, (None, 3), name)
     for k, x in enumerate(flat):
         if not (x == math.floor(x) and 0 <= x <= 0xFFFFFFFF):
             raise argument_error("%s[%d][%d]: %r is not a vertex index" % (name, k // 3, k % 3, x),
                                  Status.ERR_BAD_MESH)
-    buf = (c_uint32 * len(flat))(*(int(x) for x in flat))
-    return InArray(ctypes.cast(buf, POINTER(c_uint32)), rows, buf)
+    buf = ffi.new("uint32_t[]", [int(x) for x in flat])
+    return InArray(buf, rows, buf)
 
 
 class OutArray:
     """An output buffer of a given shape; ``.ptr`` for C, ``.value()`` once filled."""
 
     __slots__ = ("ptr", "_shape", "_buf")
-    _ctype = c_double
+    _ctype = "double"
     _dtype = "float64"
 
     def __init__(self, *shape):
         self._shape = shape
         if np is not None:
             self._buf = np.empty(shape, dtype=self._dtype)
-            self.ptr = self._buf.ctypes.data_as(POINTER(self._ctype))
+            self.ptr = ffi.from_buffer(self._ctype + "[]", self._buf, require_writable=True)
         else:
-            self._buf = (self._ctype * math.prod(shape))()
-            self.ptr = ctypes.cast(self._buf, POINTER(self._ctype))
+            self._buf = ffi.new(self._ctype + "[]", math.prod(shape))
+            self.ptr = self._buf
 
     def value(self):
         """The filled buffer: a numpy array, or (nested) lists."""
@@ -151,7 +150,7 @@ class OutIndices(OutArray):
     """An output buffer of uint32 vertex indices."""
 
     __slots__ = ()
-    _ctype = c_uint32
+    _ctype = "uint32_t"
     _dtype = "uint32"
 
 
@@ -164,6 +163,32 @@ def nest(flat, shape):
 
 
 def from_c_array(carray):
-    """A small ctypes double array (a struct field) as a numpy array or list."""
+    """A small C double array (a struct field) as a numpy array or list."""
     values = list(carray)
     return np.array(values) if np is not None else values
+
+
+def read_rows(fn, handle, cols=None):
+    """Calls a (handle, out, capacity, count) getter twice: the row count, then the rows.
+
+    Returns (rows,) values for ``cols`` None, else (rows, cols): capacity and count are
+    in rows (poses, points), as every such getter of demoplan.h counts them.
+    """
+    count = ffi.new("size_t *")
+    fn(handle, ffi.NULL, 0, count)
+    out = OutDoubles(count[0]) if cols is None else OutDoubles(count[0], cols)
+    fn(handle, out.ptr, count[0], count)
+    return out.value()
+
+
+def read_structs(fn, handle, ctype, convert, *args):
+    """Calls a (handle, [args], out, capacity, count) getter of structs twice.
+
+    Returns ``[convert(struct) ...]``, converted while the buffer is alive (a struct
+    element does not keep its array's memory).
+    """
+    count = ffi.new("size_t *")
+    fn(handle, *args, ffi.NULL, 0, count)
+    buf = ffi.new(ctype + "[]", count[0])
+    fn(handle, *args, buf, count[0], count)
+    return [convert(buf[i]) for i in range(count[0])]

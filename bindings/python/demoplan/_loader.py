@@ -8,11 +8,12 @@ Search order:
    ``_install_location.py`` next to this file;
 3. ``<prefix>/lib*`` guessed from this package's own path, for installs made by hand;
 4. the dynamic linker's own search (``LD_LIBRARY_PATH``, ``ldconfig`` cache) for the
-   versioned soname, then :func:`ctypes.util.find_library`.
+   versioned soname.
+
+The library is opened with cffi (``ffi.dlopen``) and the declarations generated from
+demoplan.h (``_cdecl.py``); no ctypes.
 """
 
-import ctypes
-import ctypes.util
 import os
 import sys
 import sysconfig
@@ -67,15 +68,15 @@ def candidate_paths():
     return seen
 
 
-def load():
-    """Loads the library and returns ``(ctypes.CDLL, path or name it was loaded from)``.
+def load(ffi):
+    """Opens the library with ``ffi.dlopen``; returns ``(lib, path or name it was loaded from)``.
 
     Raises ImportError, naming every place tried, when no library can be loaded.
     """
     explicit = os.environ.get(LIBRARY_ENV)
     if explicit:
         try:
-            return ctypes.CDLL(explicit), explicit
+            return ffi.dlopen(explicit), explicit
         except OSError as e:
             raise ImportError("demoplan: %s=%r cannot be loaded: %s" % (LIBRARY_ENV, explicit, e))
 
@@ -84,19 +85,14 @@ def load():
         tried.append(str(path))
         if path.is_file():
             try:
-                return ctypes.CDLL(str(path)), str(path)
+                return ffi.dlopen(str(path)), str(path)
             except OSError as e:
                 tried[-1] += " (%s)" % e
-    names = [SONAME]
-    found = ctypes.util.find_library("demoplan")
-    if found and found not in names:
-        names.append(found)
-    for name in names:
-        tried.append(name)
-        try:
-            return ctypes.CDLL(name), name
-        except OSError:
-            pass
+    tried.append(SONAME)
+    try:
+        return ffi.dlopen(SONAME), SONAME
+    except OSError:
+        pass
     raise ImportError(
         "demoplan: cannot find the shared library %s; set %s to its path. Tried: %s"
         % (SONAME, LIBRARY_ENV, ", ".join(tried)))

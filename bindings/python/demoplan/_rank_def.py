@@ -1,14 +1,12 @@
 """Building a dp_rank_def from rank()'s keyword arguments."""
 
-from ctypes import byref, c_int32
-
 from ._args import float_field, int_field, name_in
-from ._lib import lib
-from ._structs import RankDef
+from ._defs import make_def
+from ._lib import MACROS, ffi, lib
 from .errors import Status, argument_error
 
-FIT_POLYNOMIAL = 1
-FIT_SPLINE = 2
+FIT_POLYNOMIAL = MACROS["DP_FIT_POLYNOMIAL"]
+FIT_SPLINE = MACROS["DP_FIT_SPLINE"]
 
 _FIT_NAMES = {"poly": FIT_POLYNOMIAL, "polynomial": FIT_POLYNOMIAL, "spline": FIT_SPLINE}
 FIT_LABELS = {FIT_POLYNOMIAL: "polynomial", FIT_SPLINE: "spline"}
@@ -18,9 +16,9 @@ def coordinate_from_name(name):
 
     Raises DemoplanError(DP_ERR_UNKNOWN_NAME) for an unknown name.
     """
-    value = c_int32()
-    lib.dp_coordinate_from_name(name_in(name, "name"), byref(value))
-    return value.value
+    value = ffi.new("int32_t *")
+    lib.dp_coordinate_from_name(name_in(name, "name"), value)
+    return value[0]
 
 
 def coordinate_id(coordinate):
@@ -63,10 +61,14 @@ def _merge(name, from_fit, given):
     return given if given is not None else from_fit
 
 
-def make_rank_def(coordinate, fit, degree, smoothing, derivative, min_range_m, min_range_rad):
-    """A dp_rank_def: the library's defaults (dp_rank_def_init) with the given fields set."""
-    d = RankDef()
-    lib.dp_rank_def_init(byref(d))
+def make_rank_def(coordinate, fit, degree, smoothing, derivative, min_range_m, min_range_rad,
+                  keep, **fields):
+    """A dp_rank_def: the library's defaults (dp_rank_def_init) with the given fields set.
+
+    ``fields`` are further dp_rank_def fields by name (time_limit_s, should_stop);
+    buffers and callbacks go to ``keep``.
+    """
+    d = make_def("dp_rank_def", fields, keep)
     fit_id, fit_degree, fit_smoothing = parse_fit(fit)
     degree = _merge("degree", fit_degree, degree)
     smoothing = _merge("smoothing", fit_smoothing, smoothing)

@@ -1,16 +1,13 @@
 """Demonstrations: poses of the moving part over time."""
 
-from ctypes import POINTER, byref, c_double, c_size_t
-
 from ._args import index_in, path_in
-from ._arrays import OutDoubles, doubles_in
+from ._arrays import OutDoubles, doubles_in, read_rows
 from ._handle import Handle
-from ._lib import lib
-from ._structs import DemoC
+from ._lib import MACROS, ffi, lib
 from .errors import argument_error
 
 #: Time step used when a demonstration has no timestamps: t_i = i / 30 s.
-DEFAULT_RATE_HZ = 30.0
+DEFAULT_RATE_HZ = MACROS["DP_DEMO_DEFAULT_RATE_HZ"]
 
 
 class Demo(Handle):
@@ -36,9 +33,9 @@ class Demo(Handle):
         t = doubles_in(times, (None,), "times")
         if poses is not None and times is not None and t.rows != p.rows:
             raise argument_error("times: %d values for %d poses" % (t.rows, p.rows))
-        out = POINTER(DemoC)()
-        lib.dp_demo_from_poses(p.ptr, t.ptr, p.rows, byref(out))
-        return cls._adopt(out)
+        out = ffi.new("dp_demo **")
+        lib.dp_demo_from_poses(p.ptr, t.ptr, p.rows, out)
+        return cls._adopt(out[0])
 
     @classmethod
     def load_csv(cls, path):
@@ -47,9 +44,9 @@ class Demo(Handle):
         Raises DemoplanError: DP_ERR_IO (missing file), DP_ERR_PARSE (row and column in
         the message), DP_ERR_UNKNOWN_NAME (columns), and the errors of from_poses.
         """
-        out = POINTER(DemoC)()
-        lib.dp_demo_load_csv(path_in(path), byref(out))
-        return cls._adopt(out)
+        out = ffi.new("dp_demo **")
+        lib.dp_demo_load_csv(path_in(path), out)
+        return cls._adopt(out[0])
 
     def __len__(self):
         return int(lib.dp_demo_count(self._handle))
@@ -71,30 +68,24 @@ class Demo(Handle):
     @property
     def poses(self):
         """All poses, (n, 7): a numpy array, or a list of lists without numpy."""
-        n = len(self)
-        out = OutDoubles(n, 7)
-        lib.dp_demo_poses(self._handle, out.ptr, n, byref(c_size_t()))  # capacity in poses
-        return out.value()
+        return read_rows(lib.dp_demo_poses, self._handle, 7)
 
     @property
     def times(self):
         """All times (s), n values."""
-        n = len(self)
-        out = OutDoubles(n)
-        lib.dp_demo_times(self._handle, out.ptr, n, byref(c_size_t()))
-        return out.value()
+        return read_rows(lib.dp_demo_times, self._handle)
 
     def pose(self, i):
         """Pose i (negative counts from the end). DP_ERR_OUT_OF_RANGE past the end."""
         out = OutDoubles(7)
-        lib.dp_demo_pose(self._handle, index_in(i, len(self), "poses"), out.ptr, None)
+        lib.dp_demo_pose(self._handle, index_in(i, len(self), "poses"), out.ptr, ffi.NULL)
         return out.value()
 
     def time(self, i):
         """Time of pose i (s)."""
-        t = c_double()
-        lib.dp_demo_pose(self._handle, index_in(i, len(self), "poses"), OutDoubles(7).ptr, byref(t))
-        return t.value
+        t = ffi.new("double *")
+        lib.dp_demo_pose(self._handle, index_in(i, len(self), "poses"), OutDoubles(7).ptr, t)
+        return t[0]
 
     def rank(self, *args, **kwargs):
         """Ranks the key poses: ``demo.rank(...)`` is :func:`demoplan.rank(demo, ...)`."""

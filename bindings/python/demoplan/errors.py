@@ -8,37 +8,23 @@ names the argument, index, row or field at fault.
 
 import enum
 
+from ._cdecl import MACROS
 
-class Status(enum.IntEnum):
-    """The ``dp_status`` codes of demoplan.h (values fixed forever)."""
 
-    OK = 0
-    ERR_INVALID_ARGUMENT = -1
-    ERR_NULL_POINTER = -2
-    ERR_OUT_OF_RANGE = -3
-    ERR_NOT_FINITE = -4
-    ERR_BAD_QUATERNION = -5
-    ERR_IO = -6
-    ERR_PARSE = -7
-    ERR_BUFFER_TOO_SMALL = -8
-    ERR_OUT_OF_MEMORY = -9
-    ERR_INTERNAL = -10
-    ERR_UNKNOWN_NAME = -11
-    ERR_BAD_TIMESTAMPS = -12
-    ERR_TOO_FEW_POSES = -13
-    ERR_BAD_STRUCT_SIZE = -14
-    ERR_BAD_MESH = -15
-    ERR_UNSUPPORTED = -16
-    ERR_IN_COLLISION = -17
-    ERR_OUT_OF_BOUNDS = -18
-    ERR_INVALID_STATE = -19
-    ERR_CANCELLED = -20
-    ERR_TIMEOUT = -21
+class _StatusEnum(enum.IntEnum):
+    """Base of :class:`Status`, whose members are the header's DP_OK and DP_ERR_* macros."""
 
     @property
     def c_name(self):
         """The C macro's name, e.g. ``"DP_ERR_PARSE"``."""
         return "DP_" + self.name
+
+
+#: The ``dp_status`` codes of demoplan.h (values fixed forever), e.g. ``Status.ERR_IO``.
+Status = _StatusEnum("Status", sorted(
+    ((name[len("DP_"):], value) for name, value in MACROS.items()
+     if name == "DP_OK" or name.startswith("DP_ERR_")), key=lambda item: -item[1]),
+    module=__name__)
 
 
 def status_name(status):

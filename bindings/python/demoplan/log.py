@@ -1,11 +1,11 @@
 """The process-wide log callback.
 
-One ctypes trampoline is created once and kept for the life of the module, so no C
+One cffi callback is created once and kept for the life of the module, so no C
 function pointer the library holds can ever be garbage-collected, even while a
 message is being delivered on another thread as the sink is swapped.
 
 Thread caveat: the library calls the sink on whichever thread calls into demoplan,
-including threads other than the one that installed it. ctypes takes the GIL for
+including threads other than the one that installed it. cffi takes the GIL for
 the duration of the call, so the sink runs like any Python code, but it must be
 thread-safe, quick, and should not call demoplan itself (that would replace the
 calling thread's last-error message). An exception raised by the sink cannot reach
@@ -15,14 +15,13 @@ the C caller: Python reports it as unraisable (on stderr) and the library goes o
 import atexit
 import threading
 
-from ._lib import lib
-from ._structs import LOG_FN
+from ._lib import MACROS, ffi, lib
 from .errors import Status, argument_error
 
-LOG_DEBUG = 0
-LOG_INFO = 1
-LOG_WARNING = 2
-LOG_ERROR = 3
+LOG_DEBUG = MACROS["DP_LOG_DEBUG"]
+LOG_INFO = MACROS["DP_LOG_INFO"]
+LOG_WARNING = MACROS["DP_LOG_WARNING"]
+LOG_ERROR = MACROS["DP_LOG_ERROR"]
 
 _LEVEL_NAMES = {"debug": LOG_DEBUG, "info": LOG_INFO, "warning": LOG_WARNING, "error": LOG_ERROR}
 
@@ -33,10 +32,10 @@ _sink = None  # the Python callable messages go to, or None
 def _deliver(level, message, user):
     sink = _sink
     if sink is not None:
-        sink(int(level), message.decode("utf-8", "replace") if message else "")
+        sink(int(level), ffi.string(message).decode("utf-8", "replace") if message else "")
 
 
-_TRAMPOLINE = LOG_FN(_deliver)  # module-lifetime reference: never collected
+_TRAMPOLINE = ffi.callback("dp_log_fn", _deliver)  # module-lifetime reference: never collected
 
 
 def level_value(level):
@@ -66,7 +65,7 @@ def set_log_callback(fn, min_level=LOG_INFO):
         previous = _sink
         _sink = fn
         try:
-            lib.dp_set_log_callback(LOG_FN() if fn is None else _TRAMPOLINE, None, level)
+            lib.dp_set_log_callback(ffi.NULL if fn is None else _TRAMPOLINE, ffi.NULL, level)
         except Exception:
             _sink = previous  # the library kept its sink too
             raise
@@ -85,6 +84,6 @@ def log_to_logging(logger=None, min_level=LOG_INFO):
 def _uninstall():
     # No Python callback may run while the interpreter is being torn down.
     try:
-        lib.dp_set_log_callback(LOG_FN(), None, LOG_ERROR)
+        lib.dp_set_log_callback(ffi.NULL, ffi.NULL, LOG_ERROR)
     except Exception:
         pass

@@ -1,16 +1,14 @@
 """Triangle meshes, loaded from files (assimp) or made from arrays."""
 
-from ctypes import POINTER, byref, c_size_t
-
 from ._args import float_field, int_field, path_in
-from ._arrays import OutDoubles, OutIndices, doubles_in, indices_in
+from ._arrays import OutDoubles, OutIndices, doubles_in, indices_in, read_rows
+from ._defs import new_def
 from ._handle import Handle
-from ._lib import lib
-from ._structs import MeshC, MeshLoadDef
+from ._lib import MACROS, ffi, lib
 from .errors import Status, argument_error
 
-UP_AXIS_KEEP = 0
-UP_AXIS_CONVERT = 1
+UP_AXIS_KEEP = MACROS["DP_UP_AXIS_KEEP"]
+UP_AXIS_CONVERT = MACROS["DP_UP_AXIS_CONVERT"]
 
 _UP_AXIS_NAMES = {"keep": UP_AXIS_KEEP, "convert": UP_AXIS_CONVERT}
 
@@ -43,13 +41,12 @@ class Mesh(Handle):
         Raises DemoplanError: DP_ERR_IO, DP_ERR_UNSUPPORTED, DP_ERR_PARSE,
         DP_ERR_BAD_MESH, DP_ERR_OUT_OF_RANGE (scale), DP_ERR_UNKNOWN_NAME (up_axis).
         """
-        d = MeshLoadDef()
-        lib.dp_mesh_load_def_init(byref(d))
+        d = new_def("dp_mesh_load_def")
         d.scale = float_field(scale, "scale")
         d.up_axis = _up_axis_value(up_axis)
-        out = POINTER(MeshC)()
-        lib.dp_mesh_load(path_in(path), byref(d), byref(out))
-        return cls._adopt(out)
+        out = ffi.new("dp_mesh **")
+        lib.dp_mesh_load(path_in(path), d, out)
+        return cls._adopt(out[0])
 
     @classmethod
     def from_arrays(cls, vertices, indices):
@@ -60,9 +57,9 @@ class Mesh(Handle):
         """
         v = doubles_in(vertices, (None, 3), "vertices")
         i = indices_in(indices, "indices")
-        out = POINTER(MeshC)()
-        lib.dp_mesh_from_arrays(v.ptr, v.rows, i.ptr, i.rows, byref(out))
-        return cls._adopt(out)
+        out = ffi.new("dp_mesh **")
+        lib.dp_mesh_from_arrays(v.ptr, v.rows, i.ptr, i.rows, out)
+        return cls._adopt(out[0])
 
     def __repr__(self):
         if self.closed:
@@ -95,15 +92,12 @@ class Mesh(Handle):
     @property
     def vertices(self):
         """The vertices (m), (n, 3): a numpy array, or lists without numpy."""
-        n = self.vertex_count
-        out = OutDoubles(n, 3)
-        lib.dp_mesh_vertices(self._handle, out.ptr, n, byref(c_size_t()))  # capacity in vertices
-        return out.value()
+        return read_rows(lib.dp_mesh_vertices, self._handle, 3)
 
     @property
     def triangles(self):
         """The triangles as zero-based vertex indices, (m, 3) uint32 (or lists of ints)."""
         n = self.triangle_count
         out = OutIndices(n, 3)
-        lib.dp_mesh_triangles(self._handle, out.ptr, n, byref(c_size_t()))
+        lib.dp_mesh_triangles(self._handle, out.ptr, n, ffi.new("size_t *"))
         return out.value()

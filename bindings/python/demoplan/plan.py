@@ -1,24 +1,25 @@
 """Object planning: the held part's path from the scene's start to its goal, guided by a
 demonstration (``dp_plan_object``)."""
 
-from ctypes import POINTER, byref, c_size_t, c_uint64, cast, c_void_p
-
-from ._args import name_in, path_in
-from ._arrays import OutDoubles
+from ._args import path_in
+from ._arrays import from_c_array, read_rows, read_structs
+from ._defs import make_def
 from ._handle import Handle
-from ._lib import lib
-from ._structs import (PLAN_SHOULD_STOP_FN, PathC, PathCertificateC, PathSegmentC, PlanDef,
-                       ReplacedKeyPoseC)
+from ._lib import MACROS, ffi, lib, struct_dict, text
+from ._rank_def import make_rank_def
 from .demo import Demo
 from .errors import argument_error
 from .scene import Scene
 
-PLAN_SOLVED, PLAN_TIMEOUT, PLAN_INFEASIBLE, PLAN_CANCELLED = 0, 1, 2, 3
+PLAN_SOLVED = MACROS["DP_PLAN_SOLVED"]
+PLAN_TIMEOUT = MACROS["DP_PLAN_TIMEOUT"]
+PLAN_INFEASIBLE = MACROS["DP_PLAN_INFEASIBLE"]
+PLAN_CANCELLED = MACROS["DP_PLAN_CANCELLED"]
 
 
 def planner_names():
     """Names accepted by ``plan_object(planner=...)``; DDRRTConnect first."""
-    return [lib.dp_planner_name(i).decode() for i in range(lib.dp_planner_count())]
+    return [text(lib.dp_planner_name(i)) for i in range(lib.dp_planner_count())]
 
 
 class Path(Handle):
@@ -35,14 +36,14 @@ class Path(Handle):
         column of bad JSON), DP_ERR_UNSUPPORTED (another version), DP_ERR_NOT_FINITE,
         DP_ERR_BAD_QUATERNION (naming the pose); see dp_path_load_json in demoplan.h.
         """
-        out = POINTER(PathC)()
-        lib.dp_path_load_json(path_in(path, "path"), byref(out))
-        return cls._adopt(out)
+        out = ffi.new("dp_path **")
+        lib.dp_path_load_json(path_in(path, "path"), out)
+        return cls._adopt(out[0])
 
     @property
     def status(self):
         """"solved", "timeout", "infeasible" or "cancelled" (results, not errors)."""
-        return lib.dp_plan_status_name(lib.dp_path_status(self._handle)).decode()
+        return text(lib.dp_plan_status_name(lib.dp_path_status(self._handle)))
 
     @property
     def solved(self):
@@ -50,14 +51,10 @@ class Path(Handle):
 
     @property
     def message(self):
-        return lib.dp_path_message(self._handle).decode("utf-8", "replace")
+        return text(lib.dp_path_message(self._handle))
 
     def _poses(self, fn):
-        n = c_size_t()
-        fn(self._handle, None, 0, byref(n))
-        out = OutDoubles(n.value, 7)
-        fn(self._handle, out.ptr, n.value, byref(n))
-        return out.value()
+        return read_rows(fn, self._handle, 7)
 
     @property
     def poses(self):
@@ -70,11 +67,7 @@ class Path(Handle):
         return self._poses(lib.dp_path_raw_poses)
 
     def _indices(self, fn):
-        n = c_size_t()
-        fn(self._handle, None, 0, byref(n))
-        buf = (c_uint64 * max(n.value, 1))()
-        fn(self._handle, buf, n.value, byref(n))
-        return [int(buf[i]) for i in range(n.value)]
+        return read_structs(fn, self._handle, "uint64_t", int)
 
     @property
     def used_key_poses(self):
@@ -90,29 +83,32 @@ class Path(Handle):
     def segments(self):
         """One dict per segment: from, to (demo index, -1 start, -2 goal), planner,
         time_s, attempts, solved."""
-        n = c_size_t()
-        lib.dp_path_segments(self._handle, None, 0, byref(n))
-        buf = (PathSegmentC * max(n.value, 1))()
-        lib.dp_path_segments(self._handle, buf, n.value, byref(n))
-        return [{"from": s.from_, "to": s.to, "planner": s.planner.decode(), "time_s": s.time_s,
-                 "attempts": s.attempts, "solved": bool(s.solved)} for s in buf[:n.value]]
+        segments = read_structs(lib.dp_path_segments, self._handle, "dp_path_segment", struct_dict)
+        for s in segments:
+            s["solved"] = bool(s["solved"])
+        return segments
 
     @property
     def replaced(self):
         """Colliding candidates moved to a free pose: (index, translation_m, rotation_rad)."""
-        n = c_size_t()
-        lib.dp_path_replaced(self._handle, None, 0, byref(n))
-        buf = (ReplacedKeyPoseC * max(n.value, 1))()
-        lib.dp_path_replaced(self._handle, buf, n.value, byref(n))
-        return [(int(r.index), r.translation_m, r.rotation_rad) for r in buf[:n.value]]
+        return read_structs(lib.dp_path_replaced, self._handle, "dp_replaced_keypose",
+                            lambda r: (int(r.index), r.translation_m, r.rotation_rad))
+
+    @property
+    def replaced_poses(self):
+        """Colliding candidates moved to a free pose, as dicts of every dp_replaced_keypose
+        field (index, original, replacement, distance, translation_m, rotation_rad)."""
+        return read_structs(lib.dp_path_replaced, self._handle, "dp_replaced_keypose",
+                            lambda r: {k: from_c_array(v) if isinstance(v, list) else v
+                                       for k, v in struct_dict(r).items()})
 
     @property
     def certificate(self):
         """dict: resolution, part_radius, min_clearance, clearance_step, clearance_margin
         (metres; see dp_path_certificate)."""
-        c = PathCertificateC()
-        lib.dp_path_get_certificate(self._handle, byref(c))
-        return {name: getattr(c, name) for name, _ in PathCertificateC._fields_}
+        c = ffi.new("dp_path_certificate *")
+        lib.dp_path_get_certificate(self._handle, c)
+        return struct_dict(c[0])
 
     @property
     def validity_checks(self):
@@ -129,7 +125,7 @@ class Path(Handle):
 
     @property
     def planner(self):
-        return lib.dp_path_planner(self._handle).decode()
+        return text(lib.dp_path_planner(self._handle))
 
     def write_json(self, file):
         """Writes the path file (format "demoplan.path", docs/file-formats.md)."""
@@ -141,36 +137,42 @@ class Path(Handle):
         return "<demoplan.Path %s, %d poses>" % (self.status, len(self.poses))
 
 
-def plan_object(scene, demo=None, *, planner="DDRRTConnect", seed=1, segment_time=5.0,
-                time_limit=30.0, checks_per_second=0.0, max_candidates=10,
-                min_separation_s=0.2, postprocess=True, subdivide=True, split_try_time=0.0,
-                should_stop=None):
+def plan_object(scene, demo=None, *, rank=None, **options):
     """Plans the scene's object from start to goal, guided by `demo` (poses in the scene
     frame) when given. Returns a :class:`Path` whatever the outcome (see ``.status``);
-    bad input raises DemoplanError (see dp_plan_object in demoplan.h). `should_stop`, a
-    callable returning True to cancel, is polled on this thread at least every ms."""
+    bad input raises DemoplanError (see dp_plan_object in demoplan.h).
+
+    Every field of ``dp_plan_def`` is a keyword argument by its C name (planner, seed,
+    segment_time, time_limit, first_try_time, budget_growth, range, checks_per_second,
+    max_step_m, max_step_rad, rotation_length, max_candidates, min_separation_s,
+    free_pose_radius, postprocess, subdivide, split_try_time, resolution,
+    clearance_margin, max_checks); those left out keep dp_plan_def_init's defaults
+    (``default_options("plan")``). ``should_stop()`` (True cancels) and
+    ``progress(attempts, key_poses_inserted, elapsed_s)`` are Python callables, called
+    on this thread. ``rank`` is a dict of :func:`rank`'s keyword arguments (coordinate,
+    fit, degree, smoothing, derivative, min_range_m, min_range_rad) for the ranking of
+    the demonstration.
+    """
     if not isinstance(scene, Scene):
         raise argument_error("scene: expected a demoplan.Scene, got %s" % type(scene).__name__)
     if demo is not None and not isinstance(demo, Demo):
         raise argument_error("demo: expected a demoplan.Demo or None, got %s" % type(demo).__name__)
-    d = PlanDef()
-    lib.dp_plan_def_init(byref(d))
-    d.planner = name_in(planner, "planner")
-    d.seed = seed
-    d.segment_time = segment_time
-    d.time_limit = time_limit
-    d.checks_per_second = checks_per_second
-    d.max_candidates = max_candidates
-    d.min_separation_s = min_separation_s
-    d.postprocess = 1 if postprocess else 0
-    d.subdivide = 1 if subdivide else 0
-    d.split_try_time = split_try_time
-    callback = None
-    if should_stop is not None:
-        callback = PLAN_SHOULD_STOP_FN(lambda user: 1 if should_stop() else 0)
-        d.should_stop = cast(callback, c_void_p)
-    out = POINTER(PathC)()
-    lib.dp_plan_object(scene._handle, demo._handle if demo is not None else None, byref(d),
-                       byref(out))
-    del callback  # kept alive until here: the call is over
-    return Path._adopt(out)
+    keep = []  # buffers and callbacks the def points to, alive until the call returns
+    d = make_def("dp_plan_def", options, keep, exclude=("rank",))
+    if rank is not None:
+        if not isinstance(rank, dict):
+            raise argument_error("rank: expected a dict of rank() arguments, got %s"
+                                 % type(rank).__name__)
+        args = dict.fromkeys(("coordinate", "fit", "degree", "smoothing", "derivative",
+                              "min_range_m", "min_range_rad"))
+        unknown = set(rank) - set(args)
+        if unknown:
+            raise argument_error("rank: unknown %s; expected %s"
+                                 % (", ".join(sorted(unknown)), ", ".join(args)))
+        args.update(rank)
+        rank_def = make_rank_def(keep=keep, **args)
+        keep.append(rank_def)
+        d.rank = rank_def
+    out = ffi.new("dp_path **")
+    lib.dp_plan_object(scene._handle, demo._handle if demo is not None else ffi.NULL, d, out)
+    return Path._adopt(out[0])

@@ -1,31 +1,28 @@
 """Key-pose ranking of a demonstration (the paper's method and its extensions)."""
 
 import dataclasses
-from ctypes import POINTER, byref, c_size_t
 from typing import Any
 
-from ._arrays import OutDoubles, from_c_array
+from ._arrays import OutDoubles, from_c_array, read_structs
 from ._handle import Handle
-from ._lib import lib
+from ._lib import MACROS, ffi, lib, text
 from ._rank_def import FIT_LABELS, make_rank_def
-from ._structs import KeyPoseC, RankingC
 from .demo import Demo
 from .errors import Status, argument_error
 
-COORD_AUTO = 0
-COORD_X = 1
-COORD_Y = 2
-COORD_Z = 3
-COORD_ROLL = 4
-COORD_PITCH = 5
-COORD_YAW = 6
-COORD_ANGLE = 7
+COORD_AUTO = MACROS["DP_COORD_AUTO"]
+COORD_X = MACROS["DP_COORD_X"]
+COORD_Y = MACROS["DP_COORD_Y"]
+COORD_Z = MACROS["DP_COORD_Z"]
+COORD_ROLL = MACROS["DP_COORD_ROLL"]
+COORD_PITCH = MACROS["DP_COORD_PITCH"]
+COORD_YAW = MACROS["DP_COORD_YAW"]
+COORD_ANGLE = MACROS["DP_COORD_ANGLE"]
 
 
 def coordinate_name(coordinate):
     """Name of a DP_COORD_* value ("auto", "x", ..., "angle"), or None if unknown."""
-    name = lib.dp_coordinate_name(int(coordinate))
-    return None if name is None else name.decode("ascii")
+    return text(lib.dp_coordinate_name(int(coordinate)), "ascii")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -100,13 +97,10 @@ class Ranking(Handle):
     def keyposes(self):
         """All key poses, best first, as a list of :class:`KeyPose`."""
         if self._keyposes is None:
-            n = len(self)
-            buf = (KeyPoseC * n)()
-            lib.dp_ranking_keyposes(self._handle, buf, n, byref(c_size_t()))
-            self._keyposes = tuple(
-                KeyPose(rank=k + 1, index=int(kp.index), t=kp.t, value=kp.value,
-                        fitted=kp.fitted, derivative=kp.derivative, pose=from_c_array(kp.pose))
-                for k, kp in enumerate(buf))
+            rows = read_structs(lib.dp_ranking_keyposes, self._handle, "dp_keypose",
+                                lambda kp: (int(kp.index), kp.t, kp.value, kp.fitted,
+                                            kp.derivative, from_c_array(kp.pose)))
+            self._keyposes = tuple(KeyPose(k + 1, *row) for k, row in enumerate(rows))
         return list(self._keyposes)
 
     def top(self, k):
@@ -124,14 +118,14 @@ class Ranking(Handle):
         if samples < 0:
             raise argument_error("samples: %d is negative" % samples, Status.ERR_OUT_OF_RANGE)
         # Let the library check the count before anything is allocated.
-        lib.dp_ranking_curve(self._handle, samples, None, None, None)
+        lib.dp_ranking_curve(self._handle, samples, ffi.NULL, ffi.NULL, ffi.NULL)
         t, value, derivative = OutDoubles(samples), OutDoubles(samples), OutDoubles(samples)
         lib.dp_ranking_curve(self._handle, samples, t.ptr, value.ptr, derivative.ptr)
         return t.value(), value.value(), derivative.value()
 
 
 def rank(demo, coordinate="auto", fit=None, *, degree=None, smoothing=None, derivative=None,
-         min_range_m=None, min_range_rad=None):
+         min_range_m=None, min_range_rad=None, time_limit_s=None, should_stop=None):
     """Fits a curve to one pose coordinate of `demo` and ranks every pose by |D_n|.
 
     Args:
@@ -144,13 +138,20 @@ def rank(demo, coordinate="auto", fit=None, *, degree=None, smoothing=None, deri
         smoothing: spline smoothing lambda (>= 0).
         derivative: derivative order used for ranking, 1 or 2.
         min_range_m, min_range_rad: thresholds of the "auto" choice.
+        time_limit_s: wall-clock limit (s); DP_ERR_TIMEOUT when it runs out.
+        should_stop: a callable polled during the fit; True cancels (DP_ERR_CANCELLED).
     Unset arguments keep the defaults of dp_rank_def_init. The library validates every
     value and raises DemoplanError naming the field.
     """
     if demo is not None and not isinstance(demo, Demo):
         raise argument_error("demo: expected a demoplan.Demo, got %s" % type(demo).__name__)
+    keep, extra = [], {}
+    if time_limit_s is not None:
+        extra["time_limit_s"] = time_limit_s
+    if should_stop is not None:
+        extra["should_stop"] = should_stop
     rank_def = make_rank_def(coordinate, fit, degree, smoothing, derivative,
-                             min_range_m, min_range_rad)
-    out = POINTER(RankingC)()
-    lib.dp_demo_rank(None if demo is None else demo._handle, byref(rank_def), byref(out))
-    return Ranking._from_def(out, rank_def)
+                             min_range_m, min_range_rad, keep, **extra)
+    out = ffi.new("dp_ranking **")
+    lib.dp_demo_rank(ffi.NULL if demo is None else demo._handle, rank_def, out)
+    return Ranking._from_def(out[0], rank_def)

@@ -1,14 +1,13 @@
 """Scenes: fixed obstacles, one moving object, start, goal and bounds; collision queries."""
 
 import dataclasses
-from ctypes import POINTER, byref, c_size_t
 from typing import Any, Optional
 
 from ._args import index_in, name_in, path_in
 from ._arrays import OutDoubles, doubles_in, from_c_array
+from ._defs import make_def, new_def
 from ._handle import Handle
-from ._lib import lib
-from ._structs import ContactC, SceneC, SceneDef
+from ._lib import MACROS, ffi, lib, struct_dict, text
 from .errors import Status, argument_error
 from .mesh import Mesh
 
@@ -51,7 +50,7 @@ class Obstacle:
 
 def _mesh_ptr(mesh):
     if mesh is None:
-        return None
+        return ffi.NULL
     if not isinstance(mesh, Mesh):
         raise argument_error("mesh: expected a demoplan.Mesh, got %s" % type(mesh).__name__)
     return mesh._handle
@@ -76,11 +75,9 @@ class Scene(Handle):
     @classmethod
     def create(cls):
         """An empty, editable scene."""
-        d = SceneDef()
-        lib.dp_scene_def_init(byref(d))
-        out = POINTER(SceneC)()
-        lib.dp_scene_create(byref(d), byref(out))
-        return cls._adopt(out)
+        out = ffi.new("dp_scene **")
+        lib.dp_scene_create(new_def("dp_scene_def"), out)
+        return cls._adopt(out[0])
 
     @classmethod
     def load(cls, path):
@@ -89,9 +86,9 @@ class Scene(Handle):
         Raises DemoplanError: DP_ERR_IO, DP_ERR_PARSE (naming the field), DP_ERR_UNKNOWN_NAME,
         the mesh loading errors, DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION.
         """
-        out = POINTER(SceneC)()
-        lib.dp_scene_load(path_in(path), byref(out))
-        return cls._adopt(out)
+        out = ffi.new("dp_scene **")
+        lib.dp_scene_load(path_in(path), out)
+        return cls._adopt(out[0])
 
     def __copy__(self):
         if not self.committed:
@@ -164,11 +161,11 @@ class Scene(Handle):
     def obstacle_name(self, i):
         """Name of obstacle i."""
         i = index_in(i, self.obstacle_count, "obstacles")
-        name = lib.dp_scene_obstacle_name(self._handle, i)
+        name = text(lib.dp_scene_obstacle_name(self._handle, i))
         if name is None:
-            lib.dp_scene_obstacle_info(self._handle, i, None, None)  # the library's message
+            lib.dp_scene_obstacle_info(self._handle, i, ffi.NULL, ffi.NULL)  # the library's message
             raise argument_error("obstacle index %d is out of range" % i, Status.ERR_OUT_OF_RANGE)
-        return name.decode("utf-8")
+        return name
 
     @property
     def obstacle_names(self):
@@ -179,9 +176,9 @@ class Scene(Handle):
         """Obstacle i as an :class:`Obstacle` (name, pose, triangles)."""
         name = self.obstacle_name(i)
         i = index_in(i, self.obstacle_count, "obstacles")
-        pose, triangles = OutDoubles(7), c_size_t()
-        lib.dp_scene_obstacle_info(self._handle, i, pose.ptr, byref(triangles))
-        return Obstacle(name=name, pose=pose.value(), triangles=int(triangles.value))
+        pose, triangles = OutDoubles(7), ffi.new("size_t *")
+        lib.dp_scene_obstacle_info(self._handle, i, pose.ptr, triangles)
+        return Obstacle(name=name, pose=pose.value(), triangles=int(triangles[0]))
 
     @property
     def obstacles(self):
@@ -191,8 +188,7 @@ class Scene(Handle):
     @property
     def object_name(self):
         """Name of the moving object, or None if none is set."""
-        name = lib.dp_scene_object_name(self._handle)
-        return None if name is None else name.decode("utf-8")
+        return text(lib.dp_scene_object_name(self._handle))
 
     @property
     def object_triangles(self):
@@ -232,12 +228,61 @@ class Scene(Handle):
 
         Bounds are not checked. Needs a committed scene (else DP_ERR_INVALID_STATE).
         """
-        c = ContactC()
-        lib.dp_scene_check_pose(self._handle, _pose_ptr(pose).ptr, byref(c))
+        c = ffi.new("dp_contact *")
+        lib.dp_scene_check_pose(self._handle, _pose_ptr(pose).ptr, c)
         return self._contact(c)
 
     def distance(self, pose):
         """As :meth:`check_pose`, plus the minimum distance and the nearest points."""
-        c = ContactC()
-        lib.dp_scene_distance(self._handle, _pose_ptr(pose).ptr, byref(c))
+        c = ffi.new("dp_contact *")
+        lib.dp_scene_distance(self._handle, _pose_ptr(pose).ptr, c)
         return self._contact(c)
+
+    # -- task constraints ------------------------------------------------------
+
+    def set_constraints(self, frame=None, bounded=None, locked=None, rpy_min=None, rpy_max=None):
+        """Sets rotation ranges and locked axes of the object (dp_scene_set_constraints).
+
+        frame: "start" (default) or "scene" (or FRAME_*). bounded: the rotation axes whose
+        rpy_min/rpy_max apply; locked: axes that must not move; each a mask of AXIS_* or a
+        list of names ("x", "y", "z", "roll", "pitch", "yaw"). rpy_min/rpy_max: 3 angles
+        (rad). Fields left out keep dp_scene_constraints_init's defaults.
+        """
+        options = {"frame": _named(frame, FRAMES, "frame"),
+                   "bounded": _axes(bounded, "bounded"), "locked": _axes(locked, "locked"),
+                   "rpy_min": rpy_min, "rpy_max": rpy_max}
+        keep = []
+        c = make_def("dp_scene_constraints", {k: v for k, v in options.items() if v is not None},
+                     keep)
+        lib.dp_scene_set_constraints(self._handle, c)
+
+    @property
+    def constraints(self):
+        """The scene's constraints as a dict (frame, bounded, locked, rpy_min, rpy_max)."""
+        c = new_def("dp_scene_constraints")
+        lib.dp_scene_get_constraints(self._handle, c)
+        values = struct_dict(c[0])
+        del values["struct_size"]
+        return values
+
+
+AXES = {name: MACROS["DP_AXIS_" + name.upper()] for name in ("x", "y", "z", "roll", "pitch", "yaw")}
+FRAMES = {"start": MACROS["DP_FRAME_START"], "scene": MACROS["DP_FRAME_SCENE"]}
+
+
+def _named(value, names, field):
+    if isinstance(value, str):
+        if value.lower() not in names:
+            raise argument_error("%s: unknown %r; expected one of %s"
+                                 % (field, value, ", ".join(names)), Status.ERR_UNKNOWN_NAME)
+        return names[value.lower()]
+    return value
+
+
+def _axes(value, field):
+    if value is None or isinstance(value, int):
+        return value
+    mask = 0
+    for name in ([value] if isinstance(value, str) else value):
+        mask |= _named(name, AXES, field) if isinstance(name, str) else int(name)
+    return mask

@@ -1,9 +1,9 @@
 """Version of the loaded library, status strings and the thread's last error."""
 
-from ._lib import lib, library_path as _library_path
+from ._lib import MACROS, ffi, lib, library_path as _library_path, text
 
-#: Version of the C header this package was written for.
-HEADER_VERSION = (0, 1, 0)
+#: Version of the C header this package was generated from.
+HEADER_VERSION = (MACROS["DP_VERSION_MAJOR"], MACROS["DP_VERSION_MINOR"], MACROS["DP_VERSION_PATCH"])
 
 
 def version_number():
@@ -13,7 +13,7 @@ def version_number():
 
 def version_string():
     """The loaded library's version, ``"MAJOR.MINOR.PATCH"``."""
-    return lib.dp_version_string().decode("ascii")
+    return text(lib.dp_version_string(), "ascii")
 
 
 def version_tuple():
@@ -24,7 +24,7 @@ def version_tuple():
 
 def status_string(status):
     """The library's English text for a status code, e.g. ``"DP_ERR_PARSE: malformed input"``."""
-    return lib.dp_status_string(int(status)).decode("utf-8", "replace")
+    return text(lib.dp_status_string(int(status)))
 
 
 def last_error():
@@ -32,7 +32,7 @@ def last_error():
 
     Rarely needed: every DemoplanError already carries the message of its failure.
     """
-    return lib.dp_last_error().decode("utf-8", "replace")
+    return text(lib.dp_last_error())
 
 
 def clear_error():
