@@ -6,7 +6,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-asan bench install clean
+.PHONY: all deps configure build demo test test-asan bench install clean python-cdecl
 
 all: build
 
@@ -38,6 +38,11 @@ test-asan: deps
 
 bench: build
 	scripts/bench $(BUILD_DIR)
+
+# Regenerates the Python binding's declarations from include/demoplan.h (after a header
+# change; python.test_cdecl fails until this is run and the file committed).
+python-cdecl: deps
+	/usr/bin/python3 bindings/python/gen_cdecl.py
 
 install: build
 	cmake --install $(BUILD_DIR)

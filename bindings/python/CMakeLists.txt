@@ -1,4 +1,4 @@
-# Installs the demoplan Python package (pure Python over the C library with ctypes).
+# Installs the demoplan Python package (pure Python over the C library through cffi).
 # The top-level CMakeLists.txt adds this directory.
 
 set(DEMOPLAN_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING

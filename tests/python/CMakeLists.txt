@@ -1,6 +1,8 @@
 # Tests of the Python binding: the standard library's unittest under the system Python
-# (Debian's python3-numpy for the reference math), one ctest test per test_*.py file,
-# against the library of this build tree.
+# (Debian's python3-numpy for the reference math, python3-cffi for the binding and for
+# regenerating its declarations in test_cdecl), one ctest test per test_*.py file,
+# against the library of this build tree. test_cdecl compiles probes with this build's
+# C compiler.
 
 set(DEMOPLAN_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter of the binding tests")
 if(NOT EXISTS "${DEMOPLAN_TEST_PYTHON}")
@@ -13,6 +15,7 @@ set(_dp_py_env
   "PYTHONPATH=${PROJECT_SOURCE_DIR}/bindings/python"
   "DEMOPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   "DEMOPLAN_SHARED_DIR=${DEMOPLAN_SHARED_DIR}"
+  "DEMOPLAN_C_COMPILER=${CMAKE_C_COMPILER}"
   "PYTHONDONTWRITEBYTECODE=1")
 if(DEMOPLAN_SANITIZE)
   # An ASan-instrumented library inside an uninstrumented interpreter needs the runtime

@@ -67,4 +67,23 @@ if "dp_mesh_from_arrays" not in demoplan._lib.missing_symbols:
         else:
             raise AssertionError("bad indices %r accepted" % bad)
 
+# Robot, trajectory and vision outputs are lists too.
+import os  # noqa: E402
+source = os.environ.get("DEMOPLAN_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+robot = demoplan.Robot.load(os.path.join(source, "examples", "robots", "nextage_like.urdf"),
+                            "WAIST", "RARM_JOINT5_Link")
+q = [0.1, 0.1, 0.1, -0.5, 0.1, 0.1, 0.1]
+pose = robot.fk(q)
+assert type(pose) is list and len(pose) == 7, pose
+result = robot.ik(pose, seed=q)
+assert result.solved and type(result.q) is list, result
+close(robot.fk(result.q), pose, 1e-6)
+trajectory = robot.time_parameterize([[0.0] * 7, q], max_acceleration=[1.0] * 7)
+positions = trajectory.positions
+assert type(positions) is list and type(positions[0]) is list and len(positions[0]) == 7
+close(positions[-1], q)
+assert type(trajectory.times) is list and trajectory.times[0] == 0.0
+white = bytes([255]) * (64 * 48)
+assert demoplan.detect_markers(white, width=64, height=48) == []
+
 print("no-numpy checks passed")

@@ -106,11 +106,13 @@ class TestCase(unittest.TestCase):
         return e
 
     def assertPoseClose(self, a, b, tol=1e-9):
-        """Poses equal up to the quaternion's sign."""
-        a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-        np.testing.assert_allclose(a[:3], b[:3], atol=tol)
-        sign = 1.0 if np.dot(a[3:], b[3:]) >= 0 else -1.0
-        np.testing.assert_allclose(a[3:], sign * b[3:], atol=tol)
+        """Poses equal up to the quaternion's sign (numpy arrays or lists)."""
+        a, b = [float(x) for x in a], [float(x) for x in b]
+        sign = 1.0 if sum(x * y for x, y in zip(a[3:], b[3:])) >= 0 else -1.0
+        want = b[:3] + [sign * x for x in b[3:]]
+        self.assertEqual(len(a), 7)
+        worst = max(abs(x - y) for x, y in zip(a, want))
+        self.assertLessEqual(worst, tol, "poses differ by %g: %s vs %s" % (worst, a, b))
 
 
 SHARED_DIR = os.environ.get("DEMOPLAN_SHARED_DIR", "")

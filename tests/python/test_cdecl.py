@@ -14,7 +14,7 @@ import tempfile
 import unittest
 
 import demoplan
-from demoplan._lib import MACROS, ffi, lib
+from demoplan._lib import MACROS, ffi, lib, struct_fields
 
 from _support import SOURCE_DIR, UNDER_CI, TestCase
 
@@ -39,12 +39,17 @@ def _require(condition, reason):
 
 
 def structs():
-    """Every complete struct type of the header: {name: [(field, offset, size)]}."""
+    """Every struct type of the header but the opaque handles: {name: [(field, offset, size)]}."""
     out = {}
     for name in ffi.list_types()[0]:
-        t = ffi.typeof(name)
-        if t.kind == "struct" and t.fields is not None:
-            out[name] = [(f, ffi.offsetof(name, f), ffi.sizeof(info.type)) for f, info in t.fields]
+        if ffi.typeof(name).kind != "struct":
+            continue
+        try:
+            ffi.sizeof(name)
+        except ffi.error:  # an opaque handle type
+            continue
+        out[name] = [(f, ffi.offsetof(name, f), ffi.sizeof(info.type))
+                     for f, info in struct_fields(name)]
     return out
 
 

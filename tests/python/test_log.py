@@ -1,4 +1,4 @@
-"""The log callback: installation, levels, lifetime of the ctypes trampoline, threads."""
+"""The log callback: installation, levels, lifetime of the cffi callback, threads."""
 
 import gc
 import logging
@@ -20,10 +20,6 @@ OBJ_WITH_LINE += "f 1 2 4\nf 1 4 3\nf 5 7 8\nf 5 8 6\nl 1 8\n"
 class LogSettingsTest(TestCase):
     def tearDown(self):
         demoplan.set_log_callback(None)
-
-    def test_levels_by_number_and_name(self):
-        for level in (demoplan.LOG_DEBUG, "info", "WARNING", "error"):
-            demoplan.set_log_callback(lambda level, message: None, level)
 
     def test_bad_levels(self):
         e = self.assertStatus("DP_ERR_OUT_OF_RANGE", demoplan.set_log_callback,
@@ -63,6 +59,15 @@ class LogDeliveryTest(TestCase):
         self.assertEqual(len(got), 1, got)
         self.assertEqual(got[0][0], demoplan.LOG_WARNING)
         self.assertIn("line.obj", got[0][1])
+
+    def test_levels_by_number_and_name(self):
+        # The mesh's dropped line is one DP_LOG_WARNING: delivered at debug..warning only.
+        for level, delivered in ((demoplan.LOG_DEBUG, True), ("info", True), ("WARNING", True),
+                                 ("error", False), (demoplan.LOG_ERROR, False)):
+            got = []
+            demoplan.set_log_callback(lambda lvl, message: got.append(lvl), level)
+            demoplan.Mesh.load(self.path)
+            self.assertEqual(got, [demoplan.LOG_WARNING] if delivered else [], level)
 
     def test_min_level_filters(self):
         got = []

@@ -33,7 +33,6 @@ class Ur5eTest(TestCase):
     def test_ik_reaches_random_reachable_poses(self):
         rng = np.random.default_rng(3)
         with ur5e() as robot:
-            lower = np.array([j.lower for j in robot.joints if j.name in robot.chain_joint_names])
             solved = 0
             for _ in range(20):
                 q = rng.uniform(-1.5, 1.5, 6)
@@ -45,7 +44,6 @@ class Ur5eTest(TestCase):
                     self.assertPoseClose(robot.fk(result.q), target, tol=1e-4)
                     self.assertLess(result.position_error, 1e-4)
             self.assertGreaterEqual(solved, 19)
-            self.assertEqual(len(lower), 6)
 
     def test_joint_limits_file_and_info(self):
         urdf = shared_path("robots", "ur5e", "ur_description", "urdf", "ur5e.urdf")

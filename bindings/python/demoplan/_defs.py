@@ -11,7 +11,7 @@ import numbers
 
 from ._args import path_in
 from ._arrays import doubles_in
-from ._lib import ffi, lib, struct_dict
+from ._lib import ffi, lib, struct_dict, struct_fields
 from .errors import Status, argument_error
 
 #: Short names of the def structs, for default_options().
@@ -34,7 +34,7 @@ def new_def(ctype):
 
 def settable_fields(ctype, exclude=()):
     """{name: field type} of the fields a caller may set."""
-    return {name: field.type for name, field in ffi.typeof(ctype).fields
+    return {name: field.type for name, field in struct_fields(ctype)
             if name not in _NEVER_SET and name not in exclude}
 
 

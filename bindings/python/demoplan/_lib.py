@@ -65,10 +65,17 @@ def text(ptr, encoding="utf-8"):
     return None if ptr == ffi.NULL else ffi.string(ptr).decode(encoding, "replace")
 
 
+def struct_fields(ctype):
+    """[(name, CField)] of a struct type (a name or ctype)."""
+    t = ctype if isinstance(ctype, ffi.CType) else ffi.typeof(ctype)
+    ffi.sizeof(t)  # completes a struct cffi builds lazily (.fields asserts on it)
+    return t.fields
+
+
 def struct_dict(cdata):
     """A struct's fields as a dict (arrays as lists, strings decoded, NULL as None)."""
     out = {}
-    for name, field in ffi.typeof(cdata).fields:
+    for name, field in struct_fields(ffi.typeof(cdata)):
         value = getattr(cdata, name)
         if field.type.kind == "array":
             value = list(value)
@@ -78,4 +85,5 @@ def struct_dict(cdata):
     return out
 
 
-__all__ = ["ffi", "lib", "library_path", "missing_symbols", "text", "struct_dict", "MACROS"]
+__all__ = ["ffi", "lib", "library_path", "missing_symbols", "text", "struct_fields", "struct_dict",
+           "MACROS"]
