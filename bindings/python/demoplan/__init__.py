@@ -1,9 +1,11 @@
 """demoplan: human assembly demonstrations to robot motion (Python binding).
 
 A binding of the demoplan C library through cffi, its declarations generated from
-demoplan.h (_cdecl.py). The library is found
-through the ``DEMOPLAN_LIBRARY`` environment variable, else the install location
-(see :mod:`demoplan._loader`). numpy arrays are accepted everywhere numbers are, and
+demoplan.h (_cdecl.py): demonstrations and key poses, meshes and scenes, object
+planning, robots (FK, IK, collision, timing) and their trajectories, marker detection,
+tracking, capture and rig calibration. The library is found through the
+``DEMOPLAN_LIBRARY`` environment variable, else the install location (see
+:mod:`demoplan._loader`). numpy arrays are accepted everywhere numbers are, and
 arrays are returned when numpy is importable; without numpy, plain lists.
 
 Every failure raises :class:`DemoplanError` with ``.status`` (int), ``.name``
