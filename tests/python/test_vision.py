@@ -139,6 +139,11 @@ class RigTest(TestCase):
                               opencv("img_00.jpg"))
             self.assertStatus("DP_ERR_UNKNOWN_NAME", tracker.object_pose, 0, "nope")
             self.assertStatus("DP_ERR_UNKNOWN_NAME", tracker.demo, "m1", "nope")
+            image = opencv("img_00.jpg")
+            self.assertStatus("DP_ERR_OUT_OF_RANGE", tracker.push_file, 1, 0.5, image)
+            self.assertStatus("DP_ERR_OUT_OF_RANGE", tracker.push_file, -1, 0.5, image)
+            self.assertStatus("DP_ERR_INVALID_ARGUMENT", tracker.push_file, 0, "0.5", image)
+            self.assertEqual(tracker.frame_count, 4)  # failed pushes changed nothing
 
 
 if __name__ == "__main__":

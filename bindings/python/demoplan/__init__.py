@@ -20,6 +20,12 @@ Example::
             print(kp.rank, kp.index, kp.t, kp.derivative)
 """
 
+try:
+    import _cffi_backend  # noqa: F401  (all the binding needs of cffi at run time)
+except ImportError as _e:
+    raise ImportError("demoplan needs cffi's backend (_cffi_backend): on Debian apt install "
+                      "python3-cffi-backend, elsewhere pip install cffi (%s)" % _e)
+
 from ._arrays import HAVE_NUMPY
 from ._rank_def import FIT_POLYNOMIAL, FIT_SPLINE, coordinate_from_name
 from .demo import DEFAULT_RATE_HZ, Demo

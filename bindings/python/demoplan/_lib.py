@@ -16,14 +16,20 @@ from .errors import DemoplanError, Status
 _raw, library_path = _loader.load(ffi)
 
 
-def _checked(fn):
+def _checked(fn, name):
     last_error = _raw.dp_last_error
 
     def call(*args):
-        status = fn(*args)
+        try:
+            status = fn(*args)
+        except OverflowError as e:  # an int argument that its C type cannot hold
+            raise DemoplanError(Status.ERR_OUT_OF_RANGE, "%s: %s" % (name, e))
+        except TypeError as e:  # e.g. a str where C takes a number
+            raise DemoplanError(Status.ERR_INVALID_ARGUMENT, "%s: %s" % (name, e))
         if status != 0:
             raise DemoplanError(status, ffi.string(last_error()).decode("utf-8", "replace"))
         return status
+    call.__name__ = name
     return call
 
 
@@ -45,7 +51,7 @@ def _bind_all():
             missing.append(name)
             setattr(ns, name, _missing(name))
             continue
-        setattr(ns, name, _checked(fn) if name in STATUS_FUNCTIONS else fn)
+        setattr(ns, name, _checked(fn, name) if name in STATUS_FUNCTIONS else fn)
     return ns, tuple(missing)
 
 
