@@ -7,7 +7,7 @@ import unittest
 import demoplan
 from demoplan._lib import MACROS, lib
 
-from _support import TestCase, requires_symbols
+from _support import TestCase
 
 
 class VersionTest(TestCase):

@@ -1,6 +1,6 @@
 """Version of the loaded library, status strings and the thread's last error."""
 
-from ._lib import MACROS, ffi, lib, library_path as _library_path, text
+from ._lib import MACROS, lib, library_path as _library_path, text
 
 #: Version of the C header this package was generated from.
 HEADER_VERSION = (MACROS["DP_VERSION_MAJOR"], MACROS["DP_VERSION_MINOR"], MACROS["DP_VERSION_PATCH"])
