@@ -123,6 +123,15 @@ class NextageTest(TestCase):
         self.assertStatus("DP_ERR_IO", demoplan.Robot.load, "/nonexistent.urdf")
         self.assertStatus("DP_ERR_UNKNOWN_NAME", demoplan.Robot.load, NEXTAGE, *ARM, bogus=1)
 
+    def test_from_urdf_string_is_the_same_model(self):
+        with open(NEXTAGE) as f:
+            xml = f.read()
+        with demoplan.Robot.from_urdf_string(xml, os.path.dirname(NEXTAGE), *ARM) as robot:
+            self.assertEqual(robot.chain_joint_names, self.robot.chain_joint_names)
+            q = [0.1, 0.1, 0.1, -0.5, 0.1, 0.1, 0.1]
+            self.assertPoseClose(robot.fk(q), self.robot.fk(q), tol=0)
+        self.assertStatus("DP_ERR_PARSE", demoplan.Robot.from_urdf_string, "<robot", None)
+
     def test_closed_robot_refuses(self):
         with demoplan.Robot.load(NEXTAGE, *ARM) as robot:
             pass
