@@ -712,9 +712,9 @@ typedef struct dp_plan_def {
   double split_try_time;
   /** Certified edge checks (m, > 0): every edge the planner accepts and every edge of
    *  the returned path is checked at poses so close that no point of the part moves more
-   *  than this between two of them (from the part's radius about its origin and the
-   *  edge's rotation). Keep it well under the smallest clearance of the task. Default
-   *  0.0001 (0.1 mm). (Appended: callers built against a smaller struct get the default.) */
+   *  than this between two of them (from the edge's translation, its rotation and the
+   *  part's radius about the rotation's axis, bounded by the part's box). Keep it well
+   *  under the smallest clearance of the task. Default 0.0001 (0.1 mm). (Appended: callers built against a smaller struct get the default.) */
   double resolution;
   /** Distance (m, >= 0) that every edge made by post-processing (shortcuts, cut
    *  corners) keeps from the obstacles, so the robot that follows the path never touches
@@ -726,6 +726,12 @@ typedef struct dp_plan_def {
    *  machine, whatever its speed (unless time_limit or should_stop ends it first).
    *  0 (default): no such limit. */
   uint64_t max_checks;
+  /** 1 (default): before a sampling planner runs on a segment whose straight edge is
+   *  blocked, demoplan's local moves try it: the compliant slide along the contacts, the
+   *  bisection bridge, and the approach slide out of the goal (docs/method.md). 0: the
+   *  straight edge, then the sampling planner alone, as plain OMPL would (for
+   *  comparisons). (Appended: callers built against a smaller struct get the default.) */
+  int32_t local_moves;
 } dp_plan_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -825,7 +831,8 @@ DP_API dp_status dp_path_replaced(const dp_path *path, dp_replaced_keypose *out,
 typedef struct dp_path_certificate {
   double resolution;       /* no point of the part moved more than this (m) between two
                               checked poses of any edge of the path                     */
-  double part_radius;      /* the part's radius about its origin the bound used (m)     */
+  double part_radius;      /* the part's radius about its origin (m): the bound's upper
+                              limit; rotations count by the radius about their axis     */
   double min_clearance;    /* smallest distance to the obstacles (m, dp_scene_distance)
                               over the path's poses sampled every clearance_step of
                               point motion, vertices included; the true minimum along

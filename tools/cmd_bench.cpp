@@ -3,7 +3,9 @@
 //  [--fail-on-collision] [--json]`
 // Object planning benchmark in one process, on the same seeds for every method: by
 // default guided DD-RRT-Connect, guided RRTConnect, unguided DD-RRT-Connect, and
-// unguided RRTConnect, BiTRRT and KPIECE1. Per method: success rate, median and 90th
+// unguided RRTConnect, BiTRRT and KPIECE1. guided:NAME is demoplan's default;
+// unguided:NAME the planner alone, as plain OMPL (no demonstration, no local moves);
+// nodemo:NAME demoplan without a demonstration (its local moves on). Per method: success rate, median and 90th
 // percentile of the time (failures counted at the time limit), used key poses,
 // collision checks; and the ratio of medians unguided RRTConnect / guided DDRRTConnect.
 // Every solved path is re-checked independently (tools/path_recheck.hpp: plain FCL, every
@@ -54,6 +56,7 @@ void check_resolution(double r) {
 struct Method {
   std::string label, planner;
   bool guided;
+  bool local_moves;  // demoplan's compliant slide, bridge and approach slide
 };
 
 struct Run {
@@ -74,9 +77,10 @@ std::vector<Method> parse_methods(const std::string &text) {
   while (std::getline(ss, item, ',')) {
     const size_t colon = item.find(':');
     const std::string kind = item.substr(0, colon);
-    if (colon == std::string::npos || (kind != "guided" && kind != "unguided"))
-      throw CLI::ValidationError("--methods", "'" + item + "': expected guided:NAME or unguided:NAME");
-    m.push_back({item, item.substr(colon + 1), kind == "guided"});
+    if (colon == std::string::npos || (kind != "guided" && kind != "unguided" && kind != "nodemo"))
+      throw CLI::ValidationError("--methods", "'" + item +
+                                                  "': expected guided:NAME, unguided:NAME or nodemo:NAME");
+    m.push_back({item, item.substr(colon + 1), kind == "guided", kind != "unguided"});
   }
   if (m.empty()) throw CLI::ValidationError("--methods", "no method given");
   return m;
@@ -153,6 +157,7 @@ void run(const BenchOptions &o) {
       def.budget_growth = o.growth;
       def.split_try_time = o.split_try;
       def.postprocess = o.no_postprocess ? 0 : 1;
+      def.local_moves = m.local_moves ? 1 : 0;
       dp_path *p = nullptr;
       cli::check(dp_plan_object(scene, m.guided ? demo : nullptr, &def, &p));
       std::unique_ptr<dp_path, void (*)(dp_path *)> owner(p, dp_path_destroy);
@@ -195,7 +200,7 @@ void run(const BenchOptions &o) {
                     {"recheck", r.rechecked ? recheck::to_json(r.recheck, checker) : json(nullptr)}});
     jm.push_back({{"method", m.label},
                   {"planner", m.planner},
-                  {"guided", m.guided},
+                  {"guided", m.guided}, {"local_moves", m.local_moves},
                   {"solved", s.solved},
                   {"success_rate", static_cast<double>(s.solved) / o.runs},
                   {"median_time_s", s.median},
@@ -299,7 +304,7 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--scene", o->scene, "Scene JSON file")->required();
   cmd->add_option("--demo", o->demo, "Demonstration pose CSV")->required();
   cmd->add_option("--runs", o->runs, "Runs (seeds) per method")->capture_default_str();
-  cmd->add_option("--methods", o->methods, "Comma-separated guided:NAME / unguided:NAME")->capture_default_str();
+  cmd->add_option("--methods", o->methods, "Comma-separated guided:NAME (demoplan), unguided:NAME (plain OMPL), nodemo:NAME (demoplan, no demonstration)")->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit, "Time limit of every run (s)")->capture_default_str();
   cmd->add_option("--te", o->te, "t_e (s)")->capture_default_str();
   cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")->capture_default_str();

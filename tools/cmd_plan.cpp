@@ -23,7 +23,7 @@ struct PlanOptions {
   double first_try = 0.005, growth = 2.0, split_try = 0, resolution = 1e-4, margin = 1e-4;
   uint32_t candidates = 10;
   uint64_t max_checks = 0;
-  bool no_postprocess = false, json = false;
+  bool no_postprocess = false, no_local_moves = false, json = false;
 };
 
 struct Handles {
@@ -108,6 +108,7 @@ void run_checked(const PlanOptions &o) {
   def.max_candidates = o.candidates;
   def.min_separation_s = o.min_separation;
   def.postprocess = o.no_postprocess ? 0 : 1;
+  def.local_moves = o.no_local_moves ? 0 : 1;
   def.resolution = o.resolution;
   def.clearance_margin = o.margin;
   PlanProgress shown;
@@ -214,6 +215,8 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--resolution", o->resolution, "Certified edge checks: largest motion of any point of the part between checked poses (m)")->capture_default_str();
   cmd->add_option("--clearance-margin", o->margin, "Clearance kept by post-processing's new edges (m; 0: none)")->capture_default_str();
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Return the path as planned (no shortcuts, no smoothing)");
+  cmd->add_flag("--no-local-moves", o->no_local_moves,
+                "No compliant slide, bisection bridge or approach slide: straight edges and the sampling planner only");
   cmd->add_option("--out", o->out, "Write the path file (JSON, format demoplan.path)");
   cmd->add_flag("--json", o->json, "Machine-readable output");
   cmd->callback([o] { run(*o); });

@@ -48,6 +48,9 @@ dp::plan::ObjectPlanOptions options_of(const dp_plan_def &d) {
   dp::require(d.subdivide == 0 || d.subdivide == 1, DP_ERR_OUT_OF_RANGE,
               "subdivide must be 0 or 1");
   o.subdivide = d.subdivide != 0;
+  dp::require(d.local_moves == 0 || d.local_moves == 1, DP_ERR_OUT_OF_RANGE,
+              "local_moves must be 0 or 1");
+  o.local_moves = d.local_moves != 0;
   if (d.should_stop) {
     const dp_should_stop_fn fn = d.should_stop;
     void *user = d.user;
@@ -178,6 +181,7 @@ void dp_plan_def_init(dp_plan_def *def) {
   def->resolution = 1e-4;
   def->clearance_margin = 1e-4;
   def->max_checks = 0;
+  def->local_moves = 1;
 }
 
 dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,

@@ -215,7 +215,9 @@ void GuidedRun::try_slide(Segment &s, const Waypoint &a, const Waypoint &b, bool
            setup_.validity_calls() - calls0 >= max_calls;
   };
   InterruptScope scope(setup_.checker(), over);
-  const StopCheck slide_stop(stop_.deadline(), over);
+  // `over` as work, read at every poll: a should_stop is polled by the clock, which would
+  // end a budget in checks at a machine-dependent point.
+  const StopCheck slide_stop(stop_.deadline(), {}, std::chrono::microseconds(100), over);
   SlideResult forward = slide_toward(setup_, a.pose, b.pose, slide_stop, req_.slide_options);
   if (!forward.reached && !forward.stopped && !setup_.checker().interrupted()) {
     SlideResult back = slide_toward(setup_, b.pose, a.pose, slide_stop, req_.slide_options);
@@ -281,7 +283,7 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
              setup_.validity_calls() - bridge_calls0 >= bridge_max;
     };
     InterruptScope bridge_scope(setup_.checker(), bridge_over);
-    const StopCheck bridge_stop(stop_.deadline(), bridge_over);
+    const StopCheck bridge_stop(stop_.deadline(), {}, std::chrono::microseconds(100), bridge_over);
     std::optional<Path> p =
         bridge_by_bisection(setup_, a.pose, b.pose, mix_seed(req_.seed, kBridgeStream + bridges_++),
                             bridge_stop, req_.bridge_options);

@@ -184,6 +184,7 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   q.split_try_time = no_overflow(o.split_try_time);
   q.checks_per_second = o.checks_per_second;
   q.max_checks = o.max_checks;
+  q.slide = q.bridge = q.approach = o.local_moves;
   q.should_stop = o.should_stop;
   q.postprocess = o.postprocess;
   q.postprocess_options.clearance_margin = o.clearance_margin;

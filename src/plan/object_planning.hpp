@@ -53,6 +53,8 @@ struct ObjectPlanOptions {
   dp_rank_def rank{};              // struct_size 0: dp_rank_def_init's defaults + spline
   bool postprocess = true;
   bool subdivide = true;  // see above
+  // Compliant slide, bisection bridge and approach slide before sampling (guided_planner.hpp).
+  bool local_moves = true;
   std::function<bool()> should_stop;
   std::function<void(const AttemptReport &, std::size_t inserted, double elapsed)> progress;
 };

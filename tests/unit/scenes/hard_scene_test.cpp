@@ -363,6 +363,9 @@ TEST_P(HardScene, UnguidedRRTConnectDoesNotSolveItWithin40000Checks) {
     def.max_checks = 40000;
     def.segment_time = 2.0;
     def.postprocess = 0;
+    // Plain OMPL: demoplan's local moves off (with them, the compliant slide alone gets
+    // the key out of the puzzle; see the next test).
+    def.local_moves = 0;
     PathHandle path;
     ASSERT_EQ(dp_plan_object(scene_.p, nullptr, &def, &path.p), DP_OK) << dp_last_error();
     EXPECT_NE(dp_path_status(path.p), DP_PLAN_SOLVED) << "seed " << seed;
@@ -392,6 +395,30 @@ INSTANTIATE_TEST_SUITE_P(
 // --------------------------------------------------------------------------------------
 
 Pose pose(double x, double y, double z, const Pose &q) { return {x, y, z, q[3], q[4], q[5], q[6]}; }
+
+TEST_P(HardScene, GuidedPlanningSolvesItAndEveryEdgeHoldsAtTenMicrometres) {
+  // The demonstration as recorded (most engaged poses colliding); budgets in checks, so
+  // the outcome is the same on every machine. Every edge of the returned path re-checked
+  // with dp_scene_check_pose at poses no point of the part moves 0.01 mm between.
+  dp_plan_def def;
+  dp_plan_def_init(&def);
+  def.seed = 1;
+  def.checks_per_second = 20000;
+  def.time_limit = 120.0;  // a safety net: the work limit ends the call
+  def.max_checks = 400000;
+  PathHandle path;
+  ASSERT_EQ(dp_plan_object(scene_.p, demo_.p, &def, &path.p), DP_OK) << dp_last_error();
+  ASSERT_EQ(dp_path_status(path.p), DP_PLAN_SOLVED) << dp_path_message(path.p);
+  size_t n = 0;
+  ASSERT_EQ(dp_path_poses(path.p, nullptr, 0, &n), DP_OK);
+  std::vector<Pose> poses(n);
+  ASSERT_EQ(dp_path_poses(path.p, poses.front().data(), n, &n), DP_OK);
+  const Motion m = check_dense(scene_.p, poses, radius(), true);
+  EXPECT_EQ(m.collisions, 0u) << "first colliding edge: poses " << m.first_collision_segment
+                              << " to " << m.first_collision_segment + 1;
+  std::printf("[ %s ] guided, seed 1: %zu poses, %llu checks\n", GetParam().name, n,
+              (unsigned long long)dp_path_validity_checks(path.p));
+}
 
 TEST(HardSceneLInsertionMesh, LevelDropIntoTheGrooveCollidesAtEveryX) {
   SceneHandle s;
