@@ -65,8 +65,11 @@ bool prepass(const PoseChecker &checker, const Edge &e, std::size_t &checked) {
 }
 
 // The finest interval (m of point motion) the clearance certification splits: below it
-// two free end poses are accepted as the discrete rule at resolution / 8.
-double finest_interval(const Se3Options &o) { return o.resolution / 8; }
+// two free end poses are accepted. 1e-4 x resolution (10 nm at the default 0.1 mm): an
+// edge that grazes a corner for a few micrometres of its motion (a contact-following
+// slide does that) is still proven free or found colliding, not passed by a discrete
+// rule; the extra distance queries are spent only where the clearance is that small.
+double finest_interval(const Se3Options &o) { return o.resolution * 1e-4; }
 
 // Certifies the edge by the clearance at its poses, each reduced by `margin`: an
 // interval whose end clearances add up to more than the largest point motion across it
