@@ -93,6 +93,9 @@ typedef int32_t dp_status;
 #define DP_ERR_INVALID_STATE (-19)    /* e.g. editing a committed scene                     */
 #define DP_ERR_CANCELLED (-20)        /* a should_stop callback asked to stop               */
 #define DP_ERR_TIMEOUT (-21)          /* a time limit ran out                               */
+#define DP_ERR_INCONSISTENT (-22)     /* inputs that contradict each other: a camera whose
+                                         view disagrees with the others', marker sides
+                                         implausible for their image size               */
 
 /** Static English name of a status ("DP_ERR_PARSE: malformed input"); never NULL.
  *  Unknown values give "unknown status". Thread-safe. */
@@ -1399,9 +1402,10 @@ DP_API dp_status dp_detect_markers_file(const char *path, const dp_detect_def *d
 /** A tracker: calibrated cameras and marker objects in, per multi-camera frame the pose
  *  of every object, and demonstrations out. Images pushed with times within
  *  sync_tolerance_s of the first image of the open frame form one frame; a later image,
- *  or a second image of a camera already in it, closes the frame. An object no camera
- *  saw in a frame is reported missing, never interpolated. A working object: one
- *  thread at a time. */
+ *  closes the frame (a second image of a camera within it is DP_ERR_BAD_TIMESTAMPS).
+ *  An object no camera saw in a frame is reported missing, never interpolated; so is an object whose views
+ *  fail the consistency gate (dp_tracker_def.reprojection_gate_px). A working object:
+ *  one thread at a time. */
 typedef struct dp_tracker dp_tracker;
 
 typedef struct dp_tracker_def {
@@ -1411,14 +1415,32 @@ typedef struct dp_tracker_def {
   /** 1 (default): track markers from frame to frame (a full search every 10 frames);
    *  0: search every image whole (~10x slower at 1080p). */
   int32_t tracking;
-  /** Images of different cameras closer in time than this are one frame. Default
-   *  0.008 s; 0..1. */
+  /** Images of different cameras within this of a frame's first image are one frame
+   *  (dp_capture's pairing rule); two images of one camera must be farther apart.
+   *  Default 0.008 s; 0..1. */
   double sync_tolerance_s;
   /** Robust loss: reprojection residuals beyond this count linearly. Default 1.5 px. */
   double huber_px;
   /** A marker whose RMS after the fit exceeds this is dropped and the pose refitted
    *  (partial occlusion). Default 4 px. */
   double outlier_marker_px;
+  /* Appended in 0.1 (issue 13); a struct_size without them means their defaults. */
+  /** Consistency gate (px, > 0): per frame and object, a camera whose markers' median
+   *  RMS at the pose fused from all cameras exceeds this is dropped for that frame and
+   *  the pose fused again from the rest. The cameras kept must be a strict majority of
+   *  those that saw the object and fit within the gate (a lone camera's own fit too);
+   *  otherwise the object is missing in that frame (never a guess). Default 4 px. */
+  double reprojection_gate_px;
+  /** A marker whose side and pixel width put it farther than this from the camera (or
+   *  nearer than 0.01 m) is implausible -- wrong units in the marker layout -- and not
+   *  used. Default 10 m; > 0.01. */
+  double max_marker_distance_m;
+  /** Optional names of the objects the caller will ask dp_tracker_demo for (strings
+   *  read during the call): dp_tracker_create and dp_capture check them after reading
+   *  the layout and before opening any frame: DP_ERR_UNKNOWN_NAME (listing the names),
+   *  DP_ERR_INVALID_ARGUMENT (moving == fixed). Default NULL: not checked. */
+  const char *moving;
+  const char *fixed;
 } dp_tracker_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1429,9 +1451,11 @@ DP_API void dp_tracker_def_init(dp_tracker_def *def);
  *  identity) and a marker-object file. def may be NULL (defaults).
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_OUT_OF_RANGE
  *  (camera_count 1..64, def fields), DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION (naming
- *  the camera), DP_ERR_UNKNOWN_NAME (refinement, dictionary), DP_ERR_IO, DP_ERR_PARSE
- *  (a file, naming the field), DP_ERR_INVALID_ARGUMENT (duplicate marker ids across
- *  objects or duplicate names). On success free *out with dp_tracker_destroy. */
+ *  the camera), DP_ERR_UNKNOWN_NAME (refinement, dictionary; def->moving or def->fixed
+ *  not an object of the layout, listing the names), DP_ERR_IO, DP_ERR_PARSE (a file,
+ *  naming the field), DP_ERR_INVALID_ARGUMENT (duplicate marker ids across objects or
+ *  duplicate names; def->moving == def->fixed). On success free *out with
+ *  dp_tracker_destroy. */
 DP_API dp_status dp_tracker_create(const char *const *camera_files,
                                    const double *world_T_cameras7, size_t camera_count,
                                    const char *objects_file, const dp_tracker_def *def,
@@ -1441,21 +1465,68 @@ DP_API dp_status dp_tracker_create(const char *const *camera_files,
 typedef void (*dp_frame_progress_fn)(int64_t frames_done, int64_t frames_total, void *user);
 
 /** Runs a whole recording: the cameras, poses and frame sources of a rig file (image
- *  folders, files in name order, or videos; times = index / fps) through a new tracker,
- *  frame i of every camera forming one frame. progress and should_stop may be NULL;
- *  should_stop is polled before every image. Errors: those of dp_tracker_create and of
- *  the frames (DP_ERR_IO, DP_ERR_PARSE, DP_ERR_INVALID_ARGUMENT for an image size that
- *  differs from its calibration, naming the camera and time), DP_ERR_OUT_OF_RANGE (more
- *  than 64 cameras in the rig file, found before any file it names is opened),
- *  DP_ERR_PARSE also for a frame source that yields no frame at all (an undecodable or
- *  empty video), DP_ERR_CANCELLED.
- *  On success free *out with dp_tracker_destroy. */
+ *  folders, files in name order, or videos) through a new tracker, then checks the rig
+ *  as dp_tracker_check does. progress and should_stop may be NULL; should_stop is
+ *  polled before every image; progress gets the frames closed so far.
+ *
+ *  Pairing rule (the only one): camera c's frame k is taken at the k-th time of the
+ *  camera's "timestamps" file (seconds, one per line) or, without one, at k / fps. All
+ *  cameras' images are pushed in time order (ties in camera order), so frames form as
+ *  for dp_tracker_push_frame: images within sync_tolerance_s of the first image of a
+ *  frame, at most one per camera. A camera without an image in a frame is absent from
+ *  it (dp_camera_report.frames_without counts them). Without timestamps a dropped or
+ *  extra frame cannot be located, so cameras timed by fps must last equally long,
+ *  frames / fps, within one frame period: equal counts at equal rates, or counts in
+ *  proportion to rates (30 and 15 fps pair every other frame of the faster camera).
+ *
+ *  Errors: those of dp_tracker_create (including def->moving / def->fixed, checked
+ *  before any frame source is opened) and of the frames (DP_ERR_IO, DP_ERR_PARSE,
+ *  DP_ERR_INVALID_ARGUMENT for an image size that differs from its calibration,
+ *  naming the camera and time), DP_ERR_OUT_OF_RANGE (more than 64 cameras in the rig
+ *  file, found before any file it names is opened), DP_ERR_PARSE also for a frame
+ *  source that yields no frame at all (an undecodable or empty video),
+ *  DP_ERR_BAD_TIMESTAMPS (before any frame is decoded: cameras timed by fps whose
+ *  durations differ, naming the odd camera -- the one that disagrees with the majority,
+ *  or every camera when there is none -- with its frames and fps; a timestamps file
+ *  whose count differs from its frames, or that is not increasing; frames of one
+ *  camera closer than sync_tolerance_s), DP_ERR_INCONSISTENT (dp_tracker_check),
+ *  DP_ERR_CANCELLED. On success free *out with dp_tracker_destroy. */
 DP_API dp_status dp_capture(const char *rig_file, const char *objects_file,
                             const dp_tracker_def *def, dp_frame_progress_fn progress,
                             dp_should_stop_fn should_stop, void *user, dp_tracker **out);
 
 /** Frees a tracker; NULL is accepted. */
 DP_API void dp_tracker_destroy(dp_tracker *tracker);
+
+/** The rig's verdict over the closed frames, as dp_capture gives it: DP_OK, or
+ *  DP_ERR_INCONSISTENT with a message naming each camera that disagreed with the others
+ *  (was dropped by the reprojection_gate_px rule) in more than half of at least 2
+ *  shared sightings, or whose lone fits failed the gate in more than half of at least
+ *  2 sightings, with the likely cause: an inverted world_T_camera (camera_T_world
+ *  given), a position in mm or cm in a rig in m, a wrong world_T_camera (with the pose
+ *  the other cameras imply), wrong intrinsics, or frames out of sync; or naming each
+ *  object whose markers were mostly of implausible size (max_marker_distance_m) with
+ *  the likely units. Implausible sizes are reported instead of cameras, as they make
+ *  every camera disagree. Also DP_ERR_NULL_POINTER. The poses of the frames are
+ *  usable either way: dropped cameras and rejected objects are already left out. */
+DP_API dp_status dp_tracker_check(const dp_tracker *tracker);
+
+/** What one camera contributed over the closed frames. Layout fixed for this major
+ *  version. */
+typedef struct dp_camera_report {
+  int64_t images;              /* images pushed                                       */
+  int64_t frames_without;      /* closed frames without an image of this camera
+                                  (dropped frames, slower rate)                        */
+  int64_t compared;            /* object sightings shared with other cameras           */
+  int64_t disagreed;           /* ... in which it was dropped by the gate              */
+  int64_t lone;                /* object sightings by this camera alone                */
+  int64_t lone_rejected;       /* ... whose fit was beyond the gate (object missing)   */
+  int64_t implausible_markers; /* markers not used: implausible size for the image     */
+} dp_camera_report;
+
+/** Fills *out for camera `camera`. Errors: DP_ERR_NULL_POINTER, DP_ERR_OUT_OF_RANGE. */
+DP_API dp_status dp_tracker_camera_report(const dp_tracker *tracker, size_t camera,
+                                          dp_camera_report *out);
 
 /** Pushes one camera's image taken at time t (s). The image is converted and not kept.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_OUT_OF_RANGE (camera index, image size,
@@ -1513,9 +1584,10 @@ DP_API dp_status dp_tracker_sightings(const dp_tracker *tracker, size_t camera,
 /** The demonstration fixed_T_moving over the closed frames where both objects were
  *  found, with the frames' times, optionally smoothed by a Gaussian of
  *  smoothing_sigma_s seconds (0: none; gaps are never filled).
- *  Errors: DP_ERR_NULL_POINTER, DP_ERR_UNKNOWN_NAME (object names), DP_ERR_OUT_OF_RANGE
- *  (negative sigma), DP_ERR_NOT_FINITE, DP_ERR_TOO_FEW_POSES (fewer than 2 such frames;
- *  the message gives each object's count). On success free *out with
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_UNKNOWN_NAME (object names), DP_ERR_INVALID_ARGUMENT
+ *  (moving == fixed), DP_ERR_OUT_OF_RANGE (negative sigma), DP_ERR_NOT_FINITE,
+ *  DP_ERR_TOO_FEW_POSES (fewer than 2 such frames; the message gives each object's
+ *  count and the frames the consistency gate rejected it in). On success free *out with
  *  dp_demo_destroy; it does not refer to the tracker. */
 DP_API dp_status dp_tracker_demo(const dp_tracker *tracker, const char *moving,
                                  const char *fixed, double smoothing_sigma_s,

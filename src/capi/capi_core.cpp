@@ -48,6 +48,7 @@ const char *dp_status_string(dp_status status) {
     case DP_ERR_INVALID_STATE: return "DP_ERR_INVALID_STATE: operation not valid in this state";
     case DP_ERR_CANCELLED: return "DP_ERR_CANCELLED: cancelled by the caller";
     case DP_ERR_TIMEOUT: return "DP_ERR_TIMEOUT: time limit reached";
+    case DP_ERR_INCONSISTENT: return "DP_ERR_INCONSISTENT: inputs that contradict each other";
     default: return "unknown status";
   }
 }

@@ -1,6 +1,7 @@
 // C entry points for marker detection and capture (the vision module).
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <filesystem>
 
@@ -20,7 +21,7 @@ namespace v = dp::vision;
 namespace {
 
 constexpr size_t detect_def_v1_size = sizeof(dp_detect_def);
-constexpr size_t tracker_def_v1_size = sizeof(dp_tracker_def);
+constexpr size_t tracker_def_v1_size = offsetof(dp_tracker_def, reprojection_gate_px);
 
 template <class T>
 void set_null(T **out) {
@@ -103,21 +104,46 @@ void detect(const cv::Mat &gray, const dp_detect_def *user, dp_marker *out, size
   }
 }
 
-v::TrackerOptions options_of(const dp_tracker_def *user) {
-  const dp_tracker_def def = dp::capi::read_def(user, dp_tracker_def_init, tracker_def_v1_size, "def");
+v::TrackerOptions options_of(const dp_tracker_def &def) {
   v::TrackerOptions o;
   o.detector.refinement = refinement_of(def.refinement);
   require(def.tracking == 0 || def.tracking == 1, DP_ERR_OUT_OF_RANGE, "def->tracking must be 0 or 1");
   o.detector.tracking = def.tracking == 1;
-  const double values[] = {def.sync_tolerance_s, def.huber_px, def.outlier_marker_px};
-  dp::require_finite(values, 3, "def");
+  const double values[] = {def.sync_tolerance_s, def.huber_px, def.outlier_marker_px, def.reprojection_gate_px,
+                           def.max_marker_distance_m};
+  dp::require_finite(values, 5, "def");
+  require(def.reprojection_gate_px > 0, DP_ERR_OUT_OF_RANGE, "def->reprojection_gate_px must be > 0");
+  require(def.max_marker_distance_m > v::kMinMarkerDistance, DP_ERR_OUT_OF_RANGE,
+          "def->max_marker_distance_m must be > 0.01 m");
   require(def.sync_tolerance_s >= 0 && def.sync_tolerance_s <= 1, DP_ERR_OUT_OF_RANGE, "def->sync_tolerance_s must be 0..1 s");
   require(def.huber_px > 0, DP_ERR_OUT_OF_RANGE, "def->huber_px must be > 0");
   require(def.outlier_marker_px > 0, DP_ERR_OUT_OF_RANGE, "def->outlier_marker_px must be > 0");
   o.sync_tolerance_s = def.sync_tolerance_s;
   o.pose.refine.huber_px = def.huber_px;
   o.pose.outlier_marker_px = def.outlier_marker_px;
+  o.reprojection_gate_px = def.reprojection_gate_px;
+  o.max_marker_distance_m = def.max_marker_distance_m;
   return o;
+}
+
+dp_tracker_def read_tracker_def(const dp_tracker_def *user) {
+  return dp::capi::read_def(user, dp_tracker_def_init, tracker_def_v1_size, "def");
+}
+
+// The names the caller will ask for, checked before any frame is read.
+void check_names(const v::MarkerLayout &layout, const dp_tracker_def &def) {
+  for (const auto &[name, field] : {std::pair{def.moving, "def->moving"}, std::pair{def.fixed, "def->fixed"}}) {
+    if (!name) continue;
+    try {
+      layout.object_index(name);
+    } catch (const Error &e) {
+      throw Error(e.status(), std::string(field) + ": " + e.what());
+    }
+  }
+  if (def.moving && def.fixed)
+    require(std::string(def.moving) != def.fixed, DP_ERR_INVALID_ARGUMENT,
+            "def->moving and def->fixed are both '" + std::string(def.moving) +
+                "': a part relative to itself is the identity");
 }
 
 const v::Tracker &tracker_of(const dp_tracker *t) {
@@ -163,6 +189,8 @@ void dp_tracker_def_init(dp_tracker_def *def) {
   def->sync_tolerance_s = 0.008;
   def->huber_px = 1.5;
   def->outlier_marker_px = 4.0;
+  def->reprojection_gate_px = 4.0;
+  def->max_marker_distance_m = 10.0;
 }
 
 dp_status dp_tracker_create(const char *const *camera_files, const double *world_T_cameras7, size_t camera_count,
@@ -176,7 +204,10 @@ dp_status dp_tracker_create(const char *const *camera_files, const double *world
             "camera_count is " + std::to_string(camera_count) + "; expected 1..64");
     require(world_T_cameras7 || camera_count == 1, DP_ERR_NULL_POINTER,
             "world_T_cameras7 is NULL with " + std::to_string(camera_count) + " cameras (only one camera may omit its pose)");
-    const v::TrackerOptions o = options_of(def);
+    const dp_tracker_def d = read_tracker_def(def);
+    const v::TrackerOptions o = options_of(d);
+    v::MarkerLayout layout = v::load_marker_layout(objects_file);
+    check_names(layout, d);
     std::vector<v::Camera> cams;
     for (size_t i = 0; i < camera_count; ++i) {
       const std::string what = "camera_files[" + std::to_string(i) + "]";
@@ -186,7 +217,7 @@ dp_status dp_tracker_create(const char *const *camera_files, const double *world
       cams.push_back(std::move(c));
     }
     auto t = std::make_unique<dp_tracker>();
-    t->tracker = std::make_unique<v::Tracker>(std::move(cams), v::load_marker_layout(objects_file), o);
+    t->tracker = std::make_unique<v::Tracker>(std::move(cams), std::move(layout), o);
     *out = t.release();
   });
 }
@@ -198,12 +229,16 @@ dp_status dp_capture(const char *rig_file, const char *objects_file, const dp_tr
     require_ptr(out, "out");
     require_ptr(rig_file, "rig_file");
     require_ptr(objects_file, "objects_file");
-    const v::TrackerOptions o = options_of(def);
+    const dp_tracker_def d = read_tracker_def(def);
+    const v::TrackerOptions o = options_of(d);
+    v::MarkerLayout layout = v::load_marker_layout(objects_file);
+    check_names(layout, d);
+    const std::vector<v::RigCamera> rig = v::load_rig(rig_file);
     v::CaptureCallbacks cb;
     if (progress) cb.progress = [&](long done, long total) { progress(done, total, user); };
     if (should_stop) cb.should_stop = [&] { return should_stop(user) != 0; };
     auto t = std::make_unique<dp_tracker>();
-    t->tracker = v::run_capture(v::load_rig(rig_file), v::load_marker_layout(objects_file), o, cb);
+    t->tracker = v::run_capture(rig, layout, o, cb);
     *out = t.release();
   });
 }
@@ -281,6 +316,29 @@ dp_status dp_tracker_sightings(const dp_tracker *tracker, size_t camera, size_t 
     require(camera < tr.cameras().size() && object < tr.layout().objects.size(), DP_ERR_OUT_OF_RANGE,
             "camera " + std::to_string(camera) + " or object " + std::to_string(object) + " out of range");
     *frames = tr.sightings(camera, object);
+  });
+}
+
+dp_status dp_tracker_check(const dp_tracker *tracker) {
+  return guard(__func__, [&] { tracker_of(tracker).check_consistency(); });
+}
+
+dp_status dp_tracker_camera_report(const dp_tracker *tracker, size_t camera, dp_camera_report *out) {
+  return guard(__func__, [&] {
+    const v::Tracker &tr = tracker_of(tracker);
+    require_ptr(out, "out");
+    require(camera < tr.cameras().size(), DP_ERR_OUT_OF_RANGE,
+            "camera " + std::to_string(camera) + " >= camera count " + std::to_string(tr.cameras().size()));
+    const v::CameraStats &s = tr.camera_stats(camera);
+    std::memset(out, 0, sizeof *out);
+    out->images = static_cast<int64_t>(s.images);
+    for (const v::FrameResult &f : tr.frames())
+      if (std::find(f.cameras.begin(), f.cameras.end(), camera) == f.cameras.end()) ++out->frames_without;
+    out->compared = static_cast<int64_t>(s.compared);
+    out->disagreed = static_cast<int64_t>(s.disagreed);
+    out->lone = static_cast<int64_t>(s.lone);
+    out->lone_rejected = static_cast<int64_t>(s.lone_rejected);
+    out->implausible_markers = static_cast<int64_t>(s.implausible);
   });
 }
 

@@ -18,8 +18,10 @@ struct CaptureCallbacks {
   std::function<bool()> should_stop;
 };
 
-// Reads frame i of every camera (in camera order) as one multi-camera frame, until
-// every source is exhausted. Throws as the sources and the tracker do, CANCELLED.
+// Runs every camera's frames through a tracker in time order, paired by the rule of
+// sync.hpp, then checks the rig (Tracker::check_consistency). Throws as the sources and
+// the tracker do, BAD_TIMESTAMPS (check_stream_durations, before any frame is read; a
+// timestamps file whose count differs from the frames), INCONSISTENT, CANCELLED.
 std::unique_ptr<Tracker> run_capture(const std::vector<RigCamera> &rig, const MarkerLayout &layout,
                                      const TrackerOptions &options, const CaptureCallbacks &callbacks = {});
 

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "io/json_fields.hpp"
 #include "vision/files.hpp"
+#include "vision/timestamps.hpp"
 #include "vision/tracker.hpp"
 
 namespace dp::vision {
@@ -51,6 +52,9 @@ std::vector<RigCamera> load_rig(const std::string &path) {
     if (video) rc.video = resolve(jf::as_string(*video, jf::field(where, "video")));
     if (const auto *fps = jf::optional_member(cams[i], "fps", where)) rc.fps = jf::as_number(*fps, jf::field(where, "fps"));
     require(rc.fps > 0 && rc.fps <= 10000, DP_ERR_OUT_OF_RANGE, "rig file '" + path + "': " + where + ".fps must be in (0, 10000]");
+    if (const auto *ts = jf::optional_member(cams[i], "timestamps", where))
+      rc.timestamps = load_timestamps(resolve(jf::as_string(*ts, jf::field(where, "timestamps"))),
+                                      "rig file '" + path + "': " + where + " (" + rc.camera.name + ")");
     out.push_back(std::move(rc));
   }
   return out;

@@ -6,7 +6,8 @@
 //                 "world_T_camera": {"xyz": [...], "quat_wxyz": [...]},
 //                 "images": "cam0/",                 a folder of images, or
 //                 "video": "cam0.mp4",               a video file (cv::VideoCapture)
-//                 "fps": 30}]}                       frame rate for the times (default 30)
+//                 "fps": 30,                         frame rate for the times (default 30)
+//                 "timestamps": "cam0_times.txt"}]}  or per-frame times (timestamps.hpp)
 #pragma once
 
 #include <string>
@@ -21,10 +22,11 @@ struct RigCamera {
   std::string images;  // folder, or "" when video
   std::string video;   // file, or ""
   double fps = 30.0;
+  std::vector<double> timestamps;  // s, one per frame; empty: index / fps
 };
 
 // Throws IO, PARSE (naming the field), UNKNOWN_NAME (units), and the calibration
-// loader's errors (naming the camera).
+// and timestamps loaders' errors (naming the camera).
 std::vector<RigCamera> load_rig(const std::string &path);
 
 }  // namespace dp::vision

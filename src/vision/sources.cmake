@@ -7,6 +7,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/camera.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capture.cpp
   ${CMAKE_CURRENT_LIST_DIR}/charuco.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/consensus.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dictionary.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/files.cpp
@@ -18,7 +19,10 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/quad_refine.cpp
   ${CMAKE_CURRENT_LIST_DIR}/rig.cpp
   ${CMAKE_CURRENT_LIST_DIR}/smoothing.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/tracker.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/sync.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/timestamps.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/tracker.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/verdict.cpp)
 target_link_libraries(demoplan_objects PUBLIC ${OpenCV_LIBS})
 
 # The synthetic renderer (ground truth for tests, benchmarks and the example

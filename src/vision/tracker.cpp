@@ -30,12 +30,18 @@ Tracker::Tracker(std::vector<Camera> cameras, MarkerLayout layout, const Tracker
           "a tracker needs a marker layout with at least one object");
   require(std::isfinite(options_.sync_tolerance_s) && options_.sync_tolerance_s >= 0, DP_ERR_OUT_OF_RANGE,
           "sync_tolerance_s must be finite and >= 0");
+  require(std::isfinite(options_.reprojection_gate_px) && options_.reprojection_gate_px > 0, DP_ERR_OUT_OF_RANGE,
+          "reprojection_gate_px must be finite and > 0");
+  require(std::isfinite(options_.max_marker_distance_m) && options_.max_marker_distance_m > kMinMarkerDistance,
+          DP_ERR_OUT_OF_RANGE, "max_marker_distance_m must be finite and > " + num(kMinMarkerDistance) + " m");
   for (size_t c = 0; c < cameras_.size(); ++c) {
     detectors_.emplace_back();
     for (const Dictionary &d : layout_.dictionaries) detectors_.back().emplace_back(d, options_.detector);
   }
   sightings_.assign(cameras_.size(), std::vector<size_t>(layout_.objects.size(), 0));
   last_detections_.resize(cameras_.size());
+  stats_.resize(cameras_.size());
+  implausible_.resize(layout_.objects.size());
 }
 
 void Tracker::push_frame(size_t camera, double t, const cv::Mat &image) {
@@ -78,6 +84,7 @@ void Tracker::push_frame(size_t camera, double t, const cv::Mat &image) {
   }
   pending_.cameras.push_back(camera);
   pending_.markers += all.size();
+  ++stats_[camera].images;
   std::vector<ViewObservation> views(layout_.objects.size());
   for (auto &v : views) v.camera = camera;
   for (const auto &[d, found] : per_dict)
@@ -87,6 +94,20 @@ void Tracker::push_frame(size_t camera, double t, const cv::Mat &image) {
       // Two markers with one layout id in one image: which is the object's is unknown.
       const auto copies = std::count_if(found.begin(), found.end(), [&](const MarkerDetection &o) { return o.id == m.id; });
       if (copies > 1) continue;
+      const size_t object = it->second.first;
+      const Marker &marker = layout_.objects[object].markers[it->second.second];
+      // The distance its side and pixel size imply: far outside a cell's means wrong
+      // units in the layout, and a pose from it would be garbage.
+      double width = 0;
+      for (int c = 0; c < 4; ++c) width += 0.25 * cv::norm(m.corners[c] - m.corners[(c + 1) % 4]);
+      const double distance = width > 0 ? cameras_[camera].K(0, 0) * marker.side / width : HUGE_VAL;
+      ImplausibleMarkers &bad = implausible_[object];
+      ++bad.sightings;
+      if (!(distance >= kMinMarkerDistance && distance <= options_.max_marker_distance_m)) {
+        if (bad.count++ == 0) bad.id = m.id, bad.camera = camera, bad.side_m = marker.side, bad.width_px = width, bad.distance_m = distance;
+        ++stats_[camera].implausible;
+        continue;
+      }
       MarkerObservation obs;
       obs.marker = it->second.second;
       obs.refined = m.refined;
@@ -133,16 +154,41 @@ void Tracker::close_frame() {
         prior = &frames_[n - 1 - k].objects[o].world_T_object;
         break;
       }
-    r.objects.push_back(estimate_object(cameras_, layout_.objects[o], views, prior, options_.pose));
+    ConsensusEstimate ce = estimate_with_consensus(cameras_, layout_.objects[o], views, prior, options_.pose,
+                                                   options_.reprojection_gate_px);
+    record(ce);
+    r.objects.push_back(ce.estimate);
+    r.quality.push_back(ObjectQuality{std::move(ce.checks), ce.rejected});
   }
   frames_.push_back(std::move(r));
   last_closed_t_ = pending_.t;
   pending_ = Pending();
 }
 
+void Tracker::record(const ConsensusEstimate &ce) {
+  constexpr size_t kKeep = 256;  // samples kept per camera for the diagnosis
+  for (const CameraCheck &c : ce.checks) {
+    CameraStats &s = stats_[c.camera];
+    if (ce.checks.size() == 1) {
+      ++s.lone;
+      if (!ce.rejected) continue;
+      ++s.lone_rejected;
+    } else {
+      ++s.compared;
+      if (!c.dropped) continue;
+      ++s.disagreed;
+      if (s.disagree_rms_px.size() < kKeep) s.disagree_rms_px.push_back(c.rms_px);
+      if (c.has_implied && s.implied_world_T_camera.size() < kKeep) s.implied_world_T_camera.push_back(c.implied_world_T_camera);
+    }
+    if (c.own_found && s.own_rms_px.size() < kKeep) s.own_rms_px.push_back(c.own_rms_px);
+  }
+}
+
 RelativePoses Tracker::relative_poses(const std::string &moving, const std::string &fixed,
                                       double smoothing_sigma_s) const {
   const size_t m = layout_.object_index(moving), f = layout_.object_index(fixed);
+  require(m != f, DP_ERR_INVALID_ARGUMENT,
+          "the moving and the fixed object are both '" + moving + "': a part relative to itself is the identity");
   require(std::isfinite(smoothing_sigma_s) && smoothing_sigma_s >= 0, DP_ERR_OUT_OF_RANGE,
           "smoothing sigma must be finite and >= 0 s");
   RelativePoses out;

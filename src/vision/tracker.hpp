@@ -15,6 +15,7 @@
 
 #include "demo/demo.hpp"
 #include "vision/camera.hpp"
+#include "vision/consensus.hpp"
 #include "vision/detector.hpp"
 #include "vision/marker_objects.hpp"
 #include "vision/object_pose.hpp"
@@ -26,12 +27,46 @@ struct TrackerOptions {
   PoseOptions pose;
   double sync_tolerance_s = 0.008;  // a quarter of a 30 Hz frame period
   int prior_max_age = 15;           // frames a pose stays usable to resolve ambiguity
+  // A camera whose median marker RMS at the fused pose exceeds this disagrees (consensus.hpp).
+  double reprojection_gate_px = 4.0;
+  // A marker whose side and pixel size put it outside [kMinMarkerDistance, this] metres
+  // from the camera is implausible (wrong units in the layout) and not used.
+  double max_marker_distance_m = 10.0;
+};
+
+constexpr double kMinMarkerDistance = 0.01;  // m: no lens focuses a marker closer
+
+// How one camera fared over the closed frames (capture diagnostics).
+struct CameraStats {
+  size_t images = 0;         // images pushed
+  size_t compared = 0;       // object sightings shared with other cameras
+  size_t disagreed = 0;      // ... in which this camera was dropped or no majority existed
+  size_t lone = 0;           // object sightings by this camera alone
+  size_t lone_rejected = 0;  // ... whose fit was beyond the gate
+  size_t implausible = 0;    // markers whose size put them at an implausible distance
+  std::vector<double> disagree_rms_px, own_rms_px;  // per disagreement (capped)
+  std::vector<Isometry> implied_world_T_camera;     // per disagreement (capped)
+};
+
+// Markers of an object whose side and pixel size did not fit (the first one seen).
+struct ImplausibleMarkers {
+  size_t count = 0, sightings = 0;  // implausible marker sightings / all marker sightings
+  int id = 0;
+  size_t camera = 0;
+  double side_m = 0, width_px = 0, distance_m = 0;
+};
+
+// Per object of a frame: how each camera that saw it fared.
+struct ObjectQuality {
+  std::vector<CameraCheck> checks;
+  bool rejected = false;  // seen, but no pose within the gate / no majority of cameras
 };
 
 struct FrameResult {
   double t = 0;                      // time of the frame's first image
   std::vector<size_t> cameras;       // cameras that delivered an image to this frame
   std::vector<ObjectEstimate> objects;  // one per layout object, in layout order
+  std::vector<ObjectQuality> quality;   // the same order
   size_t markers_detected = 0;       // over all cameras, including unknown ids
 };
 
@@ -77,8 +112,18 @@ class Tracker {
     return last_detections_[camera];
   }
 
+  const CameraStats &camera_stats(size_t camera) const { return stats_[camera]; }
+  const std::vector<ImplausibleMarkers> &implausible() const { return implausible_; }
+
+  // The capture's verdict over the closed frames: throws INCONSISTENT naming every
+  // camera that disagreed with the others (or whose lone fits failed the gate) in most
+  // of its sightings, with the likely cause, or an object whose markers were mostly of
+  // implausible size (units). Needs at least 2 comparisons for a camera to fail.
+  void check_consistency() const;
+
   // fixed_T_moving over the closed frames (call flush() first), optionally smoothed
-  // with a Gaussian of sigma_s seconds. Throws UNKNOWN_NAME for object names.
+  // with a Gaussian of sigma_s seconds. Throws UNKNOWN_NAME for object names,
+  // INVALID_ARGUMENT when moving == fixed.
   RelativePoses relative_poses(const std::string &moving, const std::string &fixed,
                                double smoothing_sigma_s = 0) const;
 
@@ -97,6 +142,7 @@ class Tracker {
   };
 
   void close_frame();
+  void record(const ConsensusEstimate &ce);
 
   std::vector<Camera> cameras_;
   MarkerLayout layout_;
@@ -107,6 +153,8 @@ class Tracker {
   std::vector<FrameResult> frames_;
   std::vector<std::vector<size_t>> sightings_;
   std::vector<std::vector<MarkerDetection>> last_detections_;
+  std::vector<CameraStats> stats_;
+  std::vector<ImplausibleMarkers> implausible_;  // per object
   double last_closed_t_ = -HUGE_VAL;
 };
 

@@ -39,6 +39,7 @@ class VisionLayoutTest(TestCase):
         lib.dp_tracker_def_init(byref(t))
         self.assertEqual(t.struct_size, ctypes.sizeof(t))
         self.assertEqual((t.tracking, t.sync_tolerance_s, t.huber_px), (1, 0.008, 1.5))
+        self.assertEqual((t.reprojection_gate_px, t.max_marker_distance_m, t.moving), (4.0, 10.0, None))
         c = _structs.CalibrationDef()
         lib.dp_calibration_def_init(byref(c))
         self.assertEqual(c.struct_size, ctypes.sizeof(c))

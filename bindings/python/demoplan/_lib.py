@@ -16,8 +16,8 @@ from ._structs import (LOG_FN, ContactC, DemoC, KeyPoseC, MeshC, MeshLoadDef, Ra
 from ._structs import (IkDef, IkResultC, JointInfoC, RobotC, RobotContactC, RobotDef,
                        RobotPlanDef, RobotPlanReportC, TimingDef, TrajectoryC)
 from ._structs import (FRAME_PROGRESS_FN, VISION_SHOULD_STOP_FN, CalibrationDef,
-                       CameraCalibrationC, DetectDef, ImageC, MarkerC, ObjectPoseC, TrackerC,
-                       TrackerDef)
+                       CameraCalibrationC, CameraReportC, DetectDef, ImageC, MarkerC,
+                       ObjectPoseC, TrackerC, TrackerDef)
 from ._structs import (PathC, PathCertificateC, PathSegmentC, PlanDef,  # object planning
                        ReplacedKeyPoseC, SceneConstraintsC)
 from .errors import DemoplanError, Status
@@ -215,6 +215,8 @@ _PROTOTYPES = {
     "dp_tracker_object_pose": (_status, [POINTER(TrackerC), c_size_t, c_size_t, _pd,
                                          POINTER(ObjectPoseC)]),
     "dp_tracker_sightings": (_status, [POINTER(TrackerC), c_size_t, c_size_t, POINTER(c_size_t)]),
+    "dp_tracker_check": (_status, [POINTER(TrackerC)]),
+    "dp_tracker_camera_report": (_status, [POINTER(TrackerC), c_size_t, POINTER(CameraReportC)]),
     "dp_tracker_demo": (_status, [POINTER(TrackerC), c_char_p, c_char_p, c_double,
                                   POINTER(POINTER(DemoC))]),
     "dp_calibration_def_init": (None, [POINTER(CalibrationDef)]),

@@ -139,6 +139,10 @@ class TrackerDef(ctypes.Structure):
         ("sync_tolerance_s", c_double),
         ("huber_px", c_double),
         ("outlier_marker_px", c_double),
+        ("reprojection_gate_px", c_double),
+        ("max_marker_distance_m", c_double),
+        ("moving", ctypes.c_char_p),
+        ("fixed", ctypes.c_char_p),
     ]
 
 
@@ -162,6 +166,20 @@ class ObjectPoseC(ctypes.Structure):
 
 class TrackerC(ctypes.Structure):
     """Opaque ``dp_tracker``."""
+
+
+class CameraReportC(ctypes.Structure):
+    """``dp_camera_report`` (56 bytes)."""
+
+    _fields_ = [
+        ("images", ctypes.c_int64),
+        ("frames_without", ctypes.c_int64),
+        ("compared", ctypes.c_int64),
+        ("disagreed", ctypes.c_int64),
+        ("lone", ctypes.c_int64),
+        ("lone_rejected", ctypes.c_int64),
+        ("implausible_markers", ctypes.c_int64),
+    ]
 
 
 class CalibrationDef(ctypes.Structure):

@@ -34,6 +34,7 @@ class Status(enum.IntEnum):
     ERR_INVALID_STATE = -19
     ERR_CANCELLED = -20
     ERR_TIMEOUT = -21
+    ERR_INCONSISTENT = -22
 
     @property
     def c_name(self):
