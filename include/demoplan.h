@@ -1475,9 +1475,10 @@ typedef void (*dp_frame_progress_fn)(int64_t frames_done, int64_t frames_total, 
  *  for dp_tracker_push_frame: images within sync_tolerance_s of the first image of a
  *  frame, at most one per camera. A camera without an image in a frame is absent from
  *  it (dp_camera_report.frames_without counts them). Without timestamps a dropped or
- *  extra frame cannot be located, so cameras timed by fps must last equally long,
- *  frames / fps, within one frame period: equal counts at equal rates, or counts in
- *  proportion to rates (30 and 15 fps pair every other frame of the faster camera).
+ *  extra frame cannot be located, so the last frames of cameras timed by fps, at
+ *  (frames - 1) / fps, must be less than one frame period of the slower camera apart:
+ *  equal counts at equal rates, or counts in proportion to the rates (30 and 15 fps
+ *  over the same seconds pair every other frame of the faster camera).
  *
  *  Errors: those of dp_tracker_create (including def->moving / def->fixed, checked
  *  before any frame source is opened) and of the frames (DP_ERR_IO, DP_ERR_PARSE,
@@ -1486,10 +1487,10 @@ typedef void (*dp_frame_progress_fn)(int64_t frames_done, int64_t frames_total, 
  *  file, found before any file it names is opened), DP_ERR_PARSE also for a frame
  *  source that yields no frame at all (an undecodable or empty video),
  *  DP_ERR_BAD_TIMESTAMPS (before any frame is decoded: cameras timed by fps whose
- *  durations differ, naming the odd camera -- the one that disagrees with the majority,
- *  or every camera when there is none -- with its frames and fps; a timestamps file
- *  whose count differs from its frames, or that is not increasing; frames of one
- *  camera closer than sync_tolerance_s), DP_ERR_INCONSISTENT (dp_tracker_check),
+ *  last frames are too far apart, naming the odd camera -- the one that disagrees with
+ *  the majority, or every camera when there is none -- with its frames and fps; a
+ *  timestamps file whose count differs from its frames, or that is not increasing;
+ *  frames of one camera closer than sync_tolerance_s), DP_ERR_INCONSISTENT (dp_tracker_check),
  *  DP_ERR_CANCELLED. On success free *out with dp_tracker_destroy. */
 DP_API dp_status dp_capture(const char *rig_file, const char *objects_file,
                             const dp_tracker_def *def, dp_frame_progress_fn progress,

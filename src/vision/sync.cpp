@@ -11,8 +11,8 @@ namespace {
 
 std::string describe(const StreamTiming &s) {
   char buf[96];
-  std::snprintf(buf, sizeof buf, ": %ld frames at %g fps = %.4g s", s.frames, s.fps,
-                static_cast<double>(s.frames) / s.fps);
+  std::snprintf(buf, sizeof buf, ": %ld frames at %g fps (the last at %.4g s)", s.frames, s.fps,
+                static_cast<double>(s.frames - 1) / s.fps);
   return s.name + " ('" + s.source + "')" + buf;
 }
 
@@ -23,10 +23,10 @@ void check_stream_durations(const std::vector<StreamTiming> &streams) {
   for (const StreamTiming &s : streams)
     if (!s.timestamps && s.frames > 0) timed.push_back(&s);
   if (timed.size() < 2) return;
-  auto duration = [](const StreamTiming *s) { return static_cast<double>(s->frames) / s->fps; };
-  // Two streams agree when their durations differ by less than a frame of either.
+  auto span = [](const StreamTiming *s) { return static_cast<double>(s->frames - 1) / s->fps; };
+  // Two streams agree when their last frames are less than a frame of the slower apart.
   auto agree = [&](const StreamTiming *a, const StreamTiming *b) {
-    return std::abs(duration(a) - duration(b)) < 0.999 / std::max(a->fps, b->fps);
+    return std::abs(span(a) - span(b)) < 0.999 / std::min(a->fps, b->fps);
   };
   // The largest group of streams that agree with one stream of it.
   size_t best = 0, best_count = 0;
@@ -48,9 +48,9 @@ void check_stream_durations(const std::vector<StreamTiming> &streams) {
       same_rate ? "a dropped or extra frame, which without timestamps cannot be located and would pair every later "
                   "frame with the wrong instant"
                 : "a wrong \"fps\" or a dropped or extra frame";
-  const std::string msg = majority ? "a camera's recording does not last as long as the others': " + odd +
+  const std::string msg = majority ? "a camera's recording does not span the same time as the others': " + odd +
                                          " (the others: " + others + ")"
-                                   : "the cameras' recordings differ in duration: " + odd;
+                                   : "the cameras' recordings span different times: " + odd;
   throw Error(DP_ERR_BAD_TIMESTAMPS,
               msg + ". Likely " + cause +
                   ". Give each camera a \"timestamps\" file (frames are then paired by time within "

@@ -6,10 +6,10 @@
 // (tracker.hpp). A camera whose image is missing from a frame is simply absent from it.
 //
 // Without timestamps a dropped or extra frame cannot be located: every later frame of
-// that camera would pair with the wrong instant. So cameras timed by fps must cover the
-// same duration, frames / fps, within one frame period: equal counts at equal rates, or
-// rates and counts in proportion (30 and 15 fps over the same seconds pair every other
-// frame of the faster camera).
+// that camera would pair with the wrong instant. So the last frames of cameras timed by
+// fps, at (frames - 1) / fps, must be less than one frame period of the slower camera
+// apart: equal counts at equal rates, or counts in proportion to the rates (30 and 15
+// fps over the same seconds pair every other frame of the faster camera).
 #pragma once
 
 #include <string>
@@ -25,8 +25,8 @@ struct StreamTiming {
   bool timestamps = false;
 };
 
-// Throws BAD_TIMESTAMPS naming the camera(s) whose duration differs from the others'
-// (the majority's; all of them when there is no majority), with counts, rates and the
+// Throws BAD_TIMESTAMPS naming the camera(s) whose last frame is not where the others'
+// is (the majority's; all of them when there is no majority), with counts, rates and the
 // likely cause. Streams with timestamps or an unknown count are not compared.
 void check_stream_durations(const std::vector<StreamTiming> &streams);
 

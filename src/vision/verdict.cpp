@@ -142,6 +142,10 @@ void Tracker::check_consistency() const {
       if (!p.empty()) problems.push_back(p);
     }
   if (problems.empty()) return;
+  // A specific cause first: with two cameras, the other one disagrees too, with it only.
+  std::stable_partition(problems.begin(), problems.end(), [](const std::string &p) {
+    return p.find("inverted") != std::string::npos || p.find("times the one") != std::string::npos;
+  });
   std::string msg;
   for (const std::string &p : problems) msg += (msg.empty() ? "" : "; ") + p;
   throw Error(DP_ERR_INCONSISTENT, msg);

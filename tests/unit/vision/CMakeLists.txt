@@ -2,12 +2,14 @@ dp_add_gtest(vision_tests
   board_frames.cpp
   calibration_test.cpp
   camera_test.cpp
+  capture_checks_test.cpp
   capi_vision_test.cpp
   detector_test.cpp
   fusion_test.cpp
   marker_objects_test.cpp
   object_pose_test.cpp
   real_images_test.cpp
+  small_recording.cpp
   synthetic_accuracy_test.cpp
   synthetic_frames.cpp
   tracker_test.cpp)
