@@ -83,6 +83,14 @@ nlohmann::json pose_json(const Isometry &T) {
 
 }  // namespace
 
+RecordingOptions small_recording_options() {
+  RecordingOptions o;
+  o.every = 24;
+  o.image = {640, 360};
+  o.supersampling = 1;
+  return o;
+}
+
 Recording l_insertion_recording(const std::string &demo_csv, const RecordingOptions &o) {
   require(o.every >= 1 && o.image.width >= 320 && o.image.height >= 240 && o.supersampling >= 1,
           DP_ERR_OUT_OF_RANGE, "recording: every >= 1, image at least 320x240, supersampling >= 1");

@@ -44,6 +44,10 @@ struct Recording {
   Plane table;
 };
 
+// The small recording of the capture checks (tests/unit/vision, tests/cli): every 24th
+// pose (11 frames), 640x360, no supersampling; rendered in about a second.
+RecordingOptions small_recording_options();
+
 // From a demonstration CSV (L's poses in G's frame at 30 Hz, with times). Throws as
 // load_pose_csv, OUT_OF_RANGE for options, TOO_FEW_POSES for fewer than 2 frames.
 Recording l_insertion_recording(const std::string &demo_csv, const RecordingOptions &options = {});

@@ -2,14 +2,12 @@ dp_add_gtest(vision_tests
   board_frames.cpp
   calibration_test.cpp
   camera_test.cpp
-  capture_checks_test.cpp
   capi_vision_test.cpp
   detector_test.cpp
   fusion_test.cpp
   marker_objects_test.cpp
   object_pose_test.cpp
   real_images_test.cpp
-  small_recording.cpp
   synthetic_accuracy_test.cpp
   synthetic_frames.cpp
   tracker_test.cpp)
@@ -39,3 +37,19 @@ if(TARGET demoplan_cli)
   set_tests_properties(vision.recording.rank vision.recording.accuracy PROPERTIES
     FIXTURES_REQUIRED "vision_recording;vision_captured")
 endif()
+
+# Issue 13's capture checks: the slips of a user's rig on a small recording, rendered
+# once per ctest run by a fixture (a second) and read by every test process.
+set(DEMOPLAN_SMALL_RECORDING_DIR ${CMAKE_CURRENT_BINARY_DIR}/small_recording CACHE INTERNAL
+    "Where the tests write the capture checks' small recording")
+add_test(NAME vision.small_recording.make
+  COMMAND vision_recording make ${PROJECT_SOURCE_DIR}/examples/scenes/l_insertion ${DEMOPLAN_SMALL_RECORDING_DIR} small)
+set_tests_properties(vision.small_recording.make PROPERTIES FIXTURES_SETUP vision_small_recording TIMEOUT 300)
+add_executable(capture_checks_tests capture_checks_test.cpp small_recording.cpp)
+target_link_libraries(capture_checks_tests PRIVATE demoplan_render GTest::gtest GTest::gtest_main)
+target_include_directories(capture_checks_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+target_compile_definitions(capture_checks_tests PRIVATE
+  DEMOPLAN_SHARED_DIR="${DEMOPLAN_SHARED_DIR}" DEMOPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(capture_checks_tests DISCOVERY_TIMEOUT 120
+  PROPERTIES FIXTURES_REQUIRED vision_small_recording
+             ENVIRONMENT "DEMOPLAN_SHARED_DIR=${DEMOPLAN_SHARED_DIR};DEMOPLAN_SMALL_RECORDING=${DEMOPLAN_SMALL_RECORDING_DIR}")

@@ -42,7 +42,7 @@ bool has(const std::string &message, const std::string &text) { return message.f
 // frame `with`).
 std::string edited_folder(size_t c, const std::string &tag, size_t skip, long with = -1) {
   const auto &r = test::small_recording();
-  const fs::path src = r.rig["cameras"][c]["images"].get<std::string>(), dst = fs::path(r.dir) / tag;
+  const fs::path src = r.rig["cameras"][c]["images"].get<std::string>(), dst = fs::path(r.scratch) / tag;
   fs::create_directories(dst);
   std::vector<fs::path> files;
   for (const auto &e : fs::directory_iterator(src)) files.push_back(e.path());
@@ -153,7 +153,7 @@ TEST(CaptureChecks, WrongIntrinsicsFailNamingTheCameraFile) {
   Camera cam = load_camera(r.rig["cameras"][1]["calibration"].get<std::string>());
   cam.K(0, 0) *= 1.3;
   cam.K(1, 1) *= 1.3;
-  const std::string wrong = r.dir + "/wrong_intrinsics.yml";
+  const std::string wrong = r.scratch + "/wrong_intrinsics.yml";
   save_camera(cam, wrong);
   json rig = r.rig;
   rig["cameras"][1]["calibration"] = wrong;
@@ -201,7 +201,7 @@ TEST(CaptureChecks, ADroppedFrameWithoutTimestampsNamesThatCamera) {
 
 // Times of frames 0..n-1 at the recording's rate, without frame `skip`.
 std::string timestamps_file(const std::string &name, double fps, size_t n, long skip) {
-  const std::string path = test::small_recording().dir + "/" + name;
+  const std::string path = test::small_recording().scratch + "/" + name;
   std::ofstream f(path);
   f << "# seconds\n";
   for (size_t i = 0; i < n; ++i)
@@ -233,8 +233,8 @@ TEST(CaptureChecks, WithTimestampsADroppedFrameIsPairedByTimeAndCounted) {
   EXPECT_TRUE(has(o.message, "camera 1 (") && has(o.message, std::to_string(n) + " frames") &&
               has(o.message, std::to_string(n - 1) + " times"))
       << o.message;
-  std::ofstream(r.dir + "/backwards.txt") << "0\n0.5\n0.4\n";
-  rig["cameras"][1]["timestamps"] = r.dir + "/backwards.txt";
+  std::ofstream(r.scratch + "/backwards.txt") << "0\n0.5\n0.4\n";
+  rig["cameras"][1]["timestamps"] = r.scratch + "/backwards.txt";
   capture(rig, r.objects, o, nullptr, "backwards");
   EXPECT_EQ(o.status, DP_ERR_BAD_TIMESTAMPS) << o.message;
   EXPECT_TRUE(has(o.message, "backwards.txt' line 3") && has(o.message, "cameras[1]")) << o.message;
@@ -255,7 +255,7 @@ TEST(CaptureChecks, AWrongFrameRateNamesThatCamera) {
 TEST(CaptureChecks, AHalfRateCameraOverTheSameSecondsPairsEveryOtherFrame) {
   const auto &r = test::small_recording();
   json rig = r.rig;
-  const fs::path src = rig["cameras"][1]["images"].get<std::string>(), dst = fs::path(r.dir) / "cam1_half";
+  const fs::path src = rig["cameras"][1]["images"].get<std::string>(), dst = fs::path(r.scratch) / "cam1_half";
   fs::create_directories(dst);
   std::vector<fs::path> files;
   for (const auto &e : fs::directory_iterator(src)) files.push_back(e.path());
@@ -277,7 +277,7 @@ TEST(CaptureChecks, AHalfRateCameraOverTheSameSecondsPairsEveryOtherFrame) {
 TEST(CaptureChecks, ObjectNamesAreCheckedBeforeAnyFrameIsOpened) {
   const auto &r = test::small_recording();
   json rig = r.rig;
-  rig["cameras"][0]["images"] = r.dir + "/no_such_folder";  // would be DP_ERR_IO
+  rig["cameras"][0]["images"] = r.scratch + "/no_such_folder";  // would be DP_ERR_IO
   dp_tracker_def def;
   dp_tracker_def_init(&def);
   def.moving = "X";

@@ -1,10 +1,10 @@
 // vision_recording: makes the example recording of the L insertion and checks what
 // `demoplan capture` recovered from it (ctest runs both, see CMakeLists.txt).
 //
-//   vision_recording make SCENE_DIR OUT_DIR [EVERY]
+//   vision_recording make SCENE_DIR OUT_DIR [EVERY | small]
 //       renders SCENE_DIR/demo.csv (every EVERY-th pose, default 3: 10 Hz) with three
 //       cameras into OUT_DIR: rig.json, objects.json, camera<i>.yml, camera<i>/*.jpg,
-//       truth.csv
+//       truth.csv; `small`: the capture checks' recording (small_recording_options)
 //   vision_recording check CAPTURED.csv TRUTH.csv [MAX_MEDIAN_MM MAX_MEDIAN_DEG]
 //       compares the captured G_T_L with the truth frame by frame (matched by time);
 //       fails unless at least 90% of the frames were captured and the median errors
@@ -24,10 +24,11 @@ namespace {
 
 using namespace dp;
 
-int make(const std::string &scene_dir, const std::string &out, size_t every) {
+int make(const std::string &scene_dir, const std::string &out, const std::string &every) {
   const auto start = std::chrono::steady_clock::now();
   vision::render::RecordingOptions o;
-  o.every = every;
+  if (every == "small") o = vision::render::small_recording_options();
+  else o.every = static_cast<size_t>(std::stoul(every));
   const auto rec = vision::render::l_insertion_recording(scene_dir + "/demo.csv", o);
   vision::render::write_recording(rec, out);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -74,10 +75,10 @@ int main(int argc, char **argv) {
   try {
     const std::string mode = argc > 1 ? argv[1] : "";
     if (mode == "make" && (argc == 4 || argc == 5))
-      return make(argv[2], argv[3], argc == 5 ? static_cast<size_t>(std::stoul(argv[4])) : 3);
+      return make(argv[2], argv[3], argc == 5 ? argv[4] : "3");
     if (mode == "check" && (argc == 4 || argc == 6))
       return check(argv[2], argv[3], argc == 6 ? std::stod(argv[4]) : 1.0, argc == 6 ? std::stod(argv[5]) : 0.5);
-    std::fprintf(stderr, "usage: %s make SCENE_DIR OUT_DIR [EVERY] | check CAPTURED.csv TRUTH.csv [MM DEG]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s make SCENE_DIR OUT_DIR [EVERY|small] | check CAPTURED.csv TRUTH.csv [MM DEG]\n", argv[0]);
     return 2;
   } catch (const dp::Error &e) {
     std::fprintf(stderr, "vision_recording: %s\n", e.what());

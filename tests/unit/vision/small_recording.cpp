@@ -1,5 +1,6 @@
 #include "small_recording.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -10,16 +11,19 @@ namespace dp::vision::test {
 
 const SmallRecording &small_recording() {
   static const SmallRecording rec = [] {
-    namespace fs = std::filesystem;
-    render::RecordingOptions o;
-    o.every = 24;
-    o.image = {640, 360};
-    o.supersampling = 1;
     SmallRecording r;
-    r.dir = temp_path("small_recording");
-    render::write_recording(
-        render::l_insertion_recording(std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/l_insertion/demo.csv", o),
-        r.dir);
+    r.scratch = temp_path("scratch");
+    std::filesystem::create_directories(r.scratch);
+    const char *made = std::getenv("DEMOPLAN_SMALL_RECORDING");
+    if (made && std::filesystem::exists(std::string(made) + "/rig.json")) {
+      r.dir = made;
+    } else {
+      r.dir = temp_path("small_recording");
+      render::write_recording(render::l_insertion_recording(
+                                  std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/l_insertion/demo.csv",
+                                  render::small_recording_options()),
+                              r.dir);
+    }
     std::ifstream(r.dir + "/rig.json") >> r.rig;
     std::ifstream(r.dir + "/objects.json") >> r.objects;
     for (auto &c : r.rig["cameras"]) {
@@ -32,7 +36,7 @@ const SmallRecording &small_recording() {
 }
 
 std::string write_json(const std::string &name, const nlohmann::json &j) {
-  const std::string path = small_recording().dir + "/" + name;
+  const std::string path = small_recording().scratch + "/" + name;
   std::ofstream(path) << j.dump(1);
   return path;
 }

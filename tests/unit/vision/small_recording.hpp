@@ -1,6 +1,7 @@
 // A small rendering of the example recording (the L insertion, three cameras, 640x360,
-// 11 frames) written to disk once per test process (well under a second), and helpers
-// that derive the rigs of a user's slips from its rig.json.
+// 11 frames): the one the ctest fixture vision.small_recording.make wrote (environment
+// DEMOPLAN_SMALL_RECORDING), or else rendered once per test process (about a second).
+// Tests only read it; what they derive from it goes to `scratch`, per process.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -9,14 +10,15 @@
 namespace dp::vision::test {
 
 struct SmallRecording {
-  std::string dir;      // rig.json, objects.json, camera<i>.yml, camera<i>/, truth.csv
-  nlohmann::json rig;   // rig.json with absolute paths
+  std::string dir;       // rig.json, objects.json, camera<i>.yml, camera<i>/, truth.csv
+  std::string scratch;   // a per-process folder for derived files
+  nlohmann::json rig;    // rig.json with absolute paths
   nlohmann::json objects;
 };
 
 const SmallRecording &small_recording();
 
-// Writes `j` as `name` in the recording's folder; returns the path.
+// Writes `j` as `name` in the scratch folder; returns the path.
 std::string write_json(const std::string &name, const nlohmann::json &j);
 
 // world_T_camera of rig camera c as x y z qw qx qy qz, and back.
