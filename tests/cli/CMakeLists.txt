@@ -39,3 +39,7 @@ if(TARGET cli_board_images AND TEST cli.test_calibrate)
   set_tests_properties(cli.test_calibrate PROPERTIES FIXTURES_REQUIRED cli_board_images
     ENVIRONMENT "${_dp_cli_env};DEMOPLAN_BOARD_IMAGES=${DEMOPLAN_CLI_BOARD_DIR}")
 endif()
+if(TARGET vision_recording AND TEST cli.test_capture)
+  set_tests_properties(cli.test_capture PROPERTIES FIXTURES_REQUIRED vision_small_recording
+    ENVIRONMENT "${_dp_cli_env};DEMOPLAN_SMALL_RECORDING=${DEMOPLAN_SMALL_RECORDING_DIR}")
+endif()
