@@ -210,13 +210,19 @@ Demo Tracker::demo(const std::string &moving, const std::string &fixed, double s
   const RelativePoses rel = relative_poses(moving, fixed, smoothing_sigma_s);
   if (rel.times.size() < 2) {
     const size_t m = layout_.object_index(moving), f = layout_.object_index(fixed);
-    size_t seen_m = 0, seen_f = 0;
-    for (const FrameResult &r : frames_) seen_m += r.objects[m].found, seen_f += r.objects[f].found;
+    size_t seen_m = 0, seen_f = 0, rejected_m = 0, rejected_f = 0;
+    for (const FrameResult &r : frames_) {
+      seen_m += r.objects[m].found, seen_f += r.objects[f].found;
+      rejected_m += r.quality[m].rejected, rejected_f += r.quality[f].rejected;
+    }
+    auto rejected = [&](size_t n) {
+      return n ? " (rejected by the consistency gate in " + std::to_string(n) + ")" : std::string();
+    };
     throw Error(DP_ERR_TOO_FEW_POSES,
                 "'" + moving + "' and '" + fixed + "' were both found in " + std::to_string(rel.times.size()) +
                     " of " + std::to_string(frames_.size()) + " frames ('" + moving + "' in " +
-                    std::to_string(seen_m) + ", '" + fixed + "' in " + std::to_string(seen_f) +
-                    "); a demonstration needs at least 2");
+                    std::to_string(seen_m) + rejected(rejected_m) + ", '" + fixed + "' in " + std::to_string(seen_f) +
+                    rejected(rejected_f) + "); a demonstration needs at least 2");
   }
   std::vector<double> poses7(7 * rel.times.size());
   for (size_t i = 0; i < rel.times.size(); ++i) pose_to7(rel.fixed_T_moving[i], &poses7[7 * i]);

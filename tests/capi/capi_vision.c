@@ -38,6 +38,13 @@ static void defaults_and_bad_images(void) {
   dp_tracker_def_init(&td);
   CHECK(td.struct_size == sizeof td && td.refinement == DP_CORNERS_EDGES && td.tracking == 1);
   CHECK(td.sync_tolerance_s == 0.008 && td.huber_px == 1.5 && td.outlier_marker_px == 4.0);
+  CHECK(td.reprojection_gate_px == 4.0 && td.max_marker_distance_m == 10.0);
+  CHECK(td.moving == NULL && td.fixed == NULL);
+  CHECK_STATUS(dp_tracker_check(NULL), DP_ERR_NULL_POINTER);
+  {
+    dp_camera_report rep;
+    CHECK_STATUS(dp_tracker_camera_report(NULL, 0, &rep), DP_ERR_NULL_POINTER);
+  }
   dp_calibration_def_init(&cd);
   CHECK(cd.struct_size == sizeof cd && cd.squares_x == 5 && cd.squares_y == 7);
   CHECK(cd.square_m == 0.04 && cd.marker_m == 0.02 && cd.min_corners == 8);

@@ -391,5 +391,29 @@ TEST(CaptureChecks, TwoCamerasThatDisagreeLeaveTheObjectMissing) {
   EXPECT_EQ(rel.missing, 1u);
 }
 
+TEST(CaptureChecks, PushedFramesOfADisagreeingPairAreRejectedAndTheVerdictSaysWhy) {
+  const auto &r = test::small_recording();
+  json rig = r.rig;
+  rig["cameras"] = json::array({rig["cameras"][0], rig["cameras"][1]});
+  double p[7], inv[7];
+  test::rig_pose(rig, 1, p);
+  pose_to7(pose_from7(p, "camera 1").inverse(), inv);
+  test::set_rig_pose(rig, 1, inv);
+  const std::vector<RigCamera> cams = load_rig(test::write_json("pair_rig.json", rig));
+  Tracker t({cams[0].camera, cams[1].camera}, load_marker_layout(r.dir + "/objects.json"));
+  std::vector<fs::path> files[2];
+  for (size_t c = 0; c < 2; ++c) {
+    for (const auto &e : fs::directory_iterator(cams[c].images)) files[c].push_back(e.path());
+    std::sort(files[c].begin(), files[c].end());
+  }
+  for (size_t k = 0; k < files[0].size(); ++k)
+    for (size_t c = 0; c < 2; ++c) t.push_image_file(c, static_cast<double>(k) / cams[c].fps, files[c][k].string());
+  t.flush();
+  // G is seen by both cameras in every frame, so it is rejected in every frame.
+  EXPECT_DP_ERROR(t.demo("L", "G"), DP_ERR_TOO_FEW_POSES, "rejected by the consistency gate in");
+  EXPECT_DP_ERROR(t.check_consistency(), DP_ERR_INCONSISTENT, "inverted");
+  EXPECT_DP_ERROR(t.check_consistency(), DP_ERR_INCONSISTENT, "camera 1 (");
+}
+
 }  // namespace
 }  // namespace dp::vision
