@@ -1576,6 +1576,16 @@ typedef struct dp_object_pose {
 DP_API dp_status dp_tracker_object_pose(const dp_tracker *tracker, size_t frame,
                                         size_t object, double *t, dp_object_pose *out);
 
+/** Which cameras made object `object`'s pose in closed frame `frame` (per-frame
+ *  quality): bit c of *used is camera c (a tracker has at most 64), *dropped the cameras
+ *  that saw the object but disagreed with the others (reprojection_gate_px) and were
+ *  left out; *rejected is 1 when the object was seen but no pose passed the gate (it is
+ *  then not found; every camera that saw it is in *dropped). Any output may be NULL.
+ *  Errors: DP_ERR_NULL_POINTER (tracker), DP_ERR_OUT_OF_RANGE (frame, object). */
+DP_API dp_status dp_tracker_object_cameras(const dp_tracker *tracker, size_t frame,
+                                           size_t object, uint64_t *used, uint64_t *dropped,
+                                           int32_t *rejected);
+
 /** Number of closed frames in which `camera` saw at least one marker of `object` (0
  *  reveals a camera that never sees it). Errors: DP_ERR_NULL_POINTER,
  *  DP_ERR_OUT_OF_RANGE. */

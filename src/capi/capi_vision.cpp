@@ -309,6 +309,23 @@ dp_status dp_tracker_object_pose(const dp_tracker *tracker, size_t frame, size_t
   });
 }
 
+dp_status dp_tracker_object_cameras(const dp_tracker *tracker, size_t frame, size_t object, uint64_t *used,
+                                    uint64_t *dropped, int32_t *rejected) {
+  return guard(__func__, [&] {
+    const v::Tracker &tr = tracker_of(tracker);
+    require(frame < tr.frames().size() && object < tr.layout().objects.size(), DP_ERR_OUT_OF_RANGE,
+            "frame " + std::to_string(frame) + " or object " + std::to_string(object) + " out of range (" +
+                std::to_string(tr.frames().size()) + " frames, " + std::to_string(tr.layout().objects.size()) +
+                " objects)");
+    const v::ObjectQuality &q = tr.frames()[frame].quality[object];
+    uint64_t u = 0, d = 0;
+    for (const v::CameraCheck &c : q.checks) (c.dropped || q.rejected ? d : u) |= uint64_t{1} << c.camera;
+    if (used) *used = u;
+    if (dropped) *dropped = d;
+    if (rejected) *rejected = q.rejected ? 1 : 0;
+  });
+}
+
 dp_status dp_tracker_sightings(const dp_tracker *tracker, size_t camera, size_t object, size_t *frames) {
   return guard(__func__, [&] {
     const v::Tracker &tr = tracker_of(tracker);

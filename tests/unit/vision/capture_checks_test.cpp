@@ -103,6 +103,13 @@ TEST(CaptureChecks, AGoodRecordingPassesEveryGate) {
     EXPECT_EQ(rep.implausible_markers, 0);
   }
   EXPECT_LT(median_error(o), 0.001);
+  uint64_t used = 0, dropped = 9;
+  int32_t rejected = 9;
+  ASSERT_EQ(dp_tracker_object_cameras(o.tracker, 0, 1, &used, &dropped, &rejected), DP_OK) << dp_last_error();
+  EXPECT_EQ(used, 0b111u);  // G, seen by all three
+  EXPECT_EQ(dropped, 0u);
+  EXPECT_EQ(rejected, 0);
+  EXPECT_EQ(dp_tracker_object_cameras(o.tracker, frame_count(), 0, nullptr, nullptr, nullptr), DP_ERR_OUT_OF_RANGE);
 }
 
 TEST(CaptureChecks, AnInvertedExtrinsicFailsNamingTheCameraAndTheCause) {
@@ -374,6 +381,19 @@ TEST(CaptureChecks, ACameraOutOfStepInOneFrameIsDroppedThereAndReported) {
   const Demo truth = load_pose_csv(r.dir + "/truth.csv");
   const Isometry G_T_L = f.objects[1].world_T_object.inverse() * f.objects[0].world_T_object;
   EXPECT_LT((G_T_L.translation() - pose_from7(&truth.poses7[7 * 4], "truth").translation()).norm(), 0.001);
+
+  // The same through the C API: the capture passes, frame 4 names who was left out.
+  Outcome o;
+  capture(rig, r.objects, o);
+  ASSERT_EQ(o.status, DP_OK) << o.message;
+  uint64_t used = 0, left_out = 0;
+  int32_t rejected = 9;
+  ASSERT_EQ(dp_tracker_object_cameras(o.tracker, 4, 0, &used, &left_out, &rejected), DP_OK) << dp_last_error();
+  EXPECT_EQ(left_out, 0b010u);
+  EXPECT_EQ(used & 0b010u, 0u);
+  EXPECT_NE(used, 0u);
+  EXPECT_EQ(rejected, 0);
+  EXPECT_EQ(report(o, 1).disagreed, 1);
 }
 
 TEST(CaptureChecks, TwoCamerasThatDisagreeLeaveTheObjectMissing) {
@@ -389,6 +409,16 @@ TEST(CaptureChecks, TwoCamerasThatDisagreeLeaveTheObjectMissing) {
   EXPECT_TRUE(tracker->frames()[3].objects[0].found);
   const RelativePoses rel = tracker->relative_poses("L", "G");
   EXPECT_EQ(rel.missing, 1u);
+
+  Outcome o;
+  capture(rig, r.objects, o);
+  ASSERT_EQ(o.status, DP_OK) << o.message;
+  uint64_t used = 9, dropped = 0;
+  int32_t rejected = 0;
+  ASSERT_EQ(dp_tracker_object_cameras(o.tracker, 4, 0, &used, &dropped, &rejected), DP_OK) << dp_last_error();
+  EXPECT_EQ(rejected, 1);
+  EXPECT_EQ(used, 0u);
+  EXPECT_EQ(dropped, 0b11u);
 }
 
 TEST(CaptureChecks, PushedFramesOfADisagreeingPairAreRejectedAndTheVerdictSaysWhy) {
