@@ -33,8 +33,8 @@ double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, const 
 
 // Checks edge a -> b (a is assumed valid, as in OMPL). Without a clearance function: the
 // poses at i / n, i = 1..n, n = edge_steps(). With one (the object planner's case): by
-// the clearance, which is exact where it exceeds resolution / 8 and never looser than
-// the discrete rule: unordered, b first, then intervals halved coarse to fine until the
+// the clearance, proven down to intervals of 1e-4 x resolution of point motion and
+// never looser than the discrete rule: unordered, b first, then intervals halved coarse to fine until the
 // clearances at their ends prove them free (sum > the largest point motion across
 // them); ordered, conservative advancement from a.
 // ordered = false finds collisions sooner; ordered = true gives *last_valid_t (if
@@ -45,8 +45,8 @@ bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Ei
 
 // The edge a -> b keeps clear of the obstacles by a margin > 0, certified as by the
 // clearance check of check_edge with every clearance reduced by the margin: every pose
-// keeps at least the margin, except within intervals of resolution / 8 of point motion
-// whose end poses both keep it. False on a pose closer than the margin, out of bounds,
+// keeps at least the margin, except within intervals of 1e-4 x resolution of point
+// motion whose end poses both keep it. False on a pose closer than the margin, out of bounds,
 // or an interrupt.
 bool check_edge_clear(const PoseChecker &checker, const Eigen::Isometry3d &a,
                       const Eigen::Isometry3d &b, double margin);

@@ -68,8 +68,8 @@ double radius_about(const Se3Options &options, const Eigen::Vector3d &body_axis)
 
 // A lower bound on the distance from the part at a pose to the nearest obstacle (m, 0
 // when colliding). With one, edge checks are certified by the clearance (conservative
-// advancement, se3_motion_validator.hpp), exact wherever the clearance exceeds
-// resolution / 8, and shortcuts can keep a margin.
+// advancement, se3_motion_validator.hpp), proven down to 1e-4 x resolution of motion,
+// and shortcuts can keep a margin.
 using PoseClearance = std::function<double(const Eigen::Isometry3d &)>;
 
 // Where the part at a pose nears the obstacles (CollisionWorld::near_points): the pairs
