@@ -32,6 +32,8 @@ void capture(const json &rig, const json &objects, Outcome &out, const dp_tracke
              const std::string &tag = "case") {
   const std::string rig_path = test::write_json(tag + "_rig.json", rig);
   const std::string objects_path = test::write_json(tag + "_objects.json", objects);
+  dp_tracker_destroy(out.tracker);  // an Outcome may be reused: free the last capture's
+  out.tracker = nullptr;
   out.status = dp_capture(rig_path.c_str(), objects_path.c_str(), def, nullptr, nullptr, nullptr, &out.tracker);
   out.message = out.status == DP_OK ? "" : dp_last_error();
 }
