@@ -122,6 +122,22 @@ std::vector<Eigen::Vector3d> corners(const Eigen::Vector3d &h) {
   return c;
 }
 
+// Sorts the checked poses of an edge from A by their parameter along it and returns the
+// largest motion of a box corner (half extents h) between consecutive ones, A first.
+double largest_corner_step(const Eigen::Isometry3d &A,
+                           std::vector<std::pair<double, Eigen::Isometry3d>> &along,
+                           const Eigen::Vector3d &h) {
+  std::sort(along.begin(), along.end(),
+            [](const auto &x, const auto &y) { return x.first < y.first; });
+  Eigen::Isometry3d prev = A;
+  double worst = 0;
+  for (const auto &[t, T] : along) {
+    for (const Eigen::Vector3d &p : corners(h)) worst = std::max(worst, (T * p - prev * p).norm());
+    prev = T;
+  }
+  return worst;
+}
+
 TEST(Se3MotionValidator, NoPointOfThePartMovesMoreThanTheResolutionBetweenCheckedPoses) {
   // A part of radius R = |h| = 0.0906 m (a corner 89 mm out, as in the issue): checked
   // poses so close that no corner moves more than 0.1 mm between two of them.
@@ -146,16 +162,9 @@ TEST(Se3MotionValidator, NoPointOfThePartMovesMoreThanTheResolutionBetweenChecke
                               : test::rotation_angle(A, T) / dr;
       along.push_back({t, T});
     }
-    std::sort(along.begin(), along.end(),
-              [](const auto &x, const auto &y) { return x.first < y.first; });
+    const double worst = largest_corner_step(A, along, h);
     EXPECT_TRUE(along.back().second.isApprox(B, 1e-9)) << "the end pose is checked";
     EXPECT_GT(along.front().first, 0.0) << "the start pose is not re-checked";
-    Eigen::Isometry3d prev = A;
-    double worst = 0;
-    for (const auto &[t, T] : along) {
-      for (const Eigen::Vector3d &p : corners(h)) worst = std::max(worst, (T * p - prev * p).norm());
-      prev = T;
-    }
     EXPECT_LE(worst, o.resolution + 1e-12) << c;
     // And no more poses than the bound needs.
     const std::size_t need = static_cast<std::size_t>(
@@ -194,15 +203,7 @@ TEST(Se3MotionValidator, APartBoxBoundsARotationByTheRadiusAboutItsAxis) {
     const double dr = test::rotation_angle(A, B);
     std::vector<std::pair<double, Eigen::Isometry3d>> along;
     for (const auto &T : rec.poses) along.push_back({plan::edge_sweep(A, T, o), T});
-    std::sort(along.begin(), along.end(),
-              [](const auto &x, const auto &y) { return x.first < y.first; });
-    Eigen::Isometry3d prev = A;
-    double worst = 0;
-    for (const auto &[t, T] : along) {
-      for (const Eigen::Vector3d &p : corners(h)) worst = std::max(worst, (T * p - prev * p).norm());
-      prev = T;
-    }
-    EXPECT_LE(worst, o.resolution + 1e-12) << c;
+    EXPECT_LE(largest_corner_step(A, along, h), o.resolution + 1e-12) << c;
     if (c % 2 == 0 && c > 0)
       EXPECT_EQ(rec.poses.size(), static_cast<std::size_t>(std::ceil(about_x * dr / o.resolution)))
           << c;
