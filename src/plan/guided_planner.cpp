@@ -152,6 +152,7 @@ class GuidedRun {
   void attempt(Segment &s, const Waypoint &a, const Waypoint &b, double budget);
   void create_planner(Segment &s, const Waypoint &a, const Waypoint &b);
   void try_slide(Segment &s, const Waypoint &a, const Waypoint &b, bool by_checks, double budget);
+  std::function<bool()> own_budget(double budget, bool by_checks) const;
   bool insert_next(std::size_t failing);
   bool offer_approach(std::size_t failing);
   std::size_t best_inside(std::size_t i) const;
@@ -203,17 +204,23 @@ void GuidedRun::create_planner(Segment &s, const Waypoint &a, const Waypoint &b)
   s.planner_name = result_.planner;
 }
 
-// The compliant slide a -> b, then b -> a (reversed), with a budget of its own.
-void GuidedRun::try_slide(Segment &s, const Waypoint &a, const Waypoint &b, bool by_checks,
-                          double budget) {
+// The end of a local move with a budget of its own: `budget` seconds from now (or, with
+// checks_per_second, that many seconds' worth of validity checks), or the call's stop.
+std::function<bool()> GuidedRun::own_budget(double budget, bool by_checks) const {
   const Clock::time_point until = std::min(after(Clock::now(), budget), stop_.deadline());
   const std::uint64_t calls0 = setup_.validity_calls();
   const std::uint64_t max_calls = by_checks ? checks_for(budget, req_.checks_per_second)
                                             : std::numeric_limits<std::uint64_t>::max();
-  auto over = [this, until, calls0, max_calls, by_checks] {
+  return [this, until, calls0, max_calls, by_checks] {
     return stop_() || (!by_checks && Clock::now() >= until) ||
            setup_.validity_calls() - calls0 >= max_calls;
   };
+}
+
+// The compliant slide a -> b, then b -> a (reversed), with a budget of its own.
+void GuidedRun::try_slide(Segment &s, const Waypoint &a, const Waypoint &b, bool by_checks,
+                          double budget) {
+  const std::function<bool()> over = own_budget(budget, by_checks);
   InterruptScope scope(setup_.checker(), over);
   // `over` as work, read at every poll: a should_stop is polled by the clock, which would
   // end a budget in checks at a machine-dependent point.
@@ -273,15 +280,7 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
     // Bisection through repaired midpoints (bisection_bridge.hpp), once per segment,
     // with a budget of t_e of its own: it is bounded, and usually far cheaper than a
     // sampling planner in a narrow passage.
-    const Clock::time_point bridge_until = std::min(after(Clock::now(), req_.segment_time), stop_.deadline());
-    const std::uint64_t bridge_calls0 = setup_.validity_calls();
-    const std::uint64_t bridge_max =
-        by_checks ? checks_for(req_.segment_time, req_.checks_per_second)
-                  : std::numeric_limits<std::uint64_t>::max();
-    auto bridge_over = [this, bridge_until, bridge_calls0, bridge_max, by_checks] {
-      return stop_() || (!by_checks && Clock::now() >= bridge_until) ||
-             setup_.validity_calls() - bridge_calls0 >= bridge_max;
-    };
+    const std::function<bool()> bridge_over = own_budget(req_.segment_time, by_checks);
     InterruptScope bridge_scope(setup_.checker(), bridge_over);
     const StopCheck bridge_stop(stop_.deadline(), {}, std::chrono::microseconds(100), bridge_over);
     std::optional<Path> p =
