@@ -378,6 +378,11 @@ static void test_bad_input(const dp_scene *scene, const dp_demo *demo) {
   CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_OUT_OF_RANGE);
   CHECK_MESSAGE("resolution");
   dp_plan_def_init(&def);
+  CHECK(def.local_moves == 1);
+  def.local_moves = 2;
+  CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_OUT_OF_RANGE);
+  CHECK_MESSAGE("local_moves");
+  dp_plan_def_init(&def);
   def.clearance_margin = -1e-3;
   CHECK_STATUS(dp_plan_object(scene, demo, &def, &p), DP_ERR_OUT_OF_RANGE);
   CHECK_MESSAGE("clearance_margin");
