@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "geometry/box_pieces.hpp"
 #include "geometry/fcl_bvh.hpp"
+#include "geometry/inside_grid.hpp"
 #include "geometry/solid.hpp"
 #include "geometry/triangle_pairs.hpp"
 
@@ -60,22 +61,24 @@ double gap(const Aabb &a, const Aabb &b) {
 // A mesh's volume data: whether it bounds a solid, and a probe per connected component.
 struct Solid {
   std::shared_ptr<const Mesh> mesh;
-  bool closed = false;
-  std::vector<ComponentProbe> probes;  // mesh frame
+  std::shared_ptr<const InsideGrid> inside;  // closed meshes only: the point-in-solid test
+  std::vector<ComponentProbe> probes;        // mesh frame
 };
 
 Solid solid_of(const std::shared_ptr<const Mesh> &mesh) {
-  return {mesh, mesh_is_closed(*mesh), component_probes(*mesh)};
+  std::shared_ptr<const InsideGrid> inside;
+  if (mesh_is_closed(*mesh)) inside = std::make_shared<const InsideGrid>(mesh);
+  return {mesh, std::move(inside), component_probes(*mesh)};
 }
 
 // Whether some component of `inner` (placed by inner_tf) lies inside the closed `outer`
 // (placed by outer_tf), given that their surfaces do not touch.
 bool contained(const Solid &inner, const fcl::Transform3d &inner_tf, const Solid &outer,
                const fcl::Transform3d &outer_tf, const Aabb &outer_box) {
-  if (!outer.closed) return false;
+  if (!outer.inside) return false;
   for (const ComponentProbe &c : inner.probes) {
     if (!fits_inside(place(box_of(c), inner_tf), outer_box)) continue;
-    if (point_inside_closed_mesh(*outer.mesh, outer_tf.inverse() * (inner_tf * c.vertex)))
+    if (outer.inside->inside(outer_tf.inverse() * (inner_tf * c.vertex)))
       return true;
   }
   return false;

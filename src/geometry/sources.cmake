@@ -5,6 +5,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/mesh_load.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fcl_bvh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/solid.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/inside_grid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/box_pieces.cpp
   ${CMAKE_CURRENT_LIST_DIR}/triangle_pairs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/collision_world.cpp

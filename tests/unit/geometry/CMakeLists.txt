@@ -4,6 +4,7 @@ dp_add_gtest(geometry_tests
   mesh_arrays_test.cpp
   collision_world_test.cpp
   solid_test.cpp
+  inside_grid_test.cpp
   box_pieces_test.cpp
   triangle_pairs_test.cpp
   scene_test.cpp
