@@ -149,8 +149,9 @@ struct CollisionWorld::Impl {
           if (gap(box_a, o.box_boxes[j]) >= best) continue;
           fcl::DistanceResultd result(best);
           fcl::distance(&a.shape, ta, &o.boxes[j].shape, o.boxes[j].tf, clearance_exact, result);
-          // GJK's answer is exact to about 1e-9 m; keep the bound below it.
-          best = std::min(best, std::max(0.0, result.min_distance - 1e-8));
+          // GJK's answer is exact to about 1e-9 m; keep the bound below it. (FCL leaves
+          // min_distance at `best` when the pair is not nearer: that is no news.)
+          if (result.min_distance < best) best = std::max(0.0, result.min_distance - 1e-8);
         }
       }
       return best;
@@ -290,13 +291,13 @@ int CollisionWorld::first_collision(const Isometry &world_T_object) const {
   return -1;
 }
 
-double CollisionWorld::clearance(const Isometry &world_T_object) const {
+double CollisionWorld::clearance(const Isometry &world_T_object, double cap) const {
   const Impl &w = *impl_;
   const fcl::Transform3d tf = w.mesh_in_world(world_T_object);
   const Aabb box = place(w.object_box, world_T_object);
   thread_local PlacedTriangles placed;
   bool is_placed = false;
-  double best = std::numeric_limits<double>::infinity();
+  double best = std::isnan(cap) ? std::numeric_limits<double>::infinity() : cap;
   // An obstacle whose box lies at least `best` away can neither be nearer nor collide.
   for (const auto &[bound, i] : w.nearest_first(world_T_object)) {
     if (bound >= best) break;

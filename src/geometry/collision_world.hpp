@@ -68,7 +68,10 @@ class CollisionWorld {
   // +infinity without obstacles. Cheaper than distance() near contact: boxes against
   // boxes, small meshes by their triangle pairs (triangle_pairs.hpp), no separate
   // collision query. kClearanceRelErr is the relative error it may have (none now).
-  double clearance(const Isometry &world_T_object) const;
+  // cap: the caller needs nothing above it (a running minimum); the answer is then
+  // min(cap, clearance) (to the same 1e-8 m), and obstacles beyond cap are not looked at.
+  double clearance(const Isometry &world_T_object,
+                   double cap = std::numeric_limits<double>::infinity()) const;
   static constexpr double kClearanceRelErr = 0.0;
 
   // Where the object at world_T_object nears the obstacles: the nearest points of every

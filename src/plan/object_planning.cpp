@@ -259,7 +259,8 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
 double path_min_clearance(const CollisionWorld &world, const std::vector<Eigen::Isometry3d> &path,
                           double radius, double step) {
   if (path.empty()) return std::numeric_limits<double>::quiet_NaN();
-  double best = world.distance(path.front()).distance;
+  // clearance() with the running minimum as its cap skips every obstacle farther away.
+  double best = world.clearance(path.front());
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const double sweep = edge_sweep(path[i], path[i + 1], radius);
     const std::size_t n = static_cast<std::size_t>(std::max(1.0, std::ceil(sweep / step)));
@@ -267,7 +268,7 @@ double path_min_clearance(const CollisionWorld &world, const std::vector<Eigen::
       const Eigen::Isometry3d T =
           k == n ? path[i + 1]
                  : interpolate_pose(path[i], path[i + 1], static_cast<double>(k) / n);
-      best = std::min(best, world.distance(T).distance);
+      best = world.clearance(T, best);
     }
   }
   return best;

@@ -275,6 +275,28 @@ TEST(CollisionWorld, BroadPhaseAndPruningNeverChangeAnswers) {
   EXPECT_LT(collisions, 1350);
 }
 
+// A cap is a running minimum: the answer is min(cap, clearance), with or without boxes.
+TEST(CollisionWorld, ClearanceWithACapIsTheSmallerOfBoth) {
+  const RandomScene s(600);
+  for (const bool box_test : {true, false}) {
+    const dp::CollisionWorld w(s.obstacles, s.object, Isometry::Identity(), box_test);
+    int capped = 0;
+    for (const Isometry &p : s.poses) {
+      const double free = w.clearance(p);
+      for (const double cap : {0.0, 0.05, 0.3, 1.0, double(INFINITY)}) {
+        // Boxes report their gap 1e-8 below GJK's: a pair just above the cap may
+        // lower the uncapped answer below it by that much.
+        const double got = w.clearance(p, cap);
+        ASSERT_LE(got, cap);
+        ASSERT_NEAR(got, std::min(cap, free), box_test ? 1e-8 : 0.0) << cap;
+        capped += cap < free;
+      }
+      ASSERT_EQ(w.clearance(p, NAN), free);  // NaN is no cap
+    }
+    EXPECT_GT(capped, 300);
+  }
+}
+
 TEST(CollisionWorld, ConcurrentQueriesMatchSequential) {
   const RandomScene s(3000);
   const dp::CollisionWorld w(s.obstacles, s.object, Isometry::Identity());
