@@ -91,6 +91,10 @@ SlideResult slide_toward(const Se3Setup &setup, const Eigen::Isometry3d &from,
   Eigen::Isometry3d q = from;
   double best = se3_distance(q, target, L), last_finish_try = INFINITY;
   int idle = 0;
+  // The step grows while whole steps pass (a part sliding along a straight hole needs
+  // no short steps) and shrinks when a step had to be halved.
+  double step = o.step;
+  const double max_step = std::max(o.step, o.max_step);
   const double allowed = std::ceil(o.length_factor * best / o.step) + 20;
   const int max_steps = allowed < o.max_steps ? static_cast<int>(allowed) : o.max_steps;
   for (int k = 0; k < max_steps; ++k) {
@@ -113,7 +117,7 @@ SlideResult slide_toward(const Se3Setup &setup, const Eigen::Isometry3d &from,
       r.why = "at the target, which is not free";
       return r;
     }
-    if (!checker.near_points(q, o.reach, near)) {
+    if (!checker.near_points(q, std::max(o.reach, step + o.keep), near)) {
       r.why = "the slide's pose collides";  // cannot happen after a certified edge
       return r;
     }
@@ -142,33 +146,37 @@ SlideResult slide_toward(const Se3Setup &setup, const Eigen::Isometry3d &from,
       if (part == 2) want.u.tail<3>().setZero();
       if (want.size() < 1e-12) continue;
       const double wanted = motion(want, q, opts, R);
-      if (wanted > o.step) want.u *= o.step / wanted;
+      if (wanted > step) want.u *= step / wanted;
       Step got;
       got.u = project(want.u, a, b);
       // What the contacts left of it, at full length once more (projected again: the
       // constraints hold along the way from 0, which is feasible, not beyond).
       double moves = motion(got, q, opts, R);
-      if (moves > 1e-3 * o.step && moves < 0.5 * o.step) {
-        got.u = project(got.u * (o.step / moves), a, b);
+      if (moves > 1e-3 * step && moves < 0.5 * step) {
+        got.u = project(got.u * (step / moves), a, b);
         moves = motion(got, q, opts, R);
       }
-      if (moves > o.step) got.u *= o.step / moves;
-      if (moves <= 1e-3 * o.step) continue;
+      if (moves > step) got.u *= step / moves;
+      if (moves <= 1e-3 * step) continue;
       tries.emplace_back(se3_distance(apply(q, got, R), target, L), got);
     }
     std::stable_sort(tries.begin(), tries.end(),
                      [](const auto &x, const auto &y) { return x.first < y.first; });
     bool moved = false;
+    double scale = 1;  // of the step that passed
     for (auto &[unused, s] : tries) {
-      for (int halving = 0; halving < 4 && !moved; ++halving, s.u *= 0.5) {
+      scale = 1;
+      for (int halving = 0; halving < 4 && !moved; ++halving, s.u *= 0.5, scale *= 0.5) {
         const Eigen::Isometry3d next = apply(q, s, R);
         if (!checker.state_allowed(next) || !setup.check_motion(q, next)) continue;
         q = next;
         r.path.push_back(q);
         moved = true;
+        break;
       }
       if (moved || checker.interrupted()) break;
     }
+    if (moved) step = scale == 1 ? std::min(max_step, 2 * step) : std::max(o.step, step * scale);
     if (!moved) {
       r.why = checker.interrupted() ? "stopped" : "blocked: no step along the contacts is free";
       r.stopped = stop();

@@ -12,9 +12,11 @@
 // object, d its gap, r the object point from the part's origin); the step is the
 // least-squares projection of the whole way to the target onto those half-spaces (a QP, solved
 // by dual coordinate ascent), cut so that no point of the part moves farther than `step`
-// (|v| + rho |w|, rho the part's radius about the rotation axis, radius_about()); with
-// step < reach a pair beyond reach cannot close in one step. Every step is a certified edge (Se3Setup::check_motion) inside the
-// bounds and task constraints; a step the linearisation got wrong is halved. The slide
+// (|v| + rho |w|, rho the part's radius about the rotation axis, radius_about()); the
+// reach is at least step + keep, so a pair beyond it cannot close in one step. Every step
+// is a certified edge (Se3Setup::check_motion) inside the bounds and task constraints; a
+// step the linearisation got wrong is halved. The step doubles after a step that passed
+// whole (up to max_step) and shrinks to the size that passed otherwise. The slide
 // ends at the target (its last edge straight to it), or when it makes no progress for
 // `patience` steps, or at the stop.
 #pragma once
@@ -29,7 +31,8 @@
 namespace dp::plan {
 
 struct SlideOptions {
-  double step = 2e-4;    // m: largest motion of any point of the part per step
+  double step = 2e-4;    // m: largest motion of any point of the part per step at first
+  double max_step = 1.6e-3;  // m: the step doubles after each whole step, up to this
   double reach = 8e-4;   // m: surface pairs nearer than this constrain a step (> step)
   double keep = 3e-5;    // m: gap every constrained pair keeps
   std::size_t max_points = 256;  // nearest pairs used per step
