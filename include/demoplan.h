@@ -688,7 +688,9 @@ typedef struct dp_plan_def {
    *  already taken is passed over (neighbouring poses rank alike). Default 0.2. */
   double min_separation_s;
   /** How far (distance units, > 0) to look for a free pose around a colliding
-   *  candidate before skipping it. Default 0.02. */
+   *  candidate before skipping it. Default 0.005: a tracker's drift and a hand's
+   *  wobble are a few mm; a pose moved farther no longer carries the demonstration,
+   *  and searching farther costs hundreds of collision checks per candidate. */
   double free_pose_radius;
   /** Ranking of the demonstration (read during the call). NULL (default): the
    *  defaults of dp_rank_def_init with fit = DP_FIT_SPLINE (a polynomial ranks the

@@ -7,6 +7,12 @@
 
 namespace cli {
 
+dp_plan_def default_plan_def() {
+  dp_plan_def def;
+  dp_plan_def_init(&def);
+  return def;
+}
+
 void check(dp_status s) {
   if (s != DP_OK) throw CallError(s, dp_last_error());
 }

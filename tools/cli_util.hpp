@@ -27,6 +27,10 @@ struct ExitCode {
 // Throws CallError with dp_last_error() when s is not DP_OK.
 void check(dp_status s);
 
+// dp_plan_def as dp_plan_def_init leaves it: flags take their defaults from here, so the
+// CLI never restates the library's.
+dp_plan_def default_plan_def();
+
 // Each cmd_*.cpp registers its subcommands through one of these, collected at start-up.
 using Registrar = std::function<void(CLI::App &)>;
 std::vector<Registrar> &registrars();

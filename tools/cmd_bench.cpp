@@ -39,6 +39,7 @@ struct BenchOptions {
   uint64_t seed0 = 1;
   double time_limit = 5.0, te = 5.0, first_try = 0.005, growth = 2.0, split_try = 0;
   double recheck_resolution = 1e-5;
+  double repair_radius = cli::default_plan_def().free_pose_radius;
   bool json = false, no_postprocess = false, fail_on_collision = false;
 };
 
@@ -140,7 +141,7 @@ void run(const BenchOptions &o) {
   json out = {{"scene", o.scene},       {"demo", o.demo},   {"runs", o.runs},
               {"time_limit_s", o.time_limit}, {"te_s", o.te}, {"seed0", o.seed0},
               {"first_try_s", o.first_try}, {"budget_growth", o.growth}, {"split_try_s", o.split_try},
-              {"postprocess", !o.no_postprocess},
+              {"postprocess", !o.no_postprocess}, {"repair_radius_m", o.repair_radius},
               {"recheck_resolution_m", o.recheck_resolution}};
   json jm = json::array();
   std::vector<std::pair<Method, Summary>> table;
@@ -158,6 +159,7 @@ void run(const BenchOptions &o) {
       def.split_try_time = o.split_try;
       def.postprocess = o.no_postprocess ? 0 : 1;
       def.local_moves = m.local_moves ? 1 : 0;
+      def.free_pose_radius = o.repair_radius;
       dp_path *p = nullptr;
       cli::check(dp_plan_object(scene, m.guided ? demo : nullptr, &def, &p));
       std::unique_ptr<dp_path, void (*)(dp_path *)> owner(p, dp_path_destroy);
@@ -311,6 +313,9 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--growth", o->growth, "Attempt budget growth per failed attempt of a segment with nothing to insert")->capture_default_str();
   cmd->add_option("--split-try", o->split_try, "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")->capture_default_str();
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Skip shortcutting and smoothing");
+  cmd->add_option("--repair-radius", o->repair_radius,
+                  "Farthest a colliding key pose may be moved to a free pose (|dp| + L theta, m)")
+      ->capture_default_str();
   cmd->add_option("--seed0", o->seed0, "First seed")->capture_default_str();
   cmd->add_option("--recheck-resolution", o->recheck_resolution,
                   "Independent re-check of every solved path: largest motion of any part point between checked poses (m)")

@@ -21,6 +21,7 @@ struct PlanOptions {
   uint64_t seed = 1;
   double te = 5.0, time_limit = 30.0, checks_per_second = 0, min_separation = 0.2;
   double first_try = 0.005, growth = 2.0, split_try = 0, resolution = 1e-4, margin = 1e-4;
+  double repair_radius = cli::default_plan_def().free_pose_radius;
   uint32_t candidates = 10;
   uint64_t max_checks = 0;
   bool no_postprocess = false, no_local_moves = false, json = false;
@@ -78,7 +79,8 @@ const cli::Renames flag_names = {
     {"split_try_time", "--split-try"},  {"checks_per_second", "--checks-per-second"},
     {"max_checks", "--max-checks"},     {"min_separation_s", "--min-separation"},
     {"max_candidates", "--candidates"}, {"clearance_margin", "--clearance-margin"},
-    {"resolution", "--resolution"},     {"def->planner", "--planner"}};
+    {"resolution", "--resolution"},     {"def->planner", "--planner"},
+    {"free_pose_radius", "--repair-radius"}};
 
 void run_checked(const PlanOptions &o);
 
@@ -111,6 +113,7 @@ void run_checked(const PlanOptions &o) {
   def.local_moves = o.no_local_moves ? 0 : 1;
   def.resolution = o.resolution;
   def.clearance_margin = o.margin;
+  def.free_pose_radius = o.repair_radius;
   PlanProgress shown;
   if (cli::progress_enabled()) {
     def.progress = plan_progress;
@@ -214,6 +217,9 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--max-checks", o->max_checks, "> 0: end the call after this many collision checks (reproducible to its end)");
   cmd->add_option("--resolution", o->resolution, "Certified edge checks: largest motion of any point of the part between checked poses (m)")->capture_default_str();
   cmd->add_option("--clearance-margin", o->margin, "Clearance kept by post-processing's new edges (m; 0: none)")->capture_default_str();
+  cmd->add_option("--repair-radius", o->repair_radius,
+                  "Farthest a colliding key pose may be moved to a free pose (|dp| + L theta, m)")
+      ->capture_default_str();
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Return the path as planned (no shortcuts, no smoothing)");
   cmd->add_flag("--no-local-moves", o->no_local_moves,
                 "No compliant slide, bisection bridge or approach slide: straight edges and the sampling planner only");

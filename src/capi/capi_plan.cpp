@@ -170,7 +170,7 @@ void dp_plan_def_init(dp_plan_def *def) {
   def->rotation_length = 0;
   def->max_candidates = 10;
   def->min_separation_s = 0.2;
-  def->free_pose_radius = 0.02;
+  def->free_pose_radius = 0.005;
   def->rank = nullptr;
   def->postprocess = 1;
   def->subdivide = 1;

@@ -49,7 +49,7 @@ struct ObjectPlanOptions {
   double rotation_length = 0;  // m per rad; 0: the part's radius from its mesh
   std::size_t max_candidates = 10;  // 0: no limit
   double min_separation_s = 0.2;
-  double free_pose_radius = 0.02;  // distance units (m)
+  double free_pose_radius = 0.005;  // distance units (m); dp_plan_def's default
   dp_rank_def rank{};              // struct_size 0: dp_rank_def_init's defaults + spline
   bool postprocess = true;
   bool subdivide = true;  // see above

@@ -68,6 +68,16 @@ class PlanTest(CliTestCase):
         self.assertNotIn(" time_limit", r.stderr)  # the flag, not dp_plan_def's field
         self.assertFalse(os.path.exists(out))
 
+    def test_negative_repair_radius_names_the_flag(self):
+        r = run("plan", "--scene", L_SCENE, "--demo", L_DEMO, "--repair-radius", -0.001)
+        self.assertFailedWith(r, "--repair-radius", "DP_ERR_OUT_OF_RANGE")
+        self.assertNotIn("free_pose_radius", r.stderr)
+
+    def test_repair_radius_default_is_the_librarys(self):
+        r = run("plan", "--help")
+        self.assertEqual(r.returncode, 0)
+        self.assertRegex(r.stdout, r"--repair-radius FLOAT=0\.005\b")
+
     def test_missing_required_option_is_a_usage_error(self):
         r = run("plan", "--demo", L_DEMO)
         self.assertFailedWith(r, "--scene", code=2)
