@@ -91,9 +91,21 @@ RecordingOptions small_recording_options() {
   return o;
 }
 
+RecordingOptions shipped_recording_options() {
+  RecordingOptions o;
+  o.every = 3;
+  o.image = {640, 360};
+  o.supersampling = 2;
+  o.cameras = 2;
+  o.jpeg_quality = 60;
+  return o;
+}
+
 Recording l_insertion_recording(const std::string &demo_csv, const RecordingOptions &o) {
-  require(o.every >= 1 && o.image.width >= 320 && o.image.height >= 240 && o.supersampling >= 1,
-          DP_ERR_OUT_OF_RANGE, "recording: every >= 1, image at least 320x240, supersampling >= 1");
+  require(o.every >= 1 && o.image.width >= 320 && o.image.height >= 240 && o.supersampling >= 1 &&
+              o.cameras >= 1 && o.cameras <= 3 && o.jpeg_quality >= 1 && o.jpeg_quality <= 100,
+          DP_ERR_OUT_OF_RANGE,
+          "recording: every >= 1, image at least 320x240, supersampling >= 1, 1..3 cameras, JPEG quality 1..100");
   const Demo demo = load_pose_csv(demo_csv);
   Recording r;
   r.options = o;
@@ -134,7 +146,7 @@ Recording l_insertion_recording(const std::string &demo_csv, const RecordingOpti
   const Eigen::Vector3d target = r.world_T_G * Eigen::Vector3d(0.055, 0, 0.03);
   const double azimuth[3] = {-140, -95, -45}, elevation[3] = {45, 55, 40}, radius[3] = {0.50, 0.45, 0.55};
   const double scale = o.image.width / 1280.0;
-  for (size_t c = 0; c < 3; ++c) {
+  for (size_t c = 0; c < o.cameras; ++c) {
     Camera cam;
     cam.name = "camera " + std::to_string(c);
     cam.size = o.image;
@@ -227,7 +239,7 @@ void write_recording(const Recording &r, const std::string &dir) {
 
   // JPEG as USB cameras deliver it (MJPEG), at a quality that keeps the recording small
   // (about 100 KB a frame) without moving corners measurably.
-  const std::vector<int> jpeg = {cv::IMWRITE_JPEG_QUALITY, 95};
+  const std::vector<int> jpeg = {cv::IMWRITE_JPEG_QUALITY, r.options.jpeg_quality};
   for (size_t c = 0; c < r.cameras.size(); ++c) {
     const fs::path folder = fs::path(dir) / ("camera" + std::to_string(c));
     fs::create_directories(folder, ec);

@@ -1,5 +1,5 @@
 // The example recording of the L insertion (examples/scenes/l_insertion): the
-// demonstration's poses of L relative to G, rendered by three cameras as a user's
+// demonstration's poses of L relative to G, rendered by up to three cameras as a user's
 // recording would look on disk, for `demoplan capture` and its tests.
 //
 // The scene's parts are too small to carry 30-50 mm markers, so, as in a real capture
@@ -26,11 +26,13 @@ struct RecordingOptions {
   double noise_sigma = 2.0;      // grey levels
   double blur_sigma_px = 0.7;
   uint64_t seed = 11;
+  size_t cameras = 3;            // the first 1..3 of the rig's cameras
+  int jpeg_quality = 95;         // 1..100
 };
 
 struct Recording {
   RecordingOptions options;
-  std::vector<Camera> cameras;    // three, about 0.5 m from G
+  std::vector<Camera> cameras;    // options.cameras (default three), about 0.5 m from G
   MarkerLayout layout;            // "L" (index 0), "G" (index 1); DICT_5X5_100
   std::vector<double> times;      // s, those of the demonstration's poses used
   std::vector<Isometry> G_T_L;    // ground truth = the demonstration's poses used
@@ -47,6 +49,11 @@ struct Recording {
 // The small recording of the capture checks (tests/unit/vision, tests/cli): every 24th
 // pose (11 frames), 640x360, no supersampling; rendered in about a second.
 RecordingOptions small_recording_options();
+
+// The recording shipped in examples/recordings/l_insertion (`make demo`): every 3rd
+// pose (10 Hz), two cameras at 640x360, JPEG quality 60: about 2.8 MB, small enough to
+// commit.
+RecordingOptions shipped_recording_options();
 
 // From a demonstration CSV (L's poses in G's frame at 30 Hz, with times). Throws as
 // load_pose_csv, OUT_OF_RANGE for options, TOO_FEW_POSES for fewer than 2 frames.

@@ -2,9 +2,10 @@
 // `demoplan capture` recovered from it (ctest runs both, see CMakeLists.txt).
 //
 //   vision_recording make SCENE_DIR OUT_DIR [EVERY | small]
-//       renders SCENE_DIR/demo.csv (every EVERY-th pose, default 3: 10 Hz) with three
+//       renders SCENE_DIR/demo.csv (every EVERY-th pose, default 3: 10 Hz) with three (or options.cameras)
 //       cameras into OUT_DIR: rig.json, objects.json, camera<i>.yml, camera<i>/*.jpg,
-//       truth.csv; `small`: the capture checks' recording (small_recording_options)
+//       truth.csv; `small`: the capture checks' recording (small_recording_options);
+//       `shipped`: examples/recordings/l_insertion (shipped_recording_options, 2 cameras)
 //   vision_recording check CAPTURED.csv TRUTH.csv [MAX_MEDIAN_MM MAX_MEDIAN_DEG]
 //       compares the captured G_T_L with the truth frame by frame (matched by time);
 //       fails unless at least 90% of the frames were captured and the median errors
@@ -28,6 +29,7 @@ int make(const std::string &scene_dir, const std::string &out, const std::string
   const auto start = std::chrono::steady_clock::now();
   vision::render::RecordingOptions o;
   if (every == "small") o = vision::render::small_recording_options();
+  else if (every == "shipped") o = vision::render::shipped_recording_options();
   else o.every = static_cast<size_t>(std::stoul(every));
   const auto rec = vision::render::l_insertion_recording(scene_dir + "/demo.csv", o);
   vision::render::write_recording(rec, out);
@@ -78,7 +80,7 @@ int main(int argc, char **argv) {
       return make(argv[2], argv[3], argc == 5 ? argv[4] : "3");
     if (mode == "check" && (argc == 4 || argc == 6))
       return check(argv[2], argv[3], argc == 6 ? std::stod(argv[4]) : 1.0, argc == 6 ? std::stod(argv[5]) : 0.5);
-    std::fprintf(stderr, "usage: %s make SCENE_DIR OUT_DIR [EVERY|small] | check CAPTURED.csv TRUTH.csv [MM DEG]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s make SCENE_DIR OUT_DIR [EVERY|small|shipped] | check CAPTURED.csv TRUTH.csv [MM DEG]\n", argv[0]);
     return 2;
   } catch (const dp::Error &e) {
     std::fprintf(stderr, "vision_recording: %s\n", e.what());
