@@ -96,6 +96,9 @@ typedef int32_t dp_status;
 #define DP_ERR_INCONSISTENT (-22)     /* inputs that contradict each other: a camera whose
                                          view disagrees with the others', marker sides
                                          implausible for their image size               */
+#define DP_ERR_NO_SOLUTION (-23)      /* a pipeline's planning ran and found no solution
+                                         (infeasible path; no IK or no collision-free
+                                         robot motion): dp_task_run                      */
 
 /** Static English name of a status ("DP_ERR_PARSE: malformed input"); never NULL.
  *  Unknown values give "unknown status". Thread-safe. */
@@ -1665,6 +1668,175 @@ DP_API dp_status dp_calibrate_rig(const char *const *image_folders, size_t camer
                                   const dp_calibration_def *def, const char *output_dir,
                                   dp_frame_progress_fn progress, void *user,
                                   dp_camera_calibration *out);
+
+/* ------------------------------------------------------------------------------ */
+/* Tasks: one file names a whole job, one call runs it                            */
+/* ------------------------------------------------------------------------------ */
+
+/* A task file (JSON, format "demoplan.task", docs/file-formats.md) names everything one
+ * job needs: the demonstration (a recording -- rig file, marker-object file, moving and
+ * fixed object, as dp_capture takes -- or a pose CSV), the scene file, optionally the
+ * robot (URDF, SRDF, chain, base pose, grasp, rest joints, joint_limits.yaml, scaling),
+ * and the options of the ranking, planning and trajectory stages (the fields of
+ * dp_rank_def, dp_plan_def and dp_robot_plan_def, by the same names; absent fields keep
+ * the *_def_init defaults). dp_task_run runs its stages in this order:
+ *   "scene"          dp_scene_load
+ *   "robot"          dp_robot_load_urdf                       (only with a robot)
+ *   "capture"        dp_capture + dp_tracker_demo             (a recording), or
+ *   "demonstration"  dp_demo_load_csv                         (a pose CSV)
+ *   "ranking"        dp_demo_rank
+ *   "plan"           dp_plan_object, guided by the demonstration
+ *   "trajectory"     dp_plan_robot along the planned path     (only with a robot) */
+
+/** A loaded task file. Immutable; share it across threads. */
+typedef struct dp_task dp_task;
+
+/** The outcome of dp_task_run: what each stage made and its report. Immutable. */
+typedef struct dp_task_result dp_task_result;
+
+/** Loads and checks a task file: its keys (an unknown key is an error naming it and its
+ *  place, e.g. "planning.segmnt_time"), value types and ranges that need no other file,
+ *  and that every file it names exists (relative paths are relative to the task file's
+ *  folder). The files named are read by dp_task_run.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_IO (the task file missing, unreadable, not a
+ *  regular file, larger than DP_MAX_JSON_BYTES; a file it names missing, naming the
+ *  field), DP_ERR_PARSE (not JSON, with line and column; not an object; "format" other
+ *  than "demoplan.task"; an unknown key; a missing key; a value of the wrong type;
+ *  both or neither of "recording" and "demonstration"; "trajectory" without "robot"),
+ *  DP_ERR_UNSUPPORTED ("version" other than 1), DP_ERR_UNKNOWN_NAME (a ranking
+ *  coordinate or fit name), DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION (a pose),
+ *  DP_ERR_OUT_OF_RANGE (a negative count or time). Every message starts with the task
+ *  file's path and names the field. On success *out owns a new task: free it with
+ *  dp_task_destroy; on failure *out is NULL. Thread-safe. */
+DP_API dp_status dp_task_load_json(const char *file, dp_task **out);
+
+/** Frees a task; NULL is accepted. */
+DP_API void dp_task_destroy(dp_task *task);
+
+/** The task file's path as given to dp_task_load_json (owned by the task); NULL for
+ *  NULL. */
+DP_API const char *dp_task_file(const dp_task *task);
+
+/** Progress of dp_task_run, on the calling thread: at the start of every stage (done =
+ *  0, total = -1), during "capture" after every frame (frames done and the total, -1 if
+ *  unknown), during "plan" after every planning attempt (attempts so far, total -1),
+ *  and at the end of every stage (done = total = 1). stage is a static string;
+ *  elapsed_s counts from the start of the run. */
+typedef void (*dp_task_progress_fn)(const char *stage, int64_t done, int64_t total,
+                                    double elapsed_s, void *user);
+
+typedef struct dp_task_run_def {
+  uint32_t struct_size;
+  /** Wall-clock limit of the whole run (s, > 0), all stages together: each stage gets
+   *  at most the time that remains (and at most its own limit from the task file:
+   *  planning.time_limit, trajectory.time_limit_s); a stage that starts with no time
+   *  left, or whose limit runs out, fails with DP_ERR_TIMEOUT. The task file's
+   *  "time_limit_s", when given, caps it too. DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. */
+  double time_limit_s;
+  /** Polled between stages, before every image of a capture, and at least every
+   *  millisecond while ranking and planning; non-zero cancels the run (the stage then
+   *  running fails with DP_ERR_CANCELLED). Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Optional progress report. Default NULL. */
+  dp_task_progress_fn progress;
+  /** Passed to should_stop and progress. */
+  void *user;
+  /** 1: `seed` replaces the task file's planning.seed and trajectory.random_seed;
+   *  0 (default): the task file's. */
+  int32_t override_seed;
+  uint64_t seed;
+} dp_task_run_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_task_run_def_init(dp_task_run_def *def);
+
+/** Runs the task's stages in order (see above) until one fails or all are done.
+ *  Returns DP_OK when every stage is done: the path is solved and, with a robot, the
+ *  trajectory too. Otherwise returns the status of the stage that failed, and
+ *  dp_last_error() names that stage, e.g. "plan: timeout: ...": the errors of the
+ *  stage's call (dp_scene_load, dp_robot_load_urdf, dp_capture, dp_tracker_demo,
+ *  dp_demo_load_csv, dp_demo_rank, dp_plan_object, dp_plan_robot: DP_ERR_IO,
+ *  DP_ERR_PARSE, DP_ERR_IN_COLLISION, ...), DP_ERR_TIMEOUT (the run's or the stage's
+ *  time limit ran out: planning timed out, or no time was left), DP_ERR_CANCELLED
+ *  (def->should_stop), DP_ERR_NO_SOLUTION (planning ran and found no path
+ *  (DP_PLAN_INFEASIBLE), or no robot motion: no IK, a break not bridged, no
+ *  collision-free timing). In all these cases *out still receives a result that holds
+ *  what the stages before made, the failed stage's own output when it made one (an
+ *  unsolved path or trajectory with its message), and the report of every stage; the
+ *  stages after it are "not_run". Free it with dp_task_result_destroy.
+ *  Errors that leave *out NULL (nothing ran): DP_ERR_NULL_POINTER (task, out),
+ *  DP_ERR_BAD_STRUCT_SIZE, DP_ERR_NOT_FINITE, DP_ERR_OUT_OF_RANGE (def->time_limit_s
+ *  <= 0, def->override_seed not 0 or 1), DP_ERR_OUT_OF_MEMORY.
+ *  Thread-safe for concurrent runs of the same task; callbacks run on the calling
+ *  thread. */
+DP_API dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def,
+                             dp_task_result **out);
+
+/** Frees a result and every object it holds; NULL is accepted. */
+DP_API void dp_task_result_destroy(dp_task_result *result);
+
+/** The status dp_task_run returned for this result; DP_ERR_NULL_POINTER for NULL. */
+DP_API dp_status dp_task_result_status(const dp_task_result *result);
+
+/** The objects the stages made, borrowed: owned by the result, valid until
+ *  dp_task_result_destroy (do not destroy them; copy what must outlive the result).
+ *  NULL when that stage did not run or failed before making it (and for a NULL result).
+ *  The demonstration is in the scene frame (a capture's fixed_T_moving, placed by the
+ *  task's recording.fixed_pose); the path may be unsolved (dp_path_status) and the
+ *  trajectory unsolved (dp_trajectory_plan_report) when their stage failed. */
+DP_API const dp_scene *dp_task_result_scene(const dp_task_result *result);
+DP_API const dp_robot *dp_task_result_robot(const dp_task_result *result);
+DP_API const dp_demo *dp_task_result_demo(const dp_task_result *result);
+DP_API const dp_ranking *dp_task_result_ranking(const dp_task_result *result);
+DP_API const dp_path *dp_task_result_path(const dp_task_result *result);
+DP_API const dp_trajectory *dp_task_result_trajectory(const dp_task_result *result);
+
+/** Stage states (dp_task_stage.state). */
+#define DP_STAGE_DONE 0    /* the stage did its job                                 */
+#define DP_STAGE_FAILED 1  /* the stage ran and failed: its status says why         */
+#define DP_STAGE_NOT_RUN 2 /* an earlier stage failed                               */
+
+/** One stage's report. Strings are owned by the result. Layout fixed for this major
+ *  version. */
+typedef struct dp_task_stage {
+  const char *name;     /* "scene", "robot", "capture", "demonstration", "ranking",
+                           "plan", "trajectory"                                      */
+  int32_t state;        /* DP_STAGE_*                                                */
+  dp_status status;     /* DP_OK when done, else what dp_task_run returned            */
+  const char *outcome;  /* "done", "solved", "timeout", "cancelled", "infeasible",
+                           "no_ik", "planning_failed", "in_collision", "error",
+                           "not_run"                                                 */
+  const char *message;  /* what happened, in a sentence ("" if nothing to say)       */
+  double seconds;       /* wall time of the stage                                    */
+  size_t counter_count; /* named numbers: dp_task_result_stage_counter               */
+  size_t warning_count; /* dp_task_result_stage_warning                              */
+} dp_task_stage;
+
+/** Number of stages of the run (all of the task's stages, not-run ones included); 0 for
+ *  NULL. */
+DP_API size_t dp_task_result_stage_count(const dp_task_result *result);
+
+/** Fills *out with stage `stage` (0 .. count-1, in run order).
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_OUT_OF_RANGE. */
+DP_API dp_status dp_task_result_stage(const dp_task_result *result, size_t stage,
+                                      dp_task_stage *out);
+
+/** Counter k of a stage: its name (owned by the result, e.g. "frames", "poses",
+ *  "validity_checks") and value (counts, or seconds and metres where the name says so:
+ *  "duration_s", "min_clearance_m"). Either output may be NULL.
+ *  Errors: DP_ERR_NULL_POINTER (result), DP_ERR_OUT_OF_RANGE (stage or k). */
+DP_API dp_status dp_task_result_stage_counter(const dp_task_result *result, size_t stage,
+                                              size_t k, const char **name, double *value);
+
+/** Warning k of a stage (owned by the result), or NULL when out of range or for NULL. */
+DP_API const char *dp_task_result_stage_warning(const dp_task_result *result, size_t stage,
+                                                size_t k);
+
+/** The whole report as JSON text (format "demoplan.report", docs/file-formats.md): the
+ *  task file, status, the failed stage, total seconds, and per stage everything above.
+ *  Owned by the result; NULL for NULL. */
+DP_API const char *dp_task_result_report_json(const dp_task_result *result);
 
 #ifdef __cplusplus
 }

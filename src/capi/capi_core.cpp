@@ -49,6 +49,7 @@ const char *dp_status_string(dp_status status) {
     case DP_ERR_CANCELLED: return "DP_ERR_CANCELLED: cancelled by the caller";
     case DP_ERR_TIMEOUT: return "DP_ERR_TIMEOUT: time limit reached";
     case DP_ERR_INCONSISTENT: return "DP_ERR_INCONSISTENT: inputs that contradict each other";
+    case DP_ERR_NO_SOLUTION: return "DP_ERR_NO_SOLUTION: planning found no solution";
     default: return "unknown status";
   }
 }

@@ -10,4 +10,5 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/capi_path_load.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_vision.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/capi_calibration.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/capi_calibration.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capi_task.cpp)

@@ -1,0 +1,135 @@
+// C entry points of task files and their runs (src/task holds the pipeline).
+#include <cmath>
+#include <cstring>
+
+#include "capi/barrier.hpp"
+#include "task/task_file.hpp"
+#include "task/task_run.hpp"
+
+using dp::capi::guard;
+using dp::capi::require_ptr;
+
+struct dp_task {
+  dp::task::TaskSpec spec;
+};
+
+struct dp_task_result {
+  std::unique_ptr<dp::task::TaskResult> result;
+};
+
+namespace {
+
+const dp::task::StageReport *stage_at(const dp_task_result *r, size_t stage) {
+  require_ptr(r, "result");
+  dp::require(stage < r->result->stages.size(), DP_ERR_OUT_OF_RANGE,
+              "stage " + std::to_string(stage) + " is out of range (the run has " +
+                  std::to_string(r->result->stages.size()) + " stages)");
+  return &r->result->stages[stage];
+}
+
+}  // namespace
+
+extern "C" {
+
+dp_status dp_task_load_json(const char *file, dp_task **out) {
+  if (out) *out = nullptr;
+  return guard(__func__, [&] {
+    require_ptr(file, "file");
+    require_ptr(out, "out");
+    auto task = std::make_unique<dp_task>();
+    task->spec = dp::task::load_task_file(file);
+    *out = task.release();
+  });
+}
+
+void dp_task_destroy(dp_task *task) { delete task; }
+
+const char *dp_task_file(const dp_task *task) { return task ? task->spec.file.c_str() : nullptr; }
+
+void dp_task_run_def_init(dp_task_run_def *def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  def->struct_size = sizeof *def;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
+}
+
+dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def, dp_task_result **out) {
+  if (out) *out = nullptr;
+  const dp_status s = guard(__func__, [&] {
+    require_ptr(task, "task");
+    require_ptr(out, "out");
+    const dp_task_run_def d = dp::capi::read_def(def, dp_task_run_def_init, sizeof(dp_task_run_def), "def");
+    dp::require(!std::isnan(d.time_limit_s), DP_ERR_NOT_FINITE, "def->time_limit_s is NaN");
+    dp::require(d.time_limit_s > 0, DP_ERR_OUT_OF_RANGE,
+                "def->time_limit_s must be > 0 (s; DP_NO_TIME_LIMIT or +inf: no limit)");
+    dp::require(d.override_seed == 0 || d.override_seed == 1, DP_ERR_OUT_OF_RANGE,
+                "def->override_seed must be 0 or 1");
+    dp::task::RunControl c;
+    c.time_limit_s = d.time_limit_s;
+    c.should_stop = d.should_stop;
+    c.progress = d.progress;
+    c.user = d.user;
+    c.override_seed = d.override_seed == 1;
+    c.seed = d.seed;
+    auto handle = std::make_unique<dp_task_result>();
+    handle->result = dp::task::run_task(task->spec, c);
+    *out = handle.release();
+  });
+  if (s != DP_OK || (*out)->result->status == DP_OK) return s;
+  // A failed stage is the run's status; the result still tells what was done.
+  const dp::task::TaskResult &r = *(*out)->result;
+  return guard(__func__, [&] { throw dp::Error(r.status, r.message); });
+}
+
+void dp_task_result_destroy(dp_task_result *result) { delete result; }
+
+dp_status dp_task_result_status(const dp_task_result *r) { return r ? r->result->status : DP_ERR_NULL_POINTER; }
+
+const dp_scene *dp_task_result_scene(const dp_task_result *r) { return r ? r->result->scene.get() : nullptr; }
+const dp_robot *dp_task_result_robot(const dp_task_result *r) { return r ? r->result->robot.get() : nullptr; }
+const dp_demo *dp_task_result_demo(const dp_task_result *r) { return r ? r->result->demo.get() : nullptr; }
+const dp_ranking *dp_task_result_ranking(const dp_task_result *r) { return r ? r->result->ranking.get() : nullptr; }
+const dp_path *dp_task_result_path(const dp_task_result *r) { return r ? r->result->path.get() : nullptr; }
+const dp_trajectory *dp_task_result_trajectory(const dp_task_result *r) {
+  return r ? r->result->trajectory.get() : nullptr;
+}
+
+size_t dp_task_result_stage_count(const dp_task_result *r) { return r ? r->result->stages.size() : 0; }
+
+dp_status dp_task_result_stage(const dp_task_result *r, size_t stage, dp_task_stage *out) {
+  return guard(__func__, [&] {
+    const dp::task::StageReport &s = *stage_at(r, stage);
+    require_ptr(out, "out");
+    out->name = s.name.c_str();
+    out->state = s.state;
+    out->status = s.status;
+    out->outcome = s.outcome.c_str();
+    out->message = s.message.c_str();
+    out->seconds = s.seconds;
+    out->counter_count = s.counters.size();
+    out->warning_count = s.warnings.size();
+  });
+}
+
+dp_status dp_task_result_stage_counter(const dp_task_result *r, size_t stage, size_t k, const char **name,
+                                       double *value) {
+  return guard(__func__, [&] {
+    const dp::task::StageReport &s = *stage_at(r, stage);
+    dp::require(k < s.counters.size(), DP_ERR_OUT_OF_RANGE,
+                "counter " + std::to_string(k) + " is out of range (stage '" + s.name + "' has " +
+                    std::to_string(s.counters.size()) + ")");
+    if (name) *name = s.counters[k].first.c_str();
+    if (value) *value = s.counters[k].second;
+  });
+}
+
+const char *dp_task_result_stage_warning(const dp_task_result *r, size_t stage, size_t k) {
+  if (!r || stage >= r->result->stages.size() || k >= r->result->stages[stage].warnings.size()) return nullptr;
+  return r->result->stages[stage].warnings[k].c_str();
+}
+
+const char *dp_task_result_report_json(const dp_task_result *r) {
+  return r ? r->result->report_json.c_str() : nullptr;
+}
+
+}  // extern "C"
