@@ -55,6 +55,7 @@ class ExitCodeTest(CliTestCase):
             ("calibrate", "--images", MISSING),
             ("bench", "plan", "--scene", MISSING, "--demo", MISSING, "--runs", "1"),
             ("bench", "recheck", "--scene", MISSING, "--path", MISSING),
+            ("run", MISSING, "--out", self.tmp_path("run")),
         ]
         for args in cases:
             with self.subTest(command=" ".join(args[:2])):
@@ -95,6 +96,8 @@ class ExitCodeTest(CliTestCase):
             ("scene", "check", L_SCENE, "--pose", "1,2"),
             ("robot", "fk", NEXTAGE, "--base", NEXTAGE_BASE, "--tip", NEXTAGE_TIP, "--joints", "a,b"),
             ("trajectory", "--scene", L_SCENE),
+            ("run", MISSING),                             # --out missing
+            ("run", MISSING, "--out", MISSING, "--time-limit", "-1"),
             ("markers",),
             ("bench",),
             ("nonsense-command",),
