@@ -15,12 +15,13 @@ namespace {
 
 const char *const exit_codes_help =
     "Exit codes:\n"
-    "  0  success: the command did what was asked (plan, trajectory, robot ik: solved)\n"
+    "  0  success: the command did what was asked (plan, trajectory, run, robot ik: solved)\n"
     "  1  bad input or a failed library call (the message names the file and field)\n"
     "  2  bad command line (unknown option, malformed or missing value)\n"
     "  3  no solution within the limits: plan found no path (timeout, infeasible),\n"
     "     trajectory found no robot motion (no IK, timeout, collision), robot ik found no\n"
-    "     solution, bench found a colliding path\n"
+    "     solution, bench found a colliding path, run ended by its time limit or found no\n"
+    "     path or robot motion\n"
     "With --json, every error is also printed on stdout as JSON:\n"
     "  {\"ok\": false, \"exit_code\": N, \"error\": {\"kind\", \"status\", \"code\", \"message\"}}\n"
     "Progress lines go to stderr when it is a terminal (not with --json), or with --progress.";
