@@ -1776,8 +1776,10 @@ DP_API dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def,
 /** Frees a result and every object it holds; NULL is accepted. */
 DP_API void dp_task_result_destroy(dp_task_result *result);
 
-/** The status dp_task_run returned for this result; DP_ERR_NULL_POINTER for NULL. */
-DP_API dp_status dp_task_result_status(const dp_task_result *result);
+/** The status dp_task_run returned for this result, a dp_status value (DP_OK or the
+ *  failed stage's; typed int32_t because it reports the run, not this call);
+ *  DP_ERR_NULL_POINTER for NULL. */
+DP_API int32_t dp_task_result_status(const dp_task_result *result);
 
 /** The objects the stages made, borrowed: owned by the result, valid until
  *  dp_task_result_destroy (do not destroy them; copy what must outlive the result).

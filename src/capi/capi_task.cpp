@@ -83,7 +83,7 @@ dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def, dp_task_r
 
 void dp_task_result_destroy(dp_task_result *result) { delete result; }
 
-dp_status dp_task_result_status(const dp_task_result *r) { return r ? r->result->status : DP_ERR_NULL_POINTER; }
+int32_t dp_task_result_status(const dp_task_result *r) { return r ? r->result->status : DP_ERR_NULL_POINTER; }
 
 const dp_scene *dp_task_result_scene(const dp_task_result *r) { return r ? r->result->scene.get() : nullptr; }
 const dp_robot *dp_task_result_robot(const dp_task_result *r) { return r ? r->result->robot.get() : nullptr; }

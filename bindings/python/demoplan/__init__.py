@@ -3,7 +3,7 @@
 A binding of the demoplan C library through cffi, its declarations generated from
 demoplan.h (_cdecl.py): demonstrations and key poses, meshes and scenes, object
 planning, robots (FK, IK, collision, timing) and their trajectories, marker detection,
-tracking, capture and rig calibration. The library is found through the
+tracking, capture and rig calibration; task files run as one job (:func:`run_task`). The library is found through the
 ``DEMOPLAN_LIBRARY`` environment variable, else the install location (see
 :mod:`demoplan._loader`). numpy arrays are accepted everywhere numbers are, and
 arrays are returned when numpy is importable; without numpy, plain lists.
@@ -40,6 +40,7 @@ from .ranking import (COORD_ANGLE, COORD_AUTO, COORD_PITCH, COORD_ROLL, COORD_X,
 from .scene import AXES, FRAMES, Contact, Obstacle, Scene
 from .robot import IkResult, JointInfo, Robot, RobotContact
 from .trajectory import Trajectory, plan_robot
+from .task import Task, TaskResult, run_task
 from .vision import (CameraCalibration, Marker, ObjectPose, Tracker, calibrate_rig, capture,
                      detect_markers)
 from ._defs import default_options
@@ -65,5 +66,5 @@ __all__ = [
     "plan_object", "Path", "planner_names", "AXES", "FRAMES",
     "Robot", "JointInfo", "IkResult", "RobotContact", "Trajectory", "plan_robot",
     "detect_markers", "Marker", "Tracker", "ObjectPose", "capture", "calibrate_rig",
-    "CameraCalibration", "default_options",
+    "CameraCalibration", "default_options", "Task", "TaskResult", "run_task",
 ]

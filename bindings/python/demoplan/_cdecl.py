@@ -181,7 +181,6 @@ STATUS_FUNCTIONS = frozenset({
     'dp_task_load_json',
     'dp_task_result_stage',
     'dp_task_result_stage_counter',
-    'dp_task_result_status',
     'dp_task_run',
     'dp_tracker_camera_report',
     'dp_tracker_check',

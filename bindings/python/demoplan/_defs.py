@@ -20,6 +20,7 @@ KINDS = {
     "constraints": "dp_scene_constraints", "plan": "dp_plan_def", "robot": "dp_robot_def",
     "ik": "dp_ik_def", "timing": "dp_timing_def", "robot_plan": "dp_robot_plan_def",
     "detect": "dp_detect_def", "tracker": "dp_tracker_def", "calibration": "dp_calibration_def",
+    "task_run": "dp_task_run_def",
 }
 
 _NEVER_SET = ("struct_size", "user", "reserved")

@@ -1,0 +1,72 @@
+"""Task files through the binding: run_task() to a trajectory, the result's objects
+(borrowed from the result, usable while it lives), the stage report, a run that stops
+early, and a bad task file raising DemoplanError naming the key."""
+
+import gc
+import json
+import os
+import tempfile
+
+import demoplan
+
+from _support import SOURCE_DIR, TestCase
+
+CSV_TASK = os.path.join(SOURCE_DIR, "examples", "tasks", "l_insertion_csv.json")
+L_DIR = os.path.join(SOURCE_DIR, "examples", "scenes", "l_insertion")
+
+
+class TaskTest(TestCase):
+    def test_run_task_to_a_trajectory(self):
+        started = []
+        result = demoplan.run_task(CSV_TASK, progress=lambda stage, done, total, t:
+                                   started.append(stage) if done == 0 and total == -1 else None)
+        self.assertTrue(result.ok, result.message)
+        self.assertEqual(result.status, 0)
+        self.assertIsNone(result.failed_stage)
+        names = ["scene", "robot", "demonstration", "ranking", "plan", "trajectory"]
+        self.assertEqual(started, names)
+        self.assertEqual([s["name"] for s in result.stages], names)
+        self.assertEqual(len(result.demo), 262)
+        self.assertEqual(len(result.ranking), 262)
+        self.assertTrue(result.path.solved)
+        traj = result.trajectory
+        self.assertTrue(traj.solved)
+        self.assertEqual(traj.dof, 7)
+        stages = {s["name"]: s for s in result.stages}
+        self.assertEqual(stages["trajectory"]["counters"]["points"], len(traj))
+        self.assertEqual(result.report["stages"][-1]["counters"]["points"], len(traj))
+        # A borrowed object keeps the result alive; closing it does not free the result's.
+        del result
+        gc.collect()
+        self.assertEqual(traj.dof, 7)
+        traj.close()
+
+    def test_seed_and_a_cancelled_run(self):
+        with demoplan.Task.load(CSV_TASK) as task:
+            self.assertEqual(task.file, CSV_TASK)
+            self.assertEqual(task.run(seed=9).path.seed, 9)
+            seen = []
+            r = task.run(progress=lambda stage, done, total, t: seen.append(stage),
+                         should_stop=lambda: "ranking" in seen)
+            self.assertFalse(r.ok)
+            self.assertEqual(r.status, demoplan.Status.ERR_CANCELLED)
+            self.assertEqual(r.failed_stage, "ranking")
+            self.assertIn("ranking: cancelled", r.message)
+            self.assertEqual(len(r.demo), 262)
+            self.assertIsNone(r.path)
+
+    def test_bad_task_file_raises_naming_the_key(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "task.json")
+            with open(path, "w") as f:
+                json.dump({"scene": os.path.join(L_DIR, "scene.json"),
+                           "demonstration": os.path.join(L_DIR, "demo.csv"),
+                           "planing": {}}, f)
+            with self.assertRaises(demoplan.DemoplanError) as e:
+                demoplan.run_task(path)
+            self.assertEqual(e.exception.name, "DP_ERR_PARSE")
+            self.assertIn("planing: unknown key", e.exception.message)
+            self.assertIn(path, e.exception.message)
+        with self.assertRaises(demoplan.DemoplanError) as e:
+            demoplan.run_task(CSV_TASK, time_limit_s=-1)
+        self.assertEqual(e.exception.name, "DP_ERR_OUT_OF_RANGE")
