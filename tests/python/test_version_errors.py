@@ -36,7 +36,8 @@ class StatusTest(TestCase):
         self.assertEqual(demoplan.Status.ERR_BAD_MESH, -15)
         self.assertEqual(demoplan.Status.ERR_TIMEOUT, -21)
         self.assertEqual(demoplan.Status.ERR_INCONSISTENT, -22)
-        self.assertEqual(len(demoplan.Status), 23)
+        self.assertEqual(demoplan.Status.ERR_NO_SOLUTION, -23)
+        self.assertEqual(len(demoplan.Status), 24)
 
     def test_unknown_status(self):
         self.assertEqual(demoplan.status_string(-999), "unknown status")
