@@ -171,6 +171,10 @@ class GuidedRun {
   std::vector<Waypoint> wps_;
   std::vector<bool> used_;
   std::vector<bool> moved_;  // by rank: replaced by a free pose nearby
+  // Candidates whose repair found no free pose. A demonstration dwells (the hand holds
+  // still at the end, slows in the tight part), so dozens of candidates can lie within
+  // a millimetre of one another: each would repeat the same fruitless search.
+  std::vector<Eigen::Isometry3d> unrepairable_;
   std::map<std::pair<int, int>, Segment> segments_;
   std::uint64_t planners_made_ = 0, bridges_ = 0;
   int recovery_rounds_ = 0, fresh_planners_ = 0, dropped_in_recovery_ = 0, fallback_attempts_ = 0;
@@ -360,6 +364,17 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
 bool GuidedRun::prepare(std::size_t rank, Waypoint &w) {
   const Candidate &c = req_.candidates[rank];
   w = Waypoint{static_cast<int>(rank), c.time, c.index, c.pose};
+  const double L = setup_.options().rotation_length;
+  const double near = 0.5 * req_.free_pose.max_radius;
+  for (const Eigen::Isometry3d &failed : unrepairable_) {
+    if (se3_distance(failed, c.pose, L) > near) continue;
+    if (setup_.is_valid(c.pose)) break;  // free as demonstrated: no search needed
+    std::ostringstream m;
+    m << "in collision, within " << near
+      << " (distance |dp| + L theta) of a candidate for which no free pose was found";
+    result_.skipped.push_back({c.index, m.str()});
+    return false;
+  }
   // The free waypoints it would sit between lend their rotations to the repair.
   std::vector<Eigen::Isometry3d> anchors;
   const auto at = std::upper_bound(wps_.begin() + 1, wps_.end() - 1, w, before);
@@ -376,6 +391,7 @@ bool GuidedRun::prepare(std::size_t rank, Waypoint &w) {
       << "; no free pose found by projection, the demonstration's neighbours or a search within "
       << req_.free_pose.max_radius << " (distance |dp| + L theta)";
     result_.skipped.push_back({c.index, m.str()});
+    unrepairable_.push_back(c.pose);
     return false;
   }
   if (!fix.changed) return true;

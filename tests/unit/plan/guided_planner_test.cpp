@@ -3,6 +3,8 @@
 // honoured, colliding candidates replaced or skipped, bad requests rejected.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <limits>
 
 #include <algorithm>
@@ -346,6 +348,28 @@ TEST(GuidedPlanner, UnusableCandidatesAreReportedAndPlanningGoesOn) {
   ASSERT_EQ(r.skipped.size(), 2u);
   for (const auto &k : r.skipped)
     EXPECT_NE(k.reason.find("no free pose"), std::string::npos) << k.reason;
+}
+
+// A demonstration dwells: a candidate next to one whose repair failed is skipped without
+// repeating the search; one elsewhere still gets its own.
+TEST(GuidedPlanner, ACandidateNextToAnUnrepairableOneIsSkippedWithoutASearch) {
+  const test::SlotWorld world = closed_world();
+  plan::Se3Setup setup(world.options(), world.validity());
+  plan::GuidedRequest q = counted(slot_request(world, 6));
+  q.segment_time = 0.2;
+  q.max_checks = 200000;
+  q.candidates = {{pose(0, 0, 0.08, 0, 0, 0), 0.5, 7},
+                  {pose(0.0005, 0, 0.08, 0, 0, 0), 0.55, 8},
+                  {pose(0, 0.1, 0, 0, 0, 0), 0.6, 9}};
+  const plan::GuidedResult r = plan::plan_guided(setup, q);
+  EXPECT_EQ(r.status, plan::PlanStatus::timeout) << r.message;
+  std::map<std::size_t, std::string> why;
+  for (const auto &k : r.skipped) why[k.index] = k.reason;
+  ASSERT_EQ(why.size(), 3u);
+  EXPECT_NE(why[7].find("no free pose"), std::string::npos) << why[7];
+  EXPECT_NE(why[8].find("of a candidate for which no free pose was found"), std::string::npos)
+      << why[8];
+  EXPECT_NE(why[9].find("no free pose found by projection"), std::string::npos) << why[9];
 }
 
 TEST(GuidedPlanner, ReportsStraightSegmentsAndEscalatingBudgets) {
