@@ -46,6 +46,9 @@ endif()
 include(GNUInstallDirs)
 include(cmake/dependencies.cmake)
 
+# The isolated loader's helper programs (src/CMakeLists.txt); whatever loads meshes or
+# calibration files at run time depends on them.
+set(DEMOPLAN_LOADERS demoplan_mesh_loader demoplan_calibration_loader)
 add_subdirectory(src)
 if(DEMOPLAN_BUILD_TOOLS)
   add_subdirectory(tools)

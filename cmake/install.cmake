@@ -1,4 +1,4 @@
-# Install rules: the shared library, the header, demoplan.pc and the CMake package
+# Install rules: the shared library and its loader helpers, the header, demoplan.pc and the CMake package
 # (demoplanConfig.cmake with the demoplan::demoplan target, and its version file).
 include(CMakePackageConfigHelpers)
 
@@ -8,6 +8,8 @@ install(TARGETS demoplan EXPORT demoplanTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES include/demoplan.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The isolated loader's helpers, where the library looks for them: next to itself.
+install(TARGETS ${DEMOPLAN_LOADERS} RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/demoplan)
 
 set(_dp_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/demoplan)
 install(EXPORT demoplanTargets NAMESPACE demoplan:: DESTINATION ${_dp_cmake_dir})

@@ -36,6 +36,7 @@ add_library(demoplan::demoplan ALIAS demoplan)
 if(DEMOPLAN_BUILD_STATIC)
   add_library(demoplan_static STATIC)
   target_link_libraries(demoplan_static PRIVATE demoplan_objects)
+  target_sources(demoplan_static PRIVATE core/loader_build_tree.cpp)
   target_include_directories(demoplan_static PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -46,3 +47,27 @@ endif()
 # Internal static library for the C++ unit tests, which reach past the C API.
 add_library(demoplan_internal STATIC)
 target_link_libraries(demoplan_internal PUBLIC demoplan_objects)
+
+# The isolated loader's helpers (core/isolated_loader.hpp), in <libdir>/demoplan/ next to
+# the library, in the build tree as when installed, where the library looks for them.
+# Linked --as-needed: the mesh helper loads assimp but not OpenCV, which costs ms a start.
+set(DEMOPLAN_LOADER_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/demoplan)
+add_library(demoplan_loader_main STATIC loader/loader_main.cpp)
+target_link_libraries(demoplan_loader_main PUBLIC demoplan_internal)
+foreach(helper mesh calibration)
+  add_executable(demoplan_${helper}_loader loader/${helper}_loader.cpp)
+  target_link_libraries(demoplan_${helper}_loader PRIVATE demoplan_loader_main)
+  target_link_options(demoplan_${helper}_loader PRIVATE "LINKER:--as-needed")
+  set_target_properties(demoplan_${helper}_loader PROPERTIES
+    OUTPUT_NAME demoplan-${helper}-loader RUNTIME_OUTPUT_DIRECTORY ${DEMOPLAN_LOADER_BUILD_DIR})
+endforeach()
+foreach(t demoplan_loader_main ${DEMOPLAN_LOADERS})
+  target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
+endforeach()
+add_dependencies(demoplan ${DEMOPLAN_LOADERS})
+# Programs linked with the internal library (tests, benchmarks) find the build tree's
+# helpers; the shipped libraries carry no build path.
+target_sources(demoplan PRIVATE core/loader_build_tree.cpp)
+target_sources(demoplan_internal PRIVATE core/loader_build_tree.cpp)
+target_compile_definitions(demoplan_internal PRIVATE
+  DEMOPLAN_BUILD_TREE_LOADER_DIR="${DEMOPLAN_LOADER_BUILD_DIR}")

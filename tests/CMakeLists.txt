@@ -5,6 +5,7 @@ include(GoogleTest)
 function(dp_add_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE demoplan_internal GTest::gtest GTest::gtest_main)
+  add_dependencies(${name} ${DEMOPLAN_LOADERS})  # meshes and calibration files load through it
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
   target_compile_definitions(${name} PRIVATE
     DEMOPLAN_SHARED_DIR="${DEMOPLAN_SHARED_DIR}"

@@ -197,6 +197,11 @@ void check_ply(const std::string &d, const std::string &path) {
       elems.back().props.push_back(p);
     }
   }
+  // assimp spins or allocates per item of an element that has nothing to read.
+  for (const PlyElement &e : elems)
+    require(e.count == 0 || !e.props.empty(), DP_ERR_PARSE,
+            path + ": PLY element '" + e.name + "' declares " + std::to_string(e.count) +
+                " items but no properties");
   const size_t data = body == std::string::npos ? d.size() : body + 1;
   if (format == "ascii")
     walk_ply_ascii(d, data, elems, path);
@@ -208,6 +213,8 @@ void check_ply(const std::string &d, const std::string &path) {
                                   "binary_little_endian or binary_big_endian");
 }
 
+// The header, then every chunk's length against what is left (assimp allocates what
+// the length says), and the JSON chunk, which must come first, as a glTF document.
 void check_glb(const std::string &d, const std::string &path) {
   require(d.size() >= 12 && d.compare(0, 4, "glTF") == 0, DP_ERR_PARSE,
           path + ": not a GLB file (it does not start with the 'glTF' magic)");
@@ -215,6 +222,20 @@ void check_glb(const std::string &d, const std::string &path) {
   require(length <= d.size(), DP_ERR_PARSE,
           path + ": truncated GLB: its header says " + std::to_string(length) +
               " bytes, the file has " + std::to_string(d.size()));
+  constexpr uint32_t json_chunk = 0x4E4F534A;
+  size_t pos = 12;
+  for (int chunk = 0; pos < length; ++chunk) {
+    require(length - pos >= 8, DP_ERR_PARSE, path + ": GLB chunk " + std::to_string(chunk) + " header is truncated");
+    const uint32_t size = le32(d, pos), type = le32(d, pos + 4);
+    pos += 8;
+    require(size <= length - pos, DP_ERR_PARSE,
+            path + ": GLB chunk " + std::to_string(chunk) + " declares " + std::to_string(size) +
+                " bytes but " + std::to_string(length - pos) + " are left");
+    require(chunk > 0 || type == json_chunk, DP_ERR_PARSE, path + ": the first GLB chunk is not JSON");
+    if (chunk == 0) check_gltf_json(d.substr(pos, size), path);
+    pos += size;
+  }
+  require(pos > 12, DP_ERR_PARSE, path + ": GLB without a JSON chunk");
 }
 
 }  // namespace
@@ -235,6 +256,7 @@ void precheck_mesh_data(const std::string &d, const std::string &path, const std
   if (ext == "stl") check_stl(d, path);
   if (ext == "ply") check_ply(d, path);
   if (ext == "glb") check_glb(d, path);
+  if (ext == "gltf") check_gltf_json(d, path);
 }
 
 }  // namespace dp

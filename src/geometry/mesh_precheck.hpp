@@ -18,4 +18,9 @@ std::string read_mesh_file(const std::string &path);
 // broken STL / PLY / GLB framing (truncated, garbage). Does not parse geometry.
 void precheck_mesh_data(const std::string &data, const std::string &path, const std::string &ext);
 
+// Throws PARSE for glTF JSON that is malformed or whose buffers, buffer views and
+// accessors have negative or non-integer offsets, lengths or counts, dangling indices,
+// or views past their buffer (mesh_precheck_gltf.cpp).
+void check_gltf_json(const std::string &text, const std::string &path);
+
 }  // namespace dp

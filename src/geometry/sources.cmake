@@ -2,6 +2,9 @@
 target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/mesh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_precheck.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_precheck_gltf.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_import.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_wire.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_load.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fcl_bvh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/solid.cpp

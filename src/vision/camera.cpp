@@ -5,6 +5,8 @@
 #include <opencv2/core/persistence.hpp>
 
 #include "core/error.hpp"
+#include "core/isolated_loader.hpp"
+#include "vision/calibration_import.hpp"
 #include "vision/files.hpp"
 
 namespace dp::vision {
@@ -40,16 +42,8 @@ cv::Mat dist_mat(const Camera &c) {
 
 }  // namespace
 
-Camera load_camera(const std::string &path) {
-  // Read once, here: the checks of read_text_file (regular file, size cap) then hold
-  // for what OpenCV parses, and a NUL byte, which OpenCV's parsers mishandle, is ours.
-  const std::string text = read_text_file(path, "calibration file", DP_MAX_CALIBRATION_BYTES);
-  const std::string where = "calibration file '" + path + "'";
-  require(text.find('\0') == std::string::npos, DP_ERR_PARSE,
-          where + ": contains a NUL byte at offset " + std::to_string(text.find('\0')) +
-              " (not a text file)");
+Camera parse_camera_text(const std::string &text, const std::string &where) {
   Camera c;
-  c.name = path;
   try {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     require(fs.isOpened(), DP_ERR_PARSE, where + " is not valid YAML/XML/JSON");
@@ -68,6 +62,18 @@ Camera load_camera(const std::string &path) {
   } catch (const cv::Exception &e) {
     throw Error(DP_ERR_PARSE, where + " is not valid YAML/XML/JSON: " + e.err);
   }
+  return c;
+}
+
+Camera load_camera(const std::string &path) {
+  // Read once, here: the checks of read_text_file (regular file, size cap) and the
+  // screen of what OpenCV mishandles are ours; OpenCV then parses in the isolated loader.
+  const std::string text = read_text_file(path, "calibration file", DP_MAX_CALIBRATION_BYTES);
+  const std::string where = "calibration file '" + path + "'";
+  screen_filestorage_text(text, where);
+  Camera c = isolation_enabled() ? decode_camera(run_isolated(calibration_loader, "camera", path, {where}, where), where)
+                                 : parse_camera_text(text, where);
+  c.name = path;
   validate_camera(c);
   return c;
 }

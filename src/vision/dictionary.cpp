@@ -6,6 +6,8 @@
 #include <opencv2/core/persistence.hpp>
 
 #include "core/error.hpp"
+#include "core/isolated_loader.hpp"
+#include "vision/calibration_import.hpp"
 #include "vision/files.hpp"
 
 namespace dp::vision {
@@ -61,44 +63,48 @@ Dictionary dictionary_by_name(const std::string &name) {
 
 // Parsed here rather than with Dictionary::readDictionary, which writes past its buffer
 // when a marker string is longer than markersize^2.
-Dictionary dictionary_from_file(const std::string &path) {
-  const std::string text = read_text_file(path, "dictionary file", DP_MAX_CALIBRATION_BYTES);
-  const std::string where = "dictionary file '" + path + "'";
-  require(text.find('\0') == std::string::npos, DP_ERR_PARSE,
-          where + ": contains a NUL byte at offset " + std::to_string(text.find('\0')) +
-              " (not a text file)");
-  cv::Mat bytes;
-  int marker_size = 0, max_correction = 0;
+DictionaryData parse_dictionary_text(const std::string &text, const std::string &where) {
+  DictionaryData d;
   try {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     require(fs.isOpened(), DP_ERR_PARSE, where + " is not valid YAML/XML/JSON");
     const cv::FileNode n = fs["nmarkers"], m = fs["markersize"];
     require(n.isInt() && m.isInt(), DP_ERR_PARSE, where + " lacks integer nmarkers and markersize");
     const int count = static_cast<int>(n);
-    marker_size = static_cast<int>(m);
-    require(count >= 1 && count <= 100000 && marker_size >= 2 && marker_size <= 16, DP_ERR_PARSE,
+    d.marker_size = static_cast<int>(m);
+    require(count >= 1 && count <= 100000 && d.marker_size >= 2 && d.marker_size <= 16, DP_ERR_PARSE,
             where + ": nmarkers must be 1..100000 and markersize 2..16");
-    if (fs["maxCorrectionBits"].isInt()) max_correction = static_cast<int>(fs["maxCorrectionBits"]);
-    cv::Mat bits(marker_size, marker_size, CV_8UC1);
+    if (fs["maxCorrectionBits"].isInt()) d.max_correction = static_cast<int>(fs["maxCorrectionBits"]);
+    const int bits_n = d.marker_size * d.marker_size;
+    cv::Mat bits(d.marker_size, d.marker_size, CV_8UC1);
     for (int i = 0; i < count; ++i) {
       const std::string key = "marker_" + std::to_string(i);
       const cv::FileNode node = fs[key];
       require(node.isString(), DP_ERR_PARSE, where + ": missing string " + key);
       const std::string code = static_cast<std::string>(node);
-      require(code.size() == static_cast<size_t>(marker_size * marker_size) &&
+      require(code.size() == static_cast<size_t>(bits_n) &&
                   code.find_first_not_of("01") == std::string::npos,
               DP_ERR_PARSE,
-              where + ": " + key + " must be " + std::to_string(marker_size * marker_size) +
-                  " characters 0 or 1");
-      for (int j = 0; j < marker_size * marker_size; ++j) bits.data[j] = code[j] == '1' ? 1 : 0;
-      bytes.push_back(cv::aruco::Dictionary::getByteListFromBits(bits));
+              where + ": " + key + " must be " + std::to_string(bits_n) + " characters 0 or 1");
+      for (int j = 0; j < bits_n; ++j) bits.data[j] = code[j] == '1' ? 1 : 0;
+      d.bytes.push_back(cv::aruco::Dictionary::getByteListFromBits(bits));
     }
   } catch (const cv::Exception &e) {
     throw Error(DP_ERR_PARSE, where + " is not valid YAML/XML/JSON: " + e.err);
   }
+  return d;
+}
+
+Dictionary dictionary_from_file(const std::string &path) {
+  const std::string text = read_text_file(path, "dictionary file", DP_MAX_CALIBRATION_BYTES);
+  const std::string where = "dictionary file '" + path + "'";
+  screen_filestorage_text(text, where);
+  const DictionaryData data = isolation_enabled()
+                                  ? decode_dictionary(run_isolated(calibration_loader, "dictionary", path, {where}, where), where)
+                                  : parse_dictionary_text(text, where);
   Dictionary d;
   d.name = path;
-  d.dict = cv::makePtr<cv::aruco::Dictionary>(bytes, marker_size, max_correction);
+  d.dict = cv::makePtr<cv::aruco::Dictionary>(data.bytes, data.marker_size, data.max_correction);
   return d;
 }
 

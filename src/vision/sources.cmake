@@ -4,6 +4,8 @@
 target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/bundle_adjustment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration_screen.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration_wire.cpp
   ${CMAKE_CURRENT_LIST_DIR}/camera.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capture.cpp
   ${CMAKE_CURRENT_LIST_DIR}/charuco.cpp
@@ -32,4 +34,5 @@ add_library(demoplan_render STATIC
   ${CMAKE_CURRENT_LIST_DIR}/render/renderer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render/scenario.cpp)
 target_link_libraries(demoplan_render PUBLIC demoplan_internal)
+add_dependencies(demoplan_render ${DEMOPLAN_LOADERS})
 target_compile_options(demoplan_render PRIVATE -Wall -Wextra -Wpedantic)
