@@ -2,6 +2,7 @@ dp_add_gtest(vision_tests
   board_frames.cpp
   calibration_test.cpp
   camera_test.cpp
+  hostile_calibration_test.cpp
   capi_vision_test.cpp
   detector_test.cpp
   fusion_test.cpp
