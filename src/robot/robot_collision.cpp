@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/xml_depth.hpp"
 #include "core/input_file.hpp"
 #include "core/log.hpp"
 #include "geometry/fcl_bvh.hpp"
@@ -49,6 +50,7 @@ const char *pair_reason_name(PairReason reason) {
 
 std::vector<std::pair<std::string, std::string>> load_srdf_disabled_pairs(const std::string &path) {
   const std::string text = read_input_file(path, "SRDF file", DP_MAX_XML_BYTES);
+  require_xml_depth(text, path);
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   require(!doc.Error(), DP_ERR_PARSE,

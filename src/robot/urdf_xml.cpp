@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/xml_depth.hpp"
 #include "core/log.hpp"
 
 namespace dp {
@@ -146,6 +147,7 @@ void check_mimics(const std::vector<JointInfo> &joints, const std::string &sourc
 }  // namespace
 
 UrdfXml check_urdf_xml(const std::string &xml, const std::string &source) {
+  require_xml_depth(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error())

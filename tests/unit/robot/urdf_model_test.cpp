@@ -242,6 +242,23 @@ TEST(UrdfModel, MalformedInputsHaveSpecificMessages) {
   }, DP_ERR_PARSE, "size that is not > 0");
 }
 
+TEST(UrdfModel, DeeplyNestedXmlIsAParseErrorNotAStackOverflow) {
+  // Issue 15: 20,000 nested elements overflowed TinyXML's recursion (a crash).
+  std::string deep = "<robot name='r'>\n<link name='a'>";
+  for (int i = 0; i < 20000; ++i) deep += "<visual>";
+  for (int i = 0; i < 20000; ++i) deep += "</visual>";
+  deep += "</link></robot>";
+  expect_error([&] { parse(deep); }, DP_ERR_PARSE, "line 2: elements nested deeper than 256 levels");
+  // A long chain of links is flat XML: 2,000 links load.
+  std::string chain = "<robot name='r'><link name='l0'/>";
+  for (int i = 1; i < 2000; ++i)
+    chain += "<joint name='j" + std::to_string(i) + "' type='fixed'><parent link='l" +
+             std::to_string(i - 1) + "'/><child link='l" + std::to_string(i) + "'/></joint><link name='l" +
+             std::to_string(i) + "'/>";
+  chain += "</robot>";
+  EXPECT_NO_THROW(parse(chain));
+}
+
 TEST(UrdfModel, UnreadableFileIsIo) {
   expect_error([] { dp::load_urdf("/nonexistent/robot.urdf", {}); }, DP_ERR_IO, "file not found");
   expect_error([] { dp::load_urdf(fs::temp_directory_path().string(), {}); }, DP_ERR_IO,
