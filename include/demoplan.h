@@ -402,9 +402,9 @@ DP_API void dp_mesh_load_def_init(dp_mesh_load_def *def);
  *  the vertices of triangles are kept. Vertices are joined by position.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_OUT_OF_RANGE (scale),
  *  DP_ERR_UNKNOWN_NAME (up_axis), DP_ERR_IO (missing, a directory, unreadable),
- *  DP_ERR_UNSUPPORTED (unknown extension), DP_ERR_PARSE (empty, truncated, garbage,
- *  binary bytes in a text format; the message gives the reason, assimp's or ours),
- *  DP_ERR_BAD_MESH (no triangles, NaN/Inf vertex, face index out of range).
+ *  DP_ERR_UNSUPPORTED (unknown extension; loader helper missing), DP_ERR_PARSE (empty, truncated,
+ *  garbage, binary bytes in a text format; a crash, hang or limit of the isolated loader: "Isolated
+ *  loading" at the end of this header), DP_ERR_BAD_MESH (no triangles, NaN/Inf vertex, bad index).
  *  On success *out owns a new mesh: free it with dp_mesh_destroy. Thread-safe. */
 DP_API dp_status dp_mesh_load(const char *path, const dp_mesh_load_def *def,
                               dp_mesh **out);
@@ -1669,5 +1669,33 @@ DP_API dp_status dp_calibrate_rig(const char *const *image_folders, size_t camer
 #ifdef __cplusplus
 }
 #endif
+
+/* ------------------------------------------------------------------------------ */
+/* Isolated loading (issue 15)                                                    */
+/* ------------------------------------------------------------------------------ */
+
+/* Mesh files (assimp; dp_mesh_load, dp_scene_load, a robot's link meshes) and camera
+ * calibration and marker dictionary files (cv::FileStorage; dp_tracker_create,
+ * dp_detect_markers, dp_capture, marker layouts) are parsed by third-party code that can
+ * crash, hang or allocate without bound on a hostile file, so by default they are parsed
+ * in a short-lived helper process (demoplan-mesh-loader, demoplan-calibration-loader,
+ * installed in <libdir>/demoplan/ beside the library) under a wall-clock limit (30 s), a
+ * CPU-time limit (1 s more) and an address-space limit (4 GiB). Nothing the file does
+ * reaches the calling process: a crash, a signal, a limit or a malformed reply is
+ * DP_ERR_PARSE whose dp_last_error() names the file and what happened ("the loader
+ * crashed with SIGSEGV", "the loader was killed after 30 s", "the loader ran out of
+ * memory (limit 4 GiB)"). A missing helper is DP_ERR_UNSUPPORTED naming the places
+ * looked at. Environment variables, read at each load:
+ *   DEMOPLAN_ISOLATION=off (or 0, no, false): parse in the calling process instead, for
+ *     trusted files or speed (a helper start costs a few ms: docs/benchmarks.md);
+ *   DEMOPLAN_LOADER_TIME_LIMIT_S (> 0), DEMOPLAN_LOADER_MEMORY_LIMIT_MB (>= 64): the
+ *     limits; a malformed value is DP_ERR_OUT_OF_RANGE naming the variable;
+ *   DEMOPLAN_LOADER_DIR: the folder holding the helpers (a relocated install, or a
+ *     program linked with the static library).
+ * Builds with AddressSanitizer limit the helpers' RSS through ASan instead of their
+ * address space (ASan's shadow memory). What demoplan can check itself (STL, PLY and GLB
+ * framing, glTF offsets; NUL bytes, base64 blocks and YAML anchors or aliases in
+ * calibration files, which none needs) is checked in the calling process first, with a
+ * precise message. */
 
 #endif /* DEMOPLAN_H */

@@ -8,6 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "core/sanitizers.hpp"
 
 extern char **environ;
 
@@ -141,7 +143,29 @@ class Pipe {
   int fd_[2] = {-1, -1};
 };
 
-pid_t spawn(const std::string &loader, const std::vector<std::string> &argv_s, int reply_fd) {
+// The helper's environment: the caller's, and under ASan the limits ASan can keep (RSS
+// and single allocations) with its reports turned into one exit code.
+std::vector<std::string> helper_environment(uint64_t memory_bytes) {
+  std::vector<std::string> env;
+  for (char **e = environ; *e; ++e) env.emplace_back(*e);
+  if (!built_with_asan) return env;
+  const std::string mb = std::to_string(memory_bytes >> 20);
+  const std::string limits = "hard_rss_limit_mb=" + mb + ":max_allocation_size_mb=" + mb +
+                             ":abort_on_error=0:exitcode=" + std::to_string(loader_exit_sanitizer);
+  for (const char *name : {"ASAN_OPTIONS=", "UBSAN_OPTIONS="}) {
+    auto it = std::find_if(env.begin(), env.end(), [&](const std::string &v) { return v.rfind(name, 0) == 0; });
+    if (it == env.end()) env.push_back(std::string(name) + limits);
+    else *it += ":" + limits;  // later options win
+  }
+  return env;
+}
+
+pid_t spawn(const std::string &loader, const std::vector<std::string> &argv_s, int reply_fd,
+            uint64_t memory_bytes) {
+  std::vector<std::string> env_s = helper_environment(memory_bytes);
+  std::vector<char *> envp;
+  for (const std::string &e : env_s) envp.push_back(const_cast<char *>(e.c_str()));
+  envp.push_back(nullptr);
   std::vector<char *> argv;
   for (const std::string &a : argv_s) argv.push_back(const_cast<char *>(a.c_str()));
   argv.push_back(nullptr);
@@ -165,7 +189,7 @@ pid_t spawn(const std::string &loader, const std::vector<std::string> &argv_s, i
   posix_spawnattr_setsigdefault(&attr, &all);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, loader.c_str(), &fa, &attr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, loader.c_str(), &fa, &attr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&fa);
   posix_spawnattr_destroy(&attr);
   if (rc != 0)
@@ -283,7 +307,7 @@ std::string run_isolated(const std::string &loader, const LoaderLimits &limits,
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::microseconds(static_cast<int64_t>(limits.time_s * 1e6));
   Pipe pipe;
-  Child child(spawn(loader, argv, pipe.write_end()));
+  Child child(spawn(loader, argv, pipe.write_end(), limits.memory_bytes));
   pipe.close_write();  // so the read end sees end-of-file when the helper is gone
   // The helper's address space bounds what it can send; the frame may not claim more.
   const Reply reply = read_reply(pipe.read_end(), child, deadline, limits.memory_bytes);
@@ -302,6 +326,9 @@ std::string run_isolated(const std::string &loader, const LoaderLimits &limits,
                        seconds_text(std::ceil(limits.time_s) + 1) + " or exhausting memory");
       fail(what, "the loader crashed with " + signal_name(sig));
     }
+    if (built_with_asan && WIFEXITED(st) && WEXITSTATUS(st) == loader_exit_sanitizer)
+      fail(what, "the loader was stopped by AddressSanitizer (a crash, a memory error or its "
+                 "memory limit of " + bytes_text(limits.memory_bytes) + ")");
     if (WIFEXITED(st) && WEXITSTATUS(st) == loader_exit_out_of_memory)
       fail(what, "the loader ran out of memory (limit " + bytes_text(limits.memory_bytes) +
                      "; DEMOPLAN_LOADER_MEMORY_LIMIT_MB sets it)");

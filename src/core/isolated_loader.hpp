@@ -24,7 +24,7 @@ namespace dp {
 
 struct LoaderLimits {
   double time_s = 30;                  // wall clock; the CPU-time limit is 1 s above it
-  std::uint64_t memory_bytes = 4ull << 30;  // address space (not applied under ASan)
+  std::uint64_t memory_bytes = 4ull << 30;  // address space (under ASan: RSS, one allocation)
 };
 
 // False when DEMOPLAN_ISOLATION is 0, off, no or false: the parsers then run in the
@@ -58,6 +58,8 @@ constexpr const char *calibration_loader = "demoplan-calibration-loader";
 // The descriptor the reply is written to, and the exit code that means "out of memory".
 constexpr int loader_reply_fd = 3;
 constexpr int loader_exit_out_of_memory = 3;
+// Under ASan builds: the exit code of an ASan or UBSan report in a helper.
+constexpr int loader_exit_sanitizer = 86;
 
 // Writes one reply frame to loader_reply_fd. Returns false when the write failed.
 bool write_loader_reply(dp_status status, const std::string &message, const std::string &payload);

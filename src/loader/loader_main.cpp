@@ -13,15 +13,9 @@
 
 #include "core/error.hpp"
 #include "core/isolated_loader.hpp"
+#include "core/sanitizers.hpp"
 #include "loader/loader_main.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define DP_LOADER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define DP_LOADER_ASAN 1
-#endif
-#endif
 
 namespace {
 
@@ -33,12 +27,12 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
 // CPU time one second above the caller's wall clock (a backstop should the caller die),
 // no core files of hostile input, and the address space. ASan reserves terabytes of
 // shadow memory at start, so under ASan an address-space limit would fail every
-// allocation: the sanitizer builds run without it.
+// allocation: there the caller sets ASan's RSS and allocation limits instead.
 void apply_limits(double time_s, unsigned long long memory_bytes) {
   const auto cpu = static_cast<rlim_t>(std::ceil(time_s)) + 1;
   set_limit(RLIMIT_CPU, cpu, cpu + 1);
   set_limit(RLIMIT_CORE, 0, 0);
-#ifndef DP_LOADER_ASAN
+#ifndef DP_ASAN
   set_limit(RLIMIT_AS, memory_bytes, memory_bytes);
 #else
   (void)memory_bytes;

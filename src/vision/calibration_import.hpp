@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "vision/camera.hpp"
 
@@ -15,10 +16,10 @@ namespace dp::vision {
 // world_T_camera are left as defaults and nothing is validated. Throws PARSE.
 Camera parse_camera_text(const std::string &text, const std::string &where);
 
-// The contents of a custom dictionary file: bytesList as cv::aruco::Dictionary holds
-// it (CV_8UC4, one row per marker). Throws PARSE.
+// The contents of a custom dictionary file: each marker's markersize^2 bits as '0' and
+// '1' characters, row by row, checked. Throws PARSE.
 struct DictionaryData {
-  cv::Mat bytes;
+  std::vector<std::string> codes;
   int marker_size = 0;
   int max_correction = 0;
 };

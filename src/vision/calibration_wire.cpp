@@ -30,10 +30,8 @@ std::string encode_dictionary(const DictionaryData &d) {
   wire::Writer w;
   w.put<int32_t>(d.marker_size);
   w.put<int32_t>(d.max_correction);
-  w.put<int32_t>(d.bytes.rows);
-  w.put<int32_t>(d.bytes.cols);
-  const cv::Mat m = d.bytes.isContinuous() ? d.bytes : d.bytes.clone();
-  w.put_bytes(m.data, m.total() * m.elemSize());
+  w.put<uint32_t>(static_cast<uint32_t>(d.codes.size()));
+  for (const std::string &code : d.codes) w.put_bytes(code.data(), code.size());
   return w.take();
 }
 
@@ -42,15 +40,18 @@ DictionaryData decode_dictionary(const std::string &bytes, const std::string &wh
   DictionaryData d;
   d.marker_size = r.get<int32_t>();
   d.max_correction = r.get<int32_t>();
-  const auto rows = r.get<int32_t>();
-  const auto cols = r.get<int32_t>();
-  // The same bounds parse_dictionary_text enforces; a row holds markersize^2 bits.
-  require(d.marker_size >= 2 && d.marker_size <= 16 && rows >= 1 && rows <= 100000 &&
-              cols == (d.marker_size * d.marker_size + 7) / 8,
-          DP_ERR_PARSE, where + ": the isolated loader's reply has a malformed dictionary");
-  r.require_items(static_cast<uint64_t>(rows) * cols, 4);
-  d.bytes.create(rows, cols, CV_8UC4);
-  r.get_array(d.bytes.data, static_cast<uint64_t>(rows) * cols, 4);
+  const auto count = r.get<uint32_t>();
+  // The bounds parse_dictionary_text enforces, again: the reply is not trusted.
+  require(d.marker_size >= 2 && d.marker_size <= 16 && count >= 1 && count <= 100000, DP_ERR_PARSE,
+          where + ": the isolated loader's reply has a malformed dictionary");
+  const size_t n = static_cast<size_t>(d.marker_size * d.marker_size);
+  r.require_items(count, n);
+  d.codes.assign(count, std::string(n, '0'));
+  for (std::string &code : d.codes) {
+    r.get_array(code.data(), n, 1);
+    require(code.find_first_not_of("01") == std::string::npos, DP_ERR_PARSE,
+            where + ": the isolated loader's reply has a malformed marker code");
+  }
   r.expect_end();
   return d;
 }

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/core/persistence.hpp>
 
 #include "core/error.hpp"
 #include "core/isolated_loader.hpp"
@@ -17,53 +16,12 @@ bool known_dist_length(size_t n) {
   return n == 0 || n == 4 || n == 5 || n == 8 || n == 12 || n == 14;
 }
 
-// Reads a matrix field; PARSE when missing or not a matrix.
-cv::Mat read_matrix(const cv::FileStorage &fs, const char *key, const std::string &where) {
-  const cv::FileNode node = fs[key];
-  require(!node.empty() && !node.isNone(), DP_ERR_PARSE, where + ": missing field '" + key + "'");
-  cv::Mat m;
-  node >> m;
-  require(!m.empty() && m.channels() == 1, DP_ERR_PARSE,
-          where + ": field '" + key + "' is not an OpenCV matrix (!!opencv-matrix / opencv-matrix)");
-  m.convertTo(m, CV_64F);
-  return m;
-}
-
-int read_int(const cv::FileStorage &fs, const char *key, const std::string &where) {
-  const cv::FileNode node = fs[key];
-  require(node.isInt(), DP_ERR_PARSE, where + ": missing or non-integer field '" + key + "'");
-  return static_cast<int>(node);
-}
-
 cv::Mat dist_mat(const Camera &c) {
   return c.dist.empty() ? cv::Mat() : cv::Mat(1, static_cast<int>(c.dist.size()), CV_64F,
                                               const_cast<double *>(c.dist.data()));
 }
 
 }  // namespace
-
-Camera parse_camera_text(const std::string &text, const std::string &where) {
-  Camera c;
-  try {
-    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    require(fs.isOpened(), DP_ERR_PARSE, where + " is not valid YAML/XML/JSON");
-    const cv::Mat K = read_matrix(fs, "camera_matrix", where);
-    require(K.rows == 3 && K.cols == 3, DP_ERR_PARSE,
-            where + ": camera_matrix is " + std::to_string(K.rows) + "x" + std::to_string(K.cols) +
-                ", expected 3x3");
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k) c.K(r, k) = K.at<double>(r, k);
-    const cv::Mat d = read_matrix(fs, "distortion_coefficients", where);
-    require(d.rows == 1 || d.cols == 1, DP_ERR_PARSE,
-            where + ": distortion_coefficients must be a row or a column");
-    c.dist.assign(d.begin<double>(), d.end<double>());
-    c.size.width = read_int(fs, "image_width", where);
-    c.size.height = read_int(fs, "image_height", where);
-  } catch (const cv::Exception &e) {
-    throw Error(DP_ERR_PARSE, where + " is not valid YAML/XML/JSON: " + e.err);
-  }
-  return c;
-}
 
 Camera load_camera(const std::string &path) {
   // Read once, here: the checks of read_text_file (regular file, size cap) and the

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <opencv2/core/persistence.hpp>
 
 #include "core/error.hpp"
 #include "core/isolated_loader.hpp"
@@ -61,40 +60,6 @@ Dictionary dictionary_by_name(const std::string &name) {
   return d;
 }
 
-// Parsed here rather than with Dictionary::readDictionary, which writes past its buffer
-// when a marker string is longer than markersize^2.
-DictionaryData parse_dictionary_text(const std::string &text, const std::string &where) {
-  DictionaryData d;
-  try {
-    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    require(fs.isOpened(), DP_ERR_PARSE, where + " is not valid YAML/XML/JSON");
-    const cv::FileNode n = fs["nmarkers"], m = fs["markersize"];
-    require(n.isInt() && m.isInt(), DP_ERR_PARSE, where + " lacks integer nmarkers and markersize");
-    const int count = static_cast<int>(n);
-    d.marker_size = static_cast<int>(m);
-    require(count >= 1 && count <= 100000 && d.marker_size >= 2 && d.marker_size <= 16, DP_ERR_PARSE,
-            where + ": nmarkers must be 1..100000 and markersize 2..16");
-    if (fs["maxCorrectionBits"].isInt()) d.max_correction = static_cast<int>(fs["maxCorrectionBits"]);
-    const int bits_n = d.marker_size * d.marker_size;
-    cv::Mat bits(d.marker_size, d.marker_size, CV_8UC1);
-    for (int i = 0; i < count; ++i) {
-      const std::string key = "marker_" + std::to_string(i);
-      const cv::FileNode node = fs[key];
-      require(node.isString(), DP_ERR_PARSE, where + ": missing string " + key);
-      const std::string code = static_cast<std::string>(node);
-      require(code.size() == static_cast<size_t>(bits_n) &&
-                  code.find_first_not_of("01") == std::string::npos,
-              DP_ERR_PARSE,
-              where + ": " + key + " must be " + std::to_string(bits_n) + " characters 0 or 1");
-      for (int j = 0; j < bits_n; ++j) bits.data[j] = code[j] == '1' ? 1 : 0;
-      d.bytes.push_back(cv::aruco::Dictionary::getByteListFromBits(bits));
-    }
-  } catch (const cv::Exception &e) {
-    throw Error(DP_ERR_PARSE, where + " is not valid YAML/XML/JSON: " + e.err);
-  }
-  return d;
-}
-
 Dictionary dictionary_from_file(const std::string &path) {
   const std::string text = read_text_file(path, "dictionary file", DP_MAX_CALIBRATION_BYTES);
   const std::string where = "dictionary file '" + path + "'";
@@ -102,9 +67,14 @@ Dictionary dictionary_from_file(const std::string &path) {
   const DictionaryData data = isolation_enabled()
                                   ? decode_dictionary(run_isolated(calibration_loader, "dictionary", path, {where}, where), where)
                                   : parse_dictionary_text(text, where);
+  cv::Mat bits(data.marker_size, data.marker_size, CV_8UC1), bytes;
+  for (const std::string &code : data.codes) {
+    for (size_t j = 0; j < code.size(); ++j) bits.data[j] = code[j] == '1' ? 1 : 0;
+    bytes.push_back(cv::aruco::Dictionary::getByteListFromBits(bits));
+  }
   Dictionary d;
   d.name = path;
-  d.dict = cv::makePtr<cv::aruco::Dictionary>(data.bytes, data.marker_size, data.max_correction);
+  d.dict = cv::makePtr<cv::aruco::Dictionary>(bytes, data.marker_size, data.max_correction);
   return d;
 }
 

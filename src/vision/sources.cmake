@@ -4,6 +4,7 @@
 target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/bundle_adjustment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/calibration_parse.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_screen.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_wire.cpp
   ${CMAKE_CURRENT_LIST_DIR}/camera.cpp

@@ -1,9 +1,33 @@
 /* A user's program: links the installed demoplan through pkg-config or CMake, ranks a
- * small demonstration and prints the best key pose. Exit status 0 means it worked. */
+ * small demonstration and prints the best key pose, then loads a mesh file, which the
+ * installed library hands to its installed isolated loader (issue 15). Exit status 0
+ * means it worked. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include <demoplan.h>
+
+/* Writes a one-triangle binary STL and loads it; 0 when it has one triangle. */
+static int load_a_mesh(void) {
+  const char *path = "consumer_triangle.stl";
+  unsigned char stl[134] = {0};
+  const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  dp_mesh *mesh = NULL;
+  FILE *f = fopen(path, "wb");
+  stl[80] = 1;
+  memcpy(stl + 96, corners, sizeof corners);
+  if (!f || fwrite(stl, 1, sizeof stl, f) != sizeof stl) return 1;
+  fclose(f);
+  if (dp_mesh_load(path, NULL, &mesh) != DP_OK) {
+    fprintf(stderr, "dp_mesh_load failed: %s\n", dp_last_error());
+    return 1;
+  }
+  printf("mesh: %zu triangle(s) through the isolated loader\n", dp_mesh_triangle_count(mesh));
+  dp_mesh_destroy(mesh);
+  remove(path);
+  return 0;
+}
 
 int main(void) {
   double poses[40 * 7];
@@ -42,5 +66,6 @@ int main(void) {
   dp_ranking_destroy(ranking);
   dp_demo_destroy(demo);
   /* The steepest yaw is at index 25. */
-  return best[0].index >= 24 && best[0].index <= 26 ? 0 : 1;
+  if (best[0].index < 24 || best[0].index > 26) return 1;
+  return load_a_mesh();
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/sanitizers.hpp"
 
 namespace {
 
@@ -34,17 +35,6 @@ bool has(const std::string &text, const std::string &part) {
   return text.find(part) != std::string::npos;
 }
 
-bool built_with_asan() {
-#if defined(__SANITIZE_ADDRESS__)
-  return true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  return true;
-#endif
-#endif
-  return false;
-}
-
 TEST(IsolatedLoader, HandsBackThePayload) {
   const Outcome o = run("echo");
   EXPECT_EQ(o.status, DP_OK);
@@ -64,12 +54,15 @@ TEST(IsolatedLoader, AStatusNoFileCanHaveIsAParseError) {
 }
 
 TEST(IsolatedLoader, ACrashIsAParseErrorNamingTheSignal) {
-  for (const char *kind : {"segv", "abort"}) {
-    const Outcome o = run(kind);
-    EXPECT_EQ(o.status, DP_ERR_PARSE) << kind;
-    EXPECT_TRUE(has(o.text, "mesh file 'part.ply': the loader crashed with SIG")) << o.text;
-    EXPECT_TRUE(has(o.text, kind == std::string("segv") ? "SIGSEGV" : "SIGABRT")) << o.text;
-  }
+  Outcome o = run("abort");
+  EXPECT_EQ(o.status, DP_ERR_PARSE);
+  EXPECT_TRUE(has(o.text, "mesh file 'part.ply': the loader crashed with SIGABRT")) << o.text;
+  // ASan catches SIGSEGV itself and reports; its report is the helper's exit code.
+  o = run("segv");
+  EXPECT_EQ(o.status, DP_ERR_PARSE);
+  EXPECT_TRUE(has(o.text, dp::built_with_asan ? "mesh file 'part.ply': the loader was stopped by AddressSanitizer"
+                                              : "mesh file 'part.ply': the loader crashed with SIGSEGV"))
+      << o.text;
 }
 
 TEST(IsolatedLoader, AHangIsKilledAtTheTimeLimit) {
@@ -81,10 +74,12 @@ TEST(IsolatedLoader, AHangIsKilledAtTheTimeLimit) {
 }
 
 TEST(IsolatedLoader, RunningOutOfMemoryNamesTheLimit) {
-  if (built_with_asan()) GTEST_SKIP() << "no address-space limit under ASan (its shadow memory)";
+  // Under ASan the limit is ASan's RSS limit (no address-space limit: its shadow memory).
   const Outcome o = run("alloc", {10.0, 256ull << 20});
   EXPECT_EQ(o.status, DP_ERR_PARSE);
-  EXPECT_TRUE(has(o.text, "the loader ran out of memory (limit 256 MiB")) << o.text;
+  EXPECT_TRUE(has(o.text, dp::built_with_asan ? "stopped by AddressSanitizer (a crash, a memory error or its memory limit of 256 MiB)"
+                                              : "the loader ran out of memory (limit 256 MiB"))
+      << o.text;
 }
 
 TEST(IsolatedLoader, AMalformedReplyOrAnExitWithoutOneIsAParseError) {

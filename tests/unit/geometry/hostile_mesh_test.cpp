@@ -9,12 +9,16 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/sanitizers.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/mesh_files.hpp"
 
 namespace {
 
 const std::string hostile = std::string(DEMOPLAN_SOURCE_DIR) + "/tests/data/hostile/";
+// ASan catches a segfault itself and reports it; the helper then ends with its code.
+const char *const segfault = dp::built_with_asan ? "the loader was stopped by AddressSanitizer"
+                                                 : "the loader crashed with SIGSEGV";
 
 struct Outcome {
   dp_status status = DP_OK;
@@ -41,7 +45,7 @@ void expect_parse_error(const std::string &name, const std::string &says) {
 
 TEST(HostileMesh, AssimpCrashesAreContainedInTheLoader) {
   expect_parse_error("ply_empty_face.ply", "the loader crashed with SIGABRT");
-  expect_parse_error("dae_float_array_without_count.dae", "the loader crashed with SIGSEGV");
+  expect_parse_error("dae_float_array_without_count.dae", segfault);
 }
 
 TEST(HostileMesh, UnboundedAllocationsStopAtTheLoadersLimit) {

@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 
+#include "core/sanitizers.hpp"
 #include "test_support.hpp"
 #include "vision/camera.hpp"
 #include "vision/dictionary.hpp"
@@ -18,10 +19,11 @@ const std::string hostile = std::string(DEMOPLAN_SOURCE_DIR) + "/tests/data/host
 TEST(HostileCalibration, TruncatedXmlCrashesTheLoaderNotUs) {
   // OpenCV's XML parser segfaults on a file that ends after an attribute's '='.
   const std::string f = hostile + "xml_truncated_after_attribute.xml";
-  EXPECT_DP_ERROR(load_camera(f), DP_ERR_PARSE,
-                  "calibration file '" + f + "': the loader crashed with SIGSEGV");
-  EXPECT_DP_ERROR(dictionary_from_file(f), DP_ERR_PARSE,
-                  "dictionary file '" + f + "': the loader crashed with SIGSEGV");
+  // (ASan catches the segfault itself; its report is the helper's exit code.)
+  const std::string crash = built_with_asan ? "': the loader was stopped by AddressSanitizer"
+                                            : "': the loader crashed with SIGSEGV";
+  EXPECT_DP_ERROR(load_camera(f), DP_ERR_PARSE, "calibration file '" + f + crash);
+  EXPECT_DP_ERROR(dictionary_from_file(f), DP_ERR_PARSE, "dictionary file '" + f + crash);
 }
 
 TEST(HostileCalibration, YamlAliasesAreRejectedBeforeOpenCv) {
