@@ -3,6 +3,7 @@
 // validation of what came back, whichever way it was read.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/error.hpp"
