@@ -13,7 +13,8 @@
 
 namespace {
 
-const dp::LoaderLimits quick{1.0, 512ull << 20};
+// Generous: an ASan build of the helper takes over a second to start on a loaded machine.
+const dp::LoaderLimits quick{20.0, 512ull << 20};
 
 struct Outcome {
   dp_status status = DP_OK;
