@@ -29,8 +29,6 @@ static void write_bytes(const char *path, const char *data, size_t n) {
   fclose(f);
 }
 
-static void write_text(const char *path, const char *text) { write_bytes(path, text, strlen(text)); }
-
 static void check_short_message(void) {
   CHECK(strlen(dp_last_error()) < 600);
 }

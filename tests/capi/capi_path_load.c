@@ -94,14 +94,6 @@ static void same_path(const dp_path *a, const dp_path *b, double pose_tol) {
   }
 }
 
-static void write_text(const char *file, const char *text) {
-  FILE *f = fopen(file, "wb");
-  CHECK(f != NULL);
-  if (!f) return;
-  fputs(text, f);
-  fclose(f);
-}
-
 static void planned_path_round_trips(void) {
   dp_scene *scene = NULL;
   dp_demo *demo = NULL;

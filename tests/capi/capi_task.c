@@ -11,14 +11,6 @@
 #define EXAMPLES DEMOPLAN_SOURCE_DIR "/examples"
 #define CSV_TASK EXAMPLES "/tasks/l_insertion_csv.json"
 
-static void write_text(const char *file, const char *text) {
-  FILE *f = fopen(file, "wb");
-  CHECK(f != NULL);
-  if (!f) return;
-  fputs(text, f);
-  fclose(f);
-}
-
 /* A task on the L insertion's pose CSV with `extra` spliced into its top object. */
 static void write_task(const char *file, const char *extra) {
   char text[4096];

@@ -29,14 +29,6 @@ static char *read_text(const char *file) {
   return text;
 }
 
-static void write_text(const char *file, const char *text) {
-  FILE *f = fopen(file, "wb");
-  CHECK(f != NULL);
-  if (!f) return;
-  fputs(text, f);
-  fclose(f);
-}
-
 static size_t occurrences(const char *text, const char *needle) {
   size_t n = 0;
   const char *p = text;

@@ -47,6 +47,16 @@ static int dp_test_checks = 0;
 
 #define CHECK_NEAR(a, b, tol) CHECK(fabs((double)(a) - (double)(b)) <= (tol))
 
+/* Writes `text` to `file` (replacing it); a file that cannot be opened or written is a
+ * failed check. */
+static inline void write_text(const char *file, const char *text) {
+  FILE *f = fopen(file, "wb");
+  CHECK(f != NULL);
+  if (!f) return;
+  CHECK(fputs(text, f) >= 0);
+  fclose(f);
+}
+
 static int dp_test_finish(const char *name) {
   printf("%s: %d checks, %d failed\n", name, dp_test_checks, dp_test_failures);
   printf("%d passed, %d failed\n", dp_test_checks - dp_test_failures, dp_test_failures);
