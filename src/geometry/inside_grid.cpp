@@ -59,7 +59,7 @@ InsideGrid::InsideGrid(std::shared_ptr<const Mesh> mesh) : mesh_(std::move(mesh)
     }
     if (visits <= kMaxVisits || divisions <= 1) break;
   }
-  const std::size_t total = static_cast<std::size_t>(n_.x()) * n_.y() * n_.z();
+  const std::size_t total = cell_count();
   state_.reset(new std::atomic<std::uint8_t>[total]);
   for (std::size_t i = 0; i < total; ++i) state_[i].store(kUnknown, std::memory_order_relaxed);
 
@@ -77,8 +77,7 @@ InsideGrid::InsideGrid(std::shared_ptr<const Mesh> mesh) : mesh_(std::move(mesh)
     for (c.z() = r.lo.z(); c.z() <= r.hi.z(); ++c.z())
       for (c.y() = r.lo.y(); c.y() <= r.hi.y(); ++c.y())
         for (c.x() = r.lo.x(); c.x() <= r.hi.x(); ++c.x()) {
-          const Eigen::Vector3d centre = origin_ + (c.cast<double>().array() + 0.5).matrix().cwiseProduct(cell_);
-          if (std::abs(normal.dot(centre - a)) <= reach)
+          if (std::abs(normal.dot(centre(c) - a)) <= reach)
             state_[index(c)].store(kSurface, std::memory_order_relaxed);
         }
   }
@@ -95,17 +94,15 @@ bool InsideGrid::inside(const Eigen::Vector3d &p) const {
   std::uint8_t v = s.load(std::memory_order_relaxed);
   if (v == kSurface) return point_inside_closed_mesh(*mesh_, p);
   if (v == kUnknown) {
-    const Eigen::Vector3d centre = origin_ + (c.cast<double>().array() + 0.5).matrix().cwiseProduct(cell_);
-    v = point_inside_closed_mesh(*mesh_, centre) ? kInside : kOutside;
+    v = point_inside_closed_mesh(*mesh_, centre(c)) ? kInside : kOutside;
     s.store(v, std::memory_order_relaxed);
   }
   return v == kInside;
 }
 
 std::size_t InsideGrid::surface_cells() const {
-  const std::size_t total = static_cast<std::size_t>(n_.x()) * n_.y() * n_.z();
   std::size_t marked = 0;
-  for (std::size_t i = 0; i < total; ++i)
+  for (std::size_t i = 0; i < cell_count(); ++i)
     marked += state_[i].load(std::memory_order_relaxed) == kSurface;
   return marked;
 }

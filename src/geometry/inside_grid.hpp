@@ -37,6 +37,10 @@ class InsideGrid {
   std::size_t index(const Eigen::Vector3i &c) const {
     return (static_cast<std::size_t>(c.z()) * n_.y() + c.y()) * n_.x() + c.x();
   }
+  std::size_t cell_count() const { return static_cast<std::size_t>(n_.x()) * n_.y() * n_.z(); }
+  Eigen::Vector3d centre(const Eigen::Vector3i &c) const {
+    return origin_ + (c.cast<double>().array() + 0.5).matrix().cwiseProduct(cell_);
+  }
 
   std::shared_ptr<const Mesh> mesh_;
   Eigen::Vector3d origin_, cell_;

@@ -166,7 +166,7 @@ SlideResult slide_toward(const Se3Setup &setup, const Eigen::Isometry3d &from,
     double scale = 1;  // of the step that passed
     for (auto &[unused, s] : tries) {
       scale = 1;
-      for (int halving = 0; halving < 4 && !moved; ++halving, s.u *= 0.5, scale *= 0.5) {
+      for (int halving = 0; halving < 4; ++halving, s.u *= 0.5, scale *= 0.5) {
         const Eigen::Isometry3d next = apply(q, s, R);
         if (!checker.state_allowed(next) || !setup.check_motion(q, next)) continue;
         q = next;
