@@ -56,18 +56,54 @@ std::uint64_t pack(std::size_t i, std::size_t j) {
   return (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint64_t>(j);
 }
 
+// Calls f(i, j) for the triangle pairs of one cluster pair, skipping a's triangles whose
+// boxes lie at least reach() from the other cluster's box; false when f asked to stop.
+template <class Reach, class F>
+bool for_cluster_pair(const PlacedTriangles &a, const Cluster &ca, const Cluster &cb, Reach reach,
+                      F f) {
+  for (std::size_t i = ca.begin; i < ca.end; ++i) {
+    const double r = reach();
+    if (box_gap_squared(a[i].lo, a[i].hi, cb.lo, cb.hi) >= r * r) continue;
+    for (std::size_t j = cb.begin; j < cb.end; ++j)
+      if (!f(i, j)) return false;
+  }
+  return true;
+}
+
 // Calls f(i, j) for the triangle pairs of cluster pairs whose boxes lie nearer than
-// reach(); f returns false to stop. reach() is read again per cluster pair (it shrinks).
+// reach(); f returns false to stop. reach() is read again per triangle (it shrinks).
 template <class Reach, class F>
 void for_near_pairs(const PlacedTriangles &a, const PlacedTriangles &b, Reach reach, F f) {
   for (const Cluster &ca : a.clusters()) {
     for (const Cluster &cb : b.clusters()) {
       const double r = reach();
       if (box_gap_squared(ca.lo, ca.hi, cb.lo, cb.hi) >= r * r) continue;
-      for (std::size_t i = ca.begin; i < ca.end; ++i)
-        for (std::size_t j = cb.begin; j < cb.end; ++j)
-          if (!f(i, j)) return;
+      if (!for_cluster_pair(a, ca, cb, reach, f)) return;
     }
+  }
+}
+
+// As for_near_pairs, the cluster pairs nearest first: the nearest pair is found early,
+// and its distance culls the rest (the search stops at the first cluster pair whose
+// boxes lie at least reach() apart).
+template <class Reach, class F>
+void for_near_pairs_nearest_first(const PlacedTriangles &a, const PlacedTriangles &b, Reach reach,
+                                  F f) {
+  thread_local std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> order;
+  order.clear();
+  const double r0 = reach(), r0_squared = r0 * r0;
+  const auto &ka = a.clusters(), &kb = b.clusters();
+  for (std::size_t x = 0; x < ka.size(); ++x)
+    for (std::size_t y = 0; y < kb.size(); ++y) {
+      const double g2 = box_gap_squared(ka[x].lo, ka[x].hi, kb[y].lo, kb[y].hi);
+      if (g2 < r0_squared)
+        order.emplace_back(g2, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y));
+    }
+  std::sort(order.begin(), order.end());
+  for (const auto &[g2, x, y] : order) {
+    const double r = reach();
+    if (g2 >= r * r) return;
+    if (!for_cluster_pair(a, ka[x], kb[y], reach, f)) return;
   }
 }
 
@@ -165,7 +201,7 @@ double triangle_pairs_distance(const PlacedTriangles &a, const PlacedTriangles &
     if (i < a.size() && j < b.size()) consider(i, j);
   }
   if (best > 0)
-    for_near_pairs(a, b, [&] { return best; }, [&](std::size_t i, std::size_t j) {
+    for_near_pairs_nearest_first(a, b, [&] { return best; }, [&](std::size_t i, std::size_t j) {
       return !may_be_within(a[i], b[j], best) || consider(i, j);
     });
   if (hint && best_i < a.size()) hint->store(pack(best_i, best_j), std::memory_order_relaxed);

@@ -25,8 +25,8 @@ double room_in_bounds(const Eigen::Vector3d &p, const Eigen::Vector3d &d, const 
 std::optional<Approach> find_approach(const Se3Setup &setup, const Eigen::Isometry3d &from,
                                       const ApproachOptions &options) {
   const PoseChecker &checker = setup.checker();
-  if (checker.has_clearance() && !(checker.clearance(from) < options.engaged_clearance))
-    return std::nullopt;
+  const double engaged = options.engaged_clearance;
+  if (checker.has_clearance() && !(checker.clearance(from, engaged) < engaged)) return std::nullopt;
   // The part's axes first: on a tie the part's own frame wins (parts are modelled along
   // their features more often than scenes are).
   std::vector<Eigen::Vector3d> directions;

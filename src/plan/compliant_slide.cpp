@@ -4,11 +4,11 @@
 #include <cmath>
 #include <vector>
 
+#include "plan/contact_projection.hpp"
+
 namespace dp::plan {
 
 namespace {
-
-using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 // A step as (v, R w): translation and rotation vector (world frame, about the part's
 // origin), the rotation scaled by the certified radius R so both parts are lengths.
@@ -45,28 +45,6 @@ Eigen::Isometry3d apply(const Eigen::Isometry3d &q, const Step &s, double R) {
     out.linear() = Eigen::Quaterniond(out.linear()).normalized().toRotationMatrix();
   }
   return out;
-}
-
-// min |u - desired|^2 subject to a_i . u >= b_i, by dual coordinate ascent (Hildreth):
-// u = desired + sum lambda_i a_i with lambda >= 0. Few variables, a few hundred rows.
-Vector6d project(const Vector6d &desired, const std::vector<Vector6d> &a,
-                 const std::vector<double> &b) {
-  Vector6d u = desired;
-  std::vector<double> lambda(a.size(), 0.0), inv(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) inv[i] = 1.0 / std::max(a[i].squaredNorm(), 1e-12);
-  for (int sweep = 0; sweep < 200; ++sweep) {
-    double change = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const double next = std::max(0.0, lambda[i] + (b[i] - a[i].dot(u)) * inv[i]);
-      const double delta = next - lambda[i];
-      if (delta == 0) continue;
-      lambda[i] = next;
-      u += delta * a[i];
-      change = std::max(change, std::abs(delta) * a[i].norm());
-    }
-    if (change < 1e-10) break;
-  }
-  return u;
 }
 
 }  // namespace
@@ -148,12 +126,12 @@ SlideResult slide_toward(const Se3Setup &setup, const Eigen::Isometry3d &from,
       const double wanted = motion(want, q, opts, R);
       if (wanted > step) want.u *= step / wanted;
       Step got;
-      got.u = project(want.u, a, b);
+      got.u = project_onto_contacts(want.u, a, b);
       // What the contacts left of it, at full length once more (projected again: the
       // constraints hold along the way from 0, which is feasible, not beyond).
       double moves = motion(got, q, opts, R);
       if (moves > 1e-3 * step && moves < 0.5 * step) {
-        got.u = project(got.u * (step / moves), a, b);
+        got.u = project_onto_contacts(got.u * (step / moves), a, b);
         moves = motion(got, q, opts, R);
       }
       if (moves > step) got.u *= step / moves;

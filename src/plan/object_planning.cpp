@@ -164,7 +164,7 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   so.constraints = scene.constraint_frame();
   Se3Setup setup(
       so, [&world](const Eigen::Isometry3d &T) { return world.first_collision(T) < 0; },
-      [&world](const Eigen::Isometry3d &T) { return world.clearance(T); });
+      [&world](const Eigen::Isometry3d &T, double cap) { return world.clearance(T, cap); });
   // Contact pairs for the compliant slide (compliant_slide.hpp); at most 256 per pose.
   setup.checker().set_near_points(
       [&world](const Eigen::Isometry3d &T, double reach, std::vector<NearPoints> &out) {

@@ -71,6 +71,13 @@ bool prepass(const PoseChecker &checker, const Edge &e, std::size_t &checked) {
 // rule; the extra distance queries are spent only where the clearance is that small.
 double finest_interval(const Se3Options &o) { return o.resolution * 1e-4; }
 
+// The cap of a clearance query whose answer only has to exceed `need` (m): a hair above
+// it, so that an answer at the cap passes the strict test, and never below a micrometre
+// (far above the collision world's touching tolerance). The query skips every pair of
+// triangles farther apart than the cap, which is most of them where the clearance is
+// ample for the interval at hand.
+double cap_for(double need) { return std::max(need, 0.0) * (1 + 1e-6) + 1e-6; }
+
 // Certifies the edge by the clearance at its poses, each reduced by `margin`: an
 // interval whose end clearances add up to more than the largest point motion across it
 // is free (no point can come closer than the margin from either end); other intervals
@@ -80,16 +87,18 @@ double finest_interval(const Se3Options &o) { return o.resolution * 1e-4; }
 bool bisect_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen::Isometry3d &a,
                          const Eigen::Isometry3d &b, double margin, std::size_t &checked) {
   const double finest = finest_interval(checker.options());
-  auto reduced = [&](const Eigen::Isometry3d &T, double &d) {
-    d = checker.clearance(T) - margin;
+  // d: the clearance less the margin, or at least `need` when it reaches that.
+  auto reduced = [&](const Eigen::Isometry3d &T, double need, double &d) {
+    d = checker.clearance(T, cap_for(need) + margin) - margin;
     return margin > 0 ? d >= 0 : d > 0;
   };
   struct Interval {
     double ta, da, tb, db;
   };
   if (!prepass(checker, e, checked)) return false;
+  // A clearance of the whole sweep at a certifies the edge with any free b.
   double d0 = 0, d1 = 0;
-  if (!reduced(a, d0) || !reduced(b, d1)) return false;
+  if (!reduced(a, e.sweep, d0) || !reduced(b, e.sweep - d0, d1)) return false;
   std::vector<Interval> todo{{0.0, d0, 1.0, d1}};
   while (!todo.empty()) {
     const Interval v = todo.back();
@@ -98,8 +107,9 @@ bool bisect_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen:
     if (v.da + v.db > motion || motion <= finest) continue;
     if (++checked % kPollEvery == 0 && checker.poll_interrupt()) return false;
     const double tm = 0.5 * (v.ta + v.tb);
+    // Enough at the midpoint to pass both halves: no need to measure more.
     double dm = 0;
-    if (!reduced(e.at_t(tm), dm)) return false;
+    if (!reduced(e.at_t(tm), 0.5 * motion - std::min(v.da, v.db), dm)) return false;
     // Depth first, the later half pushed first: the stack stays O(log n).
     todo.push_back({tm, dm, v.tb, v.db});
     todo.push_back({v.ta, v.da, tm, dm});
@@ -121,7 +131,8 @@ bool advance_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen
                           const Eigen::Isometry3d &b, double *last_valid_t, std::size_t &checked) {
   const Se3Options &o = checker.options();
   const double finest = finest_interval(o);
-  double t = 0, d = checker.clearance(a);
+  // Clearance beyond the rest of the edge's sweep is not needed: the cap.
+  double t = 0, d = checker.clearance(a, cap_for(e.sweep));
   while (true) {
     if (!(d > 0)) break;
     if (e.sweep <= 0) {
@@ -131,7 +142,7 @@ bool advance_by_clearance(const PoseChecker &checker, const Edge &e, const Eigen
       if (++checked % kPollEvery == 0 && checker.poll_interrupt()) break;
       const Eigen::Isometry3d T = next >= 1.0 ? b : e.at_t(next);
       if (next >= 1.0 && !checker.in_bounds(T.translation())) break;
-      const double dn = checker.clearance(T);
+      const double dn = checker.clearance(T, cap_for((1.0 - next) * e.sweep));
       if (!(dn > 0)) break;
       t = next;
       d = dn;

@@ -86,9 +86,9 @@ double radius_about(const Se3Options &o, const Eigen::Vector3d &axis) {
 PoseChecker::PoseChecker(const Se3Options &options, PoseValidity validity, PoseClearance clearance)
     : options_(options), validity_(std::move(validity)), clearance_(std::move(clearance)) {}
 
-double PoseChecker::clearance(const Eigen::Isometry3d &pose) const {
+double PoseChecker::clearance(const Eigen::Isometry3d &pose, double cap) const {
   calls_.fetch_add(1, std::memory_order_relaxed);
-  return clearance_(pose);
+  return clearance_(pose, cap);
 }
 
 bool PoseChecker::near_points(const Eigen::Isometry3d &pose, double reach,

@@ -22,6 +22,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 
 #include "geometry/collision_world.hpp"
@@ -67,10 +68,13 @@ double certified_radius(const Se3Options &options);
 double radius_about(const Se3Options &options, const Eigen::Vector3d &body_axis);
 
 // A lower bound on the distance from the part at a pose to the nearest obstacle (m, 0
-// when colliding). With one, edge checks are certified by the clearance (conservative
-// advancement, se3_motion_validator.hpp), proven down to 1e-4 x resolution of motion,
-// and shortcuts can keep a margin.
-using PoseClearance = std::function<double(const Eigen::Isometry3d &)>;
+// when colliding), given a cap: the caller only needs to know whether the distance
+// reaches `cap`, so any value >= cap may be returned when it does (CollisionWorld::
+// clearance returns cap and skips every pair that far apart; cap may be infinite). With
+// one, edge checks are certified by the clearance (conservative advancement,
+// se3_motion_validator.hpp), proven down to 1e-4 x resolution of motion, and shortcuts
+// can keep a margin.
+using PoseClearance = std::function<double(const Eigen::Isometry3d &, double cap)>;
 
 // Where the part at a pose nears the obstacles (CollisionWorld::near_points): the pairs
 // of nearest points within `reach` (m); false when the pose collides. Optional: it lets
@@ -97,7 +101,9 @@ class PoseChecker {
 
   // The clearance function (distance queries, counted as calls); empty if not given.
   bool has_clearance() const { return static_cast<bool>(clearance_); }
-  double clearance(const Eigen::Isometry3d &pose) const;
+  // The clearance, or a value >= cap when it is at least cap (PoseClearance).
+  double clearance(const Eigen::Isometry3d &pose,
+                   double cap = std::numeric_limits<double>::infinity()) const;
   // The near-points function (counted as a call); empty if not set.
   void set_near_points(PoseNearPoints f) { near_points_ = std::move(f); }
   bool has_near_points() const { return static_cast<bool>(near_points_); }

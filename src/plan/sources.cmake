@@ -3,6 +3,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/bisection_bridge.cpp
   ${CMAKE_CURRENT_LIST_DIR}/compliant_slide.cpp
   ${CMAKE_CURRENT_LIST_DIR}/constrained_sampler.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/contact_projection.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dd_rrt_connect.cpp
   ${CMAKE_CURRENT_LIST_DIR}/free_pose_search.cpp
   ${CMAKE_CURRENT_LIST_DIR}/guided_planner.cpp

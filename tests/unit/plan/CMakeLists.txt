@@ -10,4 +10,5 @@ dp_add_gtest(plan_tests
   object_planning_test.cpp
   task_constraints_test.cpp
   approach_pose_test.cpp
-  compliant_slide_test.cpp)
+  compliant_slide_test.cpp
+  contact_projection_test.cpp)

@@ -77,7 +77,7 @@ struct PegInTube {
     return [this](const Isometry3d &T) { return world.first_collision(T) < 0; };
   }
   dp::plan::PoseClearance clearance() const {
-    return [this](const Isometry3d &T) { return world.clearance(T); };
+    return [this](const Isometry3d &T, double cap) { return world.clearance(T, cap); };
   }
   // Every edge re-checked at 0.01 mm, by the discrete rule (no clearance function).
   ::testing::AssertionResult path_free(const dp::plan::Path &p) const {

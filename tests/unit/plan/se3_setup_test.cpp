@@ -262,9 +262,11 @@ TEST(Se3MotionValidator, ClearanceMarginHoldsAlongTheWholeEdge) {
   plan::Se3Options o = open_box();
   o.part_radius = 0.01;
   Recorder rec;
-  auto clearance = [&](const Eigen::Isometry3d &T) {
+  // The least a clearance function may answer (no more than the cap): the certification
+  // must hold on it.
+  auto clearance = [&](const Eigen::Isometry3d &T, double cap) {
     rec.poses.push_back(T);
-    return std::max(0.0, 0.05 - T.translation().x());
+    return std::min(cap, std::max(0.0, 0.05 - T.translation().x()));
   };
   plan::Se3Setup setup(o, [](const Eigen::Isometry3d &T) { return T.translation().x() < 0.05; },
                        clearance);

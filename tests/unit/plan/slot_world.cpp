@@ -122,7 +122,8 @@ double SlotWorld::clearance(const Eigen::Isometry3d &T) const {
 }
 
 plan::PoseClearance SlotWorld::clearance_fn() const {
-  return [this](const Eigen::Isometry3d &T) { return clearance(T); };
+  // The exact clearance: the cap only allows an answer above it.
+  return [this](const Eigen::Isometry3d &T, double /*cap*/) { return clearance(T); };
 }
 
 }  // namespace dp::test
