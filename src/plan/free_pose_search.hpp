@@ -20,7 +20,7 @@ struct FreePoseSearchOptions {
   double first_radius = 1e-3;  // outer radius of the first shell (distance units, m)
   double growth = 1.5;         // ratio of consecutive shell radii
   double max_radius = 0.02;    // give up beyond this (distance units, m)
-  int samples_per_shell = 64;
+  int samples_per_shell = 32;
 };
 
 // Throws dp::Error(DP_ERR_OUT_OF_RANGE) naming the bad field.

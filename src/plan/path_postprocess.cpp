@@ -119,7 +119,7 @@ bool cut_corners(const Se3Setup &setup, const EdgeChecker &edges, Path &p, int p
     bool changed = false;
     for (std::size_t j = 1; j + 1 < p.size();) {
       const double through = setup.distance(p[j - 1], p[j]) + setup.distance(p[j], p[j + 1]);
-      if (setup.distance(p[j - 1], p[j + 1]) >= through - 1e-9) {  // no corner here
+      if (setup.distance(p[j - 1], p[j + 1]) >= through * (1 - 1e-3)) {  // no corner here
         ++j;
         continue;
       }
