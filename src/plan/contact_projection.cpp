@@ -15,6 +15,7 @@ constexpr double kFeasible = 1e-13;
 constexpr double kDependent = 1e-10;
 // Adds and drops together; each is cheap, and a bound stops cycling on rounding.
 constexpr int kMaxChanges = 200;
+constexpr double kNever = std::numeric_limits<double>::infinity();  // a step length
 
 }  // namespace
 
@@ -52,7 +53,7 @@ Vector6d project_onto_contacts(const Vector6d &desired, const std::vector<Vector
         r = N.householderQr().solve(rows[p]);
         z -= N * r;
       }
-      double partial = std::numeric_limits<double>::infinity();
+      double partial = kNever;
       std::size_t drop = k;
       for (std::size_t j = 0; j < k; ++j) {
         const double rj = r[static_cast<Eigen::Index>(j)];
@@ -63,8 +64,7 @@ Vector6d project_onto_contacts(const Vector6d &desired, const std::vector<Vector
       }
       const double zz = z.squaredNorm();
       const bool free_direction = zz > kDependent * rows[p].squaredNorm();
-      const double full =
-          free_direction ? -(rows[p].dot(u) - bounds[p]) / zz : std::numeric_limits<double>::infinity();
+      const double full = free_direction ? -(rows[p].dot(u) - bounds[p]) / zz : kNever;
       if (drop == k && !free_direction) return u;  // the rows contradict each other
       const double t = std::min(partial, full);
       if (free_direction) u += t * z;
