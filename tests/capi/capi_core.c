@@ -18,7 +18,12 @@ int main(void) {
   int i;
 
   CHECK(dp_version_number() == DP_VERSION_NUMBER);
-  CHECK(strcmp(dp_version_string(), "0.1.0") == 0 || DP_VERSION_NUMBER != 100);
+  {
+    /* The string the macros spell, whatever the version. */
+    char want[32];
+    snprintf(want, sizeof want, "%d.%d.%d", DP_VERSION_MAJOR, DP_VERSION_MINOR, DP_VERSION_PATCH);
+    CHECK(strcmp(dp_version_string(), want) == 0);
+  }
   CHECK(strstr(dp_status_string(DP_ERR_PARSE), "DP_ERR_PARSE") != NULL);
   CHECK(strcmp(dp_status_string(-9999), "unknown status") == 0);
   /* Every defined status has its own text. */

@@ -9,5 +9,10 @@ set_target_properties(headertest_cxx17 PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS
 target_compile_options(headertest_cxx17 PRIVATE -Wall -Wextra -pedantic -Werror)
 target_include_directories(headertest_cxx17 PRIVATE ${PROJECT_SOURCE_DIR}/include)
 
-# Built as part of `all`; the ctest entry records that it compiled.
-add_test(NAME headertest COMMAND ${CMAKE_COMMAND} -E echo "demoplan.h compiled as C99 and C++17")
+# The ctest entries compile the header again when the tests run (syntax only), so a
+# header that stops compiling alone fails a test, not only the build.
+set(headertest_flags -Wall -Wextra -pedantic -Werror -fsyntax-only -I${PROJECT_SOURCE_DIR}/include)
+add_test(NAME headertest.c99
+  COMMAND ${CMAKE_C_COMPILER} -std=c99 ${headertest_flags} ${CMAKE_CURRENT_SOURCE_DIR}/headertest.c)
+add_test(NAME headertest.cxx17
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 ${headertest_flags} ${CMAKE_CURRENT_SOURCE_DIR}/headertest.cpp)

@@ -37,6 +37,10 @@ if(TARGET demoplan_cli)
     COMMAND vision_recording check ${DEMOPLAN_RECORDING_DIR}/captured.csv ${DEMOPLAN_RECORDING_DIR}/truth.csv)
   set_tests_properties(vision.recording.rank vision.recording.accuracy PROPERTIES
     FIXTURES_REQUIRED "vision_recording;vision_captured")
+  # The captured insertion ranks by pitch (the L's tilt), as the demonstration it was
+  # rendered from does, and yields the three key poses asked for.
+  set_tests_properties(vision.recording.rank PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"coordinate\": \"pitch\".*\"rank\": 3")
 endif()
 
 # Issue 13's capture checks: the slips of a user's rig on a small recording, rendered
