@@ -392,6 +392,18 @@ typedef struct dp_mesh_load_def {
   double scale;
   /** DP_UP_AXIS_*. Default DP_UP_AXIS_KEEP. */
   int32_t up_axis;
+  /** Wall-clock limit of dp_mesh_load (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. It is polled every millisecond
+   *  while the isolated loader parses the file, which is killed when the limit runs out
+   *  or should_stop asks to stop. With DEMOPLAN_ISOLATION=off assimp runs in the calling
+   *  process and cannot be interrupted: the limit is then checked only before it starts.
+   *  (Appended in 0.1, issue 16: callers built against the smaller struct get the
+   *  default.) */
+  double time_limit_s;
+  /** Polled with time_limit_s; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_mesh_load_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -407,7 +419,9 @@ DP_API void dp_mesh_load_def_init(dp_mesh_load_def *def);
  *  DP_ERR_UNKNOWN_NAME (up_axis), DP_ERR_IO (missing, a directory, unreadable),
  *  DP_ERR_UNSUPPORTED (unknown extension; loader helper missing), DP_ERR_PARSE (empty, truncated,
  *  garbage, binary bytes in a text format; a crash, hang or limit of the isolated loader: "Isolated
- *  loading" at the end of this header), DP_ERR_BAD_MESH (no triangles, NaN/Inf vertex, bad index).
+ *  loading" at the end of this header), DP_ERR_BAD_MESH (no triangles, NaN/Inf vertex, bad index),
+ *  DP_ERR_TIMEOUT (def->time_limit_s ran out; DP_ERR_OUT_OF_RANGE / DP_ERR_NOT_FINITE for a
+ *  limit <= 0 or NaN), DP_ERR_CANCELLED (def->should_stop).
  *  On success *out owns a new mesh: free it with dp_mesh_destroy. Thread-safe. */
 DP_API dp_status dp_mesh_load(const char *path, const dp_mesh_load_def *def,
                               dp_mesh **out);
@@ -481,6 +495,33 @@ DP_API dp_status dp_scene_create(const dp_scene_def *def, dp_scene **out);
  *  A start or goal in collision or out of bounds does not fail the load: ask
  *  dp_scene_validate. On success *out owns a new scene: free it with dp_scene_destroy. */
 DP_API dp_status dp_scene_load(const char *json_path, dp_scene **out);
+
+/** Options of dp_scene_load_v2. */
+typedef struct dp_scene_load_def {
+  uint32_t struct_size;
+  /** Wall-clock limit of the load (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. Polled after the JSON is parsed,
+   *  before every mesh and every millisecond while the isolated loader parses one (it
+   *  is killed on a stop). Not interrupted: reading the scene file itself, a mesh
+   *  parsed in the calling process (DEMOPLAN_ISOLATION=off), and the commit that builds
+   *  the collision structures (about 1 ms per 10^4 triangles). */
+  double time_limit_s;
+  /** Polled with time_limit_s; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
+} dp_scene_load_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_scene_load_def_init(dp_scene_load_def *def);
+
+/** dp_scene_load under a time limit and should_stop (def may be NULL: dp_scene_load).
+ *  Errors: those of dp_scene_load, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_OUT_OF_RANGE /
+ *  DP_ERR_NOT_FINITE (def->time_limit_s <= 0 or NaN), DP_ERR_TIMEOUT (def->time_limit_s
+ *  ran out), DP_ERR_CANCELLED (def->should_stop); *out is then NULL and every helper
+ *  process it started has been killed and reaped. */
+DP_API dp_status dp_scene_load_v2(const char *json_path, const dp_scene_load_def *def,
+                                  dp_scene **out);
 
 /** Frees a scene; NULL is accepted. */
 DP_API void dp_scene_destroy(dp_scene *scene);
@@ -1112,6 +1153,16 @@ typedef struct dp_timing_def {
    *  keeps every joint within scaling * its limit. Defaults 1. */
   double velocity_scaling;
   double acceleration_scaling;
+  /** Wall-clock limit of dp_robot_time_parameterize (s, > 0); DP_NO_TIME_LIMIT or more,
+   *  +INFINITY included, is no limit. Default DP_NO_TIME_LIMIT. dp_plan_robot ignores
+   *  this and the two fields below (its own time_limit_s and should_stop cover it).
+   *  (Appended in 0.1, issue 16: callers built against the smaller struct get the
+   *  default.) */
+  double time_limit_s;
+  /** Polled at least every millisecond of work; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_timing_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1128,7 +1179,8 @@ DP_API void dp_timing_def_init(dp_timing_def *def);
  *  DP_ERR_INVALID_STATE (no chain), DP_ERR_TOO_FEW_POSES (n < 2), DP_ERR_NOT_FINITE,
  *  DP_ERR_OUT_OF_RANGE (a waypoint outside the limits, naming it and the joint; a limit
  *  <= 0 or a URDF joint without velocity limit; rate, tolerance, a scaling factor outside
- *  (0, 1]; more than 10^8 samples).
+ *  (0, 1]; more than 10^8 samples; def->time_limit_s NaN or <= 0), DP_ERR_TIMEOUT
+ *  (def->time_limit_s ran out), DP_ERR_CANCELLED (def->should_stop); both leave *out NULL.
  *  On success *out owns a new object: free it with dp_trajectory_destroy. Thread-safe. */
 DP_API dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoints,
                                             size_t n, const dp_timing_def *def,
@@ -1636,6 +1688,17 @@ typedef struct dp_calibration_def {
   const char *dictionary;
   /** Views with fewer chessboard corners are not used. Default 8; at least 6. */
   int32_t min_corners;
+  /** Wall-clock limit of dp_calibrate_rig (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. (Appended in 0.1, issue 16:
+   *  callers built against the smaller struct get the default.) */
+  double time_limit_s;
+  /** Polled before every image, before each camera's intrinsic calibration and before
+   *  every solve of the bundle adjustment; non-zero cancels. Not interrupted: one
+   *  image's decode and board detection, and one camera's cv::calibrateCamera (tens of
+   *  ms per camera for a few dozen views), which bound the overshoot. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_calibration_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1665,7 +1728,10 @@ typedef struct dp_camera_calibration {
  *  image), DP_ERR_INVALID_ARGUMENT (a folder without images or with images of different
  *  sizes; a camera that never sees the board together with the cameras linked to
  *  camera 0), DP_ERR_TOO_FEW_POSES (a camera with fewer than 3 usable views; the
- *  message names it and the counts). Thread-safe. */
+ *  message names it and the counts), DP_ERR_TIMEOUT (def->time_limit_s ran out; also
+ *  DP_ERR_OUT_OF_RANGE / DP_ERR_NOT_FINITE for a limit <= 0 or NaN), DP_ERR_CANCELLED
+ *  (def->should_stop); after either no file is written and out is left as it was.
+ *  Thread-safe. */
 DP_API dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count,
                                   const dp_calibration_def *def, const char *output_dir,
                                   dp_frame_progress_fn progress, void *user,

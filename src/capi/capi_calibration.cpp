@@ -1,11 +1,13 @@
 // C entry points for rig calibration from ChArUco views (vision/calibration.hpp).
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "capi/barrier.hpp"
+#include "capi/call_limits.hpp"
 #include "vision/calibration.hpp"
 
 using dp::Error;
@@ -16,10 +18,9 @@ namespace v = dp::vision;
 
 namespace {
 
-constexpr size_t calibration_def_v1_size = sizeof(dp_calibration_def);
+constexpr size_t calibration_def_v1_size = offsetof(dp_calibration_def, time_limit_s);
 
-v::RigCalibrationOptions options_of(const dp_calibration_def *user) {
-  const dp_calibration_def def = dp::capi::read_def(user, dp_calibration_def_init, calibration_def_v1_size, "def");
+v::RigCalibrationOptions options_of(const dp_calibration_def &def) {
   require_ptr(def.dictionary, "def->dictionary");
   const double sizes[] = {def.square_m, def.marker_m};
   dp::require_finite(sizes, 2, "def");
@@ -79,6 +80,9 @@ void dp_calibration_def_init(dp_calibration_def *def) {
   def->marker_m = 0.02;
   def->dictionary = "DICT_6X6_250";
   def->min_corners = 8;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
+  def->should_stop = nullptr;
+  def->user = nullptr;
 }
 
 dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count, const dp_calibration_def *def,
@@ -95,7 +99,10 @@ dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count
       require_ptr(image_folders[i], what.c_str());
       folders.emplace_back(image_folders[i]);
     }
-    const v::RigCalibrationOptions o = options_of(def);
+    const dp_calibration_def d = dp::capi::read_def(def, dp_calibration_def_init, calibration_def_v1_size, "def");
+    dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
+    v::RigCalibrationOptions o = options_of(d);
+    o.limits = &limits;
     std::function<void(long, long)> report;
     if (progress) report = [&](long done, long total) { progress(done, total, user); };
     const v::RigCalibration rig = v::calibrate_rig_folders(folders, o, report);

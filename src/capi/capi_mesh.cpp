@@ -1,5 +1,8 @@
 // C entry points for meshes.
+#include <cstddef>
+
 #include "capi/barrier.hpp"
+#include "capi/call_limits.hpp"
 #include "capi/handles_geometry.hpp"
 
 using dp::capi::guard;
@@ -8,7 +11,7 @@ using dp::capi::require_ptr;
 namespace {
 
 // The size of dp_mesh_load_def in the first release; older callers may pass no less.
-constexpr size_t mesh_load_def_v1_size = sizeof(dp_mesh_load_def);
+constexpr size_t mesh_load_def_v1_size = offsetof(dp_mesh_load_def, time_limit_s);
 
 }  // namespace
 
@@ -19,6 +22,9 @@ void dp_mesh_load_def_init(dp_mesh_load_def *def) {
   def->struct_size = sizeof(dp_mesh_load_def);
   def->scale = 1.0;
   def->up_axis = DP_UP_AXIS_KEEP;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
+  def->should_stop = nullptr;
+  def->user = nullptr;
 }
 
 dp_status dp_mesh_load(const char *path, const dp_mesh_load_def *def, dp_mesh **out) {
@@ -28,8 +34,9 @@ dp_status dp_mesh_load(const char *path, const dp_mesh_load_def *def, dp_mesh **
     require_ptr(path, "path");
     const dp_mesh_load_def d =
         dp::capi::read_def(def, dp_mesh_load_def_init, mesh_load_def_v1_size, "def");
+    dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     auto m = std::make_unique<dp_mesh>();
-    m->mesh = std::make_shared<const dp::Mesh>(dp::load_mesh(path, d.scale, d.up_axis));
+    m->mesh = std::make_shared<const dp::Mesh>(dp::load_mesh(path, d.scale, d.up_axis, &limits));
     *out = m.release();
   });
 }

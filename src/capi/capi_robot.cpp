@@ -11,6 +11,7 @@
 #include "capi/handles_robot.hpp"
 #include "capi/trajectory_info.hpp"
 #include "core/deadline.hpp"
+#include "core/stop.hpp"
 #include "io/joint_limits_yaml.hpp"
 #include "robot/ik.hpp"
 #include "robot/kinematics.hpp"
@@ -326,6 +327,9 @@ void dp_timing_def_init(dp_timing_def *def) {
   def->rate_hz = o.rate_hz;
   def->velocity_scaling = 1.0;
   def->acceleration_scaling = 1.0;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
+  def->should_stop = nullptr;
+  def->user = nullptr;
 }
 
 dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoints, size_t n,
@@ -336,10 +340,14 @@ dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoi
     const dp::Chain &c = chain_of(robot);
     require_ptr(waypoints, "waypoints");
     const dp_timing_def d = dp::capi::read_def(def, dp_timing_def_init, timing_def_v1_size, "def");
+    dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     const size_t dof = c.variables.size();
-    for (size_t i = 0; i < n; ++i)
+    for (size_t i = 0; i < n; ++i) {
+      dp::stop_every(&limits, i, "checking the waypoints");
       dp::check_joint_vector(c, waypoints + i * dof, dof, true, "waypoints[" + std::to_string(i) + "]");
+    }
     dp::TimingOptions o;
+    o.limits = &limits;
     o.path_tolerance = d.path_tolerance;
     o.rate_hz = d.rate_hz;
     auto t = std::make_unique<dp_trajectory>();

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "capi/barrier.hpp"
+#include "capi/call_limits.hpp"
 #include "capi/handles_geometry.hpp"
 #include "io/scene_json.hpp"
 
@@ -75,6 +76,26 @@ dp_status dp_scene_load(const char *json_path, dp_scene **out) {
     require_ptr(json_path, "json_path");
     auto s = std::make_unique<dp_scene>();
     s->scene = dp::load_scene_json(json_path);
+    *out = s.release();
+  });
+}
+
+void dp_scene_load_def_init(dp_scene_load_def *def) {
+  if (!def) return;
+  std::memset(def, 0, sizeof *def);
+  def->struct_size = sizeof *def;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
+}
+
+dp_status dp_scene_load_v2(const char *json_path, const dp_scene_load_def *def, dp_scene **out) {
+  if (out) *out = nullptr;
+  return guard(__func__, [&] {
+    require_ptr(out, "out");
+    require_ptr(json_path, "json_path");
+    const dp_scene_load_def d = dp::capi::read_def(def, dp_scene_load_def_init, sizeof(dp_scene_load_def), "def");
+    dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
+    auto s = std::make_unique<dp_scene>();
+    s->scene = dp::load_scene_json(json_path, &limits);
     *out = s.release();
   });
 }

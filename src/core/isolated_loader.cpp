@@ -201,6 +201,7 @@ struct Reply {
   std::string bytes;
   bool timed_out = false;
   bool too_large = false;
+  dp_status stopped = DP_OK;  // the caller's limits: TIMEOUT or CANCELLED
 };
 
 // Expected frame size once the header is in, 0 before; too_large when the header
@@ -216,10 +217,14 @@ uint64_t frame_size(const std::string &b, uint64_t cap, bool &too_large) {
 }
 
 Reply read_reply(int fd, Child &child, std::chrono::steady_clock::time_point deadline,
-                 uint64_t cap) {
+                 uint64_t cap, CallLimits *call) {
   Reply r;
   char buf[1 << 16];
   for (;;) {
+    if (call && (r.stopped = call->poll()) != DP_OK) {
+      child.kill();
+      return r;
+    }
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
         deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
@@ -227,8 +232,10 @@ Reply read_reply(int fd, Child &child, std::chrono::steady_clock::time_point dea
       child.kill();
       return r;
     }
+    // With the caller's limits to keep, wake every millisecond to poll them.
     pollfd p{fd, POLLIN, 0};
-    const int n = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count() + 1, 1000)));
+    const long long wait_ms = call ? 1 : 1000;
+    const int n = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count() + 1, wait_ms)));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) continue;
     const ssize_t got = ::read(fd, buf, sizeof buf);
@@ -245,9 +252,9 @@ Reply read_reply(int fd, Child &child, std::chrono::steady_clock::time_point dea
 }
 
 // After the pipe closed, the helper gets the rest of the time limit to exit.
-bool reap(Child &child, std::chrono::steady_clock::time_point deadline) {
+bool reap(Child &child, std::chrono::steady_clock::time_point deadline, CallLimits *call) {
   while (!child.wait(false)) {
-    if (std::chrono::steady_clock::now() >= deadline) {
+    if (std::chrono::steady_clock::now() >= deadline || (call && call->poll() != DP_OK)) {
       child.kill();
       child.wait(true);
       return false;
@@ -300,7 +307,8 @@ LoaderLimits loader_limits() {
 
 std::string run_isolated(const std::string &loader, const LoaderLimits &limits,
                          const std::string &kind, const std::string &file,
-                         const std::vector<std::string> &args, const std::string &what) {
+                         const std::vector<std::string> &args, const std::string &what,
+                         CallLimits *call) {
   std::vector<std::string> argv = {loader, kind, file, std::to_string(limits.time_s),
                                    std::to_string(limits.memory_bytes)};
   argv.insert(argv.end(), args.begin(), args.end());
@@ -310,9 +318,15 @@ std::string run_isolated(const std::string &loader, const LoaderLimits &limits,
   Child child(spawn(loader, argv, pipe.write_end(), limits.memory_bytes));
   pipe.close_write();  // so the read end sees end-of-file when the helper is gone
   // The helper's address space bounds what it can send; the frame may not claim more.
-  const Reply reply = read_reply(pipe.read_end(), child, deadline, limits.memory_bytes);
+  const Reply reply = read_reply(pipe.read_end(), child, deadline, limits.memory_bytes, call);
   pipe.close_read();
-  const bool ended = reply.timed_out || reply.too_large ? child.wait(true) : reap(child, deadline);
+  const bool killed = reply.timed_out || reply.too_large || reply.stopped != DP_OK;
+  const bool ended = killed ? child.wait(true) : reap(child, deadline, call);
+  const dp_status stopped = call ? call->status() : DP_OK;
+  if (stopped != DP_OK)
+    throw Error(stopped, what + ": " +
+                             (stopped == DP_ERR_CANCELLED ? "cancelled by should_stop" : "the call's time limit ran out") +
+                             " while the isolated loader was reading it (the loader was killed)");
   if (reply.timed_out || !ended)
     fail(what, "the loader was killed after " + seconds_text(limits.time_s) +
                    " (its time limit; DEMOPLAN_LOADER_TIME_LIMIT_S sets it)");
@@ -339,8 +353,9 @@ std::string run_isolated(const std::string &loader, const LoaderLimits &limits,
 }
 
 std::string run_isolated(const char *loader, const std::string &kind, const std::string &file,
-                         const std::vector<std::string> &args, const std::string &what) {
-  return run_isolated(find_loader(loader), loader_limits(), kind, file, args, what);
+                         const std::vector<std::string> &args, const std::string &what,
+                         CallLimits *call) {
+  return run_isolated(find_loader(loader), loader_limits(), kind, file, args, what, call);
 }
 
 bool write_loader_reply(dp_status status, const std::string &message, const std::string &payload) {

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/deadline.hpp"
 #include "demoplan.h"
 
 namespace dp {
@@ -42,13 +43,18 @@ std::string find_loader(const std::string &name);
 // `what` names the file in messages ("mesh file 'a.ply'"). Throws PARSE for a crash,
 // a signal, a limit or a malformed reply, IO when the helper cannot be started, and the
 // helper's own error (its status and message) when it rejected the file.
+// `call` (may be null) is the calling C function's limits, polled every millisecond
+// while the helper works: when they say stop the helper is killed and TIMEOUT or
+// CANCELLED thrown (the helper's own time limit stays PARSE: it is about the file).
 std::string run_isolated(const std::string &loader, const LoaderLimits &limits,
                          const std::string &kind, const std::string &file,
-                         const std::vector<std::string> &args, const std::string &what);
+                         const std::vector<std::string> &args, const std::string &what,
+                         CallLimits *call = nullptr);
 
 // run_isolated with find_loader(loader) and loader_limits().
 std::string run_isolated(const char *loader, const std::string &kind, const std::string &file,
-                         const std::vector<std::string> &args, const std::string &what);
+                         const std::vector<std::string> &args, const std::string &what,
+                         CallLimits *call = nullptr);
 
 // ---- the helper's side ----------------------------------------------------------
 

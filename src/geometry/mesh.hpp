@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/deadline.hpp"
+
 namespace dp {
 
 struct Mesh {
@@ -31,10 +33,12 @@ Mesh mesh_from_arrays(const double *vertices, size_t n_vertices, const uint32_t 
 // Loads a file with assimp (STL, OBJ, PLY, COLLADA, glTF 2), merging every mesh with its
 // node transform and multiplying by `scale` (> 0). up_axis is DP_UP_AXIS_KEEP or
 // DP_UP_AXIS_CONVERT (COLLADA only). Throws IO, UNSUPPORTED, PARSE, BAD_MESH,
-// OUT_OF_RANGE, UNKNOWN_NAME.
-Mesh load_mesh(const std::string &path, double scale, int32_t up_axis);
+// OUT_OF_RANGE, UNKNOWN_NAME; TIMEOUT / CANCELLED when `limits` (may be null; polled
+// every millisecond while the isolated loader runs) say stop.
+Mesh load_mesh(const std::string &path, double scale, int32_t up_axis, CallLimits *limits = nullptr);
 
 // True if the extension (case-insensitive) is one load_mesh reads.
 bool mesh_extension_supported(const std::string &path);
 
 }  // namespace dp
+

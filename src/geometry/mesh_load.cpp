@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/isolated_loader.hpp"
 #include "core/log.hpp"
+#include "core/stop.hpp"
 #include "geometry/mesh_import.hpp"
 #include "geometry/mesh_precheck.hpp"
 
@@ -20,7 +21,7 @@ bool mesh_extension_supported(const std::string &path) {
   return std::find(std::begin(known), std::end(known), ext) != std::end(known);
 }
 
-Mesh load_mesh(const std::string &path, double scale, int32_t up_axis) {
+Mesh load_mesh(const std::string &path, double scale, int32_t up_axis, CallLimits *limits) {
   require(std::isfinite(scale) && scale > 0, DP_ERR_OUT_OF_RANGE,
           "scale must be finite and > 0, got " + std::to_string(scale));
   require(up_axis == DP_UP_AXIS_KEEP || up_axis == DP_UP_AXIS_CONVERT, DP_ERR_UNKNOWN_NAME,
@@ -31,13 +32,15 @@ Mesh load_mesh(const std::string &path, double scale, int32_t up_axis) {
   require(
       mesh_extension_supported(path), DP_ERR_UNSUPPORTED,
       path + ": unknown mesh extension '" + ext + "' (supported: .stl .obj .ply .dae .gltf .glb)");
-  precheck_mesh_data(read_mesh_file(path), path, ext);
+  const std::string data = read_mesh_file(path);
+  precheck_mesh_data(data, path, ext);
+  stop_if(limits, "checking the mesh file");
 
   char scale_text[32];
   std::snprintf(scale_text, sizeof scale_text, "%.17g", scale);
   Mesh mesh = isolation_enabled()
                   ? decode_mesh(run_isolated(mesh_loader, "mesh", path, {scale_text, std::to_string(up_axis)},
-                                             "mesh file '" + path + "'"),
+                                             "mesh file '" + path + "'", limits),
                                 path)
                   : import_mesh(path, scale, up_axis);
   if (mesh.dropped_primitives > 0)

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/log.hpp"
+#include "core/stop.hpp"
 #include "io/json_fields.hpp"
 
 namespace dp {
@@ -92,7 +93,8 @@ TaskConstraints constraints_of(const json &c) {
 
 class SceneReader {
  public:
-  SceneReader(const std::string &path) : path_(path), dir_(fs::path(path).parent_path()) {}
+  SceneReader(const std::string &path, CallLimits *limits)
+      : path_(path), dir_(fs::path(path).parent_path()), limits_(limits) {}
 
   std::unique_ptr<Scene> read(const json &doc) {
     require(doc.is_object(), DP_ERR_PARSE,
@@ -173,30 +175,33 @@ class SceneReader {
     auto &slot = meshes_[key];
     if (!slot)
       with_field(field(where, "mesh"), [&] {
-        slot = std::make_shared<const Mesh>(load_mesh(std::get<0>(key), std::get<1>(key), up_axis));
+        stop_if(limits_, "loading the scene's meshes");
+        slot = std::make_shared<const Mesh>(load_mesh(std::get<0>(key), std::get<1>(key), up_axis, limits_));
       });
     return slot;
   }
 
   std::string path_;
   fs::path dir_;
+  CallLimits *limits_;
   double unit_ = 1.0;
   std::map<std::tuple<std::string, double, int32_t>, std::shared_ptr<const Mesh>> meshes_;
 };
 
 }  // namespace
 
-std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::string &path) {
+std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::string &path, CallLimits *limits) {
   try {
     const json doc = json_fields::parse_json(text);  // syntax errors and number overflow
-    return SceneReader(path).read(doc);
+    stop_if(limits, "parsing the scene file");
+    return SceneReader(path, limits).read(doc);
   } catch (const Error &e) {
     throw Error(e.status(), path + ": " + e.what());
   }
 }
 
-std::unique_ptr<Scene> load_scene_json(const std::string &path) {
-  return parse_scene_json(read_input_file(path, "scene file", DP_MAX_JSON_BYTES), path);
+std::unique_ptr<Scene> load_scene_json(const std::string &path, CallLimits *limits) {
+  return parse_scene_json(read_input_file(path, "scene file", DP_MAX_JSON_BYTES), path, limits);
 }
 
 }  // namespace dp

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "core/deadline.hpp"
 #include "geometry/scene.hpp"
 
 namespace dp {
@@ -14,10 +15,13 @@ namespace dp {
 // "scene.json: obstacles[1].pose.xyz: expected 3 numbers, got 2"): IO, PARSE (bad JSON,
 // a missing or mistyped field), UNKNOWN_NAME (units, up_axis), every error of the mesh
 // loader, NOT_FINITE, BAD_QUATERNION, INVALID_ARGUMENT (names), OUT_OF_RANGE (scale,
-// bounds). Start and goal are not checked against bounds or collisions here.
-std::unique_ptr<Scene> load_scene_json(const std::string &path);
+// bounds); TIMEOUT / CANCELLED when `limits` (may be null) say stop: polled before and
+// while each mesh loads, not during the commit (collision structures). Start and goal
+// are not checked against bounds or collisions here.
+std::unique_ptr<Scene> load_scene_json(const std::string &path, CallLimits *limits = nullptr);
 
 // Parses JSON text; `path` names the file in messages and locates the meshes.
-std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::string &path);
+std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::string &path,
+                                        CallLimits *limits = nullptr);
 
 }  // namespace dp

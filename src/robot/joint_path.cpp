@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/stop.hpp"
+
 namespace dp {
 namespace {
 
@@ -13,9 +15,12 @@ constexpr double reversal_margin = 1e-6;
 
 }  // namespace
 
-JointPath::JointPath(const double *waypoints, size_t n, int dof, double tolerance) : dof_(dof) {
+JointPath::JointPath(const double *waypoints, size_t n, int dof, double tolerance, CallLimits *limits)
+    : dof_(dof) {
+  const char *doing = "building the blended joint path";
   std::vector<Eigen::VectorXd> pts;
   for (size_t i = 0; i < n; ++i) {
+    stop_every(limits, i, doing);
     Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(waypoints + i * dof, dof);
     if (pts.empty() || (p - pts.back()).norm() > 1e-12) pts.push_back(std::move(p));
   }
@@ -26,6 +31,7 @@ JointPath::JointPath(const double *waypoints, size_t n, int dof, double toleranc
   std::vector<Eigen::VectorXd> dir(m - 1);
   std::vector<double> len(m - 1);
   for (size_t j = 0; j + 1 < m; ++j) {
+    stop_every(limits, j, doing);
     len[j] = (pts[j + 1] - pts[j]).norm();
     dir[j] = (pts[j + 1] - pts[j]) / len[j];
   }
@@ -33,6 +39,7 @@ JointPath::JointPath(const double *waypoints, size_t n, int dof, double toleranc
   std::vector<double> cut(m, 0.0), angle(m, 0.0);
   std::vector<bool> stop(m, false);
   for (size_t i = 1; i + 1 < m; ++i) {
+    stop_every(limits, i, doing);
     const double c = std::clamp(dir[i - 1].dot(dir[i]), -1.0, 1.0);
     angle[i] = std::acos(c);
     if (angle[i] < straight_angle) continue;
@@ -46,6 +53,7 @@ JointPath::JointPath(const double *waypoints, size_t n, int dof, double toleranc
                        tolerance * std::sin(half) / (1 - std::cos(half))});
   }
   for (size_t j = 0; j + 1 < m; ++j) {
+    stop_every(limits, j, doing);
     const Eigen::VectorXd a = pts[j] + cut[j] * dir[j];
     const Eigen::VectorXd b = pts[j + 1] - cut[j + 1] * dir[j];
     if ((b - a).norm() > 1e-15) add_line(a, b);

@@ -10,6 +10,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/deadline.hpp"
+
 namespace dp {
 
 class JointPath {
@@ -27,7 +29,8 @@ class JointPath {
 
   // waypoints: n * dof doubles, row-major, finite (unchecked). Consecutive duplicates are
   // dropped. tolerance >= 0 (0: no blends, every corner is a stop).
-  JointPath(const double *waypoints, size_t n, int dof, double tolerance);
+  // limits (may be null) is polled along the waypoints; throws TIMEOUT / CANCELLED.
+  JointPath(const double *waypoints, size_t n, int dof, double tolerance, CallLimits *limits = nullptr);
 
   int dof() const { return dof_; }
   double length() const { return length_; }

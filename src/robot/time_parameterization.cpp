@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/pose.hpp"
+#include "core/stop.hpp"
 #include "robot/joint_path.hpp"
 
 namespace dp {
@@ -22,14 +23,16 @@ struct Grid {
   std::vector<bool> rest;     // x must be 0 at point k
 };
 
-Grid make_grid(const JointPath &path, double step) {
+Grid make_grid(const JointPath &path, double step, CallLimits *limits) {
   Grid g;
   for (size_t p = 0; p < path.pieces().size(); ++p) {
+    stop_every(limits, p, "laying out the timing grid");
     const JointPath::Piece &piece = path.pieces()[p];
     double stages = std::max(2.0, std::ceil(piece.length / step));
     if (piece.arc) stages = std::max(stages, std::ceil(piece.length / piece.radius / max_stage_turn));
     const size_t count = static_cast<size_t>(stages);
     for (size_t i = 0; i < count; ++i) {
+      stop_every(limits, g.s.size(), "laying out the timing grid");
       g.s.push_back(piece.s0 + piece.length * static_cast<double>(i) / stages);
       g.piece.push_back(p);
       g.rest.push_back(i == 0 && (p == 0 || path.pieces()[p - 1].stop_at_end));
@@ -116,11 +119,18 @@ std::vector<double> topp(const JointPath &path, const Grid &g, const TimingOptio
   const size_t N = g.s.size() - 1;
   std::vector<Stage> stages;
   stages.reserve(N);
-  for (size_t k = 0; k < N; ++k) stages.emplace_back(path, g, k, o);
+  for (size_t k = 0; k < N; ++k) {
+    stop_every(o.limits, k, "building the timing constraints");
+    stages.emplace_back(path, g, k, o);
+  }
   std::vector<double> hi(N + 1, 0.0);
-  for (size_t k = N; k-- > 0;) hi[k] = g.rest[k] ? 0.0 : stages[k].max_x(hi[k + 1]);
+  for (size_t k = N; k-- > 0;) {
+    stop_every(o.limits, k, "the backward timing pass");
+    hi[k] = g.rest[k] ? 0.0 : stages[k].max_x(hi[k + 1]);
+  }
   std::vector<double> x(N + 1, 0.0);
   for (size_t k = 0; k < N; ++k) {
+    stop_every(o.limits, k, "the forward timing pass");
     const double u = stages[k].max_u(x[k], hi[k + 1]);
     x[k + 1] = std::clamp(x[k] + 2 * stages[k].delta() * u, 0.0, hi[k + 1]);
   }
@@ -158,10 +168,11 @@ struct Profile {
   std::vector<double> x, t;
 };
 
-Profile timed(const Grid &g, std::vector<double> x) {
+Profile timed(const Grid &g, std::vector<double> x, CallLimits *limits) {
   Profile p;
   p.t.assign(x.size(), 0.0);
   for (size_t k = 0; k + 1 < x.size(); ++k) {
+    stop_every(limits, k, "timing the profile");
     const double v = std::sqrt(x[k]) + std::sqrt(x[k + 1]);
     require(v > 0, DP_ERR_INTERNAL,
             "time parameterization stalled at s = " + std::to_string(g.s[k]));
@@ -187,6 +198,7 @@ double sample(const JointPath &path, const Grid &g, const Profile &p, const Timi
   // would exceed T (no t = 0), and dt = inf would make 0 * dt NaN.
   const double tolerance = 1e-9 * std::min(dt, T);
   for (size_t j = 0;; ++j) {
+    stop_every(o.limits, j, "laying out the samples");
     const double t = j == 0 ? 0.0 : static_cast<double>(j) * dt;
     if (j > 0 && t >= T - tolerance) break;
     out.times.push_back(t);
@@ -200,6 +212,7 @@ double sample(const JointPath &path, const Grid &g, const Profile &p, const Timi
   double worst = 0.0;
   size_t k = 0;
   for (size_t j = 0; j < count; ++j) {
+    stop_every(o.limits, j, "sampling the trajectory");
     const double t = out.times[j];
     while (k + 2 < p.t.size() && p.t[k + 1] <= t) ++k;
     const double delta = g.s[k + 1] - g.s[k];
@@ -226,7 +239,7 @@ double sample(const JointPath &path, const Grid &g, const Profile &p, const Timi
 Trajectory time_parameterize(const double *waypoints, size_t n, int dof,
                              const TimingOptions &options) {
   check_inputs(waypoints, n, dof, options);
-  const JointPath path(waypoints, n, dof, options.path_tolerance);
+  const JointPath path(waypoints, n, dof, options.path_tolerance, options.limits);
   Trajectory out;
   if (path.pieces().empty()) {  // every waypoint is the same: stay there
     out.dof = dof;
@@ -237,8 +250,8 @@ Trajectory time_parameterize(const double *waypoints, size_t n, int dof,
     return out;
   }
   const double step = options.grid_step > 0 ? options.grid_step : path.length() / 2000;
-  const Grid grid = make_grid(path, step);
-  Profile profile = timed(grid, topp(path, grid, options));
+  const Grid grid = make_grid(path, step, options.limits);
+  Profile profile = timed(grid, topp(path, grid, options), options.limits);
   // Stretch time until the delivered samples meet every limit (arc interiors only).
   double scaling = 1.0;
   for (int round = 0; round < 20; ++round) {
@@ -246,6 +259,7 @@ Trajectory time_parameterize(const double *waypoints, size_t n, int dof,
     if (worst <= 1.0) break;
     const double k = worst * (1 + 1e-12);
     scaling *= k;
+    stop_if(options.limits, "stretching the profile");
     for (double &x : profile.x) x /= k * k;
     for (double &t : profile.t) t *= k;
   }

@@ -20,6 +20,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/deadline.hpp"
+
 namespace dp {
 
 struct TimingOptions {
@@ -28,6 +30,7 @@ struct TimingOptions {
   double path_tolerance = 0.01;          // blend deviation from each corner; 0: stop at corners
   double rate_hz = 100.0;                // sampling rate, (0, 1e6]
   double grid_step = 0.0;                // arc-length step of the TOPP grid; 0: path length / 2000
+  CallLimits *limits = nullptr;          // polled at least every ~1024 steps; null: none
 };
 
 struct Trajectory {
@@ -44,7 +47,7 @@ struct Trajectory {
 // waypoints: n * dof doubles, row-major. Throws TOO_FEW_POSES (n < 2), INVALID_ARGUMENT
 // (dof < 1, limit vectors of another length), NOT_FINITE (waypoints, limits, options),
 // OUT_OF_RANGE (a limit <= 0 naming the joint, rate, tolerance, grid step, more than
-// 10^8 samples).
+// 10^8 samples), TIMEOUT / CANCELLED (options.limits).
 Trajectory time_parameterize(const double *waypoints, size_t n, int dof,
                              const TimingOptions &options);
 

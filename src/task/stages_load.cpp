@@ -7,9 +7,13 @@
 namespace dp::task {
 
 void stage_scene(Run &run, StageReport &report) {
-  run.stage_limit(DP_NO_TIME_LIMIT);
+  dp_scene_load_def def;
+  dp_scene_load_def_init(&def);
+  def.time_limit_s = run.stage_limit(DP_NO_TIME_LIMIT);  // the rest of the run's
+  def.should_stop = run.control.should_stop;
+  def.user = run.control.user;
   dp_scene *scene = nullptr;
-  check(dp_scene_load(run.task.scene.c_str(), &scene));
+  check(dp_scene_load_v2(run.task.scene.c_str(), &def, &scene));
   run.result.scene.reset(scene);
   report.count("obstacles", static_cast<double>(dp_scene_obstacle_count(scene)));
   report.count("object_triangles", static_cast<double>(dp_scene_object_triangles(scene)));

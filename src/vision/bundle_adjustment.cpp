@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "core/stop.hpp"
 
 namespace dp::vision {
 
@@ -238,6 +239,7 @@ BundleResult adjust_rig(std::vector<Camera> &cameras, std::vector<Isometry> &wor
     const double before = N.cost;
     double step_norm = 0;
     for (int attempt = 0; attempt < 10 && !accepted; ++attempt) {
+      stop_if(options.limits, "adjusting the rig (bundle adjustment)");
       Eigen::VectorXd x;
       if (!solver.solve(N, lambda, x)) {
         lambda *= 10;

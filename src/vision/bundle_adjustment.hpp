@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "core/deadline.hpp"
 #include "vision/camera.hpp"
 
 namespace dp::vision {
@@ -24,6 +25,7 @@ struct BoardObservation {
 struct BundleOptions {
   double huber_px = 2.0;
   int max_iterations = 50;
+  CallLimits *limits = nullptr;  // polled before every solve; null: none
 };
 
 struct BundleResult {
@@ -36,7 +38,7 @@ struct BundleResult {
 // Refines cameras[1..].world_T_camera and world_T_boards in place (cameras[0]'s pose is
 // kept). Every camera and every board pose must appear in some observation. Throws
 // INVALID_ARGUMENT (bad indices, a camera or frame without observations), OUT_OF_RANGE
-// (options), OUT_OF_MEMORY / INTERNAL (CHOLMOD).
+// (options), OUT_OF_MEMORY / INTERNAL (CHOLMOD), TIMEOUT / CANCELLED (options.limits).
 BundleResult adjust_rig(std::vector<Camera> &cameras, std::vector<Isometry> &world_T_boards,
                         const std::vector<BoardObservation> &observations,
                         const BundleOptions &options = {});

@@ -5,6 +5,7 @@
 #include <queue>
 
 #include "core/error.hpp"
+#include "core/stop.hpp"
 #include "vision/frame_source.hpp"
 
 namespace dp::vision {
@@ -72,7 +73,10 @@ RigCalibration calibrate_rig(const std::vector<std::vector<CharucoView>> &views,
   const size_t n = views.size();
   RigCalibration rig;
   std::vector<CameraViews> used(n);
-  for (size_t c = 0; c < n; ++c) rig.cameras.push_back(calibrate_intrinsics(views[c], sizes[c], c, o, used[c]));
+  for (size_t c = 0; c < n; ++c) {
+    stop_if(o.limits, "calibrating the cameras' intrinsics");
+    rig.cameras.push_back(calibrate_intrinsics(views[c], sizes[c], c, o, used[c]));
+  }
 
   // camera_T_board of camera c in frame f, and its corner count; null if unused.
   auto pose_in = [&](size_t c, size_t f, size_t &corners) -> const Isometry * {
@@ -137,7 +141,9 @@ RigCalibration calibrate_rig(const std::vector<std::vector<CharucoView>> &views,
 
   std::vector<Camera> cams;
   for (const CameraCalibration &cc : rig.cameras) cams.push_back(cc.camera);
-  rig.bundle = adjust_rig(cams, rig.world_T_boards, obs, o.bundle);
+  BundleOptions bundle = o.bundle;
+  if (!bundle.limits) bundle.limits = o.limits;
+  rig.bundle = adjust_rig(cams, rig.world_T_boards, obs, bundle);
   for (size_t c = 0; c < n; ++c) {
     rig.cameras[c].camera.world_T_camera = cams[c].world_T_camera;
     rig.cameras[c].rig_rms_px = rig.bundle.rms_px[c];
@@ -159,7 +165,9 @@ RigCalibration calibrate_rig_folders(const std::vector<std::string> &folders, co
   for (size_t c = 0; c < folders.size(); ++c) {
     cv::Mat gray;
     double t = 0;
-    while (sources[c]->next(gray, t)) {
+    for (;;) {
+      stop_if(o.limits, "reading the calibration images");
+      if (!sources[c]->next(gray, t)) break;
       if (views[c].empty()) sizes[c] = gray.size();
       require(gray.size() == sizes[c], DP_ERR_INVALID_ARGUMENT,
               "camera " + std::to_string(c) + " ('" + folders[c] + "'): image " + std::to_string(views[c].size()) +

@@ -23,6 +23,10 @@ struct RigCalibrationOptions {
   size_t min_corners = 8;    // a view with fewer chessboard corners is not used
   size_t min_views = 3;      // per camera, for its intrinsics
   BundleOptions bundle;
+  // Polled between images, between cameras and in the bundle adjustment (which gets
+  // it too); null: no limit. One image's decode and detection and one camera's
+  // cv::calibrateCamera run to their end.
+  CallLimits *limits = nullptr;
 };
 
 struct CameraCalibration {
@@ -42,7 +46,7 @@ struct RigCalibration {
 // views[c][f] (empty views allowed), image_sizes[c]. Throws TOO_FEW_POSES (a camera
 // with fewer than min_views usable views, naming it and the counts), INVALID_ARGUMENT
 // (a camera that shares no frame with the cameras linked to camera 0), OUT_OF_RANGE
-// (options), and as adjust_rig.
+// (options), TIMEOUT / CANCELLED (options.limits), and as adjust_rig.
 RigCalibration calibrate_rig(const std::vector<std::vector<CharucoView>> &views,
                              const std::vector<cv::Size> &image_sizes,
                              const RigCalibrationOptions &options);

@@ -2,8 +2,10 @@
  * arguments, marker detection, dp_capture and pushed frames on the example recording
  * that the vision tests render (DEMOPLAN_RECORDING_DIR, fixture vision_recording), and
  * the argument checks of the rig calibration. */
+#include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include "check.h"
 
@@ -135,6 +137,32 @@ static void calibration_arguments(const char *folder_without_board) {
     /* Marker images, but no ChArUco board of DICT_6X6_250 in them. */
     CHECK_STATUS(dp_calibrate_rig(one, 1, &cd, NULL, NULL, NULL, out), DP_ERR_TOO_FEW_POSES);
     CHECK_MESSAGE("camera 0");
+    /* Issue 16: time limit and should_stop (polled before every image; each image takes
+     * longer than should_stop's 100 us spacing). Nothing is written after a stop. */
+    {
+      int calls = 0;
+      int64_t progress[2] = {0, 0};
+      struct stat st;
+      CHECK(cd.time_limit_s == DP_NO_TIME_LIMIT && cd.should_stop == NULL);
+      cd.should_stop = stop_after_five;
+      cd.user = &calls;
+      CHECK_STATUS(dp_calibrate_rig(one, 1, &cd, "calibration_cancelled", remember_progress, progress, out),
+                   DP_ERR_CANCELLED);
+      CHECK_MESSAGE("should_stop");
+      CHECK(calls == 6 && progress[0] == 5);
+      CHECK(stat("calibration_cancelled", &st) != 0);
+      cd.should_stop = NULL;
+      cd.time_limit_s = 1e-9;
+      CHECK_STATUS(dp_calibrate_rig(one, 1, &cd, NULL, NULL, NULL, out), DP_ERR_TIMEOUT);
+      CHECK_MESSAGE("time limit");
+      cd.time_limit_s = -1;
+      CHECK_STATUS(dp_calibrate_rig(one, 1, &cd, NULL, NULL, NULL, out), DP_ERR_OUT_OF_RANGE);
+      CHECK_MESSAGE("time_limit_s");
+      /* A def from before the fields: no limit (the garbage -1 is not read). */
+      cd.struct_size = (uint32_t)offsetof(dp_calibration_def, time_limit_s);
+      CHECK_STATUS(dp_calibrate_rig(one, 1, &cd, NULL, NULL, NULL, out), DP_ERR_TOO_FEW_POSES);
+      dp_calibration_def_init(&cd);
+    }
   }
 }
 
