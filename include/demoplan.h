@@ -144,13 +144,36 @@ typedef int (*dp_should_stop_fn)(void *user);
 /* Every file the library reads must be a regular file (symbolic links are followed):
  * a directory, FIFO, socket or device is DP_ERR_IO naming the file, found before the
  * file is opened for reading, so a FIFO without a writer never blocks a call. A file
- * larger than the limit of its kind below is DP_ERR_IO too, found before it is read. */
-#define DP_MAX_CSV_BYTES (256ull << 20)         /* pose CSV                              */
-#define DP_MAX_JSON_BYTES (256ull << 20)        /* scene, path, marker-object, rig JSON  */
+ * larger than the limit of its kind is DP_ERR_IO too, found before it is read. The
+ * limits are the DP_MAX_* defaults below until dp_set_input_limit changes them. */
+#define DP_MAX_CSV_BYTES (256ull << 20)         /* pose CSV, timestamps                  */
+#define DP_MAX_JSON_BYTES (256ull << 20)        /* scene, path, task, marker-object, rig */
 #define DP_MAX_XML_BYTES (64ull << 20)          /* URDF, SRDF                            */
 #define DP_MAX_MESH_BYTES (1024ull << 20)       /* STL, OBJ, PLY, COLLADA, glTF          */
 #define DP_MAX_CALIBRATION_BYTES (16ull << 20)  /* camera calibration, dictionary files  */
 #define DP_MAX_IMAGE_BYTES (1024ull << 20)      /* one image file                        */
+
+/* Input kinds of dp_set_input_limit, one per DP_MAX_* above. */
+#define DP_INPUT_CSV 1
+#define DP_INPUT_JSON 2
+#define DP_INPUT_XML 3
+#define DP_INPUT_MESH 4
+#define DP_INPUT_CALIBRATION 5
+#define DP_INPUT_IMAGE 6
+
+/** Sets the size limit of one input kind (DP_INPUT_*) in bytes, for every later load in
+ *  the process, files named inside other files included (a scene's meshes, a task's
+ *  CSV, scene and URDF, a rig's calibration files) and the isolated loader's helpers;
+ *  0 restores the DP_MAX_* default. Process-wide (like the log callback, and unlike the
+ *  rest of the API) because those files reach the library through calls without a def
+ *  struct and nested in other files; set it once at start-up. Thread-safe; a load
+ *  already running keeps the limit it started with or sees the new one.
+ *  Errors: DP_ERR_UNKNOWN_NAME (kind not one of DP_INPUT_*). */
+DP_API dp_status dp_set_input_limit(int32_t kind, uint64_t max_bytes);
+
+/** The size limit of an input kind in bytes (its DP_MAX_* default until set); 0 for a
+ *  kind that is not one of DP_INPUT_*. Thread-safe. */
+DP_API uint64_t dp_input_limit(int32_t kind);
 
 /* ------------------------------------------------------------------------------ */
 /* Pose helpers (pure functions, thread-safe)                                     */

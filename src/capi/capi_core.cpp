@@ -2,6 +2,7 @@
 #include <Eigen/Geometry>
 
 #include "capi/barrier.hpp"
+#include "core/input_limits.hpp"
 #include "core/log.hpp"
 #include "core/pose.hpp"
 
@@ -63,6 +64,15 @@ dp_status dp_set_log_callback(dp_log_fn fn, void *user, int32_t min_level) {
                 "min_level " + std::to_string(min_level) + " is not DP_LOG_DEBUG..DP_LOG_ERROR");
     dp::set_log_sink(fn, user, min_level);
   });
+}
+
+dp_status dp_set_input_limit(int32_t kind, uint64_t max_bytes) {
+  return guard(__func__, [&] { dp::set_input_limit(kind, max_bytes); });
+}
+
+uint64_t dp_input_limit(int32_t kind) {
+  if (kind < DP_INPUT_CSV || kind > DP_INPUT_IMAGE) return 0;
+  return dp::input_limit(kind);
 }
 
 dp_status dp_rpy_to_quat(const double rpy[3], double quat_wxyz[4]) {

@@ -16,6 +16,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "core/input_limits.hpp"
 #include "core/sanitizers.hpp"
 
 extern char **environ;
@@ -147,7 +148,10 @@ class Pipe {
 // and single allocations) with its reports turned into one exit code.
 std::vector<std::string> helper_environment(uint64_t memory_bytes) {
   std::vector<std::string> env;
-  for (char **e = environ; *e; ++e) env.emplace_back(*e);
+  const std::string limits_var = std::string(input_limits_variable) + "=";
+  for (char **e = environ; *e; ++e)
+    if (std::strncmp(*e, limits_var.c_str(), limits_var.size()) != 0) env.emplace_back(*e);
+  env.push_back(limits_var + encode_input_limits());  // dp_set_input_limit's caps
   if (!built_with_asan) return env;
   const std::string mb = std::to_string(memory_bytes >> 20);
   const std::string limits = "hard_rss_limit_mb=" + mb + ":max_allocation_size_mb=" + mb +

@@ -60,6 +60,8 @@ std::string run_isolated(const char *loader, const std::string &kind, const std:
 
 constexpr const char *mesh_loader = "demoplan-mesh-loader";
 constexpr const char *calibration_loader = "demoplan-calibration-loader";
+// The environment variable that hands the caller's input size caps to a helper.
+constexpr const char *input_limits_variable = "DEMOPLAN_INPUT_LIMITS";
 
 // The descriptor the reply is written to, and the exit code that means "out of memory".
 constexpr int loader_reply_fd = 3;

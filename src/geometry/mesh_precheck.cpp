@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/input_limits.hpp"
 
 namespace dp {
 namespace {
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 }  // namespace
 
 std::string read_mesh_file(const std::string &path) {
-  return read_input_file(path, "mesh file", DP_MAX_MESH_BYTES);
+  return read_input_file(path, "mesh file", input_limit(DP_INPUT_MESH));
 }
 
 namespace {

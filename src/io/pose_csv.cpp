@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/input_limits.hpp"
 
 namespace dp {
 namespace {
@@ -218,7 +219,7 @@ Demo parse_pose_csv(const std::string &text, const std::string &source) {
 }
 
 Demo load_pose_csv(const std::string &path) {
-  return parse_pose_csv(read_input_file(path, "pose CSV", DP_MAX_CSV_BYTES), path);
+  return parse_pose_csv(read_input_file(path, "pose CSV", input_limit(DP_INPUT_CSV)), path);
 }
 
 }  // namespace dp

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/input_limits.hpp"
 #include "core/log.hpp"
 #include "core/stop.hpp"
 #include "io/json_fields.hpp"
@@ -201,7 +202,7 @@ std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::stri
 }
 
 std::unique_ptr<Scene> load_scene_json(const std::string &path, CallLimits *limits) {
-  return parse_scene_json(read_input_file(path, "scene file", DP_MAX_JSON_BYTES), path, limits);
+  return parse_scene_json(read_input_file(path, "scene file", input_limit(DP_INPUT_JSON)), path, limits);
 }
 
 }  // namespace dp

@@ -1,6 +1,7 @@
 // demoplan-calibration-loader: camera calibration and marker dictionary files through
 // cv::FileStorage (vision/calibration_import.hpp), isolated.
 #include "core/error.hpp"
+#include "core/input_limits.hpp"
 #include "loader/loader_main.hpp"
 #include "vision/calibration_import.hpp"
 #include "vision/files.hpp"
@@ -14,7 +15,7 @@ int main(int argc, char **argv) {
                 DP_ERR_INVALID_ARGUMENT,
                 "demoplan-calibration-loader: expected kind 'camera' or 'dictionary' and a name");
     const std::string &where = args[0];  // the caller's name of the file, for messages
-    const std::string text = v::read_text_file(file, where, DP_MAX_CALIBRATION_BYTES);
+    const std::string text = v::read_text_file(file, where, dp::input_limit(DP_INPUT_CALIBRATION));
     v::screen_filestorage_text(text, where);
     return kind == "camera" ? v::encode_camera(v::parse_camera_text(text, where))
                             : v::encode_dictionary(v::parse_dictionary_text(text, where));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/input_limits.hpp"
 #include "core/isolated_loader.hpp"
 #include "core/sanitizers.hpp"
 #include "loader/loader_main.hpp"
@@ -49,6 +50,8 @@ int dp::loader_main(int argc, char **argv, const LoaderRun &run) {
   // Exit at once when memory runs out: parsers catch bad_alloc and report it as
   // something else, and unwinding may need memory too.
   std::set_new_handler([] { _exit(dp::loader_exit_out_of_memory); });
+  // The caller's size caps (dp_set_input_limit), for the files a helper reads itself.
+  if (const char *caps = std::getenv(dp::input_limits_variable)) dp::apply_input_limits(caps);
   dp_status status = DP_OK;
   std::string message, payload;
   try {

@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/input_limits.hpp"
 #include "core/log.hpp"
 #include "robot/resource_path.hpp"
 #include "robot/urdf_xml.hpp"
@@ -257,7 +258,7 @@ RobotModel parse_urdf(const std::string &xml, const std::string &base_dir,
 
 RobotModel load_urdf(const std::string &path, const UrdfOptions &options) {
   namespace fs = std::filesystem;
-  const std::string text = read_input_file(path, "URDF file", DP_MAX_XML_BYTES);
+  const std::string text = read_input_file(path, "URDF file", input_limit(DP_INPUT_XML));
   const std::string dir = fs::path(path).parent_path().string();
   return parse_urdf(text, dir.empty() ? "." : dir, options, path);
 }

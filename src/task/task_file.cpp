@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/input_limits.hpp"
 #include "io/json_fields.hpp"
 #include "task/section.hpp"
 
@@ -187,7 +188,7 @@ TaskSpec read_task(const json &doc, const std::string &path) {
 }  // namespace
 
 TaskSpec load_task_file(const std::string &path) {
-  const std::string text = read_input_file(path, "task file", DP_MAX_JSON_BYTES);
+  const std::string text = read_input_file(path, "task file", input_limit(DP_INPUT_JSON));
   try {
     return read_task(json_fields::parse_json(text), path);
   } catch (const Error &e) {

@@ -4,6 +4,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "core/error.hpp"
+#include "core/input_limits.hpp"
 #include "core/isolated_loader.hpp"
 #include "vision/calibration_import.hpp"
 #include "vision/files.hpp"
@@ -26,7 +27,7 @@ cv::Mat dist_mat(const Camera &c) {
 Camera load_camera(const std::string &path) {
   // Read once, here: the checks of read_text_file (regular file, size cap) and the
   // screen of what OpenCV mishandles are ours; OpenCV then parses in the isolated loader.
-  const std::string text = read_text_file(path, "calibration file", DP_MAX_CALIBRATION_BYTES);
+  const std::string text = read_text_file(path, "calibration file", input_limit(DP_INPUT_CALIBRATION));
   const std::string where = "calibration file '" + path + "'";
   screen_filestorage_text(text, where);
   Camera c = isolation_enabled() ? decode_camera(run_isolated(calibration_loader, "camera", path, {where}, where), where)

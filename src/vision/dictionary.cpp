@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/input_limits.hpp"
 #include "core/isolated_loader.hpp"
 #include "vision/calibration_import.hpp"
 #include "vision/files.hpp"
@@ -61,7 +62,7 @@ Dictionary dictionary_by_name(const std::string &name) {
 }
 
 Dictionary dictionary_from_file(const std::string &path) {
-  const std::string text = read_text_file(path, "dictionary file", DP_MAX_CALIBRATION_BYTES);
+  const std::string text = read_text_file(path, "dictionary file", input_limit(DP_INPUT_CALIBRATION));
   const std::string where = "dictionary file '" + path + "'";
   screen_filestorage_text(text, where);
   const DictionaryData data = isolation_enabled()

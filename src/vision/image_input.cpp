@@ -4,12 +4,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
+#include "core/input_limits.hpp"
 #include "vision/files.hpp"
 
 namespace dp::vision {
 
 cv::Mat load_gray_image(const std::string &path) {
-  require_readable_file(path, "image", DP_MAX_IMAGE_BYTES);
+  require_readable_file(path, "image", input_limit(DP_INPUT_IMAGE));
   cv::Mat img;
   try {
     img = cv::imread(path, cv::IMREAD_GRAYSCALE);

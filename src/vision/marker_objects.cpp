@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/input_limits.hpp"
 #include "vision/files.hpp"
 #include "io/json_fields.hpp"
 
@@ -162,7 +163,7 @@ MarkerLayout parse_marker_layout(const nlohmann::json &j, const std::string &sou
 }
 
 MarkerLayout load_marker_layout(const std::string &path) {
-  const std::string text = read_text_file(path, "marker layout", DP_MAX_JSON_BYTES);
+  const std::string text = read_text_file(path, "marker layout", input_limit(DP_INPUT_JSON));
   nlohmann::json j;
   try {
     j = json_fields::parse_json(text, "not valid JSON");  // syntax errors and numbers beyond a double

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/input_limits.hpp"
 #include "io/json_fields.hpp"
 #include "vision/files.hpp"
 #include "vision/timestamps.hpp"
@@ -12,7 +13,7 @@ namespace dp::vision {
 
 std::vector<RigCamera> load_rig(const std::string &path) {
   namespace jf = json_fields;
-  const std::string text = read_text_file(path, "rig file", DP_MAX_JSON_BYTES);
+  const std::string text = read_text_file(path, "rig file", input_limit(DP_INPUT_JSON));
   nlohmann::json j;
   try {
     j = jf::parse_json(text, "not valid JSON");  // syntax errors and numbers beyond a double

@@ -6,12 +6,13 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_limits.hpp"
 #include "vision/files.hpp"
 
 namespace dp::vision {
 
 std::vector<double> load_timestamps(const std::string &path, const std::string &what) {
-  const std::string text = read_text_file(path, "timestamps file", DP_MAX_CSV_BYTES);
+  const std::string text = read_text_file(path, "timestamps file", input_limit(DP_INPUT_CSV));
   std::istringstream in(text);
   std::vector<double> out;
   std::string line;
