@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "vision/files.hpp"
 #include "vision/image_input.hpp"
+#include "vision/video_backend.hpp"
 
 namespace dp::vision {
 
@@ -54,7 +55,8 @@ class VideoSource : public FrameSource {
  public:
   VideoSource(const std::string &path, double fps) : path_(path), fps_(fps) {
     require_readable_file(path, "video", UINT64_MAX);  // streamed: no cap
-    require(capture_.open(path), DP_ERR_PARSE, "video '" + path + "' cannot be opened by any OpenCV backend");
+    require(open_video_quietly(capture_, path), DP_ERR_PARSE,
+            "video '" + path + "' cannot be opened by OpenCV's FFmpeg backend (not a video, or a codec it lacks)");
     count_ = static_cast<long>(capture_.get(cv::CAP_PROP_FRAME_COUNT));
     if (count_ <= 0) count_ = -1;
   }
