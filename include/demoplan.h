@@ -149,7 +149,8 @@ typedef int (*dp_should_stop_fn)(void *user);
 #define DP_MAX_CSV_BYTES (256ull << 20)         /* pose CSV, timestamps                  */
 #define DP_MAX_JSON_BYTES (256ull << 20)        /* scene, path, task, marker-object, rig */
 #define DP_MAX_XML_BYTES (64ull << 20)          /* URDF, SRDF                            */
-#define DP_MAX_MESH_BYTES (1024ull << 20)       /* STL, OBJ, PLY, COLLADA, glTF          */
+#define DP_MAX_MESH_BYTES (1024ull << 20)       /* STL, OBJ, PLY, COLLADA, glTF (and the
+                                                   .mtl / .bin files they name)          */
 #define DP_MAX_CALIBRATION_BYTES (16ull << 20)  /* camera calibration, dictionary files  */
 #define DP_MAX_IMAGE_BYTES (1024ull << 20)      /* one image file                        */
 

@@ -34,6 +34,7 @@ Mesh load_mesh(const std::string &path, double scale, int32_t up_axis, CallLimit
       path + ": unknown mesh extension '" + ext + "' (supported: .stl .obj .ply .dae .gltf .glb)");
   const std::string data = read_mesh_file(path);
   precheck_mesh_data(data, path, ext);
+  check_mesh_side_files(data, path, ext);
   stop_if(limits, "checking the mesh file");
 
   char scale_text[32];

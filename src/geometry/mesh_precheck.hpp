@@ -18,6 +18,11 @@ std::string read_mesh_file(const std::string &path);
 // broken STL / PLY / GLB framing (truncated, garbage). Does not parse geometry.
 void precheck_mesh_data(const std::string &data, const std::string &path, const std::string &ext);
 
+// Throws IO when a file the mesh names and assimp would open itself (an OBJ's .mtl, a
+// glTF's external buffer) exists but is not a regular file or exceeds the mesh cap
+// (mesh_side_files.cpp). Call after precheck_mesh_data.
+void check_mesh_side_files(const std::string &data, const std::string &path, const std::string &ext);
+
 // Throws PARSE for glTF JSON that is malformed or whose buffers, buffer views and
 // accessors have negative or non-integer offsets, lengths or counts, dangling indices,
 // or views past their buffer (mesh_precheck_gltf.cpp).

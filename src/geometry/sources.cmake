@@ -3,6 +3,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/mesh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_precheck.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_precheck_gltf.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_side_files.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_import.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_wire.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_load.cpp

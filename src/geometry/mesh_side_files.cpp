@@ -1,0 +1,97 @@
+// The files a mesh file names that assimp opens by itself: an OBJ's material libraries
+// (mtllib, and assimp's fallback <name>.mtl when the named one cannot be opened) and a
+// glTF's external buffers (buffers[].uri; GLB's JSON chunk too). They get the rules of
+// every input file (core/input_file.hpp: regular file, the mesh size cap) before assimp
+// runs, so a mesh cannot send it into a FIFO, a device or a huge file. A side file that
+// does not exist is left to assimp, which goes on without it (a missing .mtl) or fails
+// with its own message (a missing buffer).
+#include <sys/stat.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/input_limits.hpp"
+#include "geometry/mesh_precheck.hpp"
+
+namespace dp {
+namespace {
+
+namespace fs = std::filesystem;
+
+void check_side_file(const fs::path &file, const std::string &mesh, const char *role) {
+  struct stat st {};
+  if (::stat(file.c_str(), &st) != 0 && errno == ENOENT) return;  // assimp's business
+  require_input_file(file.string(), std::string(role) + " named by mesh file '" + mesh + "'",
+                     input_limit(DP_INPUT_MESH));
+}
+
+std::string trim(const std::string &s) {
+  const size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+void check_obj(const std::string &d, const std::string &path) {
+  const fs::path dir = fs::path(path).parent_path();
+  bool any = false;
+  for (size_t pos = 0; pos < d.size();) {
+    size_t end = d.find('\n', pos);
+    if (end == std::string::npos) end = d.size();
+    const std::string line = trim(d.substr(pos, end - pos));
+    pos = end + 1;
+    if (line.compare(0, 6, "mtllib") != 0 || line.size() < 7 || (line[6] != ' ' && line[6] != '\t')) continue;
+    any = true;
+    const std::string name = trim(line.substr(7));  // assimp takes the rest of the line
+    if (!name.empty()) check_side_file(dir / name, path, "material library");
+  }
+  if (any) check_side_file(fs::path(path).replace_extension(".mtl"), path, "material library");
+}
+
+std::string percent_decoded(const std::string &s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
+      out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+// precheck_mesh_data has validated the JSON (and the GLB framing) already.
+void check_gltf_buffers(const std::string &json_text, const std::string &path) {
+  const nlohmann::json doc = nlohmann::json::parse(json_text, nullptr, false);
+  if (!doc.is_object() || !doc.contains("buffers") || !doc["buffers"].is_array()) return;
+  const fs::path dir = fs::path(path).parent_path();
+  for (const nlohmann::json &b : doc["buffers"]) {
+    if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
+    const std::string uri = b["uri"].get<std::string>();
+    if (uri.compare(0, 5, "data:") == 0) continue;  // embedded
+    check_side_file(dir / uri, path, "glTF buffer");
+    if (uri.find('%') != std::string::npos) check_side_file(dir / percent_decoded(uri), path, "glTF buffer");
+  }
+}
+
+uint32_t le32(const std::string &d, size_t pos) {
+  uint32_t v = 0;
+  std::memcpy(&v, d.data() + pos, 4);
+  return v;
+}
+
+}  // namespace
+
+void check_mesh_side_files(const std::string &data, const std::string &path, const std::string &ext) {
+  if (ext == "obj") check_obj(data, path);
+  if (ext == "gltf") check_gltf_buffers(data, path);
+  if (ext == "glb" && data.size() >= 20) check_gltf_buffers(data.substr(20, le32(data, 12)), path);
+}
+
+}  // namespace dp
