@@ -39,14 +39,17 @@ std::string trim(const std::string &s) {
 void check_obj(const std::string &d, const std::string &path) {
   const fs::path dir = fs::path(path).parent_path();
   bool any = false;
-  for (size_t pos = 0; pos < d.size();) {
-    size_t end = d.find('\n', pos);
+  // Only lines that start with "mtllib" (after blanks) matter: find those, not every line
+  // (a large OBJ has millions).
+  for (size_t at = d.find("mtllib"); at != std::string::npos; at = d.find("mtllib", at + 6)) {
+    size_t start = at;
+    while (start > 0 && (d[start - 1] == ' ' || d[start - 1] == '\t')) --start;
+    const bool line_start = start == 0 || d[start - 1] == '\n' || d[start - 1] == '\r';
+    if (!line_start || at + 6 >= d.size() || (d[at + 6] != ' ' && d[at + 6] != '\t')) continue;
+    size_t end = d.find('\n', at);
     if (end == std::string::npos) end = d.size();
-    const std::string line = trim(d.substr(pos, end - pos));
-    pos = end + 1;
-    if (line.compare(0, 6, "mtllib") != 0 || line.size() < 7 || (line[6] != ' ' && line[6] != '\t')) continue;
     any = true;
-    const std::string name = trim(line.substr(7));  // assimp takes the rest of the line
+    const std::string name = trim(d.substr(at + 7, end - at - 7));  // assimp takes the rest of the line
     if (!name.empty()) check_side_file(dir / name, path, "material library");
   }
   if (any) check_side_file(fs::path(path).replace_extension(".mtl"), path, "material library");
