@@ -1,6 +1,6 @@
 # Benchmarks: each program prints JSON (and compares with its peer in the same run).
 # docs/benchmarks.md records the figures and the commands.
-foreach(b IN ITEMS bench_rank bench_collision bench_ik bench_markers bench_mesh_load)
+foreach(b IN ITEMS bench_rank bench_collision bench_ik bench_markers bench_mesh_load bench_limits)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}.cpp)
     add_executable(${b} ${b}.cpp)
     target_link_libraries(${b} PRIVATE demoplan_internal benchmark::benchmark)

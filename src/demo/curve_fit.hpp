@@ -2,7 +2,8 @@
 // Two fits: a least-squares polynomial (Legendre basis on time scaled to [-1, 1],
 // solved by Householder QR, so it stays well conditioned at high degree and never
 // forms normal equations) and a cubic smoothing spline (Reinsch form, a pentadiagonal
-// system solved by CHOLMOD, so cost grows linearly with the number of poses).
+// system solved by a banded Cholesky factorization, so cost grows linearly with the
+// number of poses). Both call an optional checkpoint every few thousand points.
 #pragma once
 
 #include <cstddef>
@@ -29,17 +30,19 @@ class FittedCurve {
 
 // t strictly increasing, y.size() == t.size(), 1 <= degree <= 30, degree < t.size().
 // Throws dp::Error: OUT_OF_RANGE (degree), TOO_FEW_POSES (degree >= t.size()),
-// INVALID_ARGUMENT (sizes differ), NOT_FINITE, BAD_TIMESTAMPS.
+// INVALID_ARGUMENT (sizes differ), NOT_FINITE, BAD_TIMESTAMPS. checkpoint (optional) is
+// called every 4096 points (the QR runs over chunks of them); it may throw to end the fit.
 std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
-                                            const std::vector<double> &y, int degree);
+                                            const std::vector<double> &y, int degree,
+                                            const std::function<void()> &checkpoint = {});
 
 // Minimises sum (y_i - f(t_i))^2 + lambda * integral f''(t)^2 dt over natural cubic
 // splines with knots at t. lambda >= 0 (0 interpolates); t.size() >= 3. O(n) time.
 // Throws dp::Error: OUT_OF_RANGE (lambda negative or not finite, or so large for this
 // many points that the system is numerically singular), TOO_FEW_POSES, INVALID_ARGUMENT,
-// NOT_FINITE, BAD_TIMESTAMPS, OUT_OF_MEMORY. checkpoint (optional) is called between
-// the solver's phases (assembly, analysis, factorization, solve, result), each O(n):
-// about 0.1 s at 10^6 points; it may throw to end the fit.
+// NOT_FINITE, BAD_TIMESTAMPS, OUT_OF_MEMORY. checkpoint (optional) is called every
+// 4096 points of every pass (checks, factorization, back substitution, result); it may
+// throw to end the fit.
 std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
                                                   const std::vector<double> &y, double lambda,
                                                   const std::function<void()> &checkpoint = {});

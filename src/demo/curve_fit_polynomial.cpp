@@ -6,7 +6,9 @@
 // well conditioned up to degree 30, and Householder QR solves it without squaring the
 // condition number as normal equations would.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "core/error.hpp"
@@ -19,12 +21,14 @@ constexpr int max_degree = 30;
 
 // Same contract as the spline's: the callers validate demonstrations already, but the
 // fit is also used directly (tests, benchmarks), so it checks its own inputs.
-void require_fit_data(const std::vector<double> &t, const std::vector<double> &y) {
+void require_fit_data(const std::vector<double> &t, const std::vector<double> &y,
+                      const std::function<void()> &checkpoint) {
   require(t.size() == y.size(), DP_ERR_INVALID_ARGUMENT,
           "curve fit: " + std::to_string(t.size()) + " times but " + std::to_string(y.size()) +
               " values");
   // Messages are built only on failure: this loop runs over every pose.
   for (size_t i = 0; i < t.size(); ++i) {
+    if (i % 4096 == 0) checkpoint();
     if (!std::isfinite(t[i]) || !std::isfinite(y[i]))
       throw Error(DP_ERR_NOT_FINITE,
                   "curve fit: point " + std::to_string(i) + " has a NaN or infinite time or value");
@@ -100,11 +104,14 @@ class PolynomialCurve final : public FittedCurve {
 }  // namespace
 
 std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
-                                            const std::vector<double> &y, int degree) {
+                                            const std::vector<double> &y, int degree,
+                                            const std::function<void()> &checkpoint_or_empty) {
+  const std::function<void()> checkpoint =
+      checkpoint_or_empty ? checkpoint_or_empty : std::function<void()>([] {});
   require(degree >= 1 && degree <= max_degree, DP_ERR_OUT_OF_RANGE,
           "polynomial degree is " + std::to_string(degree) + "; expected 1.." +
               std::to_string(max_degree));
-  require_fit_data(t, y);
+  require_fit_data(t, y, checkpoint);
   const size_t n = t.size();
   require(static_cast<size_t>(degree) < n, DP_ERR_TOO_FEW_POSES,
           "a polynomial of degree " + std::to_string(degree) + " needs at least " +
@@ -113,17 +120,36 @@ std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
 
   const double mid = 0.5 * (t.front() + t.back());
   const double half = 0.5 * (t.back() - t.front());
-  Eigen::MatrixXd A(n, degree + 1);
-  Eigen::VectorXd b(n);
+  // Sequential QR: the rows go through in chunks, each stacked under the R of the rows
+  // before it and reduced by Householder QR to a new R and Q'b. The same least-squares
+  // solution as one QR of all rows (the standard updating scheme, as stable), in
+  // memory of one chunk, and with the checkpoint between chunks (one whole QR at 10^6
+  // poses was 0.1 s that nothing could interrupt).
+  const Eigen::Index m = degree + 1;
+  constexpr size_t chunk = 4096;
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(m, m);
+  Eigen::VectorXd qtb = Eigen::VectorXd::Zero(m);
   std::vector<double> p(degree + 1);
-  for (size_t i = 0; i < n; ++i) {
-    legendre_values((t[i] - mid) / half, degree, p.data());
-    for (int k = 0; k <= degree; ++k) A(static_cast<Eigen::Index>(i), k) = p[k];
-    b[static_cast<Eigen::Index>(i)] = y[i];
+  for (size_t first = 0; first < n; first += chunk) {
+    checkpoint();
+    const auto rows = static_cast<Eigen::Index>(std::min(chunk, n - first));
+    Eigen::MatrixXd M(m + rows, m);
+    Eigen::VectorXd rhs(m + rows);
+    M.topRows(m) = R;
+    rhs.head(m) = qtb;
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      const size_t i = first + static_cast<size_t>(r);
+      legendre_values((t[i] - mid) / half, degree, p.data());
+      for (int k = 0; k <= degree; ++k) M(m + r, k) = p[k];
+      rhs[m + r] = y[i];
+    }
+    const Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(M);  // in place
+    rhs.applyOnTheLeft(qr.householderQ().adjoint());
+    R = qr.matrixQR().topRows(m).triangularView<Eigen::Upper>();
+    qtb = rhs.head(m);
   }
-  // In place: A is n x (degree + 1) and n may be large; no second copy.
-  const Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(A);
-  Eigen::VectorXd c = qr.solve(b);
+  checkpoint();
+  Eigen::VectorXd c = R.triangularView<Eigen::Upper>().solve(qtb);
   require(c.allFinite(), DP_ERR_NOT_FINITE,
           "the polynomial fit of degree " + std::to_string(degree) +
               " produced non-finite coefficients; the data may be too large in magnitude");

@@ -5,10 +5,8 @@
 // difference matrix Q, the minimiser of  sum (y_i - f(t_i))^2 + lambda integral f''^2
 // has second derivatives gamma at the interior knots solving
 //     (R + lambda Q'Q) gamma = Q'y           (pentadiagonal, symmetric positive definite)
-// and knot values f = y - lambda Q gamma. The system is banded, so with the natural
-// ordering its Cholesky factor has no fill beyond the band and everything is O(n).
-#include <cholmod.h>
-
+// and knot values f = y - lambda Q gamma. The system is banded, so its Cholesky factor
+// has no fill beyond the band and everything is O(n).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +19,9 @@
 namespace dp {
 namespace {
 
+// Rows (poses) between two calls of the fit's checkpoint: about 50 us of work.
+constexpr size_t rows_per_checkpoint = 4096;
+
 // Numbers in messages: "1e+12", "-1e-06", not std::to_string's fixed six decimals.
 std::string num(double v) {
   char buf[32];
@@ -28,12 +29,14 @@ std::string num(double v) {
   return buf;
 }
 
-void require_fit_data(const std::vector<double> &t, const std::vector<double> &y) {
+void require_fit_data(const std::vector<double> &t, const std::vector<double> &y,
+                      const std::function<void()> &checkpoint) {
   require(t.size() == y.size(), DP_ERR_INVALID_ARGUMENT,
           "curve fit: " + std::to_string(t.size()) + " times but " + std::to_string(y.size()) +
               " values");
   // Messages are built only on failure: this loop runs over every pose.
   for (size_t i = 0; i < t.size(); ++i) {
+    if (i % rows_per_checkpoint == 0) checkpoint();
     if (!std::isfinite(t[i]) || !std::isfinite(y[i]))
       throw Error(DP_ERR_NOT_FINITE,
                   "curve fit: point " + std::to_string(i) + " has a NaN or infinite time or value");
@@ -43,45 +46,12 @@ void require_fit_data(const std::vector<double> &t, const std::vector<double> &y
   }
 }
 
-// Owns one CHOLMOD session and everything allocated in it, so that every exit path
-// (including exceptions) frees it all.
-class CholmodSession {
- public:
-  CholmodSession() {
-    cholmod_start(&c);
-    c.print = 0;  // report through dp::Error, not stderr
-    c.nmethods = 1;
-    c.method[0].ordering = CHOLMOD_NATURAL;  // a band has no fill in its own order
-    c.postorder = 0;
-    c.supernodal = CHOLMOD_SIMPLICIAL;
-    c.final_ll = 1;
-  }
-  ~CholmodSession() {
-    cholmod_free_dense(&x, &c);
-    cholmod_free_dense(&b, &c);
-    cholmod_free_factor(&factor, &c);
-    cholmod_free_sparse(&a, &c);
-    cholmod_finish(&c);
-  }
-  CholmodSession(const CholmodSession &) = delete;
-  CholmodSession &operator=(const CholmodSession &) = delete;
-
-  // Throws if the last CHOLMOD call failed or returned nothing.
-  void check(const void *result, const char *step) const {
-    if (c.status == CHOLMOD_OUT_OF_MEMORY)
-      throw Error(DP_ERR_OUT_OF_MEMORY,
-                  std::string("smoothing spline: out of memory in CHOLMOD ") + step);
-    if (!result || c.status < CHOLMOD_OK)
-      throw Error(DP_ERR_INTERNAL, std::string("smoothing spline: CHOLMOD ") + step +
-                                       " failed with status " + std::to_string(c.status));
-  }
-
-  cholmod_common c;
-  cholmod_sparse *a = nullptr;
-  cholmod_factor *factor = nullptr;
-  cholmod_dense *b = nullptr, *x = nullptr;
-};
-
+// The system (wr R + wq Q'Q) w = Q'y is symmetric positive definite and pentadiagonal,
+// so it is solved by a banded Cholesky factorization of our own (L has two
+// sub-diagonals, no fill), O(n) like CHOLMOD's simplicial factor in natural order but
+// in plain loops that call `checkpoint` every rows_per_checkpoint rows: at 10^6 poses a
+// fit can then stop within a fraction of a millisecond instead of after a whole solver
+// phase (up to 0.1 s with CHOLMOD, whose phases cannot be interrupted).
 // Column j of Q (interior knot j+1) has entries q[0], q[1], q[2] in rows j, j+1, j+2.
 struct QColumn {
   double q[3];
@@ -92,65 +62,49 @@ struct QColumn {
   }
 };
 
-// Assembles (wr R + wq Q'Q) w = Q'y straight into CHOLMOD's arrays (no intermediate
-// copies: at 10^5 poses every extra array is page faults) and solves it.
 std::vector<double> solve_reinsch(const std::vector<double> &t, const std::vector<double> &y,
                                   double wr, double wq, double lambda,
                                   const std::function<void()> &checkpoint) {
   const size_t m = t.size() - 2;
-  const size_t nnz = m + (m > 1 ? m - 1 : 0) + (m > 2 ? m - 2 : 0);
-  // The int API halves CHOLMOD's index arrays; it holds up to ~7e8 poses.
-  if (nnz > static_cast<size_t>(std::numeric_limits<int>::max()))
-    throw Error(DP_ERR_OUT_OF_RANGE, "smoothing spline: " + std::to_string(t.size()) +
-                                         " points is more than the spline solver supports");
-  CholmodSession s;
-  // Upper triangle in compressed columns: column j holds rows j-2, j-1, j (sorted).
-  s.a = cholmod_allocate_sparse(m, m, nnz, 1, 1, 1, CHOLMOD_REAL, &s.c);
-  s.check(s.a, "allocate_sparse");
-  s.b = cholmod_allocate_dense(m, 1, m, CHOLMOD_REAL, &s.c);
-  s.check(s.b, "allocate_dense");
-  auto *colp = static_cast<int *>(s.a->p);
-  auto *rowi = static_cast<int *>(s.a->i);
-  auto *val = static_cast<double *>(s.a->x);
-  auto *rhs = static_cast<double *>(s.b->x);
-  int k = 0;
+  // Row j of L: l0[j] = L(j,j), l1[j] = L(j,j-1), l2[j] = L(j,j-2); x holds the
+  // forward, then the backward solution. Left uninitialised: zero-filling 4 arrays of
+  // 10^6 doubles (and their page faults) took milliseconds that no checkpoint split.
+  const std::unique_ptr<double[]> l0(new double[m]), l1(new double[m]), l2(new double[m]);
+  std::vector<double> x;
+  x.reserve(m);
   for (size_t j = 0; j < m; ++j) {
+    if (j % rows_per_checkpoint == 0) checkpoint();
     const QColumn c(t, j);
-    colp[j] = k;
-    if (j >= 2) {  // (Q'Q)(j-2, j): the columns share row j
-      const QColumn a(t, j - 2);
-      rowi[k] = static_cast<int>(j - 2);
-      val[k++] = wq * a.q[2] * c.q[0];
-    }
-    if (j >= 1) {  // R(j-1, j) = h_j / 6; (Q'Q)(j-1, j): shared rows j, j+1
+    // A(j, j), A(j-1, j) = wr h_j / 6 + wq (Q'Q)(j-1, j), A(j-2, j) = wq (Q'Q)(j-2, j).
+    const double diag = wr * (t[j + 2] - t[j]) / 3 + wq * (c.q[0] * c.q[0] + c.q[1] * c.q[1] + c.q[2] * c.q[2]);
+    double a1 = 0, a2 = 0;
+    if (j >= 1) {
       const QColumn a(t, j - 1);
-      rowi[k] = static_cast<int>(j - 1);
-      val[k++] = wr * (t[j + 1] - t[j]) / 6 + wq * (a.q[1] * c.q[0] + a.q[2] * c.q[1]);
+      a1 = wr * (t[j + 1] - t[j]) / 6 + wq * (a.q[1] * c.q[0] + a.q[2] * c.q[1]);
     }
-    rowi[k] = static_cast<int>(j);
-    val[k++] =
-        wr * (t[j + 2] - t[j]) / 3 + wq * (c.q[0] * c.q[0] + c.q[1] * c.q[1] + c.q[2] * c.q[2]);
-    rhs[j] = c.q[0] * y[j] + c.q[1] * y[j + 1] + c.q[2] * y[j + 2];
+    if (j >= 2) a2 = wq * QColumn(t, j - 2).q[2] * c.q[0];
+    l2[j] = j >= 2 ? a2 / l0[j - 2] : 0.0;
+    l1[j] = j >= 1 ? (a1 - l2[j] * l1[j - 1]) / l0[j - 1] : 0.0;
+    const double pivot = diag - l1[j] * l1[j] - l2[j] * l2[j];
+    if (!(pivot > 0))
+      throw Error(DP_ERR_OUT_OF_RANGE,
+                  "smoothing spline: the system is numerically not positive definite (pivot " +
+                      std::to_string(j) + " of " + std::to_string(m) + ") for smoothing " + num(lambda) +
+                      "; use a smaller smoothing or the polynomial fit");
+    l0[j] = std::sqrt(pivot);
+    const double rhs = c.q[0] * y[j] + c.q[1] * y[j + 1] + c.q[2] * y[j + 2];
+    // Forward substitution, row by row with the factorization: L z = Q'y.
+    x.push_back((rhs - (j >= 1 ? l1[j] * x[j - 1] : 0) - (j >= 2 ? l2[j] * x[j - 2] : 0)) / l0[j]);
   }
-  colp[m] = k;
-
-  checkpoint();
-  s.factor = cholmod_analyze(s.a, &s.c);
-  s.check(s.factor, "analyze");
-  checkpoint();
-  cholmod_factorize(s.a, s.factor, &s.c);
-  if (s.c.status == CHOLMOD_NOT_POSDEF)
-    throw Error(DP_ERR_OUT_OF_RANGE,
-                "smoothing spline: the system is numerically not positive definite (pivot " +
-                    std::to_string(s.factor->minor) + " of " + std::to_string(m) +
-                    ") for smoothing " + num(lambda) +
-                    "; use a smaller smoothing or the polynomial fit");
-  s.check(s.factor, "factorize");
-  checkpoint();
-  s.x = cholmod_solve(CHOLMOD_A, s.factor, s.b, &s.c);
-  s.check(s.x, "solve");
-  const auto *xv = static_cast<const double *>(s.x->x);
-  return std::vector<double>(xv, xv + m);
+  // Back substitution: L' w = z.
+  for (size_t j = m; j-- > 0;) {
+    if (j % rows_per_checkpoint == 0) checkpoint();
+    double v = x[j];
+    if (j + 1 < m) v -= l1[j + 1] * x[j + 1];
+    if (j + 2 < m) v -= l2[j + 2] * x[j + 2];
+    x[j] = v / l0[j];
+  }
+  return x;
 }
 
 class SplineCurve final : public FittedCurve {
@@ -164,8 +118,10 @@ class SplineCurve final : public FittedCurve {
                   "derivative order is " + std::to_string(order) + "; expected 0, 1 or 2");
     const size_t last = t_.size() - 2;  // index of the last interval
     if (std::is_sorted(x, x + n)) {
-      // One sweep: the interval index only moves forward.
-      size_t i = 0;
+      // One sweep from x[0]'s interval: the interval index only moves forward (a caller
+      // may evaluate a long sorted series in chunks).
+      const auto first = n ? std::upper_bound(t_.begin(), t_.end(), x[0]) : t_.begin();
+      size_t i = first == t_.begin() ? 0 : std::min<size_t>(first - t_.begin() - 1, last);
       for (size_t q = 0; q < n; ++q) {
         while (i < last && x[q] >= t_[i + 1]) ++i;
         out[q] = at(i, x[q], order);
@@ -220,8 +176,7 @@ std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
       checkpoint_or_empty ? checkpoint_or_empty : std::function<void()>([] {});
   require(std::isfinite(lambda) && lambda >= 0, DP_ERR_OUT_OF_RANGE,
           "spline smoothing is " + num(lambda) + "; expected a finite value >= 0");
-  require_fit_data(t, y);
-  checkpoint();
+  require_fit_data(t, y, checkpoint);
   const size_t n = t.size();
   require(n >= 3, DP_ERR_TOO_FEW_POSES,
           "a smoothing spline needs at least 3 points, got " + std::to_string(n));
@@ -233,13 +188,23 @@ std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
   const std::vector<double> w = solve_reinsch(t, y, wr, wq, lambda, checkpoint);
   checkpoint();
 
-  // gamma = wr w at the interior knots; f = y - wq Q w.
-  std::vector<double> f(y), g(n, 0.0);
+  // gamma = wr w at the interior knots; f = y - wq Q w. Built in the checkpointed loop
+  // (copying and zeroing 10^6 values up front was a few unsplit milliseconds).
+  std::vector<double> f, g;
+  f.reserve(n);
+  g.reserve(n);
+  f.push_back(y[0]);
+  f.push_back(y[1]);
+  g.push_back(0.0);
   for (size_t j = 0; j + 2 < n; ++j) {
+    if (j % rows_per_checkpoint == 0) checkpoint();
+    f.push_back(y[j + 2]);
+    g.push_back(0.0);
     const QColumn c(t, j);
     g[j + 1] = wr * w[j];
     for (int r = 0; r < 3; ++r) f[j + r] -= wq * c.q[r] * w[j];
   }
+  g.push_back(0.0);  // the natural end: f'' = 0
   const bool finite = std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); }) &&
                       std::all_of(g.begin(), g.end(), [](double v) { return std::isfinite(v); });
   require(finite, DP_ERR_OUT_OF_RANGE,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numeric>
 #include <string>
 
@@ -56,9 +57,10 @@ Eigen::Quaterniond quat_at(const Demo &demo, size_t i) {
 }
 
 // Removes 2*pi jumps: each step is replaced by its equivalent in [-pi, pi).
-void unwrap(std::vector<double> &v) {
+void unwrap(std::vector<double> &v, const std::function<void(size_t)> &every) {
   double previous_raw = v.empty() ? 0.0 : v[0];
   for (size_t i = 1; i < v.size(); ++i) {
+    every(i);
     const double raw = v[i];
     const double step = raw - previous_raw;
     const double wrapped = step - 2 * pi * std::floor((step + pi) / (2 * pi));
@@ -69,10 +71,11 @@ void unwrap(std::vector<double> &v) {
 
 // Geodesic rotation angle from the first pose, in [0, pi]; |w| picks the shorter way
 // round whatever sign each quaternion was given with.
-std::vector<double> angle_from_first(const Demo &demo) {
+std::vector<double> angle_from_first(const Demo &demo, const std::function<void(size_t)> &every) {
   std::vector<double> out(demo.size());
   const Eigen::Quaterniond q0_inv = quat_at(demo, 0).conjugate();
   for (size_t i = 0; i < demo.size(); ++i) {
+    every(i);
     const Eigen::Quaterniond d = q0_inv * quat_at(demo, i);
     out[i] = 2 * std::atan2(d.vec().norm(), std::abs(d.w()));
   }
@@ -119,7 +122,17 @@ void validate(const dp_rank_def &def, size_t n) {
 std::shared_ptr<const FittedCurve> fit(const std::vector<double> &t, const std::vector<double> &y,
                                        const dp_rank_def &def, const Poll &poll) {
   if (def.fit == DP_FIT_SPLINE) return fit_smoothing_spline(t, y, def.smoothing, [&poll] { poll.now(); });
-  return fit_polynomial(t, y, def.degree);
+  return fit_polynomial(t, y, def.degree, [&poll] { poll.now(); });
+}
+
+// curve.evaluate over every time, in chunks with a poll between them.
+void evaluate_polled(const FittedCurve &curve, const std::vector<double> &t, int order, double *out,
+                     const Poll &poll) {
+  constexpr size_t chunk = 4096;
+  for (size_t i = 0; i < t.size(); i += chunk) {
+    poll.now();
+    curve.evaluate(t.data() + i, std::min(chunk, t.size() - i), order, out + i);
+  }
 }
 
 struct Candidate {
@@ -131,12 +144,12 @@ struct Candidate {
 
 Candidate make_candidate(const Demo &demo, int coordinate, const dp_rank_def &def, const Poll &poll) {
   poll.now();
-  Candidate c{coordinate, coordinate_series(demo, coordinate), nullptr, {}};
+  Candidate c{coordinate, coordinate_series(demo, coordinate, [&poll](size_t i) { poll.every(i); }), nullptr, {}};
   poll.now();
   c.curve = fit(demo.times, c.values, def, poll);
   poll.now();
   c.fitted.resize(demo.size());
-  c.curve->evaluate(demo.times.data(), demo.size(), 0, c.fitted.data());
+  evaluate_polled(*c.curve, demo.times, 0, c.fitted.data(), poll);
   poll.now();
   return c;
 }
@@ -149,16 +162,24 @@ Candidate resolve_auto(const Demo &demo, const dp_rank_def &def, const Poll &pol
   std::vector<double> slope(demo.size());
   for (int c = DP_COORD_X; c <= DP_COORD_YAW; ++c) {
     Candidate cand = make_candidate(demo, c, def, poll);
-    const auto mm = std::minmax_element(cand.fitted.begin(), cand.fitted.end());
-    const double span = *mm.second - *mm.first;
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < cand.fitted.size(); ++i) {
+      poll.every(i);
+      lo = std::min(lo, cand.fitted[i]);
+      hi = std::max(hi, cand.fitted[i]);
+    }
+    const double span = hi - lo;
     const bool angle = c >= DP_COORD_ROLL;
     const double comparable_span = angle ? span : span / metres_per_rad;
     const bool wide = span > 0 && span >= (angle ? def.min_range_rad : def.min_range_m);
     double score = -1;
     if (wide) {
-      cand.curve->evaluate(demo.times.data(), demo.size(), 1, slope.data());
+      evaluate_polled(*cand.curve, demo.times, 1, slope.data(), poll);
       double peak = 0;
-      for (double s : slope) peak = std::max(peak, std::abs(s));
+      for (size_t i = 0; i < slope.size(); ++i) {
+        poll.every(i);
+        peak = std::max(peak, std::abs(slope[i]));
+      }
       score = peak / span;
     }
     // Strict comparisons keep the earlier coordinate on ties.
@@ -179,24 +200,31 @@ Candidate resolve_auto(const Demo &demo, const dp_rank_def &def, const Poll &pol
 
 }  // namespace
 
-std::vector<double> coordinate_series(const Demo &demo, int coordinate) {
+std::vector<double> coordinate_series(const Demo &demo, int coordinate,
+                                      const std::function<void(size_t)> &every_or_empty) {
+  const std::function<void(size_t)> every = every_or_empty ? every_or_empty : [](size_t) {};
   const size_t n = demo.size();
   std::vector<double> v(n);
   switch (coordinate) {
     case DP_COORD_X:
     case DP_COORD_Y:
     case DP_COORD_Z:
-      for (size_t i = 0; i < n; ++i) v[i] = demo.poses7[7 * i + (coordinate - DP_COORD_X)];
+      for (size_t i = 0; i < n; ++i) {
+        every(i);
+        v[i] = demo.poses7[7 * i + (coordinate - DP_COORD_X)];
+      }
       return v;
     case DP_COORD_ROLL:
     case DP_COORD_PITCH:
     case DP_COORD_YAW:
-      for (size_t i = 0; i < n; ++i)
+      for (size_t i = 0; i < n; ++i) {
+        every(i);
         v[i] = matrix_to_rpy(quat_at(demo, i).toRotationMatrix())[coordinate - DP_COORD_ROLL];
-      unwrap(v);
+      }
+      unwrap(v, every);
       return v;
     case DP_COORD_ANGLE:
-      return angle_from_first(demo);
+      return angle_from_first(demo, every);
     default:
       throw Error(DP_ERR_UNKNOWN_NAME, "coordinate " + std::to_string(coordinate) +
                                            " has no series; expected DP_COORD_X .. DP_COORD_ANGLE");
@@ -211,7 +239,7 @@ Ranking rank_demo(const Demo &demo, const dp_rank_def &def, CallLimits *limits) 
                                                      : make_candidate(demo, def.coordinate, def, poll);
 
   std::vector<double> d(n);
-  chosen.curve->evaluate(demo.times.data(), n, def.derivative, d.data());
+  evaluate_polled(*chosen.curve, demo.times, def.derivative, d.data(), poll);
   double sq = 0;
   for (size_t i = 0; i < n; ++i) {
     poll.every(i);

@@ -3,6 +3,7 @@
 // |D_n| (ties: earlier index first).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -30,13 +31,16 @@ struct Ranking {
 
 // The coordinate series of a demonstration: positions as they are, RPY angles unwrapped
 // along time, DP_COORD_ANGLE as the rotation angle from the first pose.
-std::vector<double> coordinate_series(const Demo &demo, int coordinate);
+// `every(i)` (may be empty) is called at every pose i, for the caller's limits.
+std::vector<double> coordinate_series(const Demo &demo, int coordinate,
+                                      const std::function<void(size_t)> &every = {});
 
 // Validates def (already defaulted) and ranks. Throws dp::Error naming the field.
 // limits (optional) are polled between the fits and every few thousand poses of every
 // loop, and between the spline solver's phases; once they say stop, throws
-// Error(DP_ERR_TIMEOUT or DP_ERR_CANCELLED). A phase is not interrupted: up to about
-// 0.15 s at 10^6 poses (so is the polynomial's QR), which bounds the overshoot there.
+// Error(DP_ERR_TIMEOUT or DP_ERR_CANCELLED). Every O(n) loop polls, the spline fit
+// included (its banded solver polls every 4096 rows); the polynomial's QR is one
+// uninterrupted step (about 0.1 s at 10^6 poses, degree 7), which bounds its overshoot.
 Ranking rank_demo(const Demo &demo, const dp_rank_def &def, CallLimits *limits = nullptr);
 
 }  // namespace dp
