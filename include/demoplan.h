@@ -126,7 +126,9 @@ typedef void (*dp_log_fn)(int32_t level, const char *message, void *user);
 
 /** Installs the process-wide log sink (NULL restores the default, which discards
  *  everything) and the least level passed to it. Messages below min_level are dropped.
- *  Thread-safe; messages being delivered while it is swapped may still reach the old
+ *  Output of third-party libraries that cannot be routed here (libpng and libjpeg
+ *  warnings on odd images, FCL's rare warnings) still goes to stderr: docs/c-api.md,
+ *  "Third-party output". Thread-safe; messages being delivered while it is swapped may still reach the old
  *  sink. Returns DP_ERR_OUT_OF_RANGE for a min_level outside DP_LOG_DEBUG..DP_LOG_ERROR. */
 DP_API dp_status dp_set_log_callback(dp_log_fn fn, void *user, int32_t min_level);
 
@@ -293,7 +295,7 @@ DP_API dp_status dp_demo_pose(const dp_demo *demo, size_t index, double pose[7],
 #define DP_COORD_ANGLE 7
 
 #define DP_FIT_POLYNOMIAL 1 /* least squares, Legendre basis on scaled time, QR      */
-#define DP_FIT_SPLINE 2     /* cubic smoothing spline, banded system, CHOLMOD         */
+#define DP_FIT_SPLINE 2     /* cubic smoothing spline, banded Cholesky                */
 
 typedef struct dp_rank_def {
   uint32_t struct_size;
@@ -326,7 +328,7 @@ typedef struct dp_rank_def {
    *  the two fields below: its own time_limit and should_stop cover its ranking.
    *  (Appended: callers built against the smaller struct get the default.) */
   double time_limit_s;
-  /** Polled between the fit's phases and every few thousand poses; non-zero cancels.
+  /** Polled every few thousand poses, inside both fits too; non-zero cancels.
    *  Default NULL. */
   dp_should_stop_fn should_stop;
   /** Passed to should_stop. */
@@ -354,9 +356,8 @@ typedef struct dp_ranking dp_ranking;
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_UNKNOWN_NAME (coordinate
  *  or fit not one of the macros), DP_ERR_OUT_OF_RANGE (degree, derivative order,
  *  smoothing, thresholds; names the field), DP_ERR_TOO_FEW_POSES (degree >= count, or a
- *  spline with fewer than 3 poses), DP_ERR_NOT_FINITE (a field is NaN/Inf), DP_ERR_TIMEOUT (def->time_limit_s ran out;
- *  a spline solver phase is not interrupted, about 0.15 s at 10^6 poses),
- *  DP_ERR_CANCELLED (def->should_stop).
+ *  spline with fewer than 3 poses), DP_ERR_NOT_FINITE (a field is NaN/Inf), DP_ERR_TIMEOUT
+ *  (def->time_limit_s ran out), DP_ERR_CANCELLED (def->should_stop).
  *  On success *out owns a new object: free with dp_ranking_destroy. Thread-safe for
  *  concurrent calls on the same demo. */
 DP_API dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def,
@@ -1718,8 +1719,8 @@ typedef struct dp_calibration_def {
   double time_limit_s;
   /** Polled before every image, before each camera's intrinsic calibration and before
    *  every solve of the bundle adjustment; non-zero cancels. Not interrupted: one
-   *  image's decode and board detection, and one camera's cv::calibrateCamera (tens of
-   *  ms per camera for a few dozen views), which bound the overshoot. Default NULL. */
+   *  image's decode and board detection, and one camera's cv::calibrateCamera, which
+   *  bound the overshoot. Default NULL. */
   dp_should_stop_fn should_stop;
   /** Passed to should_stop. */
   void *user;
