@@ -94,7 +94,8 @@ class DefaultsTest(TestCase):
 
     def test_mesh_load_and_plan_defaults(self):
         self.assertEqual(demoplan.default_options("mesh_load"),
-                         {"scale": 1.0, "up_axis": demoplan.UP_AXIS_KEEP})
+                         {"scale": 1.0, "up_axis": demoplan.UP_AXIS_KEEP,
+                          "time_limit_s": MACROS["DP_NO_TIME_LIMIT"], "should_stop": None})
         plan = demoplan.default_options("plan")
         self.assertEqual((plan["planner"], plan["seed"], plan["budget_growth"]),
                          ("DDRRTConnect", 1, 2.0))
