@@ -126,7 +126,9 @@ typedef void (*dp_log_fn)(int32_t level, const char *message, void *user);
 
 /** Installs the process-wide log sink (NULL restores the default, which discards
  *  everything) and the least level passed to it. Messages below min_level are dropped.
- *  Thread-safe; messages being delivered while it is swapped may still reach the old
+ *  Output of third-party libraries that cannot be routed here (libpng and libjpeg
+ *  warnings on odd images, FCL's rare warnings) still goes to stderr: docs/c-api.md,
+ *  "Third-party output". Thread-safe; messages being delivered while it is swapped may still reach the old
  *  sink. Returns DP_ERR_OUT_OF_RANGE for a min_level outside DP_LOG_DEBUG..DP_LOG_ERROR. */
 DP_API dp_status dp_set_log_callback(dp_log_fn fn, void *user, int32_t min_level);
 
@@ -144,13 +146,37 @@ typedef int (*dp_should_stop_fn)(void *user);
 /* Every file the library reads must be a regular file (symbolic links are followed):
  * a directory, FIFO, socket or device is DP_ERR_IO naming the file, found before the
  * file is opened for reading, so a FIFO without a writer never blocks a call. A file
- * larger than the limit of its kind below is DP_ERR_IO too, found before it is read. */
-#define DP_MAX_CSV_BYTES (256ull << 20)         /* pose CSV                              */
-#define DP_MAX_JSON_BYTES (256ull << 20)        /* scene, path, marker-object, rig JSON  */
+ * larger than the limit of its kind is DP_ERR_IO too, found before it is read. The
+ * limits are the DP_MAX_* defaults below until dp_set_input_limit changes them. */
+#define DP_MAX_CSV_BYTES (256ull << 20)         /* pose CSV, timestamps                  */
+#define DP_MAX_JSON_BYTES (256ull << 20)        /* scene, path, task, marker-object, rig */
 #define DP_MAX_XML_BYTES (64ull << 20)          /* URDF, SRDF                            */
-#define DP_MAX_MESH_BYTES (1024ull << 20)       /* STL, OBJ, PLY, COLLADA, glTF          */
+#define DP_MAX_MESH_BYTES (1024ull << 20)       /* STL, OBJ, PLY, COLLADA, glTF (and the
+                                                   .mtl / .bin files they name)          */
 #define DP_MAX_CALIBRATION_BYTES (16ull << 20)  /* camera calibration, dictionary files  */
 #define DP_MAX_IMAGE_BYTES (1024ull << 20)      /* one image file                        */
+
+/* Input kinds of dp_set_input_limit, one per DP_MAX_* above. */
+#define DP_INPUT_CSV 1
+#define DP_INPUT_JSON 2
+#define DP_INPUT_XML 3
+#define DP_INPUT_MESH 4
+#define DP_INPUT_CALIBRATION 5
+#define DP_INPUT_IMAGE 6
+
+/** Sets the size limit of one input kind (DP_INPUT_*) in bytes, for every later load in
+ *  the process, files named inside other files included (a scene's meshes, a task's
+ *  CSV, scene and URDF, a rig's calibration files) and the isolated loader's helpers;
+ *  0 restores the DP_MAX_* default. Process-wide (like the log callback, and unlike the
+ *  rest of the API) because those files reach the library through calls without a def
+ *  struct and nested in other files; set it once at start-up. Thread-safe; a load
+ *  already running keeps the limit it started with or sees the new one.
+ *  Errors: DP_ERR_UNKNOWN_NAME (kind not one of DP_INPUT_*). */
+DP_API dp_status dp_set_input_limit(int32_t kind, uint64_t max_bytes);
+
+/** The size limit of an input kind in bytes (its DP_MAX_* default until set); 0 for a
+ *  kind that is not one of DP_INPUT_*. Thread-safe. */
+DP_API uint64_t dp_input_limit(int32_t kind);
 
 /* ------------------------------------------------------------------------------ */
 /* Pose helpers (pure functions, thread-safe)                                     */
@@ -269,7 +295,7 @@ DP_API dp_status dp_demo_pose(const dp_demo *demo, size_t index, double pose[7],
 #define DP_COORD_ANGLE 7
 
 #define DP_FIT_POLYNOMIAL 1 /* least squares, Legendre basis on scaled time, QR      */
-#define DP_FIT_SPLINE 2     /* cubic smoothing spline, banded system, CHOLMOD         */
+#define DP_FIT_SPLINE 2     /* cubic smoothing spline, banded Cholesky                */
 
 typedef struct dp_rank_def {
   uint32_t struct_size;
@@ -302,7 +328,7 @@ typedef struct dp_rank_def {
    *  the two fields below: its own time_limit and should_stop cover its ranking.
    *  (Appended: callers built against the smaller struct get the default.) */
   double time_limit_s;
-  /** Polled between the fit's phases and every few thousand poses; non-zero cancels.
+  /** Polled every few thousand poses, inside both fits too; non-zero cancels.
    *  Default NULL. */
   dp_should_stop_fn should_stop;
   /** Passed to should_stop. */
@@ -330,9 +356,8 @@ typedef struct dp_ranking dp_ranking;
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_UNKNOWN_NAME (coordinate
  *  or fit not one of the macros), DP_ERR_OUT_OF_RANGE (degree, derivative order,
  *  smoothing, thresholds; names the field), DP_ERR_TOO_FEW_POSES (degree >= count, or a
- *  spline with fewer than 3 poses), DP_ERR_NOT_FINITE (a field is NaN/Inf), DP_ERR_TIMEOUT (def->time_limit_s ran out;
- *  a spline solver phase is not interrupted, about 0.15 s at 10^6 poses),
- *  DP_ERR_CANCELLED (def->should_stop).
+ *  spline with fewer than 3 poses), DP_ERR_NOT_FINITE (a field is NaN/Inf), DP_ERR_TIMEOUT
+ *  (def->time_limit_s ran out), DP_ERR_CANCELLED (def->should_stop).
  *  On success *out owns a new object: free with dp_ranking_destroy. Thread-safe for
  *  concurrent calls on the same demo. */
 DP_API dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def,
@@ -392,6 +417,18 @@ typedef struct dp_mesh_load_def {
   double scale;
   /** DP_UP_AXIS_*. Default DP_UP_AXIS_KEEP. */
   int32_t up_axis;
+  /** Wall-clock limit of dp_mesh_load (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. It is polled every millisecond
+   *  while the isolated loader parses the file, which is killed when the limit runs out
+   *  or should_stop asks to stop. With DEMOPLAN_ISOLATION=off assimp runs in the calling
+   *  process and cannot be interrupted: the limit is then checked only before it starts.
+   *  (Appended in 0.1, issue 16: callers built against the smaller struct get the
+   *  default.) */
+  double time_limit_s;
+  /** Polled with time_limit_s; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_mesh_load_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -407,7 +444,9 @@ DP_API void dp_mesh_load_def_init(dp_mesh_load_def *def);
  *  DP_ERR_UNKNOWN_NAME (up_axis), DP_ERR_IO (missing, a directory, unreadable),
  *  DP_ERR_UNSUPPORTED (unknown extension; loader helper missing), DP_ERR_PARSE (empty, truncated,
  *  garbage, binary bytes in a text format; a crash, hang or limit of the isolated loader: "Isolated
- *  loading" at the end of this header), DP_ERR_BAD_MESH (no triangles, NaN/Inf vertex, bad index).
+ *  loading" at the end of this header), DP_ERR_BAD_MESH (no triangles, NaN/Inf vertex, bad index),
+ *  DP_ERR_TIMEOUT (def->time_limit_s ran out; DP_ERR_OUT_OF_RANGE / DP_ERR_NOT_FINITE for a
+ *  limit <= 0 or NaN), DP_ERR_CANCELLED (def->should_stop).
  *  On success *out owns a new mesh: free it with dp_mesh_destroy. Thread-safe. */
 DP_API dp_status dp_mesh_load(const char *path, const dp_mesh_load_def *def,
                               dp_mesh **out);
@@ -481,6 +520,33 @@ DP_API dp_status dp_scene_create(const dp_scene_def *def, dp_scene **out);
  *  A start or goal in collision or out of bounds does not fail the load: ask
  *  dp_scene_validate. On success *out owns a new scene: free it with dp_scene_destroy. */
 DP_API dp_status dp_scene_load(const char *json_path, dp_scene **out);
+
+/** Options of dp_scene_load_v2. */
+typedef struct dp_scene_load_def {
+  uint32_t struct_size;
+  /** Wall-clock limit of the load (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. Polled after the JSON is parsed,
+   *  before every mesh and every millisecond while the isolated loader parses one (it
+   *  is killed on a stop). Not interrupted: reading the scene file itself, a mesh
+   *  parsed in the calling process (DEMOPLAN_ISOLATION=off), and the commit that builds
+   *  the collision structures (about 1 ms per 10^4 triangles). */
+  double time_limit_s;
+  /** Polled with time_limit_s; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
+} dp_scene_load_def;
+
+/** Fills def with the defaults above. NULL is ignored. */
+DP_API void dp_scene_load_def_init(dp_scene_load_def *def);
+
+/** dp_scene_load under a time limit and should_stop (def may be NULL: dp_scene_load).
+ *  Errors: those of dp_scene_load, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_OUT_OF_RANGE /
+ *  DP_ERR_NOT_FINITE (def->time_limit_s <= 0 or NaN), DP_ERR_TIMEOUT (def->time_limit_s
+ *  ran out), DP_ERR_CANCELLED (def->should_stop); *out is then NULL and every helper
+ *  process it started has been killed and reaped. */
+DP_API dp_status dp_scene_load_v2(const char *json_path, const dp_scene_load_def *def,
+                                  dp_scene **out);
 
 /** Frees a scene; NULL is accepted. */
 DP_API void dp_scene_destroy(dp_scene *scene);
@@ -1112,6 +1178,16 @@ typedef struct dp_timing_def {
    *  keeps every joint within scaling * its limit. Defaults 1. */
   double velocity_scaling;
   double acceleration_scaling;
+  /** Wall-clock limit of dp_robot_time_parameterize (s, > 0); DP_NO_TIME_LIMIT or more,
+   *  +INFINITY included, is no limit. Default DP_NO_TIME_LIMIT. dp_plan_robot ignores
+   *  this and the two fields below (its own time_limit_s and should_stop cover it).
+   *  (Appended in 0.1, issue 16: callers built against the smaller struct get the
+   *  default.) */
+  double time_limit_s;
+  /** Polled at least every millisecond of work; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_timing_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1128,7 +1204,8 @@ DP_API void dp_timing_def_init(dp_timing_def *def);
  *  DP_ERR_INVALID_STATE (no chain), DP_ERR_TOO_FEW_POSES (n < 2), DP_ERR_NOT_FINITE,
  *  DP_ERR_OUT_OF_RANGE (a waypoint outside the limits, naming it and the joint; a limit
  *  <= 0 or a URDF joint without velocity limit; rate, tolerance, a scaling factor outside
- *  (0, 1]; more than 10^8 samples).
+ *  (0, 1]; more than 10^8 samples; def->time_limit_s NaN or <= 0), DP_ERR_TIMEOUT
+ *  (def->time_limit_s ran out), DP_ERR_CANCELLED (def->should_stop); both leave *out NULL.
  *  On success *out owns a new object: free it with dp_trajectory_destroy. Thread-safe. */
 DP_API dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoints,
                                             size_t n, const dp_timing_def *def,
@@ -1636,6 +1713,17 @@ typedef struct dp_calibration_def {
   const char *dictionary;
   /** Views with fewer chessboard corners are not used. Default 8; at least 6. */
   int32_t min_corners;
+  /** Wall-clock limit of dp_calibrate_rig (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. (Appended in 0.1, issue 16:
+   *  callers built against the smaller struct get the default.) */
+  double time_limit_s;
+  /** Polled before every image, before each camera's intrinsic calibration and before
+   *  every solve of the bundle adjustment; non-zero cancels. Not interrupted: one
+   *  image's decode and board detection, and one camera's cv::calibrateCamera, which
+   *  bound the overshoot. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_calibration_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1665,7 +1753,10 @@ typedef struct dp_camera_calibration {
  *  image), DP_ERR_INVALID_ARGUMENT (a folder without images or with images of different
  *  sizes; a camera that never sees the board together with the cameras linked to
  *  camera 0), DP_ERR_TOO_FEW_POSES (a camera with fewer than 3 usable views; the
- *  message names it and the counts). Thread-safe. */
+ *  message names it and the counts), DP_ERR_TIMEOUT (def->time_limit_s ran out; also
+ *  DP_ERR_OUT_OF_RANGE / DP_ERR_NOT_FINITE for a limit <= 0 or NaN), DP_ERR_CANCELLED
+ *  (def->should_stop); after either no file is written and out is left as it was.
+ *  Thread-safe. */
 DP_API dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count,
                                   const dp_calibration_def *def, const char *output_dir,
                                   dp_frame_progress_fn progress, void *user,
