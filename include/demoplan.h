@@ -354,6 +354,9 @@ DP_API const char *dp_coordinate_name(int32_t coordinate);
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_UNKNOWN_NAME. */
 DP_API dp_status dp_coordinate_from_name(const char *name, int32_t *coordinate);
 
+/** The derivative order D_n ranked by (1 or 2, dp_rank_def.derivative); 0 for NULL. */
+DP_API int32_t dp_ranking_derivative_order(const dp_ranking *ranking);
+
 /** Root-mean-square residual of the fit at the demonstration poses (m or rad). */
 DP_API double dp_ranking_fit_rms(const dp_ranking *ranking);
 
@@ -581,6 +584,14 @@ DP_API const char *dp_scene_obstacle_name(const dp_scene *scene, size_t i);
  *  Errors: DP_ERR_NULL_POINTER (scene), DP_ERR_OUT_OF_RANGE. */
 DP_API dp_status dp_scene_obstacle_info(const dp_scene *scene, size_t i, double pose[7],
                                         size_t *triangles);
+
+/** A new handle to obstacle i's mesh, in the obstacle's own frame (place it with the
+ *  pose of dp_scene_obstacle_info), e.g. to draw the scene: read it with
+ *  dp_mesh_vertices / dp_mesh_triangles. The mesh is shared, not copied (meshes are
+ *  immutable); free the handle with dp_mesh_destroy, before or after the scene.
+ *  Errors: DP_ERR_NULL_POINTER (scene, out), DP_ERR_OUT_OF_RANGE (i >= the obstacle
+ *  count); *out is NULL on failure. Thread-safe. */
+DP_API dp_status dp_scene_obstacle_mesh(const dp_scene *scene, size_t i, dp_mesh **out);
 
 /** Name of the moving object (owned by the scene), or NULL if none is set. */
 DP_API const char *dp_scene_object_name(const dp_scene *scene);
@@ -1841,6 +1852,20 @@ DP_API const char *dp_task_result_stage_warning(const dp_task_result *result, si
  *  task file, status, the failed stage, total seconds, and per stage everything above.
  *  Owned by the result; NULL for NULL. */
 DP_API const char *dp_task_result_report_json(const dp_task_result *result);
+
+/** Writes the run's report as one self-contained HTML page (no script, no external
+ *  file: docs/report.md): the run's status and every stage's report (outcome, status,
+ *  seconds, message, counters, warnings), and SVG plots of what the stages made: the
+ *  ranked coordinate with its fit, derivative and key poses; the part's path in three
+ *  projections with the obstacles, the demonstration and the used key poses; the
+ *  clearance along the path (dp_scene_distance at up to 400 poses); the robot's joint
+ *  positions and velocities against their limits. A plot whose stage did not make its
+ *  object (a failed run) is replaced by a sentence saying why, so a failed run's page
+ *  is written too. Takes about as long as 400 distance queries of the scene. file is
+ *  replaced.
+ *  Errors: DP_ERR_NULL_POINTER (result, file), DP_ERR_IO (file cannot be created or
+ *  written, naming it and the reason). Thread-safe. */
+DP_API dp_status dp_task_result_write_report(const dp_task_result *result, const char *file);
 
 #ifdef __cplusplus
 }

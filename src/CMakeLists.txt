@@ -10,7 +10,7 @@ target_link_libraries(demoplan_objects PUBLIC
   demoplan_cholmod demoplan_ompl)
 
 # Each module lists its own sources.
-foreach(module core demo geometry plan robot io vision capi task)
+foreach(module core demo geometry plan robot io vision capi task report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/sources.cmake)
     include(${module}/sources.cmake)
   endif()

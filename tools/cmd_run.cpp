@@ -1,7 +1,8 @@
 // `demoplan run TASK.json --out DIR [--seed N] [--time-limit S] [--json]`: one whole job
 // of a task file (dp_task_run: scene, robot, capture or demonstration, ranking, plan,
 // trajectory), writing into DIR whatever the stages made -- demonstration.csv,
-// ranking.json, path.json, trajectory.json -- and always report.json (the stage report).
+// ranking.json, path.json, trajectory.json -- and always report.json (the stage report)
+// and report.html (the stage report and the plots, dp_task_result_write_report).
 // Exit code 0 when every stage is done, 3 when planning found no solution within the
 // limits (timeout, cancelled, infeasible, no IK), 1 for bad input or a failed stage
 // (after writing what was made and the report).
@@ -107,6 +108,8 @@ json write_outputs(const dp_task_result *r, const fs::path &dir) {
   }
   write_text(dir / "report.json", dp_task_result_report_json(r));
   files["report"] = (dir / "report.json").string();
+  cli::check(dp_task_result_write_report(r, (dir / "report.html").c_str()));
+  files["report_html"] = (dir / "report.html").string();
   return files;
 }
 
@@ -150,6 +153,7 @@ void run(const RunOptions &o) {
   if (status != DP_OK) std::printf("not solved: %s\n", message.c_str());
   if (files.contains("trajectory")) std::printf("trajectory: %s\n", files["trajectory"].get<std::string>().c_str());
   std::printf("report: %s\n", files["report"].get<std::string>().c_str());
+  std::printf("plots: %s\n", files["report_html"].get<std::string>().c_str());
 }
 
 cli::Register reg([](CLI::App &app) {
@@ -157,7 +161,7 @@ cli::Register reg([](CLI::App &app) {
   auto *cmd = app.add_subcommand("run", "Run a task file: demonstration (recording or pose CSV) to path and trajectory");
   cmd->add_option("task", o->task, "Task JSON file (format demoplan.task, docs/file-formats.md)")->required();
   cmd->add_option("--out", o->out, "Output folder (created): demonstration.csv, ranking.json, path.json, "
-                                   "trajectory.json, report.json")
+                                   "trajectory.json, report.json, report.html")
       ->required();
   auto *seed = cmd->add_option("--seed", o->seed, "Seed of planning and of the robot's IK restarts (default: the task file's)");
   cmd->add_option("--time-limit", o->time_limit, "Time limit of the whole run (s; default: none beyond the stages' own)")

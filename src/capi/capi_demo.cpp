@@ -149,6 +149,10 @@ dp_status dp_coordinate_from_name(const char *name, int32_t *coordinate) {
   });
 }
 
+int32_t dp_ranking_derivative_order(const dp_ranking *ranking) {
+  return ranking ? ranking->ranking.derivative_order : 0;
+}
+
 double dp_ranking_fit_rms(const dp_ranking *ranking) {
   return ranking ? ranking->ranking.fit_rms : 0.0;
 }

@@ -223,6 +223,20 @@ dp_status dp_scene_obstacle_info(const dp_scene *scene, size_t i, double pose[7]
   });
 }
 
+dp_status dp_scene_obstacle_mesh(const dp_scene *scene, size_t i, dp_mesh **out) {
+  if (out) *out = nullptr;
+  return guard(__func__, [&] {
+    require_ptr(scene, "scene");
+    require_ptr(out, "out");
+    const auto &obstacles = scene->scene->obstacles();
+    dp::require(i < obstacles.size(), DP_ERR_OUT_OF_RANGE,
+                "obstacle index " + std::to_string(i) + " is not below the obstacle count " +
+                    std::to_string(obstacles.size()));
+    // The mesh is immutable and shared: the new handle is another owner, not a copy.
+    *out = new dp_mesh{obstacles[i].mesh};
+  });
+}
+
 const char *dp_scene_object_name(const dp_scene *scene) {
   if (!scene || !scene->scene->object()) return nullptr;
   return scene->scene->object()->name.c_str();

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "capi/barrier.hpp"
+#include "report/report.hpp"
 #include "task/task_file.hpp"
 #include "task/task_run.hpp"
 
@@ -130,6 +131,14 @@ const char *dp_task_result_stage_warning(const dp_task_result *r, size_t stage, 
 
 const char *dp_task_result_report_json(const dp_task_result *r) {
   return r ? r->result->report_json.c_str() : nullptr;
+}
+
+dp_status dp_task_result_write_report(const dp_task_result *result, const char *file) {
+  return guard(__func__, [&] {
+    require_ptr(result, "result");
+    require_ptr(file, "file");
+    dp::report::write_report(*result->result, file);
+  });
 }
 
 }  // extern "C"

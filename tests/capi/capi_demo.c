@@ -104,6 +104,7 @@ int main(void) {
   def.smoothing = 1e-6;
   CHECK_STATUS(dp_demo_rank(demo, &def, &ranking), DP_OK);
   CHECK(dp_ranking_coordinate(ranking) == DP_COORD_PITCH);
+  CHECK(dp_ranking_derivative_order(ranking) == 1 && dp_ranking_derivative_order(NULL) == 0);
   CHECK(dp_ranking_count(ranking) == N);
   CHECK_STATUS(dp_ranking_keyposes(ranking, keys, 3, &count), DP_ERR_BUFFER_TOO_SMALL);
   CHECK(count == N);

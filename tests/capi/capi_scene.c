@@ -258,6 +258,23 @@ static void test_queries(void) {
   CHECK_STATUS(dp_scene_obstacle_info(s, 2, got, &tri), DP_ERR_OUT_OF_RANGE);
   CHECK_MESSAGE("obstacle index 2");
   CHECK_STATUS(dp_scene_obstacle_info(NULL, 0, got, &tri), DP_ERR_NULL_POINTER);
+  {
+    /* The obstacle's mesh, shared: it outlives the scene's handle and reads as built. */
+    dp_mesh *m = (dp_mesh *)1;
+    double v[24];
+    size_t n = 0;
+    CHECK_STATUS(dp_scene_obstacle_mesh(s, 1, &m), DP_OK);
+    CHECK(m != NULL && dp_mesh_triangle_count(m) == 12 && dp_mesh_vertex_count(m) == 8);
+    CHECK_STATUS(dp_mesh_vertices(m, v, 8, &n), DP_OK);
+    CHECK(n == 8 && v[0] == cube_v[0] && v[23] == cube_v[23]);
+    dp_mesh_destroy(m);
+    m = (dp_mesh *)1;
+    CHECK_STATUS(dp_scene_obstacle_mesh(s, 2, &m), DP_ERR_OUT_OF_RANGE);
+    CHECK(m == NULL);
+    CHECK_MESSAGE("obstacle index 2");
+    CHECK_STATUS(dp_scene_obstacle_mesh(NULL, 0, &m), DP_ERR_NULL_POINTER);
+    CHECK_STATUS(dp_scene_obstacle_mesh(s, 0, NULL), DP_ERR_NULL_POINTER);
+  }
   CHECK(strcmp(dp_scene_object_name(s), "peg") == 0 && dp_scene_object_triangles(s) == 12);
   CHECK_STATUS(dp_scene_start(s, got), DP_OK);
   CHECK(got[0] == 2 && got[3] == 1);

@@ -173,6 +173,32 @@ static void test_csv_task_runs_to_a_trajectory(void) {
   CHECK(strstr(dp_task_result_report_json(r), "\"failed_stage\": null") != NULL);
   CHECK(strstr(dp_task_result_report_json(r), "\"name\": \"trajectory\"") != NULL);
 
+  /* The report page: written, self-contained, with the four plots. */
+  CHECK_STATUS(dp_task_result_write_report(r, "capi_task_report.html"), DP_OK);
+  {
+    FILE *f = fopen("capi_task_report.html", "rb");
+    static char page[1 << 20];
+    size_t len = 0;
+    CHECK(f != NULL);
+    if (f) {
+      len = fread(page, 1, sizeof page - 1, f);
+      fclose(f);
+    }
+    page[len] = 0;
+    CHECK(strncmp(page, "<!DOCTYPE html>", 15) == 0);
+    CHECK(strstr(page, "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" id=\"ranking\"") != NULL);
+    CHECK(strstr(page, "id=\"path\"") != NULL && strstr(page, "id=\"clearance\"") != NULL);
+    CHECK(strstr(page, "id=\"joints\"") != NULL);
+    CHECK(strstr(page, "<script") == NULL);
+    remove("capi_task_report.html");
+  }
+  CHECK_STATUS(dp_task_result_write_report(NULL, "x.html"), DP_ERR_NULL_POINTER);
+  CHECK_MESSAGE("result");
+  CHECK_STATUS(dp_task_result_write_report(r, NULL), DP_ERR_NULL_POINTER);
+  CHECK_MESSAGE("file");
+  CHECK_STATUS(dp_task_result_write_report(r, "/nonexistent_dir/report.html"), DP_ERR_IO);
+  CHECK_MESSAGE("/nonexistent_dir/report.html");
+
   /* Accessors out of range. */
   CHECK_STATUS(dp_task_result_stage(r, 6, &s), DP_ERR_OUT_OF_RANGE);
   CHECK_MESSAGE("stage 6");

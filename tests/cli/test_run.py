@@ -10,7 +10,7 @@ from _cli import L_DEMO, L_SCENE, NEXTAGE, SOURCE_DIR, CliTestCase, read_json, r
 
 CSV_TASK = os.path.join(SOURCE_DIR, "examples", "tasks", "l_insertion_csv.json")
 RECORDING_TASK = os.path.join(SOURCE_DIR, "examples", "recordings", "l_insertion", "task.json")
-FILES = ["demonstration.csv", "ranking.json", "path.json", "trajectory.json", "report.json"]
+FILES = ["demonstration.csv", "ranking.json", "path.json", "trajectory.json", "report.json", "report.html"]
 
 
 class RunTest(CliTestCase):

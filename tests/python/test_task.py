@@ -35,6 +35,16 @@ class TaskTest(TestCase):
         stages = {s["name"]: s for s in result.stages}
         self.assertEqual(stages["trajectory"]["counters"]["points"], len(traj))
         self.assertEqual(result.report["stages"][-1]["counters"]["points"], len(traj))
+        with tempfile.TemporaryDirectory() as tmp:
+            page = os.path.join(tmp, "report.html")
+            result.write_report(page)
+            with open(page, encoding="utf-8") as f:
+                html = f.read()
+            self.assertTrue(html.startswith("<!DOCTYPE html>"))
+            self.assertIn('id="joints"', html)
+        with self.assertRaises(demoplan.DemoplanError) as e:
+            result.write_report(os.path.join(os.sep, "nonexistent_dir", "report.html"))
+        self.assertIn("nonexistent_dir", str(e.exception))
         # A borrowed object keeps the result alive; closing it does not free the result's.
         del result
         gc.collect()

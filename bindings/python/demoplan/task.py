@@ -114,6 +114,11 @@ class TaskResult(Handle):
         """The report as a dict (format "demoplan.report", docs/file-formats.md)."""
         return json.loads(text(lib.dp_task_result_report_json(self._handle)))
 
+    def write_report(self, file):
+        """Writes report.html: the stage report and SVG plots of what the run made, one
+        self-contained page (dp_task_result_write_report, docs/report.md)."""
+        lib.dp_task_result_write_report(self._handle, path_in(file, "file"))
+
     @property
     def failed_stage(self):
         return self.report["failed_stage"]

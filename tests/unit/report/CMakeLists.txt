@@ -1,0 +1,1 @@
+dp_add_gtest(report_tests report_plots_test.cpp)
