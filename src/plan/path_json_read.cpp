@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/input_limits.hpp"
 #include "core/pose.hpp"
 #include "io/json_fields.hpp"
 #include "plan/path_json.hpp"
@@ -27,7 +28,7 @@ using json_fields::member;
 using json_fields::optional_member;
 
 std::string read_text(const std::string &file) {
-  return read_input_file(file, "path file", DP_MAX_JSON_BYTES);
+  return read_input_file(file, "path file", input_limit(DP_INPUT_JSON));
 }
 
 json parse(const std::string &text) { return json_fields::parse_json(text, "not JSON"); }
