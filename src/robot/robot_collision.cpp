@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "core/input_limits.hpp"
+#include "core/utf8.hpp"
 #include "core/xml_depth.hpp"
 #include "core/input_file.hpp"
 #include "core/log.hpp"
@@ -51,6 +52,7 @@ const char *pair_reason_name(PairReason reason) {
 
 std::vector<std::pair<std::string, std::string>> load_srdf_disabled_pairs(const std::string &path) {
   const std::string text = read_input_file(path, "SRDF file", input_limit(DP_INPUT_XML));
+  require_utf8(text, path);
   require_xml_depth(text, path);
   TiXmlDocument doc;
   doc.Parse(text.c_str());

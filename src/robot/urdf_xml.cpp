@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/utf8.hpp"
 #include "core/xml_depth.hpp"
 #include "core/log.hpp"
 
@@ -147,6 +148,7 @@ void check_mimics(const std::vector<JointInfo> &joints, const std::string &sourc
 }  // namespace
 
 UrdfXml check_urdf_xml(const std::string &xml, const std::string &source) {
+  require_utf8(xml, source);
   require_xml_depth(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);

@@ -31,6 +31,14 @@ static void test_load_and_info(void) {
   CHECK_STATUS(dp_robot_load_urdf("/nonexistent.urdf", NULL, &r), DP_ERR_IO);
   CHECK_STATUS(dp_robot_from_urdf_string("<robot name='x'><link name='a'>", NULL, NULL, &r), DP_ERR_PARSE);
   CHECK_MESSAGE("XML error");
+  /* Not UTF-8: TinyXML read past the end of the text on the 0xF8 lead byte (fuzz_urdf). */
+  CHECK_STATUS(dp_robot_from_urdf_string("<robot name='x'><link name='a\xf8\xf8'/></robot>", NULL, NULL, &r),
+               DP_ERR_PARSE);
+  CHECK_MESSAGE("byte 0xF8 is not UTF-8");
+  CHECK_STATUS(dp_robot_load_urdf(DEMOPLAN_SOURCE_DIR "/tests/data/hostile/urdf_name_with_byte_f8.urdf", NULL, &r),
+               DP_ERR_PARSE);
+  CHECK_MESSAGE("line 2: byte 0xF8 is not UTF-8");
+  CHECK(r == NULL);
   dp_robot_def_init(&def);
   def.tip_link = "nope";
   CHECK_STATUS(dp_robot_load_urdf(NEXTAGE, &def, &r), DP_ERR_UNKNOWN_NAME);
