@@ -7,6 +7,7 @@
 #include <tinyxml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <random>
@@ -28,7 +29,25 @@ using Geometry = std::shared_ptr<const fcl::CollisionGeometryd>;
 struct Shape {
   Geometry geometry;
   Isometry link_T_shape;
+  double radius;  // of a sphere about the shape frame's origin that holds the shape
 };
+
+// Radius of a sphere about the origin holding a mesh's vertices.
+double enclosing_radius(const Mesh &mesh) {
+  double r2 = 0;
+  for (const Eigen::Vector3d &v : mesh.vertices) r2 = std::max(r2, v.squaredNorm());
+  return std::sqrt(r2);
+}
+
+// Rounding room for the bound tests below: they only skip exact queries that cannot hit.
+double padded(double r) { return r * (1 + 1e-9) + 1e-9; }
+
+// Whether a sphere (centre c, radius r) reaches an axis-aligned box.
+bool sphere_reaches_box(const Eigen::Vector3d &c, double r, const Eigen::Vector3d &lo,
+                        const Eigen::Vector3d &hi) {
+  const Eigen::Vector3d d = (c.cwiseMax(lo).cwiseMin(hi) - c);
+  return d.squaredNorm() <= r * r;
+}
 
 bool collide(const fcl::CollisionGeometryd *a, const Isometry &ta, const fcl::CollisionGeometryd *b,
              const Isometry &tb) {
@@ -76,6 +95,9 @@ struct ObstacleSet::Impl {
   std::vector<std::string> names;
   std::vector<std::shared_ptr<const Bvh>> bvhs;
   std::vector<Isometry> poses;
+  // World-frame bounding boxes: a link shape whose sphere misses one skips the FCL query
+  // (which fits a bounding volume to the shape on every call).
+  std::vector<Eigen::Vector3d> world_min, world_max;
 };
 
 ObstacleSet::ObstacleSet(const std::vector<WorldObstacle> &obstacles) {
@@ -88,6 +110,14 @@ ObstacleSet::ObstacleSet(const std::vector<WorldObstacle> &obstacles) {
     impl->names.push_back(o.name);
     impl->bvhs.push_back(slot);
     impl->poses.push_back(o.pose);
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    for (const Eigen::Vector3d &v : o.mesh->vertices) {
+      const Eigen::Vector3d w = o.pose * v;
+      lo = lo.cwiseMin(w);
+      hi = hi.cwiseMax(w);
+    }
+    impl->world_min.push_back(lo);
+    impl->world_max.push_back(hi);
   }
   impl_ = std::move(impl);
 }
@@ -111,20 +141,31 @@ RobotCollision::RobotCollision(std::shared_ptr<const RobotModel> model, const Li
     for (size_t s = 0; s < m.links[l].collision.size(); ++s) {
       const CollisionShape &c = m.links[l].collision[s];
       Geometry g;
+      double radius = 0;
       switch (c.type) {
-        case ShapeType::box: g = std::make_shared<fcl::Boxd>(c.size.x(), c.size.y(), c.size.z()); break;
-        case ShapeType::cylinder: g = std::make_shared<fcl::Cylinderd>(c.size.x(), c.size.y()); break;
-        case ShapeType::sphere: g = std::make_shared<fcl::Sphered>(c.size.x()); break;
+        case ShapeType::box:
+          g = std::make_shared<fcl::Boxd>(c.size.x(), c.size.y(), c.size.z());
+          radius = c.size.norm() / 2;
+          break;
+        case ShapeType::cylinder:  // size: radius, length
+          g = std::make_shared<fcl::Cylinderd>(c.size.x(), c.size.y());
+          radius = std::hypot(c.size.x(), c.size.y() / 2);
+          break;
+        case ShapeType::sphere:
+          g = std::make_shared<fcl::Sphered>(c.size.x());
+          radius = c.size.x();
+          break;
         case ShapeType::mesh: {
           const std::shared_ptr<const Mesh> &mesh = meshes.meshes[l].at(s);
           require(mesh != nullptr, DP_ERR_INTERNAL, "link '" + m.links[l].name + "': mesh not loaded");
           auto &slot = built[mesh.get()];
           if (!slot) slot = build_bvh(*mesh);
           g = slot;
+          radius = enclosing_radius(*mesh);
           break;
         }
       }
-      impl_->shapes[l].push_back({g, c.origin});
+      impl_->shapes[l].push_back({g, c.origin, padded(radius)});
     }
   }
   compute_pairs(options);
@@ -136,9 +177,12 @@ bool RobotCollision::has_geometry(int link) const { return !impl_->shapes.at(lin
 
 bool RobotCollision::pair_collides(const std::vector<Isometry> &w, int a, int b) const {
   for (const Shape &sa : impl_->shapes[a])
-    for (const Shape &sb : impl_->shapes[b])
-      if (collide(sa.geometry.get(), w[a] * sa.link_T_shape, sb.geometry.get(), w[b] * sb.link_T_shape))
-        return true;
+    for (const Shape &sb : impl_->shapes[b]) {
+      const Isometry ta = w[a] * sa.link_T_shape, tb = w[b] * sb.link_T_shape;
+      const double reach = sa.radius + sb.radius;
+      if ((ta.translation() - tb.translation()).squaredNorm() > reach * reach) continue;
+      if (collide(sa.geometry.get(), ta, sb.geometry.get(), tb)) return true;
+    }
   return false;
 }
 
@@ -216,13 +260,17 @@ RobotContact RobotCollision::check(const std::vector<Isometry> &w, const Obstacl
   if (obstacles) {
     const ObstacleSet::Impl &o = obstacles->impl();
     for (size_t l = 0; l < impl_->shapes.size(); ++l)
-      for (const Shape &s : impl_->shapes[l])
-        for (size_t k = 0; k < o.bvhs.size(); ++k)
-          if (collide(s.geometry.get(), w[l] * s.link_T_shape, o.bvhs[k].get(), o.poses[k])) {
+      for (const Shape &s : impl_->shapes[l]) {
+        const Isometry t = w[l] * s.link_T_shape;
+        for (size_t k = 0; k < o.bvhs.size(); ++k) {
+          if (!sphere_reaches_box(t.translation(), s.radius, o.world_min[k], o.world_max[k])) continue;
+          if (collide(s.geometry.get(), t, o.bvhs[k].get(), o.poses[k])) {
             c.link = static_cast<int>(l);
             c.obstacle = static_cast<int>(k);
             return c;
           }
+        }
+      }
   }
   if (self)
     for (const LinkPair &p : checked_)

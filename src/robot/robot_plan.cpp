@@ -100,22 +100,33 @@ class Checker {
     return false;
   }
   size_t object_checks() const { return object_checks_; }
-  // Distance of the held object at a pose to the nearest obstacle (0 when colliding).
-  double clearance(const Isometry &world_T_object) {
+  // Distance of the held object at a pose to the nearest obstacle, capped: min(cap,
+  // clearance), 0 when colliding. A caller that only compares it with thresholds up to
+  // cap loses nothing, and obstacles farther than cap cost no distance query
+  // (CollisionWorld::clearance); uncapped FCL distances took three quarters of the robot
+  // stage on the twisted puzzle.
+  double clearance(const Isometry &world_T_object, double cap = INFINITY) {
     ++object_checks_;
-    const DistanceQuery d = scene_.world().distance(world_T_object);
-    if (d.colliding || d.distance <= 0) {
-      reason_ = d.obstacle >= 0 ? "the held object with obstacle '" + scene_.obstacles()[d.obstacle].name + "'"
-                                : "the held object with an obstacle";
+    const double c = scene_.world().clearance(world_T_object, std::max(cap, options_.min_clearance));
+    if (c <= 0) {
+      const int hit = scene_.world().first_collision(world_T_object);
+      reason_ = hit >= 0 ? "the held object with obstacle '" + scene_.obstacles()[hit].name + "'"
+                         : "the held object touching an obstacle";
       return 0.0;
-    } else if (d.distance < options_.min_clearance) {
+    } else if (c < options_.min_clearance) {
       reason_ = "the held object closer than " + std::to_string(options_.min_clearance * 1e6) +
-                " um to obstacle '" + scene_.obstacles()[d.obstacle].name + "'";
+                " um to an obstacle (" + nearest_obstacle(world_T_object) + ")";
     }
-    return d.distance;
+    return c;
   }
 
  private:
+  // For messages only (a full distance query): "obstacle 'name'".
+  std::string nearest_obstacle(const Isometry &world_T_object) const {
+    const DistanceQuery d = scene_.world().distance(world_T_object);
+    return d.obstacle >= 0 ? "obstacle '" + scene_.obstacles()[d.obstacle].name + "'" : "an obstacle";
+  }
+
   const Chain &chain_;
   const RobotCollision &collision_;
   const Scene &scene_;
@@ -165,11 +176,17 @@ template <class Eval, class Deviation>
 Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviation, const Metric &metric,
                      const RobotPlanOptions &o, const ConfigValid &valid, CurvePoint *hit) {
   constexpr double deviation_step = 2e-4;  // m: a chord of 0.2 mm bends sub-micrometre
-  const auto point = [&](double u) {
+  // A point's clearance is asked up to what the intervals beside it can need: 1.1 times
+  // the move of the interval being cut (its halves need less), for the ends that of the
+  // whole curve. A cap never certifies more than the true clearance would; when it
+  // proves too low for a longer, curved half, that half is only cut once more.
+  const auto pose_at = [&](double u) {
     CurvePoint p{u, eval(u), Isometry::Identity(), INFINITY};
     p.T = checker.object_pose(p.q.data());
-    if (o.held_object) p.clearance = checker.clearance(p.T);
     return p;
+  };
+  const auto measure = [&](CurvePoint &p, double cap) {
+    if (o.held_object) p.clearance = checker.clearance(p.T, cap);
   };
   const auto judge = [&](const CurvePoint &p) {
     if (p.clearance < o.min_clearance) {
@@ -179,7 +196,10 @@ Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviat
     if (deviation && (*deviation)(p.u, p.T) > o.max_deviation) return Follow::deviates;
     return Follow::ok;
   };
-  CurvePoint a = point(0.0), b = point(1.0);
+  CurvePoint a = pose_at(0.0), b = pose_at(1.0);
+  const double whole = 1.1 * metric(a.T, b.T);
+  measure(a, whole);
+  measure(b, whole);
   for (const CurvePoint *p : {&a, &b})
     if (const Follow f = judge(*p); f != Follow::ok) return f;
   std::vector<std::pair<CurvePoint, CurvePoint>> stack;
@@ -196,7 +216,8 @@ Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviat
       if (hit) *hit = l;
       return Follow::too_close;
     }
-    CurvePoint m = point((l.u + r.u) / 2);
+    CurvePoint m = pose_at((l.u + r.u) / 2);
+    measure(m, 1.1 * move);
     if (const Follow f = judge(m); f != Follow::ok) return f;
     if (!joints_fine && !valid(m.q.data())) return Follow::collides;
     CurvePoint l2 = l, r2 = r;
@@ -366,11 +387,15 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
           const bool splittable = metric(samples[i - 1], samples[i]) > options.max_deviation;
           const bool room = result.refinements + result.detours < max_insertions;
           // Where the held object strays from the object path, or comes too close to an
-          // obstacle while the path there keeps its distance: a sample of the path there.
-          if ((f == Follow::deviates || f == Follow::too_close) && splittable && room) {
-            const double u = f == Follow::deviates ? 0.5 : std::clamp(hit.u, 0.25, 0.75);
+          // obstacle while the path there keeps its distance, or the straight joint
+          // segment collides (its object motion bulges off a path that passes within
+          // micrometres of an obstacle, as in the twisted puzzle's keyholes): a sample of
+          // the path there, so the joint chords shrink with the path's.
+          if (f != Follow::ok && splittable && room) {
+            const double u = f == Follow::too_close ? std::clamp(hit.u, 0.25, 0.75) : 0.5;
             const Isometry on_path = plan::interpolate_pose(samples[i - 1], samples[i], u);
-            if (f == Follow::deviates || checker.clearance(on_path) >= 2 * options.min_clearance) {
+            if (f != Follow::too_close ||
+                checker.clearance(on_path, 2 * options.min_clearance) >= 2 * options.min_clearance) {
               samples.insert(samples.begin() + static_cast<std::ptrdiff_t>(i), on_path);
               ++result.refinements;
               continue;
@@ -387,7 +412,7 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
               so.rotation_length = std::max(metric.rotation_length, 1e-3);
               const double want = options.detour_clearance;
               free_search = std::make_unique<plan::Se3Setup>(
-                  so, [&checker, want](const Isometry &T) { return checker.clearance(T) >= want; });
+                  so, [&checker, want](const Isometry &T) { return checker.clearance(T, want) >= want; });
             }
             const bool at_end = hit.u >= 1.0 && i + 1 < samples.size();
             const Isometry near = hit.u > 0.0 && hit.u < 1.0
