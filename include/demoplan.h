@@ -1792,7 +1792,9 @@ DP_API dp_status dp_calibrate_rig(const char *const *image_folders, size_t camer
  *   "plan"           dp_plan_object, guided by the demonstration
  *   "trajectory"     dp_plan_robot along the planned path     (only with a robot) */
 
-/** A loaded task file. Immutable; share it across threads. */
+/** A loaded task file, or a task built with dp_task_create and the setters. Immutable
+ *  once filled: share it across threads, but do not call a setter while a dp_task_run of
+ *  the same task is running. */
 typedef struct dp_task dp_task;
 
 /** The outcome of dp_task_run: what each stage made and its report. Immutable. */
@@ -1818,8 +1820,59 @@ DP_API dp_status dp_task_load_json(const char *file, dp_task **out);
 DP_API void dp_task_destroy(dp_task *task);
 
 /** The task file's path as given to dp_task_load_json (owned by the task); NULL for
- *  NULL. */
+ *  NULL; "" for a task made by dp_task_create. */
 DP_API const char *dp_task_file(const dp_task *task);
+
+/* Building a task in code instead of a file: dp_task_create, then at least a scene and
+ * a demonstration (a pose array through dp_demo_from_poses, or any demo handle), and
+ * optionally a robot. The setters also work on a loaded task file, replacing what the
+ * file named: e.g. a task file for the cell, with each new demonstration set in code.
+ * Each setter replaces the previous value of its kind. The stages are those of a task
+ * file ("scene", "robot", "demonstration", ...); a stage whose input was given as a
+ * handle reports it and loads nothing. Setters copy what they are given, except the
+ * scene and the robot, which are borrowed (below). They check only what they can
+ * check without the other inputs; each def is checked by its stage's own call during
+ * dp_task_run, with that call's status and message. */
+
+/** A new, empty task: dp_task_run fails with DP_ERR_INVALID_STATE until it has a scene
+ *  and a demonstration. Free it with dp_task_destroy.
+ *  Errors: DP_ERR_NULL_POINTER, DP_ERR_OUT_OF_MEMORY. */
+DP_API dp_status dp_task_create(dp_task **out);
+
+/** The demonstration, replacing a task file's recording or pose CSV. The task keeps its
+ *  own reference to the poses (a demo is immutable): the caller may destroy `demo` at
+ *  once. Errors: DP_ERR_NULL_POINTER. */
+DP_API dp_status dp_task_set_demo(dp_task *task, const dp_demo *demo);
+
+/** The scene, replacing a task file's: a committed scene, borrowed. It must stay alive
+ *  and unchanged while the task uses it, and while any result of a run reads it
+ *  (dp_task_result_scene returns this handle). Errors: DP_ERR_NULL_POINTER,
+ *  DP_ERR_INVALID_STATE (the scene is not committed). */
+DP_API dp_status dp_task_set_scene(dp_task *task, const dp_scene *scene);
+
+/** The robot for the trajectory stage, replacing a task file's, borrowed like the
+ *  scene (it must have a chain), with everything dp_plan_robot takes in `def`:
+ *  placement (world_T_base), grasp (object_T_tool), limits, scaling, steps, rate and the
+ *  stage's own time_limit_s. def is copied, with its seed, max_velocity and
+ *  max_acceleration arrays (dof values each, when not NULL); its should_stop and user
+ *  are ignored (the run's dp_task_run_def provides them) and dp_task_run_def.seed, when
+ *  it overrides, replaces random_seed. NULL def: dp_robot_plan_def_init's defaults.
+ *  A NULL robot removes the robot: the run then ends with the object path.
+ *  Errors: DP_ERR_NULL_POINTER (task), DP_ERR_INVALID_STATE (the robot has no chain),
+ *  DP_ERR_BAD_STRUCT_SIZE. */
+DP_API dp_status dp_task_set_robot(dp_task *task, const dp_robot *robot,
+                                   const dp_robot_plan_def *def);
+
+/** The ranking options (copied; its should_stop, user and time_limit_s are replaced by
+ *  the run's). NULL: dp_rank_def_init's defaults. Errors: DP_ERR_NULL_POINTER (task),
+ *  DP_ERR_BAD_STRUCT_SIZE. */
+DP_API dp_status dp_task_set_rank_def(dp_task *task, const dp_rank_def *def);
+
+/** The planning options (copied, the planner name too; def->rank is ignored: planning
+ *  is guided by the ranking stage's options; should_stop, progress and user are the
+ *  run's). NULL: dp_plan_def_init's defaults. Errors: DP_ERR_NULL_POINTER (task),
+ *  DP_ERR_BAD_STRUCT_SIZE. */
+DP_API dp_status dp_task_set_plan_def(dp_task *task, const dp_plan_def *def);
 
 /** Progress of dp_task_run, on the calling thread: at the start of every stage (done =
  *  0, total = -1), during "capture" after every frame (frames done and the total, -1 if
@@ -1871,7 +1924,8 @@ DP_API void dp_task_run_def_init(dp_task_run_def *def);
  *  stages after it are "not_run". Free it with dp_task_result_destroy.
  *  Errors that leave *out NULL (nothing ran): DP_ERR_NULL_POINTER (task, out),
  *  DP_ERR_BAD_STRUCT_SIZE, DP_ERR_NOT_FINITE, DP_ERR_OUT_OF_RANGE (def->time_limit_s
- *  <= 0, def->override_seed not 0 or 1), DP_ERR_OUT_OF_MEMORY.
+ *  <= 0, def->override_seed not 0 or 1), DP_ERR_INVALID_STATE (a task from
+ *  dp_task_create without a scene or a demonstration), DP_ERR_OUT_OF_MEMORY.
  *  Thread-safe for concurrent runs of the same task; callbacks run on the calling
  *  thread. */
 DP_API dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def,

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "capi/barrier.hpp"
+#include "capi/def_sizes.hpp"
 #include "capi/call_limits.hpp"
 #include "capi/handles_demo.hpp"
 #include "core/deadline.hpp"
@@ -20,7 +21,6 @@ namespace {
 const char *const coordinate_names[] = {"auto", "x", "y", "z", "roll", "pitch", "yaw", "angle"};
 
 // The size of dp_rank_def in the first release; older callers may pass no less.
-constexpr size_t rank_def_v1_size = offsetof(dp_rank_def, time_limit_s);
 
 template <class T>
 void set_null(T **out) {
@@ -110,7 +110,7 @@ dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def, dp_ranking *
   return guard(__func__, [&] {
     require_ptr(out, "out");
     require_ptr(demo, "demo");
-    const dp_rank_def d = dp::capi::read_def(def, dp_rank_def_init, rank_def_v1_size, "def");
+    const dp_rank_def d = dp::capi::read_def(def, dp_rank_def_init, dp::capi::rank_def_v1_size, "def");
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     auto r = std::make_unique<dp_ranking>();
     r->demo = demo->demo;

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "capi/barrier.hpp"
+#include "capi/def_sizes.hpp"
 #include "capi/handles_demo.hpp"
 #include "capi/handles_geometry.hpp"
 #include "capi/handles_plan.hpp"
@@ -19,7 +20,6 @@ using dp::capi::require_ptr;
 namespace {
 
 // Callers built before split_try_time was appended pass the smaller struct.
-constexpr size_t plan_def_v1_size = offsetof(dp_plan_def, split_try_time);
 
 dp::plan::ObjectPlanOptions options_of(const dp_plan_def &d) {
   dp::plan::ObjectPlanOptions o;
@@ -190,7 +190,7 @@ dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,
   return guard(__func__, [&] {
     require_ptr(out, "out");
     require_ptr(scene, "scene");
-    const dp_plan_def d = dp::capi::read_def(def, dp_plan_def_init, plan_def_v1_size, "def");
+    const dp_plan_def d = dp::capi::read_def(def, dp_plan_def_init, dp::capi::plan_def_v1_size, "def");
     const dp::plan::ObjectPlanOptions o = options_of(d);
     const dp::Demo *demo = demo_or_null ? demo_or_null->demo.get() : nullptr;
     *out = dp::capi::make_path(numbered(dp::plan::plan_object(*scene->scene, demo, o))).release();

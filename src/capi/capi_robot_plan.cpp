@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "capi/barrier.hpp"
+#include "capi/def_sizes.hpp"
 #include "capi/handles_geometry.hpp"
 #include "capi/handles_robot.hpp"
 #include "capi/trajectory_info.hpp"
@@ -17,7 +18,6 @@ using dp::capi::require_ptr;
 namespace {
 
 // The first published size; later fields keep their defaults for older callers.
-constexpr size_t plan_def_v1_size = offsetof(dp_robot_plan_def, velocity_scaling);
 
 const dp::Chain &chain_of(const dp_robot *robot) {
   require_ptr(robot, "robot");
@@ -139,7 +139,7 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
                 "the object path is empty (n = 0): give at least one pose world_T_object (a path that "
                 "dp_plan_object did not solve has none)");
     require_ptr(object_poses7, "object_poses7");
-    const dp_robot_plan_def d = dp::capi::read_def(def, dp_robot_plan_def_init, plan_def_v1_size, "def");
+    const dp_robot_plan_def d = dp::capi::read_def(def, dp_robot_plan_def_init, dp::capi::robot_plan_def_v1_size, "def");
     std::vector<dp::Isometry> poses;
     poses.reserve(n);
     for (size_t i = 0; i < n; ++i)

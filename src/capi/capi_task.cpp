@@ -3,6 +3,10 @@
 #include <cstring>
 
 #include "capi/barrier.hpp"
+#include "capi/def_sizes.hpp"
+#include "capi/handles_demo.hpp"
+#include "capi/handles_geometry.hpp"
+#include "capi/handles_robot.hpp"
 #include "report/report.hpp"
 #include "task/task_file.hpp"
 #include "task/task_run.hpp"
@@ -47,6 +51,92 @@ void dp_task_destroy(dp_task *task) { delete task; }
 
 const char *dp_task_file(const dp_task *task) { return task ? task->spec.file.c_str() : nullptr; }
 
+dp_status dp_task_create(dp_task **out) {
+  if (out) *out = nullptr;
+  return guard(__func__, [&] {
+    require_ptr(out, "out");
+    auto task = std::make_unique<dp_task>();
+    dp_rank_def_init(&task->spec.rank);
+    dp_plan_def_init(&task->spec.plan);
+    task->spec.planner = task->spec.plan.planner;
+    dp_robot_plan_def_init(&task->spec.trajectory);
+    *out = task.release();
+  });
+}
+
+dp_status dp_task_set_demo(dp_task *task, const dp_demo *demo) {
+  return guard(__func__, [&] {
+    require_ptr(task, "task");
+    require_ptr(demo, "demo");
+    dp::task::TaskSpec &t = task->spec;
+    t.given.demo = std::shared_ptr<dp_demo>(new dp_demo{demo->demo}, dp_demo_destroy);
+    t.recording.reset();
+    t.demonstration.clear();
+  });
+}
+
+dp_status dp_task_set_scene(dp_task *task, const dp_scene *scene) {
+  return guard(__func__, [&] {
+    require_ptr(task, "task");
+    require_ptr(scene, "scene");
+    dp::require(scene->scene->committed(), DP_ERR_INVALID_STATE,
+                "the scene is not committed (dp_scene_commit it before dp_task_set_scene)");
+    task->spec.given.scene = scene;
+  });
+}
+
+dp_status dp_task_set_robot(dp_task *task, const dp_robot *robot, const dp_robot_plan_def *def) {
+  return guard(__func__, [&] {
+    require_ptr(task, "task");
+    dp::task::TaskSpec &t = task->spec;
+    if (!robot) {
+      t.robot.reset();
+      t.given.robot = nullptr;
+      return;
+    }
+    dp::require(robot->has_chain, DP_ERR_INVALID_STATE,
+                "the robot has no chain (give dp_robot_def.tip_link when loading it)");
+    const dp_robot_plan_def d =
+        dp::capi::read_def(def, dp_robot_plan_def_init, dp::capi::robot_plan_def_v1_size, "def");
+    const size_t dof = robot->chain.dof();
+    const auto copy = [dof](const double *p) { return p ? std::vector<double>(p, p + dof) : std::vector<double>(); };
+    dp::task::GivenInputs &g = t.given;
+    g.seed = copy(d.seed);
+    g.max_velocity = copy(d.max_velocity);
+    g.max_acceleration = copy(d.max_acceleration);
+    g.trajectory = d;
+    g.trajectory.seed = g.trajectory.max_velocity = g.trajectory.max_acceleration = nullptr;
+    g.trajectory.should_stop = nullptr;
+    g.trajectory.user = nullptr;
+    g.robot = robot;
+  });
+}
+
+dp_status dp_task_set_rank_def(dp_task *task, const dp_rank_def *def) {
+  return guard(__func__, [&] {
+    require_ptr(task, "task");
+    task->spec.rank = dp::capi::read_def(def, dp_rank_def_init, dp::capi::rank_def_v1_size, "def");
+    task->spec.rank.should_stop = nullptr;
+    task->spec.rank.user = nullptr;
+  });
+}
+
+dp_status dp_task_set_plan_def(dp_task *task, const dp_plan_def *def) {
+  return guard(__func__, [&] {
+    require_ptr(task, "task");
+    dp::task::TaskSpec &t = task->spec;
+    t.plan = dp::capi::read_def(def, dp_plan_def_init, dp::capi::plan_def_v1_size, "def");
+    dp_plan_def defaults;
+    dp_plan_def_init(&defaults);
+    t.planner = t.plan.planner ? t.plan.planner : defaults.planner;
+    t.plan.planner = nullptr;  // pointed at t.planner by the plan stage
+    t.plan.rank = nullptr;
+    t.plan.should_stop = nullptr;
+    t.plan.progress = nullptr;
+    t.plan.user = nullptr;
+  });
+}
+
 void dp_task_run_def_init(dp_task_run_def *def) {
   if (!def) return;
   std::memset(def, 0, sizeof *def);
@@ -65,6 +155,11 @@ dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def, dp_task_r
                 "def->time_limit_s must be > 0 (s; DP_NO_TIME_LIMIT or +inf: no limit)");
     dp::require(d.override_seed == 0 || d.override_seed == 1, DP_ERR_OUT_OF_RANGE,
                 "def->override_seed must be 0 or 1");
+    const dp::task::TaskSpec &t = task->spec;
+    dp::require(!t.scene.empty() || t.given.scene, DP_ERR_INVALID_STATE,
+                "the task has no scene (dp_task_set_scene)");
+    dp::require(t.recording || !t.demonstration.empty() || t.given.demo, DP_ERR_INVALID_STATE,
+                "the task has no demonstration (dp_task_set_demo)");
     dp::task::RunControl c;
     c.time_limit_s = d.time_limit_s;
     c.should_stop = d.should_stop;

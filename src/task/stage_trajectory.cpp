@@ -25,17 +25,12 @@ const char *outcome_name(int32_t o) {
   return o >= 0 && o <= 5 ? names[o] : "unknown";
 }
 
-}  // namespace
-
-void stage_trajectory(Run &run, StageReport &report) {
+// dp_plan_robot's def from the task file's robot section.
+dp_robot_plan_def def_from_file(const Run &run, size_t dof, std::vector<double> &vmax, std::vector<double> &amax) {
   const Robot &r = *run.task.robot;
-  const dp_robot *robot = run.result.robot.get();
-  const size_t dof = dp_robot_dof(robot);
   dp_robot_plan_def def = run.task.trajectory;
-  def.time_limit_s = run.stage_limit(def.time_limit_s);
   std::copy(r.base_pose, r.base_pose + 7, def.world_T_base);
   std::copy(r.grasp, r.grasp + 7, def.object_T_tool);
-  std::vector<double> seed, vmax, amax;
   if (!r.seed_joints.empty()) {
     require(r.seed_joints.size() == dof, DP_ERR_INVALID_ARGUMENT,
             "robot.seed_joints: " + std::to_string(r.seed_joints.size()) + " values for a chain of " +
@@ -47,9 +42,29 @@ void stage_trajectory(Run &run, StageReport &report) {
   // Without scaling in the task, the joint_limits file's defaults (MoveIt's rule, as
   // `demoplan trajectory`).
   double vs = 1, as = 1;
-  check(dp_robot_default_scaling(robot, &vs, &as));
+  check(dp_robot_default_scaling(run.result.robot.get(), &vs, &as));
   def.velocity_scaling = r.velocity_scaling.value_or(vs);
   def.acceleration_scaling = r.acceleration_scaling.value_or(as);
+  return def;
+}
+
+// dp_plan_robot's def as given to dp_task_set_robot, its arrays pointing at the copies.
+dp_robot_plan_def def_given(const GivenInputs &g) {
+  dp_robot_plan_def def = g.trajectory;
+  def.seed = g.seed.empty() ? nullptr : g.seed.data();
+  def.max_velocity = g.max_velocity.empty() ? nullptr : g.max_velocity.data();
+  def.max_acceleration = g.max_acceleration.empty() ? nullptr : g.max_acceleration.data();
+  return def;
+}
+
+}  // namespace
+
+void stage_trajectory(Run &run, StageReport &report) {
+  const dp_robot *robot = run.result.robot.get();
+  const size_t dof = dp_robot_dof(robot);
+  std::vector<double> vmax, amax;
+  dp_robot_plan_def def = run.task.given.robot ? def_given(run.task.given) : def_from_file(run, dof, vmax, amax);
+  def.time_limit_s = run.stage_limit(def.time_limit_s);
   def.should_stop = run.control.should_stop ? stop_of : nullptr;
   def.user = &run;
   if (run.control.override_seed) def.random_seed = run.control.seed;

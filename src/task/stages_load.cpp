@@ -7,6 +7,15 @@
 namespace dp::task {
 
 void stage_scene(Run &run, StageReport &report) {
+  if (const dp_scene *given = run.task.given.scene) {
+    run.stage_limit(DP_NO_TIME_LIMIT);
+    run.result.scene.borrow(given);
+    report.count("obstacles", static_cast<double>(dp_scene_obstacle_count(given)));
+    report.count("object_triangles", static_cast<double>(dp_scene_object_triangles(given)));
+    report.message = std::string("the caller's scene: moving object '") + dp_scene_object_name(given) +
+                     "' among " + std::to_string(dp_scene_obstacle_count(given)) + " obstacle(s)";
+    return;
+  }
   dp_scene_load_def def;
   dp_scene_load_def_init(&def);
   def.time_limit_s = run.stage_limit(DP_NO_TIME_LIMIT);  // the rest of the run's
@@ -23,6 +32,14 @@ void stage_scene(Run &run, StageReport &report) {
 
 void stage_robot(Run &run, StageReport &report) {
   run.stage_limit(DP_NO_TIME_LIMIT);
+  if (const dp_robot *given = run.task.given.robot) {
+    run.result.robot.borrow(given);
+    report.count("dof", static_cast<double>(dp_robot_dof(given)));
+    report.count("links", static_cast<double>(dp_robot_link_count(given)));
+    report.message = std::string("the caller's robot '") + dp_robot_name(given) + "', " +
+                     std::to_string(dp_robot_dof(given)) + " joints";
+    return;
+  }
   const Robot &r = *run.task.robot;
   dp_robot_def def;
   dp_robot_def_init(&def);
@@ -54,6 +71,13 @@ void stage_robot(Run &run, StageReport &report) {
 
 void stage_demonstration(Run &run, StageReport &report) {
   run.stage_limit(DP_NO_TIME_LIMIT);
+  if (run.task.given.demo) {
+    const dp_demo *given = run.task.given.demo.get();
+    run.result.demo.share(run.task.given.demo);
+    report.count("poses", static_cast<double>(dp_demo_count(given)));
+    report.message = std::to_string(dp_demo_count(given)) + " poses given by the caller";
+    return;
+  }
   dp_demo *demo = nullptr;
   check(dp_demo_load_csv(run.task.demonstration.c_str(), &demo));
   run.result.demo.reset(demo);

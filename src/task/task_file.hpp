@@ -4,6 +4,7 @@
 // default and every range check stays the one of the stage's own call.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -36,8 +37,18 @@ struct Robot {
   std::vector<double> seed_joints, max_velocity, max_acceleration;
 };
 
+// Inputs given as handles through the C setters (dp_task_set_*) instead of files.
+struct GivenInputs {
+  const dp_scene *scene = nullptr;     // borrowed (the caller keeps it alive)
+  const dp_robot *robot = nullptr;     // borrowed
+  std::shared_ptr<dp_demo> demo;       // the task's own reference to the poses
+  // With `robot`: dp_plan_robot's def as given, its arrays kept here (pointers unset).
+  dp_robot_plan_def trajectory{};
+  std::vector<double> seed, max_velocity, max_acceleration;
+};
+
 struct TaskSpec {
-  std::string file;  // as given
+  std::string file;  // as given; "" for a task built with the setters
   std::optional<Recording> recording;
   std::string demonstration;  // a pose CSV, when there is no recording
   std::string scene;
@@ -47,6 +58,9 @@ struct TaskSpec {
   std::string planner;  // plan.planner points here at run time
   dp_robot_plan_def trajectory{};
   double time_limit_s = DP_NO_TIME_LIMIT;
+  GivenInputs given;
+
+  bool has_robot() const { return robot || given.robot; }
 };
 
 // Reads and checks a task file. Throws dp::Error (IO, PARSE, UNSUPPORTED, UNKNOWN_NAME,

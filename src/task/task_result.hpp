@@ -19,6 +19,21 @@ struct HandleDeleter {
 template <class T, void (*Destroy)(T *)>
 using Owned = std::unique_ptr<T, HandleDeleter<T, Destroy>>;
 
+// A C handle the result made (owned), shares with the task, or borrows from the caller
+// (a handle given to dp_task_set_scene / _robot).
+template <class T, void (*Destroy)(T *)>
+class Held {
+ public:
+  void reset(T *p) { p_ = std::shared_ptr<T>(p, Destroy); }
+  void share(std::shared_ptr<T> p) { p_ = std::move(p); }
+  void borrow(const T *p) { p_ = std::shared_ptr<T>(std::shared_ptr<T>(), const_cast<T *>(p)); }
+  T *get() const { return p_.get(); }
+  explicit operator bool() const { return p_.get() != nullptr; }
+
+ private:
+  std::shared_ptr<T> p_;
+};
+
 struct StageReport {
   std::string name;
   int32_t state = DP_STAGE_NOT_RUN;
@@ -39,9 +54,9 @@ struct TaskResult {
   std::vector<StageReport> stages;  // every stage of the task, in run order
   std::string report_json;          // made once the run ended (task_report.cpp)
 
-  Owned<dp_scene, dp_scene_destroy> scene;
-  Owned<dp_robot, dp_robot_destroy> robot;
-  Owned<dp_demo, dp_demo_destroy> demo;
+  Held<dp_scene, dp_scene_destroy> scene;
+  Held<dp_robot, dp_robot_destroy> robot;
+  Held<dp_demo, dp_demo_destroy> demo;
   Owned<dp_ranking, dp_ranking_destroy> ranking;
   Owned<dp_path, dp_path_destroy> path;
   Owned<dp_trajectory, dp_trajectory_destroy> trajectory;

@@ -19,12 +19,12 @@ struct StageEntry {
 // that a typo there fails before minutes of capture.
 std::vector<StageEntry> stages_of(const TaskSpec &t) {
   std::vector<StageEntry> s{{"scene", stage_scene}};
-  if (t.robot) s.push_back({"robot", stage_robot});
+  if (t.has_robot()) s.push_back({"robot", stage_robot});
   if (t.recording) s.push_back({"capture", stage_capture});
   else s.push_back({"demonstration", stage_demonstration});
   s.push_back({"ranking", stage_ranking});
   s.push_back({"plan", stage_plan});
-  if (t.robot) s.push_back({"trajectory", stage_trajectory});
+  if (t.has_robot()) s.push_back({"trajectory", stage_trajectory});
   return s;
 }
 
