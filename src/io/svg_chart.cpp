@@ -1,6 +1,7 @@
 // Writes svg_chart.hpp's figures as SVG 1.1 text.
 #include "io/svg_chart.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -175,17 +176,43 @@ void data(Writer &w, const Panel &p, const PanelLayout &l, const std::string &cl
     else
       w.text(l.x1 - 4, l.py(r.at) - 4, r.label, "end", (" fill=\"" + escape(r.color) + "\"").c_str());
   }
+  std::vector<LabelSpot> taken;
   for (const auto &m : p.marks) {
     o << "<circle cx=\"" << num(l.px(m.x)) << "\" cy=\"" << num(l.py(m.y)) << "\" r=\"" << num(m.radius)
       << "\" fill=\"" << escape(m.color) << "\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
-    if (!m.label.empty())
-      w.text(l.px(m.x) + m.radius + 2, l.py(m.y) - m.radius, m.label, "start",
+    LabelSpot spot;
+    if (!m.label.empty() && place_label(l.px(m.x), l.py(m.y), m.radius, m.label.size(), taken, &spot))
+      w.text(spot.x, spot.y, m.label, spot.anchor_end ? "end" : "start",
              (" fill=\"" + escape(m.color) + "\"").c_str());
   }
   o << "</g>\n";
 }
 
 }  // namespace
+
+bool place_label(double px, double py, double radius, size_t chars, std::vector<LabelSpot> &taken,
+                 LabelSpot *out) {
+  constexpr double font = 11, em = 0.6 * font;
+  const double width = em * static_cast<double>(chars);
+  const double gap = radius + 2;
+  const double above = py - radius, below = py + radius + font - 2;  // baselines
+  const LabelSpot spots[4] = {
+      {px + gap, above, false, px + gap, above - font + 2, px + gap + width, above + 2},
+      {px + gap, below, false, px + gap, below - font + 2, px + gap + width, below + 2},
+      {px - gap, above, true, px - gap - width, above - font + 2, px - gap, above + 2},
+      {px - gap, below, true, px - gap - width, below - font + 2, px - gap, below + 2},
+  };
+  for (const LabelSpot &s : spots) {
+    const bool free = std::none_of(taken.begin(), taken.end(), [&s](const LabelSpot &t) {
+      return s.left < t.right && t.left < s.right && s.top < t.bottom && t.top < s.bottom;
+    });
+    if (!free) continue;
+    taken.push_back(s);
+    *out = s;
+    return true;
+  }
+  return false;
+}
 
 std::string render(const Figure &f) {
   require(valid_id(f.id), DP_ERR_INVALID_ARGUMENT,

@@ -90,6 +90,19 @@ std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 // the step needs).
 std::string tick_label(double v, double step);
 
+// A mark's label beside its mark: the text's anchor point (SVG "start" or "end") and the
+// box it covers (px), by an estimate of 0.6 em per character at 11 px.
+struct LabelSpot {
+  double x = 0, y = 0;
+  bool anchor_end = false;
+  double left = 0, top = 0, right = 0, bottom = 0;
+};
+// The first of four spots around a mark (right above, right below, left above, left
+// below) whose box meets none in `taken`; it is added to `taken`. False when all four
+// meet one: the label is left out rather than drawn over another (dense key poses).
+bool place_label(double px, double py, double radius, size_t chars, std::vector<LabelSpot> &taken,
+                 LabelSpot *out);
+
 // The whole document (starting with <svg ...>, no XML declaration, so it can be inlined
 // in HTML as is). Throws what layout_panel throws, and INVALID_ARGUMENT for a figure
 // without panels, an id that is not [A-Za-z][A-Za-z0-9_-]*, or a size <= 0.

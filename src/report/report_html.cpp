@@ -63,7 +63,14 @@ void stage_table(std::ostringstream &o, const task::TaskResult &r) {
       << escape(s.message) << "</td><td>";
     for (const auto &[k, v] : s.counters) o << escape(k) << " = " << escape(number(v)) << "<br>";
     o << "</td><td class=\"warn\">";
-    for (const auto &w : s.warnings) o << escape(w) << "<br>";
+    // A long list (a key pose moved for every tracker pose in contact) folds after three.
+    constexpr size_t shown = 3;
+    for (size_t i = 0; i < s.warnings.size() && i < shown; ++i) o << escape(s.warnings[i]) << "<br>";
+    if (s.warnings.size() > shown) {
+      o << "<details><summary>" << s.warnings.size() - shown << " more</summary>";
+      for (size_t i = shown; i < s.warnings.size(); ++i) o << escape(s.warnings[i]) << "<br>";
+      o << "</details>";
+    }
     o << "</td></tr>\n";
   }
   o << "</table>\n";

@@ -235,4 +235,39 @@ TEST(SvgRender, ShapesBecomeOnePathPerObstacle) {
   EXPECT_EQ(status_of(figure_of(bad)), DP_ERR_INVALID_ARGUMENT);
 }
 
+// Labels of marks on one spot go round it, never over each other, and are left out when
+// no side is free; the marks themselves are all drawn.
+TEST(SvgLabels, CrowdedMarksNeverOverlapTheirLabels) {
+  std::vector<LabelSpot> taken;
+  LabelSpot spots[5];
+  bool placed[5];
+  for (int i = 0; i < 5; ++i) placed[i] = place_label(100, 100, 4, 3, taken, &spots[i]);
+  EXPECT_TRUE(placed[0] && placed[1] && placed[2] && placed[3]);
+  EXPECT_FALSE(placed[4]);
+  ASSERT_EQ(taken.size(), 4u);
+  EXPECT_FALSE(spots[0].anchor_end);
+  EXPECT_GT(spots[0].left, 100);   // right of the mark
+  EXPECT_LT(spots[0].bottom, 100.5);  // above its centre line
+  EXPECT_TRUE(spots[2].anchor_end);
+  EXPECT_LT(spots[2].right, 100);  // left of the mark
+  for (size_t a = 0; a < taken.size(); ++a)
+    for (size_t b = a + 1; b < taken.size(); ++b) {
+      const LabelSpot &s = taken[a], &t = taken[b];
+      EXPECT_FALSE(s.left < t.right && t.left < s.right && s.top < t.bottom && t.top < s.bottom) << a << " " << b;
+    }
+  // A mark far away gets its first choice again.
+  LabelSpot far;
+  EXPECT_TRUE(place_label(300, 100, 4, 3, taken, &far));
+  EXPECT_FALSE(far.anchor_end);
+
+  Panel p = simple_panel();
+  for (int i = 0; i < 6; ++i) p.marks.push_back({2.0, 0.5, "#" + std::to_string(i), "#d62728", 4});
+  const std::string svg = render(figure_of(p));
+  size_t circles = 0, labels = 0;
+  for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++circles;
+  for (int i = 0; i < 6; ++i) labels += svg.find(">#" + std::to_string(i) + "<") != std::string::npos;
+  EXPECT_GE(circles, 6u);
+  EXPECT_EQ(labels, 4u);
+}
+
 }  // namespace
