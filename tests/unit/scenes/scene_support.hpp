@@ -33,6 +33,14 @@ struct PathHandle {
   dp_path *p = nullptr;
   ~PathHandle() { dp_path_destroy(p); }
 };
+struct TaskHandle {
+  dp_task *p = nullptr;
+  ~TaskHandle() { dp_task_destroy(p); }
+};
+struct ResultHandle {
+  dp_task_result *p = nullptr;
+  ~ResultHandle() { dp_task_result_destroy(p); }
+};
 
 inline double quat_dot(const Pose &a, const Pose &b) {
   return a[3] * b[3] + a[4] * b[4] + a[5] * b[5] + a[6] * b[6];

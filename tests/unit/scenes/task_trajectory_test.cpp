@@ -32,15 +32,6 @@ using namespace scene_test_support;
 using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 using nlohmann::json;
 
-struct TaskHandle {
-  dp_task *p = nullptr;
-  ~TaskHandle() { dp_task_destroy(p); }
-};
-struct ResultHandle {
-  dp_task_result *p = nullptr;
-  ~ResultHandle() { dp_task_result_destroy(p); }
-};
-
 std::string task_file(const std::string &name) {
   return std::string(DEMOPLAN_SOURCE_DIR) + "/examples/tasks/" + name + ".json";
 }
