@@ -80,3 +80,40 @@ class TaskTest(TestCase):
         with self.assertRaises(demoplan.DemoplanError) as e:
             demoplan.run_task(CSV_TASK, time_limit_s=-1)
         self.assertEqual(e.exception.name, "DP_ERR_OUT_OF_RANGE")
+
+    def test_task_built_from_pose_arrays(self):
+        """The whole job from Python objects: poses as arrays, the scene and robot loaded
+        here, options as keywords (dp_task_create and the setters)."""
+        poses = demoplan.Demo.load_csv(os.path.join(L_DIR, "demo.csv"))
+        robot = demoplan.Robot.load(os.path.join(SOURCE_DIR, "examples", "robots", "nextage_like.urdf"),
+                                    "WAIST", "RARM_JOINT5_Link",
+                                    rest_joints={"LARM_JOINT1": -0.01, "LARM_JOINT2": -1.57})
+        task = demoplan.Task.create()
+        with self.assertRaises(demoplan.DemoplanError) as e:
+            task.run()
+        self.assertEqual(e.exception.name, "DP_ERR_INVALID_STATE")
+        self.assertIn("no scene", e.exception.message)
+        task.set_scene(demoplan.Scene.load(os.path.join(L_DIR, "scene.json")))
+        task.set_demo(poses.poses, poses.times)
+        task.set_robot(robot, world_T_base=[-0.45, 0.2, 0, 1, 0, 0, 0],
+                       object_T_tool=[-0.046, 0, 0.15, 1, 0, 0, 0], velocity_scaling=0.5)
+        task.set_rank(coordinate="auto", fit="spline")
+        task.set_plan(seed=4)
+        result = task.run()
+        self.assertTrue(result.ok, result.message)
+        self.assertEqual([s["name"] for s in result.stages],
+                         ["scene", "robot", "demonstration", "ranking", "plan", "trajectory"])
+        self.assertIn("given by the caller", result.stages[2]["message"])
+        self.assertEqual(len(result.demo), 262)
+        self.assertEqual(result.path.seed, 4)
+        self.assertTrue(result.trajectory.solved)
+        self.assertEqual(result.stages[5]["counters"]["velocity_scaling"], 0.5)
+        # The scene was only borrowed: the result keeps it alive after the task is gone.
+        del task
+        gc.collect()
+        self.assertEqual(result.scene.obstacle_count, 1)
+        with self.assertRaises(demoplan.DemoplanError) as e:
+            demoplan.Task.create().set_plan(no_such_option=1)
+        self.assertIn("no_such_option", e.exception.message)
+        with self.assertRaises(demoplan.DemoplanError):
+            demoplan.Task.create().set_scene("scene.json")

@@ -6,10 +6,11 @@ import json
 
 from ._args import path_in
 from ._defs import make_def
+from ._rank_def import make_rank_def
 from ._handle import Handle
 from ._lib import ffi, lib, struct_dict, text
 from .demo import Demo
-from .errors import DemoplanError
+from .errors import DemoplanError, argument_error
 from .plan import Path
 from .ranking import Ranking
 from .robot import Robot
@@ -29,11 +30,87 @@ _VIEWS = {name: (_borrowed(cls), getattr(lib, "dp_task_result_" + name))
                             ("ranking", Ranking), ("path", Path), ("trajectory", Trajectory))}
 
 
+_RANK_ARGS = ("coordinate", "fit", "degree", "smoothing", "derivative", "min_range_m",
+              "min_range_rad")
+
+
+def _expect(value, cls, name):
+    if not isinstance(value, cls):
+        raise argument_error("%s: expected a demoplan.%s, got %s"
+                             % (name, cls.__name__, type(value).__name__))
+
+
 class Task(Handle):
-    """A loaded task file (immutable); see docs/file-formats.md for the format."""
+    """A loaded task file, or a task built with :meth:`create` and the setters; see
+    docs/file-formats.md for the format and docs/guide.md for an example."""
 
     _destroy = lib.dp_task_destroy
-    _factories = "Task.load()"
+    _factories = "Task.load() or Task.create()"
+
+    _scene = _robot = None  # borrowed by the task (set_scene, set_robot): kept alive here
+
+    @classmethod
+    def create(cls):
+        """An empty task (dp_task_create): give it a scene and a demonstration with
+        :meth:`set_scene` and :meth:`set_demo`, optionally a robot with :meth:`set_robot`."""
+        out = ffi.new("dp_task **")
+        lib.dp_task_create(out)
+        return cls._adopt(out[0])
+
+    def set_demo(self, demo, times=None):
+        """The demonstration: a :class:`Demo`, or (n, 7) poses x y z qw qx qy qz of the
+        moving part in the scene frame (with ``times`` in s, or None for 1/30 s steps).
+        The task keeps its own copy; it replaces a task file's recording or CSV."""
+        if not isinstance(demo, Demo):
+            demo = Demo.from_poses(demo, times)
+        elif times is not None:
+            raise argument_error("times: give them with poses, not with a Demo")
+        lib.dp_task_set_demo(self._handle, demo._handle)
+
+    def set_scene(self, scene):
+        """The scene (a committed :class:`Scene`), used by the task and its results; the
+        task keeps a reference to it."""
+        _expect(scene, Scene, "scene")
+        lib.dp_task_set_scene(self._handle, scene._handle)
+        self._scene = scene
+
+    def set_robot(self, robot, **options):
+        """The robot (a :class:`Robot` with a chain) for the trajectory stage, with every
+        :func:`plan_robot` keyword (world_T_base, object_T_tool, velocity_scaling,
+        max_velocity, time_limit_s, ...). None removes the robot: the run then ends with
+        the object path."""
+        if robot is None:
+            if options:
+                raise argument_error("set_robot(None) takes no options")
+            lib.dp_task_set_robot(self._handle, ffi.NULL, ffi.NULL)
+            self._robot = None
+            return
+        _expect(robot, Robot, "robot")
+        dof = robot.dof
+        keep = []
+        d = make_def("dp_robot_plan_def", options, keep, exclude=("should_stop",),
+                     lengths={"seed": dof, "max_velocity": dof, "max_acceleration": dof})
+        lib.dp_task_set_robot(self._handle, robot._handle, d)
+        self._robot = robot
+
+    def set_rank(self, **options):
+        """The ranking options: :func:`rank`'s keywords (coordinate, fit, degree,
+        smoothing, derivative, min_range_m, min_range_rad)."""
+        unknown = set(options) - set(_RANK_ARGS)
+        if unknown:
+            raise argument_error("unknown %s; expected %s"
+                                 % (", ".join(sorted(unknown)), ", ".join(_RANK_ARGS)))
+        args = dict.fromkeys(_RANK_ARGS)
+        args.update(options)
+        keep = []
+        lib.dp_task_set_rank_def(self._handle, make_rank_def(keep=keep, **args))
+
+    def set_plan(self, **options):
+        """The planning options: :func:`plan_object`'s dp_plan_def keywords (planner,
+        seed, time_limit, ...); the run's should_stop and progress apply."""
+        keep = []
+        d = make_def("dp_plan_def", options, keep, exclude=("rank", "should_stop", "progress"))
+        lib.dp_task_set_plan_def(self._handle, d)
 
     @classmethod
     def load(cls, path):
@@ -68,8 +145,8 @@ class Task(Handle):
         except DemoplanError as e:
             if out[0] == ffi.NULL:
                 raise  # nothing ran: bad arguments
-            return TaskResult._adopt_run(out[0], e.message)
-        return TaskResult._adopt_run(out[0], "")
+            return TaskResult._adopt_run(out[0], e.message, (self._scene, self._robot))
+        return TaskResult._adopt_run(out[0], "", (self._scene, self._robot))
 
 
 class TaskResult(Handle):
@@ -81,9 +158,10 @@ class TaskResult(Handle):
     _factories = "Task.run() or run_task()"
 
     @classmethod
-    def _adopt_run(cls, ptr, message):
+    def _adopt_run(cls, ptr, message, borrowed):
         r = cls._adopt(ptr)
         r._message = message
+        r._borrowed = borrowed  # the task's scene and robot, which the result hands out
         return r
 
     def _view(self, name):
