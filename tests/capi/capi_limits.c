@@ -1,25 +1,23 @@
 /* C API, issue 16: odd but legal input as an integrator passes it never reaches
  * DP_ERR_INTERNAL, never blocks and never runs past its limit. Special files (a FIFO
- * without a writer, /dev/zero, a directory) are DP_ERR_IO at once for every loader;
- * numbers beyond a double are DP_ERR_PARSE naming the field; pose CSV defects (a
- * byte-order mark, a NUL in a cell, a denormal, an 8 MB cell); n = SIZE_MAX; IK under a
- * time limit and should_stop. */
+ * without a writer, /dev/zero, a directory) are DP_ERR_IO for every loader; numbers
+ * beyond a double are DP_ERR_PARSE naming the field; pose CSV defects (a byte-order
+ * mark, a NUL in a cell, a denormal, an 8 MB cell); n = SIZE_MAX; IK, ranking and object
+ * planning on 10^6 poses under a time limit and should_stop.
+ * No timing is asserted here (bench_limits measures the overshoot): a loader that
+ * blocked on a FIFO or read /dev/zero to its end would hang this test until ctest's
+ * timeout; a time limit of 1 ns has run out at the first poll; a should_stop that says
+ * stop at its third call, on work that takes far longer than three polls, shows that
+ * the work polls it and stops at once (no fourth call). */
 #define _POSIX_C_SOURCE 200809L
 #include <stdint.h>
 #include <stdlib.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "check.h"
 
 #define UR5E DEMOPLAN_SOURCE_DIR "/examples/robots/ur5e_like.urdf"
-
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void write_bytes(const char *path, const char *data, size_t n) {
   FILE *f = fopen(path, "wb");
@@ -51,10 +49,8 @@ static void test_special_files(void) {
   dp_path *path = NULL;
   dp_robot *robot = NULL;
   dp_mesh *mesh = NULL;
-  double t0;
   unlink(fifo);
   CHECK(mkfifo(fifo, 0600) == 0);
-  t0 = now_s();
   CHECK_STATUS(dp_demo_load_csv(fifo, &demo), DP_ERR_IO);
   CHECK_MESSAGE("limits_fifo.csv");
   CHECK_MESSAGE("FIFO");
@@ -68,14 +64,14 @@ static void test_special_files(void) {
   CHECK_STATUS(dp_mesh_load("limits_fifo.stl", NULL, &mesh), DP_ERR_IO);
   CHECK_MESSAGE("FIFO");
   unlink("limits_fifo.stl");
-  CHECK(now_s() - t0 < 2.0); /* nothing blocked */
 
-  t0 = now_s();
+  /* An endless file: refused by its kind, not read until a size cap. */
   CHECK_STATUS(dp_demo_load_csv("/dev/zero", &demo), DP_ERR_IO);
   CHECK_MESSAGE("character device");
   CHECK_STATUS(dp_scene_load("/dev/zero", &scene), DP_ERR_IO);
+  CHECK_MESSAGE("character device");
   CHECK_STATUS(dp_robot_load_urdf("/dev/zero", NULL, &robot), DP_ERR_IO);
-  CHECK(now_s() - t0 < 2.0); /* nothing read to the end of an endless file */
+  CHECK_MESSAGE("character device");
 
   CHECK_STATUS(dp_demo_load_csv(".", &demo), DP_ERR_IO); /* was a parse error */
   CHECK_MESSAGE("directory");
@@ -169,6 +165,10 @@ static int stop_after_calls(void *user) {
   (void)user;
   return ++calls > 3;
 }
+static int stop_at_third(void *user) {
+  (void)user;
+  return ++calls >= 3;
+}
 
 static void test_ik_limits(void) {
   dp_robot_def rdef;
@@ -177,7 +177,7 @@ static void test_ik_limits(void) {
   dp_ik_result res;
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   const double far[7] = {2, 0, 0.3, 1, 0, 0, 0}; /* out of reach: every attempt fails */
-  double q[6], t0, took;
+  double q[6];
 
   dp_robot_def_init(&rdef);
   rdef.base_link = "base";
@@ -191,12 +191,10 @@ static void test_ik_limits(void) {
   def.max_attempts = 1000000;
   def.max_iterations = 100000;
   def.time_limit_s = 0.05;
-  t0 = now_s();
   CHECK_STATUS(dp_robot_ik(r, far, zero, 6, &def, q, &res), DP_ERR_TIMEOUT);
-  took = now_s() - t0;
-  printf("IK, time limit 50 ms: returned after %.2f ms, %d attempts\n", 1e3 * took, res.attempts);
-  CHECK(took < 0.05 + 0.1); /* 10 ms is the target; generous on a shared machine */
-  CHECK(res.solved == 0 && res.attempts > 0 && res.position_error > 0.8);
+  CHECK_MESSAGE("time_limit_s ran out");
+  /* Cut short: it tried, but far fewer than the attempts asked for. */
+  CHECK(res.solved == 0 && res.attempts > 0 && res.attempts < def.max_attempts && res.position_error > 0.8);
 
   def.time_limit_s = DP_NO_TIME_LIMIT;
   def.should_stop = stop_after_calls;
@@ -295,22 +293,17 @@ static void test_timing_rate(void) {
   dp_robot_destroy(r);
 }
 
-/* dp_plan_object's clock starts at the call: ranking and candidate choice on a
- * 10^6-pose demonstration spend the call's time limit and poll should_stop (they ran
- * for seconds before the planner's clock started). Prints the overshoot. */
-static double cancel_at = 0;
-static int cancel_after(void *user) {
-  (void)user;
-  return now_s() >= cancel_at;
-}
-
+/* dp_plan_object's clock starts at the call: checking, ranking and choosing candidates
+ * on a 10^6-pose demonstration spend the call's time limit and poll should_stop (they
+ * ran for seconds before the planner's clock started). The stop is reported with the
+ * stage it came in, which is one of those before the planner. */
 static void test_plan_big_demo(void) {
   const size_t n = 1000000;
   dp_scene *scene = NULL;
   dp_demo *demo = NULL;
   dp_path *path = NULL;
   dp_plan_def def;
-  double start[7], goal[7], *poses, t0, took;
+  double start[7], goal[7], *poses;
   size_t i;
   int k, max_candidates[2] = {10, 0};
   CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_OK);
@@ -331,15 +324,22 @@ static void test_plan_big_demo(void) {
   free(poses);
   for (k = 0; k < 2; ++k) {
     dp_plan_def_init(&def);
-    def.time_limit = 0.1;
     def.max_candidates = (uint32_t)max_candidates[k];
-    t0 = now_s();
+    def.time_limit = 1e-9;
     CHECK_STATUS(dp_plan_object(scene, demo, &def, &path), DP_OK);
-    took = now_s() - t0;
-    printf("plan_object, 1e6 poses, max_candidates %d, limit 100 ms: %s after %.1f ms (overshoot %.1f ms)\n",
-           max_candidates[k], dp_plan_status_name(dp_path_status(path)), 1e3 * took, 1e3 * (took - 0.1));
-    CHECK(dp_path_status(path) == DP_PLAN_TIMEOUT || dp_path_status(path) == DP_PLAN_SOLVED);
-    CHECK(took < 0.1 + 0.25); /* the target is 10 ms; generous on a shared machine */
+    CHECK(dp_path_status(path) == DP_PLAN_TIMEOUT);
+    CHECK(strstr(dp_path_message(path), "time limit ran out while") != NULL);
+    dp_path_destroy(path);
+    path = NULL;
+
+    def.time_limit = INFINITY;
+    def.should_stop = stop_at_third;
+    calls = 0;
+    CHECK_STATUS(dp_plan_object(scene, demo, &def, &path), DP_OK);
+    CHECK(dp_path_status(path) == DP_PLAN_CANCELLED);
+    CHECK(calls == 3);
+    CHECK(strstr(dp_path_message(path), "cancelled by should_stop while") != NULL);
+    CHECK(strstr(dp_path_message(path), "1000000 poses") != NULL || strstr(dp_path_message(path), "rank") != NULL);
     dp_path_destroy(path);
     path = NULL;
   }
@@ -350,16 +350,15 @@ static void test_plan_big_demo(void) {
     dp_rank_def_init(&rank);
     CHECK(rank.time_limit_s == DP_NO_TIME_LIMIT && rank.should_stop == NULL);
     rank.fit = DP_FIT_SPLINE;
-    rank.time_limit_s = 0.05;
-    t0 = now_s();
+    rank.time_limit_s = 1e-9;
     CHECK_STATUS(dp_demo_rank(demo, &rank, &ranking), DP_ERR_TIMEOUT);
-    took = now_s() - t0;
-    printf("dp_demo_rank, 1e6 poses, limit 50 ms: %.1f ms (overshoot %.1f ms)\n", 1e3 * took, 1e3 * (took - 0.05));
-    CHECK(ranking == NULL && took < 0.05 + 0.25);
+    CHECK(ranking == NULL);
     rank.time_limit_s = INFINITY;
-    rank.should_stop = cancel_after;
-    cancel_at = now_s() + 0.05;
+    rank.should_stop = stop_at_third;
+    calls = 0;
     CHECK_STATUS(dp_demo_rank(demo, &rank, &ranking), DP_ERR_CANCELLED);
+    CHECK_MESSAGE("should_stop");
+    CHECK(ranking == NULL && calls == 3);
     rank.should_stop = NULL;
     rank.time_limit_s = -1;
     CHECK_STATUS(dp_demo_rank(demo, &rank, &ranking), DP_ERR_OUT_OF_RANGE);
@@ -371,19 +370,6 @@ static void test_plan_big_demo(void) {
     CHECK(dp_ranking_count(ranking) == n);
     dp_ranking_destroy(ranking);
   }
-
-  dp_plan_def_init(&def);
-  def.time_limit = INFINITY;
-  def.should_stop = cancel_after;
-  t0 = now_s();
-  cancel_at = t0 + 0.05;
-  CHECK_STATUS(dp_plan_object(scene, demo, &def, &path), DP_OK);
-  took = now_s() - t0;
-  printf("plan_object, 1e6 poses, cancelled at 50 ms: %s after %.1f ms (overshoot %.1f ms)\n",
-         dp_plan_status_name(dp_path_status(path)), 1e3 * took, 1e3 * (took - 0.05));
-  CHECK(dp_path_status(path) == DP_PLAN_CANCELLED);
-  CHECK(took < 0.05 + 0.25);
-  dp_path_destroy(path);
   dp_demo_destroy(demo);
   dp_scene_destroy(scene);
 }
