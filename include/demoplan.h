@@ -1019,6 +1019,29 @@ typedef struct dp_robot_def {
    *  default_velocity_scaling_factor and default_acceleration_scaling_factor are kept
    *  for dp_robot_default_scaling; they are not applied by themselves. */
   const char *joint_limits_path;
+  /* Appended in 0.1 (issue 16); a struct_size without them means their defaults. */
+  /** The collision model -- every link's collision mesh loaded (isolated, as
+   *  dp_mesh_load), the meshes' collision hierarchies built and, without srdf_path, the
+   *  self-collision pairs computed (self_collision_samples configurations) -- takes from
+   *  about a hundred milliseconds to seconds for vendor meshes. 1: it is built here, under
+   *  time_limit_s and should_stop, and dp_robot_check, dp_robot_collision_pairs and
+   *  dp_plan_robot never load anything. 0 (default): it is built by the first of those
+   *  calls that needs it; dp_plan_robot counts it in its own time limit and polls its
+   *  should_stop, the other two have no limit. */
+  int32_t collision_at_load;
+  /** Wall-clock limit of the load (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. Polled after the URDF, the SRDF and
+   *  the joint-limits file are read, before every link mesh and every millisecond while
+   *  the isolated loader parses one (it is killed on a stop), before every mesh's
+   *  hierarchy is built and between the pair tests of the self-collision sampling. Not
+   *  interrupted: parsing one of the text files (bounded by its input size cap,
+   *  dp_set_input_limit), building one mesh's hierarchy (about 1 ms per 10^4 triangles)
+   *  and a mesh parsed in the calling process (DEMOPLAN_ISOLATION=off). */
+  double time_limit_s;
+  /** Polled with time_limit_s; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_robot_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1027,7 +1050,7 @@ DP_API void dp_robot_def_init(dp_robot_def *def);
 /** Loads a URDF file (parsed by urdfdom). xacro:* elements left in the file are skipped
  *  with a DP_LOG_WARNING; ${...} or $(...) expressions are an error (run xacro first).
  *  Box, cylinder, sphere and mesh collision shapes are read; mesh paths are resolved
- *  (see def->package_dirs) but the meshes are not loaded here.
+ *  (see def->package_dirs); the meshes are loaded here only with def->collision_at_load.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_IO (unreadable file, a
  *  mesh that cannot be found), DP_ERR_PARSE (malformed XML with its line; no <robot>;
  *  duplicate names; a joint naming a link that is not defined; a link with two parent
@@ -1043,6 +1066,11 @@ DP_API void dp_robot_def_init(dp_robot_def *def);
  *  a value of the wrong kind, has_*_limits: true without its max_*; the message names
  *  the file, line and key), DP_ERR_NOT_FINITE, DP_ERR_OUT_OF_RANGE (a limit <= 0, a
  *  scaling factor outside (0, 1]), DP_ERR_UNKNOWN_NAME (a joint not in the model).
+ *  With collision_at_load (0 or 1, else DP_ERR_OUT_OF_RANGE) also the errors of building
+ *  the collision model (see dp_robot_check). DP_ERR_OUT_OF_RANGE / DP_ERR_NOT_FINITE
+ *  (def->time_limit_s <= 0 or NaN), DP_ERR_TIMEOUT (def->time_limit_s ran out),
+ *  DP_ERR_CANCELLED (def->should_stop): *out is then NULL and every helper process the
+ *  load started has been killed and reaped.
  *  On success *out owns a new object: free it with dp_robot_destroy. */
 DP_API dp_status dp_robot_load_urdf(const char *path, const dp_robot_def *def, dp_robot **out);
 
@@ -1281,10 +1309,11 @@ typedef struct dp_robot_contact {
  *  every link's collision shapes against the obstacles of a committed scene (NULL: no
  *  obstacles) with the chain's base link at world_T_base (NULL: identity), and the
  *  robot's self-collision pairs. Joints off the chain stay at their rest values
- *  (dp_robot_def.rest_joint_names). The first call builds the robot's collision model
- *  (meshes loaded, the self-collision pairs read from def->srdf_path or computed) and
- *  keeps it: later calls and dp_plan_robot reuse it. The scene's obstacle hierarchies
- *  are built per call (dp_plan_robot builds them once per plan).
+ *  (dp_robot_def.rest_joint_names). Unless the robot was loaded with
+ *  dp_robot_def.collision_at_load, the first call builds the robot's collision model
+ *  (meshes loaded, the self-collision pairs read from def->srdf_path or computed), with
+ *  no time limit, and keeps it: later calls and dp_plan_robot reuse it. The scene's
+ *  obstacle hierarchies are those its commit built (shared, not rebuilt).
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_INVALID_STATE (no
  *  chain; scene not committed), DP_ERR_INVALID_ARGUMENT (n != dof), DP_ERR_NOT_FINITE,
  *  DP_ERR_BAD_QUATERNION, DP_ERR_OUT_OF_RANGE (q outside its limits), DP_ERR_IO,
@@ -1351,9 +1380,16 @@ typedef struct dp_robot_plan_def {
   double path_tolerance;
   /** Sampling rate of the trajectory, (0, 1e6] Hz. Default 100. */
   double rate_hz;
-  /** Wall-clock limit of the whole call (s, > 0). Default 10. */
+  /** Wall-clock limit of the whole call (s, > 0; DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit), counted from its start: checking the poses, building the
+   *  robot's collision model on first use (dp_robot_def.collision_at_load), following
+   *  the path, joint-space planning, the timing and the final checks all spend it.
+   *  Default 10. NaN is DP_ERR_NOT_FINITE. */
   double time_limit_s;
-  /** Polled at least every millisecond while planning; may be NULL (default). */
+  /** Polled at least every millisecond in every phase (the timing included; while a
+   *  link mesh is parsed by the isolated loader, every millisecond too); may be NULL
+   *  (default). Not interrupted: building one link mesh's collision hierarchy (about
+   *  1 ms per 10^4 triangles). */
   dp_should_stop_fn should_stop;
   void *user;
   /** Seed of the IK restarts and the joint-space planner. Default 0. */
@@ -1383,11 +1419,12 @@ DP_API void dp_robot_plan_def_init(dp_robot_plan_def *def);
  *  sample is checked against the limits and for collision.
  *  Planning outcomes are not errors: on DP_OK *out holds a trajectory whose report
  *  (dp_trajectory_plan_report) says whether it is solved; an unsolved one has no
- *  points, and dp_trajectory_message says why.
+ *  points, and dp_trajectory_message says why (a timeout or cancel names the phase it
+ *  came in, e.g. "... while sampling the trajectory").
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_INVALID_STATE (no chain;
  *  scene not committed), DP_ERR_TOO_FEW_POSES (n = 0), DP_ERR_NOT_FINITE,
  *  DP_ERR_BAD_QUATERNION (naming the pose), DP_ERR_INVALID_ARGUMENT, DP_ERR_OUT_OF_RANGE
- *  (seed outside the limits; a def field, a scaling factor outside (0, 1]; a limit <= 0
+ *  (seed outside the limits; a def field, def->time_limit_s <= 0, a scaling factor outside (0, 1]; a limit <= 0
  *  or a URDF joint without velocity limit), and those of building the collision model (see dp_robot_check). On success
  *  free *out with dp_trajectory_destroy. The robot and scene may be shared with other
  *  threads during the call. */

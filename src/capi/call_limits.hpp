@@ -11,14 +11,16 @@
 
 namespace dp::capi {
 
-// Throws NOT_FINITE (NaN) or OUT_OF_RANGE (<= 0) naming def->time_limit_s.
-inline CallLimits call_limits(double time_limit_s, dp_should_stop_fn should_stop, void *user) {
+// Throws NOT_FINITE (NaN) or OUT_OF_RANGE (<= 0) naming def->time_limit_s. started: when
+// the call's clock started (default: now).
+inline CallLimits call_limits(double time_limit_s, dp_should_stop_fn should_stop, void *user,
+                              SteadyClock::time_point started = SteadyClock::now()) {
   require(!std::isnan(time_limit_s), DP_ERR_NOT_FINITE, "def->time_limit_s is NaN");
   require(time_limit_s > 0, DP_ERR_OUT_OF_RANGE,
           "def->time_limit_s must be > 0 (s; DP_NO_TIME_LIMIT or +inf: no limit)");
   std::function<bool()> stop;
   if (should_stop) stop = [should_stop, user] { return should_stop(user) != 0; };
-  return CallLimits(deadline_after(SteadyClock::now(), time_limit_s), std::move(stop));
+  return CallLimits(deadline_after(started, time_limit_s), std::move(stop));
 }
 
 }  // namespace dp::capi

@@ -137,19 +137,25 @@ dp_status load_robot(const char *function, const dp_robot_def *def, dp_robot **o
   return guard(function, [&] {
     require_ptr(out, "out");
     const dp_robot_def d = dp::capi::read_def(def, dp_robot_def_init, robot_def_v1_size, "def");
+    dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
+    dp::require(d.collision_at_load == 0 || d.collision_at_load == 1, DP_ERR_OUT_OF_RANGE,
+                "def->collision_at_load must be 0 or 1");
+    dp::require(d.self_collision_samples >= 10 && d.self_collision_samples <= 10000000,
+                DP_ERR_OUT_OF_RANGE, "def->self_collision_samples must be 10..10^7");
     auto r = std::make_unique<dp_robot>();
     dp::RobotModel model = load(urdf_options(d));
+    dp::stop_if(&limits, "reading the URDF");
     apply_joint_limits(model, *r, d.joint_limits_path);
     r->model = std::make_shared<const dp::RobotModel>(std::move(model));
     attach_chain(*r, d);
-    dp::require(d.self_collision_samples >= 10 && d.self_collision_samples <= 10000000,
-                DP_ERR_OUT_OF_RANGE, "def->self_collision_samples must be 10..10^7");
     r->self_collision.samples = d.self_collision_samples;
     r->rest = rest_values(*r->model, d);
     if (d.srdf_path) {
       r->self_collision.has_srdf = true;
       r->self_collision.srdf_pairs = dp::load_srdf_disabled_pairs(d.srdf_path);
     }
+    dp::stop_if(&limits, "reading the SRDF and joint-limits files");
+    if (d.collision_at_load == 1) r->collision_model(&limits);
     *out = r.release();
   });
 }
@@ -179,6 +185,7 @@ void dp_robot_def_init(dp_robot_def *def) {
   def->tool_pose[3] = 1.0;
   def->require_meshes = 1;
   def->self_collision_samples = 1000;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
 }
 
 dp_status dp_robot_load_urdf(const char *path, const dp_robot_def *def, dp_robot **out) {

@@ -5,12 +5,15 @@
 #include <cstring>
 
 #include "capi/barrier.hpp"
+#include "capi/call_limits.hpp"
 #include "capi/handles_geometry.hpp"
 #include "capi/handles_robot.hpp"
 #include "capi/trajectory_info.hpp"
 #include <cstddef>
+#include "core/stop.hpp"
 #include "robot/robot_plan.hpp"
 
+using dp::Error;
 using dp::capi::guard;
 using dp::capi::require_ptr;
 
@@ -82,7 +85,7 @@ dp_status dp_robot_check(const dp_robot *robot, const dp_scene *scene, const dou
     std::vector<dp::Isometry> links;
     rc.poses().in_world(rc.poses().joint_values(c, q), frame, base, links);
     std::unique_ptr<dp::ObstacleSet> obstacles;
-    if (s) obstacles = std::make_unique<dp::ObstacleSet>(s->obstacles());
+    if (s) obstacles = std::make_unique<dp::ObstacleSet>(*s);
     const dp::RobotContact contact = rc.check(links, obstacles.get(), true);
     out->colliding = contact.link >= 0 ? 1 : 0;
     out->link = contact.link;
@@ -132,6 +135,7 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
                         const dp_robot_plan_def *def, dp_trajectory **out) {
   if (out) *out = nullptr;
   return guard(__func__, [&] {
+    const dp::SteadyClock::time_point started = dp::SteadyClock::now();
     require_ptr(out, "out");
     const dp::Chain &c = chain_of(robot);
     const dp::Scene &s = *committed_scene(scene, true);
@@ -140,10 +144,9 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
                 "dp_plan_object did not solve has none)");
     require_ptr(object_poses7, "object_poses7");
     const dp_robot_plan_def d = dp::capi::read_def(def, dp_robot_plan_def_init, plan_def_v1_size, "def");
-    std::vector<dp::Isometry> poses;
-    poses.reserve(n);
-    for (size_t i = 0; i < n; ++i)
-      poses.push_back(dp::pose_from7(object_poses7 + 7 * i, "object_poses7[" + std::to_string(i) + "]"));
+    // The clock of the whole call: checking the poses and building the robot's collision
+    // model (on first use) spend the limit too.
+    dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user, started);
 
     const size_t dof = c.variables.size();
     dp::RobotPlanOptions o;
@@ -176,6 +179,7 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
     o.max_joint_step = d.max_joint_step;
     o.check_resolution = d.check_resolution;
     o.time_limit = d.time_limit_s;
+    o.started = started;
     dp::require(d.self_collision == 0 || d.self_collision == 1, DP_ERR_OUT_OF_RANGE,
                 "def->self_collision must be 0 or 1");
     dp::require(d.check_held_object == 0 || d.check_held_object == 1, DP_ERR_OUT_OF_RANGE,
@@ -190,11 +194,27 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
       o.should_stop = [fn, user] { return fn(user) != 0; };
     }
 
-    const dp::RobotCollision &rc = robot->collision_model();
-    dp::RobotPlanResult r = dp::plan_robot_along_path(c, rc, s, poses, o);
     auto t = std::make_unique<dp_trajectory>();
     t->info = std::move(info);
     for (const dp::ChainVariable &v : c.variables) t->joint_names.push_back(v.name);
+    dp::RobotPlanResult r;
+    try {
+      std::vector<dp::Isometry> poses;
+      poses.reserve(n);
+      for (size_t i = 0; i < n; ++i) {
+        dp::stop_every(&limits, i, "checking the object poses");
+        poses.push_back(dp::pose_from7(object_poses7 + 7 * i, "object_poses7[" + std::to_string(i) + "]"));
+      }
+      const dp::RobotCollision &rc = robot->collision_model(&limits);
+      r = dp::plan_robot_along_path(c, rc, s, poses, o);
+    } catch (const Error &e) {
+      // A stop before the planner (while checking the poses or building the collision
+      // model) is an outcome like one during it.
+      if (e.status() != DP_ERR_TIMEOUT && e.status() != DP_ERR_CANCELLED) throw;
+      r.outcome = e.status() == DP_ERR_CANCELLED ? dp::RobotPlanOutcome::cancelled : dp::RobotPlanOutcome::timeout;
+      r.message = e.what();
+      r.seconds = std::chrono::duration<double>(dp::SteadyClock::now() - started).count();
+    }
     t->trajectory = std::move(r.trajectory);
     if (t->trajectory.dof == 0) t->trajectory.dof = static_cast<int>(dof);
     t->message = r.message;

@@ -1,13 +1,16 @@
 // Handle structs behind dp_robot and dp_trajectory. Both are immutable after creation,
-// except the robot's collision model, which is built on first use (once, thread-safe)
-// and then kept.
+// except the robot's collision model, which is built at load (dp_robot_def's
+// collision_at_load) or on first use (once, thread-safe) and then kept.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "core/deadline.hpp"
+#include "core/stop.hpp"
 #include "demoplan.h"
 #include "robot/chain.hpp"
 #include "robot/link_geometry.hpp"
@@ -28,16 +31,20 @@ struct dp_robot {
   std::vector<bool> velocity_from_file;
   double default_velocity_scaling = 1.0, default_acceleration_scaling = 1.0;
 
-  // The collision model: meshes loaded and self-collision pairs computed on first use.
-  // A failure (a mesh that cannot be read) throws and leaves it unbuilt.
-  const dp::RobotCollision &collision_model() const {
-    std::lock_guard<std::mutex> lock(collision_mutex);
+  // The collision model: meshes loaded and self-collision pairs computed on first use,
+  // under the calling call's limits (null: none), which are also polled while another
+  // thread builds it. A failure (a mesh that cannot be read, a stop) throws and leaves it
+  // unbuilt; the next use starts again.
+  const dp::RobotCollision &collision_model(dp::CallLimits *limits = nullptr) const {
+    std::unique_lock<std::timed_mutex> lock(collision_mutex, std::defer_lock);
+    while (!lock.try_lock_for(std::chrono::microseconds(500)))
+      dp::stop_if(limits, "waiting for another call to build the robot's collision model");
     if (!collision)
-      collision = std::make_shared<const dp::RobotCollision>(model, dp::load_link_meshes(*model),
-                                                             self_collision, rest);
+      collision = std::make_shared<const dp::RobotCollision>(model, dp::load_link_meshes(*model, limits),
+                                                             self_collision, rest, limits);
     return *collision;
   }
-  mutable std::mutex collision_mutex;
+  mutable std::timed_mutex collision_mutex;
   mutable std::shared_ptr<const dp::RobotCollision> collision;
 };
 

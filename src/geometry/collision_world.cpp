@@ -273,6 +273,12 @@ CollisionWorld::~CollisionWorld() = default;
 
 size_t CollisionWorld::obstacle_count() const { return impl_->obstacles.size(); }
 
+std::shared_ptr<const Bvh> CollisionWorld::obstacle_hierarchy(size_t i) const {
+  require(i < impl_->obstacles.size(), DP_ERR_OUT_OF_RANGE,
+          "obstacle " + std::to_string(i) + " >= obstacle count " + std::to_string(impl_->obstacles.size()));
+  return impl_->obstacles[i].bvh;
+}
+
 int CollisionWorld::first_collision(const Isometry &world_T_object) const {
   const Impl &w = *impl_;
   const fcl::Transform3d tf = w.mesh_in_world(world_T_object);

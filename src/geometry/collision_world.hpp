@@ -11,6 +11,13 @@
 #include "core/pose.hpp"
 #include "geometry/mesh.hpp"
 
+namespace fcl {
+template <typename S>
+class OBBRSS;
+template <typename BV>
+class BVHModel;
+}  // namespace fcl
+
 namespace dp {
 
 struct WorldObstacle {
@@ -83,6 +90,9 @@ class CollisionWorld {
                    std::vector<NearPoints> &out) const;
 
   size_t obstacle_count() const;
+  // Obstacle i's hierarchy (in its mesh's frame), shared: a robot's collision checks
+  // reuse it instead of building their own. Throws OUT_OF_RANGE for i >= obstacle_count().
+  std::shared_ptr<const fcl::BVHModel<fcl::OBBRSS<double>>> obstacle_hierarchy(size_t i) const;
 
  private:
   struct Impl;

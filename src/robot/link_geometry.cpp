@@ -5,12 +5,19 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/stop.hpp"
 
 namespace dp {
 
-Mesh load_urdf_mesh(const std::string &path) { return load_mesh(path, 1.0, DP_UP_AXIS_KEEP); }
+Mesh load_urdf_mesh(const std::string &path, CallLimits *limits) {
+  return load_mesh(path, 1.0, DP_UP_AXIS_KEEP, limits);
+}
 
-LinkMeshes load_link_meshes(const RobotModel &model, const MeshLoader &loader) {
+LinkMeshes load_link_meshes(const RobotModel &model, CallLimits *limits) {
+  return load_link_meshes(model, [limits](const std::string &path) { return load_urdf_mesh(path, limits); }, limits);
+}
+
+LinkMeshes load_link_meshes(const RobotModel &model, const MeshLoader &loader, CallLimits *limits) {
   LinkMeshes out;
   std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const Mesh>> cache;
   for (const UrdfLink &link : model.links) {
@@ -25,6 +32,7 @@ LinkMeshes load_link_meshes(const RobotModel &model, const MeshLoader &loader) {
       if (it == cache.end()) {
         const std::string who = model.source + ": link '" + link.name + "': collision mesh '" + s.mesh_uri + "'";
         try {
+          stop_if(limits, "loading the link meshes");
           Mesh m = loader(s.mesh_path);
           if (s.mesh_scale != Eigen::Vector3d::Ones()) {
             for (Eigen::Vector3d &v : m.vertices) v = v.cwiseProduct(s.mesh_scale);

@@ -5,11 +5,12 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/stop.hpp"
 
 namespace dp {
 
 std::vector<Isometry> densify_poses(const std::vector<Isometry> &poses, double max_translation,
-                                    double max_rotation) {
+                                    double max_rotation, CallLimits *limits) {
   require(std::isfinite(max_translation) && max_translation > 0 && std::isfinite(max_rotation) &&
               max_rotation > 0,
           DP_ERR_OUT_OF_RANGE, "max_translation and max_rotation must be finite and > 0");
@@ -28,9 +29,11 @@ std::vector<Isometry> densify_poses(const std::vector<Isometry> &poses, double m
         T.linear() = qa.slerp(t, qb).toRotationMatrix();
         T.translation() = (1 - t) * a.translation() + t * b.translation();
         out.push_back(T);
+        stop_every(limits, out.size(), "densifying the object path");
       }
     }
     out.push_back(poses[i]);
+    stop_every(limits, out.size(), "densifying the object path");
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/deadline.hpp"
 #include "core/pose.hpp"
 #include "robot/chain.hpp"
 #include "robot/ik.hpp"
@@ -17,8 +18,10 @@ namespace dp {
 
 // Inserts poses between consecutive ones (linear in position, slerp in rotation) so that
 // no step exceeds max_translation (m) or max_rotation (rad); both > 0. Keeps the inputs.
+// Throws OUT_OF_RANGE (the steps; more than 10^7 poses between two), TIMEOUT / CANCELLED
+// (limits, polled every 1024 poses; null: no limit).
 std::vector<Isometry> densify_poses(const std::vector<Isometry> &poses, double max_translation,
-                                    double max_rotation);
+                                    double max_rotation, CallLimits *limits = nullptr);
 
 struct PathIkOptions {
   IkOptions ik;                 // per sample; its attempts beyond the first are restarts

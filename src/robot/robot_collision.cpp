@@ -18,6 +18,7 @@
 #include "core/xml_depth.hpp"
 #include "core/input_file.hpp"
 #include "core/log.hpp"
+#include "core/stop.hpp"
 #include "geometry/fcl_bvh.hpp"
 
 namespace dp {
@@ -92,6 +93,17 @@ ObstacleSet::ObstacleSet(const std::vector<WorldObstacle> &obstacles) {
   impl_ = std::move(impl);
 }
 
+ObstacleSet::ObstacleSet(const Scene &scene) {
+  const CollisionWorld &world = scene.world();
+  auto impl = std::make_unique<Impl>();
+  for (size_t i = 0; i < scene.obstacles().size(); ++i) {
+    impl->names.push_back(scene.obstacles()[i].name);
+    impl->bvhs.push_back(world.obstacle_hierarchy(i));
+    impl->poses.push_back(scene.obstacles()[i].pose);
+  }
+  impl_ = std::move(impl);
+}
+
 ObstacleSet::~ObstacleSet() = default;
 size_t ObstacleSet::size() const { return impl_->names.size(); }
 const std::string &ObstacleSet::name(size_t i) const { return impl_->names.at(i); }
@@ -101,7 +113,8 @@ struct RobotCollision::Impl {
 };
 
 RobotCollision::RobotCollision(std::shared_ptr<const RobotModel> model, const LinkMeshes &meshes,
-                               const SelfCollisionOptions &options, std::vector<double> rest)
+                               const SelfCollisionOptions &options, std::vector<double> rest,
+                               CallLimits *limits)
     : model_(std::move(model)), poses_(*model_, std::move(rest)), impl_(std::make_unique<Impl>()) {
   const RobotModel &m = *model_;
   require(meshes.meshes.size() == m.links.size(), DP_ERR_INTERNAL, "link meshes do not match the model");
@@ -119,7 +132,10 @@ RobotCollision::RobotCollision(std::shared_ptr<const RobotModel> model, const Li
           const std::shared_ptr<const Mesh> &mesh = meshes.meshes[l].at(s);
           require(mesh != nullptr, DP_ERR_INTERNAL, "link '" + m.links[l].name + "': mesh not loaded");
           auto &slot = built[mesh.get()];
-          if (!slot) slot = build_bvh(*mesh);
+          if (!slot) {
+            stop_if(limits, "building the collision hierarchies of the link meshes");
+            slot = build_bvh(*mesh);
+          }
           g = slot;
           break;
         }
@@ -127,7 +143,7 @@ RobotCollision::RobotCollision(std::shared_ptr<const RobotModel> model, const Li
       impl_->shapes[l].push_back({g, c.origin});
     }
   }
-  compute_pairs(options);
+  compute_pairs(options, limits);
 }
 
 RobotCollision::~RobotCollision() = default;
@@ -142,7 +158,7 @@ bool RobotCollision::pair_collides(const std::vector<Isometry> &w, int a, int b)
   return false;
 }
 
-void RobotCollision::compute_pairs(const SelfCollisionOptions &options) {
+void RobotCollision::compute_pairs(const SelfCollisionOptions &options, CallLimits *limits) {
   const RobotModel &m = *model_;
   const int n = static_cast<int>(m.links.size());
   // reason[a][b] (a < b) for disabled pairs; unset pairs are checked.
@@ -191,8 +207,10 @@ void RobotCollision::compute_pairs(const SelfCollisionOptions &options) {
       }
       poses_.apply_mimic(values);
       poses_.from_root(values, w);
-      for (size_t c = 0; c < candidates.size(); ++c)
+      for (size_t c = 0; c < candidates.size(); ++c) {
+        stop_if(limits, "sampling configurations for the self-collision pairs");
         hits[c] += pair_collides(w, candidates[c].first, candidates[c].second);
+      }
     }
     for (size_t c = 0; c < candidates.size(); ++c) {
       if (hits[c] == 0) disabled.emplace(candidates[c], PairReason::never);

@@ -16,8 +16,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/deadline.hpp"
 #include "core/pose.hpp"
 #include "geometry/collision_world.hpp"
+#include "geometry/scene.hpp"
 #include "robot/link_geometry.hpp"
 #include "robot/link_poses.hpp"
 #include "robot/urdf_model.hpp"
@@ -48,7 +50,11 @@ struct SelfCollisionOptions {
 // A scene's obstacles as FCL hierarchies in the world frame.
 class ObstacleSet {
  public:
+  // Builds a hierarchy per distinct mesh.
   explicit ObstacleSet(const std::vector<WorldObstacle> &obstacles);
+  // Shares the hierarchies of a committed scene's collision world (nothing is built).
+  // Throws INVALID_STATE for an uncommitted scene.
+  explicit ObstacleSet(const Scene &scene);
   ~ObstacleSet();
   ObstacleSet(const ObstacleSet &) = delete;
   ObstacleSet &operator=(const ObstacleSet &) = delete;
@@ -73,10 +79,12 @@ class RobotCollision {
  public:
   // meshes: load_link_meshes(*model). An SRDF pair naming a link that is not in the model
   // is skipped with a warning. Throws OUT_OF_RANGE (samples), OUT_OF_MEMORY/INTERNAL
-  // from FCL.
+  // from FCL, TIMEOUT / CANCELLED (limits: polled before every mesh hierarchy is built
+  // and before every pair test of the self-collision sampling; null: no limit).
   // rest: values of the joints off a chain (LinkPoses), one per model joint or empty.
   RobotCollision(std::shared_ptr<const RobotModel> model, const LinkMeshes &meshes,
-                 const SelfCollisionOptions &options, std::vector<double> rest = {});
+                 const SelfCollisionOptions &options, std::vector<double> rest = {},
+                 CallLimits *limits = nullptr);
   ~RobotCollision();
   RobotCollision(const RobotCollision &) = delete;
   RobotCollision &operator=(const RobotCollision &) = delete;
@@ -99,7 +107,7 @@ class RobotCollision {
  private:
   struct Impl;
   bool pair_collides(const std::vector<Isometry> &world_T_link, int a, int b) const;
-  void compute_pairs(const SelfCollisionOptions &options);
+  void compute_pairs(const SelfCollisionOptions &options, CallLimits *limits);
 
   std::shared_ptr<const RobotModel> model_;
   LinkPoses poses_;

@@ -10,6 +10,7 @@
 #include "core/deadline.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/stop.hpp"
 #include "plan/free_pose_search.hpp"
 #include "plan/object_planning.hpp"
 #include "plan/rng.hpp"
@@ -59,7 +60,7 @@ class Checker {
   Checker(const Chain &chain, const RobotCollision &collision, const Scene &scene,
           const RobotPlanOptions &o)
       : chain_(chain), collision_(collision), scene_(scene), options_(o),
-        obstacles_(scene.obstacles()), tool_T_object_(o.object_T_tool.inverse()),
+        obstacles_(scene), tool_T_object_(o.object_T_tool.inverse()),
         base_link_(collision.model().find_link(chain.base)) {
     require(base_link_ >= 0, DP_ERR_INTERNAL, "the chain's base is not a link of the collision model");
   }
@@ -151,7 +152,7 @@ struct CurvePoint {
   double clearance;
 };
 
-enum class Follow { ok, deviates, too_close, collides };
+enum class Follow { ok, deviates, too_close, collides, stopped };
 
 // The robot and the held object along c(u). The robot: full checks wherever neighbouring
 // points differ by more than check_resolution in a joint. The held object: certified by
@@ -160,10 +161,12 @@ enum class Follow { ok, deviates, too_close, collides };
 // (with 10 % for the curvature of c) cannot touch an obstacle; other intervals are
 // bisected, and a point closer than min_clearance fails (*hit gets it). With
 // `deviation`, every point is also compared with the object path and intervals are cut
-// until the object moves at most deviation_step between points.
+// until the object moves at most deviation_step between points. stop (may be null) is
+// polled before every bisection: Follow::stopped.
 template <class Eval, class Deviation>
 Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviation, const Metric &metric,
-                     const RobotPlanOptions &o, const ConfigValid &valid, CurvePoint *hit) {
+                     const RobotPlanOptions &o, const ConfigValid &valid, CurvePoint *hit,
+                     const std::function<bool()> *stop) {
   constexpr double deviation_step = 2e-4;  // m: a chord of 0.2 mm bends sub-micrometre
   const auto point = [&](double u) {
     CurvePoint p{u, eval(u), Isometry::Identity(), INFINITY};
@@ -185,6 +188,7 @@ Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviat
   std::vector<std::pair<CurvePoint, CurvePoint>> stack;
   stack.emplace_back(std::move(a), std::move(b));
   while (!stack.empty()) {
+    if (stop && (*stop)()) return Follow::stopped;
     std::pair<CurvePoint, CurvePoint> e = std::move(stack.back());
     stack.pop_back();
     const CurvePoint &l = e.first, &r = e.second;
@@ -211,13 +215,13 @@ Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviat
 // with the path at the same fraction u.
 Follow follow_segment(Checker &checker, const Config &qa, const Config &qb, const Isometry &A,
                       const Isometry &B, const Metric &metric, const RobotPlanOptions &o,
-                      const ConfigValid &valid, CurvePoint *hit) {
+                      const ConfigValid &valid, CurvePoint *hit, const std::function<bool()> &stop) {
   if (!segment_valid(qa, qb, o.check_resolution, valid)) return Follow::collides;
   const auto eval = [&](double u) { return lerp(qa, qb, u); };
   const auto deviation = [&](double u, const Isometry &T) {
     return metric(T, plan::interpolate_pose(A, B, u));
   };
-  return certify_curve(checker, eval, &deviation, metric, o, valid, hit);
+  return certify_curve(checker, eval, &deviation, metric, o, valid, hit, &stop);
 }
 
 // The robot and the held object along the blended joint path that the timing follows
@@ -240,7 +244,8 @@ std::optional<Config> joint_path_collision(Checker &checker, const JointPath &jp
     if (!valid(b.data())) return b;
     CurvePoint hit{0, {}, Isometry::Identity(), 0};
     const Follow f = certify_curve(checker, eval, static_cast<const decltype(no_deviation) *>(nullptr), metric,
-                                   o, valid, &hit);
+                                   o, valid, &hit, &stop);
+    if (f == Follow::stopped) return std::nullopt;  // as above
     if (f != Follow::ok) return hit.q.empty() ? a : hit.q;
   }
   return std::nullopt;
@@ -249,7 +254,8 @@ std::optional<Config> joint_path_collision(Checker &checker, const JointPath &jp
 // Position, velocity and acceleration limits of every sample, with a relative margin.
 std::string limit_violation(const Chain &chain, const Trajectory &t, const TimingOptions &o) {
   const int n = t.dof;
-  for (size_t k = 0; k < t.count(); ++k)
+  for (size_t k = 0; k < t.count(); ++k) {
+    stop_every(o.limits, k, "checking the trajectory against the limits");
     for (int i = 0; i < n; ++i) {
       const JointLimits &l = chain.variables[i].limits;
       const double q = t.positions[k * n + i], v = t.velocities[k * n + i], a = t.accelerations[k * n + i];
@@ -258,6 +264,7 @@ std::string limit_violation(const Chain &chain, const Trajectory &t, const Timin
           std::abs(a) > o.max_acceleration[i] * (1 + 1e-6) + 1e-12)
         return "sample " + std::to_string(k) + " exceeds a limit of joint '" + chain.variables[i].name + "'";
     }
+  }
   return "";
 }
 
@@ -279,7 +286,7 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
                                       const Scene &scene, const std::vector<Isometry> &world_T_object,
                                       const RobotPlanOptions &options) {
   using plan::Clock;
-  const Clock::time_point started = Clock::now();
+  const Clock::time_point started = options.started == Clock::time_point{} ? Clock::now() : options.started;
   require(!world_T_object.empty(), DP_ERR_INVALID_ARGUMENT, "the object path has no pose");
   require(chain.dof() > 0, DP_ERR_INVALID_ARGUMENT, "the chain has no moving joint");
   check_options(chain, options);
@@ -290,12 +297,16 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
   const auto interrupted = [&stop] {
     throw Interrupted{stop.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout};
   };
+  // The same deadline and should_stop for the loops that poll CallLimits (densification,
+  // timing, the limit check): they throw TIMEOUT / CANCELLED naming what they were doing.
+  CallLimits call(deadline, [&stop] { return stop() && stop.cancelled(); });
+  const auto stopped_by = [](const Error &e) {
+    return e.status() == DP_ERR_TIMEOUT || e.status() == DP_ERR_CANCELLED;
+  };
 
   RobotPlanResult result;
   // Grows where the follow step inserts poses (see robot_plan.hpp).
-  std::vector<Isometry> samples =
-      densify_poses(world_T_object, options.max_translation_step, options.max_rotation_step);
-  result.samples = samples.size();
+  std::vector<Isometry> samples;
   const Metric metric{scene.object() ? plan::part_radius(*scene.object()) : 0.0};
   const Isometry base_T_world = options.world_T_base.inverse();
   const auto target = [&](size_t i) { return base_T_world * samples[i] * options.object_T_tool; };
@@ -329,6 +340,8 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
   // Inserted poses of either kind, at most (a guard; the tests need a few dozen).
   const size_t max_insertions = 10000;
   try {
+    samples = densify_poses(world_T_object, options.max_translation_step, options.max_rotation_step, &call);
+    result.samples = samples.size();
     // The first sample: where the motion starts.
     std::optional<Config> first = solve_free(0, seed);
     if (!first) {
@@ -356,7 +369,8 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
         if (largest_step(prev, q) <= options.max_joint_step && valid(q.data())) {
           CurvePoint hit{0, {}, Isometry::Identity(), 0};
           const Follow f =
-              follow_segment(checker, prev, q, samples[i - 1], samples[i], metric, options, valid, &hit);
+              follow_segment(checker, prev, q, samples[i - 1], samples[i], metric, options, valid, &hit, stop_fn);
+          if (f == Follow::stopped) interrupted();
           if (f == Follow::ok) {
             path.push_back(std::move(q));
             ++result.followed;
@@ -447,6 +461,10 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
     result.outcome = e.outcome;
     result.message = e.outcome == RobotPlanOutcome::cancelled ? "cancelled by should_stop"
                                                               : "the time limit ran out";
+  } catch (const Error &e) {
+    if (!stopped_by(e)) throw;
+    result.outcome = e.status() == DP_ERR_CANCELLED ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout;
+    result.message = e.what();
   }
   result.samples = samples.size();
   for (const Config &q : path) result.waypoints.insert(result.waypoints.end(), q.begin(), q.end());
@@ -455,51 +473,60 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
     return result;
   }
 
-  // Timing; a blend that cuts a corner into an obstacle is redone tighter.
+  // Timing; a blend that cuts a corner into an obstacle is redone tighter. The timing,
+  // the blended path and the checks poll the call's deadline and should_stop too.
   std::vector<double> waypoints = result.waypoints;
   if (path.size() == 1) waypoints.insert(waypoints.end(), path[0].begin(), path[0].end());
   TimingOptions timing = options.timing;
-  for (int round = 0;; ++round) {
-    result.trajectory = time_parameterize(waypoints.data(), waypoints.size() / dof, dof, timing);
-    result.blend_tolerance = timing.path_tolerance;
-    const Trajectory &t = result.trajectory;
-    size_t bad = t.count();
-    // The geometric path first (between the samples too), then every sample.
-    const JointPath jp(waypoints.data(), waypoints.size() / dof, dof, timing.path_tolerance);
-    if (const std::optional<Config> hit = joint_path_collision(checker, jp, metric, options, valid, stop_fn)) {
-      // Report the time of the sample nearest to where it collides.
-      double nearest = INFINITY;
-      for (size_t k = 0; k < t.count(); ++k) {
-        const double d = largest_step(*hit, Config(&t.positions[k * dof], &t.positions[(k + 1) * dof]));
-        if (d < nearest) {
-          nearest = d;
-          bad = k;
+  timing.limits = &call;
+  const auto stopped_result = [&](RobotPlanOutcome outcome, std::string message) {
+    result.outcome = outcome;
+    result.message = std::move(message);
+    result.trajectory = Trajectory();
+    result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    return result;
+  };
+  try {
+    for (int round = 0;; ++round) {
+      result.trajectory = time_parameterize(waypoints.data(), waypoints.size() / dof, dof, timing);
+      result.blend_tolerance = timing.path_tolerance;
+      const Trajectory &t = result.trajectory;
+      size_t bad = t.count();
+      // The geometric path first (between the samples too), then every sample.
+      const JointPath jp(waypoints.data(), waypoints.size() / dof, dof, timing.path_tolerance, &call);
+      if (const std::optional<Config> hit = joint_path_collision(checker, jp, metric, options, valid, stop_fn)) {
+        // Report the time of the sample nearest to where it collides.
+        double nearest = INFINITY;
+        for (size_t k = 0; k < t.count(); ++k) {
+          stop_every(&call, k, "locating the collision of the timed trajectory");
+          const double d = largest_step(*hit, Config(&t.positions[k * dof], &t.positions[(k + 1) * dof]));
+          if (d < nearest) {
+            nearest = d;
+            bad = k;
+          }
         }
       }
-    }
-    for (size_t k = 0; k < t.count() && bad == t.count(); ++k) {
-      if (stop()) {
-        result.outcome = stop.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout;
-        result.message = stop.cancelled() ? "cancelled by should_stop" : "the time limit ran out";
-        result.trajectory = Trajectory();
-        result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-        return result;
+      for (size_t k = 0; k < t.count() && bad == t.count(); ++k) {
+        if (stop())
+          return stopped_result(stop.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout,
+                                std::string(stop.cancelled() ? "cancelled by should_stop" : "the time limit ran out") +
+                                    " while checking the timed trajectory for collisions");
+        if (!valid(&t.positions[k * dof])) bad = k;
       }
-      if (!valid(&t.positions[k * dof])) bad = k;
+      if (bad == t.count()) break;
+      if (round >= 3 || timing.path_tolerance == 0)
+        return stopped_result(RobotPlanOutcome::in_collision, "the timed trajectory collides at t = " +
+                                                                   std::to_string(t.times[bad]) + " s: " +
+                                                                   checker.reason());
+      timing.path_tolerance = round == 2 ? 0.0 : timing.path_tolerance / 10;
     }
-    if (bad == t.count()) break;
-    if (round >= 3 || timing.path_tolerance == 0) {
-      result.outcome = RobotPlanOutcome::in_collision;
-      result.message = "the timed trajectory collides at t = " + std::to_string(t.times[bad]) + " s: " +
-                       checker.reason();
-      result.trajectory = Trajectory();
-      result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-      return result;
-    }
-    timing.path_tolerance = round == 2 ? 0.0 : timing.path_tolerance / 10;
+    const std::string limits = limit_violation(chain, result.trajectory, timing);
+    require(limits.empty(), DP_ERR_INTERNAL, "the timed trajectory breaks its limits: " + limits);
+  } catch (const Error &e) {
+    if (!stopped_by(e)) throw;
+    return stopped_result(e.status() == DP_ERR_CANCELLED ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout,
+                          e.what());
   }
-  const std::string limits = limit_violation(chain, result.trajectory, timing);
-  require(limits.empty(), DP_ERR_INTERNAL, "the timed trajectory breaks its limits: " + limits);
   result.outcome = RobotPlanOutcome::solved;
   result.message = "followed " + std::to_string(result.followed) + " of " + std::to_string(result.samples) +
                    " path samples, " + std::to_string(result.breaks) + " break(s) bridged in joint space";

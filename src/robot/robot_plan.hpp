@@ -15,8 +15,8 @@
 // 3. Otherwise the samples from there on are solved from several restarts until one has
 //    a collision-free solution, and DD-RRT-Connect plans a joint path to it (the held
 //    object leaves the path there; it is carried by the robot and checked as such).
-// 4. The joint path is timed (robot/time_parameterization.hpp) and every delivered
-//    sample is checked again: against the limits, and for collisions; the blended path
+// 4. The joint path is timed (robot/time_parameterization.hpp, under the same deadline
+//    and should_stop) and every delivered sample is checked again: against the limits, and for collisions; the blended path
 //    between the samples too, as in step 2. If a blend cuts a
 //    corner into an obstacle, timing is redone with a smaller blend tolerance.
 //
@@ -62,6 +62,9 @@ struct RobotPlanOptions {
   bool self_collision = true;
   bool held_object = true;              // check the scene's object against the obstacles
   double time_limit = 10.0;             // s, > 0
+  // When the clock started (the C call, which may have spent some of the limit already);
+  // the epoch (default): at the entry of plan_robot_along_path.
+  SteadyClock::time_point started{};
   std::function<bool()> should_stop;    // may be empty
   uint64_t random_seed = 0;
 };
@@ -87,7 +90,9 @@ struct RobotPlanResult {
 
 // world_T_object: the object path (>= 1 pose). Throws INVALID_ARGUMENT (empty path,
 // wrong seed size), OUT_OF_RANGE (options, seed outside limits), NOT_FINITE, and as
-// time_parameterize for the limits. Outcomes other than solved are not exceptions.
+// time_parameterize for the limits. Outcomes other than solved are not exceptions: the
+// deadline or should_stop ending any phase (densification, IK, planning, timing, the
+// final checks) is the outcome timeout or cancelled, its message naming the phase.
 RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &collision,
                                       const Scene &scene, const std::vector<Isometry> &world_T_object,
                                       const RobotPlanOptions &options);

@@ -22,10 +22,13 @@ void stage_scene(Run &run, StageReport &report) {
 }
 
 void stage_robot(Run &run, StageReport &report) {
-  run.stage_limit(DP_NO_TIME_LIMIT);
   const Robot &r = *run.task.robot;
   dp_robot_def def;
   dp_robot_def_init(&def);
+  // The collision model is built by the trajectory stage, under its own limit.
+  def.time_limit_s = run.stage_limit(DP_NO_TIME_LIMIT);  // the rest of the run's
+  def.should_stop = run.control.should_stop;
+  def.user = run.control.user;
   def.base_link = r.base_link.empty() ? nullptr : r.base_link.c_str();
   def.tip_link = r.tip_link.c_str();
   std::copy(r.tool_pose, r.tool_pose + 7, def.tool_pose);

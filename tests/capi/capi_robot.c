@@ -285,8 +285,11 @@ static void test_plan_robot(void) {
       dp_trajectory_destroy(t);
     }
     def.time_limit_s = NAN;
+    CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_ERR_NOT_FINITE);
+    CHECK_MESSAGE("time_limit_s");
+    def.time_limit_s = 0;
     CHECK_STATUS(dp_plan_robot(r, scene, poses, n, &def, &t), DP_ERR_OUT_OF_RANGE);
-    CHECK_MESSAGE("time_limit");
+    CHECK_MESSAGE("time_limit_s");
     def.time_limit_s = 10;
   }
 
