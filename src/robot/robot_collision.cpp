@@ -19,6 +19,7 @@
 #include "core/xml_depth.hpp"
 #include "core/input_file.hpp"
 #include "core/log.hpp"
+#include "core/stop.hpp"
 #include "geometry/fcl_bvh.hpp"
 
 namespace dp {
@@ -100,6 +101,25 @@ struct ObstacleSet::Impl {
   std::vector<Eigen::Vector3d> world_min, world_max;
 };
 
+namespace {
+
+// The obstacle's name, pose and world-frame bounding box.
+void add_obstacle(ObstacleSet::Impl &impl, const WorldObstacle &o, std::shared_ptr<const Bvh> bvh) {
+  impl.names.push_back(o.name);
+  impl.bvhs.push_back(std::move(bvh));
+  impl.poses.push_back(o.pose);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (const Eigen::Vector3d &v : o.mesh->vertices) {
+    const Eigen::Vector3d w = o.pose * v;
+    lo = lo.cwiseMin(w);
+    hi = hi.cwiseMax(w);
+  }
+  impl.world_min.push_back(lo);
+  impl.world_max.push_back(hi);
+}
+
+}  // namespace
+
 ObstacleSet::ObstacleSet(const std::vector<WorldObstacle> &obstacles) {
   auto impl = std::make_unique<Impl>();
   std::map<const Mesh *, std::shared_ptr<const Bvh>> built;
@@ -107,18 +127,16 @@ ObstacleSet::ObstacleSet(const std::vector<WorldObstacle> &obstacles) {
     require(o.mesh != nullptr, DP_ERR_INTERNAL, "obstacle '" + o.name + "' has no mesh");
     auto &slot = built[o.mesh.get()];
     if (!slot) slot = build_bvh(*o.mesh);
-    impl->names.push_back(o.name);
-    impl->bvhs.push_back(slot);
-    impl->poses.push_back(o.pose);
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-    for (const Eigen::Vector3d &v : o.mesh->vertices) {
-      const Eigen::Vector3d w = o.pose * v;
-      lo = lo.cwiseMin(w);
-      hi = hi.cwiseMax(w);
-    }
-    impl->world_min.push_back(lo);
-    impl->world_max.push_back(hi);
+    add_obstacle(*impl, o, slot);
   }
+  impl_ = std::move(impl);
+}
+
+ObstacleSet::ObstacleSet(const Scene &scene) {
+  const CollisionWorld &world = scene.world();
+  auto impl = std::make_unique<Impl>();
+  for (size_t i = 0; i < scene.obstacles().size(); ++i)
+    add_obstacle(*impl, scene.obstacles()[i], world.obstacle_hierarchy(i));
   impl_ = std::move(impl);
 }
 
@@ -131,7 +149,8 @@ struct RobotCollision::Impl {
 };
 
 RobotCollision::RobotCollision(std::shared_ptr<const RobotModel> model, const LinkMeshes &meshes,
-                               const SelfCollisionOptions &options, std::vector<double> rest)
+                               const SelfCollisionOptions &options, std::vector<double> rest,
+                               CallLimits *limits)
     : model_(std::move(model)), poses_(*model_, std::move(rest)), impl_(std::make_unique<Impl>()) {
   const RobotModel &m = *model_;
   require(meshes.meshes.size() == m.links.size(), DP_ERR_INTERNAL, "link meshes do not match the model");
@@ -159,7 +178,10 @@ RobotCollision::RobotCollision(std::shared_ptr<const RobotModel> model, const Li
           const std::shared_ptr<const Mesh> &mesh = meshes.meshes[l].at(s);
           require(mesh != nullptr, DP_ERR_INTERNAL, "link '" + m.links[l].name + "': mesh not loaded");
           auto &slot = built[mesh.get()];
-          if (!slot) slot = build_bvh(*mesh);
+          if (!slot) {
+            stop_if(limits, "building the collision hierarchies of the link meshes");
+            slot = build_bvh(*mesh);
+          }
           g = slot;
           radius = enclosing_radius(*mesh);
           break;
@@ -168,7 +190,7 @@ RobotCollision::RobotCollision(std::shared_ptr<const RobotModel> model, const Li
       impl_->shapes[l].push_back({g, c.origin, padded(radius)});
     }
   }
-  compute_pairs(options);
+  compute_pairs(options, limits);
 }
 
 RobotCollision::~RobotCollision() = default;
@@ -186,7 +208,7 @@ bool RobotCollision::pair_collides(const std::vector<Isometry> &w, int a, int b)
   return false;
 }
 
-void RobotCollision::compute_pairs(const SelfCollisionOptions &options) {
+void RobotCollision::compute_pairs(const SelfCollisionOptions &options, CallLimits *limits) {
   const RobotModel &m = *model_;
   const int n = static_cast<int>(m.links.size());
   // reason[a][b] (a < b) for disabled pairs; unset pairs are checked.
@@ -235,8 +257,10 @@ void RobotCollision::compute_pairs(const SelfCollisionOptions &options) {
       }
       poses_.apply_mimic(values);
       poses_.from_root(values, w);
-      for (size_t c = 0; c < candidates.size(); ++c)
+      for (size_t c = 0; c < candidates.size(); ++c) {
+        stop_if(limits, "sampling configurations for the self-collision pairs");
         hits[c] += pair_collides(w, candidates[c].first, candidates[c].second);
+      }
     }
     for (size_t c = 0; c < candidates.size(); ++c) {
       if (hits[c] == 0) disabled.emplace(candidates[c], PairReason::never);
