@@ -1502,6 +1502,23 @@ typedef struct dp_detect_def {
   /** Marker side (m, the outer edge of the black square); with camera_file, each
    *  marker's pose is computed. 0 (default): no poses. */
   double marker_side;
+  /* Appended in 0.1 (issue 16); a struct_size without them means their defaults. */
+  /** Wall-clock limit of the call (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. With a limit or should_stop the
+   *  detection runs on a worker thread while the calling thread polls both every half
+   *  millisecond and returns as soon as either says stop; the worker, told to stop, ends
+   *  at its next step: OpenCV's threshold and contour passes are single calls (about
+   *  0.1 s for a 1 MP noise image, less for photos; images over 1024 px a side are
+   *  searched downscaled), and with DP_CORNERS_APRILTAG its AprilTag quad search (up to
+   *  about 1 s for a 1 MP noise image) is one. It owns copies of what it reads (the image
+   *  is copied before the call can return, polled between bands of rows). At most 8 such
+   *  workers run at once: a call that finds 8 abandoned ones still ending waits for one,
+   *  within its limit. Without a limit and should_stop it runs on the calling thread. */
+  double time_limit_s;
+  /** Polled with time_limit_s, on the calling thread; non-zero cancels. Default NULL. */
+  dp_should_stop_fn should_stop;
+  /** Passed to should_stop. */
+  void *user;
 } dp_detect_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1523,11 +1540,17 @@ typedef struct dp_marker {
 
 /** Detects the markers of a dictionary in one image (no tracking). Several markers may
  *  share an id. Buffer rule: see the top of the file (out == NULL detects and counts).
+ *  The candidates are OpenCV 4.6's cv::aruco::detectMarkers' (the same markers and
+ *  corners), found in stages that stay linear in the candidates (a textured 1024 px
+ *  image of 2*10^4 candidate squares kept OpenCV's own call busy for 85 s; figures in
+ *  docs/benchmarks.md).
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_BAD_STRUCT_SIZE, DP_ERR_UNKNOWN_NAME (dictionary,
- *  format, refinement), DP_ERR_OUT_OF_RANGE (image size, stride, marker_side),
- *  DP_ERR_IO / DP_ERR_PARSE (dictionary or calibration file), DP_ERR_INVALID_ARGUMENT
- *  (image size differs from the calibration; both sizes named),
- *  DP_ERR_BUFFER_TOO_SMALL. Thread-safe. */
+ *  format, refinement), DP_ERR_OUT_OF_RANGE (image size, stride, marker_side;
+ *  def->time_limit_s <= 0), DP_ERR_NOT_FINITE (def->time_limit_s NaN), DP_ERR_IO /
+ *  DP_ERR_PARSE (dictionary or calibration file), DP_ERR_INVALID_ARGUMENT (image size
+ *  differs from the calibration; both sizes named), DP_ERR_BUFFER_TOO_SMALL,
+ *  DP_ERR_TIMEOUT (def->time_limit_s ran out), DP_ERR_CANCELLED (def->should_stop); after
+ *  either nothing is written to out or *count. Thread-safe. */
 DP_API dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def,
                                    dp_marker *out, size_t capacity, size_t *count);
 

@@ -6,9 +6,12 @@
 #include <filesystem>
 
 #include "capi/barrier.hpp"
+#include "capi/call_limits.hpp"
 #include "capi/handles_demo.hpp"
 #include "capi/handles_vision.hpp"
+#include "core/stop.hpp"
 #include "vision/capture.hpp"
+#include "vision/detection_worker.hpp"
 #include "vision/image_input.hpp"
 #include "vision/object_pose.hpp"
 
@@ -20,7 +23,7 @@ namespace v = dp::vision;
 
 namespace {
 
-constexpr size_t detect_def_v1_size = sizeof(dp_detect_def);
+constexpr size_t detect_def_v1_size = offsetof(dp_detect_def, time_limit_s);
 constexpr size_t tracker_def_v1_size = offsetof(dp_tracker_def, reprojection_gate_px);
 
 template <class T>
@@ -40,7 +43,7 @@ v::CornerRefinement refinement_of(int32_t r) {
   }
 }
 
-cv::Mat gray_of(const dp_image *image) {
+cv::Mat gray_of(const dp_image *image, dp::CallLimits *limits = nullptr) {
   require_ptr(image, "image");
   v::PixelFormat f;
   switch (image->format) {
@@ -50,7 +53,7 @@ cv::Mat gray_of(const dp_image *image) {
     default:
       throw Error(DP_ERR_UNKNOWN_NAME, "image->format " + std::to_string(image->format) + " is not one of DP_PIXEL_*");
   }
-  return v::gray_from_buffer(image->data, image->width, image->height, image->stride, f);
+  return v::gray_from_buffer(image->data, image->width, image->height, image->stride, f, limits);
 }
 
 v::Dictionary dictionary_of(const char *name) {
@@ -58,23 +61,40 @@ v::Dictionary dictionary_of(const char *name) {
   return v::dictionary_by_name_or_file(name);
 }
 
-void detect(const cv::Mat &gray, const dp_detect_def *user, dp_marker *out, size_t capacity, size_t *count) {
+// The image of a detection: a caller's buffer or a file.
+struct DetectInput {
+  const dp_image *image = nullptr;
+  const char *path = nullptr;
+};
+
+void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, size_t capacity, size_t *count) {
   const dp_detect_def def = dp::capi::read_def(user, dp_detect_def_init, detect_def_v1_size, "def");
+  dp::CallLimits limits = dp::capi::call_limits(def.time_limit_s, def.should_stop, def.user);
+  // Without a limit or should_stop the detection runs here; with one, on a worker that
+  // the call can stop waiting for (vision/detection_worker.hpp).
+  const bool limited = def.should_stop != nullptr || dp::cap_seconds(def.time_limit_s) < dp::kNoTimeLimitSeconds;
   const v::Dictionary dict = dictionary_of(def.dictionary);
   v::DetectorOptions o;
   o.tracking = false;
   o.refinement = refinement_of(def.refinement);
   require(std::isfinite(def.marker_side) && def.marker_side >= 0, DP_ERR_OUT_OF_RANGE,
           "def->marker_side must be finite and >= 0 m");
-  std::unique_ptr<v::Camera> camera;
-  if (def.camera_file) {
-    camera = std::make_unique<v::Camera>(v::load_camera(def.camera_file));
-    v::require_image_size(*camera, gray.size(), "the image");
-  }
-  v::MarkerDetector detector(dict, o);
-  const auto found = detector.detect(gray);
+  std::shared_ptr<const v::Camera> camera;
+  if (def.camera_file) camera = std::make_shared<const v::Camera>(v::load_camera(def.camera_file));
+  // The caller's pixels are copied here (they are valid during the call only); a file
+  // is read where the detection runs. The work owns everything it reads.
+  const cv::Mat pixels = in.image ? gray_of(in.image, &limits) : cv::Mat();
+  const std::string path = in.path ? in.path : "";
+  v::DetectionWork work = [pixels, path, dict, o, camera](const v::DetectionStop &stop) {
+    const cv::Mat gray = path.empty() ? pixels : v::load_gray_image(path);
+    if (camera) v::require_image_size(*camera, gray.size(), "the image");
+    v::MarkerDetector detector(dict, o);
+    return detector.detect(gray, stop);
+  };
+  const std::vector<v::MarkerDetection> found = limited ? v::detect_on_worker(std::move(work), limits) : work({});
   if (!dp::capi::buffer_ready(out, capacity, found.size(), count, "out")) return;
   for (size_t i = 0; i < found.size(); ++i) {
+    dp::stop_if(&limits, "estimating the markers' poses");
     dp_marker &m = out[i];
     std::memset(&m, 0, sizeof m);
     m.id = found[i].id;
@@ -161,13 +181,17 @@ void dp_detect_def_init(dp_detect_def *def) {
   def->struct_size = sizeof *def;
   def->dictionary = "DICT_6X6_250";
   def->refinement = DP_CORNERS_EDGES;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
 }
 
 dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def, dp_marker *out, size_t capacity,
                             size_t *count) {
   return guard(__func__, [&] {
     require_ptr(count, "count");
-    detect(gray_of(image), def, out, capacity, count);
+    require_ptr(image, "image");
+    DetectInput in;
+    in.image = image;
+    detect(in, def, out, capacity, count);
   });
 }
 
@@ -176,7 +200,9 @@ dp_status dp_detect_markers_file(const char *path, const dp_detect_def *def, dp_
   return guard(__func__, [&] {
     require_ptr(path, "path");
     require_ptr(count, "count");
-    detect(v::load_gray_image(path), def, out, capacity, count);
+    DetectInput in;
+    in.path = path;
+    detect(in, def, out, capacity, count);
   });
 }
 

@@ -120,12 +120,16 @@ bool MarkerDetector::refine(const cv::Mat &gray, MarkerDetection &d, double sear
   return true;
 }
 
+static void stop_if(const DetectionStop &stop) {
+  if (stop && stop()) throw Error(DP_ERR_CANCELLED, "marker detection abandoned");
+}
+
 std::vector<MarkerDetection> MarkerDetector::run(const cv::Mat &image,
                                                  const cv::Ptr<cv::aruco::DetectorParameters> &params,
-                                                 cv::Point2f offset) const {
-  std::vector<std::vector<cv::Point2f>> corners;
-  std::vector<int> ids;
-  cv::aruco::detectMarkers(image, dictionary_.dict, corners, ids, params);
+                                                 cv::Point2f offset, const DetectionStop &stop) const {
+  const ArucoDetections a = detect_aruco(image, dictionary_.dict, *params, stop);
+  const std::vector<std::vector<cv::Point2f>> &corners = a.corners;
+  const std::vector<int> &ids = a.ids;
   if (params->cornerRefinementMethod == cv::aruco::CORNER_REFINE_APRILTAG)
     offset -= cv::Point2f(0.5f, 0.5f);  // OpenCV 4.6's AprilTag corners sit +0.5 px off
   std::vector<MarkerDetection> out(ids.size());
@@ -138,7 +142,7 @@ std::vector<MarkerDetection> MarkerDetector::run(const cv::Mat &image,
 }
 
 std::vector<MarkerDetection> MarkerDetector::search_windows(const cv::Mat &gray, const std::vector<Quad> &quads,
-                                                            const std::vector<int> &grow) {
+                                                            const std::vector<int> &grow, const DetectionStop &stop) {
   std::vector<cv::Rect> windows;
   for (size_t i = 0; i < quads.size(); ++i) {
     const cv::Rect r = window_around(quads[i], options_, gray.size(), grow.empty() ? 0 : grow[i]);
@@ -147,31 +151,38 @@ std::vector<MarkerDetection> MarkerDetector::search_windows(const cv::Mat &gray,
   std::vector<MarkerDetection> found;
   for (const cv::Rect &r : merge_windows(windows)) {
     ++stats_.window_searches;
-    auto part = run(gray(r), fine_, cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y)));
+    auto part = run(gray(r), fine_, cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y)), stop);
     // OpenCV's raw corners are within ~1.5 px: a short search suffices.
     if (options_.refinement == CornerRefinement::edges)
-      for (MarkerDetection &d : part) refine(gray, d, 3.0);
+      for (MarkerDetection &d : part) {
+        stop_if(stop);
+        refine(gray, d, 3.0);
+      }
     found.insert(found.end(), part.begin(), part.end());
   }
   return found;
 }
 
-std::vector<MarkerDetection> MarkerDetector::search_full(const cv::Mat &gray) {
+std::vector<MarkerDetection> MarkerDetector::search_full(const cv::Mat &gray, const DetectionStop &stop) {
   ++stats_.full_searches;
   const int longest = std::max(gray.cols, gray.rows);
   const int scale = std::max(1, (longest + options_.full_frame_max_side - 1) / options_.full_frame_max_side);
   if (scale == 1) {
-    std::vector<MarkerDetection> found = run(gray, fine_, {0, 0});
+    std::vector<MarkerDetection> found = run(gray, fine_, {0, 0}, stop);
     if (options_.refinement == CornerRefinement::edges)
-      for (MarkerDetection &d : found) refine(gray, d, 3.0);
+      for (MarkerDetection &d : found) {
+        stop_if(stop);
+        refine(gray, d, 3.0);
+      }
     return found;
   }
   cv::Mat small;
   cv::resize(gray, small, cv::Size(gray.cols / scale, gray.rows / scale), 0, 0, cv::INTER_AREA);
-  std::vector<MarkerDetection> coarse = run(small, coarse_, {0, 0});
+  std::vector<MarkerDetection> coarse = run(small, coarse_, {0, 0}, stop);
   std::vector<MarkerDetection> found;
   std::vector<Quad> retry;
   for (MarkerDetection &d : coarse) {
+    stop_if(stop);
     // INTER_AREA by an integer factor: small pixel i is the mean of full pixels
     // i*s .. i*s+s-1, whose centre is (i + 0.5) * s - 0.5.
     for (auto &p : d.corners)
@@ -180,7 +191,7 @@ std::vector<MarkerDetection> MarkerDetector::search_full(const cv::Mat &gray) {
     else retry.push_back(d.corners);
   }
   // Markers not confirmed at full resolution are searched again there, in windows.
-  const auto again = search_windows(gray, retry, {});
+  const auto again = search_windows(gray, retry, {}, stop);
   found.insert(found.end(), again.begin(), again.end());
   return found;
 }
@@ -220,7 +231,7 @@ void MarkerDetector::update_tracks(const std::vector<MarkerDetection> &found) {
   tracks_ = std::move(next);
 }
 
-std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat &gray) {
+std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat &gray, const DetectionStop &stop) {
   require(!gray.empty() && gray.type() == CV_8UC1, DP_ERR_INVALID_ARGUMENT,
           "marker detection needs a non-empty 8-bit single-channel image");
   ++stats_.frames;
@@ -228,12 +239,13 @@ std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat &gray) {
   const bool full = !options_.tracking || tracks_.empty() || frames_since_full_ >= interval;
   std::vector<MarkerDetection> found;
   if (full) {
-    found = search_full(gray);
+    found = search_full(gray, stop);
     frames_since_full_ = 0;
   } else {
     std::vector<Quad> quads;
     std::vector<int> grow;
     for (const Track &t : tracks_) {
+      stop_if(stop);
       MarkerDetection d = t.last;
       for (int c = 0; c < 4; ++c) d.corners[c] += t.velocity[c] * static_cast<float>(t.missed + 1);
       // Direct: re-fit the edges around the prediction, within 0.4 bit (no other
@@ -248,7 +260,7 @@ std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat &gray) {
       quads.push_back(d.corners);
       grow.push_back(t.missed);
     }
-    const auto more = search_windows(gray, quads, grow);
+    const auto more = search_windows(gray, quads, grow, stop);
     found.insert(found.end(), more.begin(), more.end());
     ++frames_since_full_;
   }

@@ -11,6 +11,9 @@
 //    fails this is searched with detectMarkers in a window around its prediction.
 // Markers that enter the view are found at the next full search.
 //
+// The searches run cv::aruco::detectMarkers' stages (vision/aruco_stages.hpp: the same
+// markers, without its quadratic candidate filter, and stoppable between steps).
+//
 // Corner refinement (DetectorOptions::refinement):
 //  - edges (default): line fits to the four outer edges (quad_refine.hpp). On rendered
 //    1080p frames with noise and blur: 0.03-0.1 px RMS against projectPoints, where
@@ -28,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "vision/aruco_stages.hpp"
 #include "vision/dictionary.hpp"
 #include "vision/quad_refine.hpp"
 
@@ -58,8 +62,10 @@ class MarkerDetector {
 
   // Markers of the dictionary in an 8-bit single-channel image, ordered by id (several
   // markers may share an id). Uses and updates the tracks. Throws INVALID_ARGUMENT for
-  // another image type.
-  std::vector<MarkerDetection> detect(const cv::Mat &gray);
+  // another image type; CANCELLED once stop (polled between the steps of every search
+  // and between markers; thread-safe, see aruco_stages.hpp) says so, the tracks then
+  // left as they were.
+  std::vector<MarkerDetection> detect(const cv::Mat &gray, const DetectionStop &stop = {});
 
   // Forgets the tracks (e.g. after a cut in the video).
   void reset();
@@ -77,11 +83,11 @@ class MarkerDetector {
     int missed = 0;
   };
 
-  std::vector<MarkerDetection> search_full(const cv::Mat &gray);
+  std::vector<MarkerDetection> search_full(const cv::Mat &gray, const DetectionStop &stop);
   std::vector<MarkerDetection> search_windows(const cv::Mat &gray, const std::vector<Quad> &quads,
-                                              const std::vector<int> &grow);
+                                              const std::vector<int> &grow, const DetectionStop &stop);
   std::vector<MarkerDetection> run(const cv::Mat &image, const cv::Ptr<cv::aruco::DetectorParameters> &params,
-                                   cv::Point2f offset) const;
+                                   cv::Point2f offset, const DetectionStop &stop) const;
   // Edge refinement of a quad believed to be marker `id`; false if it does not hold.
   bool refine(const cv::Mat &gray, MarkerDetection &d, double search_px) const;
   void update_tracks(const std::vector<MarkerDetection> &found);

@@ -1,10 +1,12 @@
 #include "vision/image_input.hpp"
 
+#include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
 #include "core/input_limits.hpp"
+#include "core/stop.hpp"
 #include "vision/files.hpp"
 
 namespace dp::vision {
@@ -24,7 +26,7 @@ cv::Mat load_gray_image(const std::string &path) {
 }
 
 cv::Mat gray_from_buffer(const uint8_t *data, int width, int height, size_t stride,
-                         PixelFormat format) {
+                         PixelFormat format, CallLimits *limits) {
   require(data != nullptr, DP_ERR_NULL_POINTER, "image data is NULL");
   require(width > 0 && height > 0 && width <= 65536 && height <= 65536, DP_ERR_OUT_OF_RANGE,
           "image size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -35,9 +37,16 @@ cv::Mat gray_from_buffer(const uint8_t *data, int width, int height, size_t stri
           "image stride " + std::to_string(stride) + " is less than a row (" + std::to_string(row) +
               " bytes)");
   const cv::Mat view(height, width, channels == 1 ? CV_8UC1 : CV_8UC3, const_cast<uint8_t *>(data), stride);
-  cv::Mat gray;
-  if (format == PixelFormat::gray8) view.copyTo(gray);
-  else cv::cvtColor(view, gray, format == PixelFormat::bgr8 ? cv::COLOR_BGR2GRAY : cv::COLOR_RGB2GRAY);
+  cv::Mat gray(height, width, CV_8UC1);
+  // In bands of rows (each pixel on its own, so the bands give the whole image's result).
+  const int band = static_cast<int>(std::max<size_t>(1, (size_t{4} << 20) / row));
+  for (int r0 = 0; r0 < height; r0 += band) {
+    stop_if(limits, "copying the image");
+    const cv::Range rows(r0, std::min(height, r0 + band));
+    cv::Mat out = gray.rowRange(rows);
+    if (format == PixelFormat::gray8) view.rowRange(rows).copyTo(out);
+    else cv::cvtColor(view.rowRange(rows), out, format == PixelFormat::bgr8 ? cv::COLOR_BGR2GRAY : cv::COLOR_RGB2GRAY);
+  }
   return gray;
 }
 

@@ -2,6 +2,7 @@
 # multi-camera fusion and the capture tracker. OpenCV is linked here, not by the
 # library's common line, so that a build without this module needs no OpenCV.
 target_sources(demoplan_objects PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/aruco_stages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bundle_adjustment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_parse.cpp
@@ -12,6 +13,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/charuco.cpp
   ${CMAKE_CURRENT_LIST_DIR}/consensus.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dictionary.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/detection_worker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/files.cpp
   ${CMAKE_CURRENT_LIST_DIR}/frame_source.cpp

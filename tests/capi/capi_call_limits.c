@@ -1,5 +1,5 @@
 /* C API, issue 16: the calls that got time_limit_s / should_stop after IK and ranking
- * (timing, rig calibration, mesh, scene and robot loading) stop with
+ * (timing, rig calibration, mesh, scene and robot loading, marker detection) stop with
  * DP_ERR_TIMEOUT or DP_ERR_CANCELLED, leave no output behind, and still accept the
  * older, shorter defs; dp_plan_robot stops in every phase, its timing included.
  * No timing is asserted here: a time limit of 1 ns has always run out at the first poll,
@@ -18,6 +18,7 @@
 
 #define UR5E DEMOPLAN_SOURCE_DIR "/examples/robots/ur5e_like.urdf"
 #define NEXTAGE DEMOPLAN_SOURCE_DIR "/examples/robots/nextage_like.urdf"
+#define FRAME DEMOPLAN_SOURCE_DIR "/examples/recordings/l_insertion/camera0/frame_0039.jpg"
 
 static int calls = 0;
 static int stop_at_third(void *user) {
@@ -356,10 +357,99 @@ static void test_plan_robot_timing(void) {
   dp_robot_destroy(r);
 }
 
+/* The 50-byte pixel pattern of issue 15's fuzz finding (branch issue15b,
+ * tests/fuzz/findings/image_opencv_detect_85s_at_1024px), rows side + 7 bytes apart:
+ * small squares everywhere, 2*10^4 marker candidates at 1024 px, where OpenCV's
+ * detectMarkers took 85 s. */
+static unsigned char *textured_squares(int side, size_t *stride) {
+  static const unsigned char pattern[50] = {
+      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x29, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x69, 0x4d, 0x72,
+      0x97, 0xbc, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x73, 0x73,
+      0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xff, 0xff};
+  size_t i;
+  unsigned char *px;
+  *stride = (size_t)side + 7;
+  px = malloc(*stride * (size_t)side);
+  if (!px) return NULL;
+  for (i = 0; i < *stride * (size_t)side; ++i) px[i] = pattern[i % 50];
+  return px;
+}
+
+/* Same markers, same order, same corners. */
+static int same_markers(const dp_marker *a, size_t na, const dp_marker *b, size_t nb) {
+  size_t i;
+  if (na != nb) return 0;
+  for (i = 0; i < na; ++i)
+    if (a[i].id != b[i].id || memcmp(a[i].corners, b[i].corners, sizeof a[i].corners) != 0) return 0;
+  return 1;
+}
+
+/* dp_detect_def.time_limit_s / should_stop: a detection of the textured image is
+ * stopped at once (the call does not wait for OpenCV), the limit gives the same markers
+ * as no limit on a normal frame, and the older def is still accepted. */
+static void test_detection(void) {
+  dp_detect_def def;
+  dp_image im;
+  dp_marker inline_found[64], worker_found[64];
+  size_t n_inline = 0, n_worker = 0, count = 12345, stride = 0;
+  unsigned char *px = textured_squares(1024, &stride);
+  CHECK(px != NULL);
+  if (!px) return;
+  im.data = px;
+  im.width = 1024;
+  im.height = 1024;
+  im.stride = stride;
+  im.format = DP_PIXEL_GRAY8;
+  dp_detect_def_init(&def);
+  CHECK(def.time_limit_s == DP_NO_TIME_LIMIT && def.should_stop == NULL && def.user == NULL);
+  def.dictionary = "DICT_APRILTAG_36h11";
+  def.should_stop = stop_at_third;
+  calls = 0;
+  CHECK_STATUS(dp_detect_markers(&im, &def, NULL, 0, &count), DP_ERR_CANCELLED);
+  CHECK_MESSAGE("should_stop");
+  CHECK_MESSAGE("detecting markers");
+  CHECK(calls == 3 && count == 12345);
+  def.refinement = DP_CORNERS_APRILTAG; /* OpenCV's AprilTag search: one uninterruptible call */
+  calls = 0;
+  CHECK_STATUS(dp_detect_markers(&im, &def, NULL, 0, &count), DP_ERR_CANCELLED);
+  CHECK(calls == 3 && count == 12345);
+  def.refinement = DP_CORNERS_EDGES;
+  def.should_stop = NULL;
+  def.time_limit_s = 1e-9;
+  CHECK_STATUS(dp_detect_markers(&im, &def, NULL, 0, &count), DP_ERR_TIMEOUT);
+  CHECK_MESSAGE("time limit");
+  CHECK(count == 12345);
+  def.time_limit_s = 0;
+  CHECK_STATUS(dp_detect_markers(&im, &def, NULL, 0, &count), DP_ERR_OUT_OF_RANGE);
+  CHECK_MESSAGE("time_limit_s");
+  def.time_limit_s = NAN;
+  CHECK_STATUS(dp_detect_markers(&im, &def, NULL, 0, &count), DP_ERR_NOT_FINITE);
+  free(px);
+
+  /* A rendered frame of the example recording: with a limit (on the worker) the same
+   * markers as without (on the calling thread); from a file too. */
+  dp_detect_def_init(&def);
+  def.dictionary = "DICT_5X5_100";
+  CHECK_STATUS(dp_detect_markers_file(FRAME, &def, inline_found, 64, &n_inline), DP_OK);
+  CHECK(n_inline >= 4);
+  def.time_limit_s = 600;
+  def.should_stop = count_calls;
+  calls = 0;
+  CHECK_STATUS(dp_detect_markers_file(FRAME, &def, worker_found, 64, &n_worker), DP_OK);
+  CHECK(calls >= 1);
+  CHECK(same_markers(inline_found, n_inline, worker_found, n_worker));
+  /* A def from before the fields: no limit, the same markers. */
+  def.time_limit_s = -1; /* not read */
+  def.struct_size = (uint32_t)offsetof(dp_detect_def, time_limit_s);
+  CHECK_STATUS(dp_detect_markers_file(FRAME, &def, worker_found, 64, &n_worker), DP_OK);
+  CHECK(same_markers(inline_found, n_inline, worker_found, n_worker));
+}
+
 int main(void) {
   test_timing();
   test_mesh_and_scene();
   test_robot_load();
   test_plan_robot_timing();
+  test_detection();
   return dp_test_finish("capi_call_limits");
 }

@@ -1,4 +1,5 @@
 dp_add_gtest(vision_tests
+  aruco_stages_test.cpp
   board_frames.cpp
   calibration_test.cpp
   camera_test.cpp
