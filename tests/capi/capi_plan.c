@@ -7,18 +7,11 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "check.h"
 
 #define SCENES DEMOPLAN_SOURCE_DIR "/examples/scenes/"
 #define DEG (3.14159265358979323846 / 180.0)
-
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* Pose between a and b at fraction t: linear position, slerp rotation (shorter arc). */
 static void interpolate(const double *a, const double *b, double t, double out[7]) {
@@ -254,51 +247,47 @@ static void test_guided(const dp_scene *scene, const dp_demo *demo) {
   dp_path_destroy(c);
 }
 
-static double stop_after_s = 0, stop_started = 0, first_true = 0;
-static int stop_after(void *user) {
+/* Says stop from its stop_at-th call on, counting its calls. */
+static int calls = 0, stop_at = 0;
+static int stop_at_call(void *user) {
   (void)user;
-  if (now_s() - stop_started < stop_after_s) return 0;
-  if (first_true == 0) first_true = now_s();
-  return 1;
+  return ++calls >= stop_at;
 }
 
+/* No timing is asserted (bench_limits measures the overshoot): a limit shows in the
+ * outcome, should_stop in how many times it was called. */
 static void test_limits(const dp_scene *scene) {
   dp_plan_def def;
   dp_path *p = NULL;
-  double t0, latency;
   size_t n = 1;
 
   /* Unguided, the L insertion is not solved within 0.2 s: the limit ends the call. */
   dp_plan_def_init(&def);
   def.time_limit = 0.2;
-  t0 = now_s();
   CHECK_STATUS(dp_plan_object(scene, NULL, &def, &p), DP_OK);
-  printf("unguided, limit 0.2 s: %s after %.1f ms\n", dp_path_message(p), 1e3 * (now_s() - t0));
   CHECK(dp_path_status(p) == DP_PLAN_TIMEOUT);
-  CHECK(now_s() - t0 < 1.0); /* generous: the machine is shared */
+  CHECK(strstr(dp_path_message(p), "time limit") != NULL);
   CHECK_STATUS(dp_path_poses(p, NULL, 0, &n), DP_OK);
   CHECK(n == 0);
   dp_path_destroy(p);
   p = NULL;
 
-  /* should_stop: cancelled soon after it first says so. */
+  /* should_stop: cancelled at the call that first says so (no call after it). */
   dp_plan_def_init(&def);
   def.time_limit = 20;
-  def.should_stop = stop_after;
-  stop_after_s = 0.05;
-  first_true = 0;
-  stop_started = now_s();
+  def.should_stop = stop_at_call;
+  stop_at = 3;
+  calls = 0;
   CHECK_STATUS(dp_plan_object(scene, NULL, &def, &p), DP_OK);
-  latency = now_s() - first_true;
-  printf("cancel honoured %.2f ms after should_stop returned 1\n", 1e3 * latency);
   CHECK(dp_path_status(p) == DP_PLAN_CANCELLED);
-  CHECK(first_true > 0 && latency < 0.5); /* generous: the machine is shared */
+  CHECK(calls == 3);
   CHECK(strstr(dp_path_message(p), "cancel") != NULL);
   dp_path_destroy(p);
   p = NULL;
 
   /* Huge time limits mean "no limit": the seconds-to-clock conversion saturates instead
-   * of overflowing (which timed out at once), so only should_stop ends these calls. */
+   * of overflowing (which timed out at once), so only should_stop ends these calls (at
+   * its 50th call, far into planning), unless the planner solves it first. */
   {
     const double huge[4] = {1e10, 1e300, DBL_MAX, INFINITY};
     int i;
@@ -306,15 +295,12 @@ static void test_limits(const dp_scene *scene) {
       dp_plan_def_init(&def);
       def.time_limit = huge[i];
       def.segment_time = huge[i];
-      def.should_stop = stop_after;
-      stop_after_s = 0.1;
-      first_true = 0;
-      stop_started = now_s();
+      def.should_stop = stop_at_call;
+      stop_at = 50;
+      calls = 0;
       CHECK_STATUS(dp_plan_object(scene, NULL, &def, &p), DP_OK);
-      printf("time_limit %g: %s after %.1f ms\n", huge[i], dp_path_message(p),
-             1e3 * (now_s() - stop_started));
       CHECK(dp_path_status(p) == DP_PLAN_CANCELLED || dp_path_status(p) == DP_PLAN_SOLVED);
-      CHECK(now_s() - stop_started >= 0.1 || dp_path_status(p) == DP_PLAN_SOLVED);
+      CHECK(dp_path_status(p) == DP_PLAN_SOLVED || calls == 50);
       dp_path_destroy(p);
       p = NULL;
     }
