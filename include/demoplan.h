@@ -1786,12 +1786,15 @@ typedef struct dp_calibration_def {
   int32_t min_corners;
   /** Wall-clock limit of dp_calibrate_rig (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
    *  included, is no limit. Default DP_NO_TIME_LIMIT. (Appended in 0.1, issue 16:
-   *  callers built against the smaller struct get the default.) */
+   *  callers built against the smaller struct get the default.) With a limit or
+   *  should_stop the calibration runs on a worker thread while the calling thread polls
+   *  both every half millisecond (and calls progress, every image once and in order) and
+   *  returns as soon as either says stop. The worker, told to stop, ends at its next
+   *  step: after the image it is reading (decode and board detection), the camera whose
+   *  cv::calibrateCamera is running, or the bundle adjustment's current solve. Without
+   *  them it runs on the calling thread. */
   double time_limit_s;
-  /** Polled before every image, before each camera's intrinsic calibration and before
-   *  every solve of the bundle adjustment; non-zero cancels. Not interrupted: one
-   *  image's decode and board detection, and one camera's cv::calibrateCamera, which
-   *  bound the overshoot. Default NULL. */
+  /** Polled with time_limit_s, on the calling thread; non-zero cancels. Default NULL. */
   dp_should_stop_fn should_stop;
   /** Passed to should_stop. */
   void *user;

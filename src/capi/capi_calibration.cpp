@@ -8,6 +8,7 @@
 
 #include "capi/barrier.hpp"
 #include "capi/call_limits.hpp"
+#include "core/worker.hpp"
 #include "vision/calibration.hpp"
 
 using dp::Error;
@@ -101,11 +102,40 @@ dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count
     }
     const dp_calibration_def d = dp::capi::read_def(def, dp_calibration_def_init, calibration_def_v1_size, "def");
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
-    v::RigCalibrationOptions o = options_of(d);
-    o.limits = &limits;
-    std::function<void(long, long)> report;
-    if (progress) report = [&](long done, long total) { progress(done, total, user); };
-    const v::RigCalibration rig = v::calibrate_rig_folders(folders, o, report);
+    const v::RigCalibrationOptions o = options_of(d);
+    v::RigCalibration rig;
+    if (!d.should_stop && dp::cap_seconds(d.time_limit_s) >= dp::kNoTimeLimitSeconds) {
+      // No limit: here, on the calling thread.
+      std::function<void(long, long)> report;
+      if (progress) report = [&](long done, long total) { progress(done, total, user); };
+      rig = v::calibrate_rig_folders(folders, o, report);
+    } else {
+      // Image decoding and board detection, and cv::calibrateCamera, are single calls of
+      // tens to hundreds of milliseconds: the calibration runs on a worker that this call
+      // can stop waiting for (core/worker.hpp). The worker polls only its abandonment;
+      // its progress is handed to the caller's callback here, on the calling thread.
+      struct Counts {
+        std::atomic<long> done{0}, total{0};
+      };
+      const auto counts = std::make_shared<Counts>();
+      long reported = 0;
+      // Every count in order, once each, as without a limit (in bursts: the worker may
+      // have read several images since the last poll).
+      const auto forward = [&] {
+        const long done = counts->done.load();
+        while (progress && reported < done) progress(++reported, counts->total.load(), user);
+      };
+      std::function<v::RigCalibration(const dp::Abandoned &)> work = [folders, o, counts](const dp::Abandoned &abandoned) {
+        dp::CallLimits own(dp::SteadyClock::time_point::max(), abandoned);
+        v::RigCalibrationOptions wo = o;
+        wo.limits = &own;
+        return v::calibrate_rig_folders(folders, wo, [&counts](long done, long total) {
+          counts->total.store(total);
+          counts->done.store(done);
+        });
+      };
+      rig = dp::run_on_worker(std::move(work), limits, "calibrating the rig", forward);
+    }
     if (output_dir) write_outputs(rig, folders, output_dir);
     for (size_t c = 0; c < camera_count; ++c) {
       const v::CameraCalibration &cc = rig.cameras[c];

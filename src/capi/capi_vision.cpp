@@ -11,7 +11,7 @@
 #include "capi/handles_vision.hpp"
 #include "core/stop.hpp"
 #include "vision/capture.hpp"
-#include "vision/detection_worker.hpp"
+#include "core/worker.hpp"
 #include "vision/image_input.hpp"
 #include "vision/object_pose.hpp"
 
@@ -71,7 +71,7 @@ void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, si
   const dp_detect_def def = dp::capi::read_def(user, dp_detect_def_init, detect_def_v1_size, "def");
   dp::CallLimits limits = dp::capi::call_limits(def.time_limit_s, def.should_stop, def.user);
   // Without a limit or should_stop the detection runs here; with one, on a worker that
-  // the call can stop waiting for (vision/detection_worker.hpp).
+  // the call can stop waiting for (core/worker.hpp).
   const bool limited = def.should_stop != nullptr || dp::cap_seconds(def.time_limit_s) < dp::kNoTimeLimitSeconds;
   const v::Dictionary dict = dictionary_of(def.dictionary);
   v::DetectorOptions o;
@@ -85,13 +85,15 @@ void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, si
   // is read where the detection runs. The work owns everything it reads.
   const cv::Mat pixels = in.image ? gray_of(in.image, &limits) : cv::Mat();
   const std::string path = in.path ? in.path : "";
-  v::DetectionWork work = [pixels, path, dict, o, camera](const v::DetectionStop &stop) {
+  std::function<std::vector<v::MarkerDetection>(const v::DetectionStop &)> work = [pixels, path, dict, o, camera](
+                                                                                   const v::DetectionStop &stop) {
     const cv::Mat gray = path.empty() ? pixels : v::load_gray_image(path);
     if (camera) v::require_image_size(*camera, gray.size(), "the image");
     v::MarkerDetector detector(dict, o);
     return detector.detect(gray, stop);
   };
-  const std::vector<v::MarkerDetection> found = limited ? v::detect_on_worker(std::move(work), limits) : work({});
+  const std::vector<v::MarkerDetection> found =
+      limited ? dp::run_on_worker(std::move(work), limits, "detecting markers") : work({});
   if (!dp::capi::buffer_ready(out, capacity, found.size(), count, "out")) return;
   for (size_t i = 0; i < found.size(); ++i) {
     dp::stop_if(&limits, "estimating the markers' poses");

@@ -4,6 +4,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/input_limits.cpp
   ${CMAKE_CURRENT_LIST_DIR}/xml_depth.cpp
   ${CMAKE_CURRENT_LIST_DIR}/utf8.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/worker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/log.cpp)
 
 # The isolated loader (core/isolated_loader.hpp). The installed helpers' folder is compiled

@@ -13,7 +13,6 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/charuco.cpp
   ${CMAKE_CURRENT_LIST_DIR}/consensus.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dictionary.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/detection_worker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/files.cpp
   ${CMAKE_CURRENT_LIST_DIR}/frame_source.cpp

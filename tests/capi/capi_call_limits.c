@@ -445,11 +445,36 @@ static void test_detection(void) {
   CHECK(same_markers(inline_found, n_inline, worker_found, n_worker));
 }
 
+/* Last thing before exit: an AprilTag search on the texture, abandoned at once, so the
+ * process exits while its worker still runs (the library waits for it at exit; a crash
+ * or hang there fails this test). */
+static void abandon_before_exit(void) {
+  dp_detect_def def;
+  size_t stride = 0, count = 0;
+  unsigned char *px = textured_squares(1024, &stride);
+  dp_image im;
+  CHECK(px != NULL);
+  if (!px) return;
+  im.data = px;
+  im.width = im.height = 1024;
+  im.stride = stride;
+  im.format = DP_PIXEL_GRAY8;
+  dp_detect_def_init(&def);
+  def.dictionary = "DICT_APRILTAG_36h11";
+  def.refinement = DP_CORNERS_APRILTAG;
+  def.should_stop = stop_at_call;
+  stop_at = 2;
+  calls = 0;
+  CHECK_STATUS(dp_detect_markers(&im, &def, NULL, 0, &count), DP_ERR_CANCELLED);
+  free(px); /* the worker has its own copy */
+}
+
 int main(void) {
   test_timing();
   test_mesh_and_scene();
   test_robot_load();
   test_plan_robot_timing();
   test_detection();
+  abandon_before_exit();
   return dp_test_finish("capi_call_limits");
 }

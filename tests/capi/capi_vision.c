@@ -137,8 +137,10 @@ static void calibration_arguments(const char *folder_without_board) {
     /* Marker images, but no ChArUco board of DICT_6X6_250 in them. */
     CHECK_STATUS(dp_calibrate_rig(one, 1, &cd, NULL, NULL, NULL, out), DP_ERR_TOO_FEW_POSES);
     CHECK_MESSAGE("camera 0");
-    /* Issue 16: time limit and should_stop (polled before every image; each image takes
-     * longer than should_stop's 100 us spacing). Nothing is written after a stop. */
+    /* Issue 16: time limit and should_stop. With either, the calibration runs on a
+     * worker while should_stop is polled on this thread every half millisecond; the
+     * 88 frames take far longer than its six calls. Progress still counts every image
+     * once, in order. Nothing is written after a stop. */
     {
       int calls = 0;
       int64_t progress[2] = {0, 0};
@@ -149,7 +151,7 @@ static void calibration_arguments(const char *folder_without_board) {
       CHECK_STATUS(dp_calibrate_rig(one, 1, &cd, "calibration_cancelled", remember_progress, progress, out),
                    DP_ERR_CANCELLED);
       CHECK_MESSAGE("should_stop");
-      CHECK(calls == 6 && progress[0] == 5);
+      CHECK(calls == 6 && progress[0] < 88);
       CHECK(stat("calibration_cancelled", &st) != 0);
       cd.should_stop = NULL;
       cd.time_limit_s = 1e-9;

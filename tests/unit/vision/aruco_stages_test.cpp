@@ -1,7 +1,7 @@
 // vision/aruco_stages.hpp against OpenCV 4.6's cv::aruco::detectMarkers: the same ids
 // and corners bit for bit on the shared real photos, rendered frames, noise and
 // a textured image of many small squares, for every refinement it replaces; the stages
-// stop when asked, and an abandoned worker ends (vision/detection_worker.hpp).
+// stop when asked, and a detection abandoned on its worker ends (core/worker.hpp).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,7 +10,7 @@
 
 #include "test_support.hpp"
 #include "vision/aruco_stages.hpp"
-#include "vision/detection_worker.hpp"
+#include "core/worker.hpp"
 #include "vision/detector.hpp"
 #include "vision/image_input.hpp"
 
@@ -150,39 +150,45 @@ TEST(ArucoStages, StopsWhenAsked) {
 
 // A detection abandoned by its caller ends by itself: the worker count drops back.
 TEST(DetectionWorker, AbandonedDetectionEnds) {
-  wait_for_detection_workers();
-  ASSERT_EQ(detection_workers_running(), 0u);
+  using Found = std::vector<MarkerDetection>;
+  wait_for_workers();
+  ASSERT_EQ(workers_running(), 0u);
   const Dictionary dict = dictionary_by_name("DICT_APRILTAG_36h11");
   const cv::Mat texture = textured_squares(1024);
-  int polls = 0;
+  int polls = 0, on_poll = 0;
   // A should_stop that says stop at its third call; the detection needs far longer.
   CallLimits limits(SteadyClock::time_point::max(), [&polls] { return ++polls >= 3; });
-  DetectionWork work = [texture, dict](const DetectionStop &stop) {
+  std::function<Found(const Abandoned &)> work = [texture, dict](const Abandoned &abandoned) {
     DetectorOptions o;
     o.tracking = false;
-    return MarkerDetector(dict, o).detect(texture, stop);
+    return MarkerDetector(dict, o).detect(texture, abandoned);
   };
   try {
-    detect_on_worker(std::move(work), limits);
+    run_on_worker(std::move(work), limits, "detecting markers", [&on_poll] { ++on_poll; });
     ADD_FAILURE() << "not cancelled";
   } catch (const Error &e) {
     EXPECT_EQ(e.status(), DP_ERR_CANCELLED);
     EXPECT_NE(std::string(e.what()).find("detecting markers"), std::string::npos) << e.what();
   }
   EXPECT_EQ(polls, 3);
-  wait_for_detection_workers();  // returns: the abandoned worker stopped at a step
-  EXPECT_EQ(detection_workers_running(), 0u);
+  EXPECT_GE(on_poll, 2);     // at every poll but the first (before the start)
+  wait_for_workers();        // returns: the abandoned worker stopped at a step
+  EXPECT_EQ(workers_running(), 0u);
 
-  // Its result and its errors come back when it is not stopped.
+  // Its result and its errors come back when it is not stopped; on_poll runs once after.
   CallLimits none;
-  const auto found = detect_on_worker([](const DetectionStop &) { return std::vector<MarkerDetection>(3); }, none);
+  on_poll = 0;
+  const Found found = run_on_worker(std::function<Found(const Abandoned &)>([](const Abandoned &) { return Found(3); }),
+                                    none, "counting", [&on_poll] { ++on_poll; });
   EXPECT_EQ(found.size(), 3u);
-  EXPECT_THROW(detect_on_worker([](const DetectionStop &) -> std::vector<MarkerDetection> {
-                 throw Error(DP_ERR_PARSE, "from the worker");
-               }, none),
+  EXPECT_GE(on_poll, 1);
+  EXPECT_THROW(run_on_worker(std::function<Found(const Abandoned &)>([](const Abandoned &) -> Found {
+                               throw Error(DP_ERR_PARSE, "from the worker");
+                             }),
+                             none, "failing"),
                Error);
-  wait_for_detection_workers();
-  EXPECT_EQ(detection_workers_running(), 0u);
+  wait_for_workers();
+  EXPECT_EQ(workers_running(), 0u);
 }
 
 }  // namespace
