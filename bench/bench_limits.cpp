@@ -1,12 +1,18 @@
 // Overshoot of the time limit (issue 16): how long after its time_limit_s, or after
 // should_stop first says stop, a call returns, on large input (10^6 poses, 2*10^5 joint
-// waypoints, a 3*10^5-triangle mesh). Prints JSON: per case the limit, the status and the
-// median and worst overshoot over the repetitions (target: 10 ms). On a loaded machine the
+// waypoints, a 3*10^5-triangle mesh, robots with such link meshes, a robot motion sampled
+// 3*10^5 times, a textured 1024 px image with 2*10^4 marker candidates, a rendered
+// 3-camera ChArUco rig). Prints JSON: per case the limit, the status and the median and
+// worst overshoot over the repetitions (target: 10 ms). On a loaded machine the
 // wall-clock overshoot includes waiting for a core, so the cancelled cases also report
 // cpu_overshoot: the calling thread's CPU time from its last should_stop call before the
 // due time to the return, an upper bound of the work done past the due time (it counts
 // the work since that call too, so a call that polls rarely cannot hide behind it).
-// Uses the C API only.
+// Marker detection and rig calibration under a limit run on a worker that the call
+// stops waiting for; their cases also report background_ms, how long the abandoned
+// worker ran on after the return. Calibration is measured at several due times spread over its phases.
+// Uses the C API only, but for the count of worker threads (core/worker.hpp) and the
+// tests' rendered ChArUco views.
 // usage: bench_limits [repetitions >= 1]
 #include <algorithm>
 #include <chrono>
@@ -18,7 +24,12 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+#include <sys/stat.h>
+
+#include "board_frames.hpp"
 #include "demoplan.h"
+#include "core/worker.hpp"
 
 namespace {
 
@@ -48,12 +59,15 @@ struct Case {
   std::vector<double> overshoot_ms;
   std::string status;
   std::vector<double> cpu_overshoot_ms;  // cancelled cases only
+  std::vector<double> background_ms;     // detection: the abandoned worker's run after the return
 };
 
 // Runs `call` (which returns its status) `reps` times; the overshoot is the time past
-// limit_s at which it returned.
-Case measure(const std::string &name, double limit_s, int reps, const std::function<dp_status()> &call) {
-  Case c{name, limit_s, {}, "", {}};
+// limit_s at which it returned. With `workers`, also waits for the detection workers to
+// end and records how long that took.
+Case measure(const std::string &name, double limit_s, int reps, const std::function<dp_status()> &call,
+             bool workers = false) {
+  Case c{name, limit_s, {}, "", {}, {}};
   for (int r = 0; r < reps; ++r) {
     cpu_at_stop = -1;
     const Clock::time_point t0 = Clock::now();
@@ -61,10 +75,45 @@ Case measure(const std::string &name, double limit_s, int reps, const std::funct
     const dp_status s = call();
     c.overshoot_ms.push_back(1e3 * (seconds_since(t0) - limit_s));
     if (cpu_at_stop >= 0) c.cpu_overshoot_ms.push_back(1e3 * (thread_cpu_s() - cpu_at_stop));
+    if (workers) {
+      const Clock::time_point returned = Clock::now();
+      dp::wait_for_workers();
+      c.background_ms.push_back(1e3 * seconds_since(returned));
+    }
     c.status = dp_status_string(s);
     c.status = c.status.substr(0, c.status.find(':'));
   }
   return c;
+}
+
+// A URDF of two links joined by a revolute joint, each with the collision mesh `mesh`.
+void write_two_link_urdf(const char *path, const char *mesh) {
+  FILE *f = std::fopen(path, "w");
+  if (!f) return;
+  std::fprintf(f,
+               "<robot name=\"two\">\n"
+               "  <link name=\"base\"><collision><geometry><mesh filename=\"%s\"/></geometry></collision></link>\n"
+               "  <link name=\"tip\"><collision><origin xyz=\"0 0 500\"/><geometry><mesh filename=\"%s\"/>"
+               "</geometry></collision></link>\n"
+               "  <joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"tip\"/>"
+               "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>\n"
+               "</robot>\n",
+               mesh, mesh);
+  std::fclose(f);
+}
+
+// The 50-byte pixel pattern of issue 15's fuzz finding, rows side + 7 bytes apart: small
+// squares everywhere (2*10^4 marker candidates at 1024 px; OpenCV's detectMarkers took
+// 85 s on it).
+std::vector<uint8_t> textured_squares(int side, size_t &stride) {
+  static const uint8_t pattern[50] = {
+      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x29, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x69, 0x4d, 0x72,
+      0x97, 0xbc, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x73, 0x73,
+      0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xff, 0xff};
+  stride = static_cast<size_t>(side) + 7;
+  std::vector<uint8_t> px(stride * static_cast<size_t>(side));
+  for (size_t i = 0; i < px.size(); ++i) px[i] = pattern[i % 50];
+  return px;
 }
 
 std::vector<double> demo_poses(size_t n) {
@@ -161,6 +210,8 @@ int main(int argc, char **argv) {
   }
   dp_demo_destroy(demo);
 
+  write_grid_obj("bench_limits_grid.obj", 400);
+
   dp_robot_def rdef;
   dp_robot_def_init(&rdef);
   rdef.base_link = "base";
@@ -190,7 +241,6 @@ int main(int argc, char **argv) {
     dp_robot_destroy(robot);
   }
 
-  write_grid_obj("bench_limits_grid.obj", 400);
   for (bool cancel : {false, true}) {
     dp_mesh_load_def def;
     dp_mesh_load_def_init(&def);
@@ -206,6 +256,166 @@ int main(int argc, char **argv) {
                             }));
   }
 
+
+  // The robot's collision model at load: two links with the 3.2e5-triangle grid.
+  write_two_link_urdf("bench_limits_grid_robot.urdf", "bench_limits_grid.obj");
+  for (bool cancel : {false, true}) {
+    dp_robot_def def;
+    dp_robot_def_init(&def);
+    def.tip_link = "tip";
+    def.collision_at_load = 1;
+    if (cancel) def.should_stop = cancel_when_due;
+    else def.time_limit_s = 0.02;
+    cases.push_back(measure(std::string("dp_robot_load_urdf, collision_at_load, two 3.2e5-triangle link meshes, ") +
+                                (cancel ? "cancelled" : "time limit"),
+                            0.02, reps, [&] {
+                              dp_robot *r = nullptr;
+                              const dp_status s = dp_robot_load_urdf("bench_limits_grid_robot.urdf", &def, &r);
+                              dp_robot_destroy(r);
+                              return s;
+                            }));
+  }
+
+  // dp_plan_robot: the Nextage-like robot carrying L between two poses of the L
+  // insertion's path 1 s apart, sampled 3e5 times, so that the limit falls in the timing; then a
+  // robot whose collision model (the grid meshes) is built by the call itself.
+  {
+    const char *rest_names[2] = {"LARM_JOINT1", "LARM_JOINT2"};
+    const double rest_values[2] = {-0.01, -1.57};
+    const double base[7] = {-0.45, 0.2, 0, 1, 0, 0, 0}, grasp[7] = {-0.046, 0, 0.15, 1, 0, 0, 0};
+    dp_robot_def_init(&rdef);
+    rdef.base_link = "WAIST";
+    rdef.tip_link = "RARM_JOINT5_Link";
+    rdef.rest_joint_names = rest_names;
+    rdef.rest_joint_values = rest_values;
+    rdef.rest_joint_count = 2;
+    dp_robot *nextage = nullptr, *grid = nullptr;
+    dp_scene *l_scene = nullptr;
+    dp_demo *path = nullptr;
+    double two[14];
+    dp_robot_def gdef;
+    dp_robot_def_init(&gdef);
+    gdef.tip_link = "tip";
+    if (dp_robot_load_urdf(DEMOPLAN_SOURCE_DIR "/examples/robots/nextage_like.urdf", &rdef, &nextage) == DP_OK &&
+        dp_robot_load_urdf("bench_limits_grid_robot.urdf", &gdef, &grid) == DP_OK &&
+        dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &l_scene) == DP_OK &&
+        dp_demo_load_csv(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/true_path.csv", &path) == DP_OK &&
+        dp_demo_pose(path, 0, two, nullptr) == DP_OK && dp_demo_pose(path, 30, two + 7, nullptr) == DP_OK) {
+      dp_robot_plan_def def;
+      dp_robot_plan_def_init(&def);
+      std::copy(base, base + 7, def.world_T_base);
+      std::copy(grasp, grasp + 7, def.object_T_tool);
+      dp_trajectory *t = nullptr;
+      double duration = 0;
+      if (dp_plan_robot(nextage, l_scene, two, 2, &def, &t) == DP_OK) duration = dp_trajectory_duration(t);
+      dp_trajectory_destroy(t);
+      def.rate_hz = duration > 0 ? std::min(1e6, 3e5 / duration) : 1e6;
+      for (bool cancel : {false, true}) {
+        def.time_limit_s = cancel ? DP_NO_TIME_LIMIT : 0.02;
+        def.should_stop = cancel ? cancel_when_due : nullptr;
+        cases.push_back(measure(std::string("dp_plan_robot, 2 poses timed into 3e5 samples (stops in the timing), ") +
+                                    (cancel ? "cancelled" : "time limit"),
+                                0.02, reps, [&] {
+                                  dp_trajectory *traj = nullptr;
+                                  dp_status s = dp_plan_robot(nextage, l_scene, two, 2, &def, &traj);
+                                  dp_robot_plan_report rep{};
+                                  if (s == DP_OK) dp_trajectory_plan_report(traj, &rep);
+                                  dp_trajectory_destroy(traj);
+                                  if (s != DP_OK) return s;
+                                  return rep.outcome == DP_ROBOT_PLAN_TIMEOUT     ? DP_ERR_TIMEOUT
+                                         : rep.outcome == DP_ROBOT_PLAN_CANCELLED ? DP_ERR_CANCELLED
+                                                                                  : s;
+                                }));
+      }
+      dp_robot_plan_def_init(&def);
+      const double above[7] = {0.05, 0, 0.05, 1, 0, 0, 0};
+      for (bool cancel : {false, true}) {
+        def.time_limit_s = cancel ? DP_NO_TIME_LIMIT : 0.02;
+        def.should_stop = cancel ? cancel_when_due : nullptr;
+        cases.push_back(measure(std::string("dp_plan_robot, first use builds two 3.2e5-triangle link meshes, ") +
+                                    (cancel ? "cancelled" : "time limit"),
+                                0.02, reps, [&] {
+                                  dp_trajectory *traj = nullptr;
+                                  dp_status s = dp_plan_robot(grid, l_scene, above, 1, &def, &traj);
+                                  dp_robot_plan_report rep{};
+                                  if (s == DP_OK) dp_trajectory_plan_report(traj, &rep);
+                                  dp_trajectory_destroy(traj);
+                                  if (s != DP_OK) return s;
+                                  return rep.outcome == DP_ROBOT_PLAN_TIMEOUT     ? DP_ERR_TIMEOUT
+                                         : rep.outcome == DP_ROBOT_PLAN_CANCELLED ? DP_ERR_CANCELLED
+                                                                                  : s;
+                                }));
+      }
+    }
+    dp_demo_destroy(path);
+    dp_scene_destroy(l_scene);
+    dp_robot_destroy(grid);
+    dp_robot_destroy(nextage);
+  }
+
+  // dp_detect_markers on the textured 1024 px image, edge and AprilTag refinement.
+  {
+    size_t stride = 0;
+    const std::vector<uint8_t> px = textured_squares(1024, stride);
+    const dp_image im{px.data(), 1024, 1024, stride, DP_PIXEL_GRAY8};
+    for (int32_t refinement : {DP_CORNERS_EDGES, DP_CORNERS_APRILTAG})
+      for (bool cancel : {false, true}) {
+        dp_detect_def def;
+        dp_detect_def_init(&def);
+        def.dictionary = "DICT_APRILTAG_36h11";
+        def.refinement = refinement;
+        if (cancel) def.should_stop = cancel_when_due;
+        else def.time_limit_s = 0.02;
+        cases.push_back(measure(std::string("dp_detect_markers, textured 1024 px image, ") +
+                                    (refinement == DP_CORNERS_EDGES ? "edges" : "apriltag") + ", " +
+                                    (cancel ? "cancelled" : "time limit"),
+                                0.02, reps,
+                                [&] {
+                                  size_t n = 0;
+                                  return dp_detect_markers(&im, &def, nullptr, 0, &n);
+                                },
+                                true));
+      }
+  }
+
+  // dp_calibrate_rig on the tests' rendered rig (3 cameras x 12 ChArUco views, 800x600),
+  // stopped at 10 %, 40 % and 70 % of its whole run: while reading the views, in the
+  // intrinsic calibrations and in the bundle adjustment.
+  {
+    const auto &b = dp::vision::test::board_frames();
+    std::vector<std::string> folders;
+    for (size_t c = 0; c < b.images.size(); ++c) {
+      folders.push_back("bench_limits_board" + std::to_string(c));
+      mkdir(folders.back().c_str(), 0755);
+      for (size_t f = 0; f < b.images[c].size(); ++f)
+        cv::imwrite(folders.back() + "/view_" + std::to_string(10 + f) + ".png", b.images[c][f]);
+    }
+    std::vector<const char *> paths;
+    for (const std::string &f : folders) paths.push_back(f.c_str());
+    std::vector<dp_camera_calibration> out(paths.size());
+    dp_calibration_def def;
+    dp_calibration_def_init(&def);
+    const Clock::time_point t0 = Clock::now();
+    const dp_status whole = dp_calibrate_rig(paths.data(), paths.size(), &def, nullptr, nullptr, nullptr, out.data());
+    const double full_s = seconds_since(t0);
+    std::fprintf(stderr, "dp_calibrate_rig without a limit: %s in %.0f ms\n", dp_status_string(whole), 1e3 * full_s);
+    if (whole == DP_OK)
+      for (double fraction : {0.1, 0.4, 0.7})
+        for (bool cancel : {false, true}) {
+          dp_calibration_def_init(&def);
+          const double due = fraction * full_s;
+          if (cancel) def.should_stop = cancel_when_due;
+          else def.time_limit_s = due;
+          char name[160];
+          std::snprintf(name, sizeof name, "dp_calibrate_rig, 3 cameras x 12 views, stopped at %.0f %% of its %.0f ms, %s",
+                        100 * fraction, 1e3 * full_s, cancel ? "cancelled" : "time limit");
+          cases.push_back(measure(
+              name, due, reps,
+              [&] { return dp_calibrate_rig(paths.data(), paths.size(), &def, nullptr, nullptr, nullptr, out.data()); },
+              true));
+        }
+  }
+
   std::printf("{\n  \"benchmark\": \"limits\",\n  \"repetitions\": %d,\n  \"target_overshoot_ms\": 10,\n  \"cases\": [\n",
               reps);
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -219,6 +429,14 @@ int main(int argc, char **argv) {
       std::snprintf(buf, sizeof buf, ", \"median_cpu_overshoot_ms\": %.2f, \"max_cpu_overshoot_ms\": %.2f",
                     u[u.size() / 2], u.back());
       cpu = buf;
+    }
+    std::vector<double> w = cases[i].background_ms;
+    if (!w.empty()) {
+      std::sort(w.begin(), w.end());
+      char buf[128];
+      std::snprintf(buf, sizeof buf, ", \"median_background_ms\": %.1f, \"max_background_ms\": %.1f", w[w.size() / 2],
+                    w.back());
+      cpu += buf;
     }
     std::printf("    {\"call\": \"%s\", \"limit_ms\": %.0f, \"status\": \"%s\", \"median_overshoot_ms\": %.2f, "
                 "\"max_overshoot_ms\": %.2f%s}%s\n",
