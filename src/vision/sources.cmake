@@ -2,6 +2,7 @@
 # multi-camera fusion and the capture tracker. OpenCV is linked here, not by the
 # library's common line, so that a build without this module needs no OpenCV.
 target_sources(demoplan_objects PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/aruco_stages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bundle_adjustment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration.cpp
   ${CMAKE_CURRENT_LIST_DIR}/calibration_parse.cpp
