@@ -416,6 +416,42 @@ int main(int argc, char **argv) {
         }
   }
 
+  // dp_capture of the shipped two-camera recording, stopped at 10 %, 40 % and 70 % of
+  // its whole run (while decoding and searching its images).
+  {
+    const char *rig = DEMOPLAN_SOURCE_DIR "/examples/recordings/l_insertion/rig.json";
+    const char *objects = DEMOPLAN_SOURCE_DIR "/examples/recordings/l_insertion/objects.json";
+    dp_tracker_def def;
+    dp_tracker_def_init(&def);
+    dp_tracker *t = nullptr;
+    const Clock::time_point t0 = Clock::now();
+    const dp_status whole = dp_capture(rig, objects, &def, nullptr, nullptr, nullptr, &t);
+    const double full_s = seconds_since(t0);
+    std::fprintf(stderr, "dp_capture without a limit: %s in %.0f ms (%zu frames)\n", dp_status_string(whole),
+                 1e3 * full_s, dp_tracker_frame_count(t));
+    dp_tracker_destroy(t);
+    if (whole == DP_OK)
+      for (double fraction : {0.1, 0.4, 0.7})
+        for (bool cancel : {false, true}) {
+          dp_tracker_def_init(&def);
+          const double due = fraction * full_s;
+          if (!cancel) def.time_limit_s = due;
+          char name[160];
+          std::snprintf(name, sizeof name, "dp_capture, 2 cameras, stopped at %.0f %% of its %.0f ms, %s", 100 * fraction,
+                        1e3 * full_s, cancel ? "cancelled" : "time limit");
+          cases.push_back(measure(
+              name, due, reps,
+              [&] {
+                dp_tracker *r = nullptr;
+                const dp_status st = dp_capture(rig, objects, &def, nullptr, cancel ? cancel_when_due : nullptr,
+                                                nullptr, &r);
+                dp_tracker_destroy(r);
+                return st;
+              },
+              true));
+        }
+  }
+
   std::printf("{\n  \"benchmark\": \"limits\",\n  \"repetitions\": %d,\n  \"target_overshoot_ms\": 10,\n  \"cases\": [\n",
               reps);
   for (size_t i = 0; i < cases.size(); ++i) {

@@ -1601,6 +1601,11 @@ typedef struct dp_tracker_def {
    *  DP_ERR_INVALID_ARGUMENT (moving == fixed). Default NULL: not checked. */
   const char *moving;
   const char *fixed;
+  /* Appended in 0.1 (issue 16); a struct_size without it means its default. */
+  /** Wall-clock limit of dp_capture (s, > 0), from the call; DP_NO_TIME_LIMIT or more,
+   *  +INFINITY included, is no limit. Default DP_NO_TIME_LIMIT. dp_tracker_create
+   *  ignores it (its calibration files are read under the isolated loader's limit). */
+  double time_limit_s;
 } dp_tracker_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1626,8 +1631,17 @@ typedef void (*dp_frame_progress_fn)(int64_t frames_done, int64_t frames_total, 
 
 /** Runs a whole recording: the cameras, poses and frame sources of a rig file (image
  *  folders, files in name order, or videos) through a new tracker, then checks the rig
- *  as dp_tracker_check does. progress and should_stop may be NULL; should_stop is
- *  polled before every image; progress gets the frames closed so far.
+ *  as dp_tracker_check does. progress and should_stop may be NULL; progress gets the
+ *  frames closed so far, on the calling thread.
+ *
+ *  Limits: without should_stop and def->time_limit_s the capture runs on the calling
+ *  thread. With either, it runs on a worker thread while the calling thread polls both
+ *  every half millisecond (and forwards progress, every count once and in order) and
+ *  returns DP_ERR_TIMEOUT or DP_ERR_CANCELLED as soon as one says stop, with *out NULL.
+ *  The abandoned worker ends after the image it is decoding and searching (one image's
+ *  detection, tens of milliseconds at 1080p); it owns copies of everything it reads.
+ *  At most 8 such workers run at once (shared with dp_detect_markers and
+ *  dp_calibrate_rig); a call that finds 8 still ending waits for one, within its limit.
  *
  *  Pairing rule (the only one): camera c's frame k is taken at the k-th time of the
  *  camera's "timestamps" file (seconds, one per line) or, without one, at k / fps. All
@@ -1651,7 +1665,8 @@ typedef void (*dp_frame_progress_fn)(int64_t frames_done, int64_t frames_total, 
  *  the majority, or every camera when there is none -- with its frames and fps; a
  *  timestamps file whose count differs from its frames, or that is not increasing;
  *  frames of one camera closer than sync_tolerance_s), DP_ERR_INCONSISTENT (dp_tracker_check),
- *  DP_ERR_CANCELLED. On success free *out with dp_tracker_destroy. */
+ *  DP_ERR_OUT_OF_RANGE (def->time_limit_s <= 0), DP_ERR_NOT_FINITE (def->time_limit_s
+ *  NaN), DP_ERR_TIMEOUT, DP_ERR_CANCELLED. On success free *out with dp_tracker_destroy. */
 DP_API dp_status dp_capture(const char *rig_file, const char *objects_file,
                             const dp_tracker_def *def, dp_frame_progress_fn progress,
                             dp_should_stop_fn should_stop, void *user, dp_tracker **out);

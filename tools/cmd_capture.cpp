@@ -1,6 +1,6 @@
 // `demoplan capture --rig RIG.json --objects OBJECTS.json --moving L --fixed G
 //  --out DEMO.csv [--smooth SECONDS] [--gate PX] [--sync-tolerance S]
-//  [--max-marker-distance M] [--json]`: a recording to a demonstration CSV that
+//  [--max-marker-distance M] [--time-limit S] [--json]`: a recording to a demonstration CSV that
 //  `demoplan rank` reads, with per-frame quality columns (other readers ignore them).
 #include <unistd.h>
 
@@ -18,6 +18,7 @@ struct CaptureOptions {
   std::string rig, objects, moving, fixed, out;
   double smooth = 0;
   double gate_px = 4.0, sync_tolerance_s = 0.008, max_marker_distance_m = 10.0;
+  double time_limit_s = DP_NO_TIME_LIMIT;
   bool json = false;
 };
 
@@ -29,7 +30,8 @@ const cli::Renames flag_names = {{"def->moving", "--moving"},
                                  {"def->sync_tolerance_s", "--sync-tolerance"},
                                  {"sync_tolerance_s", "--sync-tolerance"},
                                  {"def->max_marker_distance_m", "--max-marker-distance"},
-                                 {"max_marker_distance_m", "--max-marker-distance"}};
+                                 {"max_marker_distance_m", "--max-marker-distance"},
+                                 {"def->time_limit_s", "--time-limit"}};
 
 // The output's folder must exist and be writable before the capture runs for minutes.
 void check_output(const std::string &out) {
@@ -101,6 +103,7 @@ void run_checked(const CaptureOptions &o) {
   def.reprojection_gate_px = o.gate_px;
   def.sync_tolerance_s = o.sync_tolerance_s;
   def.max_marker_distance_m = o.max_marker_distance_m;
+  def.time_limit_s = o.time_limit_s;
   TrackerHandle tracker;
   cli::check(dp_capture(o.rig.c_str(), o.objects.c_str(), &def, progress, nullptr, &show, &tracker.t));
   if (show) std::fprintf(stderr, "\n");
@@ -193,6 +196,7 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--max-marker-distance", o->max_marker_distance_m,
                   "Markers whose size puts them farther (m) from the camera are implausible")
       ->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit_s, "Wall-clock limit of the capture (s; default: none)");
   cmd->add_flag("--json", o->json, "Machine-readable output");
   cmd->callback([o] { run(*o); });
 });

@@ -1,9 +1,12 @@
 // C entry points for marker detection and capture (the vision module).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <filesystem>
+#include <functional>
+#include <memory>
 
 #include "capi/barrier.hpp"
 #include "capi/call_limits.hpp"
@@ -219,6 +222,7 @@ void dp_tracker_def_init(dp_tracker_def *def) {
   def->outlier_marker_px = 4.0;
   def->reprojection_gate_px = 4.0;
   def->max_marker_distance_m = 10.0;
+  def->time_limit_s = DP_NO_TIME_LIMIT;
 }
 
 dp_status dp_tracker_create(const char *const *camera_files, const double *world_T_cameras7, size_t camera_count,
@@ -261,12 +265,39 @@ dp_status dp_capture(const char *rig_file, const char *objects_file, const dp_tr
     const v::TrackerOptions o = options_of(d);
     v::MarkerLayout layout = v::load_marker_layout(objects_file);
     check_names(layout, d);
-    const std::vector<v::RigCamera> rig = v::load_rig(rig_file);
-    v::CaptureCallbacks cb;
-    if (progress) cb.progress = [&](long done, long total) { progress(done, total, user); };
-    if (should_stop) cb.should_stop = [&] { return should_stop(user) != 0; };
+    dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, should_stop, user);
+    std::vector<v::RigCamera> rig = v::load_rig(rig_file);
     auto t = std::make_unique<dp_tracker>();
-    t->tracker = v::run_capture(rig, layout, o, cb);
+    if (!should_stop && dp::cap_seconds(d.time_limit_s) >= dp::kNoTimeLimitSeconds) {
+      // No limit: here, on the calling thread.
+      v::CaptureCallbacks cb;
+      if (progress) cb.progress = [&](long done, long total) { progress(done, total, user); };
+      t->tracker = v::run_capture(rig, layout, o, cb);
+    } else {
+      // One image's decode and marker search is a single OpenCV pass of tens of
+      // milliseconds: the capture runs on a worker this call can stop waiting for
+      // (core/worker.hpp), which asks only whether it was abandoned, between images.
+      struct Counts {
+        std::atomic<long> done{0}, total{-1};
+      };
+      const auto counts = std::make_shared<Counts>();
+      long reported = 0;
+      const auto forward = [&] {
+        const long done = counts->done.load();
+        while (progress && reported < done) progress(++reported, counts->total.load(), user);
+      };
+      std::function<std::unique_ptr<v::Tracker>(const dp::Abandoned &)> work =
+          [rig = std::move(rig), layout = std::move(layout), o, counts](const dp::Abandoned &abandoned) {
+            v::CaptureCallbacks cb;
+            cb.should_stop = abandoned;
+            cb.progress = [&counts](long done, long total) {
+              counts->total.store(total);
+              counts->done.store(done);
+            };
+            return v::run_capture(rig, layout, o, cb);
+          };
+      t->tracker = dp::run_on_worker(std::move(work), limits, "capturing the recording", forward);
+    }
     *out = t.release();
   });
 }

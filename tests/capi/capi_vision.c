@@ -173,7 +173,8 @@ static void recording(const char *dir) {
   char rig[1024], objects[1024], frame[1024], calib[1024], folder[1024];
   dp_detect_def dd;
   dp_marker markers[64];
-  dp_tracker *capture = NULL, *single = NULL, *none = (dp_tracker *)1;
+  dp_tracker *capture = NULL, *single = NULL, *limited = NULL, *none = (dp_tracker *)1;
+  dp_tracker_def td;
   dp_demo *demo = NULL;
   dp_object_pose pose, other;
   dp_rank_def rank_def;
@@ -252,9 +253,39 @@ static void recording(const char *dir) {
   CHECK_STATUS(dp_tracker_demo(capture, "L", "G", NAN, &demo), DP_ERR_NOT_FINITE);
   CHECK_STATUS(dp_tracker_demo(capture, NULL, "G", 0.0, &demo), DP_ERR_NULL_POINTER);
 
-  /* Cancellation and bad files. */
-  CHECK_STATUS(dp_capture(rig, objects, NULL, NULL, stop_after_five, &calls, &none), DP_ERR_CANCELLED);
+  /* Under a limit the capture runs on a worker: the same frames and poses, progress
+   * still once per frame and in order, on this thread. */
+  dp_tracker_def_init(&td);
+  CHECK(td.time_limit_s == DP_NO_TIME_LIMIT);
+  td.time_limit_s = 3600;
+  progress[0] = progress[1] = 0;
+  CHECK_STATUS(dp_capture(rig, objects, &td, remember_progress, NULL, progress, &limited), DP_OK);
+  CHECK(dp_tracker_frame_count(limited) == frames && progress[0] == (int64_t)frames);
+  CHECK_STATUS(dp_tracker_object_pose(limited, 3, 0, &t, &other), DP_OK);
+  CHECK_STATUS(dp_tracker_object_pose(capture, 3, 0, &t, &pose), DP_OK);
+  CHECK(memcmp(pose.pose, other.pose, sizeof pose.pose) == 0);
+  dp_tracker_destroy(limited);
+  /* A limit that runs out (decoding one camera's frame alone takes longer), and bad
+   * limits before any file is read. */
+  td.time_limit_s = 1e-3;
+  CHECK_STATUS(dp_capture(rig, objects, &td, NULL, NULL, NULL, &none), DP_ERR_TIMEOUT);
   CHECK(none == NULL);
+  CHECK_MESSAGE("capturing the recording");
+  td.time_limit_s = 0;
+  CHECK_STATUS(dp_capture(rig, objects, &td, NULL, NULL, NULL, &none), DP_ERR_OUT_OF_RANGE);
+  CHECK_MESSAGE("time_limit_s");
+  td.time_limit_s = NAN;
+  CHECK_STATUS(dp_capture(rig, objects, &td, NULL, NULL, NULL, &none), DP_ERR_NOT_FINITE);
+  /* A def from before the field: no limit (the NaN is not read). */
+  td.struct_size = (uint32_t)offsetof(dp_tracker_def, time_limit_s);
+  CHECK_STATUS(dp_capture(rig, objects, &td, NULL, stop_after_five, &calls, &none), DP_ERR_CANCELLED);
+  CHECK(calls == 6);
+
+  /* Cancellation and bad files. */
+  calls = 0;
+  CHECK_STATUS(dp_capture(rig, objects, NULL, NULL, stop_after_five, &calls, &none), DP_ERR_CANCELLED);
+  CHECK(none == NULL && calls == 6);
+  CHECK_MESSAGE("should_stop");
   CHECK_STATUS(dp_capture("/nonexistent/rig.json", objects, NULL, NULL, NULL, NULL, &none), DP_ERR_IO);
   CHECK_STATUS(dp_capture(rig, "/nonexistent/objects.json", NULL, NULL, NULL, NULL, &none), DP_ERR_IO);
   CHECK_STATUS(dp_capture(NULL, objects, NULL, NULL, NULL, NULL, &none), DP_ERR_NULL_POINTER);
