@@ -38,6 +38,9 @@ endif()
 # OpenCV 4.6 (Debian 12: libopencv-dev, libopencv-contrib-dev) for the vision module:
 # ArUco/AprilTag detection, PnP, calibration files, image and video input.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d aruco videoio imgcodecs)
+# AprilTag 3 (Debian 12: libapriltag-dev 3.3): the AprilTag families' detector, which finds
+# far more tags on real photos than OpenCV's (vision/apriltag_library.hpp).
+pkg_check_modules(apriltag REQUIRED IMPORTED_TARGET apriltag>=3)
 
 # Robot module: URDF parsing with urdfdom (its targets bring tinyxml and console_bridge).
 find_package(urdfdom REQUIRED)

@@ -28,7 +28,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/demoplanConfig.cmake
 file(RELATIVE_PATH DEMOPLAN_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
 set(DEMOPLAN_PC_LIBS_PRIVATE "-lompl -lfcl -lccd -lassimp -lcholmod -lsuitesparseconfig")
 if(OpenCV_LIBS)
-  string(APPEND DEMOPLAN_PC_LIBS_PRIVATE " -lopencv_aruco -lopencv_calib3d -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc -lopencv_core")
+  string(APPEND DEMOPLAN_PC_LIBS_PRIVATE " -lopencv_aruco -lopencv_calib3d -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc -lopencv_core -lapriltag")
 endif()
 if(urdfdom_FOUND)
   string(APPEND DEMOPLAN_PC_LIBS_PRIVATE " -lurdfdom_model")

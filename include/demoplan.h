@@ -1490,6 +1490,19 @@ typedef struct dp_image {
 #define DP_CORNERS_CONTOUR 3
 #define DP_CORNERS_APRILTAG 4
 
+/** Which detector finds the markers. AUTO (default): the AprilTag library (AprilTag 3,
+ *  Debian's libapriltag) for the AprilTag families it shares with OpenCV
+ *  (DICT_APRILTAG_16h5, _25h9, _36h10, _36h11) with the EDGES, NONE and APRILTAG
+ *  refinements, OpenCV 4.6's aruco module otherwise. On the shared real photos the
+ *  library finds 47 of 47 tag36h11 tags, OpenCV 15 to 20 (docs/benchmarks.md). OPENCV:
+ *  always OpenCV. APRILTAG: the library, and DP_ERR_INVALID_ARGUMENT for another
+ *  dictionary or the SUBPIX / CONTOUR refinements (OpenCV's, which need its detector).
+ *  With the library, APRILTAG refinement is the library's own edge refinement
+ *  (refine_edges), NONE its quad corners, EDGES demoplan's edge fit from them. */
+#define DP_DETECTOR_AUTO 0
+#define DP_DETECTOR_OPENCV 1
+#define DP_DETECTOR_APRILTAG 2
+
 typedef struct dp_detect_def {
   uint32_t struct_size;
   /** Dictionary name or custom dictionary file (not copied; read during the call).
@@ -1519,6 +1532,12 @@ typedef struct dp_detect_def {
   dp_should_stop_fn should_stop;
   /** Passed to should_stop. */
   void *user;
+  /* Appended in 0.1 (issue 13); a struct_size without it means its default. */
+  /** DP_DETECTOR_*. Default DP_DETECTOR_AUTO. The library's quad search runs on the
+   *  image decimated by 2 when its longer side exceeds 1024 px (quads then fitted at
+   *  full resolution), at full resolution otherwise; it is one call that a stop
+   *  cannot cut (the abandoned worker ends after it). */
+  int32_t detector;
 } dp_detect_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -1528,7 +1547,7 @@ DP_API void dp_detect_def_init(dp_detect_def *def);
 typedef struct dp_marker {
   int32_t id;
   int32_t refined;           /* 1: corners refined; 0: refinement refused (e.g. a
-                                grazing view), OpenCV's raw corners (~1-2 px)         */
+                                grazing view), the detector's raw corners (~1-2 px)   */
   double corners[8];         /* x0 y0 x1 y1 x2 y2 x3 y3 (px), clockwise from the
                                 marker's top-left, as cv::aruco::detectMarkers       */
   int32_t has_pose;          /* 1 when camera_file and marker_side were given         */
@@ -1558,6 +1577,24 @@ DP_API dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *d
  *  unreadable file), DP_ERR_PARSE (not decodable). */
 DP_API dp_status dp_detect_markers_file(const char *path, const dp_detect_def *def,
                                         dp_marker *out, size_t capacity, size_t *count);
+
+/** How one marker was found (dp_detect_markers_ex). Layout fixed for this major
+ *  version. */
+typedef struct dp_marker_quality {
+  int32_t detector;       /* DP_DETECTOR_OPENCV or DP_DETECTOR_APRILTAG: which found it */
+  int32_t hamming;        /* bits the AprilTag library corrected (0..2); -1 for OpenCV */
+  double decision_margin; /* the AprilTag library's decode margin: the mean distance of
+                             the code's cells from the decision threshold (grey levels;
+                             higher is a surer decode); -1 for OpenCV                 */
+} dp_marker_quality;
+
+/** As dp_detect_markers (image given) or dp_detect_markers_file (path given): exactly one
+ *  of image and path is non-NULL (DP_ERR_INVALID_ARGUMENT otherwise). quality may be
+ *  NULL; else it has room for capacity entries and quality[i] describes out[i]. */
+DP_API dp_status dp_detect_markers_ex(const dp_image *image, const char *path,
+                                      const dp_detect_def *def, dp_marker *out,
+                                      dp_marker_quality *quality, size_t capacity,
+                                      size_t *count);
 
 /** A tracker: calibrated cameras and marker objects in, per multi-camera frame the pose
  *  of every object, and demonstrations out. Images pushed with times within
@@ -1601,11 +1638,14 @@ typedef struct dp_tracker_def {
    *  DP_ERR_INVALID_ARGUMENT (moving == fixed). Default NULL: not checked. */
   const char *moving;
   const char *fixed;
-  /* Appended in 0.1 (issue 16); a struct_size without it means its default. */
+  /* Appended in 0.1 (issues 16, 13); a struct_size without them means their defaults. */
   /** Wall-clock limit of dp_capture (s, > 0), from the call; DP_NO_TIME_LIMIT or more,
    *  +INFINITY included, is no limit. Default DP_NO_TIME_LIMIT. dp_tracker_create
    *  ignores it (its calibration files are read under the isolated loader's limit). */
   double time_limit_s;
+  /** DP_DETECTOR_* as in dp_detect_def (its full searches and search windows). Default
+   *  DP_DETECTOR_AUTO. */
+  int32_t detector;
 } dp_tracker_def;
 
 /** Fills def with the defaults above. NULL is ignored. */

@@ -59,6 +59,17 @@ cv::Mat gray_of(const dp_image *image, dp::CallLimits *limits = nullptr) {
   return v::gray_from_buffer(image->data, image->width, image->height, image->stride, f, limits);
 }
 
+v::MarkerFinder finder_of(int32_t detector, const char *field) {
+  switch (detector) {
+    case DP_DETECTOR_AUTO: return v::MarkerFinder::automatic;
+    case DP_DETECTOR_OPENCV: return v::MarkerFinder::opencv;
+    case DP_DETECTOR_APRILTAG: return v::MarkerFinder::apriltag_library;
+    default:
+      throw Error(DP_ERR_UNKNOWN_NAME, std::string(field) + " " + std::to_string(detector) +
+                                           " is not one of DP_DETECTOR_AUTO, _OPENCV, _APRILTAG");
+  }
+}
+
 v::Dictionary dictionary_of(const char *name) {
   require_ptr(name, "def->dictionary");
   return v::dictionary_by_name_or_file(name);
@@ -70,7 +81,8 @@ struct DetectInput {
   const char *path = nullptr;
 };
 
-void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, size_t capacity, size_t *count) {
+void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, dp_marker_quality *quality,
+            size_t capacity, size_t *count) {
   const dp_detect_def def = dp::capi::read_def(user, dp_detect_def_init, detect_def_v1_size, "def");
   dp::CallLimits limits = dp::capi::call_limits(def.time_limit_s, def.should_stop, def.user);
   // Without a limit or should_stop the detection runs here; with one, on a worker that
@@ -80,6 +92,9 @@ void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, si
   v::DetectorOptions o;
   o.tracking = false;
   o.refinement = refinement_of(def.refinement);
+  o.finder = finder_of(def.detector, "def->detector");
+  // The detector's own checks of dictionary and refinement, before any pixel is read.
+  (void)v::MarkerDetector(dict, o);
   require(std::isfinite(def.marker_side) && def.marker_side >= 0, DP_ERR_OUT_OF_RANGE,
           "def->marker_side must be finite and >= 0 m");
   std::shared_ptr<const v::Camera> camera;
@@ -100,6 +115,11 @@ void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, si
   if (!dp::capi::buffer_ready(out, capacity, found.size(), count, "out")) return;
   for (size_t i = 0; i < found.size(); ++i) {
     dp::stop_if(&limits, "estimating the markers' poses");
+    if (quality) {
+      quality[i].detector = found[i].by_library ? DP_DETECTOR_APRILTAG : DP_DETECTOR_OPENCV;
+      quality[i].hamming = found[i].hamming;
+      quality[i].decision_margin = found[i].decision_margin;
+    }
     dp_marker &m = out[i];
     std::memset(&m, 0, sizeof m);
     m.id = found[i].id;
@@ -132,6 +152,7 @@ void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, si
 v::TrackerOptions options_of(const dp_tracker_def &def) {
   v::TrackerOptions o;
   o.detector.refinement = refinement_of(def.refinement);
+  o.detector.finder = finder_of(def.detector, "def->detector");
   require(def.tracking == 0 || def.tracking == 1, DP_ERR_OUT_OF_RANGE, "def->tracking must be 0 or 1");
   o.detector.tracking = def.tracking == 1;
   const double values[] = {def.sync_tolerance_s, def.huber_px, def.outlier_marker_px, def.reprojection_gate_px,
@@ -187,6 +208,7 @@ void dp_detect_def_init(dp_detect_def *def) {
   def->dictionary = "DICT_6X6_250";
   def->refinement = DP_CORNERS_EDGES;
   def->time_limit_s = DP_NO_TIME_LIMIT;
+  def->detector = DP_DETECTOR_AUTO;
 }
 
 dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def, dp_marker *out, size_t capacity,
@@ -196,7 +218,7 @@ dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def, dp_
     require_ptr(image, "image");
     DetectInput in;
     in.image = image;
-    detect(in, def, out, capacity, count);
+    detect(in, def, out, nullptr, capacity, count);
   });
 }
 
@@ -207,7 +229,20 @@ dp_status dp_detect_markers_file(const char *path, const dp_detect_def *def, dp_
     require_ptr(count, "count");
     DetectInput in;
     in.path = path;
-    detect(in, def, out, capacity, count);
+    detect(in, def, out, nullptr, capacity, count);
+  });
+}
+
+dp_status dp_detect_markers_ex(const dp_image *image, const char *path, const dp_detect_def *def, dp_marker *out,
+                               dp_marker_quality *quality, size_t capacity, size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(count, "count");
+    require((image != nullptr) != (path != nullptr), DP_ERR_INVALID_ARGUMENT,
+            image ? "both image and path are given; pass one of them" : "image and path are both NULL; pass one of them");
+    DetectInput in;
+    in.image = image;
+    in.path = path;
+    detect(in, def, out, quality, capacity, count);
   });
 }
 
@@ -223,6 +258,7 @@ void dp_tracker_def_init(dp_tracker_def *def) {
   def->reprojection_gate_px = 4.0;
   def->max_marker_distance_m = 10.0;
   def->time_limit_s = DP_NO_TIME_LIMIT;
+  def->detector = DP_DETECTOR_AUTO;
 }
 
 dp_status dp_tracker_create(const char *const *camera_files, const double *world_T_cameras7, size_t camera_count,

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
+#include "vision/apriltag_library.hpp"
 
 namespace dp::vision {
 
@@ -102,6 +103,22 @@ MarkerDetector::MarkerDetector(const Dictionary &dictionary, const DetectorOptio
           "full_frame_max_side >= 64");
   coarse_ = make_params(CornerRefinement::none);
   fine_ = make_params(options_.refinement);
+  const CornerRefinement r = options_.refinement;
+  const bool library_refines =
+      r == CornerRefinement::edges || r == CornerRefinement::none || r == CornerRefinement::apriltag;
+  const bool library_family = dictionary_.apriltag && apriltag_library_detects(dictionary_.name);
+  switch (options_.finder) {
+    case MarkerFinder::automatic: library_ = library_family && library_refines; break;
+    case MarkerFinder::opencv: library_ = false; break;
+    case MarkerFinder::apriltag_library:
+      require(library_family, DP_ERR_INVALID_ARGUMENT,
+              "the AprilTag library detects DICT_APRILTAG_16h5, _25h9, _36h10 and _36h11, not " + dictionary_.name);
+      require(library_refines, DP_ERR_INVALID_ARGUMENT,
+              "the subpix and contour refinements are OpenCV's and need its detector; with the AprilTag library "
+              "use edges, none or apriltag");
+      library_ = true;
+      break;
+  }
 }
 
 void MarkerDetector::reset() {
@@ -126,7 +143,24 @@ static void stop_if(const DetectionStop &stop) {
 
 std::vector<MarkerDetection> MarkerDetector::run(const cv::Mat &image,
                                                  const cv::Ptr<cv::aruco::DetectorParameters> &params,
-                                                 cv::Point2f offset, const DetectionStop &stop) const {
+                                                 cv::Point2f offset, const DetectionStop &stop, float decimate) const {
+  if (library_) {
+    AprilTagSettings settings;
+    settings.decimate = decimate;
+    // Quads found at a reduced size are fitted again at full resolution by the library.
+    settings.refine_edges = options_.refinement == CornerRefinement::apriltag || decimate > 1;
+    const std::vector<AprilTagDetection> tags = detect_apriltags(image, dictionary_.name, settings, stop);
+    std::vector<MarkerDetection> out(tags.size());
+    for (size_t i = 0; i < tags.size(); ++i) {
+      out[i].id = tags[i].id;
+      out[i].refined = options_.refinement != CornerRefinement::edges;
+      out[i].by_library = true;
+      out[i].hamming = tags[i].hamming;
+      out[i].decision_margin = tags[i].decision_margin;
+      for (int c = 0; c < 4; ++c) out[i].corners[c] = tags[i].corners[c] + offset;
+    }
+    return out;
+  }
   const ArucoDetections a = detect_aruco(image, dictionary_.dict, *params, stop);
   const std::vector<std::vector<cv::Point2f>> &corners = a.corners;
   const std::vector<int> &ids = a.ids;
@@ -167,8 +201,9 @@ std::vector<MarkerDetection> MarkerDetector::search_full(const cv::Mat &gray, co
   ++stats_.full_searches;
   const int longest = std::max(gray.cols, gray.rows);
   const int scale = std::max(1, (longest + options_.full_frame_max_side - 1) / options_.full_frame_max_side);
-  if (scale == 1) {
-    std::vector<MarkerDetection> found = run(gray, fine_, {0, 0}, stop);
+  if (scale == 1 || library_) {
+    // The library searches the whole image itself (at half size when it is large).
+    std::vector<MarkerDetection> found = run(gray, fine_, {0, 0}, stop, scale == 1 ? 1.0f : 2.0f);
     if (options_.refinement == CornerRefinement::edges)
       for (MarkerDetection &d : found) {
         stop_if(stop);

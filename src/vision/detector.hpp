@@ -39,6 +39,11 @@ namespace dp::vision {
 
 enum class CornerRefinement { edges, none, subpix, contour, apriltag };
 
+// What finds the candidates: OpenCV's search (aruco_stages.hpp) or, for the AprilTag
+// families both have, the AprilTag library (apriltag_library.hpp). automatic: the library
+// where it can (an AprilTag family with the edges, none or apriltag refinement).
+enum class MarkerFinder { automatic, opencv, apriltag_library };
+
 struct DetectorOptions {
   CornerRefinement refinement = CornerRefinement::edges;
   bool tracking = true;              // false: every image is searched whole
@@ -48,12 +53,17 @@ struct DetectorOptions {
   double roi_margin = 0.6;           // window = marker box grown by this x its size per side
   int roi_min_margin_px = 12;
   int full_frame_max_side = 1024;    // longer images are downscaled for the full search
+                                     // (the AprilTag library: its quads found at half size)
+  MarkerFinder finder = MarkerFinder::automatic;
 };
 
 struct MarkerDetection {
   int id = 0;
   Quad corners{};        // detectMarkers' order (clockwise from the marker's top-left)
   bool refined = true;   // false: the chosen refinement failed, corners are OpenCV's raw ones
+  bool by_library = false;       // found by the AprilTag library (else by OpenCV)
+  int hamming = -1;              // the library's corrected bits; -1: OpenCV
+  float decision_margin = -1;    // the library's decode margin; -1: OpenCV
 };
 
 class MarkerDetector {
@@ -86,8 +96,10 @@ class MarkerDetector {
   std::vector<MarkerDetection> search_full(const cv::Mat &gray, const DetectionStop &stop);
   std::vector<MarkerDetection> search_windows(const cv::Mat &gray, const std::vector<Quad> &quads,
                                               const std::vector<int> &grow, const DetectionStop &stop);
+  // One search of `image` (a window of the frame at `offset`, or the whole frame); the
+  // AprilTag library finds its quads at 1/decimate of the size.
   std::vector<MarkerDetection> run(const cv::Mat &image, const cv::Ptr<cv::aruco::DetectorParameters> &params,
-                                   cv::Point2f offset, const DetectionStop &stop) const;
+                                   cv::Point2f offset, const DetectionStop &stop, float decimate = 1) const;
   // Edge refinement of a quad believed to be marker `id`; false if it does not hold.
   bool refine(const cv::Mat &gray, MarkerDetection &d, double search_px) const;
   void update_tracks(const std::vector<MarkerDetection> &found);
@@ -96,6 +108,7 @@ class MarkerDetector {
   DetectorOptions options_;
   cv::Ptr<cv::aruco::DetectorParameters> coarse_;  // no refinement
   cv::Ptr<cv::aruco::DetectorParameters> fine_;    // windows: OpenCV's refinement, if chosen
+  bool library_ = false;                           // the AprilTag library finds the candidates
   std::vector<Track> tracks_;
   int frames_since_full_ = 0;
   bool lost_ = false;

@@ -2,6 +2,8 @@
 // and the same poses as the C++ tracker, from pushed images and from a rig file.
 #include <gtest/gtest.h>
 
+#include <cstddef>
+#include <cstring>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
@@ -94,6 +96,69 @@ TEST(CapiVision, DetectsMarkersInAFileWithTheBufferRule) {
     EXPECT_EQ(dp_detect_markers_file(path.c_str(), &def, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
     EXPECT_NE(std::string(dp_last_error()).find("640x480"), std::string::npos) << dp_last_error();
   }
+}
+
+// Issue 13: dp_detect_markers_ex says which detector found each marker and, for the
+// AprilTag library, how sure its decode was; DP_DETECTOR_* chooses the detector.
+TEST(CapiVision, DetectorChoiceAndQuality) {
+  DP_SHARED_FILE(tags, "markers/apriltag/34085369442_304b6bafd9_c.jpg");
+  DP_SHARED_FILE(aruco, "markers/opencv_contrib_4.6.0/singlemarkersoriginal.jpg");
+  dp_detect_def def;
+  dp_detect_def_init(&def);
+  EXPECT_EQ(def.detector, DP_DETECTOR_AUTO);
+  def.dictionary = "tag36h11";
+  size_t n = 0;
+  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_OK) << dp_last_error();
+  EXPECT_EQ(n, 25u);  // the reference's 25 tags
+  std::vector<dp_marker> m(n);
+  std::vector<dp_marker_quality> q(n);
+  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, m.data(), q.data(), n, &n), DP_OK);
+  for (const dp_marker_quality &x : q) {
+    EXPECT_EQ(x.detector, DP_DETECTOR_APRILTAG);
+    EXPECT_GE(x.hamming, 0);
+    EXPECT_LE(x.hamming, 2);
+    EXPECT_GT(x.decision_margin, 0);
+  }
+  // The same as dp_detect_markers_file, and the quality is optional.
+  std::vector<dp_marker> plain(n);
+  ASSERT_EQ(dp_detect_markers_file(tags.c_str(), &def, plain.data(), n, &n), DP_OK);
+  EXPECT_EQ(std::memcmp(plain.data(), m.data(), n * sizeof(dp_marker)), 0);
+  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, m.data(), nullptr, n, &n), DP_OK);
+  // OpenCV's search on the same photo: fewer tags, no library quality.
+  def.detector = DP_DETECTOR_OPENCV;
+  size_t with_opencv = 0;
+  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &with_opencv), DP_OK);
+  EXPECT_LT(with_opencv, n);
+  ASSERT_GT(with_opencv, 0u);
+  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, m.data(), q.data(), n, &with_opencv), DP_OK);
+  EXPECT_EQ(q[0].detector, DP_DETECTOR_OPENCV);
+  EXPECT_EQ(q[0].hamming, -1);
+  EXPECT_EQ(q[0].decision_margin, -1);
+  // The library only for its families and refinements; a bad detector; image xor path.
+  def.detector = DP_DETECTOR_APRILTAG;
+  def.dictionary = "DICT_6X6_250";
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, aruco.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(dp_last_error()).find("DICT_6X6_250"), std::string::npos) << dp_last_error();
+  def.dictionary = "tag36h11";
+  def.refinement = DP_CORNERS_SUBPIX;
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
+  def.refinement = DP_CORNERS_EDGES;
+  def.detector = 9;
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_UNKNOWN_NAME);
+  EXPECT_NE(std::string(dp_last_error()).find("def->detector"), std::string::npos) << dp_last_error();
+  dp_detect_def_init(&def);
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, nullptr, &def, nullptr, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
+  const uint8_t pixels[64] = {0};
+  const dp_image img{pixels, 8, 8, 8, DP_PIXEL_GRAY8};
+  EXPECT_EQ(dp_detect_markers_ex(&img, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
+  ASSERT_EQ(dp_detect_markers_ex(&img, nullptr, &def, nullptr, nullptr, 0, &n), DP_OK);
+  EXPECT_EQ(n, 0u);
+  // A def from before the field: the library where it can (the default).
+  def.dictionary = "tag36h11";
+  def.struct_size = static_cast<uint32_t>(offsetof(dp_detect_def, detector));
+  def.detector = 9;
+  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_OK);
+  EXPECT_EQ(n, 25u);
 }
 
 TEST(CapiVision, MarkerPosesNeedACameraAndASide) {

@@ -151,6 +151,114 @@ std::vector<AprilTagReference> read_reference(const std::string &path) {
   return out;
 }
 
+const char *const kAprilTagPhotos[] = {"33369213973_9d9bb4cc96_c", "34085369442_304b6bafd9_c",
+                                       "34139872896_defdb2f8d9_c"};
+
+std::vector<MarkerDetection> detect_with(const cv::Mat &gray, const Dictionary &d, CornerRefinement r,
+                                         MarkerFinder finder) {
+  DetectorOptions o;
+  o.tracking = false;
+  o.refinement = r;
+  o.finder = finder;
+  MarkerDetector det(d, o);
+  return det.detect(gray);
+}
+
+// Reference tags found (each at most once) and the worst corner distance to them, in
+// OpenCV's order and pixel convention.
+struct Recall {
+  size_t found = 0, reference = 0, unmatched_detections = 0;
+  double worst_corner_px = 0;
+};
+
+Recall recall_of(const std::vector<MarkerDetection> &found, const std::vector<AprilTagReference> &reference) {
+  Recall r;
+  r.reference = reference.size();
+  std::vector<bool> used(reference.size(), false);
+  for (const MarkerDetection &d : found) {
+    const cv::Point2d c = 0.25 * cv::Point2d(d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
+    size_t best = reference.size();
+    double best_d = 3.0;  // px between centres
+    for (size_t i = 0; i < reference.size(); ++i) {
+      const auto &q = reference[i].corners;
+      const cv::Point2d rc = 0.25 * (q[0] + q[1] + q[2] + q[3]) - cv::Point2d(0.5, 0.5);
+      if (!used[i] && reference[i].id == d.id && cv::norm(rc - c) < best_d) best_d = cv::norm(rc - c), best = i;
+    }
+    if (best == reference.size()) {
+      ++r.unmatched_detections;
+      continue;
+    }
+    used[best] = true;
+    ++r.found;
+    for (int k = 0; k < 4; ++k) {
+      const cv::Point2d ref = reference[best].corners[(5 - k) % 4] - cv::Point2d(0.5, 0.5);
+      r.worst_corner_px = std::max(r.worst_corner_px, cv::norm(cv::Point2d(d.corners[k]) - ref));
+    }
+  }
+  return r;
+}
+
+// Issue 13: the AprilTag library finds every reference tag of the three photos (47), its
+// corners those of the reference (made by apriltag 3 with the settings used here) to
+// 0.1 px; OpenCV's own search, in the same run, finds fewer.
+TEST(RealImages, AprilTagLibraryFindsEveryReferenceTag) {
+  const Dictionary dict = dictionary_by_name("DICT_APRILTAG_36h11");
+  Recall library_total, opencv_total, edges_total;
+  for (const char *name : kAprilTagPhotos) {
+    DP_SHARED_FILE(image, std::string("markers/apriltag/") + name + ".jpg");
+    DP_SHARED_FILE(text, std::string("markers/apriltag/") + name + ".txt");
+    const auto reference = read_reference(text);
+    const cv::Mat gray = load_gray_image(image);
+    const auto library = detect_with(gray, dict, CornerRefinement::none, MarkerFinder::automatic);
+    for (const MarkerDetection &d : library) {
+      EXPECT_TRUE(d.by_library);
+      EXPECT_GE(d.hamming, 0);
+      EXPECT_LE(d.hamming, 2);
+      EXPECT_GT(d.decision_margin, 0.f);
+    }
+    const Recall lib = recall_of(library, reference);
+    EXPECT_EQ(lib.found, reference.size()) << name;
+    EXPECT_EQ(lib.unmatched_detections, 0u) << name;
+    EXPECT_LT(lib.worst_corner_px, 0.1) << name;
+    const auto opencv = detect_with(gray, dict, CornerRefinement::apriltag, MarkerFinder::opencv);
+    for (const MarkerDetection &d : opencv) EXPECT_FALSE(d.by_library);
+    const Recall cv_recall = recall_of(opencv, reference);
+    EXPECT_LE(cv_recall.found, lib.found) << name;
+    // The default refinement from the library's quads: the same tags, corners moved by
+    // demoplan's edge fit (a different estimate, not a worse one: no ground truth here).
+    const Recall edges = recall_of(detect_with(gray, dict, CornerRefinement::edges, MarkerFinder::automatic), reference);
+    EXPECT_EQ(edges.found, reference.size()) << name;
+    for (Recall *t : {&library_total, &opencv_total, &edges_total}) t->reference += reference.size();
+    library_total.found += lib.found;
+    opencv_total.found += cv_recall.found;
+    edges_total.found += edges.found;
+    library_total.worst_corner_px = std::max(library_total.worst_corner_px, lib.worst_corner_px);
+    opencv_total.worst_corner_px = std::max(opencv_total.worst_corner_px, cv_recall.worst_corner_px);
+    edges_total.worst_corner_px = std::max(edges_total.worst_corner_px, edges.worst_corner_px);
+  }
+  EXPECT_EQ(library_total.reference, 47u);
+  EXPECT_LT(opencv_total.found, library_total.found);
+  RecordProperty("library_found", std::to_string(library_total.found));
+  RecordProperty("library_worst_corner_px", std::to_string(library_total.worst_corner_px));
+  RecordProperty("opencv_found", std::to_string(opencv_total.found));
+  RecordProperty("opencv_worst_corner_px", std::to_string(opencv_total.worst_corner_px));
+  RecordProperty("edges_worst_corner_px", std::to_string(edges_total.worst_corner_px));
+}
+
+TEST(RealImages, AprilTagLibraryOnlyWhereItCan) {
+  DetectorOptions o;
+  o.finder = MarkerFinder::apriltag_library;
+  EXPECT_DP_ERROR(MarkerDetector(dictionary_by_name("DICT_6X6_250"), o), DP_ERR_INVALID_ARGUMENT, "DICT_6X6_250");
+  o.refinement = CornerRefinement::subpix;
+  EXPECT_DP_ERROR(MarkerDetector(dictionary_by_name("DICT_APRILTAG_36h11"), o), DP_ERR_INVALID_ARGUMENT,
+                  "need its detector");
+  // Automatic: OpenCV where the library cannot serve.
+  o.finder = MarkerFinder::automatic;
+  DP_SHARED_FILE(image, std::string("markers/apriltag/") + kAprilTagPhotos[2] + ".jpg");
+  MarkerDetector subpix(dictionary_by_name("DICT_APRILTAG_36h11"), o);
+  for (const MarkerDetection &d : subpix.detect(load_gray_image(image))) EXPECT_FALSE(d.by_library);
+}
+
 TEST(RealImages, AprilTagCornersMatchTheApriltagLibrary) {
   const Dictionary dict = dictionary_by_name("DICT_APRILTAG_36h11");
   size_t matched = 0;
