@@ -1,6 +1,6 @@
 # Benchmarks: each program prints JSON (and compares with its peer in the same run).
 # docs/benchmarks.md records the figures and the commands.
-foreach(b IN ITEMS bench_rank bench_collision bench_ik bench_markers bench_mesh_load bench_limits)
+foreach(b IN ITEMS bench_rank bench_collision bench_ik bench_markers bench_mesh_load bench_limits bench_apriltag)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}.cpp)
     add_executable(${b} ${b}.cpp)
     target_link_libraries(${b} PRIVATE demoplan_internal benchmark::benchmark)
@@ -26,4 +26,9 @@ if(TARGET bench_limits)
   target_sources(bench_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/vision/board_frames.cpp)
   target_include_directories(bench_limits PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/vision)
   target_link_libraries(bench_limits PRIVATE demoplan_render)
+endif()
+# bench_apriltag reads the shared AprilTag photos and the tests' reference reader.
+if(TARGET bench_apriltag)
+  target_include_directories(bench_apriltag PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/vision)
+  target_compile_definitions(bench_apriltag PRIVATE DEMOPLAN_SHARED_DIR="${DEMOPLAN_SHARED_DIR}")
 endif()
