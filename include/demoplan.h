@@ -1494,7 +1494,7 @@ typedef struct dp_image {
  *  Debian's libapriltag) for the AprilTag families it shares with OpenCV
  *  (DICT_APRILTAG_16h5, _25h9, _36h10, _36h11) with the EDGES, NONE and APRILTAG
  *  refinements, OpenCV 4.6's aruco module otherwise. On the shared real photos the
- *  library finds 47 of 47 tag36h11 tags, OpenCV 15 to 20 (docs/benchmarks.md). OPENCV:
+ *  library finds 47 of 47 tag36h11 tags, OpenCV 20 (docs/benchmarks.md). OPENCV:
  *  always OpenCV. APRILTAG: the library, and DP_ERR_INVALID_ARGUMENT for another
  *  dictionary or the SUBPIX / CONTOUR refinements (OpenCV's, which need its detector).
  *  With the library, APRILTAG refinement is the library's own edge refinement
