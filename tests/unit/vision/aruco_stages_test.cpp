@@ -141,11 +141,18 @@ TEST(ArucoStages, StopsWhenAsked) {
     if (method == cv::aruco::CORNER_REFINE_APRILTAG) EXPECT_EQ(asked, 2);
     else EXPECT_GE(asked, 20);
   }
-  // The tracker's detector passes the stop on (and keeps its tracks).
-  MarkerDetector detector(dictionary_by_name("DICT_APRILTAG_36h11"));
+  // The tracker's detector passes the stop on (and keeps its tracks): to these stages
+  // with OpenCV's search, to the one AprilTag library call (asked before and after it).
+  DetectorOptions with_opencv;
+  with_opencv.finder = MarkerFinder::opencv;
+  MarkerDetector detector(dictionary_by_name("DICT_APRILTAG_36h11"), with_opencv);
   std::atomic<int> asked{0};
   EXPECT_THROW(detector.detect(texture, [&asked] { return ++asked >= 20; }), Error);
   EXPECT_GE(asked, 20);
+  MarkerDetector library(dictionary_by_name("DICT_APRILTAG_36h11"));
+  asked = 0;
+  EXPECT_THROW(library.detect(texture, [&asked] { return ++asked >= 2; }), Error);
+  EXPECT_EQ(asked, 2);
 }
 
 // A detection abandoned by its caller ends by itself: the worker count drops back.

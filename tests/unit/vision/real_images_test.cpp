@@ -203,6 +203,8 @@ TEST(RealImages, AprilTagLibraryOnlyWhereItCan) {
   for (const MarkerDetection &d : subpix.detect(load_gray_image(image))) EXPECT_FALSE(d.by_library);
 }
 
+// OpenCV's own search and AprilTag corner refinement (DP_DETECTOR_OPENCV): its corners,
+// corrected for its +0.5 px offset, are the reference's.
 TEST(RealImages, AprilTagCornersMatchTheApriltagLibrary) {
   const Dictionary dict = dictionary_by_name("DICT_APRILTAG_36h11");
   size_t matched = 0;
@@ -211,7 +213,7 @@ TEST(RealImages, AprilTagCornersMatchTheApriltagLibrary) {
     DP_SHARED_FILE(text, std::string("markers/apriltag/") + name + ".txt");
     const auto reference = read_reference(text);
     ASSERT_FALSE(reference.empty()) << text;
-    const auto found = detect_once(load_gray_image(image), dict, CornerRefinement::apriltag);
+    const auto found = detect_with(load_gray_image(image), dict, CornerRefinement::apriltag, MarkerFinder::opencv);
     for (const MarkerDetection &d : found) {
       // Every tag in these photos has id 0: match by id, then by the nearest centre.
       const cv::Point2d c = 0.25 * cv::Point2d(d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
