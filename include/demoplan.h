@@ -1684,7 +1684,9 @@ typedef void (*dp_frame_progress_fn)(int64_t frames_done, int64_t frames_total, 
  *  dp_calibrate_rig); a call that finds 8 still ending waits for one, within its limit.
  *
  *  Pairing rule (the only one): camera c's frame k is taken at the k-th time of the
- *  camera's "timestamps" file (seconds, one per line) or, without one, at k / fps. All
+ *  camera's "timestamps" (a file of seconds, one per line; the number in each image's
+ *  file name; or the video container's frame times: docs/file-formats.md) or, without
+ *  them, at k / fps. All
  *  cameras' images are pushed in time order (ties in camera order), so frames form as
  *  for dp_tracker_push_frame: images within sync_tolerance_s of the first image of a
  *  frame, at most one per camera. A camera without an image in a frame is absent from

@@ -48,7 +48,7 @@ std::unique_ptr<Tracker> run_capture(const std::vector<RigCamera> &rig, const Ma
   for (const RigCamera &rc : rig) {
     cameras.push_back(rc.camera);
     Stream s;
-    s.source = rc.video.empty() ? open_image_folder(rc.images, rc.fps) : open_video(rc.video, rc.fps);
+    s.source = rc.video.empty() ? open_image_folder(rc.images, rc.fps) : open_video(rc.video, rc.fps, rc.video_times);
     s.timestamps = rc.timestamps.empty() ? nullptr : &rc.timestamps;
     s.camera = rc.camera.name;
     const long n = s.source->count();
@@ -56,7 +56,7 @@ std::unique_ptr<Tracker> run_capture(const std::vector<RigCamera> &rig, const Ma
       require(static_cast<size_t>(n) == rc.timestamps.size(), DP_ERR_BAD_TIMESTAMPS,
               s.camera + ": '" + s.source->name() + "' has " + std::to_string(n) + " frames but its timestamps file " +
                   std::to_string(rc.timestamps.size()) + " times");
-    timing.push_back(StreamTiming{s.camera, s.source->name(), n, rc.fps, s.timestamps != nullptr});
+    timing.push_back(StreamTiming{s.camera, s.source->name(), n, rc.fps, s.timestamps != nullptr || rc.video_times});
     total = n < 0 || total < 0 ? -1 : std::max(total, n);
     streams.push_back(std::move(s));
   }

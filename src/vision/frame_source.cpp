@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -25,15 +26,7 @@ bool is_image(const std::filesystem::path &p) {
 
 class FolderSource : public FrameSource {
  public:
-  FolderSource(const std::string &folder, double fps) : folder_(folder), fps_(fps) {
-    std::error_code ec;
-    require(std::filesystem::is_directory(folder, ec), DP_ERR_IO, "image folder '" + folder + "' does not exist");
-    for (const auto &e : std::filesystem::directory_iterator(folder, ec))
-      if (e.is_regular_file() && is_image(e.path())) files_.push_back(e.path().string());
-    require(!ec, DP_ERR_IO, "cannot list image folder '" + folder + "': " + ec.message());
-    require(!files_.empty(), DP_ERR_INVALID_ARGUMENT, "image folder '" + folder + "' holds no image files");
-    std::sort(files_.begin(), files_.end());
-  }
+  FolderSource(const std::string &folder, double fps) : folder_(folder), fps_(fps), files_(image_files(folder)) {}
   bool next(cv::Mat &gray, double &t) override {
     if (index_ >= files_.size()) return false;
     gray = load_gray_image(files_[index_]);
@@ -53,7 +46,8 @@ class FolderSource : public FrameSource {
 
 class VideoSource : public FrameSource {
  public:
-  VideoSource(const std::string &path, double fps) : path_(path), fps_(fps) {
+  VideoSource(const std::string &path, double fps, bool container_times)
+      : path_(path), fps_(fps), container_times_(container_times) {
     require_readable_file(path, "video", UINT64_MAX);  // streamed: no cap
     require(open_video_quietly(capture_, path), DP_ERR_PARSE,
             "video '" + path + "' cannot be opened by OpenCV's FFmpeg backend (not a video, or a codec it lacks)");
@@ -65,7 +59,18 @@ class VideoSource : public FrameSource {
     if (!capture_.read(frame) || frame.empty()) return false;
     if (frame.channels() == 1) gray = frame;
     else cv::cvtColor(frame, gray, frame.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
-    t = static_cast<double>(index_++) / fps_;
+    if (container_times_) {
+      // The presentation time of the frame just read.
+      t = capture_.get(cv::CAP_PROP_POS_MSEC) * 1e-3;
+      require(std::isfinite(t) && (index_ == 0 || t > last_t_), DP_ERR_BAD_TIMESTAMPS,
+              "video '" + path_ + "': frame " + std::to_string(index_) + " has container time " + std::to_string(t) +
+                  " s, not after the previous frame's " + std::to_string(last_t_) +
+                  " s (give the camera a timestamps file or an fps instead)");
+      last_t_ = t;
+      ++index_;
+    } else {
+      t = static_cast<double>(index_++) / fps_;
+    }
     return true;
   }
   long count() const override { return count_; }
@@ -74,6 +79,8 @@ class VideoSource : public FrameSource {
  private:
   std::string path_;
   double fps_;
+  bool container_times_;
+  double last_t_ = 0;
   cv::VideoCapture capture_;
   long count_ = -1;
   size_t index_ = 0;
@@ -81,12 +88,24 @@ class VideoSource : public FrameSource {
 
 }  // namespace
 
+std::vector<std::string> image_files(const std::string &folder) {
+  std::error_code ec;
+  require(std::filesystem::is_directory(folder, ec), DP_ERR_IO, "image folder '" + folder + "' does not exist");
+  std::vector<std::string> files;
+  for (const auto &e : std::filesystem::directory_iterator(folder, ec))
+    if (e.is_regular_file() && is_image(e.path())) files.push_back(e.path().string());
+  require(!ec, DP_ERR_IO, "cannot list image folder '" + folder + "': " + ec.message());
+  require(!files.empty(), DP_ERR_INVALID_ARGUMENT, "image folder '" + folder + "' holds no image files");
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 std::unique_ptr<FrameSource> open_image_folder(const std::string &folder, double fps) {
   return std::make_unique<FolderSource>(folder, fps);
 }
 
-std::unique_ptr<FrameSource> open_video(const std::string &path, double fps) {
-  return std::make_unique<VideoSource>(path, fps);
+std::unique_ptr<FrameSource> open_video(const std::string &path, double fps, bool container_times) {
+  return std::make_unique<VideoSource>(path, fps, container_times);
 }
 
 }  // namespace dp::vision

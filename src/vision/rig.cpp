@@ -6,6 +6,8 @@
 #include "core/input_limits.hpp"
 #include "io/json_fields.hpp"
 #include "vision/files.hpp"
+#include "vision/file_name_times.hpp"
+#include "vision/frame_source.hpp"
 #include "vision/timestamps.hpp"
 #include "vision/tracker.hpp"
 
@@ -53,9 +55,27 @@ std::vector<RigCamera> load_rig(const std::string &path) {
     if (video) rc.video = resolve(jf::as_string(*video, jf::field(where, "video")));
     if (const auto *fps = jf::optional_member(cams[i], "fps", where)) rc.fps = jf::as_number(*fps, jf::field(where, "fps"));
     require(rc.fps > 0 && rc.fps <= 10000, DP_ERR_OUT_OF_RANGE, "rig file '" + path + "': " + where + ".fps must be in (0, 10000]");
-    if (const auto *ts = jf::optional_member(cams[i], "timestamps", where))
-      rc.timestamps = load_timestamps(resolve(jf::as_string(*ts, jf::field(where, "timestamps"))),
-                                      "rig file '" + path + "': " + where + " (" + rc.camera.name + ")");
+    if (const auto *ts = jf::optional_member(cams[i], "timestamps", where)) {
+      const std::string what = "rig file '" + path + "': " + where + " (" + rc.camera.name + ")";
+      const std::string field = jf::field(where, "timestamps");
+      if (!ts->is_object()) {
+        rc.timestamps = load_timestamps(resolve(jf::as_string(*ts, field)), what);
+      } else {
+        const std::string from = jf::as_string(jf::member(*ts, "from", field), jf::field(field, "from"));
+        if (from == "file_names") {
+          require(images != nullptr, DP_ERR_PARSE, what + ": timestamps from file names need \"images\" (a folder)");
+          double unit_s = 1.0;
+          if (const auto *u = jf::optional_member(*ts, "unit", field))
+            unit_s = time_unit_seconds(jf::as_string(*u, jf::field(field, "unit")), jf::field(field, "unit"));
+          rc.timestamps = times_from_file_names(image_files(rc.images), unit_s, what);
+        } else {
+          require(from == "video", DP_ERR_UNKNOWN_NAME,
+                  what + ": " + jf::field(field, "from") + " is '" + from + "'; expected file_names or video");
+          require(video != nullptr, DP_ERR_PARSE, what + ": timestamps from the video need \"video\" (a file)");
+          rc.video_times = true;
+        }
+      }
+    }
     out.push_back(std::move(rc));
   }
   return out;

@@ -7,7 +7,9 @@
 //                 "images": "cam0/",                 a folder of images, or
 //                 "video": "cam0.mp4",               a video file (cv::VideoCapture)
 //                 "fps": 30,                         frame rate for the times (default 30)
-//                 "timestamps": "cam0_times.txt"}]}  or per-frame times (timestamps.hpp)
+//                 "timestamps": "cam0_times.txt"}]}  or per-frame times (timestamps.hpp),
+//                 or {"from": "file_names", "unit": "ms"}  the images' names (file_name_times.hpp),
+//                 or {"from": "video"}               the video container's times
 #pragma once
 
 #include <string>
@@ -23,6 +25,7 @@ struct RigCamera {
   std::string video;   // file, or ""
   double fps = 30.0;
   std::vector<double> timestamps;  // s, one per frame; empty: index / fps
+  bool video_times = false;        // the video container's times instead
 };
 
 // Throws IO, PARSE (naming the field), UNKNOWN_NAME (units), and the calibration

@@ -15,6 +15,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/consensus.cpp
   ${CMAKE_CURRENT_LIST_DIR}/dictionary.cpp
   ${CMAKE_CURRENT_LIST_DIR}/detector.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/file_name_times.cpp
   ${CMAKE_CURRENT_LIST_DIR}/files.cpp
   ${CMAKE_CURRENT_LIST_DIR}/frame_source.cpp
   ${CMAKE_CURRENT_LIST_DIR}/video_backend.cpp

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "demoplan.h"
 #include "io/pose_csv.hpp"
@@ -247,6 +249,116 @@ TEST(CaptureChecks, WithTimestampsADroppedFrameIsPairedByTimeAndCounted) {
   capture(rig, r.objects, o, nullptr, "backwards");
   EXPECT_EQ(o.status, DP_ERR_BAD_TIMESTAMPS) << o.message;
   EXPECT_TRUE(has(o.message, "backwards.txt' line 3") && has(o.message, "cameras[1]")) << o.message;
+}
+
+// Camera c's frames copied as NAME(i, file) into a new folder, without frame `skip`.
+template <class Name>
+std::string renamed_folder(size_t c, const std::string &tag, long skip, Name name) {
+  const auto &r = test::small_recording();
+  const fs::path src = r.rig["cameras"][c]["images"].get<std::string>(), dst = fs::path(r.scratch) / tag;
+  fs::remove_all(dst);
+  fs::create_directories(dst);
+  std::vector<fs::path> files;
+  for (const auto &e : fs::directory_iterator(src)) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (size_t i = 0; i < files.size(); ++i)
+    if (static_cast<long>(i) != skip) fs::copy_file(files[i], dst / name(i, files[i]));
+  return dst.string();
+}
+
+// Issue 13: times from the images' names, as capture programs write them (a clock in
+// ms here, camera 2 missing a frame): paired by time as with timestamps files.
+TEST(CaptureChecks, TimesFromFileNamesPairADroppedFrame) {
+  const auto &r = test::small_recording();
+  json rig = r.rig;
+  const double fps = rig["cameras"][0]["fps"].get<double>();
+  const size_t n = frame_count();
+  for (size_t c = 0; c < 3; ++c) {
+    rig["cameras"][c]["images"] =
+        renamed_folder(c, "cam" + std::to_string(c) + "_clock", c == 2 ? 5 : -1, [&](size_t i, const fs::path &f) {
+          // e.g. cam0_1702890000125.jpg: a millisecond clock that starts far from 0.
+          return "cam" + std::to_string(c) + "_" + std::to_string(1702890000000LL + std::llround(1000.0 * i / fps)) +
+                 f.extension().string();
+        });
+    rig["cameras"][c]["timestamps"] = {{"from", "file_names"}, {"unit", "ms"}};
+  }
+  Outcome o;
+  capture(rig, r.objects, o);
+  ASSERT_EQ(o.status, DP_OK) << o.message;
+  EXPECT_EQ(dp_tracker_frame_count(o.tracker), n);
+  EXPECT_EQ(report(o, 2).frames_without, 1);
+  EXPECT_EQ(report(o, 0).frames_without, 0);
+  EXPECT_EQ(report(o, 2).disagreed, 0);
+  double t0 = 0, t1 = 0;
+  dp_object_pose p;
+  ASSERT_EQ(dp_tracker_object_pose(o.tracker, 0, 0, &t0, &p), DP_OK);
+  ASSERT_EQ(dp_tracker_object_pose(o.tracker, 1, 0, &t1, &p), DP_OK);
+  EXPECT_NEAR(t0, 1702890000.0, 1e-6);
+  EXPECT_NEAR(t1 - t0, std::llround(1000.0 / fps) * 1e-3, 1e-6);
+
+  // Names whose numbers are not zero-padded: name order is not time order.
+  rig["cameras"][1]["images"] = renamed_folder(1, "cam1_unpadded", -1, [&](size_t i, const fs::path &f) {
+    return "t_" + std::to_string(95 + i) + f.extension().string();
+  });
+  rig["cameras"][1]["timestamps"] = {{"from", "file_names"}};
+  capture(rig, r.objects, o, nullptr, "unpadded");
+  EXPECT_EQ(o.status, DP_ERR_BAD_TIMESTAMPS) << o.message;
+  EXPECT_TRUE(has(o.message, "cameras[1]") && has(o.message, "then 't_95") &&
+              has(o.message, "pad the numbers"))
+      << o.message;
+  // A name without a number; a unit, a source and an image folder that do not fit.
+  rig["cameras"][1]["images"] = renamed_folder(1, "cam1_words", -1, [&](size_t i, const fs::path &f) {
+    return std::string(i == 3 ? "frame" : "frame_") + (i == 3 ? "" : std::to_string(10 + i)) + f.extension().string();
+  });
+  capture(rig, r.objects, o, nullptr, "words");
+  EXPECT_EQ(o.status, DP_ERR_PARSE) << o.message;
+  EXPECT_TRUE(has(o.message, "'frame.") && has(o.message, "no number")) << o.message;
+  rig["cameras"][1]["images"] = r.rig["cameras"][1]["images"];
+  rig["cameras"][1]["timestamps"] = {{"from", "file_names"}, {"unit", "min"}};
+  capture(rig, r.objects, o, nullptr, "unit");
+  EXPECT_EQ(o.status, DP_ERR_UNKNOWN_NAME) << o.message;
+  EXPECT_TRUE(has(o.message, "'min'")) << o.message;
+  rig["cameras"][1]["timestamps"] = {{"from", "clock"}};
+  capture(rig, r.objects, o, nullptr, "from");
+  EXPECT_EQ(o.status, DP_ERR_UNKNOWN_NAME) << o.message;
+  EXPECT_TRUE(has(o.message, "'clock'") && has(o.message, "file_names or video")) << o.message;
+  rig["cameras"][1]["timestamps"] = {{"from", "video"}};
+  capture(rig, r.objects, o, nullptr, "video_of_folder");
+  EXPECT_EQ(o.status, DP_ERR_PARSE) << o.message;
+  EXPECT_TRUE(has(o.message, "\"video\"")) << o.message;
+}
+
+// Issue 13: a video's own frame times ("timestamps": {"from": "video"}); here constant
+// rate MJPEG files written from the recording's frames, so the times are index / fps
+// and the capture is that of the image folders.
+TEST(CaptureChecks, TimesFromVideoContainers) {
+  const auto &r = test::small_recording();
+  json rig = r.rig;
+  const double fps = rig["cameras"][0]["fps"].get<double>();
+  for (size_t c = 0; c < 3; ++c) {
+    std::vector<fs::path> files;
+    for (const auto &e : fs::directory_iterator(r.rig["cameras"][c]["images"].get<std::string>()))
+      files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    const std::string video = r.scratch + "/cam" + std::to_string(c) + ".avi";
+    const cv::Mat first = cv::imread(files[0].string());
+    cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, first.size());
+    ASSERT_TRUE(writer.isOpened()) << video;
+    for (const fs::path &f : files) writer.write(cv::imread(f.string()));
+    writer.release();
+    rig["cameras"][c].erase("images");
+    rig["cameras"][c]["video"] = video;
+    rig["cameras"][c]["timestamps"] = {{"from", "video"}};
+  }
+  Outcome o;
+  capture(rig, r.objects, o, nullptr, "videos");
+  ASSERT_EQ(o.status, DP_OK) << o.message;
+  EXPECT_EQ(dp_tracker_frame_count(o.tracker), frame_count());
+  double t = -1;
+  dp_object_pose p;
+  ASSERT_EQ(dp_tracker_object_pose(o.tracker, 3, 0, &t, &p), DP_OK);
+  EXPECT_NEAR(t, 3 / fps, 1e-6);
+  EXPECT_LT(median_error(o), 0.001);
 }
 
 TEST(CaptureChecks, AWrongFrameRateNamesThatCamera) {
