@@ -353,23 +353,29 @@ int main(int argc, char **argv) {
     dp_robot_destroy(nextage);
   }
 
-  // dp_detect_markers on the textured 1024 px image, edge and AprilTag refinement.
+  // dp_detect_markers on the textured 1024 px image: OpenCV's search (edge and AprilTag
+  // refinement), and the AprilTag library's (one call that cannot be cut: the worker runs
+  // on after the return), stopped within its run.
   {
     size_t stride = 0;
     const std::vector<uint8_t> px = textured_squares(1024, stride);
     const dp_image im{px.data(), 1024, 1024, stride, DP_PIXEL_GRAY8};
-    for (int32_t refinement : {DP_CORNERS_EDGES, DP_CORNERS_APRILTAG})
+    for (int32_t refinement : {DP_CORNERS_EDGES, DP_CORNERS_APRILTAG, -1})
       for (bool cancel : {false, true}) {
         dp_detect_def def;
         dp_detect_def_init(&def);
         def.dictionary = "DICT_APRILTAG_36h11";
-        def.refinement = refinement;
+        def.refinement = refinement < 0 ? DP_CORNERS_EDGES : refinement;
+        def.detector = refinement < 0 ? DP_DETECTOR_APRILTAG : DP_DETECTOR_OPENCV;
+        const double limit = refinement < 0 ? 0.005 : 0.02;
         if (cancel) def.should_stop = cancel_when_due;
-        else def.time_limit_s = 0.02;
-        cases.push_back(measure(std::string("dp_detect_markers, textured 1024 px image, ") +
-                                    (refinement == DP_CORNERS_EDGES ? "edges" : "apriltag") + ", " +
+        else def.time_limit_s = limit;
+        const char *what = refinement < 0                      ? "AprilTag library, edges"
+                           : refinement == DP_CORNERS_EDGES ? "OpenCV's search, edges"
+                                                            : "OpenCV's search, apriltag";
+        cases.push_back(measure(std::string("dp_detect_markers, textured 1024 px image, ") + what + ", " +
                                     (cancel ? "cancelled" : "time limit"),
-                                0.02, reps,
+                                limit, reps,
                                 [&] {
                                   size_t n = 0;
                                   return dp_detect_markers(&im, &def, nullptr, 0, &n);

@@ -192,11 +192,20 @@ double sample(const JointPath &path, const Grid &g, const Profile &p, const Timi
   require(T * o.rate_hz < static_cast<double>(max_samples), DP_ERR_OUT_OF_RANGE,
           "the trajectory lasts " + std::to_string(T) + " s: at " + std::to_string(o.rate_hz) +
               " Hz that is more than 10^8 samples");
-  out = Trajectory();
+  // Emptied but not freed: a later round writes into the pages this one touched.
+  out.times.clear();
+  out.positions.clear();
+  out.velocities.clear();
+  out.accelerations.clear();
+  out.time_scaling = 1.0;
   out.dof = n;
   // The first sample is t = 0 at any rate: at 1e-300 Hz the tolerance 1e-9 dt alone
   // would exceed T (no t = 0), and dt = inf would make 0 * dt NaN.
   const double tolerance = 1e-9 * std::min(dt, T);
+  // Arrays are reserved, not resized: resizing zero-fills them (3*10^5 samples of 15
+  // joints are 108 MB, 50 ms of page faults no limit could interrupt); appending touches
+  // each page inside the polled loop instead.
+  out.times.reserve(static_cast<size_t>(T * o.rate_hz) + 2);
   for (size_t j = 0;; ++j) {
     stop_every(o.limits, j, "laying out the samples");
     const double t = j == 0 ? 0.0 : static_cast<double>(j) * dt;
@@ -205,10 +214,10 @@ double sample(const JointPath &path, const Grid &g, const Profile &p, const Timi
   }
   out.times.push_back(T);
   const size_t count = out.times.size();
-  out.positions.resize(count * n);
-  out.velocities.resize(count * n);
-  out.accelerations.resize(count * n);
-  std::vector<double> dq(n), ddq(n);
+  out.positions.reserve(count * n);
+  out.velocities.reserve(count * n);
+  out.accelerations.reserve(count * n);
+  std::vector<double> q(n), dq(n), ddq(n);
   double worst = 0.0;
   size_t k = 0;
   for (size_t j = 0; j < count; ++j) {
@@ -221,11 +230,12 @@ double sample(const JointPath &path, const Grid &g, const Profile &p, const Timi
     const double v0 = std::sqrt(p.x[k]);
     const double s = std::min(g.s[k] + v0 * tau + 0.5 * u * tau * tau, g.s[k + 1]);
     const double sdot = std::max(0.0, v0 + u * tau);
-    path.evaluate(g.piece[k], s, &out.positions[j * n], dq.data(), ddq.data());
+    path.evaluate(g.piece[k], s, q.data(), dq.data(), ddq.data());
+    out.positions.insert(out.positions.end(), q.begin(), q.end());
     for (int i = 0; i < n; ++i) {
       const double v = dq[i] * sdot, a = dq[i] * u + ddq[i] * sdot * sdot;
-      out.velocities[j * n + i] = v;
-      out.accelerations[j * n + i] = a;
+      out.velocities.push_back(v);
+      out.accelerations.push_back(a);
       worst = std::max({worst, std::abs(v) / o.max_velocity[i],
                         std::sqrt(std::abs(a) / o.max_acceleration[i])});
     }
