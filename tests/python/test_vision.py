@@ -58,6 +58,17 @@ class DetectTest(TestCase):
         self.assertStatus("DP_ERR_UNKNOWN_NAME", demoplan.detect_markers, image,
                           refinement="sharpest")
 
+    def test_apriltags_through_the_library_or_opencv(self):
+        photo = shared_path("markers", "apriltag", "34085369442_304b6bafd9_c.jpg")
+        library = demoplan.detect_markers(photo, dictionary="tag36h11")
+        with_opencv = demoplan.detect_markers(photo, dictionary="tag36h11", detector="opencv")
+        self.assertEqual(len(library), 25)  # the reference's 25 tags
+        self.assertLess(len(with_opencv), len(library))
+        self.assertStatus("DP_ERR_INVALID_ARGUMENT", demoplan.detect_markers, photo,
+                          dictionary="DICT_6X6_250", detector="apriltag")
+        self.assertStatus("DP_ERR_UNKNOWN_NAME", demoplan.detect_markers, photo,
+                          dictionary="tag36h11", detector="fast")
+
     def test_bad_input(self):
         self.assertStatus("DP_ERR_IO", demoplan.detect_markers, "/nonexistent.png")
         self.assertStatus("DP_ERR_UNKNOWN_NAME", demoplan.detect_markers,

@@ -18,6 +18,7 @@ PIXEL_FORMATS = {"gray": MACROS["DP_PIXEL_GRAY8"], "bgr": MACROS["DP_PIXEL_BGR8"
 _CHANNELS = {"gray": 1, "bgr": 3, "rgb": 3}
 CORNER_REFINEMENTS = {n: MACROS["DP_CORNERS_" + n.upper()] for n in
                       ("edges", "none", "subpix", "contour", "apriltag")}
+DETECTORS = {n: MACROS["DP_DETECTOR_" + n.upper()] for n in ("auto", "opencv", "apriltag")}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -68,12 +69,14 @@ class CameraCalibration:
 
 
 def _refinement(options):
-    value = options.get("refinement")
-    if isinstance(value, str):
-        if value.lower() not in CORNER_REFINEMENTS:
-            raise argument_error("refinement: unknown %r; expected one of %s"
-                                 % (value, ", ".join(CORNER_REFINEMENTS)), Status.ERR_UNKNOWN_NAME)
-        options["refinement"] = CORNER_REFINEMENTS[value.lower()]
+    """options with the names of "refinement" and "detector" replaced by their codes."""
+    for key, names in (("refinement", CORNER_REFINEMENTS), ("detector", DETECTORS)):
+        value = options.get(key)
+        if isinstance(value, str):
+            if value.lower() not in names:
+                raise argument_error("%s: unknown %r; expected one of %s"
+                                     % (key, value, ", ".join(names)), Status.ERR_UNKNOWN_NAME)
+            options[key] = names[value.lower()]
     return options
 
 
@@ -125,6 +128,7 @@ def detect_markers(image, *, format=None, width=None, height=None, **options):
 
     Every dp_detect_def field is a keyword: dictionary (a name such as "DICT_6X6_250" or
     a dictionary file), refinement ("edges", "none", "subpix", "contour", "apriltag"),
+    detector ("auto": the AprilTag library for AprilTag families, "opencv", "apriltag"),
     camera_file, marker_side (m; with camera_file each marker gets a pose).
     Returns a list of :class:`Marker`.
     """
