@@ -86,6 +86,41 @@ Case measure(const std::string &name, double limit_s, int reps, const std::funct
   return c;
 }
 
+// dp_plan_robot's status, a trajectory's timeout or cancel outcome counted as that status.
+dp_status plan_robot_status(const dp_robot *robot, const dp_scene *scene, const double *poses, size_t n,
+                            const dp_robot_plan_def &def) {
+  dp_trajectory *traj = nullptr;
+  const dp_status s = dp_plan_robot(robot, scene, poses, n, &def, &traj);
+  dp_robot_plan_report rep{};
+  if (s == DP_OK) dp_trajectory_plan_report(traj, &rep);
+  dp_trajectory_destroy(traj);
+  if (s != DP_OK) return s;
+  return rep.outcome == DP_ROBOT_PLAN_TIMEOUT     ? DP_ERR_TIMEOUT
+         : rep.outcome == DP_ROBOT_PLAN_CANCELLED ? DP_ERR_CANCELLED
+                                                  : s;
+}
+
+// A call that runs on a worker, stopped at 10, 40 and 70 % of one unlimited run of it, by
+// its time limit and by should_stop: call(limit_s, should_stop) runs it once.
+void add_stopped_at_fractions(std::vector<Case> &cases, const std::string &what, int reps,
+                              const std::function<dp_status(double, dp_should_stop_fn)> &call) {
+  const Clock::time_point t0 = Clock::now();
+  const dp_status whole = call(DP_NO_TIME_LIMIT, nullptr);
+  const double full_s = seconds_since(t0);
+  std::fprintf(stderr, "%s without a limit: %s in %.0f ms\n", what.c_str(), dp_status_string(whole), 1e3 * full_s);
+  if (whole != DP_OK) return;
+  for (double fraction : {0.1, 0.4, 0.7})
+    for (bool cancel : {false, true}) {
+      const double due = fraction * full_s;
+      char name[200];
+      std::snprintf(name, sizeof name, "%s, stopped at %.0f %% of its %.0f ms, %s", what.c_str(), 100 * fraction,
+                    1e3 * full_s, cancel ? "cancelled" : "time limit");
+      cases.push_back(measure(
+          name, due, reps,
+          [&] { return cancel ? call(DP_NO_TIME_LIMIT, cancel_when_due) : call(due, nullptr); }, true));
+    }
+}
+
 // A URDF of two links joined by a revolute joint, each with the collision mesh `mesh`.
 void write_two_link_urdf(const char *path, const char *mesh) {
   FILE *f = std::fopen(path, "w");
@@ -315,17 +350,7 @@ int main(int argc, char **argv) {
         def.should_stop = cancel ? cancel_when_due : nullptr;
         cases.push_back(measure(std::string("dp_plan_robot, 2 poses timed into 3e5 samples (stops in the timing), ") +
                                     (cancel ? "cancelled" : "time limit"),
-                                0.02, reps, [&] {
-                                  dp_trajectory *traj = nullptr;
-                                  dp_status s = dp_plan_robot(nextage, l_scene, two, 2, &def, &traj);
-                                  dp_robot_plan_report rep{};
-                                  if (s == DP_OK) dp_trajectory_plan_report(traj, &rep);
-                                  dp_trajectory_destroy(traj);
-                                  if (s != DP_OK) return s;
-                                  return rep.outcome == DP_ROBOT_PLAN_TIMEOUT     ? DP_ERR_TIMEOUT
-                                         : rep.outcome == DP_ROBOT_PLAN_CANCELLED ? DP_ERR_CANCELLED
-                                                                                  : s;
-                                }));
+                                0.02, reps, [&] { return plan_robot_status(nextage, l_scene, two, 2, def); }));
       }
       dp_robot_plan_def_init(&def);
       const double above[7] = {0.05, 0, 0.05, 1, 0, 0, 0};
@@ -334,17 +359,7 @@ int main(int argc, char **argv) {
         def.should_stop = cancel ? cancel_when_due : nullptr;
         cases.push_back(measure(std::string("dp_plan_robot, first use builds two 3.2e5-triangle link meshes, ") +
                                     (cancel ? "cancelled" : "time limit"),
-                                0.02, reps, [&] {
-                                  dp_trajectory *traj = nullptr;
-                                  dp_status s = dp_plan_robot(grid, l_scene, above, 1, &def, &traj);
-                                  dp_robot_plan_report rep{};
-                                  if (s == DP_OK) dp_trajectory_plan_report(traj, &rep);
-                                  dp_trajectory_destroy(traj);
-                                  if (s != DP_OK) return s;
-                                  return rep.outcome == DP_ROBOT_PLAN_TIMEOUT     ? DP_ERR_TIMEOUT
-                                         : rep.outcome == DP_ROBOT_PLAN_CANCELLED ? DP_ERR_CANCELLED
-                                                                                  : s;
-                                }));
+                                0.02, reps, [&] { return plan_robot_status(grid, l_scene, above, 1, def); }));
       }
     }
     dp_demo_destroy(path);
@@ -399,27 +414,15 @@ int main(int argc, char **argv) {
     std::vector<const char *> paths;
     for (const std::string &f : folders) paths.push_back(f.c_str());
     std::vector<dp_camera_calibration> out(paths.size());
-    dp_calibration_def def;
-    dp_calibration_def_init(&def);
-    const Clock::time_point t0 = Clock::now();
-    const dp_status whole = dp_calibrate_rig(paths.data(), paths.size(), &def, nullptr, nullptr, nullptr, out.data());
-    const double full_s = seconds_since(t0);
-    std::fprintf(stderr, "dp_calibrate_rig without a limit: %s in %.0f ms\n", dp_status_string(whole), 1e3 * full_s);
-    if (whole == DP_OK)
-      for (double fraction : {0.1, 0.4, 0.7})
-        for (bool cancel : {false, true}) {
-          dp_calibration_def_init(&def);
-          const double due = fraction * full_s;
-          if (cancel) def.should_stop = cancel_when_due;
-          else def.time_limit_s = due;
-          char name[160];
-          std::snprintf(name, sizeof name, "dp_calibrate_rig, 3 cameras x 12 views, stopped at %.0f %% of its %.0f ms, %s",
-                        100 * fraction, 1e3 * full_s, cancel ? "cancelled" : "time limit");
-          cases.push_back(measure(
-              name, due, reps,
-              [&] { return dp_calibrate_rig(paths.data(), paths.size(), &def, nullptr, nullptr, nullptr, out.data()); },
-              true));
-        }
+    add_stopped_at_fractions(cases, "dp_calibrate_rig, 3 cameras x 12 views", reps,
+                             [&](double limit_s, dp_should_stop_fn stop) {
+                               dp_calibration_def def;
+                               dp_calibration_def_init(&def);
+                               def.time_limit_s = limit_s;
+                               def.should_stop = stop;
+                               return dp_calibrate_rig(paths.data(), paths.size(), &def, nullptr, nullptr, nullptr,
+                                                       out.data());
+                             });
   }
 
   // dp_capture of the shipped two-camera recording, stopped at 10 %, 40 % and 70 % of
@@ -427,35 +430,15 @@ int main(int argc, char **argv) {
   {
     const char *rig = DEMOPLAN_SOURCE_DIR "/examples/recordings/l_insertion/rig.json";
     const char *objects = DEMOPLAN_SOURCE_DIR "/examples/recordings/l_insertion/objects.json";
-    dp_tracker_def def;
-    dp_tracker_def_init(&def);
-    dp_tracker *t = nullptr;
-    const Clock::time_point t0 = Clock::now();
-    const dp_status whole = dp_capture(rig, objects, &def, nullptr, nullptr, nullptr, &t);
-    const double full_s = seconds_since(t0);
-    std::fprintf(stderr, "dp_capture without a limit: %s in %.0f ms (%zu frames)\n", dp_status_string(whole),
-                 1e3 * full_s, dp_tracker_frame_count(t));
-    dp_tracker_destroy(t);
-    if (whole == DP_OK)
-      for (double fraction : {0.1, 0.4, 0.7})
-        for (bool cancel : {false, true}) {
-          dp_tracker_def_init(&def);
-          const double due = fraction * full_s;
-          if (!cancel) def.time_limit_s = due;
-          char name[160];
-          std::snprintf(name, sizeof name, "dp_capture, 2 cameras, stopped at %.0f %% of its %.0f ms, %s", 100 * fraction,
-                        1e3 * full_s, cancel ? "cancelled" : "time limit");
-          cases.push_back(measure(
-              name, due, reps,
-              [&] {
-                dp_tracker *r = nullptr;
-                const dp_status st = dp_capture(rig, objects, &def, nullptr, cancel ? cancel_when_due : nullptr,
-                                                nullptr, &r);
-                dp_tracker_destroy(r);
-                return st;
-              },
-              true));
-        }
+    add_stopped_at_fractions(cases, "dp_capture, 2 cameras", reps, [&](double limit_s, dp_should_stop_fn stop) {
+      dp_tracker_def def;
+      dp_tracker_def_init(&def);
+      def.time_limit_s = limit_s;
+      dp_tracker *t = nullptr;
+      const dp_status st = dp_capture(rig, objects, &def, nullptr, stop, nullptr, &t);
+      dp_tracker_destroy(t);
+      return st;
+    });
   }
 
   std::printf("{\n  \"benchmark\": \"limits\",\n  \"repetitions\": %d,\n  \"target_overshoot_ms\": 10,\n  \"cases\": [\n",

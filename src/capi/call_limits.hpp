@@ -23,4 +23,10 @@ inline CallLimits call_limits(double time_limit_s, dp_should_stop_fn should_stop
   return CallLimits(deadline_after(started, time_limit_s), std::move(stop));
 }
 
+// True when a call has a limit or a should_stop, i.e. work that runs long must go to a
+// worker it can stop waiting for (core/worker.hpp).
+inline bool has_limits(double time_limit_s, dp_should_stop_fn should_stop) {
+  return should_stop != nullptr || cap_seconds(time_limit_s) < kNoTimeLimitSeconds;
+}
+
 }  // namespace dp::capi

@@ -8,6 +8,7 @@
 
 #include "capi/barrier.hpp"
 #include "capi/call_limits.hpp"
+#include "capi/progress_relay.hpp"
 #include "core/worker.hpp"
 #include "vision/calibration.hpp"
 
@@ -104,7 +105,7 @@ dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     const v::RigCalibrationOptions o = options_of(d);
     v::RigCalibration rig;
-    if (!d.should_stop && dp::cap_seconds(d.time_limit_s) >= dp::kNoTimeLimitSeconds) {
+    if (!dp::capi::has_limits(d.time_limit_s, d.should_stop)) {
       // No limit: here, on the calling thread.
       std::function<void(long, long)> report;
       if (progress) report = [&](long done, long total) { progress(done, total, user); };
@@ -114,27 +115,15 @@ dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count
       // tens to hundreds of milliseconds: the calibration runs on a worker that this call
       // can stop waiting for (core/worker.hpp). The worker polls only its abandonment;
       // its progress is handed to the caller's callback here, on the calling thread.
-      struct Counts {
-        std::atomic<long> done{0}, total{0};
-      };
-      const auto counts = std::make_shared<Counts>();
-      long reported = 0;
-      // Every count in order, once each, as without a limit (in bursts: the worker may
-      // have read several images since the last poll).
-      const auto forward = [&] {
-        const long done = counts->done.load();
-        while (progress && reported < done) progress(++reported, counts->total.load(), user);
-      };
-      std::function<v::RigCalibration(const dp::Abandoned &)> work = [folders, o, counts](const dp::Abandoned &abandoned) {
-        dp::CallLimits own(dp::SteadyClock::time_point::max(), abandoned);
-        v::RigCalibrationOptions wo = o;
-        wo.limits = &own;
-        return v::calibrate_rig_folders(folders, wo, [&counts](long done, long total) {
-          counts->total.store(total);
-          counts->done.store(done);
-        });
-      };
-      rig = dp::run_on_worker(std::move(work), limits, "calibrating the rig", forward);
+      dp::capi::ProgressRelay relay(progress, user, 0);
+      std::function<v::RigCalibration(const dp::Abandoned &)> work =
+          [folders, o, record = relay.recorder()](const dp::Abandoned &abandoned) {
+            dp::CallLimits own(dp::SteadyClock::time_point::max(), abandoned);
+            v::RigCalibrationOptions wo = o;
+            wo.limits = &own;
+            return v::calibrate_rig_folders(folders, wo, record);
+          };
+      rig = dp::run_on_worker(std::move(work), limits, "calibrating the rig", [&relay] { relay.forward(); });
     }
     if (output_dir) write_outputs(rig, folders, output_dir);
     for (size_t c = 0; c < camera_count; ++c) {

@@ -1,6 +1,5 @@
 // C entry points for marker detection and capture (the vision module).
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -12,6 +11,7 @@
 #include "capi/call_limits.hpp"
 #include "capi/handles_demo.hpp"
 #include "capi/handles_vision.hpp"
+#include "capi/progress_relay.hpp"
 #include "core/stop.hpp"
 #include "vision/capture.hpp"
 #include "core/worker.hpp"
@@ -87,7 +87,7 @@ void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, dp
   dp::CallLimits limits = dp::capi::call_limits(def.time_limit_s, def.should_stop, def.user);
   // Without a limit or should_stop the detection runs here; with one, on a worker that
   // the call can stop waiting for (core/worker.hpp).
-  const bool limited = def.should_stop != nullptr || dp::cap_seconds(def.time_limit_s) < dp::kNoTimeLimitSeconds;
+  const bool limited = dp::capi::has_limits(def.time_limit_s, def.should_stop);
   const v::Dictionary dict = dictionary_of(def.dictionary);
   v::DetectorOptions o;
   o.tracking = false;
@@ -304,7 +304,7 @@ dp_status dp_capture(const char *rig_file, const char *objects_file, const dp_tr
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, should_stop, user);
     std::vector<v::RigCamera> rig = v::load_rig(rig_file);
     auto t = std::make_unique<dp_tracker>();
-    if (!should_stop && dp::cap_seconds(d.time_limit_s) >= dp::kNoTimeLimitSeconds) {
+    if (!dp::capi::has_limits(d.time_limit_s, should_stop)) {
       // No limit: here, on the calling thread.
       v::CaptureCallbacks cb;
       if (progress) cb.progress = [&](long done, long total) { progress(done, total, user); };
@@ -313,26 +313,16 @@ dp_status dp_capture(const char *rig_file, const char *objects_file, const dp_tr
       // One image's decode and marker search is a single OpenCV pass of tens of
       // milliseconds: the capture runs on a worker this call can stop waiting for
       // (core/worker.hpp), which asks only whether it was abandoned, between images.
-      struct Counts {
-        std::atomic<long> done{0}, total{-1};
-      };
-      const auto counts = std::make_shared<Counts>();
-      long reported = 0;
-      const auto forward = [&] {
-        const long done = counts->done.load();
-        while (progress && reported < done) progress(++reported, counts->total.load(), user);
-      };
+      dp::capi::ProgressRelay relay(progress, user, -1);
       std::function<std::unique_ptr<v::Tracker>(const dp::Abandoned &)> work =
-          [rig = std::move(rig), layout = std::move(layout), o, counts](const dp::Abandoned &abandoned) {
+          [rig = std::move(rig), layout = std::move(layout), o, record = relay.recorder()](const dp::Abandoned &abandoned) {
             v::CaptureCallbacks cb;
             cb.should_stop = abandoned;
-            cb.progress = [&counts](long done, long total) {
-              counts->total.store(total);
-              counts->done.store(done);
-            };
+            cb.progress = record;
             return v::run_capture(rig, layout, o, cb);
           };
-      t->tracker = dp::run_on_worker(std::move(work), limits, "capturing the recording", forward);
+      t->tracker =
+          dp::run_on_worker(std::move(work), limits, "capturing the recording", [&relay] { relay.forward(); });
     }
     *out = t.release();
   });

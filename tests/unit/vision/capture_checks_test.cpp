@@ -42,15 +42,21 @@ void capture(const json &rig, const json &objects, Outcome &out, const dp_tracke
 
 bool has(const std::string &message, const std::string &text) { return message.find(text) != std::string::npos; }
 
+// The image files of camera c of the small recording, in name (= frame) order.
+std::vector<fs::path> frames_of(size_t c) {
+  std::vector<fs::path> files;
+  for (const auto &e : fs::directory_iterator(test::small_recording().rig["cameras"][c]["images"].get<std::string>()))
+    files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 // A copy of camera c's folder without frame `skip` (or with frame `skip` replaced by
 // frame `with`).
 std::string edited_folder(size_t c, const std::string &tag, size_t skip, long with = -1) {
-  const auto &r = test::small_recording();
-  const fs::path src = r.rig["cameras"][c]["images"].get<std::string>(), dst = fs::path(r.scratch) / tag;
+  const fs::path dst = fs::path(test::small_recording().scratch) / tag;
   fs::create_directories(dst);
-  std::vector<fs::path> files;
-  for (const auto &e : fs::directory_iterator(src)) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = frames_of(c);
   for (size_t i = 0; i < files.size(); ++i) {
     if (i == skip && with < 0) continue;
     const fs::path from = i == skip ? files[static_cast<size_t>(with)] : files[i];
@@ -254,13 +260,10 @@ TEST(CaptureChecks, WithTimestampsADroppedFrameIsPairedByTimeAndCounted) {
 // Camera c's frames copied as NAME(i, file) into a new folder, without frame `skip`.
 template <class Name>
 std::string renamed_folder(size_t c, const std::string &tag, long skip, Name name) {
-  const auto &r = test::small_recording();
-  const fs::path src = r.rig["cameras"][c]["images"].get<std::string>(), dst = fs::path(r.scratch) / tag;
+  const fs::path dst = fs::path(test::small_recording().scratch) / tag;
   fs::remove_all(dst);
   fs::create_directories(dst);
-  std::vector<fs::path> files;
-  for (const auto &e : fs::directory_iterator(src)) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = frames_of(c);
   for (size_t i = 0; i < files.size(); ++i)
     if (static_cast<long>(i) != skip) fs::copy_file(files[i], dst / name(i, files[i]));
   return dst.string();
@@ -336,10 +339,7 @@ TEST(CaptureChecks, TimesFromVideoContainers) {
   json rig = r.rig;
   const double fps = rig["cameras"][0]["fps"].get<double>();
   for (size_t c = 0; c < 3; ++c) {
-    std::vector<fs::path> files;
-    for (const auto &e : fs::directory_iterator(r.rig["cameras"][c]["images"].get<std::string>()))
-      files.push_back(e.path());
-    std::sort(files.begin(), files.end());
+    const std::vector<fs::path> files = frames_of(c);
     const std::string video = r.scratch + "/cam" + std::to_string(c) + ".avi";
     const cv::Mat first = cv::imread(files[0].string());
     cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, first.size());
@@ -376,11 +376,9 @@ TEST(CaptureChecks, AWrongFrameRateNamesThatCamera) {
 TEST(CaptureChecks, AHalfRateCameraOverTheSameSecondsPairsEveryOtherFrame) {
   const auto &r = test::small_recording();
   json rig = r.rig;
-  const fs::path src = rig["cameras"][1]["images"].get<std::string>(), dst = fs::path(r.scratch) / "cam1_half";
+  const fs::path dst = fs::path(r.scratch) / "cam1_half";
   fs::create_directories(dst);
-  std::vector<fs::path> files;
-  for (const auto &e : fs::directory_iterator(src)) files.push_back(e.path());
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = frames_of(1);
   size_t kept = 0;
   for (size_t i = 0; i < files.size(); i += 2, ++kept) fs::copy_file(files[i], dst / files[i].filename());
   // Odd counts: the halved camera lasts (n+1)/2 frames at half rate, within a frame.
