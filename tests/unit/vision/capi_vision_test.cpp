@@ -2,6 +2,7 @@
 // and the same poses as the C++ tracker, from pushed images and from a rig file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <filesystem>
@@ -146,6 +147,15 @@ TEST(CapiVision, DetectorChoiceAndQuality) {
   def.detector = 9;
   EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_UNKNOWN_NAME);
   EXPECT_NE(std::string(dp_last_error()).find("def->detector"), std::string::npos) << dp_last_error();
+  dp_detect_def_init(&def);
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, nullptr), DP_ERR_NULL_POINTER);
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, "/nonexistent.png", &def, nullptr, nullptr, 0, &n), DP_ERR_IO);
+  EXPECT_NE(std::string(dp_last_error()).find("/nonexistent.png"), std::string::npos) << dp_last_error();
+  def.struct_size = 3;
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_BAD_STRUCT_SIZE);
+  dp_detect_def_init(&def);
+  def.time_limit_s = NAN;
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_NOT_FINITE);
   dp_detect_def_init(&def);
   EXPECT_EQ(dp_detect_markers_ex(nullptr, nullptr, &def, nullptr, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
   const uint8_t pixels[64] = {0};
