@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <ctime>
 #include <functional>
 #include <string>
@@ -26,6 +27,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "board_frames.hpp"
 #include "demoplan.h"
@@ -188,6 +190,13 @@ int main(int argc, char **argv) {
   if (reps < 1) {
     std::fprintf(stderr, "usage: bench_limits [repetitions >= 1]\n");
     return 2;
+  }
+  // The files it writes (a grid mesh, a URDF, board images) go to a scratch folder,
+  // not to wherever the bench was started (once, the repository's root).
+  char scratch[] = "/tmp/demoplan_bench_limits.XXXXXX";
+  if (!mkdtemp(scratch) || chdir(scratch) != 0) {
+    std::perror("bench_limits: scratch folder");
+    return 1;
   }
   std::vector<Case> cases;
   const size_t n = 1000000;
@@ -469,5 +478,7 @@ int main(int argc, char **argv) {
                 cpu.c_str(), i + 1 < cases.size() ? "," : "");
   }
   std::printf("  ]\n}\n");
+  std::error_code ignored;
+  std::filesystem::remove_all(scratch, ignored);
   return 0;
 }
