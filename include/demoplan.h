@@ -236,11 +236,23 @@ typedef struct dp_demo dp_demo;
 DP_API dp_status dp_demo_from_poses(const double *poses7, const double *times, size_t n,
                                     dp_demo **out);
 
+/** As dp_demo_from_poses, with a per-pose confidence in [0, 1] (n doubles, copied; NULL:
+ *  none, as dp_demo_from_poses). A confidence says how far a pose can be trusted (a
+ *  tracker's dp_object_pose.confidence); dp_demo_rank uses it through
+ *  dp_rank_def.min_confidence and .weight_by_confidence, and so does dp_plan_object.
+ *  Errors: those of dp_demo_from_poses, and DP_ERR_NOT_FINITE / DP_ERR_OUT_OF_RANGE for
+ *  a confidence that is not a number in [0, 1] (naming its index). */
+DP_API dp_status dp_demo_from_poses_ex(const double *poses7, const double *times,
+                                       const double *confidence, size_t n, dp_demo **out);
+
 /** Loads a demonstration from a pose CSV file. The first row is a header naming the
  *  columns (case-sensitive, surrounding spaces ignored):
  *    t                                  seconds (optional; else 1/30 s spacing)
  *    x,y,z  or  x_mm,y_mm,z_mm          position
  *    qw,qx,qy,qz  or  roll,pitch,yaw  or  roll_deg,pitch_deg,yaw_deg  or  r11..r33
+ *    confidence                         per-pose confidence in [0, 1] (optional; what
+ *                                       `demoplan capture` writes; see
+ *                                       dp_demo_from_poses_ex)
  *  Columns with other names are ignored. Blank lines and lines starting with '#' are
  *  skipped. Exactly one position form and one orientation form must be present.
  *  A UTF-8 byte-order mark at the start is skipped. Numbers are read whole (a NUL byte in
@@ -272,6 +284,15 @@ DP_API dp_status dp_demo_poses(const dp_demo *demo, double *out7, size_t capacit
 /** Copies all times (count doubles, seconds). Errors as dp_demo_poses. */
 DP_API dp_status dp_demo_times(const dp_demo *demo, double *out, size_t capacity,
                                size_t *count);
+
+/** 1 if the demonstration carries per-pose confidences (dp_demo_from_poses_ex with a
+ *  non-NULL array, a CSV `confidence` column, dp_tracker_demo); 0 otherwise or for NULL. */
+DP_API int32_t dp_demo_has_confidence(const dp_demo *demo);
+
+/** Copies all confidences (count doubles in [0, 1]; 1 for every pose of a demonstration
+ *  without them). Errors as dp_demo_poses. */
+DP_API dp_status dp_demo_confidences(const dp_demo *demo, double *out, size_t capacity,
+                                     size_t *count);
 
 /** Copies pose `index` and its time (t may be NULL).
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_OUT_OF_RANGE (index >= count). */
@@ -333,6 +354,17 @@ typedef struct dp_rank_def {
   dp_should_stop_fn should_stop;
   /** Passed to should_stop. */
   void *user;
+  /** Poses whose confidence (dp_demo_confidences) is below this are left out of the
+   *  fit and never ranked: dp_ranking_count then counts the others only, and
+   *  dp_plan_object never takes them as key poses. In [0, 1]; default 0 (none left out).
+   *  DP_ERR_TOO_FEW_POSES names how many poses were left when too few remain for the
+   *  fit. No effect on a demonstration without confidences. (Appended.) */
+  double min_confidence;
+  /** Non-zero: the fit is weighted least squares with each pose's confidence as its
+   *  weight (a pose of confidence 0.5 counts half; below 1e-3 counts as 1e-3), so a
+   *  poorly tracked frame bends the curve, and so the ranking, less. Default 1; no
+   *  effect on a demonstration without confidences. (Appended.) */
+  int32_t weight_by_confidence;
 } dp_rank_def;
 
 /** Fills def with the defaults above. NULL is ignored. */
@@ -366,7 +398,8 @@ DP_API dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def,
 /** Frees a ranking; NULL is accepted. */
 DP_API void dp_ranking_destroy(dp_ranking *ranking);
 
-/** Number of ranked poses (the demonstration's size); 0 for NULL. */
+/** Number of ranked poses (the demonstration's size, less the poses below
+ *  dp_rank_def.min_confidence); 0 for NULL. */
 DP_API size_t dp_ranking_count(const dp_ranking *ranking);
 
 /** The coordinate that was fitted (DP_COORD_X..DP_COORD_ANGLE; AUTO is resolved). */
@@ -1811,7 +1844,9 @@ DP_API dp_status dp_tracker_sightings(const dp_tracker *tracker, size_t camera,
 
 /** The demonstration fixed_T_moving over the closed frames where both objects were
  *  found, with the frames' times, optionally smoothed by a Gaussian of
- *  smoothing_sigma_s seconds (0: none; gaps are never filled).
+ *  smoothing_sigma_s seconds (0: none; gaps are never filled). Each pose carries a
+ *  confidence (dp_demo_confidences): the lower of the two objects' in that frame
+ *  (dp_object_pose.confidence), so that ranking can skip or down-weight poor frames.
  *  Errors: DP_ERR_NULL_POINTER, DP_ERR_UNKNOWN_NAME (object names), DP_ERR_INVALID_ARGUMENT
  *  (moving == fixed), DP_ERR_OUT_OF_RANGE (negative sigma), DP_ERR_NOT_FINITE,
  *  DP_ERR_TOO_FEW_POSES (fewer than 2 such frames; the message gives each object's

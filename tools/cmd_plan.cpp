@@ -22,6 +22,8 @@ struct PlanOptions {
   double te = 5.0, time_limit = 30.0, checks_per_second = 0, min_separation = 0.2;
   double first_try = 0.005, growth = 2.0, split_try = 0, resolution = 1e-4, margin = 1e-4;
   double repair_radius = cli::default_plan_def().free_pose_radius;
+  double min_confidence = 0;
+  bool unweighted = false;
   uint32_t candidates = 10;
   uint64_t max_checks = 0;
   bool no_postprocess = false, no_local_moves = false, json = false;
@@ -80,7 +82,8 @@ const cli::Renames flag_names = {
     {"max_checks", "--max-checks"},     {"min_separation_s", "--min-separation"},
     {"max_candidates", "--candidates"}, {"clearance_margin", "--clearance-margin"},
     {"resolution", "--resolution"},     {"def->planner", "--planner"},
-    {"free_pose_radius", "--repair-radius"}};
+    {"free_pose_radius", "--repair-radius"},
+    {"def->min_confidence", "--min-confidence"}};
 
 void run_checked(const PlanOptions &o);
 
@@ -114,6 +117,13 @@ void run_checked(const PlanOptions &o) {
   def.resolution = o.resolution;
   def.clearance_margin = o.margin;
   def.free_pose_radius = o.repair_radius;
+  // The ranking as dp_plan_object's default (a spline), with the confidence options.
+  dp_rank_def rank;
+  dp_rank_def_init(&rank);
+  rank.fit = DP_FIT_SPLINE;
+  rank.min_confidence = o.min_confidence;
+  rank.weight_by_confidence = o.unweighted ? 0 : 1;
+  def.rank = &rank;
   PlanProgress shown;
   if (cli::progress_enabled()) {
     def.progress = plan_progress;
@@ -220,6 +230,10 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--repair-radius", o->repair_radius,
                   "Farthest a colliding key pose may be moved to a free pose (|dp| + L theta, m)")
       ->capture_default_str();
+  cmd->add_option("--min-confidence", o->min_confidence,
+                  "Never take a demonstration pose whose confidence column is below C (0..1) as a key pose")
+      ->capture_default_str();
+  cmd->add_flag("--unweighted", o->unweighted, "Do not weight the ranking's fit by the confidence column");
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Return the path as planned (no shortcuts, no smoothing)");
   cmd->add_flag("--no-local-moves", o->no_local_moves,
                 "No compliant slide, bisection bridge or approach slide: straight edges and the sampling planner only");

@@ -1,5 +1,5 @@
 // `demoplan rank --demo FILE.csv [--coordinate C] [--fit poly:N|spline:S]
-//  [--derivative 1|2] [--top K] [--curve N] [--json]`
+//  [--derivative 1|2] [--min-confidence C] [--unweighted] [--top K] [--curve N] [--json]`
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,6 +11,8 @@ namespace {
 struct RankOptions {
   std::string demo, coordinate = "auto", fit = "spline:0.01";
   int derivative = 1;
+  double min_confidence = 0;
+  bool unweighted = false;
   size_t top = 0;  // 0 = all
   size_t curve = 0;
   bool json = false;
@@ -61,6 +63,8 @@ void run(const RankOptions &o) {
   cli::check(dp_coordinate_from_name(o.coordinate.c_str(), &def.coordinate));
   parse_fit(o.fit, def);
   def.derivative = o.derivative;
+  def.min_confidence = o.min_confidence;
+  def.weight_by_confidence = o.unweighted ? 0 : 1;
 
   DemoHandle demo;
   cli::check(dp_demo_load_csv(o.demo.c_str(), &demo.d));
@@ -81,6 +85,8 @@ void run(const RankOptions &o) {
                         {"fit", fit_text},
                         {"derivative_order", def.derivative},
                         {"poses", n},
+                        {"demonstration_poses", dp_demo_count(demo.d)},
+                        {"has_confidence", dp_demo_has_confidence(demo.d) == 1},
                         {"fit_rms", dp_ranking_fit_rms(ranking.r)},
                         {"has_times", dp_demo_has_times(demo.d) == 1}};
     nlohmann::json list = nlohmann::json::array();
@@ -103,8 +109,14 @@ void run(const RankOptions &o) {
     cli::print_json(j);
     return;
   }
-  std::printf("demonstration %s: %zu poses%s\n", o.demo.c_str(), n,
-              dp_demo_has_times(demo.d) ? "" : " (no t column: 1/30 s spacing)");
+  std::printf("demonstration %s: %zu poses%s%s\n", o.demo.c_str(), dp_demo_count(demo.d),
+              dp_demo_has_times(demo.d) ? "" : " (no t column: 1/30 s spacing)",
+              dp_demo_has_confidence(demo.d) ? (o.unweighted ? ", confidences not used"
+                                                             : ", fit weighted by confidence")
+                                             : "");
+  if (n < dp_demo_count(demo.d))
+    std::printf("%zu poses below --min-confidence %g left out\n", dp_demo_count(demo.d) - n,
+                o.min_confidence);
   std::printf("coordinate %s, fit %s (rms %.3g), derivative order %d\n\n", coord,
               fit_text.c_str(), dp_ranking_fit_rms(ranking.r), def.derivative);
   std::printf("%5s %6s %9s %12s %13s   %s\n", "rank", "index", "t [s]", "value", "derivative",
@@ -127,6 +139,10 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--fit", o->fit, "poly:N (degree N) or spline:S (smoothing lambda S)")
       ->capture_default_str();
   cmd->add_option("--derivative", o->derivative, "Derivative order, 1 or 2")->capture_default_str();
+  cmd->add_option("--min-confidence", o->min_confidence,
+                  "Leave out poses whose confidence column is below C (0..1)")
+      ->capture_default_str();
+  cmd->add_flag("--unweighted", o->unweighted, "Do not weight the fit by the confidence column");
   cmd->add_option("--top", o->top, "Show only the K best (0: all)");
   cmd->add_option("--curve", o->curve, "With --json: also sample the fitted curve at N times");
   cmd->add_flag("--json", o->json, "Machine-readable output");
@@ -135,7 +151,8 @@ cli::Register reg([](CLI::App &app) {
                                           {"def->smoothing", "the smoothing S of --fit spline:S"},
                                           {"def->derivative", "--derivative"},
                                           {"def->coordinate", "--coordinate"},
-                                          {"def->fit", "--fit"}};
+                                          {"def->fit", "--fit"},
+                                          {"def->min_confidence", "--min-confidence"}};
   cmd->callback([o] { cli::user_terms(flag_names, [&] { run(*o); }); });
 });
 

@@ -32,12 +32,17 @@ void set_null(T **out) {
 extern "C" {
 
 dp_status dp_demo_from_poses(const double *poses7, const double *times, size_t n, dp_demo **out) {
+  return dp_demo_from_poses_ex(poses7, times, nullptr, n, out);
+}
+
+dp_status dp_demo_from_poses_ex(const double *poses7, const double *times, const double *confidence,
+                                size_t n, dp_demo **out) {
   set_null(out);
   return guard(__func__, [&] {
     require_ptr(out, "out");
     require_ptr(poses7, "poses7");
     auto d = std::make_unique<dp_demo>();
-    d->demo = std::make_shared<const dp::Demo>(dp::make_demo(poses7, times, n));
+    d->demo = std::make_shared<const dp::Demo>(dp::make_demo(poses7, times, n, "poses7", confidence));
     *out = d.release();
   });
 }
@@ -77,6 +82,22 @@ dp_status dp_demo_times(const dp_demo *demo, double *out, size_t capacity, size_
   });
 }
 
+int32_t dp_demo_has_confidence(const dp_demo *demo) {
+  return demo && demo->demo->has_confidence() ? 1 : 0;
+}
+
+dp_status dp_demo_confidences(const dp_demo *demo, double *out, size_t capacity, size_t *count) {
+  return guard(__func__, [&] {
+    require_ptr(demo, "demo");
+    const dp::Demo &d = *demo->demo;
+    if (!dp::capi::buffer_ready(out, capacity, d.size(), count, "out")) return;
+    if (d.has_confidence())
+      std::copy(d.confidence.begin(), d.confidence.end(), out);
+    else
+      std::fill(out, out + d.size(), 1.0);
+  });
+}
+
 dp_status dp_demo_pose(const dp_demo *demo, size_t index, double pose[7], double *t) {
   return guard(__func__, [&] {
     require_ptr(demo, "demo");
@@ -103,6 +124,8 @@ void dp_rank_def_init(dp_rank_def *def) {
   def->time_limit_s = DP_NO_TIME_LIMIT;
   def->should_stop = nullptr;
   def->user = nullptr;
+  def->min_confidence = 0.0;
+  def->weight_by_confidence = 1;
 }
 
 dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def, dp_ranking **out) {

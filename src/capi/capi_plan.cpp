@@ -41,7 +41,7 @@ dp::plan::ObjectPlanOptions options_of(const dp_plan_def &d) {
   o.max_candidates = d.max_candidates;
   o.min_separation_s = d.min_separation_s;
   o.free_pose_radius = d.free_pose_radius;
-  if (d.rank) o.rank = dp::capi::read_def(d.rank, dp_rank_def_init, offsetof(dp_rank_def, time_limit_s), "def->rank");
+  if (d.rank) o.rank = dp::capi::read_def(d.rank, dp_rank_def_init, dp::capi::rank_def_v1_size, "def->rank");
   dp::require(d.postprocess == 0 || d.postprocess == 1, DP_ERR_OUT_OF_RANGE,
               "postprocess must be 0 or 1");
   o.postprocess = d.postprocess != 0;

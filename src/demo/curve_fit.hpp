@@ -32,9 +32,12 @@ class FittedCurve {
 // Throws dp::Error: OUT_OF_RANGE (degree), TOO_FEW_POSES (degree >= t.size()),
 // INVALID_ARGUMENT (sizes differ), NOT_FINITE, BAD_TIMESTAMPS. checkpoint (optional) is
 // called every 4096 points (the QR runs over chunks of them); it may throw to end the fit.
+// weights (optional: empty is unweighted) are n values > 0: the fit minimises
+// sum w_i (y_i - f(t_i))^2 (a weight of 2 counts a point twice).
 std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
                                             const std::vector<double> &y, int degree,
-                                            const std::function<void()> &checkpoint = {});
+                                            const std::function<void()> &checkpoint = {},
+                                            const std::vector<double> &weights = {});
 
 // Minimises sum (y_i - f(t_i))^2 + lambda * integral f''(t)^2 dt over natural cubic
 // splines with knots at t. lambda >= 0 (0 interpolates); t.size() >= 3. O(n) time.
@@ -43,8 +46,11 @@ std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
 // NOT_FINITE, BAD_TIMESTAMPS, OUT_OF_MEMORY. checkpoint (optional) is called every
 // 4096 points of every pass (checks, factorization, back substitution, result); it may
 // throw to end the fit.
+// weights (optional, as for the polynomial): minimises
+// sum w_i (y_i - f(t_i))^2 + lambda * integral f''(t)^2 dt.
 std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
                                                   const std::vector<double> &y, double lambda,
-                                                  const std::function<void()> &checkpoint = {});
+                                                  const std::function<void()> &checkpoint = {},
+                                                  const std::vector<double> &weights = {});
 
 }  // namespace dp

@@ -13,30 +13,12 @@
 
 #include "core/error.hpp"
 #include "demo/curve_fit.hpp"
+#include "demo/curve_fit_inputs.hpp"
 
 namespace dp {
 namespace {
 
 constexpr int max_degree = 30;
-
-// Same contract as the spline's: the callers validate demonstrations already, but the
-// fit is also used directly (tests, benchmarks), so it checks its own inputs.
-void require_fit_data(const std::vector<double> &t, const std::vector<double> &y,
-                      const std::function<void()> &checkpoint) {
-  require(t.size() == y.size(), DP_ERR_INVALID_ARGUMENT,
-          "curve fit: " + std::to_string(t.size()) + " times but " + std::to_string(y.size()) +
-              " values");
-  // Messages are built only on failure: this loop runs over every pose.
-  for (size_t i = 0; i < t.size(); ++i) {
-    if (i % 4096 == 0) checkpoint();
-    if (!std::isfinite(t[i]) || !std::isfinite(y[i]))
-      throw Error(DP_ERR_NOT_FINITE,
-                  "curve fit: point " + std::to_string(i) + " has a NaN or infinite time or value");
-    if (i > 0 && !(t[i] > t[i - 1]))
-      throw Error(DP_ERR_BAD_TIMESTAMPS,
-                  "curve fit: time " + std::to_string(i) + " is not greater than the previous one");
-  }
-}
 
 void require_order(int order) {
   if (order < 0 || order > 2)
@@ -105,13 +87,15 @@ class PolynomialCurve final : public FittedCurve {
 
 std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
                                             const std::vector<double> &y, int degree,
-                                            const std::function<void()> &checkpoint_or_empty) {
+                                            const std::function<void()> &checkpoint_or_empty,
+                                            const std::vector<double> &weights) {
   const std::function<void()> checkpoint =
       checkpoint_or_empty ? checkpoint_or_empty : std::function<void()>([] {});
   require(degree >= 1 && degree <= max_degree, DP_ERR_OUT_OF_RANGE,
           "polynomial degree is " + std::to_string(degree) + "; expected 1.." +
               std::to_string(max_degree));
   require_fit_data(t, y, checkpoint);
+  require_fit_weights(weights, t.size(), checkpoint);
   const size_t n = t.size();
   require(static_cast<size_t>(degree) < n, DP_ERR_TOO_FEW_POSES,
           "a polynomial of degree " + std::to_string(degree) + " needs at least " +
@@ -140,8 +124,16 @@ std::unique_ptr<FittedCurve> fit_polynomial(const std::vector<double> &t,
     for (Eigen::Index r = 0; r < rows; ++r) {
       const size_t i = first + static_cast<size_t>(r);
       legendre_values((t[i] - mid) / half, degree, p.data());
-      for (int k = 0; k <= degree; ++k) M(m + r, k) = p[k];
-      rhs[m + r] = y[i];
+      // Weighted least squares: row i scaled by sqrt(w_i) (left as is without weights,
+      // so that the unweighted fit keeps its bits).
+      if (weights.empty()) {
+        for (int k = 0; k <= degree; ++k) M(m + r, k) = p[k];
+        rhs[m + r] = y[i];
+      } else {
+        const double s = std::sqrt(weights[i]);
+        for (int k = 0; k <= degree; ++k) M(m + r, k) = s * p[k];
+        rhs[m + r] = s * y[i];
+      }
     }
     const Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(M);  // in place
     rhs.applyOnTheLeft(qr.householderQ().adjoint());

@@ -1,5 +1,10 @@
 // Natural cubic smoothing spline by the Reinsch algorithm (Green & Silverman, 1994).
 //
+// Weighted form: minimising sum w_i (y_i - f(t_i))^2 + lambda integral f''^2 replaces
+// Q'Q by Q' W^-1 Q and lambda Q gamma by lambda W^-1 Q gamma below (W = diag(w));
+// without weights W = I and every product below is by 1.0, so the result is bit for
+// bit the unweighted one.
+//
 // With knots at every t_i, spacings h_i = t_{i+1} - t_i, the tridiagonal (n-2)x(n-2)
 // matrix R (penalty: integral f''^2 = gamma' R gamma) and the n x (n-2) second-
 // difference matrix Q, the minimiser of  sum (y_i - f(t_i))^2 + lambda integral f''^2
@@ -15,12 +20,10 @@
 
 #include "core/error.hpp"
 #include "demo/curve_fit.hpp"
+#include "demo/curve_fit_inputs.hpp"
 
 namespace dp {
 namespace {
-
-// Rows (poses) between two calls of the fit's checkpoint: about 50 us of work.
-constexpr size_t rows_per_checkpoint = 4096;
 
 // Numbers in messages: "1e+12", "-1e-06", not std::to_string's fixed six decimals.
 std::string num(double v) {
@@ -29,27 +32,10 @@ std::string num(double v) {
   return buf;
 }
 
-void require_fit_data(const std::vector<double> &t, const std::vector<double> &y,
-                      const std::function<void()> &checkpoint) {
-  require(t.size() == y.size(), DP_ERR_INVALID_ARGUMENT,
-          "curve fit: " + std::to_string(t.size()) + " times but " + std::to_string(y.size()) +
-              " values");
-  // Messages are built only on failure: this loop runs over every pose.
-  for (size_t i = 0; i < t.size(); ++i) {
-    if (i % rows_per_checkpoint == 0) checkpoint();
-    if (!std::isfinite(t[i]) || !std::isfinite(y[i]))
-      throw Error(DP_ERR_NOT_FINITE,
-                  "curve fit: point " + std::to_string(i) + " has a NaN or infinite time or value");
-    if (i > 0 && !(t[i] > t[i - 1]))
-      throw Error(DP_ERR_BAD_TIMESTAMPS,
-                  "curve fit: time " + std::to_string(i) + " is not greater than the previous one");
-  }
-}
-
 // The system (wr R + wq Q'Q) w = Q'y is symmetric positive definite and pentadiagonal,
 // so it is solved by a banded Cholesky factorization of our own (L has two
 // sub-diagonals, no fill), O(n) like CHOLMOD's simplicial factor in natural order but
-// in plain loops that call `checkpoint` every rows_per_checkpoint rows: at 10^6 poses a
+// in plain loops that call `checkpoint` every fit_rows_per_checkpoint rows: at 10^6 poses a
 // fit can then stop within a fraction of a millisecond instead of after a whole solver
 // phase (up to 0.1 s with CHOLMOD, whose phases cannot be interrupted).
 // Column j of Q (interior knot j+1) has entries q[0], q[1], q[2] in rows j, j+1, j+2.
@@ -62,8 +48,14 @@ struct QColumn {
   }
 };
 
+// 1 / w_i, or 1 without weights.
+struct InverseWeights {
+  const std::vector<double> &w;
+  double operator()(size_t i) const { return w.empty() ? 1.0 : 1.0 / w[i]; }
+};
+
 std::vector<double> solve_reinsch(const std::vector<double> &t, const std::vector<double> &y,
-                                  double wr, double wq, double lambda,
+                                  const InverseWeights &iw, double wr, double wq, double lambda,
                                   const std::function<void()> &checkpoint) {
   const size_t m = t.size() - 2;
   // Row j of L: l0[j] = L(j,j), l1[j] = L(j,j-1), l2[j] = L(j,j-2); x holds the
@@ -73,16 +65,18 @@ std::vector<double> solve_reinsch(const std::vector<double> &t, const std::vecto
   std::vector<double> x;
   x.reserve(m);
   for (size_t j = 0; j < m; ++j) {
-    if (j % rows_per_checkpoint == 0) checkpoint();
+    if (j % fit_rows_per_checkpoint == 0) checkpoint();
     const QColumn c(t, j);
     // A(j, j), A(j-1, j) = wr h_j / 6 + wq (Q'Q)(j-1, j), A(j-2, j) = wq (Q'Q)(j-2, j).
-    const double diag = wr * (t[j + 2] - t[j]) / 3 + wq * (c.q[0] * c.q[0] + c.q[1] * c.q[1] + c.q[2] * c.q[2]);
+    const double diag = wr * (t[j + 2] - t[j]) / 3 +
+                        wq * (c.q[0] * c.q[0] * iw(j) + c.q[1] * c.q[1] * iw(j + 1) +
+                              c.q[2] * c.q[2] * iw(j + 2));
     double a1 = 0, a2 = 0;
     if (j >= 1) {
       const QColumn a(t, j - 1);
-      a1 = wr * (t[j + 1] - t[j]) / 6 + wq * (a.q[1] * c.q[0] + a.q[2] * c.q[1]);
+      a1 = wr * (t[j + 1] - t[j]) / 6 + wq * (a.q[1] * c.q[0] * iw(j) + a.q[2] * c.q[1] * iw(j + 1));
     }
-    if (j >= 2) a2 = wq * QColumn(t, j - 2).q[2] * c.q[0];
+    if (j >= 2) a2 = wq * QColumn(t, j - 2).q[2] * c.q[0] * iw(j);
     l2[j] = j >= 2 ? a2 / l0[j - 2] : 0.0;
     l1[j] = j >= 1 ? (a1 - l2[j] * l1[j - 1]) / l0[j - 1] : 0.0;
     const double pivot = diag - l1[j] * l1[j] - l2[j] * l2[j];
@@ -98,7 +92,7 @@ std::vector<double> solve_reinsch(const std::vector<double> &t, const std::vecto
   }
   // Back substitution: L' w = z.
   for (size_t j = m; j-- > 0;) {
-    if (j % rows_per_checkpoint == 0) checkpoint();
+    if (j % fit_rows_per_checkpoint == 0) checkpoint();
     double v = x[j];
     if (j + 1 < m) v -= l1[j + 1] * x[j + 1];
     if (j + 2 < m) v -= l2[j + 2] * x[j + 2];
@@ -171,12 +165,14 @@ class SplineCurve final : public FittedCurve {
 
 std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
                                                   const std::vector<double> &y, double lambda,
-                                                  const std::function<void()> &checkpoint_or_empty) {
+                                                  const std::function<void()> &checkpoint_or_empty,
+                                                  const std::vector<double> &weights) {
   const std::function<void()> checkpoint =
       checkpoint_or_empty ? checkpoint_or_empty : std::function<void()>([] {});
   require(std::isfinite(lambda) && lambda >= 0, DP_ERR_OUT_OF_RANGE,
           "spline smoothing is " + num(lambda) + "; expected a finite value >= 0");
   require_fit_data(t, y, checkpoint);
+  require_fit_weights(weights, t.size(), checkpoint);
   const size_t n = t.size();
   require(n >= 3, DP_ERR_TOO_FEW_POSES,
           "a smoothing spline needs at least 3 points, got " + std::to_string(n));
@@ -185,10 +181,11 @@ std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
   // huge lambda tends to the least-squares line instead of overflowing.
   const double wr = lambda > 1 ? 1 / lambda : 1.0;  // weight of R
   const double wq = lambda > 1 ? 1.0 : lambda;      // weight of Q'Q
-  const std::vector<double> w = solve_reinsch(t, y, wr, wq, lambda, checkpoint);
+  const InverseWeights iw{weights};
+  const std::vector<double> w = solve_reinsch(t, y, iw, wr, wq, lambda, checkpoint);
   checkpoint();
 
-  // gamma = wr w at the interior knots; f = y - wq Q w. Built in the checkpointed loop
+  // gamma = wr w at the interior knots; f = y - wq W^-1 Q w. Built in the checkpointed loop
   // (copying and zeroing 10^6 values up front was a few unsplit milliseconds).
   std::vector<double> f, g;
   f.reserve(n);
@@ -197,12 +194,12 @@ std::unique_ptr<FittedCurve> fit_smoothing_spline(const std::vector<double> &t,
   f.push_back(y[1]);
   g.push_back(0.0);
   for (size_t j = 0; j + 2 < n; ++j) {
-    if (j % rows_per_checkpoint == 0) checkpoint();
+    if (j % fit_rows_per_checkpoint == 0) checkpoint();
     f.push_back(y[j + 2]);
     g.push_back(0.0);
     const QColumn c(t, j);
     g[j + 1] = wr * w[j];
-    for (int r = 0; r < 3; ++r) f[j + r] -= wq * c.q[r] * w[j];
+    for (int r = 0; r < 3; ++r) f[j + r] -= wq * c.q[r] * w[j] * iw(j + r);
   }
   g.push_back(0.0);  // the natural end: f'' = 0
   const bool finite = std::all_of(f.begin(), f.end(), [](double v) { return std::isfinite(v); }) &&

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -21,7 +22,8 @@ bool pose_ok(const double *p, double *norm) {
 
 }  // namespace
 
-Demo make_demo(const double *poses7, const double *times, size_t n, const char *index_label) {
+Demo make_demo(const double *poses7, const double *times, size_t n, const char *index_label,
+               const double *confidence) {
   require(n >= 2, DP_ERR_TOO_FEW_POSES,
           "a demonstration needs at least 2 poses, got " + std::to_string(n));
   // n * 7 doubles must be a size at all (n = SIZE_MAX wraps around).
@@ -58,6 +60,21 @@ Demo make_demo(const double *poses7, const double *times, size_t n, const char *
                       label(i) + ") is not greater than the previous time " +
                       std::to_string(times[i - 1]));
     d.times[i] = times[i];
+  }
+  if (confidence) {
+    d.confidence.assign(confidence, confidence + n);
+    for (size_t i = 0; i < n; ++i) {
+      const double c = confidence[i];
+      if (!std::isfinite(c))
+        throw Error(DP_ERR_NOT_FINITE,
+                    "confidence[" + std::to_string(i) + "] (" + label(i) + ") is not finite");
+      if (!(c >= 0 && c <= 1)) {
+        char value[32];
+        std::snprintf(value, sizeof value, "%g", c);
+        throw Error(DP_ERR_OUT_OF_RANGE, "confidence[" + std::to_string(i) + "] (" + label(i) +
+                                             ") is " + value + "; expected 0..1");
+      }
+    }
   }
   return d;
 }

@@ -18,6 +18,8 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 // AUTO's fallback compares position spans with angle spans at 0.1 m per rad.
 constexpr double metres_per_rad = 0.1;
+// A pose's weight in a confidence-weighted fit is at least this (a weight must be > 0).
+constexpr double min_fit_weight = 1e-3;
 
 // Numbers in messages: "1e+12", "-1e-06", not std::to_string's fixed six decimals.
 std::string num(double v) {
@@ -88,7 +90,7 @@ void require_finite_field(double v, const char *field) {
               "; expected a finite number");
 }
 
-void validate(const dp_rank_def &def, size_t n) {
+void validate_fields(const dp_rank_def &def) {
   require(def.coordinate >= DP_COORD_AUTO && def.coordinate <= DP_COORD_ANGLE, DP_ERR_UNKNOWN_NAME,
           "def->coordinate is " + std::to_string(def.coordinate) +
               "; expected one of DP_COORD_AUTO (0) .. DP_COORD_ANGLE (7)");
@@ -108,21 +110,89 @@ void validate(const dp_rank_def &def, size_t n) {
   require_finite_field(def.min_range_rad, "min_range_rad");
   require(def.min_range_rad >= 0, DP_ERR_OUT_OF_RANGE,
           "def->min_range_rad is " + num(def.min_range_rad) + "; expected >= 0");
+  require_finite_field(def.min_confidence, "min_confidence");
+  require(def.min_confidence >= 0 && def.min_confidence <= 1, DP_ERR_OUT_OF_RANGE,
+          "def->min_confidence is " + num(def.min_confidence) + "; expected 0..1");
+}
+
+// n: the poses the fit gets; left_out: those below def.min_confidence.
+void validate_count(const dp_rank_def &def, size_t n, size_t left_out) {
+  const std::string of = left_out == 0 ? std::string()
+                                       : " (" + std::to_string(left_out) +
+                                             " more are below def->min_confidence " +
+                                             num(def.min_confidence) + ")";
   if (def.fit == DP_FIT_POLYNOMIAL)
     require(static_cast<size_t>(def.degree) < n, DP_ERR_TOO_FEW_POSES,
             "def->degree is " + std::to_string(def.degree) + " but the demonstration has only " +
-                std::to_string(n) + " poses; use a degree below " + std::to_string(n) +
+                std::to_string(n) + " poses" + of + "; use a degree below " + std::to_string(n) +
                 " or more poses");
   else
     require(n >= 3, DP_ERR_TOO_FEW_POSES,
             "def->fit is DP_FIT_SPLINE but the demonstration has only " + std::to_string(n) +
-                " poses; a smoothing spline needs at least 3");
+                " poses" + of + "; a smoothing spline needs at least 3");
 }
 
-std::shared_ptr<const FittedCurve> fit(const std::vector<double> &t, const std::vector<double> &y,
+// The poses the fit sees: all of them, or those at or above def.min_confidence; with
+// their weights when the fit is confidence-weighted.
+struct FitPoints {
+  std::vector<size_t> index;     // demo index of point k; empty: point k is pose k
+  std::vector<double> own_times; // the points' times when index is not empty
+  const std::vector<double> *times = nullptr;
+  std::vector<double> weights;   // empty: unweighted
+  size_t left_out = 0;
+
+  size_t size() const { return times->size(); }
+  size_t demo_index(size_t k) const { return index.empty() ? k : index[k]; }
+  // The values of a per-pose series at the points (the series itself when all are kept).
+  std::vector<double> gather(const std::vector<double> &series, const Poll &poll) const {
+    if (index.empty()) return series;
+    std::vector<double> out(index.size());
+    for (size_t k = 0; k < index.size(); ++k) {
+      poll.every(k);
+      out[k] = series[index[k]];
+    }
+    return out;
+  }
+};
+
+FitPoints fit_points(const Demo &demo, const dp_rank_def &def, const Poll &poll) {
+  FitPoints p;
+  p.times = &demo.times;
+  if (!demo.has_confidence()) return p;
+  const size_t n = demo.size();
+  if (def.min_confidence > 0) {
+    for (size_t i = 0; i < n; ++i) {
+      poll.every(i);
+      if (demo.confidence[i] < def.min_confidence) ++p.left_out;
+    }
+  }
+  if (p.left_out > 0) {
+    p.index.reserve(n - p.left_out);
+    p.own_times.reserve(n - p.left_out);
+    for (size_t i = 0; i < n; ++i) {
+      poll.every(i);
+      if (demo.confidence[i] < def.min_confidence) continue;
+      p.index.push_back(i);
+      p.own_times.push_back(demo.times[i]);
+    }
+    p.times = &p.own_times;
+  }
+  if (def.weight_by_confidence) {
+    p.weights.resize(p.size());
+    for (size_t k = 0; k < p.size(); ++k) {
+      poll.every(k);
+      p.weights[k] = std::max(demo.confidence[p.demo_index(k)], min_fit_weight);
+    }
+  }
+  return p;
+}
+
+std::shared_ptr<const FittedCurve> fit(const FitPoints &points, const std::vector<double> &y,
                                        const dp_rank_def &def, const Poll &poll) {
-  if (def.fit == DP_FIT_SPLINE) return fit_smoothing_spline(t, y, def.smoothing, [&poll] { poll.now(); });
-  return fit_polynomial(t, y, def.degree, [&poll] { poll.now(); });
+  const auto checkpoint = [&poll] { poll.now(); };
+  if (def.fit == DP_FIT_SPLINE)
+    return fit_smoothing_spline(*points.times, y, def.smoothing, checkpoint, points.weights);
+  return fit_polynomial(*points.times, y, def.degree, checkpoint, points.weights);
 }
 
 // curve.evaluate over every time, in chunks with a poll between them.
@@ -137,31 +207,33 @@ void evaluate_polled(const FittedCurve &curve, const std::vector<double> &t, int
 
 struct Candidate {
   int coordinate = DP_COORD_X;
-  std::vector<double> values;
+  std::vector<double> values;  // at every pose
   std::shared_ptr<const FittedCurve> curve;
-  std::vector<double> fitted;
+  std::vector<double> fitted;  // at the fit's points
 };
 
-Candidate make_candidate(const Demo &demo, int coordinate, const dp_rank_def &def, const Poll &poll) {
+Candidate make_candidate(const Demo &demo, const FitPoints &points, int coordinate,
+                         const dp_rank_def &def, const Poll &poll) {
   poll.now();
   Candidate c{coordinate, coordinate_series(demo, coordinate, [&poll](size_t i) { poll.every(i); }), nullptr, {}};
   poll.now();
-  c.curve = fit(demo.times, c.values, def, poll);
+  c.curve = fit(points, points.gather(c.values, poll), def, poll);
   poll.now();
-  c.fitted.resize(demo.size());
-  evaluate_polled(*c.curve, demo.times, 0, c.fitted.data(), poll);
+  c.fitted.resize(points.size());
+  evaluate_polled(*c.curve, *points.times, 0, c.fitted.data(), poll);
   poll.now();
   return c;
 }
 
 // DP_COORD_AUTO as documented in dp_rank_def: the coordinate whose change is most
 // concentrated in time, among those that move enough to matter.
-Candidate resolve_auto(const Demo &demo, const dp_rank_def &def, const Poll &poll) {
+Candidate resolve_auto(const Demo &demo, const FitPoints &points, const dp_rank_def &def,
+                       const Poll &poll) {
   Candidate best, widest;
   double best_score = -1, widest_span = -1;
-  std::vector<double> slope(demo.size());
+  std::vector<double> slope(points.size());
   for (int c = DP_COORD_X; c <= DP_COORD_YAW; ++c) {
-    Candidate cand = make_candidate(demo, c, def, poll);
+    Candidate cand = make_candidate(demo, points, c, def, poll);
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < cand.fitted.size(); ++i) {
       poll.every(i);
@@ -174,7 +246,7 @@ Candidate resolve_auto(const Demo &demo, const dp_rank_def &def, const Poll &pol
     const bool wide = span > 0 && span >= (angle ? def.min_range_rad : def.min_range_m);
     double score = -1;
     if (wide) {
-      evaluate_polled(*cand.curve, demo.times, 1, slope.data(), poll);
+      evaluate_polled(*cand.curve, *points.times, 1, slope.data(), poll);
       double peak = 0;
       for (size_t i = 0; i < slope.size(); ++i) {
         poll.every(i);
@@ -232,23 +304,28 @@ std::vector<double> coordinate_series(const Demo &demo, int coordinate,
 }
 
 Ranking rank_demo(const Demo &demo, const dp_rank_def &def, CallLimits *limits) {
-  const size_t n = demo.size();
-  validate(def, n);
+  validate_fields(def);
   const Poll poll(limits);
-  Candidate chosen = def.coordinate == DP_COORD_AUTO ? resolve_auto(demo, def, poll)
-                                                     : make_candidate(demo, def.coordinate, def, poll);
+  const FitPoints points = fit_points(demo, def, poll);
+  const size_t n = points.size();
+  validate_count(def, n, points.left_out);
+  Candidate chosen = def.coordinate == DP_COORD_AUTO
+                         ? resolve_auto(demo, points, def, poll)
+                         : make_candidate(demo, points, def.coordinate, def, poll);
 
+  // d, fitted and the RMS are over the fit's points; k is a point, i its pose.
   std::vector<double> d(n);
-  evaluate_polled(*chosen.curve, demo.times, def.derivative, d.data(), poll);
+  evaluate_polled(*chosen.curve, *points.times, def.derivative, d.data(), poll);
   double sq = 0;
-  for (size_t i = 0; i < n; ++i) {
-    poll.every(i);
-    if (!std::isfinite(d[i]) || !std::isfinite(chosen.fitted[i]))
+  for (size_t k = 0; k < n; ++k) {
+    poll.every(k);
+    const size_t i = points.demo_index(k);
+    if (!std::isfinite(d[k]) || !std::isfinite(chosen.fitted[k]))
       throw Error(DP_ERR_NOT_FINITE, std::string("the fitted ") +
                                          coordinate_label(chosen.coordinate) +
                                          " curve is not finite at pose " + std::to_string(i) +
                                          "; lower def->degree or def->smoothing");
-    const double r = chosen.values[i] - chosen.fitted[i];
+    const double r = chosen.values[i] - chosen.fitted[k];
     sq += r * r;
   }
 
@@ -267,9 +344,10 @@ Ranking rank_demo(const Demo &demo, const dp_rank_def &def, CallLimits *limits) 
   r.times = demo.times;
   r.fit_rms = std::sqrt(sq / static_cast<double>(n));
   r.keyposes.reserve(n);
-  for (size_t i : order) {
+  for (size_t k : order) {
     poll.every(r.keyposes.size());
-    r.keyposes.push_back(KeyPose{i, demo.times[i], chosen.values[i], chosen.fitted[i], d[i]});
+    const size_t i = points.demo_index(k);
+    r.keyposes.push_back(KeyPose{i, demo.times[i], chosen.values[i], chosen.fitted[k], d[k]});
   }
   r.values = std::move(chosen.values);
   r.curve = std::move(chosen.curve);

@@ -40,6 +40,7 @@ bool skippable(const std::string &line) {
 // The column layout chosen from the header: index of each needed column, or -1.
 struct Layout {
   int t = -1;
+  int confidence = -1;
   int pos[3] = {-1, -1, -1};
   double pos_scale = 1.0;
   enum class Rot { None, Quat, Rpy, RpyDeg, Matrix } rot = Rot::None;
@@ -76,6 +77,7 @@ Layout read_header(const std::vector<std::string> &header, const std::string &so
   }
   Layout L;
   if (cols.count("t")) L.t = cols["t"];
+  if (cols.count("confidence")) L.confidence = cols["confidence"];
   const int m = find_group(cols, {"x", "y", "z"}, L.pos, source);
   int mm_cols[3];
   const int mm = find_group(cols, {"x_mm", "y_mm", "z_mm"}, mm_cols, source);
@@ -184,7 +186,7 @@ Demo parse_pose_csv(const std::string &text, const std::string &source) {
   }
   const Layout L = read_header(header, source);
 
-  std::vector<double> poses, times;
+  std::vector<double> poses, times, confidence;
   std::vector<size_t> rows;
   while (std::getline(in, line)) {
     ++line_no;
@@ -198,13 +200,15 @@ Demo parse_pose_csv(const std::string &text, const std::string &source) {
     row_pose(L, cells, header, where, p7);
     poses.insert(poses.end(), p7, p7 + 7);
     if (L.t >= 0) times.push_back(cell_number(cells, L.t, header, where));
+    if (L.confidence >= 0) confidence.push_back(cell_number(cells, L.confidence, header, where));
     rows.push_back(line_no);
   }
   const size_t n = rows.size();
   require(n >= 2, DP_ERR_TOO_FEW_POSES,
           source + ": " + std::to_string(n) + " data rows; a demonstration needs at least 2");
   try {
-    return make_demo(poses.data(), L.t >= 0 ? times.data() : nullptr, n, "pose");
+    return make_demo(poses.data(), L.t >= 0 ? times.data() : nullptr, n, "pose",
+                     L.confidence >= 0 ? confidence.data() : nullptr);
   } catch (const Error &e) {
     // Translate "pose[i]" into the file's line number, which is what a user can find.
     std::string msg = e.what();

@@ -1,6 +1,6 @@
 // Pose CSV reader (DESIGN.md "Pose CSV"): a header row names the columns; position as
 // x,y,z or x_mm,y_mm,z_mm; orientation as qw..qz, roll..yaw, roll_deg..yaw_deg or
-// r11..r33; optional t. Other columns are ignored.
+// r11..r33; optional t and confidence (0..1). Other columns are ignored.
 #pragma once
 
 #include <string>

@@ -208,12 +208,18 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
       require(inside > 0, DP_ERR_OUT_OF_BOUNDS,
               "demo: none of its " + std::to_string(demo->size()) +
                   " poses lies inside the scene bounds (is it in the scene frame and in metres?)");
-      out.candidates = choose_candidates(*demo, effective_rank_def(o), o.max_candidates,
-                                         o.min_separation_s, &out.rank_coordinate, &limits);
+      const dp_rank_def rank = effective_rank_def(o);
+      out.candidates = choose_candidates(*demo, rank, o.max_candidates, o.min_separation_s,
+                                         &out.rank_coordinate, &limits);
       std::vector<std::size_t> offered = out.candidates;
       if (o.subdivide) {
         stop_if(limits, "ordering the subdivision candidates");
-        const std::vector<std::size_t> rest = subdivision_order(demo->size(), out.candidates);
+        std::vector<std::size_t> rest = subdivision_order(demo->size(), out.candidates);
+        // A pose the ranking left out for its confidence is no waypoint either.
+        if (demo->has_confidence() && rank.min_confidence > 0)
+          rest.erase(std::remove_if(rest.begin(), rest.end(),
+                                    [&](std::size_t i) { return demo->confidence[i] < rank.min_confidence; }),
+                     rest.end());
         out.subdivision_candidates = rest.size();
         offered.insert(offered.end(), rest.begin(), rest.end());
       }

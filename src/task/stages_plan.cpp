@@ -41,6 +41,8 @@ void stage_ranking(Run &run, StageReport &report) {
     best = keys[0];
   }
   report.count("poses", static_cast<double>(dp_ranking_count(ranking)));
+  report.count("below_min_confidence",
+               static_cast<double>(dp_demo_count(run.result.demo.get()) - dp_ranking_count(ranking)));
   report.count("fit_rms", dp_ranking_fit_rms(ranking));
   report.count("best_index", static_cast<double>(best.index));
   char text[160];

@@ -102,6 +102,8 @@ void read_ranking(Section &top, TaskSpec &t) {
   s.integer("derivative", t.rank.derivative);
   s.non_negative("min_range_m", t.rank.min_range_m);
   s.non_negative("min_range_rad", t.rank.min_range_rad);
+  s.non_negative("min_confidence", t.rank.min_confidence);  // above 1: the ranking names it
+  s.flag("weight_by_confidence", t.rank.weight_by_confidence);
   s.finish();
 }
 

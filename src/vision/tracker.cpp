@@ -201,6 +201,7 @@ RelativePoses Tracker::relative_poses(const std::string &moving, const std::stri
     out.times.push_back(frames_[i].t);
     out.fixed_T_moving.push_back(b.world_T_object.inverse() * a.world_T_object);
     out.frames.push_back(i);
+    out.confidence.push_back(std::min(a.confidence, b.confidence));
   }
   out.fixed_T_moving = smooth_poses(out.times, out.fixed_T_moving, smoothing_sigma_s);
   return out;
@@ -226,7 +227,7 @@ Demo Tracker::demo(const std::string &moving, const std::string &fixed, double s
   }
   std::vector<double> poses7(7 * rel.times.size());
   for (size_t i = 0; i < rel.times.size(); ++i) pose_to7(rel.fixed_T_moving[i], &poses7[7 * i]);
-  return make_demo(poses7.data(), rel.times.data(), rel.times.size(), "frames");
+  return make_demo(poses7.data(), rel.times.data(), rel.times.size(), "frames", rel.confidence.data());
 }
 
 }  // namespace dp::vision

@@ -75,6 +75,7 @@ struct RelativePoses {
   std::vector<double> times;
   std::vector<Isometry> fixed_T_moving;
   std::vector<size_t> frames;  // index of each pose's frame in Tracker::frames()
+  std::vector<double> confidence;  // the lower of both objects' confidence in that frame
   size_t missing = 0;          // frames where either object was not found
 };
 

@@ -1,4 +1,5 @@
 /* C API: demonstrations (arrays and CSV) and key-pose ranking, with every bad input. */
+#include <stddef.h>
 #include <stdlib.h>
 
 #include "check.h"
@@ -21,6 +22,66 @@ static void make_poses(double *poses, double *times) {
     p[5] = sin(pitch / 2);
     p[6] = 0.0;
   }
+}
+
+/* Per-pose confidence: validated, copied out, and used by the ranking (a confidence
+ * threshold leaves poses out; callers built before the two rank fields were appended
+ * get the defaults). The two poorest poses sit on the step, where the ranking would
+ * otherwise put its best key poses. */
+static void check_confidence(const double *poses, const double *times) {
+  double conf[N], out[N];
+  dp_demo *demo = NULL, *plain = NULL;
+  dp_ranking *ranking = NULL;
+  dp_rank_def def;
+  dp_keypose keys[N];
+  size_t count = 0, k;
+  int i;
+  for (i = 0; i < N; ++i) conf[i] = 0.9;
+  conf[30] = conf[29] = 0.2;
+
+  CHECK_STATUS(dp_demo_from_poses_ex(poses, times, conf, N, &demo), DP_OK);
+  CHECK(dp_demo_has_confidence(demo) == 1);
+  CHECK(dp_demo_has_confidence(NULL) == 0);
+  CHECK_STATUS(dp_demo_confidences(demo, out, N, &count), DP_OK);
+  CHECK(count == N && out[30] == 0.2 && out[0] == 0.9);
+  CHECK_STATUS(dp_demo_confidences(demo, out, N - 1, &count), DP_ERR_BUFFER_TOO_SMALL);
+  CHECK_STATUS(dp_demo_confidences(NULL, out, N, &count), DP_ERR_NULL_POINTER);
+  CHECK_STATUS(dp_demo_from_poses_ex(poses, times, NULL, N, &plain), DP_OK);
+  CHECK(dp_demo_has_confidence(plain) == 0);
+  CHECK_STATUS(dp_demo_confidences(plain, out, N, &count), DP_OK);
+  CHECK(out[30] == 1.0);
+
+  dp_rank_def_init(&def);
+  CHECK(def.min_confidence == 0.0 && def.weight_by_confidence == 1);
+  def.coordinate = DP_COORD_PITCH;
+  def.min_confidence = 0.5;
+  CHECK_STATUS(dp_demo_rank(demo, &def, &ranking), DP_OK);
+  CHECK(dp_ranking_count(ranking) == N - 2);
+  CHECK_STATUS(dp_ranking_keyposes(ranking, keys, N, &count), DP_OK);
+  CHECK(count == N - 2);
+  for (k = 0; k < count; ++k) CHECK(keys[k].index != 29 && keys[k].index != 30);
+  dp_ranking_destroy(ranking);
+  ranking = NULL;
+  /* The struct as it was before min_confidence was appended: defaults, nothing left out. */
+  def.struct_size = (uint32_t)offsetof(dp_rank_def, min_confidence);
+  CHECK_STATUS(dp_demo_rank(demo, &def, &ranking), DP_OK);
+  CHECK(dp_ranking_count(ranking) == N);
+  dp_ranking_destroy(ranking);
+  ranking = NULL;
+  def.struct_size = sizeof def;
+  def.min_confidence = 1.5;
+  CHECK_STATUS(dp_demo_rank(demo, &def, &ranking), DP_ERR_OUT_OF_RANGE);
+  CHECK_MESSAGE("min_confidence");
+  CHECK(ranking == NULL);
+
+  conf[7] = 1.01;
+  CHECK_STATUS(dp_demo_from_poses_ex(poses, times, conf, N, &plain), DP_ERR_OUT_OF_RANGE);
+  CHECK_MESSAGE("confidence[7]");
+  CHECK(plain == NULL);
+  conf[7] = NAN;
+  CHECK_STATUS(dp_demo_from_poses_ex(poses, times, conf, N, &plain), DP_ERR_NOT_FINITE);
+  CHECK_STATUS(dp_demo_from_poses_ex(NULL, times, conf, N, &plain), DP_ERR_NULL_POINTER);
+  dp_demo_destroy(demo);
 }
 
 static void write_file(const char *path, const char *text) {
@@ -205,5 +266,6 @@ int main(void) {
   CHECK_NEAR(pose[5], sqrt(0.5), 1e-12);
   CHECK_NEAR(t, 0.1, 0);
   dp_demo_destroy(demo);
+  check_confidence(poses, times);
   return dp_test_finish("capi_demo");
 }

@@ -50,6 +50,9 @@ static void test_load_errors(void) {
   check_load_fails(", \"robott\": {}", DP_ERR_PARSE, "robott: unknown key");
   check_load_fails(", \"ranking\": {\"fit\": \"cubic\"}", DP_ERR_UNKNOWN_NAME, "ranking.fit");
   check_load_fails(", \"ranking\": {\"coordinate\": \"w\"}", DP_ERR_UNKNOWN_NAME, "ranking.coordinate");
+  check_load_fails(", \"ranking\": {\"min_confidence\": -0.5}", DP_ERR_OUT_OF_RANGE, "ranking.min_confidence");
+  check_load_fails(", \"ranking\": {\"weight_by_confidence\": 1}", DP_ERR_PARSE,
+                   "ranking.weight_by_confidence: expected true or false");
   check_load_fails(", \"planning\": {\"seed\": \"one\"}", DP_ERR_PARSE, "planning.seed");
   check_load_fails(", \"planning\": {\"seed\": -1}", DP_ERR_OUT_OF_RANGE, "planning.seed");
   check_load_fails(", \"planning\": {\"time_limit\": 0}", DP_ERR_OUT_OF_RANGE, "planning.time_limit");

@@ -241,6 +241,24 @@ static void recording(const char *dir) {
   /* The demonstration, and the ranking accepts it. */
   CHECK_STATUS(dp_tracker_demo(capture, "L", "G", 0.0, &demo), DP_OK);
   CHECK(dp_demo_count(demo) >= frames * 9 / 10 && dp_demo_has_times(demo) == 1);
+  /* Each pose's confidence is the lower of both objects' in its frame. */
+  CHECK(dp_demo_has_confidence(demo) == 1);
+  {
+    double *confidence = malloc(dp_demo_count(demo) * sizeof *confidence);
+    size_t n_conf = 0, f, k = 0;
+    CHECK_STATUS(dp_demo_confidences(demo, confidence, dp_demo_count(demo), &n_conf), DP_OK);
+    for (f = 0; f < frames && k < n_conf; ++f) {
+      dp_object_pose l, g;
+      CHECK_STATUS(dp_tracker_object_pose(capture, f, 0, NULL, &l), DP_OK);
+      CHECK_STATUS(dp_tracker_object_pose(capture, f, 1, NULL, &g), DP_OK);
+      if (!l.found || !g.found) continue;
+      CHECK(confidence[k] == (l.confidence < g.confidence ? l.confidence : g.confidence));
+      CHECK(confidence[k] > 0.0 && confidence[k] <= 1.0);
+      ++k;
+    }
+    CHECK(k == n_conf);
+    free(confidence);
+  }
   dp_rank_def_init(&rank_def);
   CHECK_STATUS(dp_demo_rank(demo, &rank_def, &ranking), DP_OK);
   CHECK(dp_ranking_count(ranking) == dp_demo_count(demo));

@@ -211,3 +211,48 @@ class RankingErrorTest(TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+@needs_numpy
+class ConfidenceTest(TestCase):
+    """Per-pose confidences: carried by the demo, skipped or down-weighted by rank()."""
+
+    def glitched(self):
+        # A slow step at STEP_T and four tracker glitch frames (pitch off by 1 rad, a
+        # flipped marker solution) at low confidence, far from it.
+        poses, t, pitch = pitch_step_demo(sharpness=2.0)
+        confidence = np.full(len(t), 0.9)
+        for i in (10, 11, 70, 71):
+            bad = pitch[i] + 1.0
+            poses[i, 3:] = [math.cos(bad / 2), 0, math.sin(bad / 2), 0]
+            confidence[i] = 0.1
+        return poses, t, confidence
+
+    def test_demo_carries_and_validates_confidence(self):
+        poses, t, confidence = self.glitched()
+        demo = demoplan.Demo.from_poses(poses, t, confidence=confidence)
+        self.assertTrue(demo.has_confidence)
+        np.testing.assert_array_equal(demo.confidence, confidence)
+        plain = demoplan.Demo.from_poses(poses, t)
+        self.assertFalse(plain.has_confidence)
+        np.testing.assert_array_equal(plain.confidence, np.ones(len(t)))
+        confidence[3] = 1.5
+        self.assertStatus("DP_ERR_OUT_OF_RANGE", demoplan.Demo.from_poses, poses, t,
+                          confidence=confidence)
+        self.assertStatus("DP_ERR_INVALID_ARGUMENT", demoplan.Demo.from_poses, poses, t,
+                          confidence=confidence[:-1])
+
+    def test_glitches_are_skipped_or_outweighed(self):
+        poses, t, confidence = self.glitched()
+        demo = demoplan.Demo.from_poses(poses, t, confidence=confidence)
+        step = STEP_T * 30
+        plain = demoplan.rank(demo, coordinate="pitch", fit="spline", weight_by_confidence=False)
+        self.assertGreater(abs(plain.keyposes[0].index - step), 20)  # fooled by a glitch
+        skipped = demoplan.rank(demo, coordinate="pitch", fit="spline", min_confidence=0.5)
+        self.assertEqual(len(skipped), len(t) - 4)
+        self.assertNotIn(10, [k.index for k in skipped.keyposes])
+        self.assertLess(abs(skipped.keyposes[0].index - step), 5)
+        weighted = demoplan.rank(demo, coordinate="pitch", fit="spline")
+        self.assertEqual(len(weighted), len(t))
+        self.assertLess(abs(weighted.keyposes[0].index - step), 5)
+        self.assertStatus("DP_ERR_OUT_OF_RANGE", demoplan.rank, demo, min_confidence=2)

@@ -90,6 +90,7 @@ class DefaultsTest(TestCase):
         self.assertAlmostEqual(d["smoothing"], 1e-2)
         self.assertAlmostEqual(d["min_range_m"], 0.005)
         self.assertAlmostEqual(d["min_range_rad"], 0.05)
+        self.assertEqual((d["min_confidence"], d["weight_by_confidence"]), (0.0, 1))
         self.assertIsNone(d["should_stop"])
 
     def test_mesh_load_and_plan_defaults(self):

@@ -22,19 +22,24 @@ class Demo(Handle):
     _factories = "Demo.from_poses() or Demo.load_csv()"
 
     @classmethod
-    def from_poses(cls, poses, times=None):
-        """A demonstration from an (n, 7) array of poses and optional n times (s).
+    def from_poses(cls, poses, times=None, confidence=None):
+        """A demonstration from an (n, 7) array of poses, optional n times (s) and
+        optional n per-pose confidences in [0, 1] (what a tracker reports; ranking
+        weights the fit by them and can skip poses below ``min_confidence``).
 
         Without times, t_i = i / DEFAULT_RATE_HZ. Raises DemoplanError: DP_ERR_NULL_POINTER
         (poses is None), DP_ERR_TOO_FEW_POSES, DP_ERR_NOT_FINITE, DP_ERR_BAD_QUATERNION,
-        DP_ERR_BAD_TIMESTAMPS (the library's message names the index).
+        DP_ERR_BAD_TIMESTAMPS, DP_ERR_OUT_OF_RANGE (a confidence outside [0, 1]; the
+        library's message names the index).
         """
         p = doubles_in(poses, (None, 7), "poses")
         t = doubles_in(times, (None,), "times")
-        if poses is not None and times is not None and t.rows != p.rows:
-            raise argument_error("times: %d values for %d poses" % (t.rows, p.rows))
+        c = doubles_in(confidence, (None,), "confidence")
+        for name, given, arr in (("times", times, t), ("confidence", confidence, c)):
+            if poses is not None and given is not None and arr.rows != p.rows:
+                raise argument_error("%s: %d values for %d poses" % (name, arr.rows, p.rows))
         out = ffi.new("dp_demo **")
-        lib.dp_demo_from_poses(p.ptr, t.ptr, p.rows, out)
+        lib.dp_demo_from_poses_ex(p.ptr, t.ptr, c.ptr, p.rows, out)
         return cls._adopt(out[0])
 
     @classmethod
@@ -74,6 +79,16 @@ class Demo(Handle):
     def times(self):
         """All times (s), n values."""
         return read_rows(lib.dp_demo_times, self._handle)
+
+    @property
+    def has_confidence(self):
+        """True if the poses carry confidences (a tracker's, a ``confidence`` column)."""
+        return bool(lib.dp_demo_has_confidence(self._handle))
+
+    @property
+    def confidence(self):
+        """Per-pose confidences in [0, 1], n values (all 1 without confidences)."""
+        return read_rows(lib.dp_demo_confidences, self._handle)
 
     def pose(self, i):
         """Pose i (negative counts from the end). DP_ERR_OUT_OF_RANGE past the end."""

@@ -150,7 +150,8 @@ def plan_object(scene, demo=None, *, rank=None, **options):
     (``default_options("plan")``). ``should_stop()`` (True cancels) and
     ``progress(attempts, key_poses_inserted, elapsed_s)`` are Python callables, called
     on this thread. ``rank`` is a dict of :func:`rank`'s keyword arguments (coordinate,
-    fit, degree, smoothing, derivative, min_range_m, min_range_rad) for the ranking of
+    fit, degree, smoothing, derivative, min_range_m, min_range_rad, min_confidence,
+    weight_by_confidence; fit defaults to "spline" as without ``rank``) for the ranking of
     the demonstration.
     """
     if not isinstance(scene, Scene):
@@ -165,12 +166,18 @@ def plan_object(scene, demo=None, *, rank=None, **options):
                                  % type(rank).__name__)
         args = dict.fromkeys(("coordinate", "fit", "degree", "smoothing", "derivative",
                               "min_range_m", "min_range_rad"))
-        unknown = set(rank) - set(args)
+        confidence = ("min_confidence", "weight_by_confidence")
+        unknown = set(rank) - set(args) - set(confidence)
         if unknown:
             raise argument_error("rank: unknown %s; expected %s"
-                                 % (", ".join(sorted(unknown)), ", ".join(args)))
-        args.update(rank)
-        rank_def = make_rank_def(keep=keep, **args)
+                                 % (", ".join(sorted(unknown)), ", ".join(list(args) + list(confidence))))
+        args.update((k, v) for k, v in rank.items() if k in args)
+        if args["fit"] is None:
+            args["fit"] = "spline"  # dp_plan_object's own default ranking
+        fields = {k: rank[k] for k in confidence if rank.get(k) is not None}
+        if "weight_by_confidence" in fields:
+            fields["weight_by_confidence"] = 1 if fields["weight_by_confidence"] else 0
+        rank_def = make_rank_def(keep=keep, **args, **fields)
         keep.append(rank_def)
         d.rank = rank_def
     out = ffi.new("dp_path **")

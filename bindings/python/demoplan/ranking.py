@@ -125,7 +125,8 @@ class Ranking(Handle):
 
 
 def rank(demo, coordinate="auto", fit=None, *, degree=None, smoothing=None, derivative=None,
-         min_range_m=None, min_range_rad=None, time_limit_s=None, should_stop=None):
+         min_range_m=None, min_range_rad=None, min_confidence=None, weight_by_confidence=None,
+         time_limit_s=None, should_stop=None):
     """Fits a curve to one pose coordinate of `demo` and ranks every pose by |D_n|.
 
     Args:
@@ -138,6 +139,10 @@ def rank(demo, coordinate="auto", fit=None, *, degree=None, smoothing=None, deri
         smoothing: spline smoothing lambda (>= 0).
         derivative: derivative order used for ranking, 1 or 2.
         min_range_m, min_range_rad: thresholds of the "auto" choice.
+        min_confidence: poses whose confidence (Demo.confidence) is below this (0..1)
+            are neither fitted nor ranked.
+        weight_by_confidence: False fits every pose alike (default True: weighted by
+            its confidence; no effect on a demonstration without confidences).
         time_limit_s: wall-clock limit (s); DP_ERR_TIMEOUT when it runs out.
         should_stop: a callable polled during the fit; True cancels (DP_ERR_CANCELLED).
     Unset arguments keep the defaults of dp_rank_def_init. The library validates every
@@ -150,6 +155,10 @@ def rank(demo, coordinate="auto", fit=None, *, degree=None, smoothing=None, deri
         extra["time_limit_s"] = time_limit_s
     if should_stop is not None:
         extra["should_stop"] = should_stop
+    if min_confidence is not None:
+        extra["min_confidence"] = min_confidence
+    if weight_by_confidence is not None:
+        extra["weight_by_confidence"] = 1 if weight_by_confidence else 0
     rank_def = make_rank_def(coordinate, fit, degree, smoothing, derivative,
                              min_range_m, min_range_rad, keep, **extra)
     out = ffi.new("dp_ranking **")

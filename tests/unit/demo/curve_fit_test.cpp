@@ -12,10 +12,12 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "demo_data.hpp"
 
 namespace {
 
 using dp::FittedCurve;
+using dp_test::expect_error;
 
 std::vector<double> linspace(double a, double b, size_t n) {
   std::vector<double> v(n);
@@ -27,17 +29,6 @@ std::vector<double> map(const std::vector<double> &t, const std::function<double
   std::vector<double> v(t.size());
   for (size_t i = 0; i < t.size(); ++i) v[i] = f(t[i]);
   return v;
-}
-
-// Calls f and checks it throws dp::Error with `status` and a message containing `text`.
-void expect_error(const std::function<void()> &f, dp_status status, const std::string &text) {
-  try {
-    f();
-    ADD_FAILURE() << "expected dp::Error " << status << " (" << text << ")";
-  } catch (const dp::Error &e) {
-    EXPECT_EQ(e.status(), status) << e.what();
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
 }
 
 // sum a_k u^k with u = (t - c) / w, and its first two derivatives in t (Horner).

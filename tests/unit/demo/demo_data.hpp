@@ -10,6 +10,11 @@
 #include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.hpp"
 #include "core/pose.hpp"
 #include "demo/demo.hpp"
 
@@ -79,6 +84,17 @@ inline Profile l_insertion(double T, double sigma_m = 0, double sigma_rad = 0, u
     c[4] = 0.6 * (1.0 - sigmoid((u - 0.43) / 0.08)) + 0.05 * u * u + (*g)(sigma_rad);
     c[5] = 0.3 + 0.01 * u + (*g)(sigma_rad);
   };
+}
+
+// Calls f and checks it throws dp::Error with `status` and a message containing `text`.
+inline void expect_error(const std::function<void()> &f, dp_status status, const std::string &text) {
+  try {
+    f();
+    ADD_FAILURE() << "expected dp::Error " << status << " (" << text << ")";
+  } catch (const dp::Error &e) {
+    EXPECT_EQ(e.status(), status) << e.what();
+    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace dp_test

@@ -171,3 +171,32 @@ TEST(PoseCsv, OnlyRegularFilesAreRead) {
 }
 
 }  // namespace
+
+namespace {
+
+// The quality columns `demoplan capture` writes: `confidence` is kept, the rest ignored.
+TEST(PoseCsv, ConfidenceColumnIsKept) {
+  const dp::Demo d = dp::parse_pose_csv(
+      "t,x,y,z,qw,qx,qy,qz,moving_cameras,fixed_cameras,moving_rms_px,fixed_rms_px,confidence\n"
+      "0.0,0,0,0,1,0,0,0,2,3,0.4,0.3,0.92\n"
+      "0.1,0,0,0.01,1,0,0,0,1,3,2.5,0.3,0.25\n",
+      "capture.csv");
+  ASSERT_TRUE(d.has_confidence());
+  EXPECT_EQ(d.confidence, (std::vector<double>{0.92, 0.25}));
+  const dp::Demo without = dp::parse_pose_csv("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n1,0,0,1,0,0,0\n", "a.csv");
+  EXPECT_FALSE(without.has_confidence());
+  EXPECT_EQ(without.confidence_at(1), 1.0);
+}
+
+TEST(PoseCsv, BadConfidenceNamesTheLine) {
+  std::string message;
+  EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz,confidence\n0,0,0,1,0,0,0,0.5\n# a comment\n1,0,0,1,0,0,0,1.5\n",
+                      &message),
+            DP_ERR_OUT_OF_RANGE);
+  EXPECT_NE(message.find("demo.csv: line 4"), std::string::npos) << message;
+  EXPECT_NE(message.find("is 1.5"), std::string::npos) << message;
+  EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz,confidence\n0,0,0,1,0,0,0,\n1,0,0,1,0,0,0,1\n", &message), DP_ERR_PARSE);
+  EXPECT_NE(message.find("'confidence': empty cell"), std::string::npos) << message;
+}
+
+}  // namespace

@@ -39,9 +39,10 @@ if(TARGET demoplan_cli)
   set_tests_properties(vision.recording.rank vision.recording.accuracy PROPERTIES
     FIXTURES_REQUIRED "vision_recording;vision_captured")
   # The captured insertion ranks by pitch (the L's tilt), as the demonstration it was
-  # rendered from does, and yields the three key poses asked for.
+  # rendered from does, with the capture's confidence column read back, and yields the
+  # three key poses asked for (the JSON's keys are sorted).
   set_tests_properties(vision.recording.rank PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"coordinate\": \"pitch\".*\"rank\": 3")
+    PASS_REGULAR_EXPRESSION "\"coordinate\": \"pitch\".*\"has_confidence\": true.*\"rank\": 3")
 endif()
 
 # Issue 13's capture checks: the slips of a user's rig on a small recording, rendered
