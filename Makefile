@@ -6,7 +6,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-asan bench install clean python-cdecl
+.PHONY: all deps configure build demo test test-asan bench install clean python-cdecl rust-bindgen
 
 all: build
 
@@ -43,6 +43,12 @@ bench: build
 # change; python.test_cdecl fails until this is run and the file committed).
 python-cdecl: deps
 	/usr/bin/python3 bindings/python/gen_cdecl.py
+
+# Regenerates the Rust binding's raw declarations from include/demoplan.h with Debian's
+# bindgen (after a header change; rust.bindings fails until this is run and the file
+# committed).
+rust-bindgen: deps
+	bindings/rust/gen-bindings.sh
 
 install: build
 	cmake --install $(BUILD_DIR)
