@@ -24,6 +24,8 @@ fn main() {
         .filter(|d| !d.is_empty())
         .or_else(pkg_config_libdir);
     if let Some(dir) = dir {
+        // pkg-config's relocatable libdir has "..": the rpath gets the real folder.
+        let dir = std::fs::canonicalize(&dir).map_or(dir, |d| d.display().to_string());
         println!("cargo:rustc-link-search=native={}", dir);
         println!("cargo:rustc-link-arg=-Wl,-rpath,{}", dir);
         println!("cargo:libdir={}", dir);

@@ -95,8 +95,10 @@ impl Demo {
 
     /// Fits the curve of `def`'s coordinate and ranks every pose by |D_n| (the key poses).
     pub fn rank(&self, def: &RankDef) -> Result<Ranking> {
-        // SAFETY: a live handle and a def filled by dp_rank_def_init.
-        out_handle(|out| unsafe { sys::dp_demo_rank(self.raw(), def.raw(), out) })
+        let raw = def.raw_with_stop();
+        // SAFETY: a live handle and a def filled by dp_rank_def_init; its stop flag lives
+        // in `def` during the call.
+        out_handle(|out| unsafe { sys::dp_demo_rank(self.raw(), &raw, out) })
             .map(Ranking::from_raw)
     }
 }

@@ -3,12 +3,14 @@
 use std::ffi::CString;
 use std::path::Path;
 use std::ptr;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 
 use demoplan_sys as sys;
 
 use crate::demo::Demo;
 use crate::error::{check, Result};
-use crate::ffi::{c_path, c_string, handle, opt_ptr, out_handle, read_items, string_from};
+use crate::ffi::{c_path, c_string, handle, opt_ptr, out_handle, read_items, string_from, StopFlag};
 use crate::poses::Pose;
 use crate::ranking::RankDef;
 use crate::scene::Scene;
@@ -19,9 +21,11 @@ pub struct PlanDef {
     raw: sys::dp_plan_def,
     planner: Option<CString>,
     rank: Option<RankDef>,
+    stop: StopFlag,
 }
 
-// SAFETY: raw's pointers stay NULL until a call points them at the owned fields above.
+// SAFETY: raw's pointers stay NULL until a call points them at the owned fields above
+// (the stop flag is an atomic).
 unsafe impl Send for PlanDef {}
 unsafe impl Sync for PlanDef {}
 
@@ -37,7 +41,7 @@ impl PlanDef {
         // SAFETY: a plain C struct; the init function fills every field.
         let mut raw: sys::dp_plan_def = unsafe { std::mem::zeroed() };
         unsafe { sys::dp_plan_def_init(&mut raw) };
-        PlanDef { raw, planner: None, rank: None }
+        PlanDef { raw, planner: None, rank: None, stop: StopFlag::default() }
     }
 
     /// Planner by name ([`planner_names`]; case, '-', '_' and spaces ignored).
@@ -125,6 +129,13 @@ impl PlanDef {
         self
     }
 
+    /// A flag polled at least every millisecond: setting it (from any thread) ends the
+    /// call with [`PlanStatus::Cancelled`].
+    pub fn stop_flag(mut self, flag: Arc<AtomicBool>) -> PlanDef {
+        self.stop.set(flag);
+        self
+    }
+
     /// The C struct with its pointers at this def's owned strings (valid while self is).
     fn raw(&self) -> sys::dp_plan_def {
         let mut raw = self.raw;
@@ -132,6 +143,7 @@ impl PlanDef {
             raw.planner = opt_ptr(&self.planner);
         }
         raw.rank = self.rank.as_ref().map_or(ptr::null(), |r| r.raw() as *const _);
+        (raw.should_stop, raw.user) = self.stop.raw();
         raw
     }
 }

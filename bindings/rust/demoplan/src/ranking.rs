@@ -1,9 +1,12 @@
 //! Key-pose ranking: the fitted coordinate and the poses ordered by |D_n|.
 
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+
 use demoplan_sys as sys;
 
 use crate::error::{check, Error, Result, Status};
-use crate::ffi::{handle, read_items, string_from};
+use crate::ffi::{handle, read_items, string_from, StopFlag};
 use crate::poses::Pose;
 
 /// The pose coordinate a ranking fits (`DP_COORD_*`).
@@ -78,9 +81,11 @@ pub enum Fit {
 #[derive(Clone)]
 pub struct RankDef {
     raw: sys::dp_rank_def,
+    stop: StopFlag,
 }
 
-// SAFETY: the def's callback pointers stay NULL (this binding sets no callback).
+// SAFETY: the def's callback pointers stay NULL until a call sets them to the stop
+// flag, an atomic.
 unsafe impl Send for RankDef {}
 unsafe impl Sync for RankDef {}
 
@@ -96,7 +101,7 @@ impl RankDef {
         // SAFETY: a plain C struct; dp_rank_def_init fills every field.
         let mut raw: sys::dp_rank_def = unsafe { std::mem::zeroed() };
         unsafe { sys::dp_rank_def_init(&mut raw) };
-        RankDef { raw }
+        RankDef { raw, stop: StopFlag::default() }
     }
 
     /// The coordinate to fit.
@@ -145,8 +150,23 @@ impl RankDef {
         self
     }
 
+    /// A flag polled every few thousand poses: setting it (from any thread) ends
+    /// [`crate::Demo::rank`] with [`Status::Cancelled`]. (Object planning polls its own.)
+    pub fn stop_flag(mut self, flag: Arc<AtomicBool>) -> RankDef {
+        self.stop.set(flag);
+        self
+    }
+
+    /// The C struct without the stop flag (dp_plan_object ignores a rank def's).
     pub(crate) fn raw(&self) -> &sys::dp_rank_def {
         &self.raw
+    }
+
+    /// The C struct with the stop flag, valid while self is.
+    pub(crate) fn raw_with_stop(&self) -> sys::dp_rank_def {
+        let mut raw = self.raw;
+        (raw.should_stop, raw.user) = self.stop.raw();
+        raw
     }
 }
 

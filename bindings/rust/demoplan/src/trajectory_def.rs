@@ -3,7 +3,10 @@
 
 use demoplan_sys as sys;
 
-use crate::ffi::opt_slice_ptr;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+
+use crate::ffi::{opt_slice_ptr, StopFlag};
 use crate::poses::Pose;
 
 /// Options of [`crate::Robot::time_parameterize`], from `dp_timing_def_init`.
@@ -92,6 +95,7 @@ pub struct RobotPlanDef {
     seed: Option<Vec<f64>>,
     max_velocity: Option<Vec<f64>>,
     max_acceleration: Option<Vec<f64>>,
+    stop: StopFlag,
 }
 
 // SAFETY: as TimingDef.
@@ -110,7 +114,7 @@ impl RobotPlanDef {
         // SAFETY: a plain C struct; the init function fills every field.
         let mut raw: sys::dp_robot_plan_def = unsafe { std::mem::zeroed() };
         unsafe { sys::dp_robot_plan_def_init(&mut raw) };
-        RobotPlanDef { raw, seed: None, max_velocity: None, max_acceleration: None }
+        RobotPlanDef { raw, seed: None, max_velocity: None, max_acceleration: None, stop: StopFlag::default() }
     }
 
     /// world_T_base: the chain's base link in the scene frame.
@@ -204,6 +208,13 @@ impl RobotPlanDef {
         self
     }
 
+    /// A flag polled at least every millisecond: setting it (from any thread) ends the
+    /// call with [`crate::RobotPlanOutcome::Cancelled`].
+    pub fn stop_flag(mut self, flag: Arc<AtomicBool>) -> RobotPlanDef {
+        self.stop.set(flag);
+        self
+    }
+
     /// Velocity and acceleration scaling factors, (0, 1].
     pub fn scaling(mut self, velocity: f64, acceleration: f64) -> RobotPlanDef {
         self.raw.velocity_scaling = velocity;
@@ -217,6 +228,7 @@ impl RobotPlanDef {
         raw.seed = opt_slice_ptr(&self.seed);
         raw.max_velocity = opt_slice_ptr(&self.max_velocity);
         raw.max_acceleration = opt_slice_ptr(&self.max_acceleration);
+        (raw.should_stop, raw.user) = self.stop.raw();
         raw
     }
 

@@ -182,3 +182,15 @@ fn bad_options_are_errors_naming_the_field() {
     let bad_rank = guided().rank(RankDef::new().derivative(3));
     assert_err(plan_object(&scene, Some(&demo), &bad_rank), Status::OutOfRange, "derivative");
 }
+
+#[test]
+fn a_stop_flag_cancels_planning() {
+    let (scene, demo) = l_insertion();
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let path = plan_object(&scene, Some(&demo), &guided().stop_flag(flag.clone())).unwrap();
+    assert_eq!(path.status(), PlanStatus::Cancelled, "{}", path.message());
+    assert!(path.poses().unwrap().is_empty());
+    // The same def without the flag raised plans normally.
+    flag.store(false, std::sync::atomic::Ordering::Relaxed);
+    assert!(plan_object(&scene, Some(&demo), &guided().stop_flag(flag)).unwrap().solved());
+}

@@ -136,3 +136,13 @@ fn coordinate_names() {
     assert_eq!(Coordinate::Yaw.name(), "yaw");
     assert_err(Coordinate::from_name("sideways"), Status::UnknownName, "sideways");
 }
+
+#[test]
+fn a_stop_flag_cancels_the_ranking() {
+    let demo = Demo::load_csv(example("scenes/l_insertion/demo.csv")).unwrap();
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let def = RankDef::new().fit(Fit::Spline).stop_flag(flag.clone());
+    assert_err(demo.rank(&def), Status::Cancelled, "");
+    flag.store(false, std::sync::atomic::Ordering::Relaxed);
+    assert_eq!(demo.rank(&def).unwrap().len(), demo.len());
+}

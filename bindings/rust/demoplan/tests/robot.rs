@@ -184,6 +184,10 @@ fn trajectory_along_the_l_insertion_path() {
     assert_err(plan_robot(&robot, &scene, &poses[..3], &cell.clone().seed(&[0.0; 6])), Status::InvalidArgument, "seed");
     assert_err(plan_robot(&robot, &scene, &poses[..3], &cell.clone().scaling(2.0, 1.0)), Status::OutOfRange, "");
     assert_err(plan_robot(&robot, &scene, &[], &cell), Status::TooFewPoses, "");
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let cancelled = plan_robot(&robot, &scene, &poses[..3], &cell.clone().stop_flag(stop)).unwrap();
+    assert_eq!(cancelled.outcome(), RobotPlanOutcome::Cancelled, "{}", cancelled.message());
+    assert!(cancelled.is_empty());
 }
 
 #[test]
