@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the built tree into a staging prefix, then builds tests/consumers/consumer.c
 # against it twice -- through pkg-config and through find_package -- and runs both.
-# Also checks that the shared library exports dp_* symbols only.
+# Also checks that the shared library exports dp_* symbols only, and builds and runs the
+# Rust binding's whole-job example against the prefix (pkg-config, rpath).
 set -euo pipefail
 build=$(cd "$1" && pwd)
 src=$(cd "$2" && pwd)
@@ -32,3 +33,22 @@ cmake -S "$src/tests/consumers/cmake_project" -B "$work/cmake_build" \
   -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$work/cmake_build" >/dev/null
 "$work/cmake_build/consumer"
+
+echo "== Rust consumer (bindings/rust through pkg-config, against the installed prefix)"
+if [ -x /usr/bin/cargo ] && [ -x /usr/bin/rustc ]; then
+  # Its own cargo folder (not the rust.* tests' <build>/rust), kept between runs so only
+  # the first run compiles; DEMOPLAN_LIB_DIR unset so that pkg-config finds the prefix.
+  rust_work="$build/rust-consumer"
+  env -u DEMOPLAN_LIB_DIR "$src/bindings/rust/cargo.sh" "$rust_work" build --quiet --example whole_job
+  example="$rust_work/target/debug/examples/whole_job"
+  resolved=$(realpath -e "$(ldd "$example" | awk '$1 == "libdemoplan.so.0" {print $3}')")
+  case "$resolved" in
+    "$libdir"/*) echo "whole_job links $resolved" ;;
+    *) echo "whole_job resolves libdemoplan.so.0 to '$resolved', not the prefix's $libdir"; exit 1 ;;
+  esac
+  mkdir -p "$work/rust-out"
+  "$example" "$src" "$work/rust-out"
+  [ -s "$work/rust-out/trajectory.json" ] || { echo "the Rust consumer wrote no trajectory"; exit 1; }
+else
+  echo "skipped: Debian's cargo and rustc missing (scripts/install-deps installs them)"
+fi
