@@ -3,7 +3,8 @@
 //! A safe binding of the demoplan C library (`include/demoplan.h`, through the raw
 //! declarations of `demoplan-sys`): demonstrations and their ranked key poses, meshes
 //! and scenes, demonstration-guided object planning, robots (URDF, FK, IK, collision)
-//! and their timed trajectories. Handles own their C object and free it on drop; every
+//! and their timed trajectories, and task files that run the whole job in one call
+//! ([`Task`]). Handles own their C object and free it on drop; every
 //! fallible call returns [`Result`], whose [`Error`] carries the [`Status`] and the
 //! library's `dp_last_error()` message. Poses are `[f64; 7]` = x, y, z (m), qw, qx, qy,
 //! qz; options are built from the library's `dp_*_def_init` defaults with setters.
@@ -46,6 +47,7 @@ mod ranking;
 mod robot;
 mod robot_def;
 mod scene;
+mod task;
 mod trajectory;
 mod trajectory_def;
 mod version;
@@ -62,6 +64,7 @@ pub use ranking::{Coordinate, Curve, Fit, KeyPose, RankDef, Ranking};
 pub use robot::{IkDef, IkSolution, JointInfo, JointType, Robot, RobotContact};
 pub use robot_def::RobotDef;
 pub use scene::{axis, CommitError, ConstraintFrame, Constraints, Contact, Obstacle, Scene, SceneBuilder};
+pub use task::{Borrowed, Stage, StageState, Task, TaskResult, TaskRunDef};
 pub use trajectory::{plan_robot, PlanReport, RobotPlanOutcome, Trajectory};
 pub use trajectory_def::{RobotPlanDef, TimingDef};
 pub use version::{version_number, version_string, HEADER_VERSION};

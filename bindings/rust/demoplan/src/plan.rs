@@ -137,7 +137,7 @@ impl PlanDef {
     }
 
     /// The C struct with its pointers at this def's owned strings (valid while self is).
-    fn raw(&self) -> sys::dp_plan_def {
+    pub(crate) fn raw(&self) -> sys::dp_plan_def {
         let mut raw = self.raw;
         if self.planner.is_some() {
             raw.planner = opt_ptr(&self.planner);
