@@ -17,14 +17,26 @@ fn run(src: PathBuf, out: PathBuf) -> demoplan::Result<()> {
     let scenes = src.join("examples/scenes/l_insertion");
     let demo = Demo::load_csv(scenes.join("demo.csv"))?;
     let ranking = demo.rank(&RankDef::new().fit(Fit::Spline))?;
-    println!("demonstration: {} poses; ranked by {}", demo.len(), ranking.coordinate().name());
+    println!(
+        "demonstration: {} poses; ranked by {}",
+        demo.len(),
+        ranking.coordinate().name()
+    );
     for k in ranking.top(3)? {
-        println!("  key pose {:4} at t = {:.3} s, D1 = {:+.4}", k.index, k.t, k.derivative);
+        println!(
+            "  key pose {:4} at t = {:.3} s, D1 = {:+.4}",
+            k.index, k.t, k.derivative
+        );
     }
 
     let scene = Scene::load(scenes.join("scene.json"))?;
     let path = plan_object(&scene, Some(&demo), &PlanDef::new().seed(1))?;
-    println!("path: {:?}, {} poses ({})", path.status(), path.poses()?.len(), path.message());
+    println!(
+        "path: {:?}, {} poses ({})",
+        path.status(),
+        path.poses()?.len(),
+        path.message()
+    );
     path.write_json(out.join("path.json"))?;
 
     let def = RobotDef::new()
@@ -47,7 +59,11 @@ fn run(src: PathBuf, out: PathBuf) -> demoplan::Result<()> {
     );
     if !path.solved() || !trajectory.solved() {
         // Outcomes are not errors of the library; for this example they are failures.
-        let why = if path.solved() { trajectory.message() } else { path.message() };
+        let why = if path.solved() {
+            trajectory.message()
+        } else {
+            path.message()
+        };
         return Err(demoplan::Error::new(demoplan::Status::NoSolution, why));
     }
     trajectory.write_json(out.join("trajectory.json"))?;
@@ -62,7 +78,10 @@ fn main() -> ExitCode {
         .next()
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../.."));
-    let out = args.next().map(PathBuf::from).unwrap_or_else(|| PathBuf::from("."));
+    let out = args
+        .next()
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("."));
     match run(src, out) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

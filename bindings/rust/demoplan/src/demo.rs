@@ -81,7 +81,9 @@ impl Demo {
     /// All times (s).
     pub fn times(&self) -> Result<Vec<f64>> {
         // SAFETY: the buffer holds `cap` doubles.
-        read_items(0.0, |buf, cap, n| unsafe { sys::dp_demo_times(self.raw(), buf, cap, n) })
+        read_items(0.0, |buf, cap, n| unsafe {
+            sys::dp_demo_times(self.raw(), buf, cap, n)
+        })
     }
 
     /// Pose `index` and its time.
@@ -98,7 +100,6 @@ impl Demo {
         let raw = def.raw_with_stop();
         // SAFETY: a live handle and a def filled by dp_rank_def_init; its stop flag lives
         // in `def` during the call.
-        out_handle(|out| unsafe { sys::dp_demo_rank(self.raw(), &raw, out) })
-            .map(Ranking::from_raw)
+        out_handle(|out| unsafe { sys::dp_demo_rank(self.raw(), &raw, out) }).map(Ranking::from_raw)
     }
 }

@@ -102,15 +102,18 @@ impl Status {
     pub fn code(self) -> i32 {
         match self {
             Status::Other(code) => code,
-            known => TABLE.iter().find(|(s, _)| *s == known).map(|(_, c)| *c).unwrap(),
+            known => TABLE
+                .iter()
+                .find(|(s, _)| *s == known)
+                .map(|(_, c)| *c)
+                .unwrap(),
         }
     }
 
     /// The library's static description, e.g. `"DP_ERR_PARSE: malformed input"`.
     pub fn description(self) -> String {
         // SAFETY: dp_status_string returns static text, never NULL.
-        crate::ffi::string_from(unsafe { sys::dp_status_string(self.code()) })
-            .unwrap_or_default()
+        crate::ffi::string_from(unsafe { sys::dp_status_string(self.code()) }).unwrap_or_default()
     }
 }
 
@@ -125,7 +128,10 @@ pub struct Error {
 impl Error {
     /// An error with the given status and message.
     pub fn new(status: Status, message: impl Into<String>) -> Error {
-        Error { status, message: message.into() }
+        Error {
+            status,
+            message: message.into(),
+        }
     }
 
     /// The status code.
@@ -142,7 +148,13 @@ impl Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} ({}): {}", self.status.description(), self.status.code(), self.message)
+        write!(
+            f,
+            "{} ({}): {}",
+            self.status.description(),
+            self.status.code(),
+            self.message
+        )
     }
 }
 

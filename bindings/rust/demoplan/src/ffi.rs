@@ -135,7 +135,10 @@ impl StopFlag {
     /// while this StopFlag lives; (None, NULL) without a flag.
     pub(crate) fn raw(&self) -> (sys::dp_should_stop_fn, *mut std::os::raw::c_void) {
         match &self.0 {
-            Some(f) => (Some(poll_stop_flag), std::sync::Arc::as_ptr(f) as *mut std::os::raw::c_void),
+            Some(f) => (
+                Some(poll_stop_flag),
+                std::sync::Arc::as_ptr(f) as *mut std::os::raw::c_void,
+            ),
             None => (None, ptr::null_mut()),
         }
     }

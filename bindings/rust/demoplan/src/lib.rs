@@ -55,7 +55,9 @@ mod version;
 pub use demo::{Demo, DEFAULT_RATE_HZ};
 pub use error::{Error, Result, Status};
 pub use mesh::{Mesh, MeshLoadDef, UpAxis};
-pub use plan::{plan_object, planner_names, Certificate, PlanDef, PlanStatus, PlannedPath, Segment};
+pub use plan::{
+    plan_object, planner_names, Certificate, PlanDef, PlanStatus, PlannedPath, Segment,
+};
 pub use poses::{
     compose, inverse, matrix_to_pose, pose_from_xyz_rpy, pose_to_matrix, quat_to_rpy, relative,
     rpy_to_quat, Pose, IDENTITY,
@@ -63,7 +65,9 @@ pub use poses::{
 pub use ranking::{Coordinate, Curve, Fit, KeyPose, RankDef, Ranking};
 pub use robot::{IkDef, IkSolution, JointInfo, JointType, Robot, RobotContact};
 pub use robot_def::RobotDef;
-pub use scene::{axis, CommitError, ConstraintFrame, Constraints, Contact, Obstacle, Scene, SceneBuilder};
+pub use scene::{
+    axis, CommitError, ConstraintFrame, Constraints, Contact, Obstacle, Scene, SceneBuilder,
+};
 pub use task::{Borrowed, Stage, StageState, Task, TaskResult, TaskRunDef};
 pub use trajectory::{plan_robot, PlanReport, RobotPlanOutcome, Trajectory};
 pub use trajectory_def::{RobotPlanDef, TimingDef};

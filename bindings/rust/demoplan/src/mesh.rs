@@ -80,7 +80,8 @@ impl Mesh {
     pub fn load(path: impl AsRef<Path>, def: &MeshLoadDef) -> Result<Mesh> {
         let p = c_path(path.as_ref())?;
         // SAFETY: p is NUL-terminated; def was filled by its init function.
-        out_handle(|out| unsafe { sys::dp_mesh_load(p.as_ptr(), &def.raw, out) }).map(Mesh::from_raw)
+        out_handle(|out| unsafe { sys::dp_mesh_load(p.as_ptr(), &def.raw, out) })
+            .map(Mesh::from_raw)
     }
 
     /// A mesh from vertices (m) and zero-based triangle indices (copied).
@@ -110,6 +111,7 @@ impl Mesh {
             v.push([pick(1, hx), pick(2, hy), pick(4, hz)]);
         }
         // Two outward-facing triangles per face (vertex index bits: x=1, y=2, z=4).
+        #[rustfmt::skip]
         let t = [
             [0, 2, 3], [0, 3, 1], [4, 5, 7], [4, 7, 6], [0, 1, 5], [0, 5, 4],
             [2, 6, 7], [2, 7, 3], [0, 4, 6], [0, 6, 2], [1, 3, 7], [1, 7, 5],

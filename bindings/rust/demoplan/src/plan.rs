@@ -10,7 +10,9 @@ use demoplan_sys as sys;
 
 use crate::demo::Demo;
 use crate::error::{check, Result};
-use crate::ffi::{c_path, c_string, handle, opt_ptr, out_handle, read_items, string_from, StopFlag};
+use crate::ffi::{
+    c_path, c_string, handle, opt_ptr, out_handle, read_items, string_from, StopFlag,
+};
 use crate::poses::Pose;
 use crate::ranking::RankDef;
 use crate::scene::Scene;
@@ -41,7 +43,12 @@ impl PlanDef {
         // SAFETY: a plain C struct; the init function fills every field.
         let mut raw: sys::dp_plan_def = unsafe { std::mem::zeroed() };
         unsafe { sys::dp_plan_def_init(&mut raw) };
-        PlanDef { raw, planner: None, rank: None, stop: StopFlag::default() }
+        PlanDef {
+            raw,
+            planner: None,
+            rank: None,
+            stop: StopFlag::default(),
+        }
     }
 
     /// Planner by name ([`planner_names`]; case, '-', '_' and spaces ignored).
@@ -142,7 +149,10 @@ impl PlanDef {
         if self.planner.is_some() {
             raw.planner = opt_ptr(&self.planner);
         }
-        raw.rank = self.rank.as_ref().map_or(ptr::null(), |r| r.raw() as *const _);
+        raw.rank = self
+            .rank
+            .as_ref()
+            .map_or(ptr::null(), |r| r.raw() as *const _);
         (raw.should_stop, raw.user) = self.stop.raw();
         raw
     }
@@ -219,7 +229,9 @@ pub fn plan_object(scene: &Scene, demo: Option<&Demo>, def: &PlanDef) -> Result<
 pub fn planner_names() -> Vec<String> {
     // SAFETY: static strings for i < count.
     let n = unsafe { sys::dp_planner_count() };
-    (0..n).filter_map(|i| string_from(unsafe { sys::dp_planner_name(i) })).collect()
+    (0..n)
+        .filter_map(|i| string_from(unsafe { sys::dp_planner_name(i) }))
+        .collect()
 }
 
 impl PlannedPath {
@@ -256,32 +268,42 @@ impl PlannedPath {
     /// The path, start to goal (empty unless solved).
     pub fn poses(&self) -> Result<Vec<Pose>> {
         // SAFETY: the buffer holds `cap` poses of 7 doubles.
-        read_items([0.0; 7], |b, cap, n| unsafe { sys::dp_path_poses(self.raw(), b as *mut f64, cap, n) })
+        read_items([0.0; 7], |b, cap, n| unsafe {
+            sys::dp_path_poses(self.raw(), b as *mut f64, cap, n)
+        })
     }
 
     /// The path as planned, before post-processing.
     pub fn raw_poses(&self) -> Result<Vec<Pose>> {
         // SAFETY: as above.
-        read_items([0.0; 7], |b, cap, n| unsafe { sys::dp_path_raw_poses(self.raw(), b as *mut f64, cap, n) })
+        read_items([0.0; 7], |b, cap, n| unsafe {
+            sys::dp_path_raw_poses(self.raw(), b as *mut f64, cap, n)
+        })
     }
 
     /// Demonstration indices of the key poses the path visits, in visiting order.
     pub fn used_keyposes(&self) -> Result<Vec<u64>> {
         // SAFETY: the buffer holds `cap` u64.
-        read_items(0u64, |b, cap, n| unsafe { sys::dp_path_used_keyposes(self.raw(), b, cap, n) })
+        read_items(0u64, |b, cap, n| unsafe {
+            sys::dp_path_used_keyposes(self.raw(), b, cap, n)
+        })
     }
 
     /// Demonstration indices of the candidates offered to the planner, in rank order.
     pub fn candidates(&self) -> Result<Vec<u64>> {
         // SAFETY: as above.
-        read_items(0u64, |b, cap, n| unsafe { sys::dp_path_candidates(self.raw(), b, cap, n) })
+        read_items(0u64, |b, cap, n| unsafe {
+            sys::dp_path_candidates(self.raw(), b, cap, n)
+        })
     }
 
     /// The segments of the final waypoint sequence.
     pub fn segments(&self) -> Result<Vec<Segment>> {
         // SAFETY: a plain C struct; a NULL planner pointer is read as "".
         let zero: sys::dp_path_segment = unsafe { std::mem::zeroed() };
-        let raw = read_items(zero, |b, cap, n| unsafe { sys::dp_path_segments(self.raw(), b, cap, n) })?;
+        let raw = read_items(zero, |b, cap, n| unsafe {
+            sys::dp_path_segments(self.raw(), b, cap, n)
+        })?;
         Ok(raw
             .iter()
             .map(|s| Segment {

@@ -44,11 +44,18 @@ const COORDINATES: [(Coordinate, i32); 8] = [
 impl Coordinate {
     /// The `DP_COORD_*` value.
     pub fn code(self) -> i32 {
-        COORDINATES.iter().find(|(c, _)| *c == self).map(|(_, v)| *v).unwrap()
+        COORDINATES
+            .iter()
+            .find(|(c, _)| *c == self)
+            .map(|(_, v)| *v)
+            .unwrap()
     }
 
     fn from_code(code: i32) -> Option<Coordinate> {
-        COORDINATES.iter().find(|(_, v)| *v == code).map(|(c, _)| *c)
+        COORDINATES
+            .iter()
+            .find(|(_, v)| *v == code)
+            .map(|(c, _)| *c)
     }
 
     /// The library's name: "auto", "x", ..., "angle".
@@ -101,7 +108,10 @@ impl RankDef {
         // SAFETY: a plain C struct; dp_rank_def_init fills every field.
         let mut raw: sys::dp_rank_def = unsafe { std::mem::zeroed() };
         unsafe { sys::dp_rank_def_init(&mut raw) };
-        RankDef { raw, stop: StopFlag::default() }
+        RankDef {
+            raw,
+            stop: StopFlag::default(),
+        }
     }
 
     /// The coordinate to fit.

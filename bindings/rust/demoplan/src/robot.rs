@@ -198,7 +198,9 @@ impl Robot {
     pub fn link_names(&self) -> Vec<String> {
         // SAFETY: i < count; the strings are copied.
         let n = unsafe { sys::dp_robot_link_count(self.raw()) };
-        (0..n).filter_map(|i| string_from(unsafe { sys::dp_robot_link_name(self.raw(), i) })).collect()
+        (0..n)
+            .filter_map(|i| string_from(unsafe { sys::dp_robot_link_name(self.raw(), i) }))
+            .collect()
     }
 
     /// The model's joints (fixed ones included), in file order.
@@ -237,7 +239,9 @@ impl Robot {
             .map(|k| {
                 // SAFETY: k < dof.
                 let j = unsafe { sys::dp_robot_chain_joint(self.raw(), k) };
-                self.joint(usize::try_from(j).map_err(|_| invalid("chain joint without a model joint"))?)
+                self.joint(
+                    usize::try_from(j).map_err(|_| invalid("chain joint without a model joint"))?,
+                )
             })
             .collect()
     }
@@ -262,7 +266,9 @@ impl Robot {
         let n = self.dof();
         let (mut v, mut a) = (vec![0.0; n], vec![0.0; n]);
         // SAFETY: both arrays hold n = dof doubles.
-        check(unsafe { sys::dp_robot_chain_limits(self.raw(), v.as_mut_ptr(), a.as_mut_ptr(), n) })?;
+        check(unsafe {
+            sys::dp_robot_chain_limits(self.raw(), v.as_mut_ptr(), a.as_mut_ptr(), n)
+        })?;
         Ok((v, a))
     }
 
@@ -290,7 +296,15 @@ impl Robot {
         let mut r: sys::dp_ik_result = unsafe { std::mem::zeroed() };
         // SAFETY: seed and q hold n doubles (the library checks n = dof).
         check(unsafe {
-            sys::dp_robot_ik(self.raw(), pose.as_ptr(), seed.as_ptr(), seed.len(), &def.raw, q.as_mut_ptr(), &mut r)
+            sys::dp_robot_ik(
+                self.raw(),
+                pose.as_ptr(),
+                seed.as_ptr(),
+                seed.len(),
+                &def.raw,
+                q.as_mut_ptr(),
+                &mut r,
+            )
         })?;
         Ok(IkSolution {
             q,
@@ -304,7 +318,12 @@ impl Robot {
 
     /// Checks configuration `q` for self-collision and, with a scene, against its
     /// obstacles with the base at `world_t_base` (None: identity).
-    pub fn check(&self, q: &[f64], scene: Option<&Scene>, world_t_base: Option<&Pose>) -> Result<RobotContact> {
+    pub fn check(
+        &self,
+        q: &[f64],
+        scene: Option<&Scene>,
+        world_t_base: Option<&Pose>,
+    ) -> Result<RobotContact> {
         let s = scene.map_or(ptr::null(), |s| s.raw() as *const _);
         let b = world_t_base.map_or(ptr::null(), |b| b.as_ptr());
         // SAFETY: a plain C struct written by the call; q has q.len() doubles.

@@ -139,6 +139,11 @@ impl RobotDef {
             raw.rest_joint_values = self.rest_values.as_ptr();
             raw.rest_joint_count = names.len();
         }
-        RawRobotDef { raw, _package_dirs: dirs, _rest_names: names, _def: self }
+        RawRobotDef {
+            raw,
+            _package_dirs: dirs,
+            _rest_names: names,
+            _def: self,
+        }
     }
 }

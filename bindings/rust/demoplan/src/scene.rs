@@ -176,12 +176,19 @@ impl SceneBuilder {
     pub fn add_obstacle(&mut self, name: &str, mesh: &Mesh, pose: &Pose) -> Result<&mut Self> {
         let n = c_string("obstacle name", name)?;
         // SAFETY: live handles; the name and pose are read during the call.
-        check(unsafe { sys::dp_scene_add_obstacle(self.raw(), n.as_ptr(), mesh.raw(), pose.as_ptr()) })?;
+        check(unsafe {
+            sys::dp_scene_add_obstacle(self.raw(), n.as_ptr(), mesh.raw(), pose.as_ptr())
+        })?;
         Ok(self)
     }
 
     /// Sets the moving object, with the mesh's pose in the object frame (None: identity).
-    pub fn set_object(&mut self, name: &str, mesh: &Mesh, mesh_pose: Option<&Pose>) -> Result<&mut Self> {
+    pub fn set_object(
+        &mut self,
+        name: &str,
+        mesh: &Mesh,
+        mesh_pose: Option<&Pose>,
+    ) -> Result<&mut Self> {
         let n = c_string("object name", name)?;
         let p = mesh_pose.map_or(ptr::null(), |p| p.as_ptr());
         // SAFETY: as above; p is NULL or 7 doubles.
@@ -229,7 +236,10 @@ impl SceneBuilder {
                 std::mem::forget(self); // ownership moves to the Scene
                 Ok(Scene::from_raw(ptr))
             }
-            Err(error) => Err(CommitError { error, builder: self }),
+            Err(error) => Err(CommitError {
+                error,
+                builder: self,
+            }),
         }
     }
 }
@@ -272,7 +282,8 @@ impl Scene {
         let mut def: sys::dp_scene_load_def = unsafe { std::mem::zeroed() };
         unsafe { sys::dp_scene_load_def_init(&mut def) };
         def.time_limit_s = seconds;
-        out_handle(|out| unsafe { sys::dp_scene_load_v2(p.as_ptr(), &def, out) }).map(Scene::from_raw)
+        out_handle(|out| unsafe { sys::dp_scene_load_v2(p.as_ptr(), &def, out) })
+            .map(Scene::from_raw)
     }
 
     /// Checks that start and goal are inside the bounds and constraints and collision-free
@@ -295,7 +306,11 @@ impl Scene {
     fn query(
         &self,
         pose: &Pose,
-        f: unsafe extern "C" fn(*const sys::dp_scene, *const f64, *mut sys::dp_contact) -> sys::dp_status,
+        f: unsafe extern "C" fn(
+            *const sys::dp_scene,
+            *const f64,
+            *mut sys::dp_contact,
+        ) -> sys::dp_status,
     ) -> Result<Contact> {
         // SAFETY: a plain C struct of numbers, written by the call.
         let mut c: sys::dp_contact = unsafe { std::mem::zeroed() };
@@ -312,9 +327,16 @@ impl Scene {
                 let mut pose = [0.0; 7];
                 let mut triangles = 0usize;
                 // SAFETY: i < count; pose has 7 doubles.
-                check(unsafe { sys::dp_scene_obstacle_info(self.raw(), i, pose.as_mut_ptr(), &mut triangles) })?;
-                let name = string_from(unsafe { sys::dp_scene_obstacle_name(self.raw(), i) }).unwrap_or_default();
-                Ok(Obstacle { name, pose, triangles })
+                check(unsafe {
+                    sys::dp_scene_obstacle_info(self.raw(), i, pose.as_mut_ptr(), &mut triangles)
+                })?;
+                let name = string_from(unsafe { sys::dp_scene_obstacle_name(self.raw(), i) })
+                    .unwrap_or_default();
+                Ok(Obstacle {
+                    name,
+                    pose,
+                    triangles,
+                })
             })
             .collect()
     }
@@ -322,7 +344,8 @@ impl Scene {
     /// Obstacle `i`'s mesh, in the obstacle's own frame (shared, not copied).
     pub fn obstacle_mesh(&self, i: usize) -> Result<Mesh> {
         // SAFETY: a live handle; the library range-checks i.
-        out_handle(|out| unsafe { sys::dp_scene_obstacle_mesh(self.raw(), i, out) }).map(Mesh::from_raw)
+        out_handle(|out| unsafe { sys::dp_scene_obstacle_mesh(self.raw(), i, out) })
+            .map(Mesh::from_raw)
     }
 
     /// Name of the moving object.

@@ -56,7 +56,10 @@ impl TaskRunDef {
         // SAFETY: a plain C struct; the init function fills every field.
         let mut raw: sys::dp_task_run_def = unsafe { std::mem::zeroed() };
         unsafe { sys::dp_task_run_def_init(&mut raw) };
-        TaskRunDef { raw, stop: StopFlag::default() }
+        TaskRunDef {
+            raw,
+            stop: StopFlag::default(),
+        }
     }
 
     /// Wall-clock limit of the whole run (s), all stages together.
@@ -123,8 +126,13 @@ impl Task {
         // SAFETY: a live handle; the stop flag lives in `def` during the call.
         let status = check(unsafe { sys::dp_task_run(self.raw(), &raw, &mut out) });
         match NonNull::new(out) {
-            Some(p) => Ok(TaskResult { ptr: p, error: status.err() }),
-            None => Err(status.err().unwrap_or_else(|| Error::new(Status::Internal, "no result"))),
+            Some(p) => Ok(TaskResult {
+                ptr: p,
+                error: status.err(),
+            }),
+            None => Err(status
+                .err()
+                .unwrap_or_else(|| Error::new(Status::Internal, "no result"))),
         }
     }
 }
@@ -195,7 +203,10 @@ impl std::fmt::Debug for TaskResult {
 
 fn borrow<'a, R, T>(p: *const R, wrap: fn(NonNull<R>) -> T) -> Option<Borrowed<'a, T>> {
     // The handle is only read (every accessor takes a const pointer) and never destroyed.
-    NonNull::new(p as *mut R).map(|p| Borrowed { inner: ManuallyDrop::new(wrap(p)), _owner: PhantomData })
+    NonNull::new(p as *mut R).map(|p| Borrowed {
+        inner: ManuallyDrop::new(wrap(p)),
+        _owner: PhantomData,
+    })
 }
 
 impl TaskResult {
@@ -212,37 +223,55 @@ impl TaskResult {
     /// The run's scene, if its stage ran.
     pub fn scene(&self) -> Option<Borrowed<'_, Scene>> {
         // SAFETY: a live result; the scene is owned by it.
-        borrow(unsafe { sys::dp_task_result_scene(self.raw()) }, Scene::from_raw)
+        borrow(
+            unsafe { sys::dp_task_result_scene(self.raw()) },
+            Scene::from_raw,
+        )
     }
 
     /// The run's robot, if the task has one and its stage ran.
     pub fn robot(&self) -> Option<Borrowed<'_, Robot>> {
         // SAFETY: as above.
-        borrow(unsafe { sys::dp_task_result_robot(self.raw()) }, Robot::from_raw)
+        borrow(
+            unsafe { sys::dp_task_result_robot(self.raw()) },
+            Robot::from_raw,
+        )
     }
 
     /// The demonstration (in the scene frame).
     pub fn demo(&self) -> Option<Borrowed<'_, Demo>> {
         // SAFETY: as above.
-        borrow(unsafe { sys::dp_task_result_demo(self.raw()) }, Demo::from_raw)
+        borrow(
+            unsafe { sys::dp_task_result_demo(self.raw()) },
+            Demo::from_raw,
+        )
     }
 
     /// The ranking.
     pub fn ranking(&self) -> Option<Borrowed<'_, Ranking>> {
         // SAFETY: as above.
-        borrow(unsafe { sys::dp_task_result_ranking(self.raw()) }, Ranking::from_raw)
+        borrow(
+            unsafe { sys::dp_task_result_ranking(self.raw()) },
+            Ranking::from_raw,
+        )
     }
 
     /// The object path (possibly unsolved when the plan stage failed).
     pub fn path(&self) -> Option<Borrowed<'_, PlannedPath>> {
         // SAFETY: as above.
-        borrow(unsafe { sys::dp_task_result_path(self.raw()) }, PlannedPath::from_raw)
+        borrow(
+            unsafe { sys::dp_task_result_path(self.raw()) },
+            PlannedPath::from_raw,
+        )
     }
 
     /// The trajectory (possibly unsolved when its stage failed).
     pub fn trajectory(&self) -> Option<Borrowed<'_, Trajectory>> {
         // SAFETY: as above.
-        borrow(unsafe { sys::dp_task_result_trajectory(self.raw()) }, Trajectory::from_raw)
+        borrow(
+            unsafe { sys::dp_task_result_trajectory(self.raw()) },
+            Trajectory::from_raw,
+        )
     }
 
     /// Every stage of the task, in run order (not-run ones included).

@@ -80,7 +80,12 @@ fn check_lengths(robot: &Robot, arrays: &[(&str, &Option<Vec<f64>>)]) -> Result<
     for (name, a) in arrays {
         if let Some(a) = a {
             if a.len() != dof {
-                return Err(invalid(format!("{} has {} values; the chain has {} joints", name, a.len(), dof)));
+                return Err(invalid(format!(
+                    "{} has {} values; the chain has {} joints",
+                    name,
+                    a.len(),
+                    dof
+                )));
             }
         }
     }
@@ -90,13 +95,25 @@ fn check_lengths(robot: &Robot, arrays: &[(&str, &Option<Vec<f64>>)]) -> Result<
 /// The robot's motion carrying the scene's object along `object_poses` (world_T_object,
 /// e.g. [`crate::PlannedPath::poses`]). An unsolved outcome is `Ok`: ask
 /// [`Trajectory::outcome`] and [`Trajectory::message`].
-pub fn plan_robot(robot: &Robot, scene: &Scene, object_poses: &[Pose], def: &RobotPlanDef) -> Result<Trajectory> {
+pub fn plan_robot(
+    robot: &Robot,
+    scene: &Scene,
+    object_poses: &[Pose],
+    def: &RobotPlanDef,
+) -> Result<Trajectory> {
     check_lengths(robot, &def.arrays())?;
     let raw = def.raw();
     // SAFETY: live handles; n*7 doubles; raw's arrays have dof values (checked above)
     // and live in `def` during the call.
     out_handle(|out| unsafe {
-        sys::dp_plan_robot(robot.raw(), scene.raw(), poses_ptr(object_poses), object_poses.len(), &raw, out)
+        sys::dp_plan_robot(
+            robot.raw(),
+            scene.raw(),
+            poses_ptr(object_poses),
+            object_poses.len(),
+            &raw,
+            out,
+        )
     })
     .map(Trajectory::from_raw)
 }
@@ -108,17 +125,25 @@ impl Robot {
         check_lengths(self, &def.arrays())?;
         let dof = self.dof();
         if let Some(i) = waypoints.iter().position(|w| w.len() != dof) {
-            return Err(invalid(format!("waypoint {} has {} values; the chain has {} joints", i, waypoints[i].len(), dof)));
+            return Err(invalid(format!(
+                "waypoint {} has {} values; the chain has {} joints",
+                i,
+                waypoints[i].len(),
+                dof
+            )));
         }
         let flat: Vec<f64> = waypoints.concat();
         let raw = def.raw();
         // SAFETY: n*dof doubles; raw's arrays have dof values (checked above).
-        out_handle(|out| unsafe { sys::dp_robot_time_parameterize(self.raw(), flat.as_ptr(), waypoints.len(), &raw, out) })
-            .map(Trajectory::from_raw)
+        out_handle(|out| unsafe {
+            sys::dp_robot_time_parameterize(self.raw(), flat.as_ptr(), waypoints.len(), &raw, out)
+        })
+        .map(Trajectory::from_raw)
     }
 }
 
-type Copier = unsafe extern "C" fn(*const sys::dp_trajectory, *mut f64, usize, *mut usize) -> sys::dp_status;
+type Copier =
+    unsafe extern "C" fn(*const sys::dp_trajectory, *mut f64, usize, *mut usize) -> sys::dp_status;
 
 impl Trajectory {
     /// Number of points (0 for an unsolved plan).
@@ -147,13 +172,17 @@ impl Trajectory {
     /// The chain's joint names, in order.
     pub fn joint_names(&self) -> Vec<String> {
         // SAFETY: i < dof; copied.
-        (0..self.dof()).filter_map(|i| string_from(unsafe { sys::dp_trajectory_joint_name(self.raw(), i) })).collect()
+        (0..self.dof())
+            .filter_map(|i| string_from(unsafe { sys::dp_trajectory_joint_name(self.raw(), i) }))
+            .collect()
     }
 
     /// The point times (s).
     pub fn times(&self) -> Result<Vec<f64>> {
         // SAFETY: the buffer holds `cap` doubles.
-        read_items(0.0, |b, cap, n| unsafe { sys::dp_trajectory_times(self.raw(), b, cap, n) })
+        read_items(0.0, |b, cap, n| unsafe {
+            sys::dp_trajectory_times(self.raw(), b, cap, n)
+        })
     }
 
     /// Positions: one row of dof values per point (rad or m).
@@ -201,7 +230,8 @@ impl Trajectory {
 
     /// The outcome (from [`Trajectory::report`]).
     pub fn outcome(&self) -> RobotPlanOutcome {
-        self.report().map_or(RobotPlanOutcome::PlanningFailed, |r| r.outcome)
+        self.report()
+            .map_or(RobotPlanOutcome::PlanningFailed, |r| r.outcome)
     }
 
     /// True when solved.

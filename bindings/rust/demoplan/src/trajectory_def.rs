@@ -33,7 +33,11 @@ impl TimingDef {
         // SAFETY: a plain C struct; the init function fills every field.
         let mut raw: sys::dp_timing_def = unsafe { std::mem::zeroed() };
         unsafe { sys::dp_timing_def_init(&mut raw) };
-        TimingDef { raw, max_velocity: None, max_acceleration: None }
+        TimingDef {
+            raw,
+            max_velocity: None,
+            max_acceleration: None,
+        }
     }
 
     /// Per-joint velocity limits (dof values, > 0).
@@ -84,7 +88,10 @@ impl TimingDef {
 
     /// The arrays given, to check their lengths against the robot's dof.
     pub(crate) fn arrays(&self) -> [(&'static str, &Option<Vec<f64>>); 2] {
-        [("max_velocity", &self.max_velocity), ("max_acceleration", &self.max_acceleration)]
+        [
+            ("max_velocity", &self.max_velocity),
+            ("max_acceleration", &self.max_acceleration),
+        ]
     }
 }
 
@@ -114,7 +121,13 @@ impl RobotPlanDef {
         // SAFETY: a plain C struct; the init function fills every field.
         let mut raw: sys::dp_robot_plan_def = unsafe { std::mem::zeroed() };
         unsafe { sys::dp_robot_plan_def_init(&mut raw) };
-        RobotPlanDef { raw, seed: None, max_velocity: None, max_acceleration: None, stop: StopFlag::default() }
+        RobotPlanDef {
+            raw,
+            seed: None,
+            max_velocity: None,
+            max_acceleration: None,
+            stop: StopFlag::default(),
+        }
     }
 
     /// world_T_base: the chain's base link in the scene frame.

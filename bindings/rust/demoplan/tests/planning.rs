@@ -30,14 +30,21 @@ fn wall_scene() -> demoplan::Result<Scene> {
 #[test]
 fn mesh_from_arrays_reads_back() {
     let m = Mesh::cuboid([0.1, 0.2, 0.3]).unwrap();
-    assert_eq!((m.triangle_count(), m.vertex_count(), m.dropped_primitives()), (12, 8, 0));
+    assert_eq!(
+        (m.triangle_count(), m.vertex_count(), m.dropped_primitives()),
+        (12, 8, 0)
+    );
     let (lo, hi) = m.bounds().unwrap();
     assert_eq!((lo, hi), ([-0.05, -0.1, -0.15], [0.05, 0.1, 0.15]));
     assert_eq!(m.vertices().unwrap().len(), 8);
     let t = m.triangles().unwrap();
     assert_eq!(t.len(), 12);
     assert!(t.iter().flatten().all(|&i| i < 8));
-    assert_err(Mesh::from_arrays(&[[0.0; 3]; 3], &[[0, 1, 3]]), Status::BadMesh, "3");
+    assert_err(
+        Mesh::from_arrays(&[[0.0; 3]; 3], &[[0, 1, 3]]),
+        Status::BadMesh,
+        "3",
+    );
 }
 
 #[test]
@@ -46,7 +53,10 @@ fn hand_built_scene_contacts_and_distances() {
     scene.validate().unwrap();
     let obstacles = scene.obstacles().unwrap();
     assert_eq!(obstacles.len(), 1);
-    assert_eq!((obstacles[0].name.as_str(), obstacles[0].triangles), ("wall", 12));
+    assert_eq!(
+        (obstacles[0].name.as_str(), obstacles[0].triangles),
+        ("wall", 12)
+    );
     assert_eq!(scene.object_name(), "cube");
     assert_eq!(scene.start().unwrap(), at(-0.1, 0.0, 0.0));
 
@@ -57,24 +67,45 @@ fn hand_built_scene_contacts_and_distances() {
     let free = scene.distance(&at(-0.1, 0.0, 0.0)).unwrap();
     assert!(!free.colliding);
     assert!((free.distance - 0.08).abs() < 1e-9, "{}", free.distance);
-    assert!((free.point_object[0] - -0.09).abs() < 1e-9 && (free.point_obstacle[0] - -0.01).abs() < 1e-9);
-    assert!(scene.check_pose(&at(-0.1, 0.0, 0.0)).unwrap().distance.is_nan());
+    assert!(
+        (free.point_object[0] - -0.09).abs() < 1e-9
+            && (free.point_obstacle[0] - -0.01).abs() < 1e-9
+    );
+    assert!(scene
+        .check_pose(&at(-0.1, 0.0, 0.0))
+        .unwrap()
+        .distance
+        .is_nan());
 }
 
 #[test]
 fn a_failed_commit_returns_the_builder() {
     let part = Mesh::cuboid([0.02, 0.02, 0.02]).unwrap();
     let mut b = SceneBuilder::new().unwrap();
-    b.set_object("cube", &part, None).unwrap().set_start(&IDENTITY).unwrap();
+    b.set_object("cube", &part, None)
+        .unwrap()
+        .set_start(&IDENTITY)
+        .unwrap();
     b.set_bounds([-1.0; 3], [1.0; 3]).unwrap();
     let failed = b.commit().unwrap_err();
     assert_eq!(failed.error.status(), Status::InvalidState);
-    assert!(failed.error.message().contains("goal"), "{}", failed.error.message());
+    assert!(
+        failed.error.message().contains("goal"),
+        "{}",
+        failed.error.message()
+    );
     let mut b = failed.builder;
     b.set_goal(&at(0.5, 0.0, 0.0)).unwrap();
     let scene = b.commit().unwrap();
     assert_eq!(scene.goal().unwrap(), at(0.5, 0.0, 0.0));
-    assert_err(SceneBuilder::new().unwrap().set_bounds([1.0; 3], [0.0; 3]).map(|_| ()), Status::OutOfRange, "");
+    assert_err(
+        SceneBuilder::new()
+            .unwrap()
+            .set_bounds([1.0; 3], [0.0; 3])
+            .map(|_| ()),
+        Status::OutOfRange,
+        "",
+    );
 }
 
 #[test]
@@ -106,7 +137,11 @@ fn l_insertion() -> (Scene, Demo) {
 }
 
 fn guided() -> PlanDef {
-    PlanDef::new().seed(5).checks_per_second(1e5).time_limit(60.0).rank(RankDef::new().fit(Fit::Spline))
+    PlanDef::new()
+        .seed(5)
+        .checks_per_second(1e5)
+        .time_limit(60.0)
+        .rank(RankDef::new().fit(Fit::Spline))
 }
 
 #[test]
@@ -133,10 +168,18 @@ fn guided_l_insertion_is_solved_collision_free_and_reproducible() {
     let mut sorted = used.clone();
     sorted.sort_unstable();
     assert_eq!(used, sorted); // visited in demonstration order
-    // Ranked candidates guide the path; subdivision may add other demonstration poses.
+                              // Ranked candidates guide the path; subdivision may add other demonstration poses.
     let candidates = a.candidates().unwrap();
-    assert!(used.iter().any(|u| candidates.contains(u)), "{:?} uses none of {:?}", used, candidates);
-    assert!(used.iter().chain(&candidates).all(|&i| (i as usize) < demo.len()));
+    assert!(
+        used.iter().any(|u| candidates.contains(u)),
+        "{:?} uses none of {:?}",
+        used,
+        candidates
+    );
+    assert!(used
+        .iter()
+        .chain(&candidates)
+        .all(|&i| (i as usize) < demo.len()));
     assert_eq!(a.seed(), 5);
     assert_eq!(a.planner(), "DDRRTConnect");
     assert!(a.validity_checks() > 0 && a.total_time() > 0.0);
@@ -153,7 +196,11 @@ fn path_json_round_trip() {
     assert_eq!(back.status(), PlanStatus::Solved);
     assert_eq!(back.poses().unwrap(), path.poses().unwrap());
     assert_eq!(back.used_keyposes().unwrap(), path.used_keyposes().unwrap());
-    assert_err(path.write_json(file.join("no/such/dir.json")), Status::Io, "");
+    assert_err(
+        path.write_json(file.join("no/such/dir.json")),
+        Status::Io,
+        "",
+    );
 }
 
 #[test]
@@ -168,7 +215,12 @@ fn the_checked_in_paths_load() {
 #[test]
 fn a_check_budget_ends_in_timeout_not_an_error() {
     let (scene, _) = l_insertion();
-    let path = plan_object(&scene, None, &PlanDef::new().max_checks(20).checks_per_second(1e5)).unwrap();
+    let path = plan_object(
+        &scene,
+        None,
+        &PlanDef::new().max_checks(20).checks_per_second(1e5),
+    )
+    .unwrap();
     assert_eq!(path.status(), PlanStatus::Timeout, "{}", path.message());
     assert!(path.poses().unwrap().is_empty());
 }
@@ -176,11 +228,27 @@ fn a_check_budget_ends_in_timeout_not_an_error() {
 #[test]
 fn bad_options_are_errors_naming_the_field() {
     let (scene, demo) = l_insertion();
-    assert_err(plan_object(&scene, None, &PlanDef::new().planner("nope").unwrap()), Status::UnknownName, "nope");
-    assert_err(plan_object(&scene, None, &PlanDef::new().time_limit(0.0)), Status::OutOfRange, "time_limit");
-    assert_err(plan_object(&scene, None, &PlanDef::new().split_try_time(-1.0)), Status::OutOfRange, "split_try_time");
+    assert_err(
+        plan_object(&scene, None, &PlanDef::new().planner("nope").unwrap()),
+        Status::UnknownName,
+        "nope",
+    );
+    assert_err(
+        plan_object(&scene, None, &PlanDef::new().time_limit(0.0)),
+        Status::OutOfRange,
+        "time_limit",
+    );
+    assert_err(
+        plan_object(&scene, None, &PlanDef::new().split_try_time(-1.0)),
+        Status::OutOfRange,
+        "split_try_time",
+    );
     let bad_rank = guided().rank(RankDef::new().derivative(3));
-    assert_err(plan_object(&scene, Some(&demo), &bad_rank), Status::OutOfRange, "derivative");
+    assert_err(
+        plan_object(&scene, Some(&demo), &bad_rank),
+        Status::OutOfRange,
+        "derivative",
+    );
 }
 
 #[test]
@@ -192,5 +260,7 @@ fn a_stop_flag_cancels_planning() {
     assert!(path.poses().unwrap().is_empty());
     // The same def without the flag raised plans normally.
     flag.store(false, std::sync::atomic::Ordering::Relaxed);
-    assert!(plan_object(&scene, Some(&demo), &guided().stop_flag(flag)).unwrap().solved());
+    assert!(plan_object(&scene, Some(&demo), &guided().stop_flag(flag))
+        .unwrap()
+        .solved());
 }

@@ -15,7 +15,15 @@ fn step_demo_of_width(width: f64) -> (Vec<Pose>, Vec<f64>) {
         .iter()
         .map(|&t| {
             let q = rpy_to_quat([0.0, 0.0, 0.1 * t]).unwrap();
-            [0.02 * ((t - 1.5) / width).tanh(), 0.001 * t, 0.03, q[0], q[1], q[2], q[3]]
+            [
+                0.02 * ((t - 1.5) / width).tanh(),
+                0.001 * t,
+                0.03,
+                q[0],
+                q[1],
+                q[2],
+                q[3],
+            ]
         })
         .collect();
     (poses, times)
@@ -58,16 +66,30 @@ fn the_sharpest_change_ranks_first() {
     for (fit, width) in [(Fit::Spline, 0.05), (Fit::Polynomial, 0.5)] {
         let (poses, times) = step_demo_of_width(width);
         let demo = Demo::from_poses(&poses, Some(&times)).unwrap();
-        let def = RankDef::new().coordinate(Coordinate::X).fit(fit).smoothing(1e-6);
+        let def = RankDef::new()
+            .coordinate(Coordinate::X)
+            .fit(fit)
+            .smoothing(1e-6);
         let ranking = demo.rank(&def).unwrap();
         assert_eq!(ranking.coordinate(), Coordinate::X);
         assert_eq!(ranking.derivative_order(), 1);
         let best = ranking.top(1).unwrap()[0];
-        assert!((best.t - 1.5).abs() <= 2.0 / 30.0, "{:?}: best key pose at t = {}", fit, best.t);
+        assert!(
+            (best.t - 1.5).abs() <= 2.0 / 30.0,
+            "{:?}: best key pose at t = {}",
+            fit,
+            best.t
+        );
         assert_eq!(best.pose, poses[best.index]);
         assert_eq!(best.value, poses[best.index][0]);
         let peak = 0.02 / width;
-        assert!((best.derivative.abs() - peak).abs() < 0.3 * peak, "{:?}: D1 {} for {}", fit, best.derivative, peak);
+        assert!(
+            (best.derivative.abs() - peak).abs() < 0.3 * peak,
+            "{:?}: D1 {} for {}",
+            fit,
+            best.derivative,
+            peak
+        );
     }
 }
 
@@ -86,13 +108,22 @@ fn l_insertion_ranking_is_ordered_and_complete() {
     let poses = demo.poses().unwrap();
     let ranking = demo.rank(&RankDef::new().fit(Fit::Spline)).unwrap();
     assert_ne!(ranking.coordinate(), Coordinate::Auto);
-    assert!(ranking.fit_rms() > 0.0 && ranking.fit_rms() < 0.01, "{}", ranking.fit_rms());
+    assert!(
+        ranking.fit_rms() > 0.0 && ranking.fit_rms() < 0.01,
+        "{}",
+        ranking.fit_rms()
+    );
     let keys = ranking.keyposes().unwrap();
     assert_eq!(keys.len(), demo.len());
     assert_eq!(ranking.len(), demo.len());
     let mut seen = vec![false; demo.len()];
     for w in keys.windows(2) {
-        assert!(w[0].derivative.abs() >= w[1].derivative.abs(), "{:?} before {:?}", w[0], w[1]);
+        assert!(
+            w[0].derivative.abs() >= w[1].derivative.abs(),
+            "{:?} before {:?}",
+            w[0],
+            w[1]
+        );
     }
     for k in &keys {
         assert!(!seen[k.index], "index {} twice", k.index);
@@ -106,13 +137,20 @@ fn l_insertion_ranking_is_ordered_and_complete() {
 fn curve_spans_the_demonstration() {
     let demo = Demo::load_csv(example("scenes/l_insertion/demo.csv")).unwrap();
     let times = demo.times().unwrap();
-    let ranking = demo.rank(&RankDef::new().fit(Fit::Spline).coordinate(Coordinate::Z)).unwrap();
+    let ranking = demo
+        .rank(&RankDef::new().fit(Fit::Spline).coordinate(Coordinate::Z))
+        .unwrap();
     let c = ranking.curve(50).unwrap();
     assert_eq!((c.t.len(), c.value.len(), c.derivative.len()), (50, 50, 50));
     assert_eq!(c.t[0], times[0]);
     assert!((c.t[49] - times[times.len() - 1]).abs() < 1e-12);
     // z falls from the start (4 cm) to the goal (0.9 mm): the fit follows.
-    assert!(c.value[0] > 0.03 && c.value[49] < 0.005, "{} .. {}", c.value[0], c.value[49]);
+    assert!(
+        c.value[0] > 0.03 && c.value[49] < 0.005,
+        "{} .. {}",
+        c.value[0],
+        c.value[49]
+    );
     assert_err(ranking.curve(1), Status::OutOfRange, "samples");
 }
 
@@ -120,7 +158,11 @@ fn curve_spans_the_demonstration() {
 fn csv_round_trip_through_a_file() {
     let dir = scratch("csv_round_trip");
     let file = dir.join("demo.csv");
-    std::fs::write(&file, "t,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n0,1,2,3,0,0,0\n0.5,4,5,6,0,0,90\n").unwrap();
+    std::fs::write(
+        &file,
+        "t,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n0,1,2,3,0,0,0\n0.5,4,5,6,0,0,90\n",
+    )
+    .unwrap();
     let demo = Demo::load_csv(&file).unwrap();
     assert_eq!(demo.times().unwrap(), vec![0.0, 0.5]);
     let (p, _) = demo.pose(1).unwrap();
@@ -130,11 +172,20 @@ fn csv_round_trip_through_a_file() {
 
 #[test]
 fn coordinate_names() {
-    for c in [Coordinate::Auto, Coordinate::X, Coordinate::Pitch, Coordinate::Angle] {
+    for c in [
+        Coordinate::Auto,
+        Coordinate::X,
+        Coordinate::Pitch,
+        Coordinate::Angle,
+    ] {
         assert_eq!(Coordinate::from_name(&c.name()).unwrap(), c);
     }
     assert_eq!(Coordinate::Yaw.name(), "yaw");
-    assert_err(Coordinate::from_name("sideways"), Status::UnknownName, "sideways");
+    assert_err(
+        Coordinate::from_name("sideways"),
+        Status::UnknownName,
+        "sideways",
+    );
 }
 
 #[test]

@@ -29,8 +29,15 @@ pub fn shared(rel: &str) -> Option<PathBuf> {
     if p.exists() {
         return Some(p);
     }
-    assert!(std::env::var("CI").map_or(true, |v| v != "true"), "shared data {:?} missing under CI", p);
-    eprintln!("skipped: shared data {:?} missing (set DEMOPLAN_SHARED_DIR)", p);
+    assert!(
+        std::env::var("CI").map_or(true, |v| v != "true"),
+        "shared data {:?} missing under CI",
+        p
+    );
+    eprintln!(
+        "skipped: shared data {:?} missing (set DEMOPLAN_SHARED_DIR)",
+        p
+    );
     None
 }
 
@@ -51,15 +58,36 @@ pub const OBJECT_T_TOOL: Pose = [-0.046, 0.0, 0.15, 1.0, 0.0, 0.0, 0.0];
 pub fn assert_pose_close(a: &Pose, b: &Pose, tol: f64) {
     let dp = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
     let dot: f64 = (3..7).map(|i| a[i] * b[i]).sum();
-    assert!(dp <= tol, "positions differ by {} m: {:?} vs {:?}", dp, a, b);
-    assert!(1.0 - dot.abs() <= tol, "rotations differ (|q.q'| = {}): {:?} vs {:?}", dot.abs(), a, b);
+    assert!(
+        dp <= tol,
+        "positions differ by {} m: {:?} vs {:?}",
+        dp,
+        a,
+        b
+    );
+    assert!(
+        1.0 - dot.abs() <= tol,
+        "rotations differ (|q.q'| = {}): {:?} vs {:?}",
+        dot.abs(),
+        a,
+        b
+    );
 }
 
 /// Asserts `r` failed with `status` and a message that contains `needle`; returns the error.
-pub fn assert_err<T: std::fmt::Debug>(r: demoplan::Result<T>, status: Status, needle: &str) -> Error {
+pub fn assert_err<T: std::fmt::Debug>(
+    r: demoplan::Result<T>,
+    status: Status,
+    needle: &str,
+) -> Error {
     let e = r.expect_err("expected an error");
     assert_eq!(e.status(), status, "wrong status: {}", e);
     assert!(!e.message().is_empty(), "empty message for {:?}", status);
-    assert!(e.message().contains(needle), "message {:?} does not name {:?}", e.message(), needle);
+    assert!(
+        e.message().contains(needle),
+        "message {:?} does not name {:?}",
+        e.message(),
+        needle
+    );
     e
 }
