@@ -41,7 +41,8 @@ if [ -x /usr/bin/cargo ] && [ -x /usr/bin/rustc ]; then
   rust_work="$build/rust-consumer"
   env -u DEMOPLAN_LIB_DIR "$src/bindings/rust/cargo.sh" "$rust_work" build --quiet --example whole_job
   example="$rust_work/target/debug/examples/whole_job"
-  resolved=$(realpath -e "$(ldd "$example" | awk '$1 == "libdemoplan.so.0" {print $3}')")
+  resolved=$(ldd "$example" | awk '$1 == "libdemoplan.so.0" {print $3}')
+  resolved=$(realpath -e "$resolved" 2>/dev/null || echo "$resolved")
   case "$resolved" in
     "$libdir"/*) echo "whole_job links $resolved" ;;
     *) echo "whole_job resolves libdemoplan.so.0 to '$resolved', not the prefix's $libdir"; exit 1 ;;
