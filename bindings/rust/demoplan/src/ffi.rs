@@ -114,32 +114,3 @@ macro_rules! handle {
     };
 }
 pub(crate) use handle;
-
-/// A caller's stop flag as the C API's should_stop callback and its user pointer.
-#[derive(Clone, Default)]
-pub(crate) struct StopFlag(Option<std::sync::Arc<std::sync::atomic::AtomicBool>>);
-
-// Polled by the library on the calling thread; reads the flag that `user` points at.
-unsafe extern "C" fn poll_stop_flag(user: *mut std::os::raw::c_void) -> std::os::raw::c_int {
-    // SAFETY: user is the AtomicBool of a StopFlag that outlives the call (see raw()).
-    let flag = &*(user as *const std::sync::atomic::AtomicBool);
-    flag.load(std::sync::atomic::Ordering::Relaxed) as std::os::raw::c_int
-}
-
-impl StopFlag {
-    pub(crate) fn set(&mut self, flag: std::sync::Arc<std::sync::atomic::AtomicBool>) {
-        self.0 = Some(flag);
-    }
-
-    /// (should_stop, user) for a def struct: the callback and the flag's address, valid
-    /// while this StopFlag lives; (None, NULL) without a flag.
-    pub(crate) fn raw(&self) -> (sys::dp_should_stop_fn, *mut std::os::raw::c_void) {
-        match &self.0 {
-            Some(f) => (
-                Some(poll_stop_flag),
-                std::sync::Arc::as_ptr(f) as *mut std::os::raw::c_void,
-            ),
-            None => (None, ptr::null_mut()),
-        }
-    }
-}

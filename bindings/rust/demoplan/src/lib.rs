@@ -47,6 +47,7 @@ mod ranking;
 mod robot;
 mod robot_def;
 mod scene;
+mod stop;
 mod task;
 mod trajectory;
 mod trajectory_def;

@@ -10,12 +10,11 @@ use demoplan_sys as sys;
 
 use crate::demo::Demo;
 use crate::error::{check, Result};
-use crate::ffi::{
-    c_path, c_string, handle, opt_ptr, out_handle, read_items, string_from, StopFlag,
-};
+use crate::ffi::{c_path, c_string, handle, opt_ptr, out_handle, read_items, string_from};
 use crate::poses::Pose;
 use crate::ranking::RankDef;
 use crate::scene::Scene;
+use crate::stop::StopFlag;
 
 /// Options of [`plan_object`] (`dp_plan_def`), from `dp_plan_def_init`'s defaults.
 #[derive(Clone)]

@@ -6,8 +6,9 @@ use std::sync::Arc;
 use demoplan_sys as sys;
 
 use crate::error::{check, Error, Result, Status};
-use crate::ffi::{handle, read_items, string_from, StopFlag};
+use crate::ffi::{handle, read_items, string_from};
 use crate::poses::Pose;
+use crate::stop::StopFlag;
 
 /// The pose coordinate a ranking fits (`DP_COORD_*`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]

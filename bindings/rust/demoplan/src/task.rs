@@ -13,11 +13,12 @@ use demoplan_sys as sys;
 
 use crate::demo::Demo;
 use crate::error::{check, Error, Result, Status};
-use crate::ffi::{c_path, handle, out_handle, string_from, StopFlag};
+use crate::ffi::{c_path, handle, out_handle, string_from};
 use crate::plan::{PlanDef, PlannedPath};
 use crate::ranking::{RankDef, Ranking};
 use crate::robot::Robot;
 use crate::scene::Scene;
+use crate::stop::StopFlag;
 use crate::trajectory::Trajectory;
 
 handle!(

@@ -6,8 +6,9 @@ use demoplan_sys as sys;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
-use crate::ffi::{opt_slice_ptr, StopFlag};
+use crate::ffi::opt_slice_ptr;
 use crate::poses::Pose;
+use crate::stop::StopFlag;
 
 /// Options of [`crate::Robot::time_parameterize`], from `dp_timing_def_init`.
 #[derive(Clone)]
