@@ -51,5 +51,6 @@ if [ -x /usr/bin/cargo ] && [ -x /usr/bin/rustc ]; then
   "$example" "$src" "$work/rust-out"
   [ -s "$work/rust-out/trajectory.json" ] || { echo "the Rust consumer wrote no trajectory"; exit 1; }
 else
-  echo "skipped: Debian's cargo and rustc missing (scripts/install-deps installs them)"
+  echo "Debian's cargo and rustc are missing (scripts/install-deps installs them)"
+  exit 1
 fi

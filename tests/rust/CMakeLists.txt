@@ -9,9 +9,10 @@
 # installed tree in its own folder (tests/consumers/run.sh).
 
 set(_dp_rust ${PROJECT_SOURCE_DIR}/bindings/rust)
+# A missing toolchain is an error, not a silently smaller test suite: `make` installs it.
 if(NOT EXISTS /usr/bin/bindgen OR NOT EXISTS /usr/bin/cargo)
-  message(WARNING "Rust binding tests disabled: Debian's bindgen or cargo missing (scripts/install-deps)")
-  return()
+  message(FATAL_ERROR "Debian's bindgen or cargo is missing: run scripts/install-deps (the Rust "
+                      "binding's tests are part of the suite)")
 endif()
 
 add_test(NAME rust.bindings COMMAND ${_dp_rust}/check-bindings.sh ${CMAKE_CURRENT_BINARY_DIR}/bindgen)

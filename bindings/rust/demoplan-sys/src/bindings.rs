@@ -233,11 +233,29 @@ extern "C" {
     ) -> dp_status;
 }
 extern "C" {
+    #[doc = " As dp_demo_from_poses, with a per-pose confidence in [0, 1] (n doubles, copied; NULL:"]
+    #[doc = "  none, as dp_demo_from_poses). A confidence says how far a pose can be trusted (a"]
+    #[doc = "  tracker's dp_object_pose.confidence); dp_demo_rank uses it through"]
+    #[doc = "  dp_rank_def.min_confidence and .weight_by_confidence, and so does dp_plan_object."]
+    #[doc = "  Errors: those of dp_demo_from_poses, and DP_ERR_NOT_FINITE / DP_ERR_OUT_OF_RANGE for"]
+    #[doc = "  a confidence that is not a number in [0, 1] (naming its index)."]
+    pub fn dp_demo_from_poses_ex(
+        poses7: *const f64,
+        times: *const f64,
+        confidence: *const f64,
+        n: usize,
+        out: *mut *mut dp_demo,
+    ) -> dp_status;
+}
+extern "C" {
     #[doc = " Loads a demonstration from a pose CSV file. The first row is a header naming the"]
     #[doc = "  columns (case-sensitive, surrounding spaces ignored):"]
     #[doc = "    t                                  seconds (optional; else 1/30 s spacing)"]
     #[doc = "    x,y,z  or  x_mm,y_mm,z_mm          position"]
     #[doc = "    qw,qx,qy,qz  or  roll,pitch,yaw  or  roll_deg,pitch_deg,yaw_deg  or  r11..r33"]
+    #[doc = "    confidence                         per-pose confidence in [0, 1] (optional; what"]
+    #[doc = "                                       `demoplan capture` writes; see"]
+    #[doc = "                                       dp_demo_from_poses_ex)"]
     #[doc = "  Columns with other names are ignored. Blank lines and lines starting with '#' are"]
     #[doc = "  skipped. Exactly one position form and one orientation form must be present."]
     #[doc = "  A UTF-8 byte-order mark at the start is skipped. Numbers are read whole (a NUL byte in"]
@@ -280,6 +298,21 @@ extern "C" {
 extern "C" {
     #[doc = " Copies all times (count doubles, seconds). Errors as dp_demo_poses."]
     pub fn dp_demo_times(
+        demo: *const dp_demo,
+        out: *mut f64,
+        capacity: usize,
+        count: *mut usize,
+    ) -> dp_status;
+}
+extern "C" {
+    #[doc = " 1 if the demonstration carries per-pose confidences (dp_demo_from_poses_ex with a"]
+    #[doc = "  non-NULL array, a CSV `confidence` column, dp_tracker_demo); 0 otherwise or for NULL."]
+    pub fn dp_demo_has_confidence(demo: *const dp_demo) -> i32;
+}
+extern "C" {
+    #[doc = " Copies all confidences (count doubles in [0, 1]; 1 for every pose of a demonstration"]
+    #[doc = "  without them). Errors as dp_demo_poses."]
+    pub fn dp_demo_confidences(
         demo: *const dp_demo,
         out: *mut f64,
         capacity: usize,
@@ -334,12 +367,23 @@ pub struct dp_rank_def {
     pub should_stop: dp_should_stop_fn,
     #[doc = " Passed to should_stop."]
     pub user: *mut ::std::os::raw::c_void,
+    #[doc = " Poses whose confidence (dp_demo_confidences) is below this are left out of the"]
+    #[doc = "  fit and never ranked: dp_ranking_count then counts the others only, and"]
+    #[doc = "  dp_plan_object never takes them as key poses. In [0, 1]; default 0 (none left out)."]
+    #[doc = "  DP_ERR_TOO_FEW_POSES names how many poses were left when too few remain for the"]
+    #[doc = "  fit. No effect on a demonstration without confidences. (Appended.)"]
+    pub min_confidence: f64,
+    #[doc = " Non-zero: the fit is weighted least squares with each pose's confidence as its"]
+    #[doc = "  weight (a pose of confidence 0.5 counts half; below 1e-3 counts as 1e-3), so a"]
+    #[doc = "  poorly tracked frame bends the curve, and so the ranking, less. Default 1; no"]
+    #[doc = "  effect on a demonstration without confidences. (Appended.)"]
+    pub weight_by_confidence: i32,
 }
 #[test]
 fn bindgen_test_layout_dp_rank_def() {
     assert_eq!(
         ::std::mem::size_of::<dp_rank_def>(),
-        72usize,
+        88usize,
         concat!("Size of: ", stringify!(dp_rank_def))
     );
     assert_eq!(
@@ -534,6 +578,40 @@ fn bindgen_test_layout_dp_rank_def() {
         );
     }
     test_field_user();
+    fn test_field_min_confidence() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<dp_rank_def>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).min_confidence) as usize - ptr as usize
+            },
+            72usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(dp_rank_def),
+                "::",
+                stringify!(min_confidence)
+            )
+        );
+    }
+    test_field_min_confidence();
+    fn test_field_weight_by_confidence() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<dp_rank_def>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).weight_by_confidence) as usize - ptr as usize
+            },
+            80usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(dp_rank_def),
+                "::",
+                stringify!(weight_by_confidence)
+            )
+        );
+    }
+    test_field_weight_by_confidence();
 }
 extern "C" {
     #[doc = " Fills def with the defaults above. NULL is ignored."]
@@ -690,7 +768,8 @@ extern "C" {
     pub fn dp_ranking_destroy(ranking: *mut dp_ranking);
 }
 extern "C" {
-    #[doc = " Number of ranked poses (the demonstration's size); 0 for NULL."]
+    #[doc = " Number of ranked poses (the demonstration's size, less the poses below"]
+    #[doc = "  dp_rank_def.min_confidence); 0 for NULL."]
     pub fn dp_ranking_count(ranking: *const dp_ranking) -> usize;
 }
 extern "C" {
@@ -6218,7 +6297,9 @@ extern "C" {
 extern "C" {
     #[doc = " The demonstration fixed_T_moving over the closed frames where both objects were"]
     #[doc = "  found, with the frames' times, optionally smoothed by a Gaussian of"]
-    #[doc = "  smoothing_sigma_s seconds (0: none; gaps are never filled)."]
+    #[doc = "  smoothing_sigma_s seconds (0: none; gaps are never filled). Each pose carries a"]
+    #[doc = "  confidence (dp_demo_confidences): the lower of the two objects' in that frame"]
+    #[doc = "  (dp_object_pose.confidence), so that ranking can skip or down-weight poor frames."]
     #[doc = "  Errors: DP_ERR_NULL_POINTER, DP_ERR_UNKNOWN_NAME (object names), DP_ERR_INVALID_ARGUMENT"]
     #[doc = "  (moving == fixed), DP_ERR_OUT_OF_RANGE (negative sigma), DP_ERR_NOT_FINITE,"]
     #[doc = "  DP_ERR_TOO_FEW_POSES (fewer than 2 such frames; the message gives each object's"]

@@ -45,6 +45,38 @@ impl Demo {
             .map(Demo::from_raw)
     }
 
+    /// As [`Demo::from_poses`], with a confidence in [0, 1] per pose (a tracker's):
+    /// ranking weights its fit by them and can leave poses below
+    /// [`RankDef::min_confidence`] out.
+    pub fn from_poses_with_confidence(
+        poses: &[Pose],
+        times: Option<&[f64]>,
+        confidence: &[f64],
+    ) -> Result<Demo> {
+        for (what, len) in [
+            ("times", times.map(|t| t.len())),
+            ("confidence", Some(confidence.len())),
+        ] {
+            if let Some(len) = len {
+                if len != poses.len() {
+                    return Err(invalid(format!(
+                        "{} has {} values for {} poses",
+                        what,
+                        len,
+                        poses.len()
+                    )));
+                }
+            }
+        }
+        let t = times.map_or(ptr::null(), |t| t.as_ptr());
+        // SAFETY: poses holds n*7 doubles, t is NULL or n doubles, confidence n doubles;
+        // all are copied.
+        out_handle(|out| unsafe {
+            sys::dp_demo_from_poses_ex(poses_ptr(poses), t, confidence.as_ptr(), poses.len(), out)
+        })
+        .map(Demo::from_raw)
+    }
+
     /// Loads a pose CSV file (header row naming `t`, `x,y,z` or `x_mm..`, and `qw..`,
     /// `roll..`, `roll_deg..` or `r11..r33` columns: docs/file-formats.md).
     pub fn load_csv(path: impl AsRef<Path>) -> Result<Demo> {
@@ -83,6 +115,20 @@ impl Demo {
         // SAFETY: the buffer holds `cap` doubles.
         read_items(0.0, |buf, cap, n| unsafe {
             sys::dp_demo_times(self.raw(), buf, cap, n)
+        })
+    }
+
+    /// True if the poses carry confidences (a tracker's, a CSV `confidence` column).
+    pub fn has_confidence(&self) -> bool {
+        // SAFETY: a live handle.
+        unsafe { sys::dp_demo_has_confidence(self.raw()) != 0 }
+    }
+
+    /// Per-pose confidences in [0, 1] (all 1 without confidences).
+    pub fn confidence(&self) -> Result<Vec<f64>> {
+        // SAFETY: the buffer holds `cap` doubles.
+        read_items(0.0, |buf, cap, n| unsafe {
+            sys::dp_demo_confidences(self.raw(), buf, cap, n)
         })
     }
 

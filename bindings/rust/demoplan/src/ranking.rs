@@ -155,6 +155,20 @@ impl RankDef {
         self
     }
 
+    /// Poses whose confidence is below this (0..1) are neither fitted nor ranked, and
+    /// object planning never takes them as key poses. Default 0.
+    pub fn min_confidence(mut self, threshold: f64) -> RankDef {
+        self.raw.min_confidence = threshold;
+        self
+    }
+
+    /// Whether the fit is weighted by each pose's confidence (default true; no effect on
+    /// a demonstration without confidences).
+    pub fn weight_by_confidence(mut self, on: bool) -> RankDef {
+        self.raw.weight_by_confidence = i32::from(on);
+        self
+    }
+
     /// Wall-clock limit of the ranking (s).
     pub fn time_limit_s(mut self, seconds: f64) -> RankDef {
         self.raw.time_limit_s = seconds;

@@ -197,3 +197,45 @@ fn a_stop_flag_cancels_the_ranking() {
     flag.store(false, std::sync::atomic::Ordering::Relaxed);
     assert_eq!(demo.rank(&def).unwrap().len(), demo.len());
 }
+
+#[test]
+fn poorly_tracked_poses_are_skipped() {
+    // The step's own poses (t = 1.5 s, indices 44..46) marked as poorly tracked: with a
+    // threshold they are not ranked, and the confidences come back as given.
+    let (poses, times) = step_demo();
+    let confidence: Vec<f64> = (0..poses.len())
+        .map(|i| if (44..=46).contains(&i) { 0.1 } else { 0.9 })
+        .collect();
+    let demo = Demo::from_poses_with_confidence(&poses, Some(&times), &confidence).unwrap();
+    assert!(demo.has_confidence());
+    assert_eq!(demo.confidence().unwrap(), confidence);
+    let def = RankDef::new()
+        .coordinate(Coordinate::X)
+        .fit(Fit::Spline)
+        .smoothing(1e-4)
+        .min_confidence(0.5);
+    let ranking = demo.rank(&def).unwrap();
+    assert_eq!(ranking.len(), poses.len() - 3);
+    for k in ranking.keyposes().unwrap() {
+        assert!(
+            !(44..=46).contains(&k.index),
+            "pose {} was left in",
+            k.index
+        );
+    }
+    assert!(!Demo::from_poses(&poses, Some(&times))
+        .unwrap()
+        .has_confidence());
+    let mut bad = confidence.clone();
+    bad[3] = 1.5;
+    assert_err(
+        Demo::from_poses_with_confidence(&poses, Some(&times), &bad),
+        Status::OutOfRange,
+        "confidence[3]",
+    );
+    assert_err(
+        demo.rank(&RankDef::new().min_confidence(2.0)),
+        Status::OutOfRange,
+        "min_confidence",
+    );
+}
