@@ -37,9 +37,13 @@ struct BenchOptions {
       "unguided:BiTRRT,unguided:KPIECE1";
   int runs = 100;
   uint64_t seed0 = 1;
-  double time_limit = 5.0, te = 5.0, first_try = 0.005, growth = 2.0, split_try = 0;
+  // The library's defaults (dp_plan_def_init), but for the time limit: a benchmark of
+  // 100 runs per method counts a failure at 5 s, not at the library's 30.
+  dp_plan_def d = cli::default_plan_def();
+  double time_limit = 5.0, te = d.segment_time, first_try = d.first_try_time, growth = d.budget_growth;
+  double split_try = d.split_try_time;
   double recheck_resolution = 1e-5;
-  double repair_radius = cli::default_plan_def().free_pose_radius;
+  double repair_radius = d.free_pose_radius;
   bool json = false, no_postprocess = false, fail_on_collision = false;
 };
 

@@ -16,17 +16,28 @@ namespace {
 
 using nlohmann::json;
 
+// Every default is the library's (dp_plan_def_init, dp_rank_def_init: defined once in
+// the core).
 struct PlanOptions {
-  std::string scene, demo, planner = "DDRRTConnect", out;
-  uint64_t seed = 1;
-  double te = 5.0, time_limit = 30.0, checks_per_second = 0, min_separation = 0.2;
-  double first_try = 0.005, growth = 2.0, split_try = 0, resolution = 1e-4, margin = 1e-4;
-  double repair_radius = cli::default_plan_def().free_pose_radius;
-  double min_confidence = 0;
-  bool unweighted = false;
-  uint32_t candidates = 10;
-  uint64_t max_checks = 0;
-  bool no_postprocess = false, no_local_moves = false, json = false;
+  dp_plan_def d = cli::default_plan_def();
+  dp_rank_def r = default_rank_def();
+  std::string scene, demo, planner = d.planner, out;
+  uint64_t seed = d.seed;
+  double te = d.segment_time, time_limit = d.time_limit, checks_per_second = d.checks_per_second;
+  double min_separation = d.min_separation_s, first_try = d.first_try_time, growth = d.budget_growth;
+  double split_try = d.split_try_time, resolution = d.resolution, margin = d.clearance_margin;
+  double repair_radius = d.free_pose_radius;
+  double min_confidence = r.min_confidence;
+  bool unweighted = !r.weight_by_confidence;
+  uint32_t candidates = d.max_candidates;
+  uint64_t max_checks = d.max_checks;
+  bool no_postprocess = !d.postprocess, no_local_moves = !d.local_moves, json = false;
+
+  static dp_rank_def default_rank_def() {
+    dp_rank_def def;
+    dp_rank_def_init(&def);
+    return def;
+  }
 };
 
 struct Handles {

@@ -22,11 +22,18 @@
 
 namespace {
 
+dp_robot_plan_def default_robot_plan_def() {
+  dp_robot_plan_def def;
+  dp_robot_plan_def_init(&def);
+  return def;
+}
+
+// Defaults are the library's (dp_robot_plan_def_init), defined once in the core.
 struct Options {
   std::string scene, path, robot, base, tip, tool, grasp, base_pose, seed, srdf, out;
   std::string max_velocity, max_acceleration, rest, joint_limits, csv;
   std::vector<std::string> package_dirs;
-  double rate = 100, time_limit = 30;
+  double rate = default_robot_plan_def().rate_hz, time_limit = default_robot_plan_def().time_limit_s;
   double velocity_scaling = 1, acceleration_scaling = 1;
   bool velocity_scaling_given = false, acceleration_scaling_given = false;
   uint64_t random_seed = 0;

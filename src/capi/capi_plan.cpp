@@ -157,31 +157,33 @@ void dp_plan_def_init(dp_plan_def *def) {
   if (!def) return;
   std::memset(def, 0, sizeof *def);
   def->struct_size = sizeof *def;
-  def->planner = "DDRRTConnect";
-  def->seed = 1;
-  def->segment_time = 5.0;
-  def->time_limit = 30.0;
-  def->first_try_time = 0.005;
-  def->budget_growth = 2.0;
-  def->range = 0;
-  def->checks_per_second = 0;
-  def->max_step_m = 0;
-  def->max_step_rad = 0;
-  def->rotation_length = 0;
-  def->max_candidates = 10;
-  def->min_separation_s = 0.2;
-  def->free_pose_radius = 0.005;
-  def->rank = nullptr;
-  def->postprocess = 1;
-  def->subdivide = 1;
+  // Every default comes from the core's options (plan/plan_defaults.hpp).
+  const dp::plan::ObjectPlanOptions o;
+  def->planner = dp::plan::defaults::planner;  // a static string, as the field needs
+  def->seed = o.seed;
+  def->segment_time = o.segment_time;
+  def->time_limit = o.time_limit;
+  def->first_try_time = o.first_try_time;
+  def->budget_growth = o.budget_growth;
+  def->range = o.range;
+  def->checks_per_second = o.checks_per_second;
+  def->max_step_m = o.max_step_m;
+  def->max_step_rad = o.max_step_rad;
+  def->rotation_length = o.rotation_length;
+  def->max_candidates = static_cast<uint32_t>(o.max_candidates);
+  def->min_separation_s = o.min_separation_s;
+  def->free_pose_radius = o.free_pose_radius;
+  def->rank = nullptr;  // dp_rank_def_init's defaults with the spline (effective_rank_def)
+  def->postprocess = o.postprocess ? 1 : 0;
+  def->subdivide = o.subdivide ? 1 : 0;
   def->should_stop = nullptr;
   def->progress = nullptr;
   def->user = nullptr;
-  def->split_try_time = 0;
-  def->resolution = 1e-4;
-  def->clearance_margin = 1e-4;
-  def->max_checks = 0;
-  def->local_moves = 1;
+  def->split_try_time = o.split_try_time;
+  def->resolution = o.resolution;
+  def->clearance_margin = o.clearance_margin;
+  def->max_checks = o.max_checks;
+  def->local_moves = o.local_moves ? 1 : 0;
 }
 
 dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,

@@ -116,18 +116,18 @@ void dp_robot_plan_def_init(dp_robot_plan_def *def) {
   def->struct_size = sizeof *def;
   def->world_T_base[3] = 1.0;
   def->object_T_tool[3] = 1.0;
-  def->default_max_acceleration = 1.0;
+  def->default_max_acceleration = dp::kDefaultMaxAcceleration;
   const dp::RobotPlanOptions o;
   def->max_translation_step = o.max_translation_step;
   def->max_rotation_step = o.max_rotation_step;
   def->max_joint_step = o.max_joint_step;
   def->check_resolution = o.check_resolution;
-  def->path_tolerance = 1e-4;
-  def->rate_hz = 100.0;
+  def->path_tolerance = dp::kRobotPathTolerance;
+  def->rate_hz = o.timing.rate_hz;
   def->time_limit_s = o.time_limit;
-  def->self_collision = 1;
-  def->check_held_object = 1;
-  def->velocity_scaling = 1.0;
+  def->self_collision = o.self_collision ? 1 : 0;
+  def->check_held_object = o.held_object ? 1 : 0;
+  def->velocity_scaling = 1.0;  // scaling factors are the identity, not a tuning choice
   def->acceleration_scaling = 1.0;
 }
 

@@ -53,6 +53,7 @@
 #include "plan/compliant_slide.hpp"
 #include "plan/free_pose_search.hpp"
 #include "plan/path_postprocess.hpp"
+#include "plan/plan_defaults.hpp"
 #include "plan/se3_setup.hpp"
 
 namespace dp::plan {
@@ -75,22 +76,22 @@ struct GuidedRequest {
   // Every demonstration pose by index (optional): the repair of a colliding candidate
   // tries its neighbours and its direction of motion first (key_pose_repair.hpp).
   std::vector<Eigen::Isometry3d> demonstration;
-  std::string planner = "DDRRTConnect";
+  std::string planner = defaults::planner;
   // Extension step for planners that have a "range" parameter (distance units, see
   // se3_setup.hpp); 0 keeps each planner's own default (OMPL: 0.2 x the space extent).
-  double range = 0;
-  std::uint64_t seed = 0;
-  double segment_time = 5.0;          // t_e (s)
-  double time_limit = 30.0;           // whole call (s)
-  double first_try_time = 0.005;      // s, the unguided first try (see above)
+  double range = defaults::range;
+  std::uint64_t seed = defaults::seed;
+  double segment_time = defaults::segment_time;      // t_e (s)
+  double time_limit = defaults::time_limit;          // whole call (s)
+  double first_try_time = defaults::first_try_time;  // s, the unguided first try (see above)
   double first_try_fraction = 0.1;    // of time_limit, caps the first try too
   // Budget of an attempt on a segment that still has an unused candidate inside its
   // time span (after the first try): the demonstration has more to offer there, so a
   // long search is wasted. 0: split as soon as the straight edge fails. The paper's loop
   // is escalate_budgets = false with split_try_time = segment_time.
-  double split_try_time = 0;
+  double split_try_time = defaults::split_try_time;
   bool escalate_budgets = true;       // false: every attempt after the first gets t_e
-  double budget_growth = 2.0;         // the 2 of b0 2^k above (>= 1; 1: every attempt b0)
+  double budget_growth = defaults::budget_growth;  // the 2 of b0 2^k above (>= 1; 1: every attempt b0)
   double checks_per_second = 0;       // > 0: attempt budgets in validity checks (see above)
   // > 0: the whole call also ends (timeout) after this many validity checks, so a call
   // with checks_per_second is reproducible to its end, whatever the machine's speed.

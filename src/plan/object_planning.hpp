@@ -32,24 +32,24 @@
 namespace dp::plan {
 
 struct ObjectPlanOptions {
-  std::string planner = "DDRRTConnect";
-  std::uint64_t seed = 1;
-  double segment_time = 5.0;  // t_e (s)
-  double time_limit = 30.0;   // s
-  double first_try_time = 0.005;
-  double budget_growth = 2.0;  // see guided_planner.hpp and dp_plan_def
-  double split_try_time = 0;    // see guided_planner.hpp and dp_plan_def
-  double range = 0;              // 0: the planner's own (DDRRTConnect: see dd_rrt_connect.hpp)
+  std::string planner = defaults::planner;
+  std::uint64_t seed = defaults::seed;
+  double segment_time = defaults::segment_time;  // t_e (s)
+  double time_limit = defaults::time_limit;      // s
+  double first_try_time = defaults::first_try_time;
+  double budget_growth = defaults::budget_growth;    // see guided_planner.hpp and dp_plan_def
+  double split_try_time = defaults::split_try_time;  // see guided_planner.hpp and dp_plan_def
+  double range = defaults::range;  // 0: the planner's own (DDRRTConnect: see dd_rrt_connect.hpp)
   double checks_per_second = 0;  // > 0: budgets in validity checks (reproducible)
   std::uint64_t max_checks = 0;  // > 0: the call ends after this many checks
-  double resolution = 1e-4;        // m: certified edge checks (se3_setup.hpp)
-  double clearance_margin = 1e-4;  // m: kept by shortcut edges (path_postprocess.hpp)
+  double resolution = defaults::resolution;              // m: certified edge checks (se3_setup.hpp)
+  double clearance_margin = defaults::clearance_margin;  // m: kept by shortcut edges (path_postprocess.hpp)
   double max_step_m = 0;           // optional extra caps per checked step; 0 = none
   double max_step_rad = 0;
   double rotation_length = 0;  // m per rad; 0: the part's radius from its mesh
-  std::size_t max_candidates = 10;  // 0: no limit
-  double min_separation_s = 0.2;
-  double free_pose_radius = 0.005;  // distance units (m); dp_plan_def's default
+  std::size_t max_candidates = defaults::max_candidates;  // 0: no limit
+  double min_separation_s = defaults::min_separation_s;
+  double free_pose_radius = defaults::free_pose_radius;  // distance units (m)
   dp_rank_def rank{};              // struct_size 0: dp_rank_def_init's defaults + spline
   bool postprocess = true;
   bool subdivide = true;  // see above

@@ -40,6 +40,13 @@
 
 namespace dp {
 
+// Defaults of dp_robot_plan_def that RobotPlanOptions holds only as per-joint values:
+// the acceleration of joints no limit file names (URDF has none), and the timing's
+// blend tolerance, smaller than dp_timing_def's own 0.01 because the robot follows a
+// part through narrow clearances (a blend that collides is reduced anyway).
+constexpr double kDefaultMaxAcceleration = 1.0;  // rad/s^2 or m/s^2
+constexpr double kRobotPathTolerance = 1e-4;     // rad or m
+
 struct RobotPlanOptions {
   Isometry world_T_base = Isometry::Identity();   // the chain's base link in the scene
   Isometry object_T_tool = Isometry::Identity();  // the grasp

@@ -11,4 +11,5 @@ dp_add_gtest(plan_tests
   task_constraints_test.cpp
   approach_pose_test.cpp
   compliant_slide_test.cpp
-  contact_projection_test.cpp)
+  contact_projection_test.cpp
+  plan_defaults_test.cpp)
