@@ -272,6 +272,11 @@ std::optional<Config> joint_path_collision(Checker &checker, const JointPath &jp
   return std::nullopt;
 }
 
+// The slack of the final limit check: rounding of the timing's arithmetic, not excess.
+constexpr double kPositionSlack = 1e-9;       // rad or m
+constexpr double kRelativeRateSlack = 1e-6;   // of each velocity and acceleration limit
+constexpr double kAbsoluteRateSlack = 1e-12;
+
 // Position, velocity and acceleration limits of every sample, with a relative margin.
 std::string limit_violation(const Chain &chain, const Trajectory &t, const TimingOptions &o) {
   const int n = t.dof;
@@ -280,9 +285,9 @@ std::string limit_violation(const Chain &chain, const Trajectory &t, const Timin
     for (int i = 0; i < n; ++i) {
       const JointLimits &l = chain.variables[i].limits;
       const double q = t.positions[k * n + i], v = t.velocities[k * n + i], a = t.accelerations[k * n + i];
-      if ((l.has_position && (q < l.lower - 1e-9 || q > l.upper + 1e-9)) ||
-          std::abs(v) > o.max_velocity[i] * (1 + 1e-6) + 1e-12 ||
-          std::abs(a) > o.max_acceleration[i] * (1 + 1e-6) + 1e-12)
+      if ((l.has_position && (q < l.lower - kPositionSlack || q > l.upper + kPositionSlack)) ||
+          std::abs(v) > o.max_velocity[i] * (1 + kRelativeRateSlack) + kAbsoluteRateSlack ||
+          std::abs(a) > o.max_acceleration[i] * (1 + kRelativeRateSlack) + kAbsoluteRateSlack)
         return "sample " + std::to_string(k) + " exceeds a limit of joint '" + chain.variables[i].name + "'";
     }
   }
@@ -303,6 +308,302 @@ const char *robot_plan_outcome_name(RobotPlanOutcome outcome) {
   return "unknown";
 }
 
+namespace {
+
+// The numbers of the robot stage that are choices, not physics.
+constexpr size_t kMaxInsertions = 10000;        // refinements + detours per call (a guard)
+constexpr int kIkSolutionsPerSample = 8;        // IK solutions searched for a collision-free one
+constexpr double kDetourSearchRadius = 2e-3;    // m (|dp| + L theta): farthest detour pose
+constexpr double kMinRotationLength = 1e-3;     // m per rad for the detour search's metric
+constexpr double kContinuousJointRange = 2 * M_PI;  // +- range planned for a joint without limits
+constexpr int kBlendRounds = 3;                 // rounds of tighter blends after a collision
+constexpr double kBlendShrink = 10;             // each round divides the blend tolerance by this
+// Offsets of the seed streams of the joint planner (per break) and the detour search.
+constexpr uint64_t kBreakSeedStream = 1000003, kDetourSeedStream = 2000003;
+
+// Following the object path sample by sample (robot_plan.hpp): IK warm-started from the
+// previous sample, the joint segment certified against the path; a sample inserted
+// where the object strays or comes too close, a detour where the path itself touches
+// an obstacle, a joint-space plan over a break.
+class PathFollower {
+ public:
+  PathFollower(const Chain &chain, const Scene &scene, const RobotPlanOptions &options, Checker &checker,
+               const Metric &metric, const plan::StopCheck &stop, RobotPlanResult &result)
+      : chain_(chain), scene_(scene), options_(options), checker_(checker), metric_(metric), stop_(stop),
+        result_(result), base_T_world_(options.world_T_base.inverse()),
+        valid_([&checker](const double *q) { return checker.valid(q); }) {}
+
+  const ConfigValid &valid() const { return valid_; }
+  std::function<bool()> stop_fn() const {
+    return [this] { return stop_(); };
+  }
+  [[noreturn]] void interrupted() const {
+    throw Interrupted{stop_.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout};
+  }
+
+  // The joint path along `samples` into path; false (result's outcome and message say
+  // why) when a sample has no IK solution or a break no joint path. Throws Interrupted,
+  // and Error(TIMEOUT / CANCELLED) from the polled loops.
+  bool follow(std::vector<Isometry> samples, std::vector<Config> &path) {
+    samples_ = std::move(samples);
+    const std::optional<Config> first = solve_free(0, initial_seed());
+    if (!first) {
+      result_.outcome = RobotPlanOutcome::no_ik;
+      result_.message = "the first pose of the path has no collision-free IK solution" + last_collision();
+      result_.ik_failures = 1;
+      return false;
+    }
+    path.push_back(*first);
+    ++result_.followed;
+    for (size_t i = 1; i < samples_.size();) {
+      if (stop_()) interrupted();
+      switch (step(i, path)) {
+        case Step::followed: ++i; break;
+        case Step::inserted: break;  // sample i is the inserted one now
+        case Step::broken:
+          if (!bridge_break(i, path)) return false;
+          break;
+      }
+    }
+    return true;
+  }
+
+  size_t sample_count() const { return samples_.size(); }
+
+ private:
+  enum class Step { followed, inserted, broken };
+
+  Isometry target(size_t i) const { return base_T_world_ * samples_[i] * options_.object_T_tool; }
+
+  std::string last_collision() const {
+    return checker_.reason().empty() ? std::string() : " (last collision: " + checker_.reason() + ")";
+  }
+
+  // Where the motion starts from: the caller's seed, else the middle of every range.
+  Config initial_seed() const {
+    Config seed = options_.seed;
+    if (seed.empty())
+      for (const ChainVariable &v : chain_.variables)
+        seed.push_back(v.limits.has_position ? (v.limits.lower + v.limits.upper) / 2 : 0.0);
+    return seed;
+  }
+
+  // The collision-free IK solution of sample i nearest to `from`, among several.
+  std::optional<Config> solve_free(size_t i, const Config &from) {
+    IkOptions o = options_.ik;
+    o.random_seed = plan::mix_seed(options_.random_seed, i);
+    o.max_solutions = kIkSolutionsPerSample;
+    o.should_stop = stop_fn();
+    const IkResult r = solve_ik(chain_, target(i), from.data(), from.size(), o);
+    if (stop_()) interrupted();
+    for (const IkSolution &s : r.solutions) {
+      if (stop_()) interrupted();
+      Config q(s.q.data(), s.q.data() + chain_.dof());
+      if (valid_(q.data())) return q;
+    }
+    return std::nullopt;
+  }
+
+  // Sample i from path.back(): followed (appended), a sample inserted before it, or a
+  // break for bridge_break.
+  Step step(size_t i, std::vector<Config> &path) {
+    const Config &prev = path.back();
+    IkOptions o = options_.ik;  // the warm start alone
+    o.max_attempts = 1;
+    o.max_solutions = 1;
+    const IkResult r = solve_ik(chain_, target(i), prev.data(), prev.size(), o);
+    if (!r.success) return Step::broken;
+    Config q(r.solutions[0].q.data(), r.solutions[0].q.data() + chain_.dof());
+    if (largest_step(prev, q) > options_.max_joint_step || !valid_(q.data())) return Step::broken;
+    CurvePoint hit{0, {}, Isometry::Identity(), 0};
+    const Follow f = follow_segment(checker_, prev, q, samples_[i - 1], samples_[i], metric_, options_, valid_,
+                                    &hit, stop_fn());
+    if (f == Follow::stopped) interrupted();
+    if (f == Follow::ok) {
+      path.push_back(std::move(q));
+      ++result_.followed;
+      return Step::followed;
+    }
+    const bool room = result_.refinements + result_.detours < kMaxInsertions;
+    if (room && refine(i, f, hit)) return Step::inserted;
+    if (room && f == Follow::too_close && options_.held_object && detour(i, hit)) return Step::inserted;
+    return Step::broken;
+  }
+
+  // Where the held object strays from the object path, or comes too close to an
+  // obstacle while the path there keeps its distance, or the straight joint segment
+  // collides (its object motion bulges off a path that passes within micrometres of an
+  // obstacle, as in the twisted puzzle's keyholes): a sample of the path there, so the
+  // joint chords shrink with the path's.
+  bool refine(size_t i, Follow f, const CurvePoint &hit) {
+    if (!(metric_(samples_[i - 1], samples_[i]) > options_.max_deviation)) return false;
+    const double u = f == Follow::too_close ? std::clamp(hit.u, 0.25, 0.75) : 0.5;
+    const Isometry on_path = plan::interpolate_pose(samples_[i - 1], samples_[i], u);
+    if (f == Follow::too_close &&
+        checker_.clearance(on_path, 2 * options_.min_clearance) < 2 * options_.min_clearance)
+      return false;
+    samples_.insert(samples_.begin() + static_cast<std::ptrdiff_t>(i), on_path);
+    ++result_.refinements;
+    return true;
+  }
+
+  // The object path itself comes closer to an obstacle than min_clearance between two
+  // of its poses (closer than the object planner's edge checks resolve): go round
+  // through the nearest pose with detour_clearance of room (robot_plan.hpp).
+  bool detour(size_t i, const CurvePoint &hit) {
+    if (!free_search_) {
+      plan::Se3Options so;
+      so.position_min = scene_.bounds()->min;
+      so.position_max = scene_.bounds()->max;
+      so.rotation_length = std::max(metric_.rotation_length, kMinRotationLength);
+      const double want = options_.detour_clearance;
+      free_search_ = std::make_unique<plan::Se3Setup>(
+          so, [this, want](const Isometry &T) { return checker_.clearance(T, want) >= want; });
+    }
+    const bool at_end = hit.u >= 1.0 && i + 1 < samples_.size();
+    const Isometry near =
+        hit.u > 0.0 && hit.u < 1.0 ? plan::interpolate_pose(samples_[i - 1], samples_[i], hit.u) : samples_[i];
+    plan::FreePoseSearchOptions fo;
+    fo.first_radius = options_.detour_clearance;
+    fo.max_radius = kDetourSearchRadius;
+    const plan::FreePoseSearchResult fr = plan::find_free_pose_near(
+        *free_search_, near, plan::mix_seed(options_.random_seed, kDetourSeedStream + result_.detours), fo, stop_);
+    if (fr.stopped) interrupted();
+    if (!fr.found || !(hit.u < 1.0 || at_end)) return false;
+    if (at_end)
+      samples_[i] = fr.pose;  // the sample itself has no room: replaced
+    else
+      samples_.insert(samples_.begin() + static_cast<std::ptrdiff_t>(i), fr.pose);
+    ++result_.detours;
+    result_.largest_detour = std::max(result_.largest_detour, fr.distance);
+    return true;
+  }
+
+  // A break at sample i: the next sample with a collision-free solution, and a joint
+  // path to it; i moves one past that sample. False when there is none (result says).
+  bool bridge_break(size_t &i, std::vector<Config> &path) {
+    ++result_.breaks;
+    const Config prev = path.back();
+    std::optional<Config> next;
+    size_t j = i;
+    for (; j < samples_.size() && !next; ++j) {
+      next = solve_free(j, prev);
+      if (!next) ++result_.ik_failures;
+    }
+    if (!next) {
+      result_.outcome = RobotPlanOutcome::no_ik;
+      result_.message = "no collision-free IK solution from path sample " + std::to_string(i) + " of " +
+                        std::to_string(samples_.size()) + " to the end" + last_collision();
+      return false;
+    }
+    JointPlanOptions jo;
+    for (const ChainVariable &v : chain_.variables) {
+      jo.lower.push_back(v.limits.has_position ? v.limits.lower : -kContinuousJointRange);
+      jo.upper.push_back(v.limits.has_position ? v.limits.upper : kContinuousJointRange);
+    }
+    jo.resolution = options_.check_resolution;
+    jo.random_seed = plan::mix_seed(options_.random_seed, kBreakSeedStream + result_.breaks);
+    const JointPlan jp = plan_joint_path(prev, *next, valid_, jo, stop_fn());
+    if (jp.status == JointPlanStatus::stopped) interrupted();
+    if (jp.status != JointPlanStatus::solved) {
+      result_.outcome = RobotPlanOutcome::planning_failed;
+      result_.message = "joint-space planning found no path around the break at sample " + std::to_string(i);
+      return false;
+    }
+    for (size_t k = 1; k < jp.waypoints.size(); ++k) path.push_back(jp.waypoints[k]);
+    i = j;
+    return true;
+  }
+
+  const Chain &chain_;
+  const Scene &scene_;
+  const RobotPlanOptions &options_;
+  Checker &checker_;
+  const Metric &metric_;
+  const plan::StopCheck &stop_;
+  RobotPlanResult &result_;
+  const Isometry base_T_world_;
+  const ConfigValid valid_;
+  std::vector<Isometry> samples_;  // grows where poses are inserted (robot_plan.hpp)
+  std::unique_ptr<plan::Se3Setup> free_search_;  // made at the first detour
+};
+
+struct Stopped {
+  RobotPlanOutcome outcome;
+  std::string message;
+};
+
+// Times the joint path; a blend that cuts a corner into an obstacle is redone tighter.
+// The timing, the blended path and the checks poll `call` (its deadline and
+// should_stop). Returns the outcome when it is not solved.
+std::optional<Stopped> time_and_check(const Chain &chain, PathFollower &follower, Checker &checker,
+                                      const Metric &metric, const RobotPlanOptions &options,
+                                      const plan::StopCheck &stop, CallLimits &call,
+                                      std::vector<double> waypoints, RobotPlanResult &result) {
+  const int dof = chain.dof();
+  TimingOptions timing = options.timing;
+  timing.limits = &call;
+  const ConfigValid &valid = follower.valid();
+  for (int round = 0;; ++round) {
+    result.trajectory = time_parameterize(waypoints.data(), waypoints.size() / dof, dof, timing);
+    result.blend_tolerance = timing.path_tolerance;
+    const Trajectory &t = result.trajectory;
+    size_t bad = t.count();
+    // The geometric path first (between the samples too), then every sample.
+    const JointPath jp(waypoints.data(), waypoints.size() / dof, dof, timing.path_tolerance, &call);
+    if (const std::optional<Config> hit =
+            joint_path_collision(checker, jp, metric, options, valid, follower.stop_fn())) {
+      // Report the time of the sample nearest to where it collides.
+      double nearest = INFINITY;
+      for (size_t k = 0; k < t.count(); ++k) {
+        stop_every(&call, k, "locating the collision of the timed trajectory");
+        const double d = largest_step(*hit, Config(&t.positions[k * dof], &t.positions[(k + 1) * dof]));
+        if (d < nearest) {
+          nearest = d;
+          bad = k;
+        }
+      }
+    }
+    for (size_t k = 0; k < t.count() && bad == t.count(); ++k) {
+      if (stop())
+        return Stopped{stop.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout,
+                       std::string(stop.cancelled() ? "cancelled by should_stop" : "the time limit ran out") +
+                           " while checking the timed trajectory for collisions"};
+      if (!valid(&t.positions[k * dof])) bad = k;
+    }
+    if (bad == t.count()) break;
+    if (round >= kBlendRounds || timing.path_tolerance == 0)
+      return Stopped{RobotPlanOutcome::in_collision,
+                     "the timed trajectory collides at t = " + std::to_string(t.times[bad]) + " s: " + checker.reason()};
+    timing.path_tolerance = round == kBlendRounds - 1 ? 0.0 : timing.path_tolerance / kBlendShrink;
+  }
+  const std::string limits = limit_violation(chain, result.trajectory, timing);
+  require(limits.empty(), DP_ERR_INTERNAL, "the timed trajectory breaks its limits: " + limits);
+  return std::nullopt;
+}
+
+std::string solved_message(const RobotPlanResult &r) {
+  std::string m = "followed " + std::to_string(r.followed) + " of " + std::to_string(r.samples) +
+                  " path samples, " + std::to_string(r.breaks) + " break(s) bridged in joint space";
+  if (r.refinements > 0)
+    m += ", " + std::to_string(r.refinements) + " sample(s) inserted to follow the path closely";
+  if (r.detours > 0) {
+    char um[32];
+    std::snprintf(um, sizeof um, "%.0f", r.largest_detour * 1e6);
+    m += ", " + std::to_string(r.detours) +
+         " detour pose(s) where the object path touches an obstacle between its poses (up to " + um + " um off it)";
+  }
+  return m;
+}
+
+bool stopped_by(const Error &e) { return e.status() == DP_ERR_TIMEOUT || e.status() == DP_ERR_CANCELLED; }
+
+Stopped stopped_outcome(const Error &e) {
+  return {e.status() == DP_ERR_CANCELLED ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout, e.what()};
+}
+
+}  // namespace
+
 RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &collision,
                                       const Scene &scene, const std::vector<Isometry> &world_T_object,
                                       const RobotPlanOptions &options) {
@@ -311,261 +612,59 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
   require(!world_T_object.empty(), DP_ERR_INVALID_ARGUMENT, "the object path has no pose");
   require(chain.dof() > 0, DP_ERR_INVALID_ARGUMENT, "the chain has no moving joint");
   check_options(chain, options);
-  const int dof = chain.dof();
   const auto deadline = deadline_after(started, options.time_limit);  // +inf: no limit
   const plan::StopCheck stop(deadline, options.should_stop);
-  const auto stop_fn = [&stop] { return stop(); };
-  const auto interrupted = [&stop] {
-    throw Interrupted{stop.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout};
-  };
   // The same deadline and should_stop for the loops that poll CallLimits (densification,
   // timing, the limit check): they throw TIMEOUT / CANCELLED naming what they were doing.
   CallLimits call(deadline, [&stop] { return stop() && stop.cancelled(); });
-  const auto stopped_by = [](const Error &e) {
-    return e.status() == DP_ERR_TIMEOUT || e.status() == DP_ERR_CANCELLED;
-  };
 
   RobotPlanResult result;
-  // Grows where the follow step inserts poses (see robot_plan.hpp).
-  std::vector<Isometry> samples;
-  const Metric metric{scene.object() ? plan::part_radius(*scene.object()) : 0.0};
-  const Isometry base_T_world = options.world_T_base.inverse();
-  const auto target = [&](size_t i) { return base_T_world * samples[i] * options.object_T_tool; };
-
-  Checker checker(chain, collision, scene, options);
-  const ConfigValid valid = [&checker](const double *q) { return checker.valid(q); };
-
-  // The collision-free IK solution of sample i nearest to `from`, among several.
-  const auto solve_free = [&](size_t i, const Config &from) -> std::optional<Config> {
-    IkOptions o = options.ik;
-    o.random_seed = plan::mix_seed(options.random_seed, i);
-    o.max_solutions = 8;
-    o.should_stop = stop_fn;
-    const IkResult r = solve_ik(chain, target(i), from.data(), from.size(), o);
-    if (stop()) interrupted();
-    for (const IkSolution &s : r.solutions) {
-      if (stop()) interrupted();
-      Config q(s.q.data(), s.q.data() + dof);
-      if (valid(q.data())) return q;
+  // Every way out sets the wall time and, unless solved, drops a partial trajectory.
+  const auto finish = [&](std::optional<Stopped> stopped) {
+    if (stopped) {
+      result.outcome = stopped->outcome;
+      result.message = std::move(stopped->message);
+      result.trajectory = Trajectory();
     }
-    return std::nullopt;
+    result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    return result;
   };
-
-  Config seed = options.seed;
-  if (seed.empty())
-    for (const ChainVariable &v : chain.variables)
-      seed.push_back(v.limits.has_position ? (v.limits.lower + v.limits.upper) / 2 : 0.0);
+  const Metric metric{scene.object() ? plan::part_radius(*scene.object()) : 0.0};
+  Checker checker(chain, collision, scene, options);
+  PathFollower follower(chain, scene, options, checker, metric, stop, result);
 
   std::vector<Config> path;
-  std::unique_ptr<plan::Se3Setup> free_search;  // made at the first detour
-  // Inserted poses of either kind, at most (a guard; the tests need a few dozen).
-  const size_t max_insertions = 10000;
   try {
-    samples = densify_poses(world_T_object, options.max_translation_step, options.max_rotation_step, &call);
+    std::vector<Isometry> samples =
+        densify_poses(world_T_object, options.max_translation_step, options.max_rotation_step, &call);
     result.samples = samples.size();
-    // The first sample: where the motion starts.
-    std::optional<Config> first = solve_free(0, seed);
-    if (!first) {
-      result.outcome = RobotPlanOutcome::no_ik;
-      result.message = "the first pose of the path has no collision-free IK solution" +
-                       (checker.reason().empty() ? std::string()
-                                                 : " (last collision: " + checker.reason() + ")");
-      result.ik_failures = 1;
-      result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-      return result;
-    }
-    path.push_back(*first);
-    ++result.followed;
-    size_t i = 1;
-    while (i < samples.size()) {
-      if (stop()) interrupted();
-      const Config &prev = path.back();
-      // Follow: the warm start alone.
-      IkOptions o = options.ik;
-      o.max_attempts = 1;
-      o.max_solutions = 1;
-      const IkResult r = solve_ik(chain, target(i), prev.data(), prev.size(), o);
-      if (r.success) {
-        Config q(r.solutions[0].q.data(), r.solutions[0].q.data() + dof);
-        if (largest_step(prev, q) <= options.max_joint_step && valid(q.data())) {
-          CurvePoint hit{0, {}, Isometry::Identity(), 0};
-          const Follow f =
-              follow_segment(checker, prev, q, samples[i - 1], samples[i], metric, options, valid, &hit, stop_fn);
-          if (f == Follow::stopped) interrupted();
-          if (f == Follow::ok) {
-            path.push_back(std::move(q));
-            ++result.followed;
-            ++i;
-            continue;
-          }
-          const bool splittable = metric(samples[i - 1], samples[i]) > options.max_deviation;
-          const bool room = result.refinements + result.detours < max_insertions;
-          // Where the held object strays from the object path, or comes too close to an
-          // obstacle while the path there keeps its distance, or the straight joint
-          // segment collides (its object motion bulges off a path that passes within
-          // micrometres of an obstacle, as in the twisted puzzle's keyholes): a sample of
-          // the path there, so the joint chords shrink with the path's.
-          if (f != Follow::ok && splittable && room) {
-            const double u = f == Follow::too_close ? std::clamp(hit.u, 0.25, 0.75) : 0.5;
-            const Isometry on_path = plan::interpolate_pose(samples[i - 1], samples[i], u);
-            if (f != Follow::too_close ||
-                checker.clearance(on_path, 2 * options.min_clearance) >= 2 * options.min_clearance) {
-              samples.insert(samples.begin() + static_cast<std::ptrdiff_t>(i), on_path);
-              ++result.refinements;
-              continue;
-            }
-          }
-          // The object path itself comes closer to an obstacle than min_clearance between
-          // two of its poses (closer than the object planner's edge checks resolve): go
-          // round through the nearest pose with room (twice detour_clearance... see hpp).
-          if (f == Follow::too_close && room && options.held_object) {
-            if (!free_search) {
-              plan::Se3Options so;
-              so.position_min = scene.bounds()->min;
-              so.position_max = scene.bounds()->max;
-              so.rotation_length = std::max(metric.rotation_length, 1e-3);
-              const double want = options.detour_clearance;
-              free_search = std::make_unique<plan::Se3Setup>(
-                  so, [&checker, want](const Isometry &T) { return checker.clearance(T, want) >= want; });
-            }
-            const bool at_end = hit.u >= 1.0 && i + 1 < samples.size();
-            const Isometry near = hit.u > 0.0 && hit.u < 1.0
-                                      ? plan::interpolate_pose(samples[i - 1], samples[i], hit.u)
-                                      : samples[i];
-            plan::FreePoseSearchOptions fo;
-            fo.first_radius = options.detour_clearance;
-            fo.max_radius = 2e-3;
-            const plan::FreePoseSearchResult fr = plan::find_free_pose_near(
-                *free_search, near, plan::mix_seed(options.random_seed, 2000003 + result.detours), fo, stop);
-            if (fr.stopped) interrupted();
-            if (fr.found && (hit.u < 1.0 || at_end)) {
-              if (at_end)
-                samples[i] = fr.pose;  // the sample itself has no room: replaced
-              else
-                samples.insert(samples.begin() + static_cast<std::ptrdiff_t>(i), fr.pose);
-              ++result.detours;
-              result.largest_detour = std::max(result.largest_detour, fr.distance);
-              continue;
-            }
-          }
-        }
-      }
-      // A break: the next sample with a collision-free solution, and a joint path to it.
-      ++result.breaks;
-      std::optional<Config> next;
-      size_t j = i;
-      for (; j < samples.size() && !next; ++j) {
-        next = solve_free(j, prev);
-        if (!next) ++result.ik_failures;
-      }
-      if (!next) {
-        result.outcome = RobotPlanOutcome::no_ik;
-        result.message = "no collision-free IK solution from path sample " + std::to_string(i) +
-                         " of " + std::to_string(samples.size()) + " to the end" +
-                         (checker.reason().empty() ? std::string() : " (last collision: " + checker.reason() + ")");
-        break;
-      }
-      JointPlanOptions jo;
-      for (const ChainVariable &v : chain.variables) {
-        jo.lower.push_back(v.limits.has_position ? v.limits.lower : -2 * M_PI);
-        jo.upper.push_back(v.limits.has_position ? v.limits.upper : 2 * M_PI);
-      }
-      jo.resolution = options.check_resolution;
-      jo.random_seed = plan::mix_seed(options.random_seed, 1000003 + result.breaks);
-      const JointPlan jp = plan_joint_path(prev, *next, valid, jo, stop_fn);
-      if (jp.status == JointPlanStatus::stopped) interrupted();
-      if (jp.status != JointPlanStatus::solved) {
-        result.outcome = RobotPlanOutcome::planning_failed;
-        result.message = "joint-space planning found no path around the break at sample " + std::to_string(i);
-        break;
-      }
-      for (size_t k = 1; k < jp.waypoints.size(); ++k) path.push_back(jp.waypoints[k]);
-      i = j;  // j is one past the sample reached
-    }
+    follower.follow(std::move(samples), path);  // false: result's outcome and message say why
   } catch (const Interrupted &e) {
     result.outcome = e.outcome;
-    result.message = e.outcome == RobotPlanOutcome::cancelled ? "cancelled by should_stop"
-                                                              : "the time limit ran out";
+    result.message = e.outcome == RobotPlanOutcome::cancelled ? "cancelled by should_stop" : "the time limit ran out";
   } catch (const Error &e) {
     if (!stopped_by(e)) throw;
-    result.outcome = e.status() == DP_ERR_CANCELLED ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout;
-    result.message = e.what();
+    const Stopped s = stopped_outcome(e);
+    result.outcome = s.outcome;
+    result.message = s.message;
   }
-  result.samples = samples.size();
+  if (follower.sample_count() > 0) result.samples = follower.sample_count();
   for (const Config &q : path) result.waypoints.insert(result.waypoints.end(), q.begin(), q.end());
-  if (!result.message.empty()) {
-    result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-    return result;
-  }
+  if (!result.message.empty()) return finish(std::nullopt);
 
-  // Timing; a blend that cuts a corner into an obstacle is redone tighter. The timing,
-  // the blended path and the checks poll the call's deadline and should_stop too.
   std::vector<double> waypoints = result.waypoints;
   if (path.size() == 1) waypoints.insert(waypoints.end(), path[0].begin(), path[0].end());
-  TimingOptions timing = options.timing;
-  timing.limits = &call;
-  const auto stopped_result = [&](RobotPlanOutcome outcome, std::string message) {
-    result.outcome = outcome;
-    result.message = std::move(message);
-    result.trajectory = Trajectory();
-    result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-    return result;
-  };
   try {
-    for (int round = 0;; ++round) {
-      result.trajectory = time_parameterize(waypoints.data(), waypoints.size() / dof, dof, timing);
-      result.blend_tolerance = timing.path_tolerance;
-      const Trajectory &t = result.trajectory;
-      size_t bad = t.count();
-      // The geometric path first (between the samples too), then every sample.
-      const JointPath jp(waypoints.data(), waypoints.size() / dof, dof, timing.path_tolerance, &call);
-      if (const std::optional<Config> hit = joint_path_collision(checker, jp, metric, options, valid, stop_fn)) {
-        // Report the time of the sample nearest to where it collides.
-        double nearest = INFINITY;
-        for (size_t k = 0; k < t.count(); ++k) {
-          stop_every(&call, k, "locating the collision of the timed trajectory");
-          const double d = largest_step(*hit, Config(&t.positions[k * dof], &t.positions[(k + 1) * dof]));
-          if (d < nearest) {
-            nearest = d;
-            bad = k;
-          }
-        }
-      }
-      for (size_t k = 0; k < t.count() && bad == t.count(); ++k) {
-        if (stop())
-          return stopped_result(stop.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout,
-                                std::string(stop.cancelled() ? "cancelled by should_stop" : "the time limit ran out") +
-                                    " while checking the timed trajectory for collisions");
-        if (!valid(&t.positions[k * dof])) bad = k;
-      }
-      if (bad == t.count()) break;
-      if (round >= 3 || timing.path_tolerance == 0)
-        return stopped_result(RobotPlanOutcome::in_collision, "the timed trajectory collides at t = " +
-                                                                   std::to_string(t.times[bad]) + " s: " +
-                                                                   checker.reason());
-      timing.path_tolerance = round == 2 ? 0.0 : timing.path_tolerance / 10;
-    }
-    const std::string limits = limit_violation(chain, result.trajectory, timing);
-    require(limits.empty(), DP_ERR_INTERNAL, "the timed trajectory breaks its limits: " + limits);
+    if (std::optional<Stopped> s =
+            time_and_check(chain, follower, checker, metric, options, stop, call, std::move(waypoints), result))
+      return finish(std::move(s));
   } catch (const Error &e) {
     if (!stopped_by(e)) throw;
-    return stopped_result(e.status() == DP_ERR_CANCELLED ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout,
-                          e.what());
+    return finish(stopped_outcome(e));
   }
   result.outcome = RobotPlanOutcome::solved;
-  result.message = "followed " + std::to_string(result.followed) + " of " + std::to_string(result.samples) +
-                   " path samples, " + std::to_string(result.breaks) + " break(s) bridged in joint space";
-  if (result.refinements > 0)
-    result.message += ", " + std::to_string(result.refinements) + " sample(s) inserted to follow the path closely";
-  if (result.detours > 0) {
-    char um[32];
-    std::snprintf(um, sizeof um, "%.0f", result.largest_detour * 1e6);
-    result.message += ", " + std::to_string(result.detours) +
-                      " detour pose(s) where the object path touches an obstacle between its poses (up to " +
-                      um + " um off it)";
-  }
-  result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
-  return result;
+  result.message = solved_message(result);
+  return finish(std::nullopt);
 }
 
 }  // namespace dp

@@ -18,6 +18,19 @@ class VersionTest(TestCase):
         self.assertEqual(demoplan.version_number(), major * 10000 + minor * 100 + patch)
         self.assertEqual(demoplan.__version__, demoplan.version_string())
 
+    def test_package_files_carry_the_headers_version(self):
+        # pyproject.toml and the Rust crates' Cargo.toml cannot read the header: they
+        # must say what it says.
+        import os
+        from _support import SOURCE_DIR
+        want = "%d.%d.%d" % demoplan.HEADER_VERSION
+        for rel in ("bindings/python/pyproject.toml", "bindings/rust/demoplan/Cargo.toml",
+                    "bindings/rust/demoplan-sys/Cargo.toml"):
+            with open(os.path.join(SOURCE_DIR, rel), encoding="utf-8") as f:
+                found = re.search(r'^version = "([^"]+)"', f.read(), re.M)
+            self.assertIsNotNone(found, rel)
+            self.assertEqual(found.group(1), want, rel)
+
     def test_library_path_is_the_one_loaded(self):
         self.assertTrue(demoplan.library_path())
         self.assertRegex(str(demoplan.library_path()), r"demoplan")

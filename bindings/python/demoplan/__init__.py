@@ -47,8 +47,8 @@ from ._defs import default_options
 from .version import (HEADER_VERSION, clear_error, last_error, library_path, status_string,
                       version_number, version_string, version_tuple)
 
-#: Version of this Python package (follows the C library's version).
-__version__ = "0.1.0"
+#: Version of this Python package: the header's it was generated from (one source).
+__version__ = "%d.%d.%d" % HEADER_VERSION
 
 __all__ = [
     "HAVE_NUMPY", "DemoplanError", "Status", "status_name", "status_string",
