@@ -1,5 +1,8 @@
-# All library code compiles once into demoplan_objects; the shared library (and the
-# optional static one) and the internal test library are made from those objects.
+# All library code compiles once into demoplan_objects, and the vision stage (OpenCV,
+# the AprilTag library) into demoplan_vision_objects. The shared library is made of the
+# first and loads the second as the module libdemoplan-vision.so on the first vision call
+# (capi/vision_module.hpp), so that a process that never calls one never loads OpenCV;
+# the optional static library and the internal test library contain both.
 add_library(demoplan_objects OBJECT)
 target_include_directories(demoplan_objects
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
@@ -8,6 +11,9 @@ target_compile_options(demoplan_objects PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(demoplan_objects PUBLIC
   Eigen3::Eigen fcl PkgConfig::CCD assimp::assimp nlohmann_json::nlohmann_json
   demoplan_cholmod demoplan_ompl)
+add_library(demoplan_vision_objects OBJECT)
+target_link_libraries(demoplan_vision_objects PUBLIC demoplan_objects)
+target_compile_options(demoplan_vision_objects PRIVATE -Wall -Wextra -Wpedantic)
 
 # Each module lists its own sources.
 foreach(module core demo geometry plan robot io vision capi task report)
@@ -20,6 +26,9 @@ endforeach()
 # version script, which also hides symbols of static archives linked in).
 add_library(demoplan SHARED)
 target_link_libraries(demoplan PRIVATE demoplan_objects)
+# Its vision entry points load and call the module (shared library only).
+target_sources(demoplan PRIVATE capi/vision_loader.cpp capi/vision_calls.cpp)
+target_compile_options(demoplan PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(demoplan PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -30,12 +39,33 @@ set_target_properties(demoplan PROPERTIES
   EXPORT_NAME demoplan)
 target_link_options(demoplan PRIVATE
   "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map"
-  "LINKER:--no-undefined")
+  "LINKER:--no-undefined" "LINKER:--as-needed")
 add_library(demoplan::demoplan ALIAS demoplan)
+
+# The vision module, installed next to the library with its version: the vision objects,
+# and of the core's objects those they call, taken from an archive of them by the linker.
+# The core's process state (last error, log sink, input limits) is not among them: the
+# module reaches the core's through the services it is given (vision_module_entry.cpp).
+add_library(demoplan_core STATIC)
+target_link_libraries(demoplan_core PRIVATE demoplan_objects)
+add_library(demoplan_vision SHARED)
+target_link_libraries(demoplan_vision PRIVATE demoplan_vision_objects demoplan_core)
+target_sources(demoplan_vision PRIVATE capi/vision_module_entry.cpp core/loader_build_tree.cpp)
+target_compile_options(demoplan_vision PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(demoplan_vision PROPERTIES
+  OUTPUT_NAME demoplan-vision
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/vision_module.map)
+target_link_options(demoplan_vision PRIVATE
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/vision_module.map"
+  "LINKER:--no-undefined" "LINKER:--as-needed")
+# Whatever runs the shared library may make a vision call.
+add_dependencies(demoplan demoplan_vision)
 
 if(DEMOPLAN_BUILD_STATIC)
   add_library(demoplan_static STATIC)
-  target_link_libraries(demoplan_static PRIVATE demoplan_objects)
+  target_link_libraries(demoplan_static PRIVATE demoplan_objects demoplan_vision_objects)
   target_sources(demoplan_static PRIVATE core/loader_build_tree.cpp)
   target_include_directories(demoplan_static PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -46,7 +76,7 @@ endif()
 
 # Internal static library for the C++ unit tests, which reach past the C API.
 add_library(demoplan_internal STATIC)
-target_link_libraries(demoplan_internal PUBLIC demoplan_objects)
+target_link_libraries(demoplan_internal PUBLIC demoplan_objects demoplan_vision_objects)
 
 # The isolated loader's helpers (core/isolated_loader.hpp), in <libdir>/demoplan/ next to
 # the library, in the build tree as when installed, where the library looks for them.
@@ -65,6 +95,7 @@ foreach(t demoplan_loader_main ${DEMOPLAN_LOADERS})
   target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
 endforeach()
 add_dependencies(demoplan ${DEMOPLAN_LOADERS})
+add_dependencies(demoplan_vision ${DEMOPLAN_LOADERS})
 # Programs linked with the internal library (tests, benchmarks) find the build tree's
 # helpers; the shipped libraries carry no build path.
 target_sources(demoplan PRIVATE core/loader_build_tree.cpp)

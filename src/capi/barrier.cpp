@@ -1,21 +1,6 @@
 #include "capi/barrier.hpp"
 
 namespace dp::capi {
-namespace {
-thread_local std::string last_error;
-}
-
-dp_status fail(dp_status status, const std::string &message) {
-  try {
-    last_error = message;
-  } catch (...) {
-    // Out of memory while recording the message: keep the status, lose the text.
-  }
-  return status;
-}
-
-const char *last_error_text() { return last_error.c_str(); }
-void clear_last_error() { last_error.clear(); }
 
 size_t check_struct_size(uint32_t struct_size, size_t minimum, size_t known, const char *name) {
   if (struct_size < minimum || struct_size > known)

@@ -72,21 +72,6 @@ void write_outputs(const v::RigCalibration &rig, const std::vector<std::string> 
 
 extern "C" {
 
-void dp_calibration_def_init(dp_calibration_def *def) {
-  if (!def) return;
-  std::memset(def, 0, sizeof *def);
-  def->struct_size = sizeof *def;
-  def->squares_x = 5;
-  def->squares_y = 7;
-  def->square_m = 0.04;
-  def->marker_m = 0.02;
-  def->dictionary = "DICT_6X6_250";
-  def->min_corners = 8;
-  def->time_limit_s = DP_NO_TIME_LIMIT;
-  def->should_stop = nullptr;
-  def->user = nullptr;
-}
-
 dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count, const dp_calibration_def *def,
                            const char *output_dir, dp_frame_progress_fn progress, void *user,
                            dp_camera_calibration *out) {

@@ -201,16 +201,6 @@ const v::Tracker &tracker_of(const dp_tracker *t) {
 
 extern "C" {
 
-void dp_detect_def_init(dp_detect_def *def) {
-  if (!def) return;
-  std::memset(def, 0, sizeof *def);
-  def->struct_size = sizeof *def;
-  def->dictionary = "DICT_6X6_250";
-  def->refinement = DP_CORNERS_EDGES;
-  def->time_limit_s = DP_NO_TIME_LIMIT;
-  def->detector = DP_DETECTOR_AUTO;
-}
-
 dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def, dp_marker *out, size_t capacity,
                             size_t *count) {
   return guard(__func__, [&] {
@@ -244,21 +234,6 @@ dp_status dp_detect_markers_ex(const dp_image *image, const char *path, const dp
     in.path = path;
     detect(in, def, out, quality, capacity, count);
   });
-}
-
-void dp_tracker_def_init(dp_tracker_def *def) {
-  if (!def) return;
-  std::memset(def, 0, sizeof *def);
-  def->struct_size = sizeof *def;
-  def->refinement = DP_CORNERS_EDGES;
-  def->tracking = 1;
-  def->sync_tolerance_s = 0.008;
-  def->huber_px = 1.5;
-  def->outlier_marker_px = 4.0;
-  def->reprojection_gate_px = 4.0;
-  def->max_marker_distance_m = 10.0;
-  def->time_limit_s = DP_NO_TIME_LIMIT;
-  def->detector = DP_DETECTOR_AUTO;
 }
 
 dp_status dp_tracker_create(const char *const *camera_files, const double *world_T_cameras7, size_t camera_count,

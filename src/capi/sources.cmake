@@ -1,5 +1,6 @@
 target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/barrier.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/last_error.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_core.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_demo.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_robot.cpp
@@ -9,6 +10,9 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/capi_plan.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_path_load.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_scene.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/capi_vision.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/capi_calibration.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capi_vision_defs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_task.cpp)
+# The vision entry points need OpenCV: they are vision objects (src/CMakeLists.txt).
+target_sources(demoplan_vision_objects PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/capi_vision.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capi_calibration.cpp)

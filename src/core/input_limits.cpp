@@ -1,7 +1,6 @@
 #include "core/input_limits.hpp"
 
 #include <atomic>
-#include <cstdlib>
 
 #include "core/error.hpp"
 
@@ -32,23 +31,6 @@ std::uint64_t input_limit(int32_t kind) {
 
 void set_input_limit(int32_t kind, std::uint64_t max_bytes) {
   caps[slot(kind)].store(max_bytes, std::memory_order_relaxed);
-}
-
-std::string encode_input_limits() {
-  std::string s;
-  for (int32_t k = first_kind; k <= last_kind; ++k) s += (s.empty() ? "" : ",") + std::to_string(input_limit(k));
-  return s;
-}
-
-void apply_input_limits(const std::string &text) {
-  const char *p = text.c_str();
-  for (int32_t k = first_kind; k <= last_kind && *p; ++k) {
-    char *end = nullptr;
-    const unsigned long long v = std::strtoull(p, &end, 10);
-    if (end == p || (*end != ',' && *end != '\0')) return;
-    set_input_limit(k, v);
-    p = *end ? end + 1 : end;
-  }
 }
 
 }  // namespace dp

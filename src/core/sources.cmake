@@ -2,6 +2,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/pose.cpp
   ${CMAKE_CURRENT_LIST_DIR}/input_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/input_limits.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/input_limits_text.cpp
   ${CMAKE_CURRENT_LIST_DIR}/xml_depth.cpp
   ${CMAKE_CURRENT_LIST_DIR}/utf8.cpp
   ${CMAKE_CURRENT_LIST_DIR}/worker.cpp

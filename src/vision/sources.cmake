@@ -1,7 +1,7 @@
 # Sources of the vision module: cameras, marker layouts, detection, pose estimation,
-# multi-camera fusion and the capture tracker. OpenCV is linked here, not by the
-# library's common line, so that a build without this module needs no OpenCV.
-target_sources(demoplan_objects PRIVATE
+# multi-camera fusion and the capture tracker: vision objects (src/CMakeLists.txt), the
+# only ones that see OpenCV's headers and link OpenCV and the AprilTag library.
+target_sources(demoplan_vision_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/apriltag_library.cpp
   ${CMAKE_CURRENT_LIST_DIR}/aruco_stages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bundle_adjustment.cpp
@@ -30,7 +30,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/timestamps.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tracker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/verdict.cpp)
-target_link_libraries(demoplan_objects PUBLIC ${OpenCV_LIBS} PkgConfig::apriltag)
+target_link_libraries(demoplan_vision_objects PUBLIC ${OpenCV_LIBS} PkgConfig::apriltag)
 
 # The synthetic renderer (ground truth for tests, benchmarks and the example
 # recording). Not part of libdemoplan: a static library for those programs only.

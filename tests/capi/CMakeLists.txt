@@ -1,6 +1,6 @@
 # Tests of the public C API, written in C99 and linked against the shared library only.
 foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot capi_trajectory_file capi_plan capi_path_load capi_limits capi_call_limits capi_input_limits capi_quiet capi_mesh_side_files
-                    capi_isolation capi_vision capi_task capi_task_setters)
+                    capi_isolation capi_vision capi_task capi_task_setters capi_lean capi_vision_missing)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.c)
     add_executable(${test} ${test}.c)
     target_link_libraries(${test} PRIVATE demoplan m)
@@ -22,4 +22,19 @@ endif()
 if(TARGET capi_vision AND TARGET vision_recording)
   target_compile_definitions(capi_vision PRIVATE DEMOPLAN_RECORDING_DIR="${DEMOPLAN_RECORDING_DIR}")
   set_tests_properties(capi_vision PROPERTIES FIXTURES_REQUIRED vision_recording)
+endif()
+
+# The vision module missing (a file that does not exist), or not the module (the core
+# library itself): every vision call says so and why, the rest works.
+if(TARGET capi_vision_missing)
+  set(_dp_no_module ${CMAKE_CURRENT_BINARY_DIR}/no-such-dir/libdemoplan-vision.so.0)
+  set_tests_properties(capi_vision_missing PROPERTIES ENVIRONMENT "DEMOPLAN_VISION_MODULE=${_dp_no_module}")
+  add_test(NAME capi_vision_missing_reason COMMAND capi_vision_missing
+    "cannot load ${_dp_no_module}: ${_dp_no_module}: cannot open shared object file"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(capi_vision_missing_reason PROPERTIES ENVIRONMENT "DEMOPLAN_VISION_MODULE=${_dp_no_module}")
+  add_test(NAME capi_vision_not_the_module COMMAND capi_vision_missing "has no demoplan_vision_module"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(capi_vision_not_the_module PROPERTIES ENVIRONMENT
+    "DEMOPLAN_VISION_MODULE=$<TARGET_FILE:demoplan>")
 endif()

@@ -1,0 +1,52 @@
+// libdemoplan-vision's side of capi/vision_module.hpp: its one export, and the process
+// state functions that the rest of its code calls, defined here as calls into the core
+// (so that a vision call's error reaches the caller's dp_last_error, its messages the
+// log sink, and dp_set_input_limit its file reads). Linked into the module only.
+#include <string>
+
+#include "capi/barrier.hpp"
+#include "capi/vision_module.hpp"
+#include "core/input_limits.hpp"
+#include "core/log.hpp"
+
+namespace vm = dp::vision_module;
+
+namespace {
+// Set by the getter, which the core calls once before it calls anything of the table.
+const vm::Services *services = nullptr;
+}  // namespace
+
+namespace dp::capi {
+dp_status fail(dp_status status, const std::string &message) { return services->fail(status, message.c_str()); }
+}  // namespace dp::capi
+
+namespace dp {
+
+void log(int32_t level, const std::string &message) { services->log(level, message.c_str()); }
+
+std::uint64_t input_limit(int32_t kind) {
+  const std::uint64_t v = services->input_limit(kind);
+  require(v != 0, DP_ERR_UNKNOWN_NAME,
+          "input kind " + std::to_string(kind) + " is not one of DP_INPUT_CSV .. DP_INPUT_IMAGE");
+  return v;
+}
+
+void set_input_limit(int32_t kind, std::uint64_t max_bytes) {
+  const dp_status s = services->set_input_limit(kind, max_bytes);
+  require(s == DP_OK, s, "input kind " + std::to_string(kind) + ": the limit could not be set");
+}
+
+}  // namespace dp
+
+extern "C" __attribute__((visibility("default"))) const vm::Table *demoplan_vision_module(
+    const vm::Services *core) {
+  static const vm::Table table = {
+      sizeof(vm::Table), DP_VERSION_NUMBER,
+#define DP_VISION_ENTRY(name) &::name,
+      DP_VISION_FUNCTIONS(DP_VISION_ENTRY)
+#undef DP_VISION_ENTRY
+  };
+  // A core of another version gets the table only to read its version, and refuses it.
+  if (core && core->struct_size == sizeof(vm::Services) && core->version == DP_VERSION_NUMBER) services = core;
+  return &table;
+}
