@@ -26,7 +26,6 @@ except ImportError as _e:
     raise ImportError("demoplan needs cffi's backend (_cffi_backend): on Debian apt install "
                       "python3-cffi-backend, elsewhere pip install cffi (%s)" % _e)
 
-from ._arrays import HAVE_NUMPY
 from ._rank_def import FIT_POLYNOMIAL, FIT_SPLINE, coordinate_from_name
 from .demo import DEFAULT_RATE_HZ, Demo
 from .errors import DemoplanError, Status, status_name
@@ -43,9 +42,20 @@ from .trajectory import Trajectory, plan_robot
 from .task import Task, TaskResult, run_task
 from .vision import (CameraCalibration, Marker, ObjectPose, Tracker, calibrate_rig, capture,
                      detect_markers)
+from . import _arrays
 from ._defs import default_options
 from .version import (HEADER_VERSION, clear_error, last_error, library_path, status_string,
                       version_number, version_string, version_tuple)
+
+
+
+def __getattr__(name):
+    # HAVE_NUMPY (True when numpy is importable: outputs are then numpy arrays) is
+    # computed when first asked for: it imports numpy, which import demoplan does not.
+    if name == "HAVE_NUMPY":
+        return _arrays.HAVE_NUMPY
+    raise AttributeError("module %r has no attribute %r" % (__name__, name))
+
 
 #: Version of this Python package (follows the C library's version).
 __version__ = "0.1.0"

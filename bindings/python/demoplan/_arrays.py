@@ -3,6 +3,8 @@
 Inputs may be numpy arrays (when numpy is importable) or nested sequences of numbers.
 ``None`` becomes a NULL pointer so that the C library reports DP_ERR_NULL_POINTER
 itself. Outputs are numpy arrays when numpy is importable, nested lists otherwise.
+numpy is imported by the first call that converts an array, not by ``import demoplan``
+(importing it takes about 100 ms, most of a bare import's time).
 """
 
 import math
@@ -11,13 +13,27 @@ import numbers
 from ._cdecl import ffi
 from .errors import Status, argument_error
 
-try:
-    import numpy as np
-except ImportError:  # numpy is optional
-    np = None
+_numpy = False  # not tried yet; then the module, or None when it cannot be imported
 
-#: True when numpy is importable: outputs are then numpy arrays.
-HAVE_NUMPY = np is not None
+
+def numpy():
+    """The numpy module, imported on first use, or None (numpy is optional)."""
+    global _numpy
+    if _numpy is False:
+        try:
+            import numpy as module
+        except ImportError:
+            module = None
+        _numpy = module
+    return _numpy
+
+
+def __getattr__(name):
+    # HAVE_NUMPY: True when numpy is importable (outputs are then numpy arrays). Computed
+    # when first asked for, which imports numpy.
+    if name == "HAVE_NUMPY":
+        return numpy() is not None
+    raise AttributeError("module %r has no attribute %r" % (__name__, name))
 
 
 def _shape_text(shape):
@@ -37,6 +53,7 @@ class InArray:
 
 def _numpy_in(value, shape, name, ctype, kinds):
     """``ctype`` is "double" or "uint32_t"."""
+    np = numpy()
     try:
         arr = np.asarray(value)
     except (TypeError, ValueError) as e:
@@ -87,7 +104,7 @@ def doubles_in(value, shape, name):
     """Input doubles of ``shape`` (a tuple; None for any length) as an InArray."""
     if value is None:
         return InArray(ffi.NULL, 0, None)
-    if np is not None:
+    if numpy() is not None:
         return _numpy_in(value, shape, name, "double", "biuf")
     flat, rows = _flatten(value, shape, name)
     buf = ffi.new("double[]", flat)
@@ -98,6 +115,7 @@ def indices_in(value, name):
     """Input triangle indices, shape (n, 3), as uint32; negative or fractional is an error."""
     if value is None:
         return InArray(ffi.NULL, 0, None)
+    np = numpy()
     if np is not None:
         arr = np.asarray(value)
         if arr.dtype.kind == "f":
@@ -126,6 +144,7 @@ class OutArray:
 
     def __init__(self, *shape):
         self._shape = shape
+        np = numpy()
         if np is not None:
             self._buf = np.empty(shape, dtype=self._dtype)
             self.ptr = ffi.from_buffer(self._ctype + "[]", self._buf, require_writable=True)
@@ -135,7 +154,7 @@ class OutArray:
 
     def value(self):
         """The filled buffer: a numpy array, or (nested) lists."""
-        if np is not None:
+        if numpy() is not None:
             return self._buf
         return nest(list(self._buf), self._shape)
 
@@ -165,6 +184,7 @@ def nest(flat, shape):
 def from_c_array(carray):
     """A small C double array (a struct field) as a numpy array or list."""
     values = list(carray)
+    np = numpy()
     return np.array(values) if np is not None else values
 
 

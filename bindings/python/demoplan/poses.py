@@ -7,7 +7,7 @@ non-unit quaternion, a matrix that is not a rotation) raises DemoplanError with 
 library's status and message.
 """
 
-from ._arrays import HAVE_NUMPY, OutDoubles, doubles_in, np
+from ._arrays import OutDoubles, doubles_in, numpy
 from ._lib import lib
 from .errors import DemoplanError, Status, argument_error
 
@@ -83,4 +83,5 @@ def pose_from_xyz_rpy(xyz, rpy=(0.0, 0.0, 0.0)):
         raise argument_error("xyz is None", Status.ERR_NULL_POINTER)
     position = doubles_in(xyz, (3,), "xyz").ptr
     values = [position[i] for i in range(3)] + [float(q) for q in rpy_to_quat(rpy)]
-    return np.array(values) if HAVE_NUMPY else values
+    np = numpy()
+    return np.array(values) if np is not None else values

@@ -6,7 +6,7 @@ import dataclasses
 from typing import Any
 
 from ._args import index_in, name_in, path_in, strings_in
-from ._arrays import doubles_in, from_c_array, nest, np, read_structs
+from ._arrays import doubles_in, from_c_array, nest, numpy, read_structs
 from ._defs import callback, make_def
 from ._handle import Handle
 from ._lib import MACROS, ffi, lib, struct_dict, text
@@ -83,6 +83,7 @@ def _refinement(options):
 def image_in(image, fmt=None, width=None, height=None):
     """(dp_image *, buffers to keep) of a numpy uint8 array (h, w) gray or (h, w, 3)
     BGR (fmt "rgb" for RGB), or of a bytes-like buffer with width, height and fmt."""
+    np = numpy()
     if np is not None and isinstance(image, np.ndarray):
         if image.dtype != np.uint8 or image.ndim not in (2, 3) or \
                 (image.ndim == 3 and image.shape[2] != 3):
@@ -117,6 +118,7 @@ def image_in(image, fmt=None, width=None, height=None):
 
 def _marker(m):
     corners = nest(list(m.corners), (4, 2))
+    np = numpy()
     return Marker(id=m.id, refined=bool(m.refined),
                   corners=np.array(corners) if np is not None else corners,
                   has_pose=bool(m.has_pose), pose=from_c_array(m.pose), rms_px=m.rms_px,
@@ -271,6 +273,7 @@ def calibrate_rig(image_folders, output_dir=None, *, progress=None, **options):
     for i in range(n):
         values = struct_dict(out[i])
         matrix = nest(values["camera_matrix"], (3, 3))
+        np = numpy()
         values.update(camera_matrix=np.array(matrix) if np is not None else matrix,
                       distortion=from_c_array(out[i].distortion),
                       world_T_camera=from_c_array(out[i].world_T_camera))
