@@ -1,5 +1,6 @@
-# Install rules: the shared library and its loader helpers, the header, demoplan.pc and the CMake package
-# (demoplanConfig.cmake with the demoplan::demoplan target, and its version file).
+# Install rules: the shared library, its vision module and its loader helpers, the header,
+# demoplan.pc and the CMake package (demoplanConfig.cmake with the demoplan::demoplan
+# target, and its version file).
 include(CMakePackageConfigHelpers)
 
 install(TARGETS demoplan EXPORT demoplanTargets
@@ -8,6 +9,9 @@ install(TARGETS demoplan EXPORT demoplanTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES include/demoplan.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The vision module, where the library looks for it: next to itself. Loaded by name and
+# never linked against, so no libdemoplan-vision.so development link.
+install(TARGETS demoplan_vision LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_SKIP)
 # The isolated loader's helpers, where the library looks for them: next to itself.
 install(TARGETS ${DEMOPLAN_LOADERS} RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/demoplan)
 
@@ -34,5 +38,18 @@ if(urdfdom_FOUND)
   string(APPEND DEMOPLAN_PC_LIBS_PRIVATE " -lurdfdom_model")
 endif()
 string(APPEND DEMOPLAN_PC_LIBS_PRIVATE " -lstdc++ -lm -lpthread")
+# -Wl,-rpath,${libdir} in Libs: a prefix such as /opt/demoplan or a user's home is not
+# searched by the dynamic linker, and a pkg-config user would otherwise get a program
+# that links but does not start. A distribution's /usr install needs none.
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(_dp_pc_rpath_default OFF)
+else()
+  set(_dp_pc_rpath_default ON)
+endif()
+option(DEMOPLAN_PC_RPATH "demoplan.pc's Libs carry -Wl,-rpath,\${libdir}" ${_dp_pc_rpath_default})
+set(DEMOPLAN_PC_RPATH_FLAG "")
+if(DEMOPLAN_PC_RPATH)
+  set(DEMOPLAN_PC_RPATH_FLAG "-Wl,-rpath,\${libdir} ")
+endif()
 configure_file(pkgconfig/demoplan.pc.in ${CMAKE_CURRENT_BINARY_DIR}/demoplan.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/demoplan.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,6 +1,6 @@
 # Tests of the public C API, written in C99 and linked against the shared library only.
 foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot capi_trajectory_file capi_plan capi_path_load capi_limits capi_call_limits capi_input_limits capi_quiet capi_mesh_side_files
-                    capi_isolation capi_vision capi_task capi_task_setters capi_lean capi_vision_missing)
+                    capi_isolation capi_vision capi_task capi_task_setters capi_lean capi_vision_missing capi_vision_threads)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.c)
     add_executable(${test} ${test}.c)
     target_link_libraries(${test} PRIVATE demoplan m)
@@ -37,4 +37,10 @@ if(TARGET capi_vision_missing)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(capi_vision_not_the_module PROPERTIES ENVIRONMENT
     "DEMOPLAN_VISION_MODULE=$<TARGET_FILE:demoplan>")
+endif()
+if(TARGET capi_vision_threads)
+  find_package(Threads REQUIRED)
+  target_link_libraries(capi_vision_threads PRIVATE Threads::Threads)
+  # pthread_barrier_t is POSIX 2001.
+  target_compile_definitions(capi_vision_threads PRIVATE _POSIX_C_SOURCE=200112L)
 endif()

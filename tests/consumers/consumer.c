@@ -1,7 +1,10 @@
 /* A user's program: links the installed demoplan through pkg-config or CMake, ranks a
  * small demonstration and prints the best key pose, then loads a mesh file, which the
- * installed library hands to its installed isolated loader (issue 15). Exit status 0
- * means it worked. */
+ * installed library hands to its installed isolated loader (issue 15), and searches an
+ * image for markers, which loads the installed vision module (issue 12). With the
+ * argument --without-vision it expects that call to fail with DP_ERR_UNSUPPORTED and a
+ * message naming the module (which run.sh has moved away). Exit status 0 means it
+ * worked. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -29,7 +32,35 @@ static int load_a_mesh(void) {
   return 0;
 }
 
-int main(void) {
+/* A blank image has no marker: 0 when the call's outcome is the expected one. */
+static int detect_markers(int without_vision) {
+  static unsigned char pixels[32 * 32];
+  dp_image img;
+  size_t count = 99;
+  dp_status s;
+  img.data = pixels;
+  img.width = img.height = 32;
+  img.stride = 32;
+  img.format = DP_PIXEL_GRAY8;
+  s = dp_detect_markers(&img, NULL, NULL, 0, &count);
+  if (without_vision) {
+    if (s != DP_ERR_UNSUPPORTED || !strstr(dp_last_error(), "libdemoplan-vision.so")) {
+      fprintf(stderr, "without the vision module: %s, '%s'\n", dp_status_string(s), dp_last_error());
+      return 1;
+    }
+    printf("markers: %s\n", dp_last_error());
+    return 0;
+  }
+  if (s != DP_OK || count != 0) {
+    fprintf(stderr, "dp_detect_markers failed: %s\n", dp_last_error());
+    return 1;
+  }
+  printf("markers: %zu in a blank image, through the vision module\n", count);
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  const int without_vision = argc > 1 && strcmp(argv[1], "--without-vision") == 0;
   double poses[40 * 7];
   dp_demo *demo = NULL;
   dp_ranking *ranking = NULL;
@@ -67,5 +98,5 @@ int main(void) {
   dp_demo_destroy(demo);
   /* The steepest yaw is at index 25. */
   if (best[0].index < 24 || best[0].index > 26) return 1;
-  return load_a_mesh();
+  return load_a_mesh() || detect_markers(without_vision);
 }

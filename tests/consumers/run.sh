@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# Installs the built tree into a staging prefix, then builds tests/consumers/consumer.c
-# against it twice -- through pkg-config and through find_package -- and runs both.
-# Also checks that the shared library exports dp_* symbols only.
+# Installs the built tree into a staging prefix (not on any search path), then builds
+# tests/consumers/consumer.c against it twice -- through pkg-config (whose --libs alone
+# must make a program that starts) and through find_package -- and runs both, also with
+# the vision module moved away; then runs the installed Python package. Also checks that
+# the shared library exports dp_* symbols only and does not need OpenCV, and that the
+# vision module exports its table getter only.
 set -euo pipefail
+# Nothing but what the installed files say may find the library.
+unset LD_LIBRARY_PATH DEMOPLAN_LIBRARY DEMOPLAN_VISION_MODULE DEMOPLAN_LOADER_DIR
 build=$(cd "$1" && pwd)
 src=$(cd "$2" && pwd)
 work="$build/consumers"
@@ -21,14 +26,59 @@ bad=$(nm -D --defined-only "$lib" | awk '$2 != "A" {print $3}' | grep -v '^dp_' 
 if [ -n "$bad" ]; then echo "symbols other than dp_* exported:"; echo "$bad" | head -20; exit 1; fi
 echo "$(nm -D --defined-only "$lib" | awk '$2 != "A"' | wc -l) symbols, all dp_*"
 
+echo "== the vision module"
+module="$libdir/libdemoplan-vision.so.0"
+[ -e "$module" ] || { echo "$module not installed"; exit 1; }
+exports=$(nm -D --defined-only "$module" | awk '$2 != "A" {sub(/@.*/, "", $3); print $3}')
+[ "$exports" = demoplan_vision_module ] || { echo "the vision module exports: $exports" | head -20; exit 1; }
+if readelf -d "$lib" | grep NEEDED | grep -E 'opencv|apriltag'; then
+  echo "libdemoplan.so.0 needs OpenCV or AprilTag: it must load them with the module only"; exit 1
+fi
+echo "libdemoplan.so.0 needs $(readelf -d "$lib" | grep -c NEEDED) libraries, none of OpenCV's"
+
 echo "== pkg-config consumer"
 export PKG_CONFIG_PATH="$libdir/pkgconfig"
+# No -Wl,-rpath and no LD_LIBRARY_PATH: demoplan.pc's Libs must be enough.
 cc -std=c99 -Wall -Wextra -pedantic -Werror "$src/tests/consumers/consumer.c" -o "$work/consumer_pc" \
-  $(pkg-config --cflags --libs demoplan) -lm -Wl,-rpath,"$libdir"
-"$work/consumer_pc"
+  $(pkg-config --cflags --libs demoplan) -lm
+(cd "$work" && ./consumer_pc)
+
+echo "== without the vision module"
+mv "$module" "$module.moved"
+status=0
+(cd "$work" && ./consumer_pc --without-vision) || status=$?
+mv "$module.moved" "$module"
+[ "$status" = 0 ] || exit "$status"
 
 echo "== CMake find_package consumer"
 cmake -S "$src/tests/consumers/cmake_project" -B "$work/cmake_build" \
   -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$work/cmake_build" >/dev/null
-"$work/cmake_build/consumer"
+(cd "$work" && ./cmake_build/consumer)
+
+echo "== Python package"
+# The installed package, found through PYTHONPATH alone, must find the installed library
+# (no DEMOPLAN_LIBRARY), run without the source tree, and load OpenCV only for vision.
+pydir=$(dirname "$(find "$prefix" -path '*/demoplan/_install_location.py' | head -n1)")
+[ -n "$pydir" ] && [ "$pydir" != . ] || { echo "the Python package is not installed under $prefix"; exit 1; }
+(cd "$work" && env PYTHONPATH="$(dirname "$pydir")" \
+  PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 - "$prefix" <<'PY'
+import os, sys
+prefix = os.path.realpath(sys.argv[1])
+import demoplan
+def mapped(part):
+    with open("/proc/self/maps") as f:
+        return any(part in line for line in f)
+path = os.path.realpath(demoplan.library_path())
+assert path.startswith(prefix + os.sep), "library %s is not the installed one" % path
+assert os.path.realpath(demoplan.__file__).startswith(prefix + os.sep), demoplan.__file__
+assert not mapped("libopencv"), "import demoplan loaded OpenCV"
+demo = demoplan.Demo.from_poses([[0.01 * i, 0, 0, 1, 0, 0, 0] for i in range(12)])
+ranking = demoplan.rank(demo)
+assert len(ranking.top(3)) == 3
+assert demoplan.detect_markers(bytes(32 * 32), width=32, height=32) == []
+assert mapped(os.path.join(prefix, "")) and mapped("libdemoplan-vision.so.0")
+print("python: demoplan %s from %s, vision module loaded on the first vision call"
+      % (demoplan.version_string(), path))
+PY
+)
