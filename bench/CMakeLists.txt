@@ -32,3 +32,9 @@ if(TARGET bench_apriltag)
   target_include_directories(bench_apriltag PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/vision)
   target_compile_definitions(bench_apriltag PRIVATE DEMOPLAN_SHARED_DIR="${DEMOPLAN_SHARED_DIR}")
 endif()
+# The pose-array-only C client of bench/startup.py (issue 12): linked with the shared
+# library, as a user's program is.
+add_executable(startup_client startup_client.c)
+target_link_libraries(startup_client PRIVATE demoplan m)
+target_include_directories(startup_client PRIVATE ${PROJECT_SOURCE_DIR}/tests/capi)
+target_compile_options(startup_client PRIVATE -Wall -Wextra -pedantic)
