@@ -1,29 +1,29 @@
 /*
  * demoplan.h - the only public header of demoplan.
- *
- * demoplan turns a human assembly demonstration into robot motion: pose arrays (or
- * marker images) in, ranked key poses, a collision-free object path and a timed joint
- * trajectory out. This header is C99, self-contained and ABI-stable within a major
- * version.
+ * demoplan turns a human assembly demonstration into robot motion: pose arrays (or marker
+ * images) in, ranked key poses, a collision-free object path and a timed joint trajectory
+ * out. This header is C99, self-contained and ABI-stable within a major version.
  *
  * Conventions (see docs/c-api.md for the long form):
  *  - Every fallible function returns dp_status: DP_OK (0) or a negative error code.
  *    On error, dp_last_error() returns a message for the calling thread that names the
  *    argument, index, row, column or field at fault, and every output handle is set to
  *    NULL. Objects passed in are never left changed by a failing call.
- *  - Poses are double[7] = x, y, z, qw, qx, qy, qz (metres, unit quaternion). Arrays of
+ *  - Poses are double[7] = x, y, z, qw, qx, qy, qz (metres, unit quaternion: an input's
+ *    norm within 1e-6 of 1, then renormalised, else DP_ERR_BAD_QUATERNION). Arrays of
  *    poses are n*7 doubles, row-major. Matrices are row-major. SI units everywhere.
- *  - Quaternions given as input must have a norm within 1e-6 of 1 (they are then
- *    renormalised); anything else is DP_ERR_BAD_QUATERNION.
  *  - Buffers: (out, capacity, count). *count always receives the number of items
  *    available; out == NULL asks only for that number; capacity < count fills nothing
  *    and returns DP_ERR_BUFFER_TOO_SMALL. The library never returns memory that the
  *    caller must free; strings returned are owned by the object they come from.
  *  - Definition structs start with struct_size and are filled by their *_def_init();
  *    fields are only ever appended. A NULL def means the defaults.
- *  - Threads: dp_demo, dp_ranking, dp_mesh and a committed dp_scene are immutable and
- *    may be shared across threads. An uncommitted dp_scene belongs to one thread.
- *    The only global state is the log callback.
+ *  - Threads: dp_demo, dp_ranking, dp_mesh and a committed dp_scene are immutable and may
+ *    be shared across threads; an uncommitted dp_scene belongs to one thread. The only
+ *    global state is the log callback.
+ *  - Vision (dp_detect_*, dp_tracker_*, dp_capture, dp_calibrate_rig) is the module
+ *    libdemoplan-vision.so.MAJOR, which the shared library loads from its own folder at
+ *    the first such call (no call, no OpenCV); if it cannot, DP_ERR_UNSUPPORTED says why.
  */
 #ifndef DEMOPLAN_H
 #define DEMOPLAN_H
