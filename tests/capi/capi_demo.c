@@ -50,6 +50,8 @@ static void check_confidence(const double *poses, const double *times) {
   CHECK(dp_demo_has_confidence(plain) == 0);
   CHECK_STATUS(dp_demo_confidences(plain, out, N, &count), DP_OK);
   CHECK(out[30] == 1.0);
+  dp_demo_destroy(plain);
+  plain = NULL;
 
   dp_rank_def_init(&def);
   CHECK(def.min_confidence == 0.0 && def.weight_by_confidence == 1);
