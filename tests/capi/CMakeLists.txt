@@ -9,6 +9,16 @@ foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot capi_trajectory_
     add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
 endforeach()
+# Issue 15: the API from several threads (capi_threads, also under TSan: make test-tsan)
+# and byte-identical path and trajectory files (capi_determinism).
+find_package(Threads REQUIRED)
+foreach(test IN ITEMS capi_threads capi_determinism)
+  add_executable(${test} ${test}.c)
+  target_link_libraries(${test} PRIVATE demoplan m Threads::Threads)
+  target_compile_options(${test} PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_compile_definitions(${test} PRIVATE DEMOPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
 # capi_limits opens an undecodable video: OpenCV's videoio then loads and unloads backend
 # plugins, one of which leaks 2502 one-byte callocs that LeakSanitizer cannot name (an
 # unloaded module, so no suppression can match it). Under the sanitizers that test runs
