@@ -16,6 +16,7 @@
 #define SCENE_JSON SRC "examples/scenes/l_insertion/scene.json"
 #define URDF SRC "examples/robots/ur5e_like.urdf"
 #define FRAME SRC "examples/recordings/l_insertion/camera0/frame_0000.jpg"
+#define WARNING_SCENE "capi_threads_warning_scene.json"
 
 /* Every number a thread computed, appended in a fixed order: compared with memcmp. */
 typedef struct {
@@ -210,6 +211,19 @@ static void run_threads(const shared *s, const results *ref, const char *what) {
   }
 }
 
+/* The log sink may be called from any thread that calls into demoplan (the header's
+ * rule): it counts under a lock, and the threads swap it while the others log. */
+static pthread_mutex_t log_lock = PTHREAD_MUTEX_INITIALIZER;
+static long log_messages = 0;
+static void count_log(int32_t level, const char *message, void *user) {
+  (void)level;
+  (void)user;
+  if (!message) return;
+  pthread_mutex_lock(&log_lock);
+  ++log_messages;
+  pthread_mutex_unlock(&log_lock);
+}
+
 /* dp_last_error is per thread: each thread fails in its own way and reads its own message,
  * while the others fail too. */
 static void *error_main(void *arg) {
@@ -220,6 +234,13 @@ static void *error_main(void *arg) {
   snprintf(file, sizeof file, "capi_threads_missing_%d.csv", (int)i);
   for (k = 0; k < 200; ++k) {
     if (dp_demo_load_csv(file, &demo) != DP_ERR_IO || !strstr(dp_last_error(), file)) return (void *)1;
+    if (k % 50 == 0 && dp_set_log_callback(count_log, NULL, DP_LOG_DEBUG) != DP_OK) return (void *)1;
+  }
+  {
+    /* A scene with an unknown key loads with a warning, logged on this thread. */
+    dp_scene *scene = NULL;
+    if (dp_scene_load(WARNING_SCENE, &scene) != DP_OK) return (void *)1;
+    dp_scene_destroy(scene);
   }
   return NULL;
 }
@@ -227,16 +248,28 @@ static void *error_main(void *arg) {
 static void test_errors_per_thread(void) {
   pthread_t t[THREADS];
   intptr_t i;
+  write_text(WARNING_SCENE,
+             "{\"obstacles\": [{\"name\": \"G\", \"mesh\": \"" SRC "examples/scenes/l_insertion/G.stl\","
+             " \"pose\": {\"xyz\": [0, 0, 0], \"quat_wxyz\": [1, 0, 0, 0]}}],"
+             " \"object\": {\"name\": \"L\", \"mesh\": \"" SRC "examples/scenes/l_insertion/L.stl\"},"
+             " \"start\": {\"xyz\": [0.044, 0, 0.04], \"quat_wxyz\": [1, 0, 0, 0]},"
+             " \"goal\": {\"xyz\": [0.0625, 0, 0.0009], \"quat_wxyz\": [1, 0, 0, 0]},"
+             " \"bounds\": {\"min\": [-0.09, -0.03, -0.005], \"max\": [0.14, 0.03, 0.07]},"
+             " \"unknown_key_for_a_warning\": 1}\n");
   for (i = 0; i < THREADS; ++i) CHECK(pthread_create(&t[i], NULL, error_main, (void *)i) == 0);
   for (i = 0; i < THREADS; ++i) {
     void *bad = NULL;
     pthread_join(t[i], &bad);
     CHECK(bad == NULL);
   }
+  remove(WARNING_SCENE);
 }
 
 int main(void) {
-  results ref = run(NULL); /* single-threaded, on its own handles */
+  results ref;
+  long logged;
+  CHECK_STATUS(dp_set_log_callback(count_log, NULL, DP_LOG_DEBUG), DP_OK);
+  ref = run(NULL); /* single-threaded, on its own handles */
   CHECK(!ref.failed);
   CHECK(ref.plan_status == DP_PLAN_SOLVED);
   CHECK(ref.ik_solved == 10);
@@ -266,6 +299,12 @@ int main(void) {
     dp_demo_destroy(demo);
   }
   test_errors_per_thread();
+  pthread_mutex_lock(&log_lock);
+  logged = log_messages;
+  pthread_mutex_unlock(&log_lock);
+  printf("log messages: %ld\n", logged);
+  CHECK(logged >= THREADS); /* at least each thread's warning */
+  dp_set_log_callback(NULL, NULL, DP_LOG_ERROR);
   free(ref.v);
   return dp_test_finish("capi_threads");
 }
