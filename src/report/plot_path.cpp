@@ -80,7 +80,8 @@ svg::Shape project(const PathPlot::Obstacle &o, int a, int b, bool first) {
   }
   std::set<std::pair<std::pair<long long, long long>, std::pair<long long, long long>>> drawn;
   for (const auto &[edge, sides] : faces_of_edge) {
-    const bool outline = sides.size() == 1 || std::any_of(sides.begin(), sides.end(), [&](int x) { return x != sides[0]; });
+    // The first side by value: C++17 lambdas cannot capture a structured binding (clang).
+    const bool outline = sides.size() == 1 || std::any_of(sides.begin(), sides.end(), [first = sides[0]](int x) { return x != first; });
     if (!outline) continue;
     std::pair<long long, long long> p0{edge.first[a], edge.first[b]}, p1{edge.second[a], edge.second[b]};
     if (p0 == p1) continue;  // seen end-on
