@@ -10,6 +10,14 @@
 #define DP_ASAN 1
 #endif
 #endif
+// ThreadSanitizer (DEMOPLAN_TSAN=ON) reserves its shadow memory the same way.
+#if defined(__SANITIZE_THREAD__)
+#define DP_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define DP_TSAN 1
+#endif
+#endif
 
 namespace dp {
 #ifdef DP_ASAN

@@ -28,12 +28,13 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
 // CPU time one second above the caller's wall clock (a backstop should the caller die),
 // no core files of hostile input, and the address space. ASan reserves terabytes of
 // shadow memory at start, so under ASan an address-space limit would fail every
-// allocation: there the caller sets ASan's RSS and allocation limits instead.
+// allocation: there the caller sets ASan's RSS and allocation limits instead. TSan's
+// shadow memory is as large, and TSan builds only run the thread tests: no limit there.
 void apply_limits(double time_s, unsigned long long memory_bytes) {
   const auto cpu = static_cast<rlim_t>(std::ceil(time_s)) + 1;
   set_limit(RLIMIT_CPU, cpu, cpu + 1);
   set_limit(RLIMIT_CORE, 0, 0);
-#ifndef DP_ASAN
+#if !defined(DP_ASAN) && !defined(DP_TSAN)
   set_limit(RLIMIT_AS, memory_bytes, memory_bytes);
 #else
   (void)memory_bytes;
