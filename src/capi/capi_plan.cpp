@@ -299,7 +299,13 @@ dp_status dp_path_write_json(const dp_path *path, const char *file) {
   return guard(__func__, [&] {
     require_ptr(path, "path");
     require_ptr(file, "file");
-    dp::plan::write_path_json(path->result, file);
+    // The numbers the accessors return: a loaded path keeps its file's bit for bit.
+    std::vector<std::array<double, 14>> replaced7(path->replaced.size());
+    for (size_t i = 0; i < path->replaced.size(); ++i) {
+      std::copy_n(path->replaced[i].original, 7, replaced7[i].data());
+      std::copy_n(path->replaced[i].replacement, 7, replaced7[i].data() + 7);
+    }
+    dp::plan::write_path_json(path->result, {path->poses7, path->raw7, replaced7}, file);
   });
 }
 

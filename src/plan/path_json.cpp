@@ -10,21 +10,23 @@
 namespace dp::plan {
 namespace {
 
-nlohmann::ordered_json pose_json(const Eigen::Isometry3d &T) {
-  double p[7];
-  pose_to7(T, p);
-  return nlohmann::ordered_json(std::vector<double>(p, p + 7));
+nlohmann::ordered_json pose_json(const double *p7) {
+  return nlohmann::ordered_json(std::vector<double>(p7, p7 + 7));
 }
 
-nlohmann::ordered_json poses_json(const std::vector<Eigen::Isometry3d> &path) {
+// n poses of 7 numbers; a count that disagrees with the isometries is a bug.
+nlohmann::ordered_json poses_json(const std::vector<double> &poses7, size_t n, const char *what) {
+  require(poses7.size() == 7 * n, DP_ERR_INTERNAL,
+          std::string("path file: ") + what + ": " + std::to_string(poses7.size()) + " numbers for " +
+              std::to_string(n) + " poses");
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
-  for (const auto &T : path) a.push_back(pose_json(T));
+  for (size_t i = 0; i < n; ++i) a.push_back(pose_json(&poses7[7 * i]));
   return a;
 }
 
 }  // namespace
 
-nlohmann::ordered_json path_to_json(const ObjectPlanResult &result) {
+nlohmann::ordered_json path_to_json(const ObjectPlanResult &result, const PathNumbers &numbers) {
   const GuidedResult &r = result.guided;
   nlohmann::ordered_json j;
   j["format"] = "demoplan.path";
@@ -35,8 +37,8 @@ nlohmann::ordered_json path_to_json(const ObjectPlanResult &result) {
   j["message"] = r.message;
   j["planner"] = r.planner;
   j["seed"] = r.seed;
-  j["poses"] = poses_json(r.path);
-  j["raw_poses"] = poses_json(r.raw_path);
+  j["poses"] = poses_json(numbers.poses7, r.path.size(), "poses");
+  j["raw_poses"] = poses_json(numbers.raw7, r.raw_path.size(), "raw_poses");
   j["used_key_poses"] = r.used_key_poses;
   j["candidates"] = result.candidates;
   j["subdivision_candidates"] = result.subdivision_candidates;
@@ -61,14 +63,19 @@ nlohmann::ordered_json path_to_json(const ObjectPlanResult &result) {
                         {"outcome", a.outcome}});
   j["attempts"] = attempts;
   nlohmann::ordered_json replaced = nlohmann::ordered_json::array();
-  for (const ReplacedCandidate &c : r.replaced)
+  require(numbers.replaced7.size() == r.replaced.size(), DP_ERR_INTERNAL,
+          "path file: replaced: " + std::to_string(numbers.replaced7.size()) + " pose pairs for " +
+              std::to_string(r.replaced.size()) + " candidates");
+  for (size_t i = 0; i < r.replaced.size(); ++i) {
+    const ReplacedCandidate &c = r.replaced[i];
     replaced.push_back({{"index", c.index},
-                        {"original", pose_json(c.original)},
-                        {"replacement", pose_json(c.replacement)},
+                        {"original", pose_json(numbers.replaced7[i].data())},
+                        {"replacement", pose_json(numbers.replaced7[i].data() + 7)},
                         {"distance", c.distance},
                         {"translation_m", c.translation_m},
                         {"rotation_rad", c.rotation_rad},
                         {"method", c.method}});
+  }
   j["replaced"] = replaced;
   nlohmann::ordered_json skipped = nlohmann::ordered_json::array();
   for (const SkippedCandidate &c : r.skipped)
@@ -92,8 +99,8 @@ nlohmann::ordered_json path_to_json(const ObjectPlanResult &result) {
   return j;
 }
 
-void write_path_json(const ObjectPlanResult &result, const std::string &file) {
-  const std::string text = path_to_json(result).dump(1) + "\n";
+void write_path_json(const ObjectPlanResult &result, const PathNumbers &numbers, const std::string &file) {
+  const std::string text = path_to_json(result, numbers).dump(1) + "\n";
   std::ofstream f(file, std::ios::binary | std::ios::trunc);
   require(static_cast<bool>(f), DP_ERR_IO, "cannot open '" + file + "' for writing");
   f << text;

@@ -12,10 +12,20 @@
 
 namespace dp::plan {
 
-nlohmann::ordered_json path_to_json(const ObjectPlanResult &result);
+// The pose numbers a path file holds: those the path's accessors return. A planned path
+// makes them from its isometries; a loaded one keeps the file's, so that writing it again
+// gives the same numbers bit for bit (rebuilding them from the isometries may change the
+// last bits: fuzz_path_json). Sizes: 7 per pose of result.guided.path and .raw_path, one
+// row per result.guided.replaced.
+struct PathNumbers {
+  const std::vector<double> &poses7, &raw7;
+  const std::vector<std::array<double, 14>> &replaced7;  // original, replacement
+};
+
+nlohmann::ordered_json path_to_json(const ObjectPlanResult &result, const PathNumbers &numbers);
 
 // Throws dp::Error(DP_ERR_IO) naming the file when it cannot be written.
-void write_path_json(const ObjectPlanResult &result, const std::string &file);
+void write_path_json(const ObjectPlanResult &result, const PathNumbers &numbers, const std::string &file);
 
 // A path file read back (path_json_read.cpp). The pose numbers are also kept exactly as
 // written: rebuilding 7 numbers from the isometries in `result` may change last bits.

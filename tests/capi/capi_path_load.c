@@ -120,12 +120,11 @@ static void planned_path_round_trips(void) {
   CHECK(loaded != NULL);
   if (loaded) same_path(planned, loaded, 0);
 
-  /* A loaded path can be written again. Its poses then pass through rotation matrices
-   * (dp_path_write_json writes the result's isometries), which may change last bits. */
+  /* A loaded path written again keeps its numbers bit for bit. */
   if (loaded) {
     CHECK_STATUS(dp_path_write_json(loaded, file2), DP_OK);
     CHECK_STATUS(dp_path_load_json(file2, &again), DP_OK);
-    if (again) same_path(planned, again, 4e-16);
+    if (again) same_path(planned, again, 0);
   }
   remove(file);
   remove(file2);
@@ -295,8 +294,27 @@ static void bad_files_are_rejected(void) {
            "\"m\"");
 }
 
+/* fuzz_path_json's first finding: a path file whose pose numbers are not what the
+ * isometries they make convert back to (this one, from an older writer). Writing the
+ * loaded path rebuilt the numbers from the isometries, so the file written did not load
+ * as the same path; now the loaded numbers are written as they are. */
+static void loaded_file_rewrites_bit_for_bit(void) {
+  const char *file = "capi_path_load_rewritten.json";
+  dp_path *loaded = NULL, *again = NULL;
+  CHECK_STATUS(dp_path_load_json(DEMOPLAN_SOURCE_DIR "/tests/fuzz/regressions/path_json_loaded_poses_rewritten.json",
+                                 &loaded), DP_OK);
+  if (!loaded) return;
+  CHECK_STATUS(dp_path_write_json(loaded, file), DP_OK);
+  CHECK_STATUS(dp_path_load_json(file, &again), DP_OK);
+  if (again) same_path(loaded, again, 0);
+  remove(file);
+  dp_path_destroy(again);
+  dp_path_destroy(loaded);
+}
+
 int main(void) {
   planned_path_round_trips();
+  loaded_file_rewrites_bit_for_bit();
   hand_made_file_loads();
   bad_files_are_rejected();
   return dp_test_finish("capi_path_load");
