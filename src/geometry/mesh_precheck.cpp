@@ -196,6 +196,9 @@ void check_ply(const std::string &d, const std::string &path) {
         require(p.size > 0, DP_ERR_PARSE, where + "unknown property type '" + type + "'");
       }
       elems.back().props.push_back(p);
+    } else if (!key.empty() && key != "ply" && key != "comment" && key != "obj_info") {
+      // assimp spins forever on a header line it does not know (fuzz_mesh_ply: 'pr]operty').
+      throw Error(DP_ERR_PARSE, where + "unknown header keyword '" + excerpt(key) + "'");
     }
   }
   // assimp spins or allocates per item of an element that has nothing to read.

@@ -1,0 +1,30 @@
+/* Inputs the fuzzers of tests/fuzz found (docs/reliability.md), each with the status and
+ * message it must now get, isolated and in-process. (fuzz_path_json's is in
+ * capi_path_load.) */
+#define _POSIX_C_SOURCE 200809L /* setenv */
+#include <stdlib.h>
+
+#include "check.h"
+
+#define REGRESSIONS DEMOPLAN_SOURCE_DIR "/tests/fuzz/regressions/"
+
+/* fuzz_mesh_ply: a header line with an unknown keyword ('pr]operty') made assimp spin
+ * forever: in the helper until its 30 s limit, in-process for ever. demoplan's PLY
+ * check now rejects the line, before assimp runs. */
+static void ply_unknown_header_keyword(void) {
+  const char *isolation[] = {"on", "off"};
+  int k;
+  for (k = 0; k < 2; ++k) {
+    dp_mesh *mesh = NULL;
+    setenv("DEMOPLAN_ISOLATION", isolation[k], 1);
+    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_unknown_header_keyword.ply", NULL, &mesh), DP_ERR_PARSE);
+    CHECK_MESSAGE("PLY header line 4: unknown header keyword 'pr]operty'");
+    CHECK(mesh == NULL);
+  }
+  unsetenv("DEMOPLAN_ISOLATION");
+}
+
+int main(void) {
+  ply_unknown_header_keyword();
+  return dp_test_finish("capi_fuzz_regressions");
+}
