@@ -29,8 +29,12 @@ set_target_properties(demoplan PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map
   EXPORT_NAME demoplan)
 target_link_options(demoplan PRIVATE
-  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map"
-  "LINKER:--no-undefined")
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map")
+# Under TSan (clang) the runtime is linked into programs only: the library's __tsan_*
+# references are resolved by the program that loads it.
+if(NOT DEMOPLAN_TSAN)
+  target_link_options(demoplan PRIVATE "LINKER:--no-undefined")
+endif()
 add_library(demoplan::demoplan ALIAS demoplan)
 
 if(DEMOPLAN_BUILD_STATIC)
