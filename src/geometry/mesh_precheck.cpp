@@ -155,9 +155,12 @@ void walk_ply_ascii(const std::string &d, size_t pos, const std::vector<PlyEleme
 void check_ply(const std::string &d, const std::string &path) {
   require(d.compare(0, 3, "ply") == 0 || d.compare(0, 3, "PLY") == 0, DP_ERR_PARSE,
           path + ": not a PLY file (it does not start with 'ply')");
-  const size_t end = d.find("end_header");
-  require(end != std::string::npos, DP_ERR_PARSE,
-          path + ": PLY header without 'end_header': the file is truncated or not PLY");
+  // end_header starts a line: glued to the end of a property line, assimp spins forever
+  // (fuzz_mesh_ply).
+  const size_t nl = d.find("\nend_header");
+  require(nl != std::string::npos, DP_ERR_PARSE,
+          path + ": PLY header without 'end_header' at the start of a line: the file is truncated or not PLY");
+  const size_t end = nl + 1;
   const size_t body = d.find('\n', end);
   require(body != std::string::npos || d.size() == end + 10, DP_ERR_PARSE,
           path + ": PLY header not terminated by a newline");

@@ -24,7 +24,24 @@ static void ply_unknown_header_keyword(void) {
   unsetenv("DEMOPLAN_ISOLATION");
 }
 
+/* fuzz_mesh_ply again: 'end_header' glued to the end of a property line (after a name of
+ * binary bytes) made assimp spin the same way. It must start a line. */
+static void ply_end_header_inside_a_line(void) {
+  const char *isolation[] = {"on", "off"};
+  int k;
+  for (k = 0; k < 2; ++k) {
+    dp_mesh *mesh = NULL;
+    setenv("DEMOPLAN_ISOLATION", isolation[k], 1);
+    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_end_header_inside_property_line.ply", NULL, &mesh),
+                 DP_ERR_PARSE);
+    CHECK_MESSAGE("PLY header without 'end_header' at the start of a line");
+    CHECK(mesh == NULL);
+  }
+  unsetenv("DEMOPLAN_ISOLATION");
+}
+
 int main(void) {
   ply_unknown_header_keyword();
+  ply_end_header_inside_a_line();
   return dp_test_finish("capi_fuzz_regressions");
 }
