@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -164,6 +165,16 @@ void check_ply(const std::string &d, const std::string &path) {
   const size_t body = d.find('\n', end);
   require(body != std::string::npos || d.size() == end + 10, DP_ERR_PARSE,
           path + ": PLY header not terminated by a newline");
+  // The header is text: a NUL or other control byte in it makes assimp spin forever
+  // (fuzz_mesh_ply: NULs inside a property line).
+  for (size_t i = 0, line = 1; i < end; ++i) {
+    const auto c = static_cast<unsigned char>(d[i]);
+    if (c == '\n') ++line;
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", c);
+    require(c >= 0x20 || c == '\n' || c == '\r' || c == '\t', DP_ERR_PARSE,
+            path + ": PLY header line " + std::to_string(line) + ": control byte " + hex + " in the header");
+  }
   std::istringstream header(d.substr(0, end));
   std::string line, format;
   std::vector<PlyElement> elems;

@@ -40,8 +40,23 @@ static void ply_end_header_inside_a_line(void) {
   unsetenv("DEMOPLAN_ISOLATION");
 }
 
+/* And NUL bytes inside a property line of the header. */
+static void ply_nul_bytes_in_header(void) {
+  const char *isolation[] = {"on", "off"};
+  int k;
+  for (k = 0; k < 2; ++k) {
+    dp_mesh *mesh = NULL;
+    setenv("DEMOPLAN_ISOLATION", isolation[k], 1);
+    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_nul_bytes_in_header.ply", NULL, &mesh), DP_ERR_PARSE);
+    CHECK_MESSAGE("PLY header line 4: control byte 0x00 in the header");
+    CHECK(mesh == NULL);
+  }
+  unsetenv("DEMOPLAN_ISOLATION");
+}
+
 int main(void) {
   ply_unknown_header_keyword();
   ply_end_header_inside_a_line();
+  ply_nul_bytes_in_header();
   return dp_test_finish("capi_fuzz_regressions");
 }
