@@ -38,8 +38,12 @@ set_target_properties(demoplan PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map
   EXPORT_NAME demoplan)
 target_link_options(demoplan PRIVATE
-  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map"
-  "LINKER:--no-undefined" "LINKER:--as-needed")
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map" "LINKER:--as-needed")
+# Under TSan (clang) the runtime is linked into programs only: the library's __tsan_*
+# references are resolved by the program that loads it.
+if(NOT DEMOPLAN_TSAN)
+  target_link_options(demoplan PRIVATE "LINKER:--no-undefined")
+endif()
 add_library(demoplan::demoplan ALIAS demoplan)
 
 # The vision module, installed next to the library with its version: the vision objects,
@@ -58,8 +62,10 @@ set_target_properties(demoplan_vision PROPERTIES
   SOVERSION ${PROJECT_VERSION_MAJOR}
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/vision_module.map)
 target_link_options(demoplan_vision PRIVATE
-  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/vision_module.map"
-  "LINKER:--no-undefined" "LINKER:--as-needed")
+  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/vision_module.map" "LINKER:--as-needed")
+if(NOT DEMOPLAN_TSAN)
+  target_link_options(demoplan_vision PRIVATE "LINKER:--no-undefined")
+endif()
 # Whatever runs the shared library may make a vision call.
 add_dependencies(demoplan demoplan_vision)
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -155,12 +156,25 @@ void walk_ply_ascii(const std::string &d, size_t pos, const std::vector<PlyEleme
 void check_ply(const std::string &d, const std::string &path) {
   require(d.compare(0, 3, "ply") == 0 || d.compare(0, 3, "PLY") == 0, DP_ERR_PARSE,
           path + ": not a PLY file (it does not start with 'ply')");
-  const size_t end = d.find("end_header");
-  require(end != std::string::npos, DP_ERR_PARSE,
-          path + ": PLY header without 'end_header': the file is truncated or not PLY");
+  // end_header starts a line: glued to the end of a property line, assimp spins forever
+  // (fuzz_mesh_ply).
+  const size_t nl = d.find("\nend_header");
+  require(nl != std::string::npos, DP_ERR_PARSE,
+          path + ": PLY header without 'end_header' at the start of a line: the file is truncated or not PLY");
+  const size_t end = nl + 1;
   const size_t body = d.find('\n', end);
   require(body != std::string::npos || d.size() == end + 10, DP_ERR_PARSE,
           path + ": PLY header not terminated by a newline");
+  // The header is text: a NUL or other control byte in it makes assimp spin forever
+  // (fuzz_mesh_ply: NULs inside a property line).
+  for (size_t i = 0, line = 1; i < end; ++i) {
+    const auto c = static_cast<unsigned char>(d[i]);
+    if (c == '\n') ++line;
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02X", c);
+    require(c >= 0x20 || c == '\n' || c == '\r' || c == '\t', DP_ERR_PARSE,
+            path + ": PLY header line " + std::to_string(line) + ": control byte " + hex + " in the header");
+  }
   std::istringstream header(d.substr(0, end));
   std::string line, format;
   std::vector<PlyElement> elems;
@@ -196,6 +210,9 @@ void check_ply(const std::string &d, const std::string &path) {
         require(p.size > 0, DP_ERR_PARSE, where + "unknown property type '" + type + "'");
       }
       elems.back().props.push_back(p);
+    } else if (!key.empty() && key != "ply" && key != "comment" && key != "obj_info") {
+      // assimp spins forever on a header line it does not know (fuzz_mesh_ply: 'pr]operty').
+      throw Error(DP_ERR_PARSE, where + "unknown header keyword '" + excerpt(key) + "'");
     }
   }
   // assimp spins or allocates per item of an element that has nothing to read.

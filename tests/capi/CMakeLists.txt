@@ -1,6 +1,7 @@
 # Tests of the public C API, written in C99 and linked against the shared library only.
 foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot capi_trajectory_file capi_plan capi_path_load capi_limits capi_call_limits capi_input_limits capi_quiet capi_mesh_side_files
-                    capi_isolation capi_vision capi_task capi_task_setters capi_lean capi_vision_missing capi_vision_threads)
+                    capi_isolation capi_vision capi_task capi_task_setters capi_lean capi_vision_missing capi_vision_threads
+                    capi_fuzz_regressions)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.c)
     add_executable(${test} ${test}.c)
     target_link_libraries(${test} PRIVATE demoplan m)
@@ -8,6 +9,16 @@ foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot capi_trajectory_
     target_compile_definitions(${test} PRIVATE DEMOPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()
+endforeach()
+# Issue 15: the API from several threads (capi_threads, also under TSan: make test-tsan)
+# and byte-identical path and trajectory files (capi_determinism).
+find_package(Threads REQUIRED)
+foreach(test IN ITEMS capi_threads capi_determinism)
+  add_executable(${test} ${test}.c)
+  target_link_libraries(${test} PRIVATE demoplan m Threads::Threads)
+  target_compile_options(${test} PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_compile_definitions(${test} PRIVATE DEMOPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 # capi_limits opens an undecodable video: OpenCV's videoio then loads and unloads backend
 # plugins, one of which leaks 2502 one-byte callocs that LeakSanitizer cannot name (an
