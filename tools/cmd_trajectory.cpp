@@ -28,12 +28,16 @@ dp_robot_plan_def default_robot_plan_def() {
   return def;
 }
 
-// Defaults are the library's (dp_robot_plan_def_init), defined once in the core.
+// The CLI's one default of its own: a person at a terminal (or a CI job under a
+// sanitizer) waits longer for a trajectory than the library's 10 s, which suits a cell
+// controller's loop. Every other default is the library's (dp_robot_plan_def_init).
+constexpr double kCliTimeLimit = 30.0;
+
 struct Options {
   std::string scene, path, robot, base, tip, tool, grasp, base_pose, seed, srdf, out;
   std::string max_velocity, max_acceleration, rest, joint_limits, csv;
   std::vector<std::string> package_dirs;
-  double rate = default_robot_plan_def().rate_hz, time_limit = default_robot_plan_def().time_limit_s;
+  double rate = default_robot_plan_def().rate_hz, time_limit = kCliTimeLimit;
   double velocity_scaling = 1, acceleration_scaling = 1;
   bool velocity_scaling_given = false, acceleration_scaling_given = false;
   uint64_t random_seed = 0;
