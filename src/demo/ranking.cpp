@@ -135,17 +135,19 @@ void validate_count(const dp_rank_def &def, size_t n, size_t left_out) {
 // The poses the fit sees: all of them, or those at or above def.min_confidence; with
 // their weights when the fit is confidence-weighted.
 struct FitPoints {
-  std::vector<size_t> index;     // demo index of point k; empty: point k is pose k
-  std::vector<double> own_times; // the points' times when index is not empty
-  const std::vector<double> *times = nullptr;
-  std::vector<double> weights;   // empty: unweighted
-  size_t left_out = 0;
+  const std::vector<double> *demo_times = nullptr;  // the demonstration's (it outlives this)
+  size_t left_out = 0;             // poses below def.min_confidence
+  std::vector<size_t> index;       // with left_out > 0: the demo index of point k
+  std::vector<double> own_times;   // with left_out > 0: the points' times
+  std::vector<double> weights;     // empty: unweighted
 
-  size_t size() const { return times->size(); }
-  size_t demo_index(size_t k) const { return index.empty() ? k : index[k]; }
+  // No pointer into this struct itself: it is returned and may be moved.
+  const std::vector<double> &times() const { return left_out > 0 ? own_times : *demo_times; }
+  size_t size() const { return times().size(); }
+  size_t demo_index(size_t k) const { return left_out > 0 ? index[k] : k; }
   // The values of a per-pose series at the points (the series itself when all are kept).
   std::vector<double> gather(const std::vector<double> &series, const Poll &poll) const {
-    if (index.empty()) return series;
+    if (left_out == 0) return series;
     std::vector<double> out(index.size());
     for (size_t k = 0; k < index.size(); ++k) {
       poll.every(k);
@@ -157,7 +159,7 @@ struct FitPoints {
 
 FitPoints fit_points(const Demo &demo, const dp_rank_def &def, const Poll &poll) {
   FitPoints p;
-  p.times = &demo.times;
+  p.demo_times = &demo.times;
   if (!demo.has_confidence()) return p;
   const size_t n = demo.size();
   if (def.min_confidence > 0) {
@@ -175,7 +177,6 @@ FitPoints fit_points(const Demo &demo, const dp_rank_def &def, const Poll &poll)
       p.index.push_back(i);
       p.own_times.push_back(demo.times[i]);
     }
-    p.times = &p.own_times;
   }
   if (def.weight_by_confidence) {
     p.weights.resize(p.size());
@@ -191,8 +192,8 @@ std::shared_ptr<const FittedCurve> fit(const FitPoints &points, const std::vecto
                                        const dp_rank_def &def, const Poll &poll) {
   const auto checkpoint = [&poll] { poll.now(); };
   if (def.fit == DP_FIT_SPLINE)
-    return fit_smoothing_spline(*points.times, y, def.smoothing, checkpoint, points.weights);
-  return fit_polynomial(*points.times, y, def.degree, checkpoint, points.weights);
+    return fit_smoothing_spline(points.times(), y, def.smoothing, checkpoint, points.weights);
+  return fit_polynomial(points.times(), y, def.degree, checkpoint, points.weights);
 }
 
 // curve.evaluate over every time, in chunks with a poll between them.
@@ -220,7 +221,7 @@ Candidate make_candidate(const Demo &demo, const FitPoints &points, int coordina
   c.curve = fit(points, points.gather(c.values, poll), def, poll);
   poll.now();
   c.fitted.resize(points.size());
-  evaluate_polled(*c.curve, *points.times, 0, c.fitted.data(), poll);
+  evaluate_polled(*c.curve, points.times(), 0, c.fitted.data(), poll);
   poll.now();
   return c;
 }
@@ -246,7 +247,7 @@ Candidate resolve_auto(const Demo &demo, const FitPoints &points, const dp_rank_
     const bool wide = span > 0 && span >= (angle ? def.min_range_rad : def.min_range_m);
     double score = -1;
     if (wide) {
-      evaluate_polled(*cand.curve, *points.times, 1, slope.data(), poll);
+      evaluate_polled(*cand.curve, points.times(), 1, slope.data(), poll);
       double peak = 0;
       for (size_t i = 0; i < slope.size(); ++i) {
         poll.every(i);
@@ -315,7 +316,7 @@ Ranking rank_demo(const Demo &demo, const dp_rank_def &def, CallLimits *limits) 
 
   // d, fitted and the RMS are over the fit's points; k is a point, i its pose.
   std::vector<double> d(n);
-  evaluate_polled(*chosen.curve, *points.times, def.derivative, d.data(), poll);
+  evaluate_polled(*chosen.curve, points.times(), def.derivative, d.data(), poll);
   double sq = 0;
   for (size_t k = 0; k < n; ++k) {
     poll.every(k);
