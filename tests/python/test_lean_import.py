@@ -1,6 +1,7 @@
 """``import demoplan`` loads neither OpenCV (the vision module is loaded by the first
 vision call) nor numpy (imported by the first array conversion); without the module a
-vision call raises DP_ERR_UNSUPPORTED naming the file. Each case in a fresh interpreter."""
+vision call raises DP_ERR_UNSUPPORTED naming the file; nor the slow standard modules
+(dataclasses, pathlib, json...). Each case in a fresh interpreter."""
 
 import json
 import os
@@ -24,6 +25,7 @@ class LeanImportTest(unittest.TestCase):
     def test_import_loads_no_opencv_and_no_numpy(self):
         r = run()
         self.assertEqual(r["after_import"], {"opencv": False, "vision_module": False, "numpy": False})
+        self.assertEqual(r["slow_stdlib_loaded"], [])
         # Lists in and out of the library, no vision: still no OpenCV (numpy is then
         # imported, the binding's arrays being numpy arrays when it can).
         self.assertFalse(r["after_lists"]["opencv"])

@@ -17,7 +17,6 @@ demoplan.h (``_cdecl.py``); no ctypes.
 import os
 import sys
 import sysconfig
-from pathlib import Path
 
 LIBRARY_ENV = "DEMOPLAN_LIBRARY"
 
@@ -38,29 +37,31 @@ def _recorded_candidates(package_dir):
         from . import _install_location  # generated at install time; absent in a source tree
     except ImportError:
         return []
-    libdir = Path(_install_location.LIBDIR)
-    if not libdir.is_absolute():
-        libdir = Path(os.path.normpath(package_dir / libdir))
-    return [libdir / SONAME]
+    libdir = os.path.normpath(os.path.join(package_dir, _install_location.LIBDIR))
+    return [os.path.join(libdir, SONAME)]
 
 
 def _guessed_candidates(package_dir):
     """<prefix>/lib, lib64 and lib/<multiarch> above <prefix>/lib*/python3*/*-packages/demoplan."""
-    parents = package_dir.parents
+    parents = []  # package_dir's parent, grandparent, ... (os.path: pathlib costs 5-40 ms)
+    d = package_dir
+    while os.path.dirname(d) != d:
+        d = os.path.dirname(d)
+        parents.append(d)
     if len(parents) < 4:
         return []
     libdirs = [parents[2]]  # <prefix>/lib (or lib/<multiarch>) itself
     prefix = parents[3]
-    libdirs += [prefix / "lib", prefix / "lib64"]
+    libdirs += [os.path.join(prefix, "lib"), os.path.join(prefix, "lib64")]
     multiarch = sysconfig.get_config_var("MULTIARCH")
     if multiarch:
-        libdirs.append(prefix / "lib" / multiarch)
-    return [d / SONAME for d in libdirs]
+        libdirs.append(os.path.join(prefix, "lib", multiarch))
+    return [os.path.join(d, SONAME) for d in libdirs]
 
 
 def candidate_paths():
     """Library files the package would try, in order (not counting the environment variable)."""
-    package_dir = Path(__file__).resolve().parent
+    package_dir = os.path.dirname(os.path.realpath(__file__))
     seen = []
     for path in _recorded_candidates(package_dir) + _guessed_candidates(package_dir):
         if path not in seen:
@@ -82,10 +83,10 @@ def load(ffi):
 
     tried = []
     for path in candidate_paths():
-        tried.append(str(path))
-        if path.is_file():
+        tried.append(path)
+        if os.path.isfile(path):
             try:
-                return ffi.dlopen(str(path)), str(path)
+                return ffi.dlopen(path), path
             except OSError as e:
                 tried[-1] += " (%s)" % e
     tried.append(SONAME)

@@ -1,11 +1,9 @@
 """Key-pose ranking of a demonstration (the paper's method and its extensions)."""
 
-import dataclasses
-from typing import Any
-
 from ._arrays import OutDoubles, from_c_array, read_structs
 from ._handle import Handle
 from ._lib import MACROS, ffi, lib, text
+from ._record import Record
 from ._rank_def import FIT_LABELS, make_rank_def
 from .demo import Demo
 from .errors import Status, argument_error
@@ -25,8 +23,7 @@ def coordinate_name(coordinate):
     return text(lib.dp_coordinate_name(int(coordinate)), "ascii")
 
 
-@dataclasses.dataclass(frozen=True)
-class KeyPose:
+class KeyPose(Record):
     """One ranked demonstration pose.
 
     Attributes:
@@ -39,13 +36,7 @@ class KeyPose:
         pose: the demonstration pose (7 numbers).
     """
 
-    rank: int
-    index: int
-    t: float
-    value: float
-    fitted: float
-    derivative: float
-    pose: Any
+    __slots__ = ("rank", "index", "t", "value", "fitted", "derivative", "pose")
 
 
 class Ranking(Handle):

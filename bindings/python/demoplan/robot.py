@@ -1,13 +1,11 @@
 """Robots: URDF models, their chain, forward and inverse kinematics, collision checks."""
 
-import dataclasses
-from typing import Any, Optional
-
 from ._args import index_in, name_in, path_in, strings_in
 from ._arrays import OutDoubles, doubles_in
 from ._defs import make_def
 from ._handle import Handle
 from ._lib import MACROS, ffi, lib, struct_dict, text
+from ._record import Record
 from .errors import Status, argument_error
 
 JOINT_TYPES = {MACROS["DP_JOINT_" + n.upper()]: n for n in
@@ -15,45 +13,25 @@ JOINT_TYPES = {MACROS["DP_JOINT_" + n.upper()]: n for n in
 PAIR_REASONS = {MACROS["DP_PAIR_" + n.upper()]: n for n in ("srdf", "adjacent", "never", "always")}
 
 
-@dataclasses.dataclass(frozen=True)
-class JointInfo:
+class JointInfo(Record):
     """A joint of the model (dp_joint_info); ``type`` is "revolute", "prismatic"..."""
 
-    name: str
-    parent_link: str
-    child_link: str
-    type: str
-    has_position_limits: bool
-    lower: float
-    upper: float
-    max_velocity: float
-    max_effort: float
-    mimic_joint: Optional[str]
-    mimic_multiplier: float
-    mimic_offset: float
+    __slots__ = ("name", "parent_link", "child_link", "type", "has_position_limits", "lower",
+                 "upper", "max_velocity", "max_effort", "mimic_joint", "mimic_multiplier",
+                 "mimic_offset")
 
 
-@dataclasses.dataclass(frozen=True)
-class IkResult:
+class IkResult(Record):
     """dp_robot_ik's answer: the joint values ``q`` and how well they reach the pose."""
 
-    q: Any
-    solved: bool
-    attempts: int
-    iterations: int
-    position_error: float
-    orientation_error: float
+    __slots__ = ("q", "solved", "attempts", "iterations", "position_error", "orientation_error")
 
 
-@dataclasses.dataclass(frozen=True)
-class RobotContact:
+class RobotContact(Record):
     """dp_robot_check's answer, with names: ``link`` and ``other_link`` (self-collision)
     are link names or None, ``obstacle`` the scene obstacle's index or -1."""
 
-    colliding: bool
-    link: Optional[str]
-    other_link: Optional[str]
-    obstacle: int
+    __slots__ = ("colliding", "link", "other_link", "obstacle")
 
 
 def _robot_def(base_link, tip_link, package_dirs, rest_joints, options, keep):
@@ -175,7 +153,7 @@ class Robot(Handle):
     def info(self):
         """A summary dict: name, links, joints (dicts), dof, chain joints and limits."""
         info = {"name": self.name, "links": self.link_names,
-                "joints": [dataclasses.asdict(j) for j in self.joints], "dof": self.dof}
+                "joints": [j._asdict() for j in self.joints], "dof": self.dof}
         if self.dof:
             velocity, acceleration = self.chain_limits
             info.update(chain=self.chain_joint_names, max_velocity=velocity,

@@ -1,19 +1,16 @@
 """Scenes: fixed obstacles, one moving object, start, goal and bounds; collision queries."""
 
-import dataclasses
-from typing import Any, Optional
-
 from ._args import index_in, name_in, path_in
 from ._arrays import OutDoubles, doubles_in, from_c_array
 from ._defs import make_def, new_def
 from ._handle import Handle
 from ._lib import MACROS, ffi, lib, struct_dict, text
+from ._record import Record
 from .errors import Status, argument_error
 from .mesh import Mesh
 
 
-@dataclasses.dataclass(frozen=True)
-class Contact:
+class Contact(Record):
     """Result of :meth:`Scene.check_pose` or :meth:`Scene.distance`.
 
     Attributes:
@@ -31,21 +28,14 @@ class Contact:
     another without touching its surface does not.
     """
 
-    colliding: bool
-    obstacle_index: int
-    obstacle: Optional[str]
-    distance: float
-    point_object: Any
-    point_obstacle: Any
+    __slots__ = ("colliding", "obstacle_index", "obstacle", "distance", "point_object",
+                 "point_obstacle")
 
 
-@dataclasses.dataclass(frozen=True)
-class Obstacle:
+class Obstacle(Record):
     """A fixed obstacle of a scene: its name, pose and triangle count."""
 
-    name: str
-    pose: Any
-    triangles: int
+    __slots__ = ("name", "pose", "triangles")
 
 
 def _mesh_ptr(mesh):

@@ -2,8 +2,6 @@
 ``dp_task_run``): the demonstration (a recording or a pose CSV) to the object path and
 the robot's trajectory, with a report of every stage."""
 
-import json
-
 from ._args import path_in
 from ._defs import make_def
 from ._rank_def import make_rank_def
@@ -190,6 +188,7 @@ class TaskResult(Handle):
     @property
     def report(self):
         """The report as a dict (format "demoplan.report", docs/file-formats.md)."""
+        import json  # here: json costs import demoplan 3 ms, and only reports need it
         return json.loads(text(lib.dp_task_result_report_json(self._handle)))
 
     def write_report(self, file):

@@ -2,14 +2,12 @@
 calibration from ChArUco views. Images are numpy uint8 arrays, or bytes-like buffers
 with their width and height when numpy is absent."""
 
-import dataclasses
-from typing import Any
-
 from ._args import index_in, name_in, path_in, strings_in
 from ._arrays import doubles_in, from_c_array, nest, numpy, read_structs
 from ._defs import callback, make_def
 from ._handle import Handle
 from ._lib import MACROS, ffi, lib, struct_dict, text
+from ._record import Record
 from .demo import Demo
 from .errors import Status, argument_error
 
@@ -21,51 +19,25 @@ CORNER_REFINEMENTS = {n: MACROS["DP_CORNERS_" + n.upper()] for n in
 DETECTORS = {n: MACROS["DP_DETECTOR_" + n.upper()] for n in ("auto", "opencv", "apriltag")}
 
 
-@dataclasses.dataclass(frozen=True)
-class Marker:
+class Marker(Record):
     """One detected marker: ``corners`` (4, 2) px clockwise from its top-left; ``pose``
     camera_T_marker when a camera file and marker side were given (``has_pose``)."""
 
-    id: int
-    refined: bool
-    corners: Any
-    has_pose: bool
-    pose: Any
-    rms_px: float
-    alternative_rms_px: float
+    __slots__ = ("id", "refined", "corners", "has_pose", "pose", "rms_px", "alternative_rms_px")
 
 
-@dataclasses.dataclass(frozen=True)
-class ObjectPose:
+class ObjectPose(Record):
     """A tracked object in one frame (dp_object_pose) and the frame's time ``t``."""
 
-    t: float
-    found: bool
-    cameras: int
-    markers: int
-    corners: int
-    rejected_markers: int
-    ambiguous: bool
-    pose: Any
-    rms_px: float
-    confidence: float
-    sigma_position_m: float
-    sigma_rotation_rad: float
+    __slots__ = ("t", "found", "cameras", "markers", "corners", "rejected_markers", "ambiguous",
+                 "pose", "rms_px", "confidence", "sigma_position_m", "sigma_rotation_rad")
 
 
-@dataclasses.dataclass(frozen=True)
-class CameraCalibration:
+class CameraCalibration(Record):
     """One camera of a calibrated rig (dp_camera_calibration); ``camera_matrix`` (3, 3)."""
 
-    width: int
-    height: int
-    views: int
-    corners: int
-    camera_matrix: Any
-    distortion: Any
-    intrinsic_rms_px: float
-    rig_rms_px: float
-    world_T_camera: Any
+    __slots__ = ("width", "height", "views", "corners", "camera_matrix", "distortion",
+                 "intrinsic_rms_px", "rig_rms_px", "world_T_camera")
 
 
 def _refinement(options):
