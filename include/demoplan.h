@@ -18,6 +18,13 @@
  *    caller must free; strings returned are owned by the object they come from.
  *  - Definition structs start with struct_size and are filled by their *_def_init();
  *    fields are only ever appended. A NULL def means the defaults.
+ *  - Handles: every call checks a handle argument against the library's record of the
+ *    handles it made and has not destroyed: NULL is DP_ERR_NULL_POINTER; a destroyed
+ *    handle, one of another type or a pointer it never made is DP_ERR_INVALID_ARGUMENT
+ *    (as far as memory reuse allows: a new handle of the same type at a freed address is
+ *    that handle). Getters that return a value give the answer they document for NULL
+ *    and say why in dp_last_error(); dp_*_destroy ignores NULL and such pointers (a
+ *    second destroy frees nothing).
  *  - Threads: dp_demo, dp_ranking, dp_mesh and a committed dp_scene are immutable and may
  *    be shared across threads; an uncommitted dp_scene belongs to one thread. The only
  *    global state is the log callback.
@@ -854,6 +861,42 @@ typedef struct dp_plan_def {
 
 /** Fills def with the defaults above. NULL is ignored. */
 DP_API void dp_plan_def_init(dp_plan_def *def);
+
+/** One named tuning parameter of dp_plan_def (dp_plan_param_info). Strings are static. */
+typedef struct dp_param_info {
+  const char *name;        /**< e.g. "budget_growth": the field of dp_plan_def it sets */
+  const char *description; /**< unit and meaning, one line */
+  double min_value;        /**< smallest value accepted (see min_exclusive) */
+  double max_value;        /**< largest value accepted; DBL_MAX: any finite value */
+  int32_t min_exclusive;   /**< 1: min_value itself is refused */
+  int32_t integer;         /**< 1: whole numbers only */
+  double default_value;    /**< what dp_plan_def_init sets */
+} dp_param_info;
+
+/** Tuning parameters: the research knobs of dp_plan_def (first_try_time, budget_growth,
+ *  split_try_time, range, checks_per_second, max_step_m, max_step_rad, rotation_length,
+ *  max_candidates, min_separation_s, free_pose_radius) by name, each with its range, in
+ *  the style of zstd's setParameter: set and read through dp_plan_def_set_param /
+ *  dp_plan_def_get_param, listed with dp_plan_param_count / dp_plan_param_info. The
+ *  values are the def's own fields (setting by name or by field is the same), checked
+ *  against the same ranges as dp_plan_object checks them. Number of parameters: */
+DP_API size_t dp_plan_param_count(void);
+
+/** The i-th tuning parameter (0 <= i < dp_plan_param_count()).
+ *  Errors: DP_ERR_NULL_POINTER (out), DP_ERR_OUT_OF_RANGE (i). */
+DP_API dp_status dp_plan_param_info(size_t i, dp_param_info *out);
+
+/** Sets the tuning parameter `name` of def (from dp_plan_def_init) to value. def is left
+ *  unchanged on error. Errors: DP_ERR_NULL_POINTER, DP_ERR_UNKNOWN_NAME (listing the
+ *  names), DP_ERR_NOT_FINITE, DP_ERR_OUT_OF_RANGE (naming the range; a fraction for a
+ *  whole-number parameter), DP_ERR_BAD_STRUCT_SIZE (def->struct_size invalid, or a def of
+ *  an older header too small to hold the parameter). */
+DP_API dp_status dp_plan_def_set_param(dp_plan_def *def, const char *name, double value);
+
+/** Reads the tuning parameter `name` of def into *value. Errors: as dp_plan_def_set_param
+ *  (without the range errors). */
+DP_API dp_status dp_plan_def_get_param(const dp_plan_def *def, const char *name,
+                                       double *value);
 
 /** Plans the scene's object from its start to its goal, guided by demo_or_null (poses
  *  of the object in the scene frame; NULL plans without key poses). def may be NULL.

@@ -4,6 +4,7 @@
 // demonstration when one is given. Exit code 0 when solved, 3 when planning ran but found
 // no path (timeout, cancelled; the output and the path file say what was tried), 1 when
 // a library call fails (bad input).
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -32,6 +33,7 @@ struct PlanOptions {
   uint32_t candidates = d.max_candidates;
   uint64_t max_checks = d.max_checks;
   bool no_postprocess = !d.postprocess, no_local_moves = !d.local_moves, json = false;
+  std::vector<std::string> params;  // NAME=VALUE, set by name after the flags
 
   static dp_rank_def default_rank_def() {
     dp_rank_def def;
@@ -98,6 +100,23 @@ const cli::Renames flag_names = {
 
 void run_checked(const PlanOptions &o);
 
+// --param NAME=VALUE: a tuning parameter by name (demoplan plan-params lists them).
+void set_param(dp_plan_def &def, const std::string &assignment) {
+  const size_t eq = assignment.find('=');
+  double value = 0;
+  size_t used = 0;
+  const std::string name = assignment.substr(0, eq);
+  const std::string text = eq == std::string::npos ? "" : assignment.substr(eq + 1);
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception &) {
+    used = 0;
+  }
+  if (eq == std::string::npos || name.empty() || text.empty() || used != text.size())
+    throw CLI::ValidationError("--param", "'" + assignment + "' is not NAME=NUMBER (demoplan plan-params lists the names)");
+  cli::check(dp_plan_def_set_param(&def, name.c_str(), value));
+}
+
 void run(const PlanOptions &o) {
   cli::user_terms(flag_names, [&] { run_checked(o); });
 }
@@ -128,6 +147,7 @@ void run_checked(const PlanOptions &o) {
   def.resolution = o.resolution;
   def.clearance_margin = o.margin;
   def.free_pose_radius = o.repair_radius;
+  for (const std::string &p : o.params) set_param(def, p);
   // The ranking as dp_plan_object's default (a spline), with the confidence options.
   dp_rank_def rank;
   dp_rank_def_init(&rank);
@@ -248,9 +268,37 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Return the path as planned (no shortcuts, no smoothing)");
   cmd->add_flag("--no-local-moves", o->no_local_moves,
                 "No compliant slide, bisection bridge or approach slide: straight edges and the sampling planner only");
+  cmd->add_option("--param", o->params,
+                  "Tuning parameter NAME=VALUE, after the flags above (repeatable; demoplan plan-params lists them)");
   cmd->add_option("--out", o->out, "Write the path file (JSON, format demoplan.path)");
   cmd->add_flag("--json", o->json, "Machine-readable output");
   cmd->callback([o] { run(*o); });
+
+  auto params_json = std::make_shared<bool>(false);
+  auto *params = app.add_subcommand("plan-params", "List the tuning parameters of plan --param: range, default, meaning");
+  params->add_flag("--json", *params_json, "Machine-readable output");
+  params->callback([params_json] {
+    json all = json::array();
+    for (size_t i = 0; i < dp_plan_param_count(); ++i) {
+      dp_param_info p;
+      cli::check(dp_plan_param_info(i, &p));
+      const bool unbounded = p.max_value == DBL_MAX;
+      if (*params_json) {
+        all.push_back({{"name", p.name}, {"description", p.description}, {"min", p.min_value},
+                       {"max", unbounded ? json(nullptr) : json(p.max_value)},
+                       {"min_exclusive", p.min_exclusive == 1}, {"integer", p.integer == 1},
+                       {"default", p.default_value}});
+        continue;
+      }
+      char range[96];
+      if (unbounded)
+        std::snprintf(range, sizeof range, "%s %g", p.min_exclusive ? ">" : ">=", p.min_value);
+      else
+        std::snprintf(range, sizeof range, "%c%g, %g]", p.min_exclusive ? '(' : '[', p.min_value, p.max_value);
+      std::printf("%-18s %-14s default %-8g %s\n", p.name, range, p.default_value, p.description);
+    }
+    if (*params_json) cli::print_json(all);
+  });
 
   auto json_flag = std::make_shared<bool>(false);
   auto *list = app.add_subcommand("planners", "List the planners selectable by name");

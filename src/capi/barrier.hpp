@@ -59,3 +59,7 @@ bool buffer_ready(const void *out, size_t capacity, size_t available, size_t *co
                   const char *what);
 
 }  // namespace dp::capi
+
+// The overloads of require_ptr for handles (and the rest of the handle check): with the
+// generic one above, so that no entry point can check a handle as a mere pointer.
+#include "capi/handle_registry.hpp"  // IWYU pragma: export

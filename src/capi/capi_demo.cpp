@@ -43,7 +43,7 @@ dp_status dp_demo_from_poses_ex(const double *poses7, const double *times, const
     require_ptr(poses7, "poses7");
     auto d = std::make_unique<dp_demo>();
     d->demo = std::make_shared<const dp::Demo>(dp::make_demo(poses7, times, n, "poses7", confidence));
-    *out = d.release();
+    *out = dp::capi::hand_out(std::move(d));
   });
 }
 
@@ -54,15 +54,15 @@ dp_status dp_demo_load_csv(const char *path, dp_demo **out) {
     require_ptr(path, "path");
     auto d = std::make_unique<dp_demo>();
     d->demo = std::make_shared<const dp::Demo>(dp::load_pose_csv(path));
-    *out = d.release();
+    *out = dp::capi::hand_out(std::move(d));
   });
 }
 
-void dp_demo_destroy(dp_demo *demo) { delete demo; }
+void dp_demo_destroy(dp_demo *demo) { dp::capi::destroy_handle(demo, __func__); }
 
-size_t dp_demo_count(const dp_demo *demo) { return demo ? demo->demo->size() : 0; }
+size_t dp_demo_count(const dp_demo *demo) { return dp::capi::live(demo, __func__) ? demo->demo->size() : 0; }
 
-int32_t dp_demo_has_times(const dp_demo *demo) { return demo && demo->demo->has_times ? 1 : 0; }
+int32_t dp_demo_has_times(const dp_demo *demo) { return dp::capi::live(demo, __func__) && demo->demo->has_times ? 1 : 0; }
 
 dp_status dp_demo_poses(const dp_demo *demo, double *out7, size_t capacity, size_t *count) {
   return guard(__func__, [&] {
@@ -83,7 +83,7 @@ dp_status dp_demo_times(const dp_demo *demo, double *out, size_t capacity, size_
 }
 
 int32_t dp_demo_has_confidence(const dp_demo *demo) {
-  return demo && demo->demo->has_confidence() ? 1 : 0;
+  return dp::capi::live(demo, __func__) && demo->demo->has_confidence() ? 1 : 0;
 }
 
 dp_status dp_demo_confidences(const dp_demo *demo, double *out, size_t capacity, size_t *count) {
@@ -138,18 +138,18 @@ dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def, dp_ranking *
     auto r = std::make_unique<dp_ranking>();
     r->demo = demo->demo;
     r->ranking = dp::rank_demo(*demo->demo, d, &limits);
-    *out = r.release();
+    *out = dp::capi::hand_out(std::move(r));
   });
 }
 
-void dp_ranking_destroy(dp_ranking *ranking) { delete ranking; }
+void dp_ranking_destroy(dp_ranking *ranking) { dp::capi::destroy_handle(ranking, __func__); }
 
 size_t dp_ranking_count(const dp_ranking *ranking) {
-  return ranking ? ranking->ranking.keyposes.size() : 0;
+  return dp::capi::live(ranking, __func__) ? ranking->ranking.keyposes.size() : 0;
 }
 
 int32_t dp_ranking_coordinate(const dp_ranking *ranking) {
-  return ranking ? ranking->ranking.coordinate : DP_COORD_AUTO;
+  return dp::capi::live(ranking, __func__) ? ranking->ranking.coordinate : DP_COORD_AUTO;
 }
 
 const char *dp_coordinate_name(int32_t coordinate) {
@@ -173,11 +173,11 @@ dp_status dp_coordinate_from_name(const char *name, int32_t *coordinate) {
 }
 
 int32_t dp_ranking_derivative_order(const dp_ranking *ranking) {
-  return ranking ? ranking->ranking.derivative_order : 0;
+  return dp::capi::live(ranking, __func__) ? ranking->ranking.derivative_order : 0;
 }
 
 double dp_ranking_fit_rms(const dp_ranking *ranking) {
-  return ranking ? ranking->ranking.fit_rms : 0.0;
+  return dp::capi::live(ranking, __func__) ? ranking->ranking.fit_rms : 0.0;
 }
 
 dp_status dp_ranking_keyposes(const dp_ranking *ranking, dp_keypose *out, size_t capacity,

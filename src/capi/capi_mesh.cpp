@@ -37,7 +37,7 @@ dp_status dp_mesh_load(const char *path, const dp_mesh_load_def *def, dp_mesh **
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     auto m = std::make_unique<dp_mesh>();
     m->mesh = std::make_shared<const dp::Mesh>(dp::load_mesh(path, d.scale, d.up_axis, &limits));
-    *out = m.release();
+    *out = dp::capi::hand_out(std::move(m));
   });
 }
 
@@ -51,20 +51,20 @@ dp_status dp_mesh_from_arrays(const double *vertices, size_t n_vertices, const u
     auto m = std::make_unique<dp_mesh>();
     m->mesh = std::make_shared<const dp::Mesh>(
         dp::mesh_from_arrays(vertices, n_vertices, indices, n_triangles));
-    *out = m.release();
+    *out = dp::capi::hand_out(std::move(m));
   });
 }
 
-void dp_mesh_destroy(dp_mesh *mesh) { delete mesh; }
+void dp_mesh_destroy(dp_mesh *mesh) { dp::capi::destroy_handle(mesh, __func__); }
 
 size_t dp_mesh_triangle_count(const dp_mesh *mesh) {
-  return mesh ? mesh->mesh->triangles.size() : 0;
+  return dp::capi::live(mesh, __func__) ? mesh->mesh->triangles.size() : 0;
 }
 
-size_t dp_mesh_vertex_count(const dp_mesh *mesh) { return mesh ? mesh->mesh->vertices.size() : 0; }
+size_t dp_mesh_vertex_count(const dp_mesh *mesh) { return dp::capi::live(mesh, __func__) ? mesh->mesh->vertices.size() : 0; }
 
 size_t dp_mesh_dropped_primitives(const dp_mesh *mesh) {
-  return mesh ? mesh->mesh->dropped_primitives : 0;
+  return dp::capi::live(mesh, __func__) ? mesh->mesh->dropped_primitives : 0;
 }
 
 dp_status dp_mesh_bounds(const dp_mesh *mesh, double min_xyz[3], double max_xyz[3]) {

@@ -14,7 +14,7 @@ dp_status dp_path_load_json(const char *file, dp_path **out) {
   return guard(__func__, [&] {
     require_ptr(out, "out");
     require_ptr(file, "file");
-    *out = dp::capi::make_path(dp::plan::read_path_json(file)).release();
+    *out = dp::capi::hand_out(dp::capi::make_path(dp::plan::read_path_json(file)));
   });
 }
 

@@ -194,15 +194,16 @@ dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,
     require_ptr(scene, "scene");
     const dp_plan_def d = dp::capi::read_def(def, dp_plan_def_init, dp::capi::plan_def_v1_size, "def");
     const dp::plan::ObjectPlanOptions o = options_of(d);
+    if (demo_or_null) require_ptr(demo_or_null, "demo_or_null");
     const dp::Demo *demo = demo_or_null ? demo_or_null->demo.get() : nullptr;
-    *out = dp::capi::make_path(numbered(dp::plan::plan_object(*scene->scene, demo, o))).release();
+    *out = dp::capi::hand_out(dp::capi::make_path(numbered(dp::plan::plan_object(*scene->scene, demo, o))));
   });
 }
 
-void dp_path_destroy(dp_path *path) { delete path; }
+void dp_path_destroy(dp_path *path) { dp::capi::destroy_handle(path, __func__); }
 
 int32_t dp_path_status(const dp_path *path) {
-  return path ? status_code(path->result.guided.status) : -1;
+  return dp::capi::live(path, __func__) ? status_code(path->result.guided.status) : -1;
 }
 
 const char *dp_plan_status_name(int32_t status) {
@@ -221,7 +222,7 @@ const char *dp_plan_status_name(int32_t status) {
 }
 
 const char *dp_path_message(const dp_path *path) {
-  return path ? path->result.guided.message.c_str() : "";
+  return dp::capi::live(path, __func__) ? path->result.guided.message.c_str() : "";
 }
 
 dp_status dp_path_poses(const dp_path *path, double *out7, size_t capacity, size_t *count) {
@@ -284,17 +285,17 @@ dp_status dp_path_get_certificate(const dp_path *path, dp_path_certificate *out)
 }
 
 uint64_t dp_path_validity_checks(const dp_path *path) {
-  return path ? path->result.guided.validity_checks : 0;
+  return dp::capi::live(path, __func__) ? path->result.guided.validity_checks : 0;
 }
 
 double dp_path_total_time(const dp_path *path) {
-  return path ? path->result.guided.total_time : 0.0;
+  return dp::capi::live(path, __func__) ? path->result.guided.total_time : 0.0;
 }
 
-uint64_t dp_path_seed(const dp_path *path) { return path ? path->result.guided.seed : 0; }
+uint64_t dp_path_seed(const dp_path *path) { return dp::capi::live(path, __func__) ? path->result.guided.seed : 0; }
 
 const char *dp_path_planner(const dp_path *path) {
-  return path ? path->result.guided.planner.c_str() : "";
+  return dp::capi::live(path, __func__) ? path->result.guided.planner.c_str() : "";
 }
 
 dp_status dp_path_write_json(const dp_path *path, const char *file) {

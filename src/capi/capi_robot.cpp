@@ -156,7 +156,7 @@ dp_status load_robot(const char *function, const dp_robot_def *def, dp_robot **o
     }
     dp::stop_if(&limits, "reading the SRDF and joint-limits files");
     if (d.collision_at_load == 1) r->collision_model(&limits);
-    *out = r.release();
+    *out = dp::capi::hand_out(std::move(r));
   });
 }
 
@@ -203,18 +203,18 @@ dp_status dp_robot_from_urdf_string(const char *xml, const char *base_dir, const
   });
 }
 
-void dp_robot_destroy(dp_robot *robot) { delete robot; }
+void dp_robot_destroy(dp_robot *robot) { dp::capi::destroy_handle(robot, __func__); }
 
-const char *dp_robot_name(const dp_robot *robot) { return robot ? robot->model->name.c_str() : nullptr; }
+const char *dp_robot_name(const dp_robot *robot) { return dp::capi::live(robot, __func__) ? robot->model->name.c_str() : nullptr; }
 
-size_t dp_robot_link_count(const dp_robot *robot) { return robot ? robot->model->links.size() : 0; }
+size_t dp_robot_link_count(const dp_robot *robot) { return dp::capi::live(robot, __func__) ? robot->model->links.size() : 0; }
 
 const char *dp_robot_link_name(const dp_robot *robot, size_t i) {
-  if (!robot || i >= robot->model->links.size()) return nullptr;
+  if (!dp::capi::live(robot, __func__) || i >= robot->model->links.size()) return nullptr;
   return robot->model->links[i].name.c_str();
 }
 
-size_t dp_robot_joint_count(const dp_robot *robot) { return robot ? robot->model->joints.size() : 0; }
+size_t dp_robot_joint_count(const dp_robot *robot) { return dp::capi::live(robot, __func__) ? robot->model->joints.size() : 0; }
 
 dp_status dp_robot_joint_info(const dp_robot *robot, size_t i, dp_joint_info *out) {
   return guard(__func__, [&] {
@@ -241,11 +241,11 @@ dp_status dp_robot_joint_info(const dp_robot *robot, size_t i, dp_joint_info *ou
 }
 
 size_t dp_robot_dof(const dp_robot *robot) {
-  return robot && robot->has_chain ? robot->chain.variables.size() : 0;
+  return dp::capi::live(robot, __func__) && robot->has_chain ? robot->chain.variables.size() : 0;
 }
 
 int64_t dp_robot_chain_joint(const dp_robot *robot, size_t k) {
-  if (!robot || !robot->has_chain || k >= robot->chain.variables.size()) return -1;
+  if (!dp::capi::live(robot, __func__) || !robot->has_chain || k >= robot->chain.variables.size()) return -1;
   return robot->chain.variables[k].model_joint;
 }
 
@@ -365,20 +365,20 @@ dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoi
     info.rate_hz = d.rate_hz;
     t->trajectory = dp::time_parameterize(waypoints, n, static_cast<int>(dof), o);
     for (const dp::ChainVariable &v : c.variables) t->joint_names.push_back(v.name);
-    *out = t.release();
+    *out = dp::capi::hand_out(std::move(t));
   });
 }
 
-void dp_trajectory_destroy(dp_trajectory *trajectory) { delete trajectory; }
+void dp_trajectory_destroy(dp_trajectory *trajectory) { dp::capi::destroy_handle(trajectory, __func__); }
 
-size_t dp_trajectory_count(const dp_trajectory *t) { return t ? t->trajectory.count() : 0; }
+size_t dp_trajectory_count(const dp_trajectory *t) { return dp::capi::live(t, __func__) ? t->trajectory.count() : 0; }
 
-size_t dp_trajectory_dof(const dp_trajectory *t) { return t ? t->joint_names.size() : 0; }
+size_t dp_trajectory_dof(const dp_trajectory *t) { return dp::capi::live(t, __func__) ? t->joint_names.size() : 0; }
 
-double dp_trajectory_duration(const dp_trajectory *t) { return t ? t->trajectory.duration : 0.0; }
+double dp_trajectory_duration(const dp_trajectory *t) { return dp::capi::live(t, __func__) ? t->trajectory.duration : 0.0; }
 
 const char *dp_trajectory_joint_name(const dp_trajectory *t, size_t i) {
-  if (!t || i >= t->joint_names.size()) return nullptr;
+  if (!dp::capi::live(t, __func__) || i >= t->joint_names.size()) return nullptr;
   return t->joint_names[i].c_str();
 }
 

@@ -34,6 +34,7 @@ const dp::Scene *committed_scene(const dp_scene *scene, bool required) {
     dp::require(!required, DP_ERR_NULL_POINTER, "scene is NULL");
     return nullptr;
   }
+  require_ptr(scene, "scene");
   dp::require(scene->scene->committed(), DP_ERR_INVALID_STATE,
               "the scene is not committed: call dp_scene_commit first");
   return scene->scene.get();
@@ -227,7 +228,7 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
     rep.blend_tolerance = r.blend_tolerance;
     rep.time_scaling = t->trajectory.time_scaling;
     rep.seconds = r.seconds;
-    *out = t.release();
+    *out = dp::capi::hand_out(std::move(t));
   });
 }
 
@@ -240,7 +241,7 @@ dp_status dp_trajectory_plan_report(const dp_trajectory *trajectory, dp_robot_pl
 }
 
 const char *dp_trajectory_message(const dp_trajectory *trajectory) {
-  return trajectory ? trajectory->message.c_str() : nullptr;
+  return dp::capi::live(trajectory, __func__) ? trajectory->message.c_str() : nullptr;
 }
 
 }  // extern "C"

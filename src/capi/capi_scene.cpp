@@ -65,7 +65,7 @@ dp_status dp_scene_create(const dp_scene_def *def, dp_scene **out) {
     dp::capi::read_def(def, dp_scene_def_init, scene_def_v1_size, "def");
     auto s = std::make_unique<dp_scene>();
     s->scene = std::make_unique<dp::Scene>();
-    *out = s.release();
+    *out = dp::capi::hand_out(std::move(s));
   });
 }
 
@@ -76,7 +76,7 @@ dp_status dp_scene_load(const char *json_path, dp_scene **out) {
     require_ptr(json_path, "json_path");
     auto s = std::make_unique<dp_scene>();
     s->scene = dp::load_scene_json(json_path);
-    *out = s.release();
+    *out = dp::capi::hand_out(std::move(s));
   });
 }
 
@@ -96,11 +96,11 @@ dp_status dp_scene_load_v2(const char *json_path, const dp_scene_load_def *def, 
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     auto s = std::make_unique<dp_scene>();
     s->scene = dp::load_scene_json(json_path, &limits);
-    *out = s.release();
+    *out = dp::capi::hand_out(std::move(s));
   });
 }
 
-void dp_scene_destroy(dp_scene *scene) { delete scene; }
+void dp_scene_destroy(dp_scene *scene) { dp::capi::destroy_handle(scene, __func__); }
 
 dp_status dp_scene_add_obstacle(dp_scene *scene, const char *name, const dp_mesh *mesh,
                                 const double pose[7]) {
@@ -212,7 +212,7 @@ dp_status dp_scene_commit(dp_scene *scene) {
 }
 
 int32_t dp_scene_is_committed(const dp_scene *scene) {
-  return scene && scene->scene->committed() ? 1 : 0;
+  return dp::capi::live(scene, __func__) && scene->scene->committed() ? 1 : 0;
 }
 
 dp_status dp_scene_validate(const dp_scene *scene) {
@@ -223,11 +223,11 @@ dp_status dp_scene_validate(const dp_scene *scene) {
 }
 
 size_t dp_scene_obstacle_count(const dp_scene *scene) {
-  return scene ? scene->scene->obstacles().size() : 0;
+  return dp::capi::live(scene, __func__) ? scene->scene->obstacles().size() : 0;
 }
 
 const char *dp_scene_obstacle_name(const dp_scene *scene, size_t i) {
-  if (!scene || i >= scene->scene->obstacles().size()) return nullptr;
+  if (!dp::capi::live(scene, __func__) || i >= scene->scene->obstacles().size()) return nullptr;
   return scene->scene->obstacles()[i].name.c_str();
 }
 
@@ -254,17 +254,17 @@ dp_status dp_scene_obstacle_mesh(const dp_scene *scene, size_t i, dp_mesh **out)
                 "obstacle index " + std::to_string(i) + " is not below the obstacle count " +
                     std::to_string(obstacles.size()));
     // The mesh is immutable and shared: the new handle is another owner, not a copy.
-    *out = new dp_mesh{obstacles[i].mesh};
+    *out = dp::capi::hand_out(std::unique_ptr<dp_mesh>(new dp_mesh{obstacles[i].mesh}));
   });
 }
 
 const char *dp_scene_object_name(const dp_scene *scene) {
-  if (!scene || !scene->scene->object()) return nullptr;
+  if (!dp::capi::live(scene, __func__) || !scene->scene->object()) return nullptr;
   return scene->scene->object()->name.c_str();
 }
 
 size_t dp_scene_object_triangles(const dp_scene *scene) {
-  if (!scene || !scene->scene->object()) return 0;
+  if (!dp::capi::live(scene, __func__) || !scene->scene->object()) return 0;
   return scene->scene->object()->mesh->triangles.size();
 }
 

@@ -43,13 +43,13 @@ dp_status dp_task_load_json(const char *file, dp_task **out) {
     require_ptr(out, "out");
     auto task = std::make_unique<dp_task>();
     task->spec = dp::task::load_task_file(file);
-    *out = task.release();
+    *out = dp::capi::hand_out(std::move(task));
   });
 }
 
-void dp_task_destroy(dp_task *task) { delete task; }
+void dp_task_destroy(dp_task *task) { dp::capi::destroy_handle(task, __func__); }
 
-const char *dp_task_file(const dp_task *task) { return task ? task->spec.file.c_str() : nullptr; }
+const char *dp_task_file(const dp_task *task) { return dp::capi::live(task, __func__) ? task->spec.file.c_str() : nullptr; }
 
 dp_status dp_task_create(dp_task **out) {
   if (out) *out = nullptr;
@@ -60,7 +60,7 @@ dp_status dp_task_create(dp_task **out) {
     dp_plan_def_init(&task->spec.plan);
     task->spec.planner = task->spec.plan.planner;
     dp_robot_plan_def_init(&task->spec.trajectory);
-    *out = task.release();
+    *out = dp::capi::hand_out(std::move(task));
   });
 }
 
@@ -69,7 +69,8 @@ dp_status dp_task_set_demo(dp_task *task, const dp_demo *demo) {
     require_ptr(task, "task");
     require_ptr(demo, "demo");
     dp::task::TaskSpec &t = task->spec;
-    t.given.demo = std::shared_ptr<dp_demo>(new dp_demo{demo->demo}, dp_demo_destroy);
+    t.given.demo = std::shared_ptr<dp_demo>(dp::capi::hand_out(std::unique_ptr<dp_demo>(new dp_demo{demo->demo})),
+                                           dp_demo_destroy);
     t.recording.reset();
     t.demonstration.clear();
   });
@@ -94,6 +95,7 @@ dp_status dp_task_set_robot(dp_task *task, const dp_robot *robot, const dp_robot
       t.given.robot = nullptr;
       return;
     }
+    require_ptr(robot, "robot");
     dp::require(robot->has_chain, DP_ERR_INVALID_STATE,
                 "the robot has no chain (give dp_robot_def.tip_link when loading it)");
     const dp_robot_plan_def d =
@@ -169,7 +171,7 @@ dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def, dp_task_r
     c.seed = d.seed;
     auto handle = std::make_unique<dp_task_result>();
     handle->result = dp::task::run_task(task->spec, c);
-    *out = handle.release();
+    *out = dp::capi::hand_out(std::move(handle));
   });
   if (s != DP_OK || (*out)->result->status == DP_OK) return s;
   // A failed stage is the run's status; the result still tells what was done.
@@ -177,20 +179,20 @@ dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def, dp_task_r
   return guard(__func__, [&] { throw dp::Error(r.status, r.message); });
 }
 
-void dp_task_result_destroy(dp_task_result *result) { delete result; }
+void dp_task_result_destroy(dp_task_result *result) { dp::capi::destroy_handle(result, __func__); }
 
-int32_t dp_task_result_status(const dp_task_result *r) { return r ? r->result->status : DP_ERR_NULL_POINTER; }
+int32_t dp_task_result_status(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->status : DP_ERR_NULL_POINTER; }
 
-const dp_scene *dp_task_result_scene(const dp_task_result *r) { return r ? r->result->scene.get() : nullptr; }
-const dp_robot *dp_task_result_robot(const dp_task_result *r) { return r ? r->result->robot.get() : nullptr; }
-const dp_demo *dp_task_result_demo(const dp_task_result *r) { return r ? r->result->demo.get() : nullptr; }
-const dp_ranking *dp_task_result_ranking(const dp_task_result *r) { return r ? r->result->ranking.get() : nullptr; }
-const dp_path *dp_task_result_path(const dp_task_result *r) { return r ? r->result->path.get() : nullptr; }
+const dp_scene *dp_task_result_scene(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->scene.get() : nullptr; }
+const dp_robot *dp_task_result_robot(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->robot.get() : nullptr; }
+const dp_demo *dp_task_result_demo(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->demo.get() : nullptr; }
+const dp_ranking *dp_task_result_ranking(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->ranking.get() : nullptr; }
+const dp_path *dp_task_result_path(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->path.get() : nullptr; }
 const dp_trajectory *dp_task_result_trajectory(const dp_task_result *r) {
-  return r ? r->result->trajectory.get() : nullptr;
+  return dp::capi::live(r, __func__) ? r->result->trajectory.get() : nullptr;
 }
 
-size_t dp_task_result_stage_count(const dp_task_result *r) { return r ? r->result->stages.size() : 0; }
+size_t dp_task_result_stage_count(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->stages.size() : 0; }
 
 dp_status dp_task_result_stage(const dp_task_result *r, size_t stage, dp_task_stage *out) {
   return guard(__func__, [&] {
@@ -220,12 +222,12 @@ dp_status dp_task_result_stage_counter(const dp_task_result *r, size_t stage, si
 }
 
 const char *dp_task_result_stage_warning(const dp_task_result *r, size_t stage, size_t k) {
-  if (!r || stage >= r->result->stages.size() || k >= r->result->stages[stage].warnings.size()) return nullptr;
+  if (!dp::capi::live(r, __func__) || stage >= r->result->stages.size() || k >= r->result->stages[stage].warnings.size()) return nullptr;
   return r->result->stages[stage].warnings[k].c_str();
 }
 
 const char *dp_task_result_report_json(const dp_task_result *r) {
-  return r ? r->result->report_json.c_str() : nullptr;
+  return dp::capi::live(r, __func__) ? r->result->report_json.c_str() : nullptr;
 }
 
 dp_status dp_task_result_write_report(const dp_task_result *result, const char *file) {

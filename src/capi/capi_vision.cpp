@@ -261,7 +261,7 @@ dp_status dp_tracker_create(const char *const *camera_files, const double *world
     }
     auto t = std::make_unique<dp_tracker>();
     t->tracker = std::make_unique<v::Tracker>(std::move(cams), std::move(layout), o);
-    *out = t.release();
+    *out = dp::capi::hand_out(std::move(t));
   });
 }
 
@@ -299,11 +299,11 @@ dp_status dp_capture(const char *rig_file, const char *objects_file, const dp_tr
       t->tracker =
           dp::run_on_worker(std::move(work), limits, "capturing the recording", [&relay] { relay.forward(); });
     }
-    *out = t.release();
+    *out = dp::capi::hand_out(std::move(t));
   });
 }
 
-void dp_tracker_destroy(dp_tracker *tracker) { delete tracker; }
+void dp_tracker_destroy(dp_tracker *tracker) { dp::capi::destroy_handle(tracker, __func__); }
 
 dp_status dp_tracker_push_frame(dp_tracker *tracker, uint32_t camera, double t, const dp_image *image) {
   return guard(__func__, [&] {
@@ -327,18 +327,18 @@ dp_status dp_tracker_flush(dp_tracker *tracker) {
   });
 }
 
-size_t dp_tracker_camera_count(const dp_tracker *tracker) { return tracker ? tracker->tracker->cameras().size() : 0; }
+size_t dp_tracker_camera_count(const dp_tracker *tracker) { return dp::capi::live(tracker, __func__) ? tracker->tracker->cameras().size() : 0; }
 
 size_t dp_tracker_object_count(const dp_tracker *tracker) {
-  return tracker ? tracker->tracker->layout().objects.size() : 0;
+  return dp::capi::live(tracker, __func__) ? tracker->tracker->layout().objects.size() : 0;
 }
 
 const char *dp_tracker_object_name(const dp_tracker *tracker, size_t object) {
-  if (!tracker || object >= tracker->tracker->layout().objects.size()) return nullptr;
+  if (!dp::capi::live(tracker, __func__) || object >= tracker->tracker->layout().objects.size()) return nullptr;
   return tracker->tracker->layout().objects[object].name.c_str();
 }
 
-size_t dp_tracker_frame_count(const dp_tracker *tracker) { return tracker ? tracker->tracker->frames().size() : 0; }
+size_t dp_tracker_frame_count(const dp_tracker *tracker) { return dp::capi::live(tracker, __func__) ? tracker->tracker->frames().size() : 0; }
 
 dp_status dp_tracker_object_pose(const dp_tracker *tracker, size_t frame, size_t object, double *t,
                                  dp_object_pose *out) {
@@ -430,7 +430,7 @@ dp_status dp_tracker_demo(const dp_tracker *tracker, const char *moving, const c
     require(std::isfinite(smoothing_sigma_s), DP_ERR_NOT_FINITE, "smoothing_sigma_s is not finite");
     auto d = std::make_unique<dp_demo>();
     d->demo = std::make_shared<const dp::Demo>(tr.demo(moving, fixed, smoothing_sigma_s));
-    *out = d.release();
+    *out = dp::capi::hand_out(std::move(d));
   });
 }
 

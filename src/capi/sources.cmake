@@ -1,6 +1,8 @@
 target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/barrier.cpp
   ${CMAKE_CURRENT_LIST_DIR}/last_error.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/handle_registry.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/handle_names.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_core.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_demo.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_robot.cpp
@@ -8,6 +10,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/trajectory_info.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_mesh.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_plan.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capi_plan_params.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_path_load.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/capi_vision_defs.cpp

@@ -51,8 +51,24 @@ dp_status service_set_input_limit(int32_t kind, uint64_t max_bytes) noexcept {
   }
 }
 
-const Services services = {sizeof(Services), DP_VERSION_NUMBER, service_fail, service_log, service_input_limit,
-                           service_set_input_limit};
+int32_t service_register_handle(const void *handle, int32_t kind) noexcept {
+  try {
+    dp::capi::register_handle(handle, kind);
+    return DP_OK;
+  } catch (...) {
+    return DP_ERR_OUT_OF_MEMORY;
+  }
+}
+
+int32_t service_unregister_handle(const void *handle, int32_t kind) noexcept {
+  return dp::capi::unregister_handle(handle, kind) ? 1 : 0;
+}
+
+int32_t service_live_handle_kind(const void *handle) noexcept { return dp::capi::live_handle_kind(handle); }
+
+const Services services = {sizeof(Services),         DP_VERSION_NUMBER,         service_fail,
+                           service_log,              service_input_limit,       service_set_input_limit,
+                           service_register_handle,  service_unregister_handle, service_live_handle_kind};
 
 // $DEMOPLAN_VISION_MODULE when set (the only place tried), else the file next to this
 // library, as installed and as in the build tree.

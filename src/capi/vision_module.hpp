@@ -6,7 +6,7 @@
 // built from one source tree, so the version check is equality.
 //
 // Process state lives in the core only and reaches the module through Services: the
-// calling thread's last error, the log sink, the input limits. The module's
+// calling thread's last error, the log sink, the input limits, the live handles. The module's
 // definitions of dp::capi::fail, dp::log and dp::input_limit forward to them
 // (vision_module_entry.cpp); the static library has no module and no forwarding.
 #pragma once
@@ -49,6 +49,11 @@ struct Services {
   void (*log)(int32_t level, const char *message);
   uint64_t (*input_limit)(int32_t kind);  // 0 for an unknown kind
   dp_status (*set_input_limit)(int32_t kind, uint64_t max_bytes);
+  // The record of live handles (capi/handle_registry.hpp): a tracker or demonstration
+  // the module makes is recorded in the core's, where every other entry point checks it.
+  int32_t (*register_handle)(const void *handle, int32_t kind);  // DP_OK or OUT_OF_MEMORY
+  int32_t (*unregister_handle)(const void *handle, int32_t kind);  // 1 if it was live
+  int32_t (*live_handle_kind)(const void *handle);
 };
 
 struct Table {

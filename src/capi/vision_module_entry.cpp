@@ -1,7 +1,9 @@
 // libdemoplan-vision's side of capi/vision_module.hpp: its one export, and the process
 // state functions that the rest of its code calls, defined here as calls into the core
 // (so that a vision call's error reaches the caller's dp_last_error, its messages the
-// log sink, and dp_set_input_limit its file reads). Linked into the module only.
+// log sink, dp_set_input_limit its file reads, and the handles it makes the core's record
+// of live handles). Linked into the module only.
+#include <new>
 #include <string>
 
 #include "capi/barrier.hpp"
@@ -18,6 +20,12 @@ const vm::Services *services = nullptr;
 
 namespace dp::capi {
 dp_status fail(dp_status status, const std::string &message) { return services->fail(status, message.c_str()); }
+
+void register_handle(const void *handle, int32_t kind) {
+  if (services->register_handle(handle, kind) != DP_OK) throw std::bad_alloc();
+}
+bool unregister_handle(const void *handle, int32_t kind) { return services->unregister_handle(handle, kind) != 0; }
+int32_t live_handle_kind(const void *handle) { return services->live_handle_kind(handle); }
 }  // namespace dp::capi
 
 namespace dp {

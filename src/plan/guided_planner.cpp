@@ -1,4 +1,5 @@
 #include "plan/guided_planner.hpp"
+#include "plan/plan_params.hpp"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -688,20 +689,17 @@ void validate_request(const Se3Setup &setup, const GuidedRequest &q) {
   canonical_planner_name(q.planner);
   require_time(q.time_limit, "time_limit", "the whole call's budget");
   require_time(q.segment_time, "segment_time", "t_e, the budget of one segment attempt");
-  require_time(q.first_try_time, "first_try_time", "the unguided first try");
-  require(std::isfinite(q.split_try_time) && q.split_try_time >= 0, DP_ERR_OUT_OF_RANGE,
-          "split_try_time must be >= 0 (0: a segment with a candidate inside is split as soon "
-          "as its straight edge fails)");
-  require(std::isfinite(q.checks_per_second) && q.checks_per_second >= 0 &&
-              q.checks_per_second * q.segment_time < 1e15,
-          DP_ERR_OUT_OF_RANGE, "checks_per_second must be >= 0 (0 = budgets in seconds)");
-  require(std::isfinite(q.range) && q.range >= 0, DP_ERR_OUT_OF_RANGE,
-          "range must be >= 0 (0 = the planner's default)");
+  // The tuning parameters' ranges are plan_params.cpp's (the named call checks the same).
+  check_plan_param("first_try_time", q.first_try_time);
+  check_plan_param("split_try_time", q.split_try_time);
+  check_plan_param("checks_per_second", q.checks_per_second);
+  require(q.checks_per_second * q.segment_time < 1e15, DP_ERR_OUT_OF_RANGE,
+          "checks_per_second * segment_time must be < 1e15 (a budget's count of checks)");
+  check_plan_param("range", q.range);
   require(
       std::isfinite(q.first_try_fraction) && q.first_try_fraction > 0 && q.first_try_fraction <= 1,
       DP_ERR_OUT_OF_RANGE, "first_try_fraction must be in (0, 1]");
-  require(std::isfinite(q.budget_growth) && q.budget_growth >= 1 && q.budget_growth <= 1e3,
-          DP_ERR_OUT_OF_RANGE, "budget_growth must be in [1, 1000]");
+  check_plan_param("budget_growth", q.budget_growth);
   validate_options(q.free_pose);
   require_pose(q.start, "start");
   require_pose(q.goal, "goal");

@@ -1,4 +1,5 @@
 #include "plan/object_planning.hpp"
+#include "plan/plan_params.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -104,15 +105,13 @@ void validate(const ObjectPlanOptions &o) {
   require_positive(o.resolution, "resolution");
   require(std::isfinite(o.clearance_margin) && o.clearance_margin >= 0, DP_ERR_OUT_OF_RANGE,
           "clearance_margin must be >= 0 (m kept free by shortcut edges; 0: none)");
-  require(std::isfinite(o.max_step_m) && o.max_step_m >= 0, DP_ERR_OUT_OF_RANGE,
-          "max_step_m must be >= 0 (0: no extra cap)");
-  require(std::isfinite(o.max_step_rad) && o.max_step_rad >= 0, DP_ERR_OUT_OF_RANGE,
-          "max_step_rad must be >= 0 (0: no extra cap)");
-  require_positive(o.free_pose_radius, "free_pose_radius");
-  require(std::isfinite(o.rotation_length) && o.rotation_length >= 0, DP_ERR_OUT_OF_RANGE,
-          "rotation_length must be >= 0 (0 = the part's radius)");
-  require(std::isfinite(o.min_separation_s) && o.min_separation_s >= 0, DP_ERR_OUT_OF_RANGE,
-          "min_separation_s must be >= 0");
+  // The tuning parameters' ranges are plan_params.cpp's (the named call checks the same).
+  check_plan_param("max_step_m", o.max_step_m);
+  check_plan_param("max_step_rad", o.max_step_rad);
+  check_plan_param("free_pose_radius", o.free_pose_radius);
+  check_plan_param("rotation_length", o.rotation_length);
+  check_plan_param("min_separation_s", o.min_separation_s);
+  check_plan_param("max_candidates", static_cast<double>(o.max_candidates));
   // Checked here too (the guided loop checks the others), before any ranking.
   require(!std::isnan(o.time_limit), DP_ERR_NOT_FINITE, "time_limit must be a number, not NaN");
   std::ostringstream m;

@@ -13,6 +13,7 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/path_json.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path_json_read.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path_postprocess.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/plan_params.cpp
   ${CMAKE_CURRENT_LIST_DIR}/planner_registry.cpp
   ${CMAKE_CURRENT_LIST_DIR}/se3_motion_validator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/se3_setup.cpp

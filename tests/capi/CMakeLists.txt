@@ -1,7 +1,7 @@
 # Tests of the public C API, written in C99 and linked against the shared library only.
 foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot capi_trajectory_file capi_plan capi_path_load capi_limits capi_call_limits capi_input_limits capi_quiet capi_mesh_side_files
                     capi_isolation capi_vision capi_task capi_task_setters capi_lean capi_vision_missing capi_vision_threads
-                    capi_fuzz_regressions)
+                    capi_fuzz_regressions capi_handles capi_plan_params)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.c)
     add_executable(${test} ${test}.c)
     target_link_libraries(${test} PRIVATE demoplan m)

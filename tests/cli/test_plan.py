@@ -78,6 +78,28 @@ class PlanTest(CliTestCase):
         self.assertEqual(r.returncode, 0)
         self.assertRegex(r.stdout, r"--repair-radius FLOAT=0\.005\b")
 
+    def test_plan_params_lists_the_tuning_parameters_with_ranges(self):
+        r = run("plan-params", "--json")
+        self.assertSucceeded(r)
+        params = {p["name"]: p for p in json.loads(r.stdout)}
+        self.assertEqual((params["budget_growth"]["min"], params["budget_growth"]["max"]), (1, 1000))
+        self.assertIsNone(params["split_try_time"]["max"])  # any finite value
+        self.assertTrue(params["max_candidates"]["integer"])
+        text = run("plan-params")
+        self.assertSucceeded(text)
+        self.assertRegex(text.stdout, r"budget_growth\s+\[1, 1000\]\s+default 2\b")
+
+    def test_param_sets_a_tuning_parameter_and_refuses_a_bad_one(self):
+        r = run("plan", "--scene", L_SCENE, "--demo", L_DEMO, "--json", "--param", "max_candidates=3")
+        self.assertSucceeded(r)
+        self.assertEqual(len(json.loads(r.stdout)["candidates"]), 3)
+        r = run("plan", "--scene", L_SCENE, "--param", "budget_growth=0.5")
+        self.assertFailedWith(r, "0.5 must be in [1, 1000]", "DP_ERR_OUT_OF_RANGE")
+        r = run("plan", "--scene", L_SCENE, "--param", "no_such_knob=1")
+        self.assertFailedWith(r, "unknown tuning parameter 'no_such_knob'", "DP_ERR_UNKNOWN_NAME")
+        r = run("plan", "--scene", L_SCENE, "--param", "budget_growth")
+        self.assertFailedWith(r, "NAME=NUMBER", code=2)
+
     def test_missing_required_option_is_a_usage_error(self):
         r = run("plan", "--demo", L_DEMO)
         self.assertFailedWith(r, "--scene", code=2)

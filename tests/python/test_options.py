@@ -25,6 +25,28 @@ class DefaultOptionsTest(TestCase):
         self.assertEqual(demoplan.default_options("detect")["dictionary"], "DICT_6X6_250")
 
 
+class PlanParamsTest(TestCase):
+    def test_every_tuning_parameter_is_a_plan_keyword_with_its_default(self):
+        params = demoplan.plan_params()
+        defaults = demoplan.default_options("plan")
+        self.assertIn("budget_growth", [p["name"] for p in params])
+        for p in params:
+            self.assertIn(p["name"], defaults)
+            self.assertEqual(defaults[p["name"]], p["default_value"], p["name"])
+            self.assertLessEqual(p["min_value"], p["default_value"])
+            self.assertLessEqual(p["default_value"], p["max_value"])
+            self.assertIsInstance(p["integer"], bool)
+
+    def test_out_of_range_refused_by_the_planner_with_the_table_message(self):
+        scene = demoplan.Scene.load(os.path.join(L_DIR, "scene.json"))
+        try:
+            e = self.assertStatus("DP_ERR_OUT_OF_RANGE", demoplan.plan_object, scene,
+                                  free_pose_radius=0)
+            self.assertIn("free_pose_radius = 0 must be > 0", e.message)
+        finally:
+            scene.close()
+
+
 class PlanOptionsTest(TestCase):
     @classmethod
     def setUpClass(cls):

@@ -31,7 +31,7 @@ from .demo import DEFAULT_RATE_HZ, Demo
 from .errors import DemoplanError, Status, status_name
 from .log import LOG_DEBUG, LOG_ERROR, LOG_INFO, LOG_WARNING, log_to_logging, set_log_callback
 from .mesh import UP_AXIS_CONVERT, UP_AXIS_KEEP, Mesh
-from .plan import Path, plan_object, planner_names
+from .plan import Path, plan_object, plan_params, planner_names
 from .poses import (IDENTITY, compose, inverse, matrix_to_pose, pose_from_xyz_rpy,
                     pose_to_matrix, quat_to_rpy, relative, rpy_to_quat)
 from .ranking import (COORD_ANGLE, COORD_AUTO, COORD_PITCH, COORD_ROLL, COORD_X, COORD_Y,
@@ -73,7 +73,7 @@ __all__ = [
     "COORD_ANGLE", "FIT_POLYNOMIAL", "FIT_SPLINE",
     "Mesh", "UP_AXIS_KEEP", "UP_AXIS_CONVERT",
     "Scene", "Contact", "Obstacle",
-    "plan_object", "Path", "planner_names", "AXES", "FRAMES",
+    "plan_object", "Path", "planner_names", "plan_params", "AXES", "FRAMES",
     "Robot", "JointInfo", "IkResult", "RobotContact", "Trajectory", "plan_robot",
     "detect_markers", "Marker", "Tracker", "ObjectPose", "capture", "calibrate_rig",
     "CameraCalibration", "default_options", "Task", "TaskResult", "run_task",

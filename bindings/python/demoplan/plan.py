@@ -22,6 +22,22 @@ def planner_names():
     return [text(lib.dp_planner_name(i)) for i in range(lib.dp_planner_count())]
 
 
+def plan_params():
+    """The tuning parameters of planning (dp_plan_param_info): a list of dicts with
+    ``name``, ``description``, ``min_value``, ``max_value`` (``sys.float_info.max``: any
+    finite value), ``min_exclusive``, ``integer`` and ``default_value``. Each name is also
+    a keyword of :func:`plan_object`, checked against the same range by the planner."""
+    info = ffi.new("dp_param_info *")
+    out = []
+    for i in range(lib.dp_plan_param_count()):
+        lib.dp_plan_param_info(i, info)
+        d = struct_dict(info[0])
+        d["min_exclusive"] = bool(d["min_exclusive"])
+        d["integer"] = bool(d["integer"])
+        out.append(d)
+    return out
+
+
 class Path(Handle):
     """A planned object path and its report (immutable)."""
 

@@ -2217,6 +2217,193 @@ extern "C" {
     #[doc = " Fills def with the defaults above. NULL is ignored."]
     pub fn dp_plan_def_init(def: *mut dp_plan_def);
 }
+#[doc = " One named tuning parameter of dp_plan_def (dp_plan_param_info). Strings are static."]
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct dp_param_info {
+    #[doc = "< e.g. \"budget_growth\": the field of dp_plan_def it sets"]
+    pub name: *const ::std::os::raw::c_char,
+    #[doc = "< unit and meaning, one line"]
+    pub description: *const ::std::os::raw::c_char,
+    #[doc = "< smallest value accepted (see min_exclusive)"]
+    pub min_value: f64,
+    #[doc = "< largest value accepted; DBL_MAX: any finite value"]
+    pub max_value: f64,
+    #[doc = "< 1: min_value itself is refused"]
+    pub min_exclusive: i32,
+    #[doc = "< 1: whole numbers only"]
+    pub integer: i32,
+    #[doc = "< what dp_plan_def_init sets"]
+    pub default_value: f64,
+}
+#[test]
+fn bindgen_test_layout_dp_param_info() {
+    assert_eq!(
+        ::std::mem::size_of::<dp_param_info>(),
+        48usize,
+        concat!("Size of: ", stringify!(dp_param_info))
+    );
+    assert_eq!(
+        ::std::mem::align_of::<dp_param_info>(),
+        8usize,
+        concat!("Alignment of ", stringify!(dp_param_info))
+    );
+    fn test_field_name() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<dp_param_info>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).name) as usize - ptr as usize
+            },
+            0usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(dp_param_info),
+                "::",
+                stringify!(name)
+            )
+        );
+    }
+    test_field_name();
+    fn test_field_description() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<dp_param_info>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).description) as usize - ptr as usize
+            },
+            8usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(dp_param_info),
+                "::",
+                stringify!(description)
+            )
+        );
+    }
+    test_field_description();
+    fn test_field_min_value() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<dp_param_info>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).min_value) as usize - ptr as usize
+            },
+            16usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(dp_param_info),
+                "::",
+                stringify!(min_value)
+            )
+        );
+    }
+    test_field_min_value();
+    fn test_field_max_value() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<dp_param_info>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).max_value) as usize - ptr as usize
+            },
+            24usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(dp_param_info),
+                "::",
+                stringify!(max_value)
+            )
+        );
+    }
+    test_field_max_value();
+    fn test_field_min_exclusive() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<dp_param_info>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).min_exclusive) as usize - ptr as usize
+            },
+            32usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(dp_param_info),
+                "::",
+                stringify!(min_exclusive)
+            )
+        );
+    }
+    test_field_min_exclusive();
+    fn test_field_integer() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<dp_param_info>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).integer) as usize - ptr as usize
+            },
+            36usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(dp_param_info),
+                "::",
+                stringify!(integer)
+            )
+        );
+    }
+    test_field_integer();
+    fn test_field_default_value() {
+        assert_eq!(
+            unsafe {
+                let uninit = ::std::mem::MaybeUninit::<dp_param_info>::uninit();
+                let ptr = uninit.as_ptr();
+                ::std::ptr::addr_of!((*ptr).default_value) as usize - ptr as usize
+            },
+            40usize,
+            concat!(
+                "Offset of field: ",
+                stringify!(dp_param_info),
+                "::",
+                stringify!(default_value)
+            )
+        );
+    }
+    test_field_default_value();
+}
+extern "C" {
+    #[doc = " Tuning parameters: the research knobs of dp_plan_def (first_try_time, budget_growth,"]
+    #[doc = "  split_try_time, range, checks_per_second, max_step_m, max_step_rad, rotation_length,"]
+    #[doc = "  max_candidates, min_separation_s, free_pose_radius) by name, each with its range, in"]
+    #[doc = "  the style of zstd's setParameter: set and read through dp_plan_def_set_param /"]
+    #[doc = "  dp_plan_def_get_param, listed with dp_plan_param_count / dp_plan_param_info. The"]
+    #[doc = "  values are the def's own fields (setting by name or by field is the same), checked"]
+    #[doc = "  against the same ranges as dp_plan_object checks them. Number of parameters:"]
+    pub fn dp_plan_param_count() -> usize;
+}
+extern "C" {
+    #[doc = " The i-th tuning parameter (0 <= i < dp_plan_param_count())."]
+    #[doc = "  Errors: DP_ERR_NULL_POINTER (out), DP_ERR_OUT_OF_RANGE (i)."]
+    pub fn dp_plan_param_info(i: usize, out: *mut dp_param_info) -> dp_status;
+}
+extern "C" {
+    #[doc = " Sets the tuning parameter `name` of def (from dp_plan_def_init) to value. def is left"]
+    #[doc = "  unchanged on error. Errors: DP_ERR_NULL_POINTER, DP_ERR_UNKNOWN_NAME (listing the"]
+    #[doc = "  names), DP_ERR_NOT_FINITE, DP_ERR_OUT_OF_RANGE (naming the range; a fraction for a"]
+    #[doc = "  whole-number parameter), DP_ERR_BAD_STRUCT_SIZE (def->struct_size invalid, or a def of"]
+    #[doc = "  an older header too small to hold the parameter)."]
+    pub fn dp_plan_def_set_param(
+        def: *mut dp_plan_def,
+        name: *const ::std::os::raw::c_char,
+        value: f64,
+    ) -> dp_status;
+}
+extern "C" {
+    #[doc = " Reads the tuning parameter `name` of def into *value. Errors: as dp_plan_def_set_param"]
+    #[doc = "  (without the range errors)."]
+    pub fn dp_plan_def_get_param(
+        def: *const dp_plan_def,
+        name: *const ::std::os::raw::c_char,
+        value: *mut f64,
+    ) -> dp_status;
+}
 extern "C" {
     #[doc = " Plans the scene's object from its start to its goal, guided by demo_or_null (poses"]
     #[doc = "  of the object in the scene frame; NULL plans without key poses). def may be NULL."]

@@ -57,7 +57,8 @@ pub use demo::{Demo, DEFAULT_RATE_HZ};
 pub use error::{Error, Result, Status};
 pub use mesh::{Mesh, MeshLoadDef, UpAxis};
 pub use plan::{
-    plan_object, planner_names, Certificate, PlanDef, PlanStatus, PlannedPath, Segment,
+    plan_object, plan_params, planner_names, Certificate, PlanDef, PlanParam, PlanStatus,
+    PlannedPath, Segment,
 };
 pub use poses::{
     compose, inverse, matrix_to_pose, pose_from_xyz_rpy, pose_to_matrix, quat_to_rpy, relative,

@@ -56,6 +56,24 @@ impl PlanDef {
         Ok(self)
     }
 
+    /// A tuning parameter by name ([`plan_params`] lists them with their ranges), checked
+    /// against its range now (`dp_plan_def_set_param`).
+    pub fn param(mut self, name: &str, value: f64) -> Result<PlanDef> {
+        let n = c_string("name", name)?;
+        // SAFETY: raw is a def filled by dp_plan_def_init; n lives during the call.
+        check(unsafe { sys::dp_plan_def_set_param(&mut self.raw, n.as_ptr(), value) })?;
+        Ok(self)
+    }
+
+    /// The value of a tuning parameter (`dp_plan_def_get_param`).
+    pub fn get_param(&self, name: &str) -> Result<f64> {
+        let n = c_string("name", name)?;
+        let mut value = 0.0;
+        // SAFETY: as in `param`; value is a valid out pointer.
+        check(unsafe { sys::dp_plan_def_get_param(&self.raw, n.as_ptr(), &mut value) })?;
+        Ok(value)
+    }
+
     /// Seed of every random choice.
     pub fn seed(mut self, seed: u64) -> PlanDef {
         self.raw.seed = seed;
@@ -222,6 +240,40 @@ pub fn plan_object(scene: &Scene, demo: Option<&Demo>, def: &PlanDef) -> Result<
     // SAFETY: live handles; raw's strings and rank def live in `def` during the call.
     out_handle(|out| unsafe { sys::dp_plan_object(scene.raw(), d, &raw, out) })
         .map(PlannedPath::from_raw)
+}
+
+/// One tuning parameter of [`PlanDef::param`] (`dp_param_info`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanParam {
+    pub name: String,
+    pub description: String,
+    pub min_value: f64,
+    /// `f64::MAX`: any finite value.
+    pub max_value: f64,
+    pub min_exclusive: bool,
+    pub integer: bool,
+    pub default_value: f64,
+}
+
+/// The tuning parameters with their ranges and defaults.
+pub fn plan_params() -> Vec<PlanParam> {
+    // SAFETY: i < count; the strings are static.
+    let n = unsafe { sys::dp_plan_param_count() };
+    (0..n)
+        .filter_map(|i| {
+            let mut info: sys::dp_param_info = unsafe { std::mem::zeroed() };
+            check(unsafe { sys::dp_plan_param_info(i, &mut info) }).ok()?;
+            Some(PlanParam {
+                name: string_from(info.name)?,
+                description: string_from(info.description)?,
+                min_value: info.min_value,
+                max_value: info.max_value,
+                min_exclusive: info.min_exclusive != 0,
+                integer: info.integer != 0,
+                default_value: info.default_value,
+            })
+        })
+        .collect()
 }
 
 /// The planners selectable by name: DDRRTConnect first, then OMPL's.

@@ -5,8 +5,8 @@ mod common;
 
 use common::{assert_err, assert_pose_close, example, scratch};
 use demoplan::{
-    plan_object, planner_names, Demo, Fit, Mesh, PlanDef, PlanStatus, PlannedPath, RankDef, Scene,
-    SceneBuilder, Status, IDENTITY,
+    plan_object, plan_params, planner_names, Demo, Fit, Mesh, PlanDef, PlanStatus, PlannedPath,
+    RankDef, Scene, SceneBuilder, Status, IDENTITY,
 };
 
 fn at(x: f64, y: f64, z: f64) -> demoplan::Pose {
@@ -25,6 +25,36 @@ fn wall_scene() -> demoplan::Result<Scene> {
         .set_goal(&at(0.1, 0.0, 0.0))?
         .set_bounds([-0.2, -0.2, -0.2], [0.2, 0.2, 0.2])?;
     Ok(b.commit()?)
+}
+
+#[test]
+fn tuning_parameters_by_name_are_range_checked() {
+    let params = plan_params();
+    let growth = params.iter().find(|p| p.name == "budget_growth").unwrap();
+    assert_eq!(
+        (growth.min_value, growth.max_value, growth.default_value),
+        (1.0, 1000.0, 2.0)
+    );
+    let def = PlanDef::new().param("budget_growth", 3.0).unwrap();
+    assert_eq!(def.get_param("budget_growth").unwrap(), 3.0);
+    for p in &params {
+        assert_eq!(
+            PlanDef::new().get_param(&p.name).unwrap(),
+            p.default_value,
+            "{}",
+            p.name
+        );
+    }
+    assert_err(
+        PlanDef::new().param("budget_growth", 0.5).map(|_| ()),
+        Status::OutOfRange,
+        "[1, 1000]",
+    );
+    assert_err(
+        PlanDef::new().param("no_such_knob", 1.0).map(|_| ()),
+        Status::UnknownName,
+        "no_such_knob",
+    );
 }
 
 #[test]
