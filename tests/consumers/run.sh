@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the built tree into a staging prefix (not on any search path), then builds
-# tests/consumers/consumer.c against it twice -- through pkg-config (whose --libs alone
-# must make a program that starts) and through find_package -- and runs both, also with
+# tests/consumers/consumer.c against it three times -- through pkg-config (whose --libs alone
+# must make a program that starts), statically from libdemoplan.a with pkg-config --static
+# (Libs.private must be complete), and through find_package -- and runs them, also with
 # the vision module moved away; then runs the installed Python package and builds and
 # runs the Rust binding's whole-job example against the prefix (pkg-config, rpath).
 # Also checks that the shared library exports dp_* symbols only and does not need
@@ -50,6 +51,20 @@ status=0
 (cd "$work" && ./consumer_pc --without-vision) || status=$?
 mv "$module.moved" "$module"
 [ "$status" = 0 ] || exit "$status"
+
+echo "== static library consumer (pkg-config --static)"
+# libdemoplan.a with demoplan.pc's Libs.private, the archive named by its path (with the
+# shared library beside it, -ldemoplan would take the .so). The program must link with
+# nothing else and run its mesh and vision calls (vision linked in: no module).
+archive="$libdir/libdemoplan.a"
+[ -f "$archive" ] || { echo "$archive not installed (DEMOPLAN_BUILD_STATIC)"; exit 1; }
+static_libs=$(pkg-config --static --libs demoplan | sed 's/-ldemoplan\b//')
+c++ -o "$work/consumer_static" -x c -std=c99 -Wall -Wextra -pedantic -Werror \
+  "$src/tests/consumers/consumer.c" $(pkg-config --cflags demoplan) -x none "$archive" $static_libs -lm
+if readelf -d "$work/consumer_static" | grep NEEDED | grep -q 'libdemoplan'; then
+  echo "consumer_static needs the shared libdemoplan: it must be linked from the archive"; exit 1
+fi
+(cd "$work" && ./consumer_static)
 
 echo "== CMake find_package consumer"
 cmake -S "$src/tests/consumers/cmake_project" -B "$work/cmake_build" \

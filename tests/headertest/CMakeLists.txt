@@ -16,3 +16,15 @@ add_test(NAME headertest.c99
   COMMAND ${CMAKE_C_COMPILER} -std=c99 ${headertest_flags} ${CMAKE_CURRENT_SOURCE_DIR}/headertest.c)
 add_test(NAME headertest.cxx17
   COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 ${headertest_flags} ${CMAKE_CURRENT_SOURCE_DIR}/headertest.cpp)
+
+# The library just built against the released ABI (abi/README.md, scripts/abi-check): a
+# function removed or changed, a field of a public struct removed, moved or retyped fails
+# with abidiff's report; added functions pass. The self-test proves the check still sees a
+# moved field (that a suppression does not hide it). The baseline is gcc's description of
+# the library; the sanitizer builds (clang) skip both.
+if(NOT DEMOPLAN_SANITIZE AND NOT DEMOPLAN_FUZZ AND NOT DEMOPLAN_TSAN)
+  find_program(DEMOPLAN_ABIDIFF abidiff REQUIRED)
+  add_test(NAME abi.abidiff COMMAND ${PROJECT_SOURCE_DIR}/scripts/abi-check $<TARGET_FILE:demoplan>)
+  add_test(NAME abi.abidiff_self_test
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/abi-check --self-test $<TARGET_FILE:demoplan>)
+endif()
