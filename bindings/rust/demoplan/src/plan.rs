@@ -245,13 +245,19 @@ pub fn plan_object(scene: &Scene, demo: Option<&Demo>, def: &PlanDef) -> Result<
 /// One tuning parameter of [`PlanDef::param`] (`dp_param_info`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanParam {
+    /// The name [`PlanDef::param`] takes (a field of `dp_plan_def`).
     pub name: String,
+    /// Unit and meaning, one line.
     pub description: String,
+    /// Smallest value accepted (see `min_exclusive`).
     pub min_value: f64,
-    /// `f64::MAX`: any finite value.
+    /// Largest value accepted; `f64::MAX`: any finite value.
     pub max_value: f64,
+    /// `min_value` itself is refused.
     pub min_exclusive: bool,
+    /// Whole numbers only.
     pub integer: bool,
+    /// What `dp_plan_def_init` sets.
     pub default_value: f64,
 }
 
