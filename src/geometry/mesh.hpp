@@ -1,5 +1,6 @@
 // Triangle meshes: the validated, immutable geometry that the collision world is
-// built from. Loaded from files with assimp (mesh_load.cpp) or made from arrays.
+// built from. Loaded from files (mesh_load.cpp: STL, OBJ and PLY by demoplan's own
+// readers, COLLADA and glTF by assimp) or made from arrays.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,11 +31,12 @@ void finish_mesh(Mesh &mesh, const std::string &what);
 Mesh mesh_from_arrays(const double *vertices, size_t n_vertices, const uint32_t *indices,
                       size_t n_triangles);
 
-// Loads a file with assimp (STL, OBJ, PLY, COLLADA, glTF 2), merging every mesh with its
-// node transform and multiplying by `scale` (> 0). up_axis is DP_UP_AXIS_KEEP or
-// DP_UP_AXIS_CONVERT (COLLADA only). Throws IO, UNSUPPORTED, PARSE, BAD_MESH,
-// OUT_OF_RANGE, UNKNOWN_NAME; TIMEOUT / CANCELLED when `limits` (may be null; polled
-// every millisecond while the isolated loader runs) say stop.
+// Loads a file (STL, OBJ, PLY with demoplan's readers in this process; COLLADA, glTF 2
+// with assimp, isolated by default), merging every mesh with its node transform and
+// multiplying by `scale` (> 0). up_axis is DP_UP_AXIS_KEEP or DP_UP_AXIS_CONVERT
+// (COLLADA only). Throws IO, UNSUPPORTED, PARSE, BAD_MESH, OUT_OF_RANGE, UNKNOWN_NAME;
+// TIMEOUT / CANCELLED when `limits` (may be null; polled by the own readers every 1024
+// items, every millisecond while the isolated loader runs) say stop.
 Mesh load_mesh(const std::string &path, double scale, int32_t up_axis, CallLimits *limits = nullptr);
 
 // True if the extension (case-insensitive) is one load_mesh reads.

@@ -1,10 +1,9 @@
-// The files a mesh file names that assimp opens by itself: an OBJ's material libraries
-// (mtllib, and assimp's fallback <name>.mtl when the named one cannot be opened) and a
-// glTF's external buffers (buffers[].uri; GLB's JSON chunk too). They get the rules of
-// every input file (core/input_file.hpp: regular file, the mesh size cap) before assimp
-// runs, so a mesh cannot send it into a FIFO, a device or a huge file. A side file that
-// does not exist is left to assimp, which goes on without it (a missing .mtl) or fails
-// with its own message (a missing buffer).
+// The files a mesh file names that assimp opens by itself: a glTF's external buffers
+// (buffers[].uri; GLB's JSON chunk too). They get the rules of every input file
+// (core/input_file.hpp: regular file, the mesh size cap) before assimp runs, so a mesh
+// cannot send it into a FIFO, a device or a huge file. A buffer that does not exist is
+// left to assimp, which fails with its own message. (OBJ's material libraries are never
+// opened: OBJ has a reader of its own, mesh_read_obj.cpp.)
 #include <sys/stat.h>
 
 #include <cctype>
@@ -28,31 +27,6 @@ void check_side_file(const fs::path &file, const std::string &mesh, const char *
   if (::stat(file.c_str(), &st) != 0 && errno == ENOENT) return;  // assimp's business
   require_input_file(file.string(), std::string(role) + " named by mesh file '" + mesh + "'",
                      input_limit(DP_INPUT_MESH));
-}
-
-std::string trim(const std::string &s) {
-  const size_t a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
-
-void check_obj(const std::string &d, const std::string &path) {
-  const fs::path dir = fs::path(path).parent_path();
-  bool any = false;
-  // Only lines that start with "mtllib" (after blanks) matter: find those, not every line
-  // (a large OBJ has millions).
-  for (size_t at = d.find("mtllib"); at != std::string::npos; at = d.find("mtllib", at + 6)) {
-    size_t start = at;
-    while (start > 0 && (d[start - 1] == ' ' || d[start - 1] == '\t')) --start;
-    const bool line_start = start == 0 || d[start - 1] == '\n' || d[start - 1] == '\r';
-    if (!line_start || at + 6 >= d.size() || (d[at + 6] != ' ' && d[at + 6] != '\t')) continue;
-    size_t end = d.find('\n', at);
-    if (end == std::string::npos) end = d.size();
-    any = true;
-    const std::string name = trim(d.substr(at + 7, end - at - 7));  // assimp takes the rest of the line
-    if (!name.empty()) check_side_file(dir / name, path, "material library");
-  }
-  if (any) check_side_file(fs::path(path).replace_extension(".mtl"), path, "material library");
 }
 
 std::string percent_decoded(const std::string &s) {
@@ -92,7 +66,6 @@ uint32_t le32(const std::string &d, size_t pos) {
 }  // namespace
 
 void check_mesh_side_files(const std::string &data, const std::string &path, const std::string &ext) {
-  if (ext == "obj") check_obj(data, path);
   if (ext == "gltf") check_gltf_buffers(data, path);
   if (ext == "glb" && data.size() >= 20) check_gltf_buffers(data.substr(20, le32(data, 12)), path);
 }

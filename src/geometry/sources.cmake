@@ -4,6 +4,10 @@ target_sources(demoplan_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/mesh_precheck.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_precheck_gltf.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_side_files.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_read_common.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_read_stl.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_read_obj.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mesh_read_ply.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_import.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_wire.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mesh_load.cpp

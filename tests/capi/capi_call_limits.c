@@ -94,8 +94,8 @@ static void test_timing(void) {
   dp_robot_destroy(r);
 }
 
-/* An OBJ grid of side x side vertices: assimp takes tens of ms on it, long after the
- * third should_stop call (1 ms apart while the loader runs). */
+/* An OBJ grid of side x side vertices: the OBJ reader takes tens of ms on it, long after
+ * the third should_stop call (polled every 1024 lines, at most every 0.1 ms). */
 static void write_grid_obj(const char *path, int side) {
   FILE *f = fopen(path, "w");
   int i, j;
@@ -136,7 +136,7 @@ static void test_mesh_and_scene(void) {
   calls = 0;
   CHECK_STATUS(dp_mesh_load("limits_grid.obj", &def, &mesh), DP_ERR_CANCELLED);
   CHECK_MESSAGE("limits_grid.obj");
-  CHECK_MESSAGE("killed");
+  CHECK_MESSAGE("cancelled by should_stop while reading the OBJ file");
   CHECK(mesh == NULL && calls == 3);
   check_no_children();
   def.should_stop = NULL;

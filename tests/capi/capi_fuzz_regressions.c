@@ -10,7 +10,8 @@
 
 /* fuzz_mesh_ply: a header line with an unknown keyword ('pr]operty') made assimp spin
  * forever: in the helper until its 30 s limit, in-process for ever. demoplan's PLY
- * check now rejects the line, before assimp runs. */
+ * reader (which replaced assimp for PLY) rejects the line. The isolation switch no
+ * longer matters for PLY; both settings are kept to show it. */
 static void ply_unknown_header_keyword(void) {
   const char *isolation[] = {"on", "off"};
   int k;
@@ -54,9 +55,27 @@ static void ply_nul_bytes_in_header(void) {
   unsetenv("DEMOPLAN_ISOLATION");
 }
 
+/* The fourth form (it was kept in tests/fuzz/open/ while assimp read PLY): a second
+ * 'ply' / 'format' line glued to the first ('format ascii 1.0ply') and data glued to
+ * 'end_header', with a control byte in that line. Isolated it was DP_ERR_TIMEOUT at the
+ * call's limit, in-process it hung. */
+static void ply_format_line_glued_to_ply(void) {
+  const char *isolation[] = {"on", "off"};
+  int k;
+  for (k = 0; k < 2; ++k) {
+    dp_mesh *mesh = NULL;
+    setenv("DEMOPLAN_ISOLATION", isolation[k], 1);
+    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_format_line_glued_to_ply.ply", NULL, &mesh), DP_ERR_PARSE);
+    CHECK_MESSAGE("PLY header line 8: control byte 0x1A in the header");
+    CHECK(mesh == NULL);
+  }
+  unsetenv("DEMOPLAN_ISOLATION");
+}
+
 int main(void) {
   ply_unknown_header_keyword();
   ply_end_header_inside_a_line();
   ply_nul_bytes_in_header();
+  ply_format_line_glued_to_ply();
   return dp_test_finish("capi_fuzz_regressions");
 }

@@ -1,7 +1,8 @@
-/* C API, issue 16: the files a mesh names that assimp opens by itself (an OBJ's .mtl, a
- * glTF's external buffer) are checked like every input file before assimp runs: a FIFO
- * (which would block the loader until its 30 s limit), a directory or a file over the
- * mesh cap is DP_ERR_IO naming it; a missing .mtl is not an error (assimp goes on). */
+/* C API, issue 16: the files a mesh names that assimp opens by itself (a glTF's external
+ * buffer) are checked like every input file before assimp runs: a FIFO (which would
+ * block the loader until its 30 s limit), a directory or a file over the mesh cap is
+ * DP_ERR_IO naming it. An OBJ's material libraries are never opened (issue 15: OBJ has
+ * a reader of its own). */
 #define _POSIX_C_SOURCE 200809L
 #include <sys/stat.h>
 #include <unistd.h>
@@ -18,55 +19,30 @@ static void write_obj(const char *path, const char *mtllib) {
   fclose(f);
 }
 
+/* OBJ has a reader of its own, which never opens the material libraries an OBJ names:
+ * a FIFO (which blocked assimp's helper until its 30 s limit), a directory or a library
+ * over the mesh cap is no concern of the load, which reads the OBJ alone. */
 static void test_obj(void) {
-  dp_mesh *mesh = (dp_mesh *)1;
+  dp_mesh *mesh = NULL;
   unlink("side_fifo.mtl");
   CHECK(mkfifo("side_fifo.mtl", 0600) == 0);
   write_obj("side_fifo.obj", "side_fifo.mtl");
-  CHECK_STATUS(dp_mesh_load("side_fifo.obj", NULL, &mesh), DP_ERR_IO);
-  CHECK_MESSAGE("side_fifo.mtl");
-  CHECK_MESSAGE("FIFO");
-  CHECK_MESSAGE("material library");
-  CHECK(mesh == NULL);
-
-  /* assimp's fallback: <name>.mtl when the named library is missing. */
-  write_obj("side_fifo2.obj", "missing.mtl");
-  unlink("side_fifo2.mtl");
-  CHECK(mkfifo("side_fifo2.mtl", 0600) == 0);
-  CHECK_STATUS(dp_mesh_load("side_fifo2.obj", NULL, &mesh), DP_ERR_IO);
-  CHECK_MESSAGE("side_fifo2.mtl");
+  CHECK_STATUS(dp_mesh_load("side_fifo.obj", NULL, &mesh), DP_OK);
+  CHECK(dp_mesh_triangle_count(mesh) == 1);
+  dp_mesh_destroy(mesh);
 
   rmdir("side_dir.mtl");
   CHECK(mkdir("side_dir.mtl", 0700) == 0);
   write_obj("side_dir.obj", "side_dir.mtl");
+  CHECK_STATUS(dp_mesh_load("side_dir.obj", NULL, &mesh), DP_OK);
+  dp_mesh_destroy(mesh);
+
+  /* The mesh cap applies to the OBJ itself. */
+  CHECK_STATUS(dp_set_input_limit(DP_INPUT_MESH, 10), DP_OK);
   CHECK_STATUS(dp_mesh_load("side_dir.obj", NULL, &mesh), DP_ERR_IO);
-  CHECK_MESSAGE("directory");
-
-  /* Over the mesh cap: the OBJ fits, its library does not. */
-  {
-    FILE *f = fopen("side_big.mtl", "w");
-    int i;
-    CHECK(f != NULL);
-    if (f) {
-      for (i = 0; i < 200; ++i) fprintf(f, "# padding line %d of a material library\n", i);
-      fclose(f);
-    }
-  }
-  write_obj("side_big.obj", "side_big.mtl");
-  CHECK_STATUS(dp_set_input_limit(DP_INPUT_MESH, 1000), DP_OK);
-  CHECK_STATUS(dp_mesh_load("side_big.obj", NULL, &mesh), DP_ERR_IO);
-  CHECK_MESSAGE("side_big.mtl");
-  CHECK_MESSAGE("1000-byte limit");
+  CHECK_MESSAGE("side_dir.obj");
+  CHECK_MESSAGE("10-byte limit");
   CHECK_STATUS(dp_set_input_limit(DP_INPUT_MESH, 0), DP_OK);
-  CHECK_STATUS(dp_mesh_load("side_big.obj", NULL, &mesh), DP_OK);
-  CHECK(dp_mesh_triangle_count(mesh) == 1);
-  dp_mesh_destroy(mesh);
-
-  /* A missing library: assimp loads the geometry without it. */
-  write_obj("side_missing.obj", "nowhere.mtl");
-  CHECK_STATUS(dp_mesh_load("side_missing.obj", NULL, &mesh), DP_OK);
-  CHECK(dp_mesh_triangle_count(mesh) == 1);
-  dp_mesh_destroy(mesh);
 }
 
 static void test_gltf(void) {

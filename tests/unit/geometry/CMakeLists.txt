@@ -1,6 +1,8 @@
 dp_add_gtest(geometry_tests
   mesh_files.cpp
   mesh_load_test.cpp
+  mesh_read_vs_assimp_test.cpp
+  mesh_read_strict_test.cpp
   hostile_mesh_test.cpp
   mesh_arrays_test.cpp
   collision_world_test.cpp

@@ -1,8 +1,9 @@
 // Issue 15: mesh files that crashed, hung or exhausted the process through assimp.
 // Each is in tests/data/hostile/ (or written here when large) and must come back as
 // DP_ERR_PARSE with a message naming the file and what happened, in well under a second,
-// with this process still running. Some are now stopped by our own prechecks (exact
-// messages); the rest reach assimp in the isolated loader, whose crash is reported.
+// with this process still running. The STL and PLY ones are now read by demoplan's own
+// readers (exact messages), as are the glTF framing checks; the COLLADA ones reach
+// assimp in the isolated loader, whose crash is reported.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -44,8 +45,12 @@ void expect_parse_error(const std::string &name, const std::string &says) {
 }
 
 TEST(HostileMesh, AssimpCrashesAreContainedInTheLoader) {
-  expect_parse_error("ply_empty_face.ply", "the loader crashed with SIGABRT");
   expect_parse_error("dae_float_array_without_count.dae", segfault);
+}
+
+TEST(HostileMesh, APlyFaceWithoutIndicesIsAParseErrorOfTheOwnReader) {
+  // assimp aborted in an ai_assert (its triangulation) on this one.
+  expect_parse_error("ply_empty_face.ply", "PLY face 0 has no vertex indices");
 }
 
 TEST(HostileMesh, UnboundedAllocationsStopAtTheLoadersLimit) {
@@ -72,13 +77,14 @@ TEST(HostileMesh, TenThousandNestedColladaNodesCrashTheLoaderNotUs) {
   EXPECT_NE(o.message.find("nested.dae"), std::string::npos) << o.message;
 }
 
-TEST(HostileMesh, PlyElementsWithoutPropertiesAreRejectedBeforeAssimp) {
-  // assimp spun on these (a face count without properties; 3e9 property-less vertices).
+TEST(HostileMesh, PlyHeadersThatMadeAssimpSpinAreParseErrors) {
+  // assimp spun on these (a face count without properties; 3e9 property-less vertices;
+  // data glued to end_header).
   expect_parse_error("ply_face_count_without_properties.ply",
                      "PLY element 'face' declares 5 items but no properties");
   expect_parse_error("ply_binary_3e9_vertices.ply",
                      "PLY element 'vertex' declares 3000000000 items but no properties");
-  expect_parse_error("ply_glued_end_header.ply", "truncated PLY");
+  expect_parse_error("ply_glued_end_header.ply", "PLY header line 7: 'end_header' must be alone on its line");
 }
 
 TEST(HostileMesh, GltfOffsetsAndGlbChunkLengthsAreCheckedBeforeAssimp) {
@@ -91,14 +97,14 @@ TEST(HostileMesh, GltfOffsetsAndGlbChunkLengthsAreCheckedBeforeAssimp) {
 }
 
 TEST(HostileMesh, AnAsciiStlFacetWithTwoVerticesIsAParseError) {
-  // assimp leaked on this error path; the leak now dies with the loader process.
-  expect_parse_error("stl_facet_with_two_vertices.stl", "Invalid number of vertices");
+  // assimp leaked on this error path.
+  expect_parse_error("stl_facet_with_two_vertices.stl", "ASCII STL line 6: a facet with 2 vertices");
 }
 
 TEST(HostileMesh, IsolationOffReadsTrustedFilesInProcessWithTheSameResult) {
   testfiles::TempDir dir("trusted");
-  const std::string path = dir.path("box.stl");
-  testfiles::write_file(path, testfiles::stl_binary(testfiles::make_box(1, 2, 3)));
+  const std::string path = dir.path("box.dae");
+  testfiles::write_file(path, testfiles::collada(testfiles::make_box(1, 2, 3), "Z_UP"));
   const dp::Mesh isolated = dp::load_mesh(path, 0.5, DP_UP_AXIS_KEEP);
   setenv("DEMOPLAN_ISOLATION", "off", 1);
   const dp::Mesh in_process = dp::load_mesh(path, 0.5, DP_UP_AXIS_KEEP);
@@ -107,11 +113,11 @@ TEST(HostileMesh, IsolationOffReadsTrustedFilesInProcessWithTheSameResult) {
   ASSERT_EQ(isolated.triangles, in_process.triangles);
   for (size_t i = 0; i < isolated.vertices.size(); ++i)
     EXPECT_EQ(isolated.vertices[i], in_process.vertices[i]) << i;  // bit for bit
-  EXPECT_EQ(isolated.max, Eigen::Vector3d(0.5, 1, 1.5));
+  EXPECT_EQ(isolated.max, Eigen::Vector3d(6, 2, 3));  // node translation 10 and scale 2, then 0.5
 }
 
 TEST(HostileMesh, ALoaderTimeLimitFromTheEnvironmentIsKept) {
-  // The 3e9-vertex PLY is rejected by the precheck; this one reaches the loader and a
+  // The 3e9-vertex PLY is rejected by the PLY reader; this one reaches the loader and a
   // limit far too short for any start: the loader is killed, not waited for.
   setenv("DEMOPLAN_LOADER_TIME_LIMIT_S", "0.001", 1);
   const Outcome o = load(hostile + "dae_float_array_without_count.dae");
