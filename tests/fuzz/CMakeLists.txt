@@ -29,7 +29,12 @@ dp_add_fuzzer(fuzz_calibration_inprocess fuzz_tracker_file.cpp FUZZ_CALIBRATION 
 dp_add_fuzzer(fuzz_rig fuzz_rig.cpp)
 dp_add_fuzzer(fuzz_detect fuzz_detect.cpp)
 dp_add_fuzzer(fuzz_dictionary fuzz_dictionary.cpp)
-foreach(ext stl obj ply dae gltf glb)
+# STL, OBJ and PLY have readers of demoplan's own, in-process whatever the isolation
+# setting: one target each. The assimp formats have an isolated and an in-process twin.
+foreach(ext stl obj ply)
+  dp_add_fuzzer(fuzz_mesh_${ext} fuzz_mesh.cpp FUZZ_MESH_EXT="${ext}")
+endforeach()
+foreach(ext dae gltf glb)
   dp_add_fuzzer(fuzz_mesh_${ext} fuzz_mesh.cpp FUZZ_MESH_EXT="${ext}")
   dp_add_fuzzer(fuzz_mesh_${ext}_inprocess fuzz_mesh.cpp FUZZ_MESH_EXT="${ext}" FUZZ_INPROCESS)
 endforeach()

@@ -1,7 +1,8 @@
 // One mesh format through dp_mesh_load (FUZZ_MESH_EXT: "stl", "obj", "ply", "dae",
-// "gltf", "glb"). By default assimp runs in the isolated helper, as for users; with
-// FUZZ_INPROCESS (DEMOPLAN_ISOLATION=off) it runs here, where libFuzzer sees its
-// coverage and any crash of assimp itself stops the run.
+// "gltf", "glb"). STL, OBJ and PLY are read by demoplan's own readers in this process,
+// where libFuzzer sees their coverage. For the others assimp runs in the isolated helper
+// by default, as for users; with FUZZ_INPROCESS (DEMOPLAN_ISOLATION=off) it runs here,
+// where libFuzzer sees its coverage and any crash of assimp itself stops the run.
 #include <vector>
 
 #include "fuzz_common.hpp"

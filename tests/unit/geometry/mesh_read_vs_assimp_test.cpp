@@ -49,9 +49,10 @@ dp::Mesh with_assimp(const std::string &path, double scale) {
   return m;
 }
 
-// Binary files hold floats, which both read exactly: `exact` compares bit for bit. Text
-// is read as float by assimp (with its fast parser, not always correctly rounded) and
-// as double by the own readers: the same number then means within a few float steps.
+// Binary files of floats are read exactly by both: `exact` compares bit for bit. Text
+// (and PLY doubles) assimp reads as float, text with a fast parser that is not always
+// correctly rounded, and the own readers as double: the same number then means within a
+// few float steps.
 enum class Coordinates { exact, text };
 
 bool same_number(double own, double assimp, Coordinates coordinates) {
@@ -80,11 +81,12 @@ void expect_same(const std::string &path, Coordinates coordinates, double scale 
   EXPECT_EQ(differ, 0u);
 }
 
-// Whether a file of the project holds its coordinates as text.
+// Whether a file of the project holds its coordinates as text (or as PLY doubles).
 Coordinates coordinates_of(const std::string &path) {
   const std::string head = read_file(path).substr(0, 512);
   const bool text = path.size() > 4 && (path.compare(path.size() - 4, 4, ".obj") == 0 ||
-                                        head.compare(0, 5, "solid") == 0 || head.find("format ascii") != std::string::npos);
+                                        head.compare(0, 5, "solid") == 0 || head.find("format ascii") != std::string::npos ||
+                                        head.find("property double") != std::string::npos);
   return text ? Coordinates::text : Coordinates::exact;
 }
 
@@ -124,7 +126,7 @@ TEST(MeshReadVsAssimp, EveryProjectMeshFile) {
       expect_same(path, coordinates_of(path));
       ++compared;
     }
-  EXPECT_GE(compared, 24u);  // 19 example parts, 5 well-formed fuzz seeds
+  EXPECT_GE(compared, 27u);  // 19 example parts, 8 well-formed fuzz seeds
 }
 
 TEST(MeshReadVsAssimp, SharedRobotMeshes) {
