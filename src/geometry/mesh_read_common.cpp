@@ -22,11 +22,18 @@ uint64_t bits_of(double v) {
   return b;
 }
 
+// MurmurHash3's finalizer: coordinates read from floats have 29 zero low bits, which
+// the slot index (the hash's low bits) must not inherit.
+uint64_t mix(uint64_t h) {
+  h ^= h >> 33;
+  h *= 0xFF51AFD7ED558CCDull;
+  h ^= h >> 33;
+  h *= 0xC4CEB9FE1A85EC53ull;
+  return h ^ (h >> 33);
+}
+
 size_t position_hash(const Eigen::Vector3d &p) {
-  uint64_t h = bits_of(p.x()) * 0x9E3779B97F4A7C15ull;
-  h ^= bits_of(p.y()) * 0xC2B2AE3D27D4EB4Full + (h >> 29);
-  h ^= bits_of(p.z()) * 0x165667B19E3779F9ull + (h >> 32);
-  return static_cast<size_t>(h ^ (h >> 31));
+  return static_cast<size_t>(mix(bits_of(p.x()) ^ mix(bits_of(p.y()) ^ mix(bits_of(p.z())))));
 }
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }

@@ -79,6 +79,13 @@ void expect_same(const std::string &path, Coordinates coordinates, double scale 
         if (!same_number(a[t][k][c], b[t][k][c], coordinates) && differ++ == 0)
           ADD_FAILURE() << "triangle " << t << " corner " << k << ": " << a[t][k][c] << " vs assimp's " << b[t][k][c];
   EXPECT_EQ(differ, 0u);
+  // A binary STL is a list of triangles in both: the same arrays, in the same order
+  // (what the planner's collision structures are built from).
+  if (coordinates == Coordinates::exact && path.size() > 4 &&
+      (path.compare(path.size() - 4, 4, ".stl") == 0 || path.compare(path.size() - 4, 4, ".STL") == 0)) {
+    EXPECT_TRUE(own.triangles == ref.triangles);
+    EXPECT_TRUE(own.vertices == ref.vertices);
+  }
 }
 
 // Whether a file of the project holds its coordinates as text (or as PLY doubles).
