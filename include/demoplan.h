@@ -152,7 +152,7 @@ typedef int (*dp_should_stop_fn)(void *user);
 #define DP_MAX_JSON_BYTES (256ull << 20)        /* scene, path, task, marker-object, rig */
 #define DP_MAX_XML_BYTES (64ull << 20)          /* URDF, SRDF                            */
 #define DP_MAX_MESH_BYTES (1024ull << 20)       /* STL, OBJ, PLY, COLLADA, glTF (and the
-                                                   .mtl / .bin files they name)          */
+                                                   .bin files glTF names)                */
 #define DP_MAX_CALIBRATION_BYTES (16ull << 20)  /* camera calibration, dictionary files  */
 #define DP_MAX_IMAGE_BYTES (1024ull << 20)      /* one image file                        */
 
@@ -454,10 +454,10 @@ typedef struct dp_mesh_load_def {
   /** DP_UP_AXIS_*. Default DP_UP_AXIS_KEEP. */
   int32_t up_axis;
   /** Wall-clock limit of dp_mesh_load (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
-   *  included, is no limit. Default DP_NO_TIME_LIMIT. It is polled every millisecond
-   *  while the isolated loader parses the file, which is killed when the limit runs out
-   *  or should_stop asks to stop. With DEMOPLAN_ISOLATION=off assimp runs in the calling
-   *  process and cannot be interrupted: the limit is then checked only before it starts.
+   *  included, is no limit. Default DP_NO_TIME_LIMIT. STL, OBJ and PLY readers poll it
+   *  every 1024 items; for COLLADA and glTF every millisecond while the isolated loader
+   *  parses the file, which is killed on a stop. With DEMOPLAN_ISOLATION=off assimp runs
+   *  in the calling process, uninterrupted: the limit is then checked before it starts.
    *  (Appended in 0.1, issue 16: callers built against the smaller struct get the
    *  default.) */
   double time_limit_s;
@@ -470,8 +470,8 @@ typedef struct dp_mesh_load_def {
 /** Fills def with the defaults above. NULL is ignored. */
 DP_API void dp_mesh_load_def_init(dp_mesh_load_def *def);
 
-/** Loads a mesh file with assimp: STL (binary, ASCII), OBJ, PLY, COLLADA (.dae),
- *  glTF 2 (.gltf, .glb), chosen by the extension (case-insensitive). All meshes of the
+/** Loads a mesh file: STL (binary, ASCII), OBJ, PLY (own strict readers, in-process),
+ *  COLLADA, glTF 2 (assimp, isolated), by the extension (case-insensitive). All meshes of the
  *  file are merged with their node transforms applied (and COLLADA's <unit>), then
  *  multiplied by def->scale. Polygons are triangulated; line and point primitives are
  *  dropped and counted (dp_mesh_dropped_primitives, plus a DP_LOG_WARNING), and only
@@ -562,9 +562,9 @@ typedef struct dp_scene_load_def {
   uint32_t struct_size;
   /** Wall-clock limit of the load (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY
    *  included, is no limit. Default DP_NO_TIME_LIMIT. Polled after the JSON is parsed,
-   *  before every mesh and every millisecond while the isolated loader parses one (it
-   *  is killed on a stop). Not interrupted: reading the scene file itself, a mesh
-   *  parsed in the calling process (DEMOPLAN_ISOLATION=off), and the commit that builds
+   *  before every mesh, inside the STL/OBJ/PLY readers and every millisecond while the
+   *  isolated loader parses one (killed on a stop). Not interrupted: reading a file,
+   *  assimp in the calling process (DEMOPLAN_ISOLATION=off), and the commit that builds
    *  the collision structures (about 1 ms per 10^4 triangles). */
   double time_limit_s;
   /** Polled with time_limit_s; non-zero cancels. Default NULL. */
@@ -2175,7 +2175,7 @@ DP_API dp_status dp_task_result_write_report(const dp_task_result *result, const
 /* Isolated loading (issue 15)                                                    */
 /* ------------------------------------------------------------------------------ */
 
-/* Mesh files (assimp; dp_mesh_load, dp_scene_load, a robot's link meshes) and camera
+/* COLLADA and glTF meshes (assimp; dp_mesh_load, dp_scene_load, link meshes) and camera
  * calibration and marker dictionary files (cv::FileStorage; dp_tracker_create,
  * dp_detect_markers, dp_capture, marker layouts) are parsed by third-party code that can
  * crash, hang or allocate without bound on a hostile file, so by default they are parsed
@@ -2194,8 +2194,8 @@ DP_API dp_status dp_task_result_write_report(const dp_task_result *result, const
  *   DEMOPLAN_LOADER_DIR: the folder holding the helpers (a relocated install, or a
  *     program linked with the static library).
  * Builds with AddressSanitizer limit the helpers' RSS through ASan instead of their
- * address space (ASan's shadow memory). What demoplan can check itself (STL, PLY and GLB
- * framing, glTF offsets; NUL bytes, base64 blocks and YAML anchors or aliases in
+ * address space (ASan's shadow memory). What demoplan can check itself (GLB framing,
+ * glTF offsets; NUL bytes, base64 blocks and YAML anchors or aliases in
  * calibration files, which none needs) is checked in the calling process first, with a
  * precise message. */
 

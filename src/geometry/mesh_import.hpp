@@ -1,6 +1,8 @@
-// The assimp side of mesh loading, kept apart from load_mesh (mesh.hpp) because it runs
-// in the isolated loader by default: import_mesh is what demoplan-loader calls, and the
-// mesh crosses the pipe through encode_mesh / decode_mesh.
+// The assimp side of mesh loading (COLLADA, glTF; STL, OBJ and PLY have readers of their
+// own, mesh_read.hpp), kept apart from load_mesh (mesh.hpp) because it runs in the
+// isolated loader by default: import_mesh is what demoplan-mesh-loader calls, and the
+// mesh crosses the pipe through encode_mesh / decode_mesh. import_mesh still reads every
+// format assimp knows (tests and bench_mesh_load compare the own readers with it).
 #pragma once
 
 #include <cstdint>

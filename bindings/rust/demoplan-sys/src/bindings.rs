@@ -835,10 +835,10 @@ pub struct dp_mesh_load_def {
     #[doc = " DP_UP_AXIS_*. Default DP_UP_AXIS_KEEP."]
     pub up_axis: i32,
     #[doc = " Wall-clock limit of dp_mesh_load (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY"]
-    #[doc = "  included, is no limit. Default DP_NO_TIME_LIMIT. It is polled every millisecond"]
-    #[doc = "  while the isolated loader parses the file, which is killed when the limit runs out"]
-    #[doc = "  or should_stop asks to stop. With DEMOPLAN_ISOLATION=off assimp runs in the calling"]
-    #[doc = "  process and cannot be interrupted: the limit is then checked only before it starts."]
+    #[doc = "  included, is no limit. Default DP_NO_TIME_LIMIT. STL, OBJ and PLY readers poll it"]
+    #[doc = "  every 1024 items; for COLLADA and glTF every millisecond while the isolated loader"]
+    #[doc = "  parses the file, which is killed on a stop. With DEMOPLAN_ISOLATION=off assimp runs"]
+    #[doc = "  in the calling process, uninterrupted: the limit is then checked before it starts."]
     #[doc = "  (Appended in 0.1, issue 16: callers built against the smaller struct get the"]
     #[doc = "  default.)"]
     pub time_limit_s: f64,
@@ -967,8 +967,8 @@ extern "C" {
     pub fn dp_mesh_load_def_init(def: *mut dp_mesh_load_def);
 }
 extern "C" {
-    #[doc = " Loads a mesh file with assimp: STL (binary, ASCII), OBJ, PLY, COLLADA (.dae),"]
-    #[doc = "  glTF 2 (.gltf, .glb), chosen by the extension (case-insensitive). All meshes of the"]
+    #[doc = " Loads a mesh file: STL (binary, ASCII), OBJ, PLY (own strict readers, in-process),"]
+    #[doc = "  COLLADA, glTF 2 (assimp, isolated), by the extension (case-insensitive). All meshes of the"]
     #[doc = "  file are merged with their node transforms applied (and COLLADA's <unit>), then"]
     #[doc = "  multiplied by def->scale. Polygons are triangulated; line and point primitives are"]
     #[doc = "  dropped and counted (dp_mesh_dropped_primitives, plus a DP_LOG_WARNING), and only"]
@@ -1134,9 +1134,9 @@ pub struct dp_scene_load_def {
     pub struct_size: u32,
     #[doc = " Wall-clock limit of the load (s, > 0); DP_NO_TIME_LIMIT or more, +INFINITY"]
     #[doc = "  included, is no limit. Default DP_NO_TIME_LIMIT. Polled after the JSON is parsed,"]
-    #[doc = "  before every mesh and every millisecond while the isolated loader parses one (it"]
-    #[doc = "  is killed on a stop). Not interrupted: reading the scene file itself, a mesh"]
-    #[doc = "  parsed in the calling process (DEMOPLAN_ISOLATION=off), and the commit that builds"]
+    #[doc = "  before every mesh, inside the STL/OBJ/PLY readers and every millisecond while the"]
+    #[doc = "  isolated loader parses one (killed on a stop). Not interrupted: reading a file,"]
+    #[doc = "  assimp in the calling process (DEMOPLAN_ISOLATION=off), and the commit that builds"]
     #[doc = "  the collision structures (about 1 ms per 10^4 triangles)."]
     pub time_limit_s: f64,
     #[doc = " Polled with time_limit_s; non-zero cancels. Default NULL."]
