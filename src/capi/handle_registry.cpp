@@ -10,15 +10,17 @@
 namespace dp::capi {
 namespace {
 
-// Readers (every entry point) share the lock; only creation and destruction write.
+// Readers (every entry point) share the lock; only creation and destruction write. Both
+// are never destroyed: a handle held by some static object may be destroyed after this
+// file's statics would have been, at exit.
 std::shared_mutex &record_mutex() {
-  static std::shared_mutex m;
-  return m;
+  static auto *m = new std::shared_mutex;
+  return *m;
 }
 
 std::unordered_map<const void *, int32_t> &record() {
-  static std::unordered_map<const void *, int32_t> live;
-  return live;
+  static auto *live = new std::unordered_map<const void *, int32_t>;
+  return *live;
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 /* A user's program: links the installed demoplan through pkg-config or CMake, ranks a
- * small demonstration and prints the best key pose, then loads a mesh file, which the
- * installed library hands to its installed isolated loader (issue 15), and searches an
- * image for markers, which loads the installed vision module (issue 12). With the
+ * small demonstration and prints the best key pose, then loads an STL file (demoplan's
+ * own reader, issue 15), and searches an image for markers, which loads the installed
+ * vision module (issue 12; linked in when built from libdemoplan.a). With the
  * argument --without-vision it expects that call to fail with DP_ERR_UNSUPPORTED and a
  * message naming the module (which run.sh has moved away). Exit status 0 means it
  * worked. */
@@ -26,7 +26,7 @@ static int load_a_mesh(void) {
     fprintf(stderr, "dp_mesh_load failed: %s\n", dp_last_error());
     return 1;
   }
-  printf("mesh: %zu triangle(s) through the isolated loader\n", dp_mesh_triangle_count(mesh));
+  printf("mesh: %zu triangle(s)\n", dp_mesh_triangle_count(mesh));
   dp_mesh_destroy(mesh);
   remove(path);
   return 0;
@@ -55,7 +55,7 @@ static int detect_markers(int without_vision) {
     fprintf(stderr, "dp_detect_markers failed: %s\n", dp_last_error());
     return 1;
   }
-  printf("markers: %zu in a blank image, through the vision module\n", count);
+  printf("markers: %zu in a blank image\n", count);
   return 0;
 }
 
