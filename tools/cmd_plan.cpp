@@ -103,18 +103,10 @@ void run_checked(const PlanOptions &o);
 // --param NAME=VALUE: a tuning parameter by name (demoplan plan-params lists them).
 void set_param(dp_plan_def &def, const std::string &assignment) {
   const size_t eq = assignment.find('=');
-  double value = 0;
-  size_t used = 0;
-  const std::string name = assignment.substr(0, eq);
-  const std::string text = eq == std::string::npos ? "" : assignment.substr(eq + 1);
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception &) {
-    used = 0;
-  }
-  if (eq == std::string::npos || name.empty() || text.empty() || used != text.size())
+  if (eq == std::string::npos || eq == 0)
     throw CLI::ValidationError("--param", "'" + assignment + "' is not NAME=NUMBER (demoplan plan-params lists the names)");
-  cli::check(dp_plan_def_set_param(&def, name.c_str(), value));
+  const double value = cli::parse_numbers(assignment.substr(eq + 1), 1, "--param")[0];
+  cli::check(dp_plan_def_set_param(&def, assignment.substr(0, eq).c_str(), value));
 }
 
 void run(const PlanOptions &o) {
