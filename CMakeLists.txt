@@ -19,11 +19,13 @@ set(DEMOPLAN_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Shared test data (paper, robots, markers); tests skip without it, fail under CI=true")
 
 # ccache, when present, shares objects between build trees (Release and sanitizer
-# builds of one checkout, several checkouts). Never required.
+# builds of one checkout, several checkouts). Never required. It caches a file compiled
+# with a precompiled header (cmake/pch.cmake) only with this sloppiness (its manual).
 find_program(DEMOPLAN_CCACHE ccache)
 if(DEMOPLAN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_C_COMPILER_LAUNCHER ${DEMOPLAN_CCACHE})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${DEMOPLAN_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER /usr/bin/env CCACHE_SLOPPINESS=pch_defines,time_macros
+      ${DEMOPLAN_CCACHE})
 endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -45,6 +47,7 @@ if(DEMOPLAN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 include(cmake/fuzz_tsan.cmake)
+include(cmake/pch.cmake)
 
 include(GNUInstallDirs)
 include(cmake/dependencies.cmake)

@@ -2,14 +2,13 @@
 # dependencies (scripts/install-deps, apt-get), configure and build with CMake, then run.
 BUILD_DIR ?= build
 ASAN_DIR ?= build-asan
-FUZZ_DIR ?= build-fuzz
 TSAN_DIR ?= build-tsan
 FUZZ_SECONDS ?= 60
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-asan fuzz-build fuzz tsan-build test-tsan bench install clean python-cdecl rust-bindgen
+.PHONY: all deps configure build demo test asan-configure asan-build test-asan fuzz-build fuzz tsan-build test-tsan bench install clean python-cdecl rust-bindgen
 
 all: build
 
@@ -28,38 +27,45 @@ demo: build
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
-# The unit and C API tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
-# (Python tests would need libasan preloaded into the interpreter, and the consumer
-# tests re-install the tree; both run in `make test`.)
-test-asan: deps
-	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEMOPLAN_SANITIZE=ON \
-	  -DDEMOPLAN_BUILD_BENCH=OFF $(CMAKE_FLAGS)
-	cmake --build $(ASAN_DIR) -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp OPENCV_VIDEOIO_PRIORITY_GSTREAMER=0 \
-	  ctest --test-dir $(ASAN_DIR) --output-on-failure -j $(JOBS) -E '^(python|consumer)'
+# One clang build under ASan+UBSan ($(ASAN_DIR), DEMOPLAN_FUZZ) serves both the unit and
+# C API tests and the libFuzzer targets of tests/fuzz: every object carries the sanitizers
+# and libFuzzer's coverage hooks, only the fuzzers link libFuzzer. -O1 and line tables only
+# (enough for the sanitizers' stacks) compile faster than -O2 -g; no benchmarks.
+SAN_OPT = -O1 -gline-tables-only -DNDEBUG
+ASAN_CMAKE = -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
+  "-DCMAKE_CXX_FLAGS_RELEASE=$(SAN_OPT)" "-DCMAKE_C_FLAGS_RELEASE=$(SAN_OPT)" \
+  -DDEMOPLAN_FUZZ=ON -DDEMOPLAN_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp OPENCV_VIDEOIO_PRIORITY_GSTREAMER=0
 
-# libFuzzer targets of every parser and buffer entry point (tests/fuzz), built with clang
-# under ASan+UBSan, each run for FUZZ_SECONDS (scripts/fuzz; findings in $(FUZZ_DIR)).
-# Only the library and the fuzzers are built.
-fuzz-build:
+asan-configure:
 	scripts/install-deps --clang
-	cmake -S . -B $(FUZZ_DIR) -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-	  -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -gline-tables-only -DNDEBUG" \
-	  "-DCMAKE_C_FLAGS_RELEASE=-O1 -gline-tables-only -DNDEBUG" -DDEMOPLAN_FUZZ=ON \
-	  -DDEMOPLAN_BUILD_TESTS=OFF -DDEMOPLAN_BUILD_BENCH=OFF -DDEMOPLAN_BUILD_TOOLS=OFF $(CMAKE_FLAGS)
-	cmake --build $(FUZZ_DIR) -j $(JOBS) --target fuzzers
+	cmake -S . -B $(ASAN_DIR) $(ASAN_CMAKE)
+
+# The unit and C API tests (and the CLI's) under ASan+UBSan; the fuzzers are built too.
+# (Python tests would need the sanitizer runtime preloaded into the interpreter, and the
+# consumer tests re-install the tree; both run in `make test`.)
+asan-build: asan-configure
+	cmake --build $(ASAN_DIR) -j $(JOBS)
+
+test-asan: asan-build
+	$(SAN_ENV) ctest --test-dir $(ASAN_DIR) --output-on-failure -j $(JOBS) -E '^(python|consumer)'
+
+# Every libFuzzer target for FUZZ_SECONDS from its committed seeds (scripts/fuzz; new
+# inputs and findings in $(ASAN_DIR)). fuzz-build builds only the library and fuzzers.
+fuzz-build: asan-configure
+	cmake --build $(ASAN_DIR) -j $(JOBS) --target fuzzers
 
 fuzz: fuzz-build
-	scripts/fuzz $(FUZZ_DIR) $(FUZZ_SECONDS)
+	scripts/fuzz $(ASAN_DIR) $(FUZZ_SECONDS)
 
 # The thread tests (capi_threads, capi_determinism) under ThreadSanitizer (clang); only
 # they, the library and its loader helpers are built.
 tsan-build:
 	scripts/install-deps --clang
 	cmake -S . -B $(TSAN_DIR) -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-	  -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g -DNDEBUG" \
-	  "-DCMAKE_C_FLAGS_RELEASE=-O1 -g -DNDEBUG" -DDEMOPLAN_TSAN=ON \
+	  -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SAN_OPT)" \
+	  "-DCMAKE_C_FLAGS_RELEASE=$(SAN_OPT)" -DDEMOPLAN_TSAN=ON \
 	  -DDEMOPLAN_BUILD_BENCH=OFF -DDEMOPLAN_BUILD_TOOLS=OFF $(CMAKE_FLAGS)
 	cmake --build $(TSAN_DIR) -j $(JOBS) --target capi_threads capi_determinism
 
@@ -85,4 +91,4 @@ install: build
 	cmake --install $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(FUZZ_DIR) $(TSAN_DIR)
+	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(TSAN_DIR)

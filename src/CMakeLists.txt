@@ -14,6 +14,8 @@ target_link_libraries(demoplan_objects PUBLIC
 add_library(demoplan_vision_objects OBJECT)
 target_link_libraries(demoplan_vision_objects PUBLIC demoplan_objects)
 target_compile_options(demoplan_vision_objects PRIVATE -Wall -Wextra -Wpedantic)
+dp_precompile(demoplan_objects ${DEMOPLAN_PCH_CORE})
+dp_precompile(demoplan_vision_objects ${DEMOPLAN_PCH_VISION})
 
 # Each module lists its own sources.
 foreach(module core demo geometry plan robot io vision capi task report)
@@ -39,9 +41,9 @@ set_target_properties(demoplan PROPERTIES
   EXPORT_NAME demoplan)
 target_link_options(demoplan PRIVATE
   "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/demoplan.map" "LINKER:--as-needed")
-# Under TSan (clang) the runtime is linked into programs only: the library's __tsan_*
-# references are resolved by the program that loads it.
-if(NOT DEMOPLAN_TSAN)
+# Under clang's sanitizers the runtime is linked into programs only: the library's
+# __asan_* / __tsan_* references are resolved by the program that loads it.
+if(DEMOPLAN_NO_UNDEFINED)
   target_link_options(demoplan PRIVATE "LINKER:--no-undefined")
 endif()
 add_library(demoplan::demoplan ALIAS demoplan)
@@ -63,7 +65,7 @@ set_target_properties(demoplan_vision PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/vision_module.map)
 target_link_options(demoplan_vision PRIVATE
   "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/vision_module.map" "LINKER:--as-needed")
-if(NOT DEMOPLAN_TSAN)
+if(DEMOPLAN_NO_UNDEFINED)
   target_link_options(demoplan_vision PRIVATE "LINKER:--no-undefined")
 endif()
 # Whatever runs the shared library may make a vision call.

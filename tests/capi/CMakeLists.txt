@@ -24,7 +24,7 @@ endforeach()
 # plugins, one of which leaks 2502 one-byte callocs that LeakSanitizer cannot name (an
 # unloaded module, so no suppression can match it). Under the sanitizers that test runs
 # with ASan's memory checks but without leak detection.
-if(DEMOPLAN_SANITIZE)
+if(DEMOPLAN_ASAN_UBSAN)
   set_tests_properties(capi_limits PROPERTIES ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()

@@ -1,6 +1,6 @@
 # Tests of the demoplan command-line tool: the standard library's unittest under the
 # system Python runs the built executable (one ctest test per test_*.py file) and checks
-# what it prints and writes. Under DEMOPLAN_SANITIZE the executable is the instrumented
+# what it prints and writes. Under ASan+UBSan (make test-asan) the executable is the instrumented
 # one (the interpreter is not), so these also run in `make test-asan`.
 if(NOT TARGET demoplan_cli)
   return()

@@ -18,7 +18,7 @@ endif()
 add_test(NAME rust.bindings COMMAND ${_dp_rust}/check-bindings.sh ${CMAKE_CURRENT_BINARY_DIR}/bindgen)
 set_tests_properties(rust.bindings PROPERTIES LABELS rust TIMEOUT 120)
 
-if(DEMOPLAN_SANITIZE)
+if(DEMOPLAN_ASAN_UBSAN)
   # An uninstrumented Rust program cannot load the ASan-built library (as Python).
   message(STATUS "Rust binding: cargo tests skipped in a sanitizer build")
   return()

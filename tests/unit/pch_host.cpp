@@ -1,0 +1,2 @@
+// Empty on purpose: dp_test_pch exists to compile the unit tests' precompiled header
+// (tests/CMakeLists.txt, cmake/pch.cmake).
