@@ -22,8 +22,10 @@ if(DEMOPLAN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   # The C test programs load a C++ library checked by UBSan's C++ parts (vptr, function
-  # types), whose handlers clang links into C++ programs only: a C program asks for them.
+  # types), whose handlers clang links into C++ programs only: a C program asks for them,
+  # and for libstdc++, which they use.
   add_link_options(-fsanitize=address,undefined -fsanitize-link-c++-runtime)
+  string(APPEND CMAKE_C_STANDARD_LIBRARIES " -lstdc++")
 endif()
 if(DEMOPLAN_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
