@@ -52,7 +52,12 @@ Outcome solve(plan::Se3Setup &setup, plan::DDRRTConnect &planner, const Eigen::I
   return r;
 }
 
-Outcome solve_slot(std::uint64_t seed, double budget = 5.0) {
+// The wall-clock budget of a solve that must succeed: a safety net only. Released builds
+// solve these in milliseconds; sanitizer builds on a loaded machine took up to 4 s, and
+// a budget near that failed correct code.
+constexpr double kSafetyBudget = 120.0;
+
+Outcome solve_slot(std::uint64_t seed, double budget = kSafetyBudget) {
   const test::SlotWorld world;
   plan::Se3Setup setup(world.options(), world.validity());
   plan::DDRRTConnect planner(setup.si());
@@ -125,9 +130,11 @@ TEST(DDRRTConnect, ClearRestartsTheRandomStream) {
   plan::DDRRTConnect planner(setup.si());
   planner.setSeed(3);
   planner.setRange(0.05);
-  const Outcome a = solve(setup, planner, world.start(), world.demonstration()[19].pose, 5.0);
+  const Outcome a = solve(setup, planner, world.start(), world.demonstration()[19].pose,
+                          kSafetyBudget);
   planner.clear();
-  const Outcome b = solve(setup, planner, world.start(), world.demonstration()[19].pose, 5.0);
+  const Outcome b = solve(setup, planner, world.start(), world.demonstration()[19].pose,
+                          kSafetyBudget);
   ASSERT_EQ(a.status, ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(test::same_bits(a.path, b.path));
 }
@@ -141,8 +148,8 @@ TEST(DDRRTConnect, DynamicDomainBoundsNodesNearObstacles) {
   // In free space no extension fails, so no node gets a finite radius.
   plan::Se3Setup setup(test::SlotWorld().options(), [](const Eigen::Isometry3d &) { return true; });
   plan::DDRRTConnect planner(setup.si());
-  const Outcome free =
-      solve(setup, planner, test::pose(-0.1, 0, 0, 0, 0, 0), test::pose(0.1, 0.1, 0, 1, 2, 3), 5.0);
+  const Outcome free = solve(setup, planner, test::pose(-0.1, 0, 0, 0, 0, 0),
+                             test::pose(0.1, 0.1, 0, 1, 2, 3), kSafetyBudget);
   ASSERT_EQ(free.status, ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_EQ(free.stats.bounded_nodes, 0u);
   EXPECT_EQ(free.stats.rejected_samples, 0u);
@@ -153,7 +160,8 @@ TEST(DDRRTConnect, PlannerDataHoldsBothTrees) {
   plan::Se3Setup setup(world.options(), world.validity());
   plan::DDRRTConnect planner(setup.si());
   planner.setRange(0.05);
-  const Outcome r = solve(setup, planner, world.start(), world.demonstration()[19].pose, 5.0);
+  const Outcome r = solve(setup, planner, world.start(), world.demonstration()[19].pose,
+                          kSafetyBudget);
   ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
   ob::PlannerData data(setup.si());
   planner.getPlannerData(data);
@@ -197,7 +205,7 @@ TEST(DDRRTConnect, WorksInAPlainOmplSetup) {
   auto planner = std::make_shared<plan::DDRRTConnect>(ss.getSpaceInformation());
   planner->setSeed(5);
   ss.setPlanner(planner);
-  ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss.solve(kSafetyBudget), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(ss.getSolutionPath().check());
   // And SE(2), a compound space.
   auto se2 = std::make_shared<ob::SE2StateSpace>();
@@ -217,7 +225,7 @@ TEST(DDRRTConnect, WorksInAPlainOmplSetup) {
   d->setYaw(2.0);
   ss2.setStartAndGoalStates(c, d);
   ss2.setPlanner(std::make_shared<plan::DDRRTConnect>(ss2.getSpaceInformation()));
-  ASSERT_EQ(ss2.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(ss2.solve(kSafetyBudget), ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(ss2.getSolutionPath().check());
 }
 
