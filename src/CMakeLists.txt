@@ -1,36 +1,39 @@
-# All library code compiles once into demoplan_objects, and the vision stage (OpenCV,
-# the AprilTag library) into demoplan_vision_objects. The shared library is made of the
-# first and loads the second as the module libdemoplan-vision.so on the first vision call
-# (capi/vision_module.hpp), so that a process that never calls one never loads OpenCV;
-# the optional static library and the internal test library contain both.
-add_library(demoplan_objects OBJECT)
-target_include_directories(demoplan_objects
-  PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(demoplan_objects PUBLIC DEMOPLAN_BUILDING)
-target_compile_options(demoplan_objects PRIVATE -Wall -Wextra -Wpedantic)
-target_link_libraries(demoplan_objects PUBLIC
-  Eigen3::Eigen fcl PkgConfig::CCD assimp::assimp nlohmann_json::nlohmann_json
-  demoplan_cholmod demoplan_ompl)
-add_library(demoplan_vision_objects OBJECT)
-target_link_libraries(demoplan_vision_objects PUBLIC demoplan_objects)
-target_compile_options(demoplan_vision_objects PRIVATE -Wall -Wextra -Wpedantic)
-dp_precompile(demoplan_objects ${DEMOPLAN_PCH_CORE})
-dp_precompile(demoplan_vision_objects ${DEMOPLAN_PCH_VISION})
+# The library's modules, one target each (cmake/modules.cmake; docs/architecture.md),
+# defined in the order of their dependencies: each module.cmake names what its module may
+# include. The shared library is made of every module's objects but vision's, and loads
+# vision's (with capi_vision's) as the module libdemoplan-vision.so on the first vision
+# call (capi/vision_module.hpp), so that a process that never calls one never loads
+# OpenCV; the optional static library and the internal test library contain all.
+include(core/module.cmake)
+include(demo/module.cmake)
+include(geometry/module.cmake)
+include(vision/module.cmake)
+include(plan/module.cmake)
+include(robot/module.cmake)
+include(io/module.cmake)
+include(task/module.cmake)
+include(report/module.cmake)
+include(capi/module.cmake)
+dp_module_targets(DEMOPLAN_CORE_MODULES core demo geometry plan robot io task report capi)
+dp_module_targets(DEMOPLAN_VISION_MODULES vision capi_vision)
 
-# Each module lists its own sources.
-foreach(module core demo geometry plan robot io vision capi task report)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/sources.cmake)
-    include(${module}/sources.cmake)
+# Precompiled headers (cmake/pch.cmake): one for the modules without OpenCV, one for those
+# with it, each compiled once and reused by the others (same flags and definitions).
+dp_precompile(demoplan_core_objects ${DEMOPLAN_PCH_CORE})
+foreach(t IN LISTS DEMOPLAN_CORE_MODULES)
+  if(NOT t STREQUAL demoplan_core_objects)
+    dp_reuse_pch(${t} demoplan_core_objects)
   endif()
 endforeach()
+dp_precompile(demoplan_vision_objects ${DEMOPLAN_PCH_VISION})
+dp_reuse_pch(demoplan_capi_vision_objects demoplan_vision_objects)
 
 # The public shared library: only dp_* symbols leave it (hidden visibility plus the
 # version script, which also hides symbols of static archives linked in).
 add_library(demoplan SHARED)
-target_link_libraries(demoplan PRIVATE demoplan_objects)
+target_link_libraries(demoplan PRIVATE ${DEMOPLAN_CORE_MODULES} demoplan_warnings)
 # Its vision entry points load and call the module (shared library only).
 target_sources(demoplan PRIVATE capi/vision_loader.cpp capi/vision_calls.cpp)
-target_compile_options(demoplan PRIVATE -Wall -Wextra -Wpedantic)
 target_include_directories(demoplan PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -52,12 +55,12 @@ add_library(demoplan::demoplan ALIAS demoplan)
 # and of the core's objects those they call, taken from an archive of them by the linker.
 # The core's process state (last error, log sink, input limits) is not among them: the
 # module reaches the core's through the services it is given (vision_module_entry.cpp).
-add_library(demoplan_core STATIC)
-target_link_libraries(demoplan_core PRIVATE demoplan_objects)
+add_library(demoplan_core_archive STATIC)
+target_link_libraries(demoplan_core_archive PRIVATE ${DEMOPLAN_CORE_MODULES})
 add_library(demoplan_vision SHARED)
-target_link_libraries(demoplan_vision PRIVATE demoplan_vision_objects demoplan_core)
+target_link_libraries(demoplan_vision PRIVATE ${DEMOPLAN_VISION_MODULES} demoplan_core_archive
+  demoplan_warnings)
 target_sources(demoplan_vision PRIVATE capi/vision_module_entry.cpp core/loader_build_tree.cpp)
-target_compile_options(demoplan_vision PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(demoplan_vision PROPERTIES
   OUTPUT_NAME demoplan-vision
   VERSION ${PROJECT_VERSION}
@@ -73,7 +76,7 @@ add_dependencies(demoplan demoplan_vision)
 
 if(DEMOPLAN_BUILD_STATIC)
   add_library(demoplan_static STATIC)
-  target_link_libraries(demoplan_static PRIVATE demoplan_objects demoplan_vision_objects)
+  target_link_libraries(demoplan_static PRIVATE ${DEMOPLAN_CORE_MODULES} ${DEMOPLAN_VISION_MODULES})
   target_sources(demoplan_static PRIVATE core/loader_build_tree.cpp)
   target_include_directories(demoplan_static PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -84,23 +87,20 @@ endif()
 
 # Internal static library for the C++ unit tests, which reach past the C API.
 add_library(demoplan_internal STATIC)
-target_link_libraries(demoplan_internal PUBLIC demoplan_objects demoplan_vision_objects)
+target_link_libraries(demoplan_internal PUBLIC ${DEMOPLAN_CORE_MODULES} ${DEMOPLAN_VISION_MODULES})
 
 # The isolated loader's helpers (core/isolated_loader.hpp), in <libdir>/demoplan/ next to
 # the library, in the build tree as when installed, where the library looks for them.
 # Linked --as-needed: the mesh helper loads assimp but not OpenCV, which costs ms a start.
 set(DEMOPLAN_LOADER_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/demoplan)
-add_library(demoplan_loader_main STATIC loader/loader_main.cpp)
-target_link_libraries(demoplan_loader_main PUBLIC demoplan_internal)
+include(loader/module.cmake)
+target_link_libraries(demoplan_loader_main PUBLIC $<LINK_ONLY:demoplan_internal>)
 foreach(helper mesh calibration)
   add_executable(demoplan_${helper}_loader loader/${helper}_loader.cpp)
-  target_link_libraries(demoplan_${helper}_loader PRIVATE demoplan_loader_main)
+  target_link_libraries(demoplan_${helper}_loader PRIVATE demoplan_loader_main demoplan_warnings)
   target_link_options(demoplan_${helper}_loader PRIVATE "LINKER:--as-needed")
   set_target_properties(demoplan_${helper}_loader PROPERTIES
     OUTPUT_NAME demoplan-${helper}-loader RUNTIME_OUTPUT_DIRECTORY ${DEMOPLAN_LOADER_BUILD_DIR})
-endforeach()
-foreach(t demoplan_loader_main ${DEMOPLAN_LOADERS})
-  target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
 endforeach()
 add_dependencies(demoplan ${DEMOPLAN_LOADERS})
 add_dependencies(demoplan_vision ${DEMOPLAN_LOADERS})
@@ -110,3 +110,6 @@ target_sources(demoplan PRIVATE core/loader_build_tree.cpp)
 target_sources(demoplan_internal PRIVATE core/loader_build_tree.cpp)
 target_compile_definitions(demoplan_internal PRIVATE
   DEMOPLAN_BUILD_TREE_LOADER_DIR="${DEMOPLAN_LOADER_BUILD_DIR}")
+
+# The renderer of the tests' synthetic images (a module of its own, under vision/).
+include(vision/render/module.cmake)

@@ -11,7 +11,8 @@ function(dp_add_gtest name)
 endfunction()
 
 function(dp_gtest_setup name)
-  target_link_libraries(${name} PRIVATE demoplan_internal GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE demoplan_internal GTest::gtest GTest::gtest_main
+    demoplan_warnings)
   add_dependencies(${name} ${DEMOPLAN_LOADERS})  # meshes and calibration files load through it
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
   target_compile_definitions(${name} PRIVATE
@@ -29,8 +30,6 @@ dp_precompile(dp_test_pch ${DEMOPLAN_PCH_TESTS})
 add_subdirectory(unit)
 add_subdirectory(capi)
 add_subdirectory(headertest)
-foreach(dir python rust cli consumers)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+foreach(dir modules python rust cli consumers)
+  add_subdirectory(${dir})
 endforeach()

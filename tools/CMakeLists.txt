@@ -5,7 +5,7 @@
 file(GLOB DEMOPLAN_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(demoplan_cli main.cpp cli_util.cpp path_recheck.cpp ${DEMOPLAN_CLI_COMMANDS})
 target_link_libraries(demoplan_cli PRIVATE demoplan CLI11::CLI11 nlohmann_json::nlohmann_json fcl)
-target_compile_options(demoplan_cli PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(demoplan_cli PRIVATE demoplan_warnings)
 dp_precompile(demoplan_cli ${DEMOPLAN_PCH_TOOLS})
 set_target_properties(demoplan_cli PROPERTIES OUTPUT_NAME demoplan
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -2,7 +2,7 @@
 // a dp_path, so that every dp_path_* accessor returns what the writer wrote.
 #include "capi/barrier.hpp"
 #include "capi/handles_plan.hpp"
-#include "plan/path_json.hpp"
+#include "io/path_json.hpp"
 
 using dp::capi::guard;
 using dp::capi::require_ptr;
@@ -14,7 +14,7 @@ dp_status dp_path_load_json(const char *file, dp_path **out) {
   return guard(__func__, [&] {
     require_ptr(out, "out");
     require_ptr(file, "file");
-    *out = dp::capi::hand_out(dp::capi::make_path(dp::plan::read_path_json(file)));
+    *out = dp::capi::hand_out(dp::capi::make_path(dp::io::read_path_json(file)));
   });
 }
 

@@ -10,7 +10,7 @@
 #include "capi/handles_geometry.hpp"
 #include "capi/handles_plan.hpp"
 #include "core/pose.hpp"
-#include "plan/path_json.hpp"
+#include "io/path_json.hpp"
 #include "plan/planner_registry.hpp"
 
 using dp::Error;
@@ -74,8 +74,8 @@ void append7(const std::vector<Eigen::Isometry3d> &path, std::vector<double> &ou
 }
 
 // A fresh result with its pose numbers made from its isometries.
-dp::plan::PathFile numbered(dp::plan::ObjectPlanResult &&result) {
-  dp::plan::PathFile f;
+dp::io::PathFile numbered(dp::plan::ObjectPlanResult &&result) {
+  dp::io::PathFile f;
   f.result = std::move(result);
   const dp::plan::GuidedResult &r = f.result.guided;
   append7(r.path, f.poses7);
@@ -114,7 +114,7 @@ int32_t status_code(dp::plan::PlanStatus s) {
 
 namespace dp::capi {
 
-std::unique_ptr<dp_path> make_path(dp::plan::PathFile &&file) {
+std::unique_ptr<dp_path> make_path(dp::io::PathFile &&file) {
   auto p = std::make_unique<dp_path>();
   p->result = std::move(file.result);
   p->poses7 = std::move(file.poses7);
@@ -308,7 +308,7 @@ dp_status dp_path_write_json(const dp_path *path, const char *file) {
       std::copy_n(path->replaced[i].original, 7, replaced7[i].data());
       std::copy_n(path->replaced[i].replacement, 7, replaced7[i].data() + 7);
     }
-    dp::plan::write_path_json(path->result, {path->poses7, path->raw7, replaced7}, file);
+    dp::io::write_path_json(path->result, {path->poses7, path->raw7, replaced7}, file);
   });
 }
 

@@ -8,7 +8,7 @@
 
 #include "demoplan.h"
 #include "plan/object_planning.hpp"
-#include "plan/path_json.hpp"
+#include "io/path_json.hpp"
 
 struct dp_path {
   dp::plan::ObjectPlanResult result;
@@ -23,6 +23,6 @@ namespace dp::capi {
 
 // Builds a path's C views once (capi_plan.cpp). The pose arrays are taken as given:
 // planning makes them from the isometries, a loaded file keeps its numbers exactly.
-std::unique_ptr<dp_path> make_path(dp::plan::PathFile &&file);
+std::unique_ptr<dp_path> make_path(dp::io::PathFile &&file);
 
 }  // namespace dp::capi

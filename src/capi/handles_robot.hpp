@@ -16,7 +16,7 @@
 #include "robot/link_geometry.hpp"
 #include "robot/robot_collision.hpp"
 #include "robot/time_parameterization.hpp"
-#include "robot/trajectory_file.hpp"
+#include "io/trajectory_file.hpp"
 #include "robot/urdf_model.hpp"
 
 struct dp_robot {

@@ -13,7 +13,7 @@
 #include "core/input_limits.hpp"
 #include "core/log.hpp"
 #include "core/stop.hpp"
-#include "io/json_fields.hpp"
+#include "core/json_fields.hpp"
 
 namespace dp {
 namespace {

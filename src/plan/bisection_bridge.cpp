@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "plan/free_pose_search.hpp"
-#include "plan/rng.hpp"
+#include "core/rng.hpp"
 #include "plan/se3_motion_validator.hpp"
 
 namespace dp::plan {

@@ -26,7 +26,7 @@
 
 #include "plan/path_postprocess.hpp"
 #include "plan/se3_setup.hpp"
-#include "plan/stop.hpp"
+#include "core/stop_check.hpp"
 
 namespace dp::plan {
 

@@ -41,7 +41,7 @@
 #include <memory>
 #include <vector>
 
-#include "plan/rng.hpp"
+#include "core/rng.hpp"
 
 namespace dp::plan {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "plan/rng.hpp"
+#include "core/rng.hpp"
 
 namespace dp::plan {
 

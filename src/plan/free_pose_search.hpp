@@ -12,7 +12,7 @@
 #include <cstdint>
 
 #include "plan/se3_setup.hpp"
-#include "plan/stop.hpp"
+#include "core/stop_check.hpp"
 
 namespace dp::plan {
 

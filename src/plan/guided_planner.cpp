@@ -18,10 +18,10 @@
 #include "core/pose.hpp"
 #include "plan/ompl_log.hpp"
 #include "plan/planner_registry.hpp"
-#include "plan/rng.hpp"
+#include "core/rng.hpp"
 #include "plan/bisection_bridge.hpp"
 #include "plan/key_pose_repair.hpp"
-#include "plan/stop.hpp"
+#include "core/stop_check.hpp"
 
 namespace dp::plan {
 namespace ob = ompl::base;
@@ -98,7 +98,7 @@ struct Segment {
 
 // Budgets in seconds as deadlines, saturating (core/deadline.hpp): recovery budgets
 // grow without bound, and a caller of the C++ API may pass 1e300 for "no limit".
-Clock::time_point after(Clock::time_point start, double s) { return deadline_after(start, s); }
+SteadyClock::time_point after(SteadyClock::time_point start, double s) { return deadline_after(start, s); }
 
 // Budget b (s) as a count of validity checks at cps per second, saturating.
 std::uint64_t checks_for(double b, double cps) {
@@ -106,8 +106,8 @@ std::uint64_t checks_for(double b, double cps) {
   return v < 1.8e19 ? static_cast<std::uint64_t>(v) : std::numeric_limits<std::uint64_t>::max();
 }
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
+double since(SteadyClock::time_point t) {
+  return std::chrono::duration<double>(SteadyClock::now() - t).count();
 }
 
 void require_pose(const Eigen::Isometry3d &T, const std::string &what) {
@@ -138,7 +138,7 @@ std::function<bool()> work_limit(const Se3Setup &setup, std::uint64_t max_checks
 
 class GuidedRun {
  public:
-  GuidedRun(Se3Setup &setup, const GuidedRequest &req, Clock::time_point t0, std::uint64_t checks0)
+  GuidedRun(Se3Setup &setup, const GuidedRequest &req, SteadyClock::time_point t0, std::uint64_t checks0)
       : setup_(setup),
         req_(req),
         t0_(t0),
@@ -166,7 +166,7 @@ class GuidedRun {
 
   Se3Setup &setup_;
   const GuidedRequest &req_;
-  Clock::time_point t0_;
+  SteadyClock::time_point t0_;
   StopCheck stop_;
   std::uint64_t checks0_;
   std::vector<Waypoint> wps_;
@@ -212,12 +212,12 @@ void GuidedRun::create_planner(Segment &s, const Waypoint &a, const Waypoint &b)
 // The end of a local move with a budget of its own: `budget` seconds from now (or, with
 // checks_per_second, that many seconds' worth of validity checks), or the call's stop.
 std::function<bool()> GuidedRun::own_budget(double budget, bool by_checks) const {
-  const Clock::time_point until = std::min(after(Clock::now(), budget), stop_.deadline());
+  const SteadyClock::time_point until = std::min(after(SteadyClock::now(), budget), stop_.deadline());
   const std::uint64_t calls0 = setup_.validity_calls();
   const std::uint64_t max_calls = by_checks ? checks_for(budget, req_.checks_per_second)
                                             : std::numeric_limits<std::uint64_t>::max();
   return [this, until, calls0, max_calls, by_checks] {
-    return stop_() || (!by_checks && Clock::now() >= until) ||
+    return stop_() || (!by_checks && SteadyClock::now() >= until) ||
            setup_.validity_calls() - calls0 >= max_calls;
   };
 }
@@ -247,16 +247,16 @@ void GuidedRun::try_slide(Segment &s, const Waypoint &a, const Waypoint &b, bool
 }
 
 void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double budget) {
-  const Clock::time_point begin = Clock::now();
+  const SteadyClock::time_point begin = SteadyClock::now();
   const bool by_checks = req_.checks_per_second > 0;
-  const Clock::time_point until =
+  const SteadyClock::time_point until =
       by_checks ? stop_.deadline() : std::min(after(begin, budget), stop_.deadline());
   const std::uint64_t calls0 = setup_.validity_calls();
   const std::uint64_t max_calls =
       by_checks ? checks_for(budget, req_.checks_per_second)
                 : std::numeric_limits<std::uint64_t>::max();
   auto over = [this, until, calls0, max_calls] {
-    return stop_() || Clock::now() >= until || setup_.validity_calls() - calls0 >= max_calls;
+    return stop_() || SteadyClock::now() >= until || setup_.validity_calls() - calls0 >= max_calls;
   };
   InterruptScope scope(setup_.checker(), over);
   std::string outcome = budget > 0 ? "not run (no budget left)"
@@ -461,7 +461,7 @@ bool GuidedRun::offer_approach(std::size_t failing) {
   const bool from_start = !to_goal && wps_[failing].id == kStart && !start_departure_tried_;
   if (!to_goal && !from_start) return false;
   (to_goal ? goal_approach_tried_ : start_departure_tried_) = true;
-  const Clock::time_point begin = Clock::now();
+  const SteadyClock::time_point begin = SteadyClock::now();
   const Waypoint end = to_goal ? wps_[failing + 1] : wps_[failing];
   std::optional<Approach> a;
   {
@@ -575,7 +575,7 @@ GuidedResult GuidedRun::finish_solved(GuidedResult &r) {
   r.raw_path = raw;
   r.path = raw;
   if (req_.postprocess) {
-    const Clock::time_point pp0 = Clock::now();
+    const SteadyClock::time_point pp0 = SteadyClock::now();
     const PostprocessOptions &po = req_.postprocess_options;
     // Its budget: time_factor x the planning so far, in seconds, or in validity checks
     // when budgets are counted (reproducible). Cut short by it, post-processing keeps its
@@ -585,7 +585,7 @@ GuidedResult GuidedRun::finish_solved(GuidedResult &r) {
     const double planned = by_checks ? static_cast<double>(calls0 - checks0_) / req_.checks_per_second
                                      : since(t0_);
     const double pp_seconds = std::max(po.min_time, po.time_factor * planned);
-    const Clock::time_point pp_deadline =
+    const SteadyClock::time_point pp_deadline =
         po.time_factor > 0 && !by_checks ? std::min(stop_.deadline(), after(pp0, pp_seconds))
                                          : stop_.deadline();
     std::function<bool()> pp_work;
@@ -724,7 +724,7 @@ void validate_request(const Se3Setup &setup, const GuidedRequest &q) {
 }  // namespace
 
 GuidedResult plan_guided(Se3Setup &setup, const GuidedRequest &request) {
-  const Clock::time_point t0 = Clock::now();
+  const SteadyClock::time_point t0 = SteadyClock::now();
   const std::uint64_t checks0 = setup.validity_calls();
   route_ompl_log_once();
   validate_request(setup, request);

@@ -25,7 +25,7 @@
 
 #include "plan/free_pose_search.hpp"
 #include "plan/se3_setup.hpp"
-#include "plan/stop.hpp"
+#include "core/stop_check.hpp"
 
 namespace dp::plan {
 

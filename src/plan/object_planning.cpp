@@ -138,7 +138,7 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
                              const ObjectPlanOptions &o) {
   // The call's clock starts here: ranking and candidate choice (O(n k) on an n-pose
   // demonstration) spend the same time_limit as planning, and poll should_stop too.
-  const Clock::time_point t0 = Clock::now();
+  const SteadyClock::time_point t0 = SteadyClock::now();
   require(scene.committed(), DP_ERR_INVALID_STATE,
           "the scene is not committed (call dp_scene_commit first)");
   require(scene.object().has_value(), DP_ERR_INVALID_STATE, "the scene has no moving object");
@@ -191,7 +191,7 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   q.free_pose.first_radius = std::min(q.free_pose.first_radius, o.free_pose_radius);
   if (o.progress) {
     q.on_attempt = [&o, t0](const AttemptReport &a, std::size_t inserted) {
-      o.progress(a, inserted, std::chrono::duration<double>(Clock::now() - t0).count());
+      o.progress(a, inserted, std::chrono::duration<double>(SteadyClock::now() - t0).count());
     };
   }
 
@@ -247,7 +247,7 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   }
   if (cut_short.empty()) {
     // What the preparation took comes out of the planner's budget.
-    const double used = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double used = std::chrono::duration<double>(SteadyClock::now() - t0).count();
     q.time_limit = std::max(q.time_limit - used, 1e-9);
   }
   out.guided = plan_guided(setup, q);

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "plan/rng.hpp"
+#include "core/rng.hpp"
 #include "plan/se3_motion_validator.hpp"
 
 namespace dp::plan {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "plan/se3_setup.hpp"
-#include "plan/stop.hpp"
+#include "core/stop_check.hpp"
 
 namespace dp::plan {
 

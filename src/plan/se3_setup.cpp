@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "plan/ompl_log.hpp"
-#include "plan/rng.hpp"
+#include "core/rng.hpp"
 #include "plan/se3_motion_validator.hpp"
 #include "plan/constrained_sampler.hpp"
 #include "plan/seeded_sampler.hpp"

@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-#include "plan/rng.hpp"
+#include "core/rng.hpp"
 
 namespace dp::plan {
 

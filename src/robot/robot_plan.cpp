@@ -13,10 +13,10 @@
 #include "core/stop.hpp"
 #include "plan/free_pose_search.hpp"
 #include "plan/object_planning.hpp"
-#include "plan/rng.hpp"
+#include "core/rng.hpp"
 #include "plan/se3_motion_validator.hpp"
 #include "plan/se3_setup.hpp"
-#include "plan/stop.hpp"
+#include "core/stop_check.hpp"
 #include "robot/joint_path.hpp"
 #include "robot/joint_planner.hpp"
 #include "robot/kinematics.hpp"
@@ -328,7 +328,7 @@ constexpr uint64_t kBreakSeedStream = 1000003, kDetourSeedStream = 2000003;
 class PathFollower {
  public:
   PathFollower(const Chain &chain, const Scene &scene, const RobotPlanOptions &options, Checker &checker,
-               const Metric &metric, const plan::StopCheck &stop, RobotPlanResult &result)
+               const Metric &metric, const dp::StopCheck &stop, RobotPlanResult &result)
       : chain_(chain), scene_(scene), options_(options), checker_(checker), metric_(metric), stop_(stop),
         result_(result), base_T_world_(options.world_T_base.inverse()),
         valid_([&checker](const double *q) { return checker.valid(q); }) {}
@@ -391,7 +391,7 @@ class PathFollower {
   // The collision-free IK solution of sample i nearest to `from`, among several.
   std::optional<Config> solve_free(size_t i, const Config &from) {
     IkOptions o = options_.ik;
-    o.random_seed = plan::mix_seed(options_.random_seed, i);
+    o.random_seed = dp::mix_seed(options_.random_seed, i);
     o.max_solutions = kIkSolutionsPerSample;
     o.should_stop = stop_fn();
     const IkResult r = solve_ik(chain_, target(i), from.data(), from.size(), o);
@@ -467,7 +467,7 @@ class PathFollower {
     fo.first_radius = options_.detour_clearance;
     fo.max_radius = kDetourSearchRadius;
     const plan::FreePoseSearchResult fr = plan::find_free_pose_near(
-        *free_search_, near, plan::mix_seed(options_.random_seed, kDetourSeedStream + result_.detours), fo, stop_);
+        *free_search_, near, dp::mix_seed(options_.random_seed, kDetourSeedStream + result_.detours), fo, stop_);
     if (fr.stopped) interrupted();
     if (!fr.found || !(hit.u < 1.0 || at_end)) return false;
     if (at_end)
@@ -502,7 +502,7 @@ class PathFollower {
       jo.upper.push_back(v.limits.has_position ? v.limits.upper : kContinuousJointRange);
     }
     jo.resolution = options_.check_resolution;
-    jo.random_seed = plan::mix_seed(options_.random_seed, kBreakSeedStream + result_.breaks);
+    jo.random_seed = dp::mix_seed(options_.random_seed, kBreakSeedStream + result_.breaks);
     const JointPlan jp = plan_joint_path(prev, *next, valid_, jo, stop_fn());
     if (jp.status == JointPlanStatus::stopped) interrupted();
     if (jp.status != JointPlanStatus::solved) {
@@ -520,7 +520,7 @@ class PathFollower {
   const RobotPlanOptions &options_;
   Checker &checker_;
   const Metric &metric_;
-  const plan::StopCheck &stop_;
+  const dp::StopCheck &stop_;
   RobotPlanResult &result_;
   const Isometry base_T_world_;
   const ConfigValid valid_;
@@ -538,7 +538,7 @@ struct Stopped {
 // should_stop). Returns the outcome when it is not solved.
 std::optional<Stopped> time_and_check(const Chain &chain, PathFollower &follower, Checker &checker,
                                       const Metric &metric, const RobotPlanOptions &options,
-                                      const plan::StopCheck &stop, CallLimits &call,
+                                      const dp::StopCheck &stop, CallLimits &call,
                                       std::vector<double> waypoints, RobotPlanResult &result) {
   const int dof = chain.dof();
   TimingOptions timing = options.timing;
@@ -607,13 +607,13 @@ Stopped stopped_outcome(const Error &e) {
 RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &collision,
                                       const Scene &scene, const std::vector<Isometry> &world_T_object,
                                       const RobotPlanOptions &options) {
-  using plan::Clock;
-  const Clock::time_point started = options.started == Clock::time_point{} ? Clock::now() : options.started;
+  using dp::SteadyClock;
+  const SteadyClock::time_point started = options.started == SteadyClock::time_point{} ? SteadyClock::now() : options.started;
   require(!world_T_object.empty(), DP_ERR_INVALID_ARGUMENT, "the object path has no pose");
   require(chain.dof() > 0, DP_ERR_INVALID_ARGUMENT, "the chain has no moving joint");
   check_options(chain, options);
   const auto deadline = deadline_after(started, options.time_limit);  // +inf: no limit
-  const plan::StopCheck stop(deadline, options.should_stop);
+  const dp::StopCheck stop(deadline, options.should_stop);
   // The same deadline and should_stop for the loops that poll CallLimits (densification,
   // timing, the limit check): they throw TIMEOUT / CANCELLED naming what they were doing.
   CallLimits call(deadline, [&stop] { return stop() && stop.cancelled(); });
@@ -626,7 +626,7 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
       result.message = std::move(stopped->message);
       result.trajectory = Trajectory();
     }
-    result.seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    result.seconds = std::chrono::duration<double>(SteadyClock::now() - started).count();
     return result;
   };
   const Metric metric{scene.object() ? plan::part_radius(*scene.object()) : 0.0};

@@ -5,7 +5,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/input_limits.hpp"
-#include "io/json_fields.hpp"
+#include "core/json_fields.hpp"
 #include "task/section.hpp"
 
 namespace dp::task {

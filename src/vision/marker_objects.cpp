@@ -6,7 +6,7 @@
 #include "core/error.hpp"
 #include "core/input_limits.hpp"
 #include "vision/files.hpp"
-#include "io/json_fields.hpp"
+#include "core/json_fields.hpp"
 
 namespace dp::vision {
 

@@ -4,7 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/input_limits.hpp"
-#include "io/json_fields.hpp"
+#include "core/json_fields.hpp"
 #include "vision/files.hpp"
 #include "vision/file_name_times.hpp"
 #include "vision/frame_source.hpp"

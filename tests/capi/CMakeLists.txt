@@ -2,21 +2,19 @@
 foreach(test IN ITEMS capi_core capi_demo capi_scene capi_robot capi_trajectory_file capi_plan capi_path_load capi_limits capi_call_limits capi_input_limits capi_quiet capi_mesh_side_files
                     capi_isolation capi_vision capi_task capi_task_setters capi_lean capi_vision_missing capi_vision_threads
                     capi_fuzz_regressions capi_handles capi_plan_params)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${test}.c)
-    add_executable(${test} ${test}.c)
-    target_link_libraries(${test} PRIVATE demoplan m)
-    target_compile_options(${test} PRIVATE -Wall -Wextra -pedantic -Werror)
-    target_compile_definitions(${test} PRIVATE DEMOPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  endif()
+  add_executable(${test} ${test}.c)
+  target_link_libraries(${test} PRIVATE demoplan m demoplan_warnings)
+  target_compile_options(${test} PRIVATE -Werror)
+  target_compile_definitions(${test} PRIVATE DEMOPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 # Issue 15: the API from several threads (capi_threads, also under TSan: make test-tsan)
 # and byte-identical path and trajectory files (capi_determinism).
 find_package(Threads REQUIRED)
 foreach(test IN ITEMS capi_threads capi_determinism)
   add_executable(${test} ${test}.c)
-  target_link_libraries(${test} PRIVATE demoplan m Threads::Threads)
-  target_compile_options(${test} PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_link_libraries(${test} PRIVATE demoplan m Threads::Threads demoplan_warnings)
+  target_compile_options(${test} PRIVATE -Werror)
   target_compile_definitions(${test} PRIVATE DEMOPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${test} COMMAND ${test} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
@@ -30,28 +28,21 @@ if(DEMOPLAN_ASAN_UBSAN)
 endif()
 
 # capi_vision runs on the example recording that the vision tests render (fixture).
-if(TARGET capi_vision AND TARGET vision_recording)
-  target_compile_definitions(capi_vision PRIVATE DEMOPLAN_RECORDING_DIR="${DEMOPLAN_RECORDING_DIR}")
-  set_tests_properties(capi_vision PROPERTIES FIXTURES_REQUIRED vision_recording)
-endif()
+target_compile_definitions(capi_vision PRIVATE DEMOPLAN_RECORDING_DIR="${DEMOPLAN_RECORDING_DIR}")
+set_tests_properties(capi_vision PROPERTIES FIXTURES_REQUIRED vision_recording)
 
 # The vision module missing (a file that does not exist), or not the module (the core
 # library itself): every vision call says so and why, the rest works.
-if(TARGET capi_vision_missing)
-  set(_dp_no_module ${CMAKE_CURRENT_BINARY_DIR}/no-such-dir/libdemoplan-vision.so.0)
-  set_tests_properties(capi_vision_missing PROPERTIES ENVIRONMENT "DEMOPLAN_VISION_MODULE=${_dp_no_module}")
-  add_test(NAME capi_vision_missing_reason COMMAND capi_vision_missing
-    "cannot load ${_dp_no_module}: ${_dp_no_module}: cannot open shared object file"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(capi_vision_missing_reason PROPERTIES ENVIRONMENT "DEMOPLAN_VISION_MODULE=${_dp_no_module}")
-  add_test(NAME capi_vision_not_the_module COMMAND capi_vision_missing "has no demoplan_vision_module"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(capi_vision_not_the_module PROPERTIES ENVIRONMENT
-    "DEMOPLAN_VISION_MODULE=$<TARGET_FILE:demoplan>")
-endif()
-if(TARGET capi_vision_threads)
-  find_package(Threads REQUIRED)
-  target_link_libraries(capi_vision_threads PRIVATE Threads::Threads)
-  # pthread_barrier_t is POSIX 2001.
-  target_compile_definitions(capi_vision_threads PRIVATE _POSIX_C_SOURCE=200112L)
-endif()
+set(_dp_no_module ${CMAKE_CURRENT_BINARY_DIR}/no-such-dir/libdemoplan-vision.so.0)
+set_tests_properties(capi_vision_missing PROPERTIES ENVIRONMENT "DEMOPLAN_VISION_MODULE=${_dp_no_module}")
+add_test(NAME capi_vision_missing_reason COMMAND capi_vision_missing
+  "cannot load ${_dp_no_module}: ${_dp_no_module}: cannot open shared object file"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(capi_vision_missing_reason PROPERTIES ENVIRONMENT "DEMOPLAN_VISION_MODULE=${_dp_no_module}")
+add_test(NAME capi_vision_not_the_module COMMAND capi_vision_missing "has no demoplan_vision_module"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(capi_vision_not_the_module PROPERTIES ENVIRONMENT
+  "DEMOPLAN_VISION_MODULE=$<TARGET_FILE:demoplan>")
+target_link_libraries(capi_vision_threads PRIVATE Threads::Threads)
+# pthread_barrier_t is POSIX 2001.
+target_compile_definitions(capi_vision_threads PRIVATE _POSIX_C_SOURCE=200112L)

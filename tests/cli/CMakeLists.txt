@@ -2,25 +2,23 @@
 # system Python runs the built executable (one ctest test per test_*.py file) and checks
 # what it prints and writes. Under ASan+UBSan (make test-asan) the executable is the instrumented
 # one (the interpreter is not), so these also run in `make test-asan`.
-if(NOT TARGET demoplan_cli)
-  return()
+if(NOT DEMOPLAN_BUILD_TOOLS)
+  return()  # no tool to test
 endif()
 set(DEMOPLAN_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter of the binding tests")
 if(NOT EXISTS "${DEMOPLAN_TEST_PYTHON}")
-  message(WARNING "CLI tests disabled: ${DEMOPLAN_TEST_PYTHON} not found")
-  return()
+  message(FATAL_ERROR "The CLI tests need ${DEMOPLAN_TEST_PYTHON} (scripts/install-deps "
+                      "installs python3), or -DDEMOPLAN_TEST_PYTHON=<interpreter>")
 endif()
 
 # The ChArUco views of the calibration tests, written to disk for `demoplan calibrate`
 # (a fixture: rendered once per ctest run, a few seconds).
 set(DEMOPLAN_CLI_BOARD_DIR ${CMAKE_CURRENT_BINARY_DIR}/board_images)
-if(TARGET demoplan_render)
-  add_executable(cli_board_images board_images.cpp ${PROJECT_SOURCE_DIR}/tests/unit/vision/board_frames.cpp)
-  target_include_directories(cli_board_images PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/vision)
-  target_link_libraries(cli_board_images PRIVATE demoplan_render)
-  add_test(NAME cli.board_images COMMAND cli_board_images ${DEMOPLAN_CLI_BOARD_DIR})
-  set_tests_properties(cli.board_images PROPERTIES FIXTURES_SETUP cli_board_images TIMEOUT 300 LABELS cli)
-endif()
+add_executable(cli_board_images board_images.cpp ${PROJECT_SOURCE_DIR}/tests/unit/vision/board_frames.cpp)
+target_include_directories(cli_board_images PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/vision)
+target_link_libraries(cli_board_images PRIVATE demoplan_render demoplan_warnings)
+add_test(NAME cli.board_images COMMAND cli_board_images ${DEMOPLAN_CLI_BOARD_DIR})
+set_tests_properties(cli.board_images PROPERTIES FIXTURES_SETUP cli_board_images TIMEOUT 300 LABELS cli)
 
 set(_dp_cli_env
   "DEMOPLAN_CLI=$<TARGET_FILE:demoplan_cli>"
@@ -35,11 +33,7 @@ foreach(_dp_test IN LISTS _dp_cli_tests)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli.${_dp_name} PROPERTIES ENVIRONMENT "${_dp_cli_env}" LABELS cli TIMEOUT 300)
 endforeach()
-if(TARGET cli_board_images AND TEST cli.test_calibrate)
-  set_tests_properties(cli.test_calibrate PROPERTIES FIXTURES_REQUIRED cli_board_images
-    ENVIRONMENT "${_dp_cli_env};DEMOPLAN_BOARD_IMAGES=${DEMOPLAN_CLI_BOARD_DIR}")
-endif()
-if(TARGET vision_recording AND TEST cli.test_capture)
-  set_tests_properties(cli.test_capture PROPERTIES FIXTURES_REQUIRED vision_small_recording
-    ENVIRONMENT "${_dp_cli_env};DEMOPLAN_SMALL_RECORDING=${DEMOPLAN_SMALL_RECORDING_DIR}")
-endif()
+set_tests_properties(cli.test_calibrate PROPERTIES FIXTURES_REQUIRED cli_board_images
+  ENVIRONMENT "${_dp_cli_env};DEMOPLAN_BOARD_IMAGES=${DEMOPLAN_CLI_BOARD_DIR}")
+set_tests_properties(cli.test_capture PROPERTIES FIXTURES_REQUIRED vision_small_recording
+  ENVIRONMENT "${_dp_cli_env};DEMOPLAN_SMALL_RECORDING=${DEMOPLAN_SMALL_RECORDING_DIR}")

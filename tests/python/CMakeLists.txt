@@ -6,8 +6,8 @@
 
 set(DEMOPLAN_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter of the binding tests")
 if(NOT EXISTS "${DEMOPLAN_TEST_PYTHON}")
-  message(WARNING "Python binding tests disabled: ${DEMOPLAN_TEST_PYTHON} not found")
-  return()
+  message(FATAL_ERROR "The Python binding tests need ${DEMOPLAN_TEST_PYTHON} (scripts/install-deps "
+                      "installs python3), or -DDEMOPLAN_TEST_PYTHON=<interpreter>")
 endif()
 
 set(_dp_py_env

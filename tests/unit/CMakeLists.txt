@@ -2,7 +2,5 @@
 set(DEMOPLAN_TEST_MODULES "core;demo;geometry;plan;robot;io;report;scenes;vision" CACHE STRING
     "Unit-test folders to build (a subset speeds up working on one module)")
 foreach(module IN LISTS DEMOPLAN_TEST_MODULES)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()

@@ -1,4 +1,5 @@
-dp_add_gtest(core_tests pose_test.cpp input_file_test.cpp isolated_loader_test.cpp xml_depth_test.cpp)
+dp_add_gtest(core_tests pose_test.cpp input_file_test.cpp isolated_loader_test.cpp xml_depth_test.cpp
+  json_fields_test.cpp)
 
 # The misbehaving helper that isolated_loader_test runs.
 add_executable(fake_loader fake_loader.cpp)

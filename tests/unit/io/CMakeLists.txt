@@ -1,1 +1,1 @@
-dp_add_gtest(io_tests pose_csv_test.cpp json_fields_test.cpp svg_chart_test.cpp)
+dp_add_gtest(io_tests pose_csv_test.cpp svg_chart_test.cpp)

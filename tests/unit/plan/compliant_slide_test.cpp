@@ -93,8 +93,8 @@ struct PegInTube {
   dp::plan::Se3Setup setup, fine;
 };
 
-dp::plan::StopCheck no_stop() {
-  return dp::plan::StopCheck(dp::plan::Clock::now() + std::chrono::seconds(60), {});
+dp::StopCheck no_stop() {
+  return dp::StopCheck(dp::SteadyClock::now() + std::chrono::seconds(60), {});
 }
 
 TEST(CompliantSlide, TurnsThePegSquareBeforeItEnters) {
@@ -147,7 +147,7 @@ TEST(CompliantSlide, NeedsNearPointsAndHonoursTheStop) {
   const dp::plan::SlideResult none = dp::plan::slide_toward(bare, at(0.045), at(0.05), no_stop());
   EXPECT_FALSE(none.reached);
   EXPECT_EQ(none.path.size(), 1u);
-  const dp::plan::StopCheck stopped(dp::plan::Clock::now(), {});
+  const dp::StopCheck stopped(dp::SteadyClock::now(), {});
   const dp::plan::SlideResult cut = dp::plan::slide_toward(s.setup, at(0.045), at(0.05), stopped);
   EXPECT_FALSE(cut.reached);
   EXPECT_TRUE(cut.stopped);

@@ -12,7 +12,7 @@ namespace {
 using namespace dp;
 using dp::test::pose;
 
-plan::StopCheck never() { return plan::StopCheck(plan::Clock::now() + std::chrono::hours(1), {}); }
+dp::StopCheck never() { return dp::StopCheck(dp::SteadyClock::now() + std::chrono::hours(1), {}); }
 
 TEST(FreePoseSearch, MovesAGrazingPoseOutByLittle) {
   const test::SlotWorld world;
@@ -62,7 +62,7 @@ TEST(FreePoseSearch, BringsAPoseBackInsideTheBounds) {
 TEST(FreePoseSearch, StopsWhenAsked) {
   const test::SlotWorld world;
   plan::Se3Setup setup(world.options(), world.validity());
-  const plan::StopCheck stop(plan::Clock::now(), {});  // already expired
+  const dp::StopCheck stop(dp::SteadyClock::now(), {});  // already expired
   const auto r = plan::find_free_pose_near(setup, pose(0, 0, 0.08, 0, 0, 0), 1,
                                            plan::FreePoseSearchOptions(), stop);
   EXPECT_TRUE(r.stopped);

@@ -206,9 +206,9 @@ TEST(GuidedPlanner, HonoursTheTimeLimitWhenThereIsNoPath) {
         q.planner = planner;
         q.time_limit = limit;
         q.segment_time = 5.0;
-        const auto t0 = plan::Clock::now();
+        const auto t0 = dp::SteadyClock::now();
         const plan::GuidedResult r = plan::plan_guided(setup, q);
-        const double t = Seconds(plan::Clock::now() - t0).count();
+        const double t = Seconds(dp::SteadyClock::now() - t0).count();
         EXPECT_EQ(r.status, plan::PlanStatus::timeout) << r.message;
         std::printf("[ measured ] %s, limit %.2f s: returned after %.4f s (overshoot %+.2f ms)\n",
                     planner, limit, t, (t - limit) * 1e3);
@@ -274,15 +274,15 @@ TEST(GuidedPlanner, ShouldStopCancelsWithinAFewMilliseconds) {
       q.goal = world.goal();
       q.planner = planner;
       q.time_limit = 10;
-      const auto t0 = plan::Clock::now();
-      plan::Clock::time_point first_true{};
+      const auto t0 = dp::SteadyClock::now();
+      dp::SteadyClock::time_point first_true{};
       q.should_stop = [&] {
-        if (plan::Clock::now() - t0 < std::chrono::milliseconds(100)) return false;
-        if (first_true == plan::Clock::time_point{}) first_true = plan::Clock::now();
+        if (dp::SteadyClock::now() - t0 < std::chrono::milliseconds(100)) return false;
+        if (first_true == dp::SteadyClock::time_point{}) first_true = dp::SteadyClock::now();
         return true;
       };
       const plan::GuidedResult r = plan::plan_guided(setup, q);
-      const double latency = Seconds(plan::Clock::now() - first_true).count();
+      const double latency = Seconds(dp::SteadyClock::now() - first_true).count();
       EXPECT_EQ(r.status, plan::PlanStatus::cancelled) << r.message;
       std::printf("[ measured ] %s: cancel honoured %.2f ms after should_stop said so\n", planner,
                   latency * 1e3);

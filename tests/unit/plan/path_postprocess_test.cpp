@@ -11,7 +11,7 @@ namespace {
 using namespace dp;
 using dp::test::pose;
 
-plan::StopCheck never() { return plan::StopCheck(plan::Clock::now() + std::chrono::hours(1), {}); }
+dp::StopCheck never() { return dp::StopCheck(dp::SteadyClock::now() + std::chrono::hours(1), {}); }
 
 // Around the cube obstacle of the registry test, with detours.
 test::SlotWorld cube_world() {
@@ -81,7 +81,7 @@ TEST(PathPostprocess, ReturnsTheInputWhenTimeIsUp) {
   const test::SlotWorld world = cube_world();
   plan::Se3Setup setup(world.options(), world.validity());
   const plan::Path raw = detour();
-  const plan::StopCheck expired(plan::Clock::now(), {});
+  const dp::StopCheck expired(dp::SteadyClock::now(), {});
   const plan::PostprocessResult r = plan::postprocess_path(setup, raw, 5, expired);
   EXPECT_FALSE(r.simplified);
   EXPECT_FALSE(r.note.empty());

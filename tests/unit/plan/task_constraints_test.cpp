@@ -208,7 +208,7 @@ TEST(ConstrainedPlanning, StartOrGoalOutsideTheConstraintsIsReported) {
 TEST(KeyPoseRepair, ProjectionComesFirstAndReportsHowFar) {
   const RolledSlot s;
   plan::Se3Setup setup(s.options(), s.world.validity());
-  const plan::StopCheck never(plan::Clock::now() + std::chrono::hours(1), {});
+  const dp::StopCheck never(dp::SteadyClock::now() + std::chrono::hours(1), {});
   // In the slot, lying down, 3 mm to the side and 3 degrees of yaw: outside the
   // constraints; projected (y = 0, yaw 2 deg) it is free.
   const Eigen::Isometry3d off = pose(0.0, 0.003, 0.0, M_PI / 2, 0, 3 * kDeg);
@@ -232,7 +232,7 @@ TEST(KeyPoseRepair, ProjectionComesFirstAndReportsHowFar) {
 TEST(KeyPoseRepair, ANeighbourOfTheDemonstrationBeatsARandomSearch) {
   test::SlotWorld world;
   plan::Se3Setup setup(world.options(), world.validity());
-  const plan::StopCheck never(plan::Clock::now() + std::chrono::hours(1), {});
+  const dp::StopCheck never(dp::SteadyClock::now() + std::chrono::hours(1), {});
   // Frame 5 pressed 4 mm into the top of the slot; frames 4 and 6 are free.
   std::vector<Eigen::Isometry3d> demo;
   for (int i = 0; i < 11; ++i) demo.push_back(pose(-0.02 + 0.004 * i, 0, 0, 0, M_PI / 2, 0));

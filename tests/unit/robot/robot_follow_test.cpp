@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "io/scene_json.hpp"
-#include "plan/path_json.hpp"
+#include "io/path_json.hpp"
 #include "plan/se3_motion_validator.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/link_geometry.hpp"
@@ -27,7 +27,7 @@ dp::Isometry translation(double x, double y, double z) {
 }
 
 std::vector<dp::Isometry> saved_path(const std::string &name) {
-  const dp::plan::PathFile f = dp::plan::read_path_json(std::string(DEMOPLAN_SOURCE_DIR) + "/tests/data/" + name);
+  const dp::io::PathFile f = dp::io::read_path_json(std::string(DEMOPLAN_SOURCE_DIR) + "/tests/data/" + name);
   std::vector<dp::Isometry> out;
   for (size_t i = 0; i < f.poses7.size() / 7; ++i) out.push_back(dp::pose_from7(&f.poses7[7 * i], "pose"));
   return out;

@@ -25,7 +25,7 @@ set(DEMOPLAN_RECORDING_DIR ${CMAKE_CURRENT_BINARY_DIR}/l_insertion_recording CAC
 add_test(NAME vision.recording.make
   COMMAND vision_recording make ${PROJECT_SOURCE_DIR}/examples/scenes/l_insertion ${DEMOPLAN_RECORDING_DIR})
 set_tests_properties(vision.recording.make PROPERTIES FIXTURES_SETUP vision_recording TIMEOUT 900)
-if(TARGET demoplan_cli)
+if(DEMOPLAN_BUILD_TOOLS)
   add_test(NAME vision.recording.capture
     COMMAND demoplan_cli capture --rig ${DEMOPLAN_RECORDING_DIR}/rig.json
             --objects ${DEMOPLAN_RECORDING_DIR}/objects.json --moving L --fixed G

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "io/json_fields.hpp"
+#include "core/json_fields.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The planning module's random numbers. OMPL's RNG draws its seeds from one process-wide
+// Random numbers of the planning and robot stages. OMPL's RNG draws its seeds from one process-wide
 // generator, so two planners in one process influence each other; this one is seeded
 // explicitly and uses no std:: distribution (their output differs between standard
 // libraries), so a seed gives the same sequence on every platform and in every thread.
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace dp::plan {
+namespace dp {
 
 // splitmix64 step: spreads any seed, including 0 and consecutive ones, over 64 bits.
 inline std::uint64_t splitmix64(std::uint64_t &x) {
@@ -79,4 +79,4 @@ class Rng {
   std::uint64_t s_[4];
 };
 
-}  // namespace dp::plan
+}  // namespace dp

@@ -1,4 +1,4 @@
-#include "io/json_fields.hpp"
+#include "core/json_fields.hpp"
 
 #include <algorithm>
 #include <cmath>

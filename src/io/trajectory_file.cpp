@@ -1,4 +1,4 @@
-#include "robot/trajectory_file.hpp"
+#include "io/trajectory_file.hpp"
 
 #include <cerrno>
 #include <cmath>

@@ -4,16 +4,14 @@
 // called us, so it is polled there only and its answer is latched for everyone else.
 #pragma once
 
-#include <ompl/base/PlannerTerminationCondition.h>
-
 #include <atomic>
 #include <chrono>
 #include <functional>
 #include <thread>
 
-namespace dp::plan {
+#include "core/deadline.hpp"
 
-using Clock = std::chrono::steady_clock;
+namespace dp {
 
 class StopCheck {
  public:
@@ -21,7 +19,7 @@ class StopCheck {
   // 100 microseconds, well under the 1 ms the API promises) on the constructing thread.
   // work_done (optional, thread-safe, cheap) ends the call like the deadline: a budget
   // of work, e.g. collision checks, that makes a call reproducible on any machine.
-  StopCheck(Clock::time_point deadline, std::function<bool()> should_stop,
+  StopCheck(SteadyClock::time_point deadline, std::function<bool()> should_stop,
             std::chrono::microseconds poll_interval = std::chrono::microseconds(100),
             std::function<bool()> work_done = {});
 
@@ -30,21 +28,18 @@ class StopCheck {
   bool operator()() const;
 
   bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
-  bool expired() const { return Clock::now() >= deadline_ || out_of_work(); }
+  bool expired() const { return SteadyClock::now() >= deadline_ || out_of_work(); }
   bool out_of_work() const { return work_done_ && work_done_(); }
-  Clock::time_point deadline() const { return deadline_; }
-
-  // An OMPL termination condition: this check, or `until` (a tighter deadline) passed.
-  ompl::base::PlannerTerminationCondition ptc(Clock::time_point until) const;
+  SteadyClock::time_point deadline() const { return deadline_; }
 
  private:
-  Clock::time_point deadline_;
+  SteadyClock::time_point deadline_;
   std::function<bool()> should_stop_;
   std::function<bool()> work_done_;
   std::chrono::microseconds poll_interval_;
   std::thread::id owner_;
-  mutable Clock::time_point last_poll_;  // owner thread only
+  mutable SteadyClock::time_point last_poll_;  // owner thread only
   mutable std::atomic<bool> cancelled_{false};
 };
 
-}  // namespace dp::plan
+}  // namespace dp

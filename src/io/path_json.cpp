@@ -1,4 +1,4 @@
-#include "plan/path_json.hpp"
+#include "io/path_json.hpp"
 
 #include <cmath>
 
@@ -7,7 +7,9 @@
 #include "core/error.hpp"
 #include "core/pose.hpp"
 
-namespace dp::plan {
+namespace dp::io {
+using namespace dp::plan;  // the results a path file holds
+
 namespace {
 
 nlohmann::ordered_json pose_json(const double *p7) {
@@ -108,4 +110,4 @@ void write_path_json(const ObjectPlanResult &result, const PathNumbers &numbers,
   require(static_cast<bool>(f), DP_ERR_IO, "cannot write '" + file + "'");
 }
 
-}  // namespace dp::plan
+}  // namespace dp::io

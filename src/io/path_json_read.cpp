@@ -14,10 +14,12 @@
 #include "core/input_file.hpp"
 #include "core/input_limits.hpp"
 #include "core/pose.hpp"
-#include "io/json_fields.hpp"
-#include "plan/path_json.hpp"
+#include "core/json_fields.hpp"
+#include "io/path_json.hpp"
 
-namespace dp::plan {
+namespace dp::io {
+using namespace dp::plan;  // the results a path file holds
+
 namespace {
 
 using nlohmann::json;
@@ -262,4 +264,4 @@ PathFile read_path_json(const std::string &file) {
   }
 }
 
-}  // namespace dp::plan
+}  // namespace dp::io

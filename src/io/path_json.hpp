@@ -10,7 +10,7 @@
 
 #include "plan/object_planning.hpp"
 
-namespace dp::plan {
+namespace dp::io {
 
 // The pose numbers a path file holds: those the path's accessors return. A planned path
 // makes them from its isometries; a loaded one keeps the file's, so that writing it again
@@ -22,15 +22,15 @@ struct PathNumbers {
   const std::vector<std::array<double, 14>> &replaced7;  // original, replacement
 };
 
-nlohmann::ordered_json path_to_json(const ObjectPlanResult &result, const PathNumbers &numbers);
+nlohmann::ordered_json path_to_json(const plan::ObjectPlanResult &result, const PathNumbers &numbers);
 
 // Throws dp::Error(DP_ERR_IO) naming the file when it cannot be written.
-void write_path_json(const ObjectPlanResult &result, const PathNumbers &numbers, const std::string &file);
+void write_path_json(const plan::ObjectPlanResult &result, const PathNumbers &numbers, const std::string &file);
 
 // A path file read back (path_json_read.cpp). The pose numbers are also kept exactly as
 // written: rebuilding 7 numbers from the isometries in `result` may change last bits.
 struct PathFile {
-  ObjectPlanResult result;  // everything the file holds (rank_coordinate stays 0)
+  plan::ObjectPlanResult result;  // everything the file holds (rank_coordinate stays 0)
   std::vector<double> poses7, raw7;               // 7 per pose
   std::vector<std::array<double, 14>> replaced7;  // per replaced: original, replacement
 };
@@ -43,4 +43,4 @@ struct PathFile {
 // OUT_OF_RANGE (negative times, counts too large).
 PathFile read_path_json(const std::string &file);
 
-}  // namespace dp::plan
+}  // namespace dp::io
