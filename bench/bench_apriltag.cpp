@@ -29,7 +29,8 @@ struct Method {
   std::function<std::vector<MarkerDetection>(const cv::Mat &)> detect;
 };
 
-std::vector<MarkerDetection> demoplan_detect(const cv::Mat &gray, CornerRefinement r, MarkerFinder f) {
+std::vector<MarkerDetection> demoplan_detect(const cv::Mat &gray, CornerRefinement r,
+                                             MarkerFinder f) {
   DetectorOptions o;
   o.tracking = false;
   o.refinement = r;
@@ -43,8 +44,8 @@ std::vector<MarkerDetection> opencv_detect(const cv::Mat &gray, int refinement) 
   params->cornerRefinementMethod = refinement;
   std::vector<std::vector<cv::Point2f>> corners;
   std::vector<int> ids;
-  cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11), corners, ids,
-                           params);
+  cv::aruco::detectMarkers(gray, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11),
+                           corners, ids, params);
   std::vector<MarkerDetection> out(ids.size());
   // OpenCV's AprilTag refinement sits +0.5 px off its own convention (../shared/markers).
   const float shift = refinement == cv::aruco::CORNER_REFINE_APRILTAG ? 0.5f : 0.0f;
@@ -79,17 +80,24 @@ int main(int argc, char **argv) {
   }
   const std::vector<Method> methods = {
       {"demoplan, AprilTag library, corners as found (DP_CORNERS_NONE)",
-       [](const cv::Mat &g) { return demoplan_detect(g, CornerRefinement::none, MarkerFinder::automatic); }},
+       [](const cv::Mat &g) {
+         return demoplan_detect(g, CornerRefinement::none, MarkerFinder::automatic);
+       }},
       {"demoplan, AprilTag library, edge fit (default)",
-       [](const cv::Mat &g) { return demoplan_detect(g, CornerRefinement::edges, MarkerFinder::automatic); }},
+       [](const cv::Mat &g) {
+         return demoplan_detect(g, CornerRefinement::edges, MarkerFinder::automatic);
+       }},
       {"demoplan, OpenCV's search, edge fit (DP_DETECTOR_OPENCV)",
-       [](const cv::Mat &g) { return demoplan_detect(g, CornerRefinement::edges, MarkerFinder::opencv); }},
+       [](const cv::Mat &g) {
+         return demoplan_detect(g, CornerRefinement::edges, MarkerFinder::opencv);
+       }},
       {"cv::aruco::detectMarkers, default parameters",
        [](const cv::Mat &g) { return opencv_detect(g, cv::aruco::CORNER_REFINE_NONE); }},
       {"cv::aruco::detectMarkers, CORNER_REFINE_APRILTAG",
        [](const cv::Mat &g) { return opencv_detect(g, cv::aruco::CORNER_REFINE_APRILTAG); }},
   };
-  nlohmann::json out = {{"benchmark", "apriltag_real_photos"}, {"photos", images.size()}, {"repetitions", reps}};
+  nlohmann::json out = {
+      {"benchmark", "apriltag_real_photos"}, {"photos", images.size()}, {"repetitions", reps}};
   nlohmann::json rows = nlohmann::json::array();
   for (const Method &m : methods) {
     size_t found = 0, reference = 0, unmatched = 0;
@@ -110,8 +118,11 @@ int main(int argc, char **argv) {
       unmatched += rc.unmatched_detections;
       worst = std::max(worst, rc.worst_corner_px);
     }
-    rows.push_back({{"method", m.name}, {"found", found}, {"reference_tags", reference},
-                    {"detections_without_reference", unmatched}, {"worst_corner_px_vs_reference", worst},
+    rows.push_back({{"method", m.name},
+                    {"found", found},
+                    {"reference_tags", reference},
+                    {"detections_without_reference", unmatched},
+                    {"worst_corner_px_vs_reference", worst},
                     {"ms_all_photos_median", ms}});
   }
   out["methods"] = rows;

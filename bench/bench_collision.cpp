@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "capi/handles_geometry.hpp"
+#include "core/pose.hpp"
 #include "demoplan.h"
 #include "geometry/collision_world.hpp"
-#include "core/pose.hpp"
 #include "io/pose_csv.hpp"
 #include "io/scene_json.hpp"
 
@@ -243,8 +243,8 @@ int main(int argc, char **argv) {
       cases.push_back(measure(s, dp::load_scene_json(s), n, repeats));
       std::vector<double> near = near_contact_poses(s, n, 20240612);
       if (!near.empty())
-        cases.push_back(measure(s + " near contact", dp::load_scene_json(s), n, repeats,
-                                std::move(near)));
+        cases.push_back(
+            measure(s + " near contact", dp::load_scene_json(s), n, repeats, std::move(near)));
     }
   } catch (const std::exception &e) {
     std::cerr << "bench_collision: " << e.what() << "\n";

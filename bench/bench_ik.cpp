@@ -10,10 +10,6 @@
 //
 // Prints one JSON object. Usage: bench_ik [poses] [URDF] (default 10000 and the shared
 // ur5e.urdf, else the project's examples/robots/ur5e_like.urdf).
-#include <kdl/chain.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainiksolverpos_lma.hpp>
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
@@ -21,6 +17,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainiksolverpos_lma.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -52,8 +51,9 @@ KDL::Chain to_kdl(const dp::Chain &c) {
     if (j.prismatic || j.variable != k || j.multiplier != 1.0 || j.offset != 0.0)
       throw dp::Error(DP_ERR_UNSUPPORTED, "bench_ik converts plain revolute chains only");
     const bool last = k + 1 == c.joint_count;
-    const KDL::Frame next = last ? to_kdl(c.after_rotation, c.after_translation)
-                                 : to_kdl(c.joints[k + 1].before_rotation, c.joints[k + 1].before_translation);
+    const KDL::Frame next =
+        last ? to_kdl(c.after_rotation, c.after_translation)
+             : to_kdl(c.joints[k + 1].before_rotation, c.joints[k + 1].before_translation);
     const KDL::Vector axis(j.axis.x(), j.axis.y(), j.axis.z());
     out.addSegment(KDL::Segment(KDL::Joint(KDL::Vector::Zero(), axis, KDL::Joint::RotAxis), next));
   }
@@ -106,10 +106,11 @@ double mean(const std::vector<double> &v) {
 }
 
 void print_stats(const char *name, const Stats &s, int n, const char *extra, bool comma) {
-  std::printf("  \"%s\": {\"success_rate\": %.4f, \"solved\": %d, \"median_us\": %.2f, "
-              "\"mean_us\": %.2f, \"p99_us\": %.2f, \"mean_iterations\": %.1f%s}%s\n",
-              name, static_cast<double>(s.solved) / n, s.solved, percentile(s.micros, 0.5),
-              mean(s.micros), percentile(s.micros, 0.99), s.iterations / n, extra, comma ? "," : "");
+  std::printf(
+      "  \"%s\": {\"success_rate\": %.4f, \"solved\": %d, \"median_us\": %.2f, "
+      "\"mean_us\": %.2f, \"p99_us\": %.2f, \"mean_iterations\": %.1f%s}%s\n",
+      name, static_cast<double>(s.solved) / n, s.solved, percentile(s.micros, 0.5), mean(s.micros),
+      percentile(s.micros, 0.99), s.iterations / n, extra, comma ? "," : "");
 }
 
 std::string default_urdf() {
@@ -208,16 +209,19 @@ int main(int argc, char **argv) {
     const double dp_rate = static_cast<double>(ours.solved) / n;
     char extra[64];
     std::snprintf(extra, sizeof extra, ", \"mean_attempts\": %.2f", attempts / n);
-    std::printf("{\n  \"benchmark\": \"ik\",\n  \"urdf\": \"%s\",\n  \"chain\": \"base -> tool0\",\n",
-                urdf.c_str());
-    std::printf("  \"poses\": %d,\n  \"tolerance\": {\"position_m\": %g, \"orientation_rad\": %g},\n", n,
-                tolerance, tolerance);
+    std::printf(
+        "{\n  \"benchmark\": \"ik\",\n  \"urdf\": \"%s\",\n  \"chain\": \"base -> tool0\",\n",
+        urdf.c_str());
+    std::printf(
+        "  \"poses\": %d,\n  \"tolerance\": {\"position_m\": %g, \"orientation_rad\": %g},\n", n,
+        tolerance, tolerance);
     std::printf("  \"kdl_fk_max_difference_m\": %.3g,\n", fk_diff);
     print_stats("demoplan", ours, n, extra, true);
     print_stats("kdl_lma", kdl, n, "", true);
     std::printf("  \"median_ratio_kdl_over_demoplan\": %.2f,\n", kdl_median / dp_median);
-    std::printf("  \"targets\": {\"success_rate_min\": 0.995, \"median_us_max\": 50, \"met\": %s}\n}\n",
-                dp_rate >= 0.995 && dp_median <= 50 ? "true" : "false");
+    std::printf(
+        "  \"targets\": {\"success_rate_min\": 0.995, \"median_us_max\": 50, \"met\": %s}\n}\n",
+        dp_rate >= 0.995 && dp_median <= 50 ? "true" : "false");
   } catch (const dp::Error &e) {
     std::fprintf(stderr, "bench_ik: %s\n", e.what());
     return 1;

@@ -59,8 +59,10 @@ void corner_errors(const dp::vision::render::Scenario &s, size_t frame, size_t c
     if (it == s.layout.by_id.end() || m.id == 13) continue;
     const auto &mk = s.layout.objects[it->second.first].markers[it->second.second];
     const auto &world_T_object = it->second.first == 0 ? s.world_T_L[frame] : s.world_T_G[frame];
-    const auto truth = dp::vision::render::project_marker(s.cameras[camera], world_T_object * mk.object_T_marker, mk.side);
-    for (int k = 0; k < 4; ++k) out.push_back(std::hypot(m.corners[k].x - truth[k].x(), m.corners[k].y - truth[k].y()));
+    const auto truth = dp::vision::render::project_marker(
+        s.cameras[camera], world_T_object * mk.object_T_marker, mk.side);
+    for (int k = 0; k < 4; ++k)
+      out.push_back(std::hypot(m.corners[k].x - truth[k].x(), m.corners[k].y - truth[k].y()));
   }
 }
 
@@ -84,7 +86,8 @@ int main(int argc, char **argv) {
   const render::Scenario s = render::insertion_scenario(so);
   const render::Renderer renderer(s.cameras[0]);
   std::vector<cv::Mat> frames;
-  for (size_t f = 0; f < s.times.size(); ++f) frames.push_back(renderer.render(s.planes(f), s.render_options(f, 0)));
+  for (size_t f = 0; f < s.times.size(); ++f)
+    frames.push_back(renderer.render(s.planes(f), s.render_options(f, 0)));
   const auto &dict = s.layout.dictionaries[0];
 
   // Plain OpenCV, default parameters, whole frames.
@@ -148,7 +151,8 @@ int main(int argc, char **argv) {
   for (size_t i = 0; i < rel.frames.size(); ++i) {
     const auto truth = s3.truth_G_T_L(rel.frames[i]);
     mm.push_back(1000 * (rel.fixed_T_moving[i].translation() - truth.translation()).norm());
-    deg.push_back(dp::vision::rotation_distance(rel.fixed_T_moving[i], truth) * 180 / 3.14159265358979323846);
+    deg.push_back(dp::vision::rotation_distance(rel.fixed_T_moving[i], truth) * 180 /
+                  3.14159265358979323846);
   }
 
   auto total_s = [](const std::vector<double> &ms) {
@@ -167,25 +171,38 @@ int main(int argc, char **argv) {
       {"dictionary", dict.name},
       {"corner_errors_exclude", "marker 13 (partly behind the hand)"},
       {"opencv_detectMarkers_default",
-       {{"frames", cv_ms.size()}, {"fps", cv_fps}, {"median_ms", median(cv_ms)},
+       {{"frames", cv_ms.size()},
+        {"fps", cv_fps},
+        {"median_ms", median(cv_ms)},
         {"markers_per_frame", static_cast<double>(cv_markers) / static_cast<double>(cv_ms.size())},
-        {"corner_rms_px", rms(cv_err)}, {"corner_median_px", median(cv_err)},
+        {"corner_rms_px", rms(cv_err)},
+        {"corner_median_px", median(cv_err)},
         {"corner_p95_px", quantile(cv_err, 0.95)}}},
       {"demoplan_detector_tracking",
-       {{"frames", det_ms.size()}, {"fps", det_fps}, {"median_ms", median(det_ms)},
-        {"markers_per_frame", static_cast<double>(det_markers) / static_cast<double>(det_ms.size())},
-        {"corner_rms_px", rms(det_err)}, {"corner_median_px", median(det_err)},
+       {{"frames", det_ms.size()},
+        {"fps", det_fps},
+        {"median_ms", median(det_ms)},
+        {"markers_per_frame",
+         static_cast<double>(det_markers) / static_cast<double>(det_ms.size())},
+        {"corner_rms_px", rms(det_err)},
+        {"corner_median_px", median(det_err)},
         {"corner_p95_px", quantile(det_err, 0.95)},
-        {"full_searches", st.full_searches}, {"window_searches", st.window_searches},
+        {"full_searches", st.full_searches},
+        {"window_searches", st.window_searches},
         {"tracked_directly", st.tracked}}},
       {"demoplan_tracker_1_camera",
-       {{"frames", trk_ms.size()}, {"fps", trk_fps}, {"median_ms", median(trk_ms)},
+       {{"frames", trk_ms.size()},
+        {"fps", trk_fps},
+        {"median_ms", median(trk_ms)},
         {"frames_with_both_objects", trk_found}}},
       {"speedup_detector_vs_opencv", det_fps / cv_fps},
       {"speedup_tracker_vs_opencv", trk_fps / cv_fps},
       {"accuracy_3_cameras",
-       {{"frames", mm.size()}, {"median_mm", median(mm)}, {"max_mm", *std::max_element(mm.begin(), mm.end())},
-        {"median_deg", median(deg)}, {"max_deg", *std::max_element(deg.begin(), deg.end())}}}};
+       {{"frames", mm.size()},
+        {"median_mm", median(mm)},
+        {"max_mm", *std::max_element(mm.begin(), mm.end())},
+        {"median_deg", median(deg)},
+        {"max_deg", *std::max_element(deg.begin(), deg.end())}}}};
   std::printf("%s\n", j.dump(2).c_str());
   return 0;
 }

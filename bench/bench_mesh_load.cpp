@@ -41,7 +41,8 @@ Sphere sphere(int rings, int segments) {
   for (int i = 0; i <= rings; ++i)
     for (int j = 0; j <= segments; ++j) {
       const double th = M_PI * i / rings, ph = 2 * M_PI * j / segments;
-      s.vertices.push_back({float(std::sin(th) * std::cos(ph)), float(std::sin(th) * std::sin(ph)), float(std::cos(th))});
+      s.vertices.push_back({float(std::sin(th) * std::cos(ph)), float(std::sin(th) * std::sin(ph)),
+                            float(std::cos(th))});
     }
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < segments; ++j) {
@@ -69,9 +70,10 @@ std::string as_stl(const Sphere &s) {
 }
 
 std::string as_ply(const Sphere &s) {
-  std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(s.vertices.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                    std::to_string(s.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string out =
+      "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(s.vertices.size()) +
+      "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+      std::to_string(s.triangles.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   for (const auto &v : s.vertices) put(out, v);
   for (const auto &t : s.triangles) {
     out += char(3);
@@ -84,7 +86,8 @@ std::string as_obj(const Sphere &s) {
   std::ostringstream out;
   out.precision(9);
   for (const auto &v : s.vertices) out << "v " << v[0] << " " << v[1] << " " << v[2] << "\n";
-  for (const auto &t : s.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  for (const auto &t : s.triangles)
+    out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   return out.str();
 }
 
@@ -116,21 +119,23 @@ nlohmann::json measure(const std::string &name, const Modes &modes, int repeats)
   return out;
 }
 
-double median(const nlohmann::json &c, const char *mode) { return c[mode]["median_ms"].get<double>(); }
+double median(const nlohmann::json &c, const char *mode) {
+  return c[mode]["median_ms"].get<double>();
+}
 
 nlohmann::json mesh_case(const std::string &name, const std::string &path, int repeats) {
-  const Modes modes = {
-      {"own_reader", [&] { dp::load_mesh(path, 1.0, DP_UP_AXIS_KEEP); }},
-      {"assimp_isolated",
-       [&] {
-         dp::Mesh m = dp::decode_mesh(dp::run_isolated(dp::mesh_loader, "mesh", path, {"1", "0"}, path), path);
-         dp::finish_mesh(m, path);
-       }},
-      {"assimp_in_process",
-       [&] {
-         dp::Mesh m = dp::import_mesh(path, 1.0, DP_UP_AXIS_KEEP);
-         dp::finish_mesh(m, path);
-       }}};
+  const Modes modes = {{"own_reader", [&] { dp::load_mesh(path, 1.0, DP_UP_AXIS_KEEP); }},
+                       {"assimp_isolated",
+                        [&] {
+                          dp::Mesh m = dp::decode_mesh(
+                              dp::run_isolated(dp::mesh_loader, "mesh", path, {"1", "0"}, path),
+                              path);
+                          dp::finish_mesh(m, path);
+                        }},
+                       {"assimp_in_process", [&] {
+                          dp::Mesh m = dp::import_mesh(path, 1.0, DP_UP_AXIS_KEEP);
+                          dp::finish_mesh(m, path);
+                        }}};
   nlohmann::json c = measure(name, modes, repeats);
   c["own_minus_assimp_in_process_ms"] = median(c, "own_reader") - median(c, "assimp_in_process");
   c["assimp_isolated_minus_own_ms"] = median(c, "assimp_isolated") - median(c, "own_reader");
@@ -143,12 +148,15 @@ int main(int argc, char **argv) {
   int repeats = 50;
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));
-  const auto dir = std::filesystem::temp_directory_path() / ("bench_mesh_load_" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("bench_mesh_load_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const Sphere big = sphere(50, 100);  // 10,000 triangles
   const std::vector<std::pair<std::string, std::string>> meshes = {
-      {"stl_12_triangles", as_stl(sphere(2, 3))}, {"stl_10000_triangles", as_stl(big)},
-      {"ply_10000_triangles", as_ply(big)},       {"obj_10000_triangles", as_obj(big)}};
+      {"stl_12_triangles", as_stl(sphere(2, 3))},
+      {"stl_10000_triangles", as_stl(big)},
+      {"ply_10000_triangles", as_ply(big)},
+      {"obj_10000_triangles", as_obj(big)}};
   const std::string camera = (dir / "camera.yml").string();
   dp::vision::Camera c;
   c.name = "bench";
@@ -177,6 +185,9 @@ int main(int argc, char **argv) {
   cal["extra_ms"] = median(cal, "isolated") - median(cal, "in_process");
   cases.push_back(cal);
   std::filesystem::remove_all(dir);
-  std::cout << nlohmann::json{{"benchmark", "mesh_and_calibration_loading"}, {"repeats", repeats}, {"cases", cases}}.dump(2)
+  std::cout << nlohmann::json{{"benchmark", "mesh_and_calibration_loading"},
+                              {"repeats", repeats},
+                              {"cases", cases}}
+                   .dump(2)
             << "\n";
 }

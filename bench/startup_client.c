@@ -31,8 +31,8 @@ static void print_mappings(void) {
     if (strstr(path, "/libdemoplan.so")) snprintf(libdemoplan, sizeof libdemoplan, "%s", path);
   }
   fclose(f);
-  printf("{\"shared_objects\": %zu, \"opencv\": %s, \"libdemoplan\": \"%s\"}\n", n, opencv ? "true" : "false",
-         libdemoplan);
+  printf("{\"shared_objects\": %zu, \"opencv\": %s, \"libdemoplan\": \"%s\"}\n", n,
+         opencv ? "true" : "false", libdemoplan);
 }
 
 int main(int argc, char **argv) {

@@ -49,10 +49,13 @@ std::string status_name(dp_status s) {
   return colon == std::string::npos ? text : text.substr(0, colon);
 }
 
-nlohmann::json error_json(int exit_code, const std::string &kind, dp_status status, const std::string &message) {
-  return {{"ok", false},
-          {"exit_code", exit_code},
-          {"error", {{"kind", kind}, {"status", status_name(status)}, {"code", status}, {"message", message}}}};
+nlohmann::json error_json(int exit_code, const std::string &kind, dp_status status,
+                          const std::string &message) {
+  return {
+      {"ok", false},
+      {"exit_code", exit_code},
+      {"error",
+       {{"kind", kind}, {"status", status_name(status)}, {"code", status}, {"message", message}}}};
 }
 
 std::string rename(std::string m, const Renames &names) {
@@ -89,7 +92,8 @@ std::vector<double> parse_numbers(const std::string &text, size_t n, const std::
     }
   }
   if (v.size() != n)
-    throw CLI::ValidationError(what, "expected " + std::to_string(n) + " comma-separated numbers, got " +
+    throw CLI::ValidationError(what, "expected " + std::to_string(n) +
+                                         " comma-separated numbers, got " +
                                          std::to_string(v.size()));
   return v;
 }

@@ -62,7 +62,8 @@ void progress(const std::string &command, const std::string &text);
 
 // The JSON printed on stdout for a failure under --json:
 // {"ok": false, "exit_code": N, "error": {"kind", "status", "code", "message"}}.
-nlohmann::json error_json(int exit_code, const std::string &kind, dp_status status, const std::string &message);
+nlohmann::json error_json(int exit_code, const std::string &kind, dp_status status,
+                          const std::string &message);
 
 // "DP_ERR_PARSE" for DP_ERR_PARSE (the name part of dp_status_string).
 std::string status_name(dp_status s);

@@ -5,8 +5,8 @@
 // default guided DD-RRT-Connect, guided RRTConnect, unguided DD-RRT-Connect, and
 // unguided RRTConnect, BiTRRT and KPIECE1. guided:NAME is demoplan's default;
 // unguided:NAME the planner alone, as plain OMPL (no demonstration, no local moves);
-// nodemo:NAME demoplan without a demonstration (its local moves on). Per method: success rate, median and 90th
-// percentile of the time (failures counted at the time limit), used key poses,
+// nodemo:NAME demoplan without a demonstration (its local moves on). Per method: success rate,
+// median and 90th percentile of the time (failures counted at the time limit), used key poses,
 // collision checks; and the ratio of medians unguided RRTConnect / guided DDRRTConnect.
 // Every solved path is re-checked independently (tools/path_recheck.hpp: plain FCL, every
 // edge at poses no part point moves more than the recheck resolution between); per method
@@ -40,7 +40,8 @@ struct BenchOptions {
   // The library's defaults (dp_plan_def_init), but for the time limit: a benchmark of
   // 100 runs per method counts a failure at 5 s, not at the library's 30.
   dp_plan_def d = cli::default_plan_def();
-  double time_limit = 5.0, te = d.segment_time, first_try = d.first_try_time, growth = d.budget_growth;
+  double time_limit = 5.0, te = d.segment_time, first_try = d.first_try_time,
+         growth = d.budget_growth;
   double split_try = d.split_try_time;
   double recheck_resolution = 1e-5;
   double repair_radius = d.free_pose_radius;
@@ -83,8 +84,8 @@ std::vector<Method> parse_methods(const std::string &text) {
     const size_t colon = item.find(':');
     const std::string kind = item.substr(0, colon);
     if (colon == std::string::npos || (kind != "guided" && kind != "unguided" && kind != "nodemo"))
-      throw CLI::ValidationError("--methods", "'" + item +
-                                                  "': expected guided:NAME, unguided:NAME or nodemo:NAME");
+      throw CLI::ValidationError(
+          "--methods", "'" + item + "': expected guided:NAME, unguided:NAME or nodemo:NAME");
     m.push_back({item, item.substr(colon + 1), kind == "guided", kind != "unguided"});
   }
   if (m.empty()) throw CLI::ValidationError("--methods", "no method given");
@@ -142,10 +143,17 @@ void run(const BenchOptions &o) {
   check_resolution(o.recheck_resolution);
   const recheck::PathChecker checker(o.scene, scene);
 
-  json out = {{"scene", o.scene},       {"demo", o.demo},   {"runs", o.runs},
-              {"time_limit_s", o.time_limit}, {"te_s", o.te}, {"seed0", o.seed0},
-              {"first_try_s", o.first_try}, {"budget_growth", o.growth}, {"split_try_s", o.split_try},
-              {"postprocess", !o.no_postprocess}, {"repair_radius_m", o.repair_radius},
+  json out = {{"scene", o.scene},
+              {"demo", o.demo},
+              {"runs", o.runs},
+              {"time_limit_s", o.time_limit},
+              {"te_s", o.te},
+              {"seed0", o.seed0},
+              {"first_try_s", o.first_try},
+              {"budget_growth", o.growth},
+              {"split_try_s", o.split_try},
+              {"postprocess", !o.no_postprocess},
+              {"repair_radius_m", o.repair_radius},
               {"recheck_resolution_m", o.recheck_resolution}};
   json jm = json::array();
   std::vector<std::pair<Method, Summary>> table;
@@ -185,9 +193,11 @@ void run(const BenchOptions &o) {
       }
       runs.push_back(r);
       if (cli::progress_enabled()) {
-        std::fprintf(stderr, "\r%-24s run %d/%d: %-10s %8.1f ms  recheck %-8s", m.label.c_str(), i + 1,
-                     o.runs, r.status.c_str(), 1e3 * r.time_s,
-                     !r.rechecked ? "-" : r.recheck.colliding ? "COLLIDES" : "clean");
+        std::fprintf(stderr, "\r%-24s run %d/%d: %-10s %8.1f ms  recheck %-8s", m.label.c_str(),
+                     i + 1, o.runs, r.status.c_str(), 1e3 * r.time_s,
+                     !r.rechecked          ? "-"
+                     : r.recheck.colliding ? "COLLIDES"
+                                           : "clean");
         std::fflush(stderr);
       }
     }
@@ -196,17 +206,19 @@ void run(const BenchOptions &o) {
     table.push_back({m, s});
     json jr = json::array();
     for (const Run &r : runs)
-      jr.push_back({{"seed", r.seed},
-                    {"status", r.status},
-                    {"time_s", r.time_s},
-                    {"used_key_poses", r.used},
-                    {"candidates", r.candidates},
-                    {"poses", r.poses},
-                    {"validity_checks", r.checks},
-                    {"recheck", r.rechecked ? recheck::to_json(r.recheck, checker) : json(nullptr)}});
+      jr.push_back(
+          {{"seed", r.seed},
+           {"status", r.status},
+           {"time_s", r.time_s},
+           {"used_key_poses", r.used},
+           {"candidates", r.candidates},
+           {"poses", r.poses},
+           {"validity_checks", r.checks},
+           {"recheck", r.rechecked ? recheck::to_json(r.recheck, checker) : json(nullptr)}});
     jm.push_back({{"method", m.label},
                   {"planner", m.planner},
-                  {"guided", m.guided}, {"local_moves", m.local_moves},
+                  {"guided", m.guided},
+                  {"local_moves", m.local_moves},
                   {"solved", s.solved},
                   {"success_rate", static_cast<double>(s.solved) / o.runs},
                   {"median_time_s", s.median},
@@ -227,13 +239,14 @@ void run(const BenchOptions &o) {
     recheck_time += s.recheck_time_s;
   }
   // The verdict: any returned path that collides shows here, in both outputs.
-  out["recheck"] = {{"checker", "plain FCL (tools/path_recheck.cpp): BVHModel<OBBRSSd> per mesh, fcl::collide"},
-                    {"resolution_m", o.recheck_resolution},
-                    {"part_radius_m", checker.radius()},
-                    {"paths_checked", solved},
-                    {"failures", failures},
-                    {"all_clean", failures == 0},
-                    {"time_s", recheck_time}};
+  out["recheck"] = {
+      {"checker", "plain FCL (tools/path_recheck.cpp): BVHModel<OBBRSSd> per mesh, fcl::collide"},
+      {"resolution_m", o.recheck_resolution},
+      {"part_radius_m", checker.radius()},
+      {"paths_checked", solved},
+      {"failures", failures},
+      {"all_clean", failures == 0},
+      {"time_s", recheck_time}};
   const Summary *guided_dd = nullptr, *unguided_rrtc = nullptr;
   for (const auto &[m, s] : table) {
     if (m.guided && m.planner == "DDRRTConnect") guided_dd = &s;
@@ -251,22 +264,27 @@ void run(const BenchOptions &o) {
   std::printf("%s, %d runs per method (seeds %llu..%llu), time limit %g s, t_e %g s\n",
               o.scene.c_str(), o.runs, static_cast<unsigned long long>(o.seed0),
               static_cast<unsigned long long>(o.seed0 + o.runs - 1), o.time_limit, o.te);
-  std::printf("%-24s %8s %12s %12s %10s %14s %16s\n", "method", "success", "median [ms]", "p90 [ms]",
-              "key poses", "median checks", "recheck failures");
+  std::printf("%-24s %8s %12s %12s %10s %14s %16s\n", "method", "success", "median [ms]",
+              "p90 [ms]", "key poses", "median checks", "recheck failures");
   for (const auto &[m, s] : table)
-    std::printf("%-24s %4d/%-3d %12.2f %12.2f %10.2f %14.0f %8d/%-7d\n", m.label.c_str(), s.solved, o.runs,
-                1e3 * s.median, 1e3 * s.p90, s.mean_used, s.median_checks, s.recheck_failures, s.solved);
+    std::printf("%-24s %4d/%-3d %12.2f %12.2f %10.2f %14.0f %8d/%-7d\n", m.label.c_str(), s.solved,
+                o.runs, 1e3 * s.median, 1e3 * s.p90, s.mean_used, s.median_checks,
+                s.recheck_failures, s.solved);
   if (out.contains("ratio_median_unguided_rrtconnect_over_guided_ddrrtconnect"))
     std::printf("ratio of medians, unguided RRTConnect / guided DDRRTConnect: %.1f\n",
                 out["ratio_median_unguided_rrtconnect_over_guided_ddrrtconnect"].get<double>());
   if (failures == 0)
-    std::printf("recheck: all %d solved paths clean (plain FCL, every edge at %g mm, part radius %.2f mm; %.2f s, "
-                "not in the times above)\n",
-                solved, 1e3 * o.recheck_resolution, 1e3 * checker.radius(), recheck_time);
+    std::printf(
+        "recheck: all %d solved paths clean (plain FCL, every edge at %g mm, part radius %.2f mm; "
+        "%.2f s, "
+        "not in the times above)\n",
+        solved, 1e3 * o.recheck_resolution, 1e3 * checker.radius(), recheck_time);
   else
-    std::printf("RECHECK FAILED: %d of %d solved paths collide (plain FCL, every edge at %g mm, part radius "
-                "%.2f mm; %.2f s, not in the times above)\n",
-                failures, solved, 1e3 * o.recheck_resolution, 1e3 * checker.radius(), recheck_time);
+    std::printf(
+        "RECHECK FAILED: %d of %d solved paths collide (plain FCL, every edge at %g mm, part "
+        "radius "
+        "%.2f mm; %.2f s, not in the times above)\n",
+        failures, solved, 1e3 * o.recheck_resolution, 1e3 * checker.radius(), recheck_time);
   if (fail) throw cli::ExitCode{3};
 }
 
@@ -280,7 +298,8 @@ void run_recheck(const RecheckOptions &o) {
   cli::check(dp_path_load_json(o.path.c_str(), &p));
   std::unique_ptr<dp_path, void (*)(dp_path *)> owner(p, dp_path_destroy);
   if (dp_path_status(p) != DP_PLAN_SOLVED)
-    throw std::runtime_error(o.path + ": status \"" + std::string(dp_plan_status_name(dp_path_status(p))) +
+    throw std::runtime_error(o.path + ": status \"" +
+                             std::string(dp_plan_status_name(dp_path_status(p))) +
                              "\": no path to re-check");
   size_t n = 0;
   cli::check(dp_path_poses(p, nullptr, 0, &n));
@@ -306,25 +325,38 @@ cli::Register reg([](CLI::App &app) {
   auto o = std::make_shared<BenchOptions>();
   auto *bench = app.add_subcommand("bench", "Benchmarks over the C API");
   bench->require_subcommand(1);
-  auto *cmd = bench->add_subcommand("plan", "Object planning: guided and unguided planners on the same seeds");
+  auto *cmd = bench->add_subcommand(
+      "plan", "Object planning: guided and unguided planners on the same seeds");
   cmd->add_option("--scene", o->scene, "Scene JSON file")->required();
   cmd->add_option("--demo", o->demo, "Demonstration pose CSV")->required();
   cmd->add_option("--runs", o->runs, "Runs (seeds) per method")->capture_default_str();
-  cmd->add_option("--methods", o->methods, "Comma-separated guided:NAME (demoplan), unguided:NAME (plain OMPL), nodemo:NAME (demoplan, no demonstration)")->capture_default_str();
-  cmd->add_option("--time-limit", o->time_limit, "Time limit of every run (s)")->capture_default_str();
+  cmd->add_option("--methods", o->methods,
+                  "Comma-separated guided:NAME (demoplan), unguided:NAME (plain OMPL), nodemo:NAME "
+                  "(demoplan, no demonstration)")
+      ->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit, "Time limit of every run (s)")
+      ->capture_default_str();
   cmd->add_option("--te", o->te, "t_e (s)")->capture_default_str();
-  cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")->capture_default_str();
-  cmd->add_option("--growth", o->growth, "Attempt budget growth per failed attempt of a segment with nothing to insert")->capture_default_str();
-  cmd->add_option("--split-try", o->split_try, "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")->capture_default_str();
+  cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")
+      ->capture_default_str();
+  cmd->add_option("--growth", o->growth,
+                  "Attempt budget growth per failed attempt of a segment with nothing to insert")
+      ->capture_default_str();
+  cmd->add_option(
+         "--split-try", o->split_try,
+         "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")
+      ->capture_default_str();
   cmd->add_flag("--no-postprocess", o->no_postprocess, "Skip shortcutting and smoothing");
   cmd->add_option("--repair-radius", o->repair_radius,
                   "Farthest a colliding key pose may be moved to a free pose (|dp| + L theta, m)")
       ->capture_default_str();
   cmd->add_option("--seed0", o->seed0, "First seed")->capture_default_str();
   cmd->add_option("--recheck-resolution", o->recheck_resolution,
-                  "Independent re-check of every solved path: largest motion of any part point between checked poses (m)")
+                  "Independent re-check of every solved path: largest motion of any part point "
+                  "between checked poses (m)")
       ->capture_default_str();
-  cmd->add_flag("--fail-on-collision", o->fail_on_collision, "Exit with code 3 if any solved path fails the re-check");
+  cmd->add_flag("--fail-on-collision", o->fail_on_collision,
+                "Exit with code 3 if any solved path fails the re-check");
   cmd->add_flag("--json", o->json, "Machine-readable output (every run)");
   cmd->callback([o] { run(*o); });
 

@@ -26,7 +26,8 @@ struct Progress {
 void progress(int64_t done, int64_t total, void *user) {
   Progress &p = *static_cast<Progress *>(user);
   if (!p.show || (done % 10 != 0 && done != total)) return;
-  std::fprintf(stderr, "\rcalibrate: image %lld of %lld", static_cast<long long>(done), static_cast<long long>(total));
+  std::fprintf(stderr, "\rcalibrate: image %lld of %lld", static_cast<long long>(done),
+               static_cast<long long>(total));
   std::fflush(stderr);
   p.printed = true;
 }
@@ -37,7 +38,8 @@ void run(const CalibrateOptions &o) {
   int sx = 0, sy = 0;
   char tail = 0;
   if (std::sscanf(o.board.c_str(), "%dx%d%c", &sx, &sy, &tail) != 2)
-    throw CLI::ValidationError("--board", "'" + o.board + "': expected COLUMNSxROWS of squares, e.g. 5x7");
+    throw CLI::ValidationError("--board",
+                               "'" + o.board + "': expected COLUMNSxROWS of squares, e.g. 5x7");
   def.squares_x = sx;
   def.squares_y = sy;
   def.square_m = o.square;
@@ -49,48 +51,60 @@ void run(const CalibrateOptions &o) {
   std::vector<dp_camera_calibration> cams(folders.size());
   Progress shown;
   shown.show = cli::progress_enabled();
-  const dp_status status = dp_calibrate_rig(folders.data(), folders.size(), &def,
-                                            o.out.empty() ? nullptr : o.out.c_str(), progress,
-                                            &shown, cams.data());
+  const dp_status status =
+      dp_calibrate_rig(folders.data(), folders.size(), &def,
+                       o.out.empty() ? nullptr : o.out.c_str(), progress, &shown, cams.data());
   if (shown.printed) std::fprintf(stderr, "\n");  // end the progress line, also before an error
   cli::check(status);
 
   nlohmann::json list = nlohmann::json::array();
   for (size_t c = 0; c < cams.size(); ++c) {
     const dp_camera_calibration &r = cams[c];
-    list.push_back({{"images", o.images[c]}, {"width", r.width}, {"height", r.height}, {"views", r.views},
-                    {"corners", r.corners},
-                    {"camera_matrix", std::vector<double>(r.camera_matrix, r.camera_matrix + 9)},
-                    {"distortion", std::vector<double>(r.distortion, r.distortion + 5)},
-                    {"intrinsic_rms_px", r.intrinsic_rms_px}, {"rig_rms_px", r.rig_rms_px},
-                    {"world_T_camera", std::vector<double>(r.world_T_camera, r.world_T_camera + 7)}});
+    list.push_back(
+        {{"images", o.images[c]},
+         {"width", r.width},
+         {"height", r.height},
+         {"views", r.views},
+         {"corners", r.corners},
+         {"camera_matrix", std::vector<double>(r.camera_matrix, r.camera_matrix + 9)},
+         {"distortion", std::vector<double>(r.distortion, r.distortion + 5)},
+         {"intrinsic_rms_px", r.intrinsic_rms_px},
+         {"rig_rms_px", r.rig_rms_px},
+         {"world_T_camera", std::vector<double>(r.world_T_camera, r.world_T_camera + 7)}});
   }
   if (o.json) {
     cli::print_json({{"cameras", list}, {"out", o.out}});
     return;
   }
-  std::printf("%zu cameras calibrated (world = camera 0)%s%s\n", cams.size(), o.out.empty() ? "" : "; files in ",
-              o.out.c_str());
+  std::printf("%zu cameras calibrated (world = camera 0)%s%s\n", cams.size(),
+              o.out.empty() ? "" : "; files in ", o.out.c_str());
   for (size_t c = 0; c < cams.size(); ++c) {
     const dp_camera_calibration &r = cams[c];
-    std::printf("  camera %zu: %dx%d, %d views, %d corners, fx %.2f fy %.2f cx %.2f cy %.2f\n", c, r.width, r.height,
-                r.views, r.corners, r.camera_matrix[0], r.camera_matrix[4], r.camera_matrix[2], r.camera_matrix[5]);
-    std::printf("            reprojection RMS %.3f px (own views), %.3f px (rig); position %.4f %.4f %.4f m\n",
-                r.intrinsic_rms_px, r.rig_rms_px, r.world_T_camera[0], r.world_T_camera[1], r.world_T_camera[2]);
+    std::printf("  camera %zu: %dx%d, %d views, %d corners, fx %.2f fy %.2f cx %.2f cy %.2f\n", c,
+                r.width, r.height, r.views, r.corners, r.camera_matrix[0], r.camera_matrix[4],
+                r.camera_matrix[2], r.camera_matrix[5]);
+    std::printf(
+        "            reprojection RMS %.3f px (own views), %.3f px (rig); position %.4f %.4f %.4f "
+        "m\n",
+        r.intrinsic_rms_px, r.rig_rms_px, r.world_T_camera[0], r.world_T_camera[1],
+        r.world_T_camera[2]);
   }
 }
 
 cli::Register reg([](CLI::App &app) {
   auto o = std::make_shared<CalibrateOptions>();
-  auto *cmd = app.add_subcommand("calibrate", "Calibrate a camera rig from views of a ChArUco board");
-  cmd->add_option("--images", o->images, "Image folder of one camera (repeat per camera, camera 0 first)")
+  auto *cmd =
+      app.add_subcommand("calibrate", "Calibrate a camera rig from views of a ChArUco board");
+  cmd->add_option("--images", o->images,
+                  "Image folder of one camera (repeat per camera, camera 0 first)")
       ->required();
   cmd->add_option("--board", o->board, "Squares of the board, COLUMNSxROWS")->capture_default_str();
   cmd->add_option("--square", o->square, "Square side in metres")->capture_default_str();
   cmd->add_option("--marker", o->marker, "Marker side in metres")->capture_default_str();
   cmd->add_option("--dictionary", o->dictionary, "Dictionary of the board's markers (name or file)")
       ->capture_default_str();
-  cmd->add_option("--min-corners", o->min_corners, "Views with fewer chessboard corners are skipped")
+  cmd->add_option("--min-corners", o->min_corners,
+                  "Views with fewer chessboard corners are skipped")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Directory for camera<i>.yml and rig.json");
   cmd->add_flag("--json", o->json, "Machine-readable output");

@@ -36,13 +36,16 @@ const cli::Renames flag_names = {{"def->moving", "--moving"},
 // The output's folder must exist and be writable before the capture runs for minutes.
 void check_output(const std::string &out) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(out).has_parent_path() ? fs::path(out).parent_path() : fs::path(".");
+  const fs::path dir =
+      fs::path(out).has_parent_path() ? fs::path(out).parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw cli::CallError(DP_ERR_IO, "--out '" + out + "': folder '" + dir.string() + "' does not exist");
+    throw cli::CallError(DP_ERR_IO,
+                         "--out '" + out + "': folder '" + dir.string() + "' does not exist");
   if (fs::is_directory(out, ec)) throw cli::CallError(DP_ERR_IO, "--out '" + out + "' is a folder");
   if (access(dir.c_str(), W_OK) != 0)
-    throw cli::CallError(DP_ERR_IO, "--out '" + out + "': folder '" + dir.string() + "' is not writable");
+    throw cli::CallError(DP_ERR_IO,
+                         "--out '" + out + "': folder '" + dir.string() + "' is not writable");
 }
 
 struct TrackerHandle {
@@ -58,8 +61,11 @@ struct DemoHandle {
 // not --json) or with --progress, so pipes get clean output.
 void progress(int64_t done, int64_t total, void *user) {
   if (!*static_cast<bool *>(user) || done % 10 != 0) return;
-  if (total > 0) std::fprintf(stderr, "\rcapture: frame %lld of %lld", static_cast<long long>(done), static_cast<long long>(total));
-  else std::fprintf(stderr, "\rcapture: frame %lld", static_cast<long long>(done));
+  if (total > 0)
+    std::fprintf(stderr, "\rcapture: frame %lld of %lld", static_cast<long long>(done),
+                 static_cast<long long>(total));
+  else
+    std::fprintf(stderr, "\rcapture: frame %lld", static_cast<long long>(done));
   std::fflush(stderr);
 }
 
@@ -69,7 +75,8 @@ struct Quality {
   double moving_rms = 0, fixed_rms = 0, confidence = 0;
 };
 
-std::vector<Quality> pose_quality(dp_tracker *t, const std::string &moving, const std::string &fixed) {
+std::vector<Quality> pose_quality(dp_tracker *t, const std::string &moving,
+                                  const std::string &fixed) {
   size_t m = 0, f = 0;
   for (size_t i = 0; i < dp_tracker_object_count(t); ++i) {
     if (moving == dp_tracker_object_name(t, i)) m = i;
@@ -82,7 +89,8 @@ std::vector<Quality> pose_quality(dp_tracker *t, const std::string &moving, cons
     cli::check(dp_tracker_object_pose(t, k, m, nullptr, &a));
     cli::check(dp_tracker_object_pose(t, k, f, nullptr, &b));
     if (a.found && b.found)
-      out.push_back({a.cameras, b.cameras, a.rms_px, b.rms_px, std::min(a.confidence, b.confidence)});
+      out.push_back(
+          {a.cameras, b.cameras, a.rms_px, b.rms_px, std::min(a.confidence, b.confidence)});
   }
   return out;
 }
@@ -105,7 +113,8 @@ void run_checked(const CaptureOptions &o) {
   def.max_marker_distance_m = o.max_marker_distance_m;
   def.time_limit_s = o.time_limit_s;
   TrackerHandle tracker;
-  cli::check(dp_capture(o.rig.c_str(), o.objects.c_str(), &def, progress, nullptr, &show, &tracker.t));
+  cli::check(
+      dp_capture(o.rig.c_str(), o.objects.c_str(), &def, progress, nullptr, &show, &tracker.t));
   if (show) std::fprintf(stderr, "\n");
   DemoHandle demo;
   cli::check(dp_tracker_demo(tracker.t, o.moving.c_str(), o.fixed.c_str(), o.smooth, &demo.d));
@@ -115,7 +124,8 @@ void run_checked(const CaptureOptions &o) {
   cli::check(dp_demo_poses(demo.d, poses.data(), n, &n));
   cli::check(dp_demo_times(demo.d, times.data(), n, &n));
   const std::vector<Quality> quality = pose_quality(tracker.t, o.moving, o.fixed);
-  if (quality.size() != n) throw cli::CallError(DP_ERR_INTERNAL, "capture: demonstration and frames disagree in count");
+  if (quality.size() != n)
+    throw cli::CallError(DP_ERR_INTERNAL, "capture: demonstration and frames disagree in count");
   {
     std::ofstream f(o.out);
     if (!f) throw cli::CallError(DP_ERR_IO, "cannot write '" + o.out + "'");
@@ -125,13 +135,14 @@ void run_checked(const CaptureOptions &o) {
       f << times[i];
       for (int k = 0; k < 7; ++k) f << ',' << poses[7 * i + k];
       const Quality &q = quality[i];
-      f << ',' << q.moving_cameras << ',' << q.fixed_cameras << ',' << q.moving_rms << ',' << q.fixed_rms << ','
-        << q.confidence << '\n';
+      f << ',' << q.moving_cameras << ',' << q.fixed_cameras << ',' << q.moving_rms << ','
+        << q.fixed_rms << ',' << q.confidence << '\n';
     }
     if (!f) throw cli::CallError(DP_ERR_IO, "error while writing '" + o.out + "'");
   }
 
-  const size_t frames = dp_tracker_frame_count(tracker.t), cameras = dp_tracker_camera_count(tracker.t);
+  const size_t frames = dp_tracker_frame_count(tracker.t),
+               cameras = dp_tracker_camera_count(tracker.t);
   const size_t objects = dp_tracker_object_count(tracker.t);
   nlohmann::json per_object = nlohmann::json::array();
   for (size_t ob = 0; ob < objects; ++ob) {
@@ -143,44 +154,64 @@ void run_checked(const CaptureOptions &o) {
       if (p.found) ++found, rms += p.rms_px;
     }
     std::vector<size_t> seen(cameras);
-    for (size_t c = 0; c < cameras; ++c) cli::check(dp_tracker_sightings(tracker.t, c, ob, &seen[c]));
-    per_object.push_back({{"name", dp_tracker_object_name(tracker.t, ob)}, {"frames_found", found},
-                          {"mean_rms_px", found ? rms / static_cast<double>(found) : 0.0}, {"sightings_per_camera", seen}});
+    for (size_t c = 0; c < cameras; ++c)
+      cli::check(dp_tracker_sightings(tracker.t, c, ob, &seen[c]));
+    per_object.push_back({{"name", dp_tracker_object_name(tracker.t, ob)},
+                          {"frames_found", found},
+                          {"mean_rms_px", found ? rms / static_cast<double>(found) : 0.0},
+                          {"sightings_per_camera", seen}});
   }
   nlohmann::json per_camera = nlohmann::json::array();
   for (size_t c = 0; c < cameras; ++c) {
     dp_camera_report r;
     cli::check(dp_tracker_camera_report(tracker.t, c, &r));
-    per_camera.push_back({{"images", r.images}, {"frames_without", r.frames_without}, {"compared", r.compared},
-                          {"disagreed", r.disagreed}, {"lone", r.lone}, {"lone_rejected", r.lone_rejected},
+    per_camera.push_back({{"images", r.images},
+                          {"frames_without", r.frames_without},
+                          {"compared", r.compared},
+                          {"disagreed", r.disagreed},
+                          {"lone", r.lone},
+                          {"lone_rejected", r.lone_rejected},
                           {"implausible_markers", r.implausible_markers}});
   }
   if (o.json) {
-    cli::print_json({{"out", o.out}, {"frames", frames}, {"cameras", cameras}, {"poses", n},
-                     {"missing", frames - n}, {"moving", o.moving}, {"fixed", o.fixed}, {"objects", per_object},
+    cli::print_json({{"out", o.out},
+                     {"frames", frames},
+                     {"cameras", cameras},
+                     {"poses", n},
+                     {"missing", frames - n},
+                     {"moving", o.moving},
+                     {"fixed", o.fixed},
+                     {"objects", per_object},
                      {"camera_reports", per_camera}});
     return;
   }
-  std::printf("%zu frames from %zu cameras -> %zu poses of %s relative to %s in %s (%zu frames missing)\n", frames,
-              cameras, n, o.moving.c_str(), o.fixed.c_str(), o.out.c_str(), frames - n);
+  std::printf(
+      "%zu frames from %zu cameras -> %zu poses of %s relative to %s in %s (%zu frames missing)\n",
+      frames, cameras, n, o.moving.c_str(), o.fixed.c_str(), o.out.c_str(), frames - n);
   for (const auto &j : per_object) {
-    std::printf("  %-12s found in %zu frames, mean RMS %.2f px, sightings per camera:", j["name"].get<std::string>().c_str(),
-                j["frames_found"].get<size_t>(), j["mean_rms_px"].get<double>());
+    std::printf("  %-12s found in %zu frames, mean RMS %.2f px, sightings per camera:",
+                j["name"].get<std::string>().c_str(), j["frames_found"].get<size_t>(),
+                j["mean_rms_px"].get<double>());
     for (size_t s : j["sightings_per_camera"]) std::printf(" %zu", s);
     std::printf("\n");
   }
   for (size_t c = 0; c < cameras; ++c) {
     const auto &r = per_camera[c];
-    std::printf("  camera %zu: %lld images, absent from %lld frames, dropped by the gate in %lld of %lld shared sightings\n",
-                c, r["images"].get<long long>(), r["frames_without"].get<long long>(), r["disagreed"].get<long long>(),
-                r["compared"].get<long long>());
+    std::printf(
+        "  camera %zu: %lld images, absent from %lld frames, dropped by the gate in %lld of %lld "
+        "shared sightings\n",
+        c, r["images"].get<long long>(), r["frames_without"].get<long long>(),
+        r["disagreed"].get<long long>(), r["compared"].get<long long>());
   }
 }
 
 cli::Register reg([](CLI::App &app) {
   auto o = std::make_shared<CaptureOptions>();
-  auto *cmd = app.add_subcommand("capture", "Track marker objects through a recording into a demonstration CSV");
-  cmd->add_option("--rig", o->rig, "Rig JSON: cameras (calibration, world_T_camera, images or video)")->required();
+  auto *cmd = app.add_subcommand(
+      "capture", "Track marker objects through a recording into a demonstration CSV");
+  cmd->add_option("--rig", o->rig,
+                  "Rig JSON: cameras (calibration, world_T_camera, images or video)")
+      ->required();
   cmd->add_option("--objects", o->objects, "Marker objects JSON")->required();
   cmd->add_option("--moving", o->moving, "The moving object's name")->required();
   cmd->add_option("--fixed", o->fixed, "The fixed object's name")->required();
@@ -188,15 +219,18 @@ cli::Register reg([](CLI::App &app) {
   cmd->add_option("--smooth", o->smooth, "Gaussian smoothing sigma in seconds (0: none)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--gate", o->gate_px, "Consistency gate: a camera whose markers reproject worse than this (px) "
-                                        "at the fused pose is dropped for the frame")
+  cmd->add_option("--gate", o->gate_px,
+                  "Consistency gate: a camera whose markers reproject worse than this (px) "
+                  "at the fused pose is dropped for the frame")
       ->capture_default_str();
-  cmd->add_option("--sync-tolerance", o->sync_tolerance_s, "Images of different cameras this close (s) are one frame")
+  cmd->add_option("--sync-tolerance", o->sync_tolerance_s,
+                  "Images of different cameras this close (s) are one frame")
       ->capture_default_str();
   cmd->add_option("--max-marker-distance", o->max_marker_distance_m,
                   "Markers whose size puts them farther (m) from the camera are implausible")
       ->capture_default_str();
-  cmd->add_option("--time-limit", o->time_limit_s, "Wall-clock limit of the capture (s; default: none)");
+  cmd->add_option("--time-limit", o->time_limit_s,
+                  "Wall-clock limit of the capture (s; default: none)");
   cmd->add_flag("--json", o->json, "Machine-readable output");
   cmd->callback([o] { run(*o); });
 });

@@ -25,7 +25,8 @@ struct PlanOptions {
   std::string scene, demo, planner = d.planner, out;
   uint64_t seed = d.seed;
   double te = d.segment_time, time_limit = d.time_limit, checks_per_second = d.checks_per_second;
-  double min_separation = d.min_separation_s, first_try = d.first_try_time, growth = d.budget_growth;
+  double min_separation = d.min_separation_s, first_try = d.first_try_time,
+         growth = d.budget_growth;
   double split_try = d.split_try_time, resolution = d.resolution, margin = d.clearance_margin;
   double repair_radius = d.free_pose_radius;
   double min_confidence = r.min_confidence;
@@ -82,21 +83,26 @@ void plan_progress(uint32_t attempts, uint32_t inserted, double elapsed_s, void 
   if (p.last_s >= 0 && elapsed_s - p.last_s < 0.5) return;
   p.last_s = elapsed_s;
   char line[128];
-  std::snprintf(line, sizeof line, "%.1f s: %u planning attempts, %u key poses inserted", elapsed_s, attempts,
-                inserted);
+  std::snprintf(line, sizeof line, "%.1f s: %u planning attempts, %u key poses inserted", elapsed_s,
+                attempts, inserted);
   cli::progress("plan", line);
 }
 
 // Library messages name dp_plan_def's fields; the user gave these flags.
-const cli::Renames flag_names = {
-    {"segment_time", "--te"},           {"time_limit", "--time-limit"},
-    {"first_try_time", "--first-try"},  {"budget_growth", "--growth"},
-    {"split_try_time", "--split-try"},  {"checks_per_second", "--checks-per-second"},
-    {"max_checks", "--max-checks"},     {"min_separation_s", "--min-separation"},
-    {"max_candidates", "--candidates"}, {"clearance_margin", "--clearance-margin"},
-    {"resolution", "--resolution"},     {"def->planner", "--planner"},
-    {"free_pose_radius", "--repair-radius"},
-    {"def->min_confidence", "--min-confidence"}};
+const cli::Renames flag_names = {{"segment_time", "--te"},
+                                 {"time_limit", "--time-limit"},
+                                 {"first_try_time", "--first-try"},
+                                 {"budget_growth", "--growth"},
+                                 {"split_try_time", "--split-try"},
+                                 {"checks_per_second", "--checks-per-second"},
+                                 {"max_checks", "--max-checks"},
+                                 {"min_separation_s", "--min-separation"},
+                                 {"max_candidates", "--candidates"},
+                                 {"clearance_margin", "--clearance-margin"},
+                                 {"resolution", "--resolution"},
+                                 {"def->planner", "--planner"},
+                                 {"free_pose_radius", "--repair-radius"},
+                                 {"def->min_confidence", "--min-confidence"}};
 
 void run_checked(const PlanOptions &o);
 
@@ -104,7 +110,9 @@ void run_checked(const PlanOptions &o);
 void set_param(dp_plan_def &def, const std::string &assignment) {
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw CLI::ValidationError("--param", "'" + assignment + "' is not NAME=NUMBER (demoplan plan-params lists the names)");
+    throw CLI::ValidationError(
+        "--param",
+        "'" + assignment + "' is not NAME=NUMBER (demoplan plan-params lists the names)");
   const double value = cli::parse_numbers(assignment.substr(eq + 1), 1, "--param")[0];
   cli::check(dp_plan_def_set_param(&def, assignment.substr(0, eq).c_str(), value));
 }
@@ -162,12 +170,18 @@ void run_checked(const PlanOptions &o) {
   cli::check(dp_path_get_certificate(p, &cert));
   if (!o.out.empty()) cli::check(dp_path_write_json(p, o.out.c_str()));
 
-  const auto poses = fetch<double>([p](double *b, size_t c, size_t *n) { return dp_path_poses(p, b, c, n); }, 7);
-  const auto raw = fetch<double>([p](double *b, size_t c, size_t *n) { return dp_path_raw_poses(p, b, c, n); }, 7);
-  const auto used = fetch<uint64_t>([p](uint64_t *b, size_t c, size_t *n) { return dp_path_used_keyposes(p, b, c, n); });
-  const auto cands = fetch<uint64_t>([p](uint64_t *b, size_t c, size_t *n) { return dp_path_candidates(p, b, c, n); });
-  const auto segs = fetch<dp_path_segment>([p](dp_path_segment *b, size_t c, size_t *n) { return dp_path_segments(p, b, c, n); });
-  const auto replaced = fetch<dp_replaced_keypose>([p](dp_replaced_keypose *b, size_t c, size_t *n) { return dp_path_replaced(p, b, c, n); });
+  const auto poses =
+      fetch<double>([p](double *b, size_t c, size_t *n) { return dp_path_poses(p, b, c, n); }, 7);
+  const auto raw = fetch<double>(
+      [p](double *b, size_t c, size_t *n) { return dp_path_raw_poses(p, b, c, n); }, 7);
+  const auto used = fetch<uint64_t>(
+      [p](uint64_t *b, size_t c, size_t *n) { return dp_path_used_keyposes(p, b, c, n); });
+  const auto cands = fetch<uint64_t>(
+      [p](uint64_t *b, size_t c, size_t *n) { return dp_path_candidates(p, b, c, n); });
+  const auto segs = fetch<dp_path_segment>(
+      [p](dp_path_segment *b, size_t c, size_t *n) { return dp_path_segments(p, b, c, n); });
+  const auto replaced = fetch<dp_replaced_keypose>(
+      [p](dp_replaced_keypose *b, size_t c, size_t *n) { return dp_path_replaced(p, b, c, n); });
   const char *status = dp_plan_status_name(dp_path_status(p));
   char a[32], b[32];
 
@@ -193,13 +207,17 @@ void run_checked(const PlanOptions &o) {
     j["segments"] = s;
     json r = json::array();
     for (const auto &k : replaced)
-      r.push_back({{"index", k.index}, {"translation_m", k.translation_m}, {"rotation_rad", k.rotation_rad}});
+      r.push_back({{"index", k.index},
+                   {"translation_m", k.translation_m},
+                   {"rotation_rad", k.rotation_rad}});
     j["replaced"] = r;
-    j["certification"] = {{"resolution_m", cert.resolution},
-                          {"part_radius_m", cert.part_radius},
-                          {"min_clearance_m", std::isfinite(cert.min_clearance) ? json(cert.min_clearance) : json(nullptr)},
-                          {"clearance_step_m", cert.clearance_step},
-                          {"clearance_margin_m", cert.clearance_margin}};
+    j["certification"] = {
+        {"resolution_m", cert.resolution},
+        {"part_radius_m", cert.part_radius},
+        {"min_clearance_m",
+         std::isfinite(cert.min_clearance) ? json(cert.min_clearance) : json(nullptr)},
+        {"clearance_step_m", cert.clearance_step},
+        {"clearance_margin_m", cert.clearance_margin}};
     if (!o.out.empty()) j["out"] = o.out;
     cli::print_json(j);
     return;
@@ -227,47 +245,74 @@ void run_checked(const PlanOptions &o) {
   std::printf("path: %zu poses (%zu as planned)%s\n", poses.size() / 7, raw.size() / 7,
               o.out.empty() ? "" : (", written to " + o.out).c_str());
   if (std::isfinite(cert.min_clearance))
-    std::printf("certified: no point of the part moves more than %.3f mm between checked poses; "
-                "smallest clearance %.3f mm (sampled every %.2f mm of motion)\n",
-                1e3 * cert.resolution, 1e3 * cert.min_clearance, 1e3 * cert.clearance_step);
+    std::printf(
+        "certified: no point of the part moves more than %.3f mm between checked poses; "
+        "smallest clearance %.3f mm (sampled every %.2f mm of motion)\n",
+        1e3 * cert.resolution, 1e3 * cert.min_clearance, 1e3 * cert.clearance_step);
 }
 
 cli::Register reg([](CLI::App &app) {
   auto o = std::make_shared<PlanOptions>();
-  auto *cmd = app.add_subcommand("plan", "Plan the scene's object from start to goal (guided by a demonstration)");
+  auto *cmd = app.add_subcommand(
+      "plan", "Plan the scene's object from start to goal (guided by a demonstration)");
   cmd->add_option("--scene", o->scene, "Scene JSON file")->required();
   cmd->add_option("--demo", o->demo, "Demonstration pose CSV (scene frame); none: unguided");
-  cmd->add_option("--planner", o->planner, "Planner name (demoplan planners lists them)")->capture_default_str();
+  cmd->add_option("--planner", o->planner, "Planner name (demoplan planners lists them)")
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Random seed")->capture_default_str();
   cmd->add_option("--te", o->te, "t_e: budget of one segment attempt (s)")->capture_default_str();
-  cmd->add_option("--time-limit", o->time_limit, "Budget of the whole call (s)")->capture_default_str();
-  cmd->add_option("--candidates", o->candidates, "Candidate key poses from the ranking (0: all)")->capture_default_str();
-  cmd->add_option("--min-separation", o->min_separation, "Minimum demonstration time between candidates (s)")->capture_default_str();
-  cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")->capture_default_str();
-  cmd->add_option("--growth", o->growth, "Attempt budgets of a segment with nothing to insert grow by this factor per failed attempt")->capture_default_str();
-  cmd->add_option("--split-try", o->split_try, "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")->capture_default_str();
-  cmd->add_option("--checks-per-second", o->checks_per_second, "> 0: budgets in collision checks (reproducible)");
-  cmd->add_option("--max-checks", o->max_checks, "> 0: end the call after this many collision checks (reproducible to its end)");
-  cmd->add_option("--resolution", o->resolution, "Certified edge checks: largest motion of any point of the part between checked poses (m)")->capture_default_str();
-  cmd->add_option("--clearance-margin", o->margin, "Clearance kept by post-processing's new edges (m; 0: none)")->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit, "Budget of the whole call (s)")
+      ->capture_default_str();
+  cmd->add_option("--candidates", o->candidates, "Candidate key poses from the ranking (0: all)")
+      ->capture_default_str();
+  cmd->add_option("--min-separation", o->min_separation,
+                  "Minimum demonstration time between candidates (s)")
+      ->capture_default_str();
+  cmd->add_option("--first-try", o->first_try, "Budget of the first, unguided try (s)")
+      ->capture_default_str();
+  cmd->add_option("--growth", o->growth,
+                  "Attempt budgets of a segment with nothing to insert grow by this factor per "
+                  "failed attempt")
+      ->capture_default_str();
+  cmd->add_option(
+         "--split-try", o->split_try,
+         "Attempt budget of a segment with an unused candidate inside (s; 0: split at once)")
+      ->capture_default_str();
+  cmd->add_option("--checks-per-second", o->checks_per_second,
+                  "> 0: budgets in collision checks (reproducible)");
+  cmd->add_option("--max-checks", o->max_checks,
+                  "> 0: end the call after this many collision checks (reproducible to its end)");
+  cmd->add_option(
+         "--resolution", o->resolution,
+         "Certified edge checks: largest motion of any point of the part between checked poses (m)")
+      ->capture_default_str();
+  cmd->add_option("--clearance-margin", o->margin,
+                  "Clearance kept by post-processing's new edges (m; 0: none)")
+      ->capture_default_str();
   cmd->add_option("--repair-radius", o->repair_radius,
                   "Farthest a colliding key pose may be moved to a free pose (|dp| + L theta, m)")
       ->capture_default_str();
-  cmd->add_option("--min-confidence", o->min_confidence,
-                  "Never take a demonstration pose whose confidence column is below C (0..1) as a key pose")
+  cmd->add_option(
+         "--min-confidence", o->min_confidence,
+         "Never take a demonstration pose whose confidence column is below C (0..1) as a key pose")
       ->capture_default_str();
-  cmd->add_flag("--unweighted", o->unweighted, "Do not weight the ranking's fit by the confidence column");
-  cmd->add_flag("--no-postprocess", o->no_postprocess, "Return the path as planned (no shortcuts, no smoothing)");
+  cmd->add_flag("--unweighted", o->unweighted,
+                "Do not weight the ranking's fit by the confidence column");
+  cmd->add_flag("--no-postprocess", o->no_postprocess,
+                "Return the path as planned (no shortcuts, no smoothing)");
   cmd->add_flag("--no-local-moves", o->no_local_moves,
-                "No compliant slide, bisection bridge or approach slide: straight edges and the sampling planner only");
+                "No compliant slide, bisection bridge or approach slide: straight edges and the "
+                "sampling planner only");
   cmd->add_option("--param", o->params,
-                  "Tuning parameter NAME=VALUE, after the flags above (repeatable; demoplan plan-params lists them)");
+                  "Tuning parameter NAME=VALUE, after the flags above (repeatable; demoplan "
+                  "plan-params lists them)");
   cmd->add_option("--out", o->out, "Write the path file (JSON, format demoplan.path)");
   cmd->add_flag("--json", o->json, "Machine-readable output");
   cmd->callback([o] { run(*o); });
 
   auto params_json = std::make_shared<bool>(false);
-  auto *params = app.add_subcommand("plan-params", "List the tuning parameters of plan --param: range, default, meaning");
+  auto *params = app.add_subcommand(
+      "plan-params", "List the tuning parameters of plan --param: range, default, meaning");
   params->add_flag("--json", *params_json, "Machine-readable output");
   params->callback([params_json] {
     json all = json::array();
@@ -276,9 +321,12 @@ cli::Register reg([](CLI::App &app) {
       cli::check(dp_plan_param_info(i, &p));
       const bool unbounded = p.max_value == DBL_MAX;
       if (*params_json) {
-        all.push_back({{"name", p.name}, {"description", p.description}, {"min", p.min_value},
+        all.push_back({{"name", p.name},
+                       {"description", p.description},
+                       {"min", p.min_value},
                        {"max", unbounded ? json(nullptr) : json(p.max_value)},
-                       {"min_exclusive", p.min_exclusive == 1}, {"integer", p.integer == 1},
+                       {"min_exclusive", p.min_exclusive == 1},
+                       {"integer", p.integer == 1},
                        {"default", p.default_value}});
         continue;
       }
@@ -286,7 +334,8 @@ cli::Register reg([](CLI::App &app) {
       if (unbounded)
         std::snprintf(range, sizeof range, "%s %g", p.min_exclusive ? ">" : ">=", p.min_value);
       else
-        std::snprintf(range, sizeof range, "%c%g, %g]", p.min_exclusive ? '(' : '[', p.min_value, p.max_value);
+        std::snprintf(range, sizeof range, "%c%g, %g]", p.min_exclusive ? '(' : '[', p.min_value,
+                      p.max_value);
       std::printf("%-18s %-14s default %-8g %s\n", p.name, range, p.default_value, p.description);
     }
     if (*params_json) cli::print_json(all);

@@ -111,14 +111,14 @@ void run(const RankOptions &o) {
   }
   std::printf("demonstration %s: %zu poses%s%s\n", o.demo.c_str(), dp_demo_count(demo.d),
               dp_demo_has_times(demo.d) ? "" : " (no t column: 1/30 s spacing)",
-              dp_demo_has_confidence(demo.d) ? (o.unweighted ? ", confidences not used"
-                                                             : ", fit weighted by confidence")
-                                             : "");
+              dp_demo_has_confidence(demo.d)
+                  ? (o.unweighted ? ", confidences not used" : ", fit weighted by confidence")
+                  : "");
   if (n < dp_demo_count(demo.d))
     std::printf("%zu poses below --min-confidence %g left out\n", dp_demo_count(demo.d) - n,
                 o.min_confidence);
-  std::printf("coordinate %s, fit %s (rms %.3g), derivative order %d\n\n", coord,
-              fit_text.c_str(), dp_ranking_fit_rms(ranking.r), def.derivative);
+  std::printf("coordinate %s, fit %s (rms %.3g), derivative order %d\n\n", coord, fit_text.c_str(),
+              dp_ranking_fit_rms(ranking.r), def.derivative);
   std::printf("%5s %6s %9s %12s %13s   %s\n", "rank", "index", "t [s]", "value", "derivative",
               "pose x y z [m] qw qx qy qz");
   for (size_t i = 0; i < shown; ++i) {
@@ -132,7 +132,8 @@ void run(const RankOptions &o) {
 
 cli::Register reg([](CLI::App &app) {
   auto o = std::make_shared<RankOptions>();
-  auto *cmd = app.add_subcommand("rank", "Rank the poses of a demonstration (key poses, best first)");
+  auto *cmd =
+      app.add_subcommand("rank", "Rank the poses of a demonstration (key poses, best first)");
   cmd->add_option("--demo", o->demo, "Pose CSV file")->required();
   cmd->add_option("--coordinate", o->coordinate, "auto, x, y, z, roll, pitch, yaw or angle")
       ->capture_default_str();

@@ -53,20 +53,19 @@ void load(const RobotOptions &o, RobotHandle &robot) {
 }
 
 const char *type_name(int32_t t) {
-  static const char *const names[] = {"fixed", "revolute", "continuous", "prismatic", "floating", "planar"};
+  static const char *const names[] = {"fixed",     "revolute", "continuous",
+                                      "prismatic", "floating", "planar"};
   return t >= 0 && t <= 5 ? names[t] : "unknown";
 }
 
 nlohmann::json joint_json(const dp_joint_info &j) {
-  nlohmann::json out = {{"name", j.name},
-                        {"type", type_name(j.type)},
-                        {"parent", j.parent_link},
-                        {"child", j.child_link},
-                        {"max_velocity", j.max_velocity},
-                        {"max_effort", j.max_effort}};
+  nlohmann::json out = {
+      {"name", j.name},        {"type", type_name(j.type)},      {"parent", j.parent_link},
+      {"child", j.child_link}, {"max_velocity", j.max_velocity}, {"max_effort", j.max_effort}};
   if (j.has_position_limits) out["limits"] = {j.lower, j.upper};
   if (j.mimic_joint)
-    out["mimic"] = {{"joint", j.mimic_joint}, {"multiplier", j.mimic_multiplier}, {"offset", j.mimic_offset}};
+    out["mimic"] = {
+        {"joint", j.mimic_joint}, {"multiplier", j.mimic_multiplier}, {"offset", j.mimic_offset}};
   return out;
 }
 
@@ -86,27 +85,31 @@ void info(const RobotOptions &o) {
   if (o.json) {
     nlohmann::json j = {{"name", dp_robot_name(r)}};
     std::vector<std::string> links;
-    for (size_t i = 0; i < dp_robot_link_count(r); ++i) links.emplace_back(dp_robot_link_name(r, i));
+    for (size_t i = 0; i < dp_robot_link_count(r); ++i)
+      links.emplace_back(dp_robot_link_name(r, i));
     j["links"] = links;
     j["joints"] = nlohmann::json::array();
     for (const dp_joint_info &ji : joints) j["joints"].push_back(joint_json(ji));
     if (!o.tip.empty()) {
       std::vector<std::string> names;
       for (const dp_joint_info &ji : chain_joints(r)) names.emplace_back(ji.name);
-      j["chain"] = {{"base", o.base.empty() ? "(root link)" : o.base}, {"tip", o.tip}, {"joints", names}};
+      j["chain"] = {
+          {"base", o.base.empty() ? "(root link)" : o.base}, {"tip", o.tip}, {"joints", names}};
     }
     cli::print_json(j);
     return;
   }
-  std::printf("robot %s: %zu links, %zu joints\n", dp_robot_name(r), dp_robot_link_count(r), joints.size());
+  std::printf("robot %s: %zu links, %zu joints\n", dp_robot_name(r), dp_robot_link_count(r),
+              joints.size());
   std::printf("%-28s %-10s %-24s %-24s %22s %8s %8s\n", "joint", "type", "parent", "child",
               "limits [rad|m]", "vel", "effort");
   for (const dp_joint_info &j : joints) {
     char limits[64] = "-";
-    if (j.has_position_limits) std::snprintf(limits, sizeof limits, "[%.5g, %.5g]", j.lower, j.upper);
-    std::printf("%-28s %-10s %-24s %-24s %22s %8.4g %8.4g%s%s\n", j.name, type_name(j.type), j.parent_link,
-                j.child_link, limits, j.max_velocity, j.max_effort, j.mimic_joint ? "  mimics " : "",
-                j.mimic_joint ? j.mimic_joint : "");
+    if (j.has_position_limits)
+      std::snprintf(limits, sizeof limits, "[%.5g, %.5g]", j.lower, j.upper);
+    std::printf("%-28s %-10s %-24s %-24s %22s %8.4g %8.4g%s%s\n", j.name, type_name(j.type),
+                j.parent_link, j.child_link, limits, j.max_velocity, j.max_effort,
+                j.mimic_joint ? "  mimics " : "", j.mimic_joint ? j.mimic_joint : "");
   }
   if (!o.tip.empty()) {
     std::printf("\nchain %s -> %s: %zu joints:", o.base.empty() ? "(root link)" : o.base.c_str(),
@@ -117,8 +120,8 @@ void info(const RobotOptions &o) {
 }
 
 void print_pose(const char *label, const double *p) {
-  std::printf("%s x y z [m] %.6f %.6f %.6f  qw qx qy qz %.6f %.6f %.6f %.6f\n", label, p[0], p[1], p[2], p[3],
-              p[4], p[5], p[6]);
+  std::printf("%s x y z [m] %.6f %.6f %.6f  qw qx qy qz %.6f %.6f %.6f %.6f\n", label, p[0], p[1],
+              p[2], p[3], p[4], p[5], p[6]);
 }
 
 void fk(const RobotOptions &o) {
@@ -128,7 +131,10 @@ void fk(const RobotOptions &o) {
   double pose[7];
   cli::check(dp_robot_fk(robot.r, q.data(), q.size(), pose));
   if (o.json) {
-    cli::print_json({{"base", o.base}, {"tip", o.tip}, {"joints", q}, {"pose", std::vector<double>(pose, pose + 7)}});
+    cli::print_json({{"base", o.base},
+                     {"tip", o.tip},
+                     {"joints", q},
+                     {"pose", std::vector<double>(pose, pose + 7)}});
     return;
   }
   print_pose("pose", pose);
@@ -137,7 +143,8 @@ void fk(const RobotOptions &o) {
 // The middle of each joint's range (0 for a joint without limits).
 std::vector<double> middle_seed(const dp_robot *r) {
   std::vector<double> seed;
-  for (const dp_joint_info &j : chain_joints(r)) seed.push_back(j.has_position_limits ? (j.lower + j.upper) / 2 : 0.0);
+  for (const dp_joint_info &j : chain_joints(r))
+    seed.push_back(j.has_position_limits ? (j.lower + j.upper) / 2 : 0.0);
   return seed;
 }
 
@@ -145,7 +152,8 @@ bool ik(const RobotOptions &o) {
   RobotHandle robot;
   load(o, robot);
   const std::vector<double> pose = cli::parse_numbers(o.pose, 7, "--pose");
-  const std::vector<double> seed = o.seed.empty() ? middle_seed(robot.r) : parse_list(o.seed, "--seed-joints");
+  const std::vector<double> seed =
+      o.seed.empty() ? middle_seed(robot.r) : parse_list(o.seed, "--seed-joints");
   dp_ik_def def;
   dp_ik_def_init(&def);
   def.position_tolerance = def.orientation_tolerance = o.tolerance;
@@ -182,13 +190,16 @@ void add_common(CLI::App *cmd, RobotOptions &o, bool chain_required) {
     tip->required();
   }
   cmd->add_option("--tool", o.tool, "Tool frame in the tip frame: x,y,z,qw,qx,qy,qz");
-  cmd->add_option("--package-dir", o.package_dirs, "Folder searched for package:// paths (repeatable)");
-  cmd->add_flag("--no-meshes", o.no_meshes, "Kinematics only: drop collision meshes that cannot be found");
+  cmd->add_option("--package-dir", o.package_dirs,
+                  "Folder searched for package:// paths (repeatable)");
+  cmd->add_flag("--no-meshes", o.no_meshes,
+                "Kinematics only: drop collision meshes that cannot be found");
   cmd->add_flag("--json", o.json, "Machine-readable output");
 }
 
 cli::Register reg([](CLI::App &app) {
-  auto *robot = app.add_subcommand("robot", "URDF robots: information, forward and inverse kinematics");
+  auto *robot =
+      app.add_subcommand("robot", "URDF robots: information, forward and inverse kinematics");
   robot->require_subcommand(1);
   auto o = std::make_shared<RobotOptions>();
 
@@ -198,16 +209,21 @@ cli::Register reg([](CLI::App &app) {
 
   auto *fk_cmd = robot->add_subcommand("fk", "Pose of the tool frame for joint values");
   add_common(fk_cmd, *o, true);
-  fk_cmd->add_option("--joints", o->joints, "q1,q2,... (rad or m, one per chain joint)")->required();
+  fk_cmd->add_option("--joints", o->joints, "q1,q2,... (rad or m, one per chain joint)")
+      ->required();
   fk_cmd->callback([o] { fk(*o); });
 
   auto *ik_cmd = robot->add_subcommand("ik", "Joint values that put the tool frame at a pose");
   add_common(ik_cmd, *o, true);
-  ik_cmd->add_option("--pose", o->pose, "Target x,y,z,qw,qx,qy,qz (m, unit quaternion)")->required();
-  ik_cmd->add_option("--seed-joints", o->seed, "Start configuration (default: middle of the limits)");
-  ik_cmd->add_option("--tolerance", o->tolerance, "Position (m) and rotation (rad) tolerance")->capture_default_str();
+  ik_cmd->add_option("--pose", o->pose, "Target x,y,z,qw,qx,qy,qz (m, unit quaternion)")
+      ->required();
+  ik_cmd->add_option("--seed-joints", o->seed,
+                     "Start configuration (default: middle of the limits)");
+  ik_cmd->add_option("--tolerance", o->tolerance, "Position (m) and rotation (rad) tolerance")
+      ->capture_default_str();
   ik_cmd->add_option("--attempts", o->attempts, "Seed plus random restarts")->capture_default_str();
-  ik_cmd->add_option("--random-seed", o->random_seed, "Seed of the restarts")->capture_default_str();
+  ik_cmd->add_option("--random-seed", o->random_seed, "Seed of the restarts")
+      ->capture_default_str();
   ik_cmd->callback([o] {
     // No solution is not a library error; the exit code still tells scripts.
     if (!ik(*o)) cli::exit_code() = cli::kNotReached;

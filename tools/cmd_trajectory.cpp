@@ -10,9 +10,9 @@
 // then), after printing the report; 1 for bad input (an empty path file among them).
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -66,9 +66,11 @@ std::vector<double> per_joint(const std::string &text, size_t dof, const std::st
   std::vector<double> v = parse_list(text, what);
   if (v.size() == 1) v.assign(dof, v[0]);
   if (v.size() != dof)
-    throw CLI::ValidationError(what, "give one value or " + std::to_string(dof) + " (one per joint)");
+    throw CLI::ValidationError(what,
+                               "give one value or " + std::to_string(dof) + " (one per joint)");
   for (double x : v)
-    if (!(x > 0) || !std::isfinite(x)) throw CLI::ValidationError(what, "every value must be finite and > 0");
+    if (!(x > 0) || !std::isfinite(x))
+      throw CLI::ValidationError(what, "every value must be finite and > 0");
   return v;
 }
 
@@ -87,15 +89,17 @@ std::vector<double> read_path(const std::string &file) {
     std::string why = "\"poses\" is empty";
     if (j.contains("status") && j["status"].is_string()) {
       why += " (status \"" + j["status"].get<std::string>() + "\"";
-      if (j.contains("message") && j["message"].is_string() && !j["message"].get<std::string>().empty())
+      if (j.contains("message") && j["message"].is_string() &&
+          !j["message"].get<std::string>().empty())
         why += ": " + j["message"].get<std::string>();
       why += ")";
     }
-    throw cli::CallError(DP_ERR_TOO_FEW_POSES,
-                         file + ": " + why +
-                             ": the object path has no pose for the robot to follow. `demoplan plan` exits 3 "
-                             "when it finds no path; plan again (e.g. with a larger --time-limit) and use its "
-                             "--out only when it exits 0");
+    throw cli::CallError(
+        DP_ERR_TOO_FEW_POSES,
+        file + ": " + why +
+            ": the object path has no pose for the robot to follow. `demoplan plan` exits 3 "
+            "when it finds no path; plan again (e.g. with a larger --time-limit) and use its "
+            "--out only when it exits 0");
   }
   std::vector<double> poses;
   for (size_t i = 0; i < j["poses"].size(); ++i) {
@@ -105,7 +109,8 @@ std::vector<double> read_path(const std::string &file) {
                                              "] is not an array of 7 numbers x,y,z,qw,qx,qy,qz");
     for (const nlohmann::json &x : p) {
       if (!x.is_number())
-        throw cli::CallError(DP_ERR_PARSE, file + ": poses[" + std::to_string(i) + "] holds a non-number");
+        throw cli::CallError(DP_ERR_PARSE,
+                             file + ": poses[" + std::to_string(i) + "] holds a non-number");
       poses.push_back(x.get<double>());
     }
   }
@@ -113,7 +118,8 @@ std::vector<double> read_path(const std::string &file) {
 }
 
 const char *outcome_name(int32_t o) {
-  static const char *const names[] = {"solved", "no_ik", "planning_failed", "timeout", "cancelled", "in_collision"};
+  static const char *const names[] = {"solved",  "no_ik",     "planning_failed",
+                                      "timeout", "cancelled", "in_collision"};
   return o >= 0 && o <= 5 ? names[o] : "unknown";
 }
 
@@ -134,14 +140,22 @@ nlohmann::json report_json(const dp_trajectory *t, const dp_robot_plan_report &r
 // Library messages name the def's fields; the user gave flags.
 const cli::Renames flag_names = {
     {"give def->max_velocity or a joint_limits.yaml", "give --max-velocity or --joint-limits"},
-    {"def->max_velocity", "--max-velocity"},         {"def->max_acceleration", "--max-acceleration"},
-    {"def->seed", "--seed-joints"},                  {"def->rest_joint_values", "--rest-joints"},
-    {"def->rest_joint_names", "--rest-joints"},      {"def->world_T_base", "--base-pose"},
-    {"def->object_T_tool", "--grasp"},               {"def->tool_pose", "--tool"},
-    {"def->velocity_scaling", "--velocity-scaling"}, {"def->acceleration_scaling", "--acceleration-scaling"},
-    {"def->rate_hz", "--rate"},                      {"def->time_limit_s", "--time-limit"},
-    {"def->base_link", "--base"},                    {"def->tip_link", "--tip"},
-    {"dp_robot_def.joint_limits_path", "--joint-limits"}, {"seed[", "--seed-joints["}};
+    {"def->max_velocity", "--max-velocity"},
+    {"def->max_acceleration", "--max-acceleration"},
+    {"def->seed", "--seed-joints"},
+    {"def->rest_joint_values", "--rest-joints"},
+    {"def->rest_joint_names", "--rest-joints"},
+    {"def->world_T_base", "--base-pose"},
+    {"def->object_T_tool", "--grasp"},
+    {"def->tool_pose", "--tool"},
+    {"def->velocity_scaling", "--velocity-scaling"},
+    {"def->acceleration_scaling", "--acceleration-scaling"},
+    {"def->rate_hz", "--rate"},
+    {"def->time_limit_s", "--time-limit"},
+    {"def->base_link", "--base"},
+    {"def->tip_link", "--tip"},
+    {"dp_robot_def.joint_limits_path", "--joint-limits"},
+    {"seed[", "--seed-joints["}};
 
 bool run_checked(const Options &o);
 
@@ -154,7 +168,8 @@ void check_scaling(double s, const char *flag) {
 }
 
 bool run_checked(const Options &o) {
-  if (!(o.rate > 0 && o.rate <= 1e6)) throw CLI::ValidationError("--rate", "must be in (0, 1e6] Hz");
+  if (!(o.rate > 0 && o.rate <= 1e6))
+    throw CLI::ValidationError("--rate", "must be in (0, 1e6] Hz");
   if (!(o.time_limit > 0) || !std::isfinite(o.time_limit))
     throw CLI::ValidationError("--time-limit", "must be finite and > 0 seconds");
   if (o.velocity_scaling_given) check_scaling(o.velocity_scaling, "--velocity-scaling");
@@ -216,7 +231,8 @@ bool run_checked(const Options &o) {
     seed = parse_list(o.seed, "--seed-joints");
     def.seed = seed.data();
     if (seed.size() != dof)
-      throw CLI::ValidationError("--seed-joints", "give " + std::to_string(dof) + " values (one per joint)");
+      throw CLI::ValidationError("--seed-joints",
+                                 "give " + std::to_string(dof) + " values (one per joint)");
   }
   if (!o.max_velocity.empty()) {
     vmax = per_joint(o.max_velocity, dof, "--max-velocity");
@@ -232,8 +248,9 @@ bool run_checked(const Options &o) {
   // Without the flags, the joint_limits file's default scaling factors (MoveIt's rule).
   def.velocity_scaling = o.velocity_scaling_given ? o.velocity_scaling : default_vs;
   def.acceleration_scaling = o.acceleration_scaling_given ? o.acceleration_scaling : default_as;
-  cli::progress("trajectory", "planning the robot's motion along " + std::to_string(poses.size() / 7) +
-                                  " path poses (time limit " + std::to_string(o.time_limit) + " s)");
+  cli::progress("trajectory", "planning the robot's motion along " +
+                                  std::to_string(poses.size() / 7) + " path poses (time limit " +
+                                  std::to_string(o.time_limit) + " s)");
   cli::check(dp_plan_robot(h.robot, h.scene, poses.data(), poses.size() / 7, &def, &h.trajectory));
 
   dp_robot_plan_report report;
@@ -254,13 +271,16 @@ bool run_checked(const Options &o) {
     cli::print_json(j);
   } else {
     std::printf("%s: %s\n", outcome_name(report.outcome), dp_trajectory_message(h.trajectory));
-    std::printf("%llu path samples, %llu followed, %llu break(s), %llu without IK; %.2f s of planning\n",
-                static_cast<unsigned long long>(report.samples), static_cast<unsigned long long>(report.followed),
-                static_cast<unsigned long long>(report.breaks),
-                static_cast<unsigned long long>(report.ik_failures), report.seconds);
+    std::printf(
+        "%llu path samples, %llu followed, %llu break(s), %llu without IK; %.2f s of planning\n",
+        static_cast<unsigned long long>(report.samples),
+        static_cast<unsigned long long>(report.followed),
+        static_cast<unsigned long long>(report.breaks),
+        static_cast<unsigned long long>(report.ik_failures), report.seconds);
     if (solved)
-      std::printf("trajectory: %zu points over %.3f s, %zu joints -> %s\n", dp_trajectory_count(h.trajectory),
-                  dp_trajectory_duration(h.trajectory), dof, o.out.c_str());
+      std::printf("trajectory: %zu points over %.3f s, %zu joints -> %s\n",
+                  dp_trajectory_count(h.trajectory), dp_trajectory_duration(h.trajectory), dof,
+                  o.out.c_str());
   }
   return solved;
 }
@@ -270,36 +290,50 @@ cli::Register reg([](CLI::App &app) {
   auto *cmd = app.add_subcommand(
       "trajectory", "Joint trajectory of a robot carrying the scene's object along an object path");
   cmd->add_option("--scene", o->scene, "Scene JSON (obstacles and the held object)")->required();
-  cmd->add_option("--path", o->path, "Object path JSON with \"poses\": [[x,y,z,qw,qx,qy,qz], ...]")->required();
+  cmd->add_option("--path", o->path, "Object path JSON with \"poses\": [[x,y,z,qw,qx,qy,qz], ...]")
+      ->required();
   cmd->add_option("--robot", o->robot, "URDF file")->required();
   cmd->add_option("--base", o->base, "Base link of the chain")->required();
   cmd->add_option("--tip", o->tip, "Tip link of the chain")->required();
-  cmd->add_option("--grasp", o->grasp, "object_T_tool: x,y,z,qw,qx,qy,qz (the tool frame in the object frame)")
+  cmd->add_option("--grasp", o->grasp,
+                  "object_T_tool: x,y,z,qw,qx,qy,qz (the tool frame in the object frame)")
       ->required();
-  cmd->add_option("--out", o->out, "Trajectory JSON to write (ROS JointTrajectory-shaped, format demoplan.trajectory)")
+  cmd->add_option(
+         "--out", o->out,
+         "Trajectory JSON to write (ROS JointTrajectory-shaped, format demoplan.trajectory)")
       ->required();
-  cmd->add_option("--base-pose", o->base_pose, "world_T_base: the base link in the scene, x,y,z,qw,qx,qy,qz");
+  cmd->add_option("--base-pose", o->base_pose,
+                  "world_T_base: the base link in the scene, x,y,z,qw,qx,qy,qz");
   cmd->add_option("--tool", o->tool, "Tool frame in the tip frame: x,y,z,qw,qx,qy,qz");
-  cmd->add_option("--seed-joints", o->seed, "Start configuration hint (default: middle of the limits)");
+  cmd->add_option("--seed-joints", o->seed,
+                  "Start configuration hint (default: middle of the limits)");
   cmd->add_option("--rate", o->rate, "Sampling rate (Hz)")->capture_default_str();
-  cmd->add_option("--max-velocity", o->max_velocity, "rad/s: one value, or one per joint (default: URDF)");
-  cmd->add_option("--max-acceleration", o->max_acceleration,
-                  "rad/s^2: one value, or one per joint (default: --joint-limits, else 1 for every joint)");
-  cmd->add_option("--joint-limits", o->joint_limits,
-                  "MoveIt joint_limits.yaml: max_velocity / max_acceleration per joint (overrides the URDF)");
-  auto *vs = cmd->add_option("--velocity-scaling", o->velocity_scaling,
-                  "Scale the velocity limits, (0, 1] (default: the --joint-limits file's "
-                  "default_velocity_scaling_factor, else 1)");
-  auto *as = cmd->add_option("--acceleration-scaling", o->acceleration_scaling,
-                  "Scale the acceleration limits, (0, 1] (default: the --joint-limits file's "
-                  "default_acceleration_scaling_factor, else 1)");
+  cmd->add_option("--max-velocity", o->max_velocity,
+                  "rad/s: one value, or one per joint (default: URDF)");
+  cmd->add_option(
+      "--max-acceleration", o->max_acceleration,
+      "rad/s^2: one value, or one per joint (default: --joint-limits, else 1 for every joint)");
+  cmd->add_option(
+      "--joint-limits", o->joint_limits,
+      "MoveIt joint_limits.yaml: max_velocity / max_acceleration per joint (overrides the URDF)");
+  auto *vs =
+      cmd->add_option("--velocity-scaling", o->velocity_scaling,
+                      "Scale the velocity limits, (0, 1] (default: the --joint-limits file's "
+                      "default_velocity_scaling_factor, else 1)");
+  auto *as =
+      cmd->add_option("--acceleration-scaling", o->acceleration_scaling,
+                      "Scale the acceleration limits, (0, 1] (default: the --joint-limits file's "
+                      "default_acceleration_scaling_factor, else 1)");
   cmd->add_option("--csv", o->csv, "Also write the trajectory as CSV (one row per point)");
   cmd->add_option("--time-limit", o->time_limit, "Planning time limit (s)")->capture_default_str();
-  cmd->add_option("--random-seed", o->random_seed, "Seed of IK restarts and joint planning")->capture_default_str();
-  cmd->add_option("--rest-joints", o->rest,
-                  "Joints off the chain (e.g. the other arm): NAME=VALUE,... (rad or m; default 0)");
+  cmd->add_option("--random-seed", o->random_seed, "Seed of IK restarts and joint planning")
+      ->capture_default_str();
+  cmd->add_option(
+      "--rest-joints", o->rest,
+      "Joints off the chain (e.g. the other arm): NAME=VALUE,... (rad or m; default 0)");
   cmd->add_option("--srdf", o->srdf, "SRDF whose disable_collisions pairs are not checked");
-  cmd->add_option("--package-dir", o->package_dirs, "Folder searched for package:// paths (repeatable)");
+  cmd->add_option("--package-dir", o->package_dirs,
+                  "Folder searched for package:// paths (repeatable)");
   cmd->add_flag("--no-meshes", o->no_meshes, "Drop collision meshes that cannot be found");
   cmd->add_flag("--json", o->json, "Machine-readable report");
   cmd->callback([o, vs, as] {

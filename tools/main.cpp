@@ -23,13 +23,17 @@ const char *const exit_codes_help =
     "     solution, bench found a colliding path, run ended by its time limit or found no\n"
     "     path or robot motion\n"
     "With --json, every error is also printed on stdout as JSON:\n"
-    "  {\"ok\": false, \"exit_code\": N, \"error\": {\"kind\", \"status\", \"code\", \"message\"}}\n"
+    "  {\"ok\": false, \"exit_code\": N, \"error\": {\"kind\", \"status\", \"code\", "
+    "\"message\"}}\n"
     "Progress lines go to stderr when it is a terminal (not with --json), or with --progress.";
 
 // Library warnings and errors while progress is shown (OMPL's own chatter is left out).
 void log_to_stderr(int32_t level, const char *message, void *) {
   if (std::strncmp(message, "OMPL: ", 6) == 0 && level < DP_LOG_ERROR) return;
-  std::fprintf(stderr, "demoplan: %s: %s\n", level >= DP_LOG_ERROR ? "error" : level >= DP_LOG_WARNING ? "warning" : "note",
+  std::fprintf(stderr, "demoplan: %s: %s\n",
+               level >= DP_LOG_ERROR     ? "error"
+               : level >= DP_LOG_WARNING ? "warning"
+                                         : "note",
                message);
 }
 
@@ -51,9 +55,11 @@ int main(int argc, char **argv) {
   app.footer(exit_codes_help);
   app.require_subcommand(1);
   app.fallthrough();  // --progress may follow the subcommand
-  app.set_version_flag("--version", std::string("demoplan ") + dp_version_string(), "Print the version and exit");
+  app.set_version_flag("--version", std::string("demoplan ") + dp_version_string(),
+                       "Print the version and exit");
   bool progress_flag = false;
-  app.add_flag("--progress", progress_flag, "Progress lines on stderr even when it is not a terminal");
+  app.add_flag("--progress", progress_flag,
+               "Progress lines on stderr even when it is not a terminal");
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--json") == 0) cli::json_mode() = true;
   for (auto &r : cli::registrars()) r(app);

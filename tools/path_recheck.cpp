@@ -44,8 +44,10 @@ double unit_of(const json &doc, const std::string &file) {
   fail(file, "units: unknown unit \"" + u + "\"");
 }
 
-std::vector<double> numbers(const json &j, size_t n, const std::string &file, const std::string &where) {
-  if (!j.is_array() || j.size() != n) fail(file, where + ": expected " + std::to_string(n) + " numbers");
+std::vector<double> numbers(const json &j, size_t n, const std::string &file,
+                            const std::string &where) {
+  if (!j.is_array() || j.size() != n)
+    fail(file, where + ": expected " + std::to_string(n) + " numbers");
   std::vector<double> v;
   for (const json &x : j) v.push_back(x.get<double>());
   return v;
@@ -54,7 +56,8 @@ std::vector<double> numbers(const json &j, size_t n, const std::string &file, co
 // A pose of the file (docs/file-formats.md, "Poses") as an isometry in metres: xyz with an
 // optional rpy / rpy_deg / quat_wxyz, or a row-major 4x4 matrix whose translation column
 // is in `units`. The conversions go through the C API's pose helpers.
-Eigen::Isometry3d read_pose(const json &j, double unit, const std::string &file, const std::string &where) {
+Eigen::Isometry3d read_pose(const json &j, double unit, const std::string &file,
+                            const std::string &where) {
   if (!j.is_object()) fail(file, where + ": expected a pose object");
   double pose[7];
   if (j.contains("matrix")) {
@@ -74,7 +77,8 @@ Eigen::Isometry3d read_pose(const json &j, double unit, const std::string &file,
       for (int k = 0; k < 4; ++k) q[k] = v[k] / norm;
     } else if (j.contains("rpy") || j.contains("rpy_deg")) {
       const bool deg = j.contains("rpy_deg");
-      std::vector<double> rpy = numbers(j.at(deg ? "rpy_deg" : "rpy"), 3, file, where + (deg ? ".rpy_deg" : ".rpy"));
+      std::vector<double> rpy =
+          numbers(j.at(deg ? "rpy_deg" : "rpy"), 3, file, where + (deg ? ".rpy_deg" : ".rpy"));
       if (deg)
         for (double &a : rpy) a *= M_PI / 180.0;
       check_call(dp_rpy_to_quat(rpy.data(), q), file, where + ".rpy");
@@ -83,7 +87,8 @@ Eigen::Isometry3d read_pose(const json &j, double unit, const std::string &file,
   }
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(pose[0], pose[1], pose[2]);
-  T.linear() = Eigen::Quaterniond(pose[3], pose[4], pose[5], pose[6]).normalized().toRotationMatrix();
+  T.linear() =
+      Eigen::Quaterniond(pose[3], pose[4], pose[5], pose[6]).normalized().toRotationMatrix();
   return T;
 }
 
@@ -97,7 +102,8 @@ MeshData read_mesh(const json &entry, double unit, const fs::path &dir, const st
   dp_mesh_load_def_init(&def);
   def.scale = unit * (entry.contains("scale") ? entry.at("scale").get<double>() : 1.0);
   if (entry.contains("up_axis"))
-    def.up_axis = entry.at("up_axis").get<std::string>() == "convert" ? DP_UP_AXIS_CONVERT : DP_UP_AXIS_KEEP;
+    def.up_axis =
+        entry.at("up_axis").get<std::string>() == "convert" ? DP_UP_AXIS_CONVERT : DP_UP_AXIS_KEEP;
   dp_mesh *mesh = nullptr;
   check_call(dp_mesh_load(p.string().c_str(), &def, &mesh), file, where + ".mesh");
   std::unique_ptr<dp_mesh, void (*)(dp_mesh *)> owner(mesh, dp_mesh_destroy);
@@ -132,7 +138,8 @@ Eigen::Isometry3d pose_of(const double *p) {
 
 // Agreement with dp_scene_load: equal positions and rotations (1e-9 m, 1e-9 in the
 // quaternion), as both read the same numbers.
-void agree(const Eigen::Isometry3d &mine, const double lib[7], const std::string &file, const std::string &what) {
+void agree(const Eigen::Isometry3d &mine, const double lib[7], const std::string &file,
+           const std::string &what) {
   const Eigen::Quaterniond q(mine.rotation()), ql(lib[3], lib[4], lib[5], lib[6]);
   const double dp = (mine.translation() - Eigen::Vector3d(lib[0], lib[1], lib[2])).norm();
   const double dq = 1.0 - std::abs(q.normalized().dot(ql.normalized()));
@@ -161,7 +168,8 @@ struct PathChecker::Impl {
   }
 };
 
-PathChecker::PathChecker(const std::string &file, const dp_scene *loaded) : impl_(std::make_unique<Impl>()) {
+PathChecker::PathChecker(const std::string &file, const dp_scene *loaded)
+    : impl_(std::make_unique<Impl>()) {
   std::ifstream in(file);
   if (!in) fail(file, "cannot be opened");
   json doc;
@@ -180,7 +188,8 @@ PathChecker::PathChecker(const std::string &file, const dp_scene *loaded) : impl
       if (loaded) {
         double pose[7];
         size_t triangles = 0;
-        if (i >= dp_scene_obstacle_count(loaded) || dp_scene_obstacle_info(loaded, i, pose, &triangles) != DP_OK)
+        if (i >= dp_scene_obstacle_count(loaded) ||
+            dp_scene_obstacle_info(loaded, i, pose, &triangles) != DP_OK)
           fail(file, where + ": dp_scene_load has no such obstacle");
         if (impl_->names.back() != dp_scene_obstacle_name(loaded, i))
           fail(file, where + ": named differently by dp_scene_load");
@@ -193,8 +202,9 @@ PathChecker::PathChecker(const std::string &file, const dp_scene *loaded) : impl
     const json &object = doc.at("object");
     MeshData m = read_mesh(object, unit, dir, file, "object");
     const Eigen::Isometry3d mesh_pose =
-        object.contains("mesh_pose") ? read_pose(object.at("mesh_pose"), unit, file, "object.mesh_pose")
-                                     : Eigen::Isometry3d::Identity();
+        object.contains("mesh_pose")
+            ? read_pose(object.at("mesh_pose"), unit, file, "object.mesh_pose")
+            : Eigen::Isometry3d::Identity();
     for (fcl::Vector3d &v : m.vertices) {
       v = mesh_pose * v;
       radius_ = std::max(radius_, v.norm());
@@ -203,7 +213,8 @@ PathChecker::PathChecker(const std::string &file, const dp_scene *loaded) : impl
     if (loaded) {
       if (obstacles.size() != dp_scene_obstacle_count(loaded))
         fail(file, std::to_string(obstacles.size()) + " obstacles here, " +
-                       std::to_string(dp_scene_obstacle_count(loaded)) + " in dp_scene_load's scene");
+                       std::to_string(dp_scene_obstacle_count(loaded)) +
+                       " in dp_scene_load's scene");
       if (m.triangles.size() != dp_scene_object_triangles(loaded))
         fail(file, "object: triangle count differs from dp_scene_load's");
       double start[7], goal[7];
@@ -271,11 +282,13 @@ std::string describe(const Result &r, const PathChecker &c, double resolution) {
   char buf[512];
   if (!r.colliding)
     std::snprintf(buf, sizeof buf,
-                  "clean: %zu poses checked on %zu edges, none colliding (resolution %g mm, part radius %.2f mm, %.3f s)",
+                  "clean: %zu poses checked on %zu edges, none colliding (resolution %g mm, part "
+                  "radius %.2f mm, %.3f s)",
                   r.checked_poses, r.edges, 1e3 * resolution, 1e3 * c.radius(), r.seconds);
   else
     std::snprintf(buf, sizeof buf,
-                  "COLLIDES: %zu of %zu checked poses collide; first at edge %ld, t = %.6f, with obstacle \"%s\" "
+                  "COLLIDES: %zu of %zu checked poses collide; first at edge %ld, t = %.6f, with "
+                  "obstacle \"%s\" "
                   "(resolution %g mm, part radius %.2f mm, %.3f s)",
                   r.colliding_poses, r.checked_poses, r.first_edge, r.first_t,
                   c.obstacle_name(static_cast<size_t>(r.first_obstacle)).c_str(), 1e3 * resolution,

@@ -25,16 +25,16 @@ namespace recheck {
 
 // What the re-check found on one path.
 struct Result {
-  bool colliding = false;        // some checked pose collides
-  size_t edges = 0;              // poses - 1
-  size_t checked_poses = 0;      // every vertex once, plus the interior poses of every edge
-  size_t colliding_poses = 0;    // checked poses in collision (vertices included)
-  long first_edge = -1;          // index of the first colliding edge (edge i: pose i -> i+1);
-                                 // a colliding first pose counts as edge 0 at t = 0
-  double first_t = -1;           // its parameter in [0, 1]
-  int first_obstacle = -1;       // an obstacle the first colliding pose touches
-  double max_point_step_m = 0;   // largest bound (|dp| + R theta) / n over the edges
-  double seconds = 0;            // wall time of the check
+  bool colliding = false;       // some checked pose collides
+  size_t edges = 0;             // poses - 1
+  size_t checked_poses = 0;     // every vertex once, plus the interior poses of every edge
+  size_t colliding_poses = 0;   // checked poses in collision (vertices included)
+  long first_edge = -1;         // index of the first colliding edge (edge i: pose i -> i+1);
+                                // a colliding first pose counts as edge 0 at t = 0
+  double first_t = -1;          // its parameter in [0, 1]
+  int first_obstacle = -1;      // an obstacle the first colliding pose touches
+  double max_point_step_m = 0;  // largest bound (|dp| + R theta) / n over the edges
+  double seconds = 0;           // wall time of the check
 };
 
 class PathChecker {

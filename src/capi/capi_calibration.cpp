@@ -48,7 +48,8 @@ nlohmann::json pose_json(const dp::Isometry &T) {
 }
 
 // camera<i>.yml and rig.json in `dir`, the rig naming the calibration folders.
-void write_outputs(const v::RigCalibration &rig, const std::vector<std::string> &folders, const std::string &dir) {
+void write_outputs(const v::RigCalibration &rig, const std::vector<std::string> &folders,
+                   const std::string &dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -56,7 +57,8 @@ void write_outputs(const v::RigCalibration &rig, const std::vector<std::string> 
   nlohmann::json cams = nlohmann::json::array();
   for (size_t c = 0; c < rig.cameras.size(); ++c) {
     const std::string name = "camera" + std::to_string(c) + ".yml";
-    v::save_camera(rig.cameras[c].camera, (fs::path(dir) / name).string(), rig.cameras[c].intrinsic_rms_px);
+    v::save_camera(rig.cameras[c].camera, (fs::path(dir) / name).string(),
+                   rig.cameras[c].intrinsic_rms_px);
     cams.push_back({{"calibration", name},
                     {"world_T_camera", pose_json(rig.cameras[c].camera.world_T_camera)},
                     {"images", fs::absolute(folders[c], ec).string()},
@@ -72,9 +74,9 @@ void write_outputs(const v::RigCalibration &rig, const std::vector<std::string> 
 
 extern "C" {
 
-dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count, const dp_calibration_def *def,
-                           const char *output_dir, dp_frame_progress_fn progress, void *user,
-                           dp_camera_calibration *out) {
+dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count,
+                           const dp_calibration_def *def, const char *output_dir,
+                           dp_frame_progress_fn progress, void *user, dp_camera_calibration *out) {
   return guard(__func__, [&] {
     require_ptr(image_folders, "image_folders");
     require_ptr(out, "out");
@@ -86,7 +88,8 @@ dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count
       require_ptr(image_folders[i], what.c_str());
       folders.emplace_back(image_folders[i]);
     }
-    const dp_calibration_def d = dp::capi::read_def(def, dp_calibration_def_init, calibration_def_v1_size, "def");
+    const dp_calibration_def d =
+        dp::capi::read_def(def, dp_calibration_def_init, calibration_def_v1_size, "def");
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     const v::RigCalibrationOptions o = options_of(d);
     v::RigCalibration rig;
@@ -108,7 +111,8 @@ dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count
             wo.limits = &own;
             return v::calibrate_rig_folders(folders, wo, record);
           };
-      rig = dp::run_on_worker(std::move(work), limits, "calibrating the rig", [&relay] { relay.forward(); });
+      rig = dp::run_on_worker(std::move(work), limits, "calibrating the rig",
+                              [&relay] { relay.forward(); });
     }
     if (output_dir) write_outputs(rig, folders, output_dir);
     for (size_t c = 0; c < camera_count; ++c) {
@@ -120,7 +124,8 @@ dp_status dp_calibrate_rig(const char *const *image_folders, size_t camera_count
       r.views = static_cast<int32_t>(cc.views);
       r.corners = static_cast<int32_t>(cc.corners);
       for (int i = 0; i < 9; ++i) r.camera_matrix[i] = cc.camera.K.val[i];
-      for (size_t i = 0; i < 5 && i < cc.camera.dist.size(); ++i) r.distortion[i] = cc.camera.dist[i];
+      for (size_t i = 0; i < 5 && i < cc.camera.dist.size(); ++i)
+        r.distortion[i] = cc.camera.dist[i];
       r.intrinsic_rms_px = cc.intrinsic_rms_px;
       r.rig_rms_px = cc.rig_rms_px;
       dp::pose_to7(cc.camera.world_T_camera, r.world_T_camera);

@@ -27,31 +27,56 @@ const char *dp_version_string(void) {
 
 const char *dp_status_string(dp_status status) {
   switch (status) {
-    case DP_OK: return "DP_OK: success";
-    case DP_ERR_INVALID_ARGUMENT: return "DP_ERR_INVALID_ARGUMENT: invalid argument";
-    case DP_ERR_NULL_POINTER: return "DP_ERR_NULL_POINTER: a required pointer is NULL";
-    case DP_ERR_OUT_OF_RANGE: return "DP_ERR_OUT_OF_RANGE: value or size out of range";
-    case DP_ERR_NOT_FINITE: return "DP_ERR_NOT_FINITE: NaN or infinite number";
-    case DP_ERR_BAD_QUATERNION: return "DP_ERR_BAD_QUATERNION: not a unit quaternion or rotation";
-    case DP_ERR_IO: return "DP_ERR_IO: file missing, unreadable or unwritable";
-    case DP_ERR_PARSE: return "DP_ERR_PARSE: malformed input";
-    case DP_ERR_BUFFER_TOO_SMALL: return "DP_ERR_BUFFER_TOO_SMALL: output buffer too small";
-    case DP_ERR_OUT_OF_MEMORY: return "DP_ERR_OUT_OF_MEMORY: out of memory";
-    case DP_ERR_INTERNAL: return "DP_ERR_INTERNAL: internal error";
-    case DP_ERR_UNKNOWN_NAME: return "DP_ERR_UNKNOWN_NAME: unknown name";
-    case DP_ERR_BAD_TIMESTAMPS: return "DP_ERR_BAD_TIMESTAMPS: timestamps not strictly increasing";
-    case DP_ERR_TOO_FEW_POSES: return "DP_ERR_TOO_FEW_POSES: not enough poses";
-    case DP_ERR_BAD_STRUCT_SIZE: return "DP_ERR_BAD_STRUCT_SIZE: struct_size not recognised";
-    case DP_ERR_BAD_MESH: return "DP_ERR_BAD_MESH: invalid mesh";
-    case DP_ERR_UNSUPPORTED: return "DP_ERR_UNSUPPORTED: unsupported format or feature";
-    case DP_ERR_IN_COLLISION: return "DP_ERR_IN_COLLISION: pose in collision";
-    case DP_ERR_OUT_OF_BOUNDS: return "DP_ERR_OUT_OF_BOUNDS: position outside the bounds";
-    case DP_ERR_INVALID_STATE: return "DP_ERR_INVALID_STATE: operation not valid in this state";
-    case DP_ERR_CANCELLED: return "DP_ERR_CANCELLED: cancelled by the caller";
-    case DP_ERR_TIMEOUT: return "DP_ERR_TIMEOUT: time limit reached";
-    case DP_ERR_INCONSISTENT: return "DP_ERR_INCONSISTENT: inputs that contradict each other";
-    case DP_ERR_NO_SOLUTION: return "DP_ERR_NO_SOLUTION: planning found no solution";
-    default: return "unknown status";
+    case DP_OK:
+      return "DP_OK: success";
+    case DP_ERR_INVALID_ARGUMENT:
+      return "DP_ERR_INVALID_ARGUMENT: invalid argument";
+    case DP_ERR_NULL_POINTER:
+      return "DP_ERR_NULL_POINTER: a required pointer is NULL";
+    case DP_ERR_OUT_OF_RANGE:
+      return "DP_ERR_OUT_OF_RANGE: value or size out of range";
+    case DP_ERR_NOT_FINITE:
+      return "DP_ERR_NOT_FINITE: NaN or infinite number";
+    case DP_ERR_BAD_QUATERNION:
+      return "DP_ERR_BAD_QUATERNION: not a unit quaternion or rotation";
+    case DP_ERR_IO:
+      return "DP_ERR_IO: file missing, unreadable or unwritable";
+    case DP_ERR_PARSE:
+      return "DP_ERR_PARSE: malformed input";
+    case DP_ERR_BUFFER_TOO_SMALL:
+      return "DP_ERR_BUFFER_TOO_SMALL: output buffer too small";
+    case DP_ERR_OUT_OF_MEMORY:
+      return "DP_ERR_OUT_OF_MEMORY: out of memory";
+    case DP_ERR_INTERNAL:
+      return "DP_ERR_INTERNAL: internal error";
+    case DP_ERR_UNKNOWN_NAME:
+      return "DP_ERR_UNKNOWN_NAME: unknown name";
+    case DP_ERR_BAD_TIMESTAMPS:
+      return "DP_ERR_BAD_TIMESTAMPS: timestamps not strictly increasing";
+    case DP_ERR_TOO_FEW_POSES:
+      return "DP_ERR_TOO_FEW_POSES: not enough poses";
+    case DP_ERR_BAD_STRUCT_SIZE:
+      return "DP_ERR_BAD_STRUCT_SIZE: struct_size not recognised";
+    case DP_ERR_BAD_MESH:
+      return "DP_ERR_BAD_MESH: invalid mesh";
+    case DP_ERR_UNSUPPORTED:
+      return "DP_ERR_UNSUPPORTED: unsupported format or feature";
+    case DP_ERR_IN_COLLISION:
+      return "DP_ERR_IN_COLLISION: pose in collision";
+    case DP_ERR_OUT_OF_BOUNDS:
+      return "DP_ERR_OUT_OF_BOUNDS: position outside the bounds";
+    case DP_ERR_INVALID_STATE:
+      return "DP_ERR_INVALID_STATE: operation not valid in this state";
+    case DP_ERR_CANCELLED:
+      return "DP_ERR_CANCELLED: cancelled by the caller";
+    case DP_ERR_TIMEOUT:
+      return "DP_ERR_TIMEOUT: time limit reached";
+    case DP_ERR_INCONSISTENT:
+      return "DP_ERR_INCONSISTENT: inputs that contradict each other";
+    case DP_ERR_NO_SOLUTION:
+      return "DP_ERR_NO_SOLUTION: planning found no solution";
+    default:
+      return "unknown status";
   }
 }
 

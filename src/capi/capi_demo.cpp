@@ -6,8 +6,8 @@
 #include <functional>
 
 #include "capi/barrier.hpp"
-#include "capi/def_sizes.hpp"
 #include "capi/call_limits.hpp"
+#include "capi/def_sizes.hpp"
 #include "capi/handles_demo.hpp"
 #include "core/deadline.hpp"
 #include "io/pose_csv.hpp"
@@ -42,7 +42,8 @@ dp_status dp_demo_from_poses_ex(const double *poses7, const double *times, const
     require_ptr(out, "out");
     require_ptr(poses7, "poses7");
     auto d = std::make_unique<dp_demo>();
-    d->demo = std::make_shared<const dp::Demo>(dp::make_demo(poses7, times, n, "poses7", confidence));
+    d->demo =
+        std::make_shared<const dp::Demo>(dp::make_demo(poses7, times, n, "poses7", confidence));
     *out = dp::capi::hand_out(std::move(d));
   });
 }
@@ -60,9 +61,13 @@ dp_status dp_demo_load_csv(const char *path, dp_demo **out) {
 
 void dp_demo_destroy(dp_demo *demo) { dp::capi::destroy_handle(demo, __func__); }
 
-size_t dp_demo_count(const dp_demo *demo) { return dp::capi::live(demo, __func__) ? demo->demo->size() : 0; }
+size_t dp_demo_count(const dp_demo *demo) {
+  return dp::capi::live(demo, __func__) ? demo->demo->size() : 0;
+}
 
-int32_t dp_demo_has_times(const dp_demo *demo) { return dp::capi::live(demo, __func__) && demo->demo->has_times ? 1 : 0; }
+int32_t dp_demo_has_times(const dp_demo *demo) {
+  return dp::capi::live(demo, __func__) && demo->demo->has_times ? 1 : 0;
+}
 
 dp_status dp_demo_poses(const dp_demo *demo, double *out7, size_t capacity, size_t *count) {
   return guard(__func__, [&] {
@@ -133,7 +138,8 @@ dp_status dp_demo_rank(const dp_demo *demo, const dp_rank_def *def, dp_ranking *
   return guard(__func__, [&] {
     require_ptr(out, "out");
     require_ptr(demo, "demo");
-    const dp_rank_def d = dp::capi::read_def(def, dp_rank_def_init, dp::capi::rank_def_v1_size, "def");
+    const dp_rank_def d =
+        dp::capi::read_def(def, dp_rank_def_init, dp::capi::rank_def_v1_size, "def");
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     auto r = std::make_unique<dp_ranking>();
     r->demo = demo->demo;
@@ -209,7 +215,9 @@ dp_status dp_ranking_curve(const dp_ranking *ranking, size_t samples, double *t,
     const double t0 = r.times.front(), t1 = r.times.back();
     std::vector<double> ts(samples);
     for (size_t i = 0; i < samples; ++i)
-      ts[i] = i + 1 == samples ? t1 : t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(samples - 1);
+      ts[i] = i + 1 == samples
+                  ? t1
+                  : t0 + (t1 - t0) * static_cast<double>(i) / static_cast<double>(samples - 1);
     if (value) r.curve->evaluate(ts.data(), samples, 0, value);
     if (derivative) r.curve->evaluate(ts.data(), samples, r.derivative_order, derivative);
     if (t) std::copy(ts.begin(), ts.end(), t);

@@ -61,7 +61,9 @@ size_t dp_mesh_triangle_count(const dp_mesh *mesh) {
   return dp::capi::live(mesh, __func__) ? mesh->mesh->triangles.size() : 0;
 }
 
-size_t dp_mesh_vertex_count(const dp_mesh *mesh) { return dp::capi::live(mesh, __func__) ? mesh->mesh->vertices.size() : 0; }
+size_t dp_mesh_vertex_count(const dp_mesh *mesh) {
+  return dp::capi::live(mesh, __func__) ? mesh->mesh->vertices.size() : 0;
+}
 
 size_t dp_mesh_dropped_primitives(const dp_mesh *mesh) {
   return dp::capi::live(mesh, __func__) ? mesh->mesh->dropped_primitives : 0;

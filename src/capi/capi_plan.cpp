@@ -41,7 +41,8 @@ dp::plan::ObjectPlanOptions options_of(const dp_plan_def &d) {
   o.max_candidates = d.max_candidates;
   o.min_separation_s = d.min_separation_s;
   o.free_pose_radius = d.free_pose_radius;
-  if (d.rank) o.rank = dp::capi::read_def(d.rank, dp_rank_def_init, dp::capi::rank_def_v1_size, "def->rank");
+  if (d.rank)
+    o.rank = dp::capi::read_def(d.rank, dp_rank_def_init, dp::capi::rank_def_v1_size, "def->rank");
   dp::require(d.postprocess == 0 || d.postprocess == 1, DP_ERR_OUT_OF_RANGE,
               "postprocess must be 0 or 1");
   o.postprocess = d.postprocess != 0;
@@ -186,17 +187,19 @@ void dp_plan_def_init(dp_plan_def *def) {
   def->local_moves = o.local_moves ? 1 : 0;
 }
 
-dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null,
-                         const dp_plan_def *def, dp_path **out) {
+dp_status dp_plan_object(const dp_scene *scene, const dp_demo *demo_or_null, const dp_plan_def *def,
+                         dp_path **out) {
   if (out) *out = nullptr;
   return guard(__func__, [&] {
     require_ptr(out, "out");
     require_ptr(scene, "scene");
-    const dp_plan_def d = dp::capi::read_def(def, dp_plan_def_init, dp::capi::plan_def_v1_size, "def");
+    const dp_plan_def d =
+        dp::capi::read_def(def, dp_plan_def_init, dp::capi::plan_def_v1_size, "def");
     const dp::plan::ObjectPlanOptions o = options_of(d);
     if (demo_or_null) require_ptr(demo_or_null, "demo_or_null");
     const dp::Demo *demo = demo_or_null ? demo_or_null->demo.get() : nullptr;
-    *out = dp::capi::hand_out(dp::capi::make_path(numbered(dp::plan::plan_object(*scene->scene, demo, o))));
+    *out = dp::capi::hand_out(
+        dp::capi::make_path(numbered(dp::plan::plan_object(*scene->scene, demo, o))));
   });
 }
 
@@ -247,8 +250,7 @@ dp_status dp_path_used_keyposes(const dp_path *path, uint64_t *out, size_t capac
   });
 }
 
-dp_status dp_path_candidates(const dp_path *path, uint64_t *out, size_t capacity,
-                             size_t *count) {
+dp_status dp_path_candidates(const dp_path *path, uint64_t *out, size_t capacity, size_t *count) {
   return guard(__func__, [&] {
     require_ptr(path, "path");
     copy_out(path->candidates, 1, out, capacity, count, "out");
@@ -292,7 +294,9 @@ double dp_path_total_time(const dp_path *path) {
   return dp::capi::live(path, __func__) ? path->result.guided.total_time : 0.0;
 }
 
-uint64_t dp_path_seed(const dp_path *path) { return dp::capi::live(path, __func__) ? path->result.guided.seed : 0; }
+uint64_t dp_path_seed(const dp_path *path) {
+  return dp::capi::live(path, __func__) ? path->result.guided.seed : 0;
+}
 
 const char *dp_path_planner(const dp_path *path) {
   return dp::capi::live(path, __func__) ? path->result.guided.planner.c_str() : "";

@@ -38,7 +38,8 @@ const ParamField kFields[] = {
 
 // The parameter and its field; UNKNOWN_NAME listing the names, BAD_STRUCT_SIZE when the
 // caller's def (an older header's) is too small to hold the field.
-const ParamField &field_of(const dp_plan_def &def, const char *name, const dp::plan::PlanParam **param) {
+const ParamField &field_of(const dp_plan_def &def, const char *name,
+                           const dp::plan::PlanParam **param) {
   *param = dp::plan::find_plan_param(name);
   if (!*param)
     throw Error(DP_ERR_UNKNOWN_NAME, std::string("unknown tuning parameter '") + name +
@@ -46,7 +47,8 @@ const ParamField &field_of(const dp_plan_def &def, const char *name, const dp::p
   for (const ParamField &f : kFields)
     if (std::strcmp(f.name, name) == 0) {
       const std::size_t end = f.offset + (f.is_uint32 ? sizeof(uint32_t) : sizeof(double));
-      dp::capi::check_struct_size(def.struct_size, dp::capi::plan_def_v1_size, sizeof(dp_plan_def), "def");
+      dp::capi::check_struct_size(def.struct_size, dp::capi::plan_def_v1_size, sizeof(dp_plan_def),
+                                  "def");
       dp::require(def.struct_size >= end, DP_ERR_BAD_STRUCT_SIZE,
                   std::string("def->struct_size ") + std::to_string(def.struct_size) +
                       " is too small to hold " + name + " (a def from an older header)");
@@ -71,10 +73,12 @@ dp_status dp_plan_param_info(size_t i, dp_param_info *out) {
     std::size_t n = 0;
     const dp::plan::PlanParam *params = dp::plan::plan_params(&n);
     dp::require(i < n, DP_ERR_OUT_OF_RANGE,
-                "parameter " + std::to_string(i) + " is out of range (there are " + std::to_string(n) + ")");
+                "parameter " + std::to_string(i) + " is out of range (there are " +
+                    std::to_string(n) + ")");
     const dp::plan::PlanParam &p = params[i];
-    *out = dp_param_info{p.name,          p.description,         p.min_value, p.max_value,
-                         p.min_exclusive ? 1 : 0, p.integer ? 1 : 0, p.default_value};
+    *out = dp_param_info{p.name,         p.description,           p.min_value,
+                         p.max_value,    p.min_exclusive ? 1 : 0, p.integer ? 1 : 0,
+                         p.default_value};
   });
 }
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <functional>
 #include <cstring>
+#include <functional>
 
 #include "capi/barrier.hpp"
 #include "capi/call_limits.hpp"
@@ -35,12 +35,18 @@ void set_null(T **out) {
 
 int32_t joint_type_code(dp::JointType t) {
   switch (t) {
-    case dp::JointType::fixed: return DP_JOINT_FIXED;
-    case dp::JointType::revolute: return DP_JOINT_REVOLUTE;
-    case dp::JointType::continuous: return DP_JOINT_CONTINUOUS;
-    case dp::JointType::prismatic: return DP_JOINT_PRISMATIC;
-    case dp::JointType::floating: return DP_JOINT_FLOATING;
-    case dp::JointType::planar: return DP_JOINT_PLANAR;
+    case dp::JointType::fixed:
+      return DP_JOINT_FIXED;
+    case dp::JointType::revolute:
+      return DP_JOINT_REVOLUTE;
+    case dp::JointType::continuous:
+      return DP_JOINT_CONTINUOUS;
+    case dp::JointType::prismatic:
+      return DP_JOINT_PRISMATIC;
+    case dp::JointType::floating:
+      return DP_JOINT_FLOATING;
+    case dp::JointType::planar:
+      return DP_JOINT_PLANAR;
   }
   return DP_JOINT_FIXED;
 }
@@ -66,24 +72,28 @@ dp::UrdfOptions urdf_options(const dp_robot_def &d) {
 std::vector<double> rest_values(const dp::RobotModel &m, const dp_robot_def &d) {
   std::vector<double> v(m.joints.size(), 0.0);
   for (size_t j = 0; j < v.size(); ++j)
-    if (m.joints[j].limits.has_position) v[j] = std::clamp(0.0, m.joints[j].limits.lower, m.joints[j].limits.upper);
+    if (m.joints[j].limits.has_position)
+      v[j] = std::clamp(0.0, m.joints[j].limits.lower, m.joints[j].limits.upper);
   if (d.rest_joint_count == 0) return v;
-  dp::require(d.rest_joint_names && d.rest_joint_values, DP_ERR_NULL_POINTER,
-              "def->rest_joint_names or def->rest_joint_values is NULL but def->rest_joint_count is " +
-                  std::to_string(d.rest_joint_count));
+  dp::require(
+      d.rest_joint_names && d.rest_joint_values, DP_ERR_NULL_POINTER,
+      "def->rest_joint_names or def->rest_joint_values is NULL but def->rest_joint_count is " +
+          std::to_string(d.rest_joint_count));
   dp::require_finite(d.rest_joint_values, d.rest_joint_count, "def->rest_joint_values");
   for (size_t i = 0; i < d.rest_joint_count; ++i) {
     const std::string what = "def->rest_joint_names[" + std::to_string(i) + "]";
     dp::require(d.rest_joint_names[i] != nullptr, DP_ERR_NULL_POINTER, what + " is NULL");
     const int j = m.find_joint(d.rest_joint_names[i]);
-    dp::require(j >= 0, DP_ERR_UNKNOWN_NAME,
-                what + ": '" + d.rest_joint_names[i] + "' is not a joint of robot '" + m.name + "'");
+    dp::require(
+        j >= 0, DP_ERR_UNKNOWN_NAME,
+        what + ": '" + d.rest_joint_names[i] + "' is not a joint of robot '" + m.name + "'");
     const dp::JointLimits &l = m.joints[j].limits;
     const double x = d.rest_joint_values[i];
-    dp::require(!l.has_position || (x >= l.lower - 1e-9 && x <= l.upper + 1e-9), DP_ERR_OUT_OF_RANGE,
-                "def->rest_joint_values[" + std::to_string(i) + "] (" + d.rest_joint_names[i] + ") is " +
-                    std::to_string(x) + ", outside its limits [" + std::to_string(l.lower) + ", " +
-                    std::to_string(l.upper) + "]");
+    dp::require(!l.has_position || (x >= l.lower - 1e-9 && x <= l.upper + 1e-9),
+                DP_ERR_OUT_OF_RANGE,
+                "def->rest_joint_values[" + std::to_string(i) + "] (" + d.rest_joint_names[i] +
+                    ") is " + std::to_string(x) + ", outside its limits [" +
+                    std::to_string(l.lower) + ", " + std::to_string(l.upper) + "]");
     v[j] = x;
   }
   return v;
@@ -99,8 +109,8 @@ void apply_joint_limits(dp::RobotModel &m, dp_robot &r, const char *path) {
   for (const dp::io::JointLimitsEntry &e : f.joints) {
     const int j = m.find_joint(e.joint);
     dp::require(j >= 0, DP_ERR_UNKNOWN_NAME,
-                f.source + ":" + std::to_string(e.line) + ": '" + e.joint + "' is not a joint of robot '" + m.name +
-                    "'");
+                f.source + ":" + std::to_string(e.line) + ": '" + e.joint +
+                    "' is not a joint of robot '" + m.name + "'");
     if (e.has_velocity) {
       m.joints[j].limits.velocity = e.max_velocity;
       r.velocity_from_file[j] = true;
@@ -205,24 +215,31 @@ dp_status dp_robot_from_urdf_string(const char *xml, const char *base_dir, const
 
 void dp_robot_destroy(dp_robot *robot) { dp::capi::destroy_handle(robot, __func__); }
 
-const char *dp_robot_name(const dp_robot *robot) { return dp::capi::live(robot, __func__) ? robot->model->name.c_str() : nullptr; }
+const char *dp_robot_name(const dp_robot *robot) {
+  return dp::capi::live(robot, __func__) ? robot->model->name.c_str() : nullptr;
+}
 
-size_t dp_robot_link_count(const dp_robot *robot) { return dp::capi::live(robot, __func__) ? robot->model->links.size() : 0; }
+size_t dp_robot_link_count(const dp_robot *robot) {
+  return dp::capi::live(robot, __func__) ? robot->model->links.size() : 0;
+}
 
 const char *dp_robot_link_name(const dp_robot *robot, size_t i) {
   if (!dp::capi::live(robot, __func__) || i >= robot->model->links.size()) return nullptr;
   return robot->model->links[i].name.c_str();
 }
 
-size_t dp_robot_joint_count(const dp_robot *robot) { return dp::capi::live(robot, __func__) ? robot->model->joints.size() : 0; }
+size_t dp_robot_joint_count(const dp_robot *robot) {
+  return dp::capi::live(robot, __func__) ? robot->model->joints.size() : 0;
+}
 
 dp_status dp_robot_joint_info(const dp_robot *robot, size_t i, dp_joint_info *out) {
   return guard(__func__, [&] {
     require_ptr(robot, "robot");
     require_ptr(out, "out");
     const dp::RobotModel &m = *robot->model;
-    dp::require(i < m.joints.size(), DP_ERR_OUT_OF_RANGE,
-                "joint index " + std::to_string(i) + " >= joint count " + std::to_string(m.joints.size()));
+    dp::require(
+        i < m.joints.size(), DP_ERR_OUT_OF_RANGE,
+        "joint index " + std::to_string(i) + " >= joint count " + std::to_string(m.joints.size()));
     const dp::UrdfJoint &j = m.joints[i];
     std::memset(out, 0, sizeof *out);
     out->name = j.name.c_str();
@@ -245,15 +262,18 @@ size_t dp_robot_dof(const dp_robot *robot) {
 }
 
 int64_t dp_robot_chain_joint(const dp_robot *robot, size_t k) {
-  if (!dp::capi::live(robot, __func__) || !robot->has_chain || k >= robot->chain.variables.size()) return -1;
+  if (!dp::capi::live(robot, __func__) || !robot->has_chain || k >= robot->chain.variables.size())
+    return -1;
   return robot->chain.variables[k].model_joint;
 }
 
-dp_status dp_robot_chain_limits(const dp_robot *robot, double *max_velocity, double *max_acceleration, size_t n) {
+dp_status dp_robot_chain_limits(const dp_robot *robot, double *max_velocity,
+                                double *max_acceleration, size_t n) {
   return guard(__func__, [&] {
     const dp::Chain &c = chain_of(robot);
     dp::require(n == c.variables.size(), DP_ERR_INVALID_ARGUMENT,
-                "n is " + std::to_string(n) + " but the chain has " + std::to_string(c.variables.size()) + " joints");
+                "n is " + std::to_string(n) + " but the chain has " +
+                    std::to_string(c.variables.size()) + " joints");
     for (size_t k = 0; k < n; ++k) {
       if (max_velocity) max_velocity[k] = c.variables[k].limits.velocity;
       if (max_acceleration) max_acceleration[k] = dp::capi::chain_acceleration(*robot, k);
@@ -261,7 +281,8 @@ dp_status dp_robot_chain_limits(const dp_robot *robot, double *max_velocity, dou
   });
 }
 
-dp_status dp_robot_default_scaling(const dp_robot *robot, double *velocity_scaling, double *acceleration_scaling) {
+dp_status dp_robot_default_scaling(const dp_robot *robot, double *velocity_scaling,
+                                   double *acceleration_scaling) {
   return guard(__func__, [&] {
     require_ptr(robot, "robot");
     if (velocity_scaling) *velocity_scaling = robot->default_velocity_scaling;
@@ -319,9 +340,11 @@ dp_status dp_robot_ik(const dp_robot *robot, const double pose[7], const double 
     result->orientation_error = r.closest.orientation_error;
     // Stopped before a solution: the outputs hold what was found, the status says why.
     if (!r.success && limits.status() != DP_OK)
-      throw Error(limits.status(), limits.status() == DP_ERR_CANCELLED
-                                       ? "cancelled by should_stop after " + std::to_string(r.attempts) + " attempts"
-                                       : "def->time_limit_s ran out after " + std::to_string(r.attempts) + " attempts");
+      throw Error(
+          limits.status(),
+          limits.status() == DP_ERR_CANCELLED
+              ? "cancelled by should_stop after " + std::to_string(r.attempts) + " attempts"
+              : "def->time_limit_s ran out after " + std::to_string(r.attempts) + " attempts");
   });
 }
 
@@ -351,7 +374,8 @@ dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoi
     const size_t dof = c.variables.size();
     for (size_t i = 0; i < n; ++i) {
       dp::stop_every(&limits, i, "checking the waypoints");
-      dp::check_joint_vector(c, waypoints + i * dof, dof, true, "waypoints[" + std::to_string(i) + "]");
+      dp::check_joint_vector(c, waypoints + i * dof, dof, true,
+                             "waypoints[" + std::to_string(i) + "]");
     }
     dp::TimingOptions o;
     o.limits = &limits;
@@ -369,13 +393,21 @@ dp_status dp_robot_time_parameterize(const dp_robot *robot, const double *waypoi
   });
 }
 
-void dp_trajectory_destroy(dp_trajectory *trajectory) { dp::capi::destroy_handle(trajectory, __func__); }
+void dp_trajectory_destroy(dp_trajectory *trajectory) {
+  dp::capi::destroy_handle(trajectory, __func__);
+}
 
-size_t dp_trajectory_count(const dp_trajectory *t) { return dp::capi::live(t, __func__) ? t->trajectory.count() : 0; }
+size_t dp_trajectory_count(const dp_trajectory *t) {
+  return dp::capi::live(t, __func__) ? t->trajectory.count() : 0;
+}
 
-size_t dp_trajectory_dof(const dp_trajectory *t) { return dp::capi::live(t, __func__) ? t->joint_names.size() : 0; }
+size_t dp_trajectory_dof(const dp_trajectory *t) {
+  return dp::capi::live(t, __func__) ? t->joint_names.size() : 0;
+}
 
-double dp_trajectory_duration(const dp_trajectory *t) { return dp::capi::live(t, __func__) ? t->trajectory.duration : 0.0; }
+double dp_trajectory_duration(const dp_trajectory *t) {
+  return dp::capi::live(t, __func__) ? t->trajectory.duration : 0.0;
+}
 
 const char *dp_trajectory_joint_name(const dp_trajectory *t, size_t i) {
   if (!dp::capi::live(t, __func__) || i >= t->joint_names.size()) return nullptr;
@@ -386,11 +418,13 @@ dp_status dp_trajectory_times(const dp_trajectory *t, double *out, size_t capaci
   return copy_rows(__func__, t, &dp::Trajectory::times, 1, out, capacity, count);
 }
 
-dp_status dp_trajectory_positions(const dp_trajectory *t, double *out, size_t capacity, size_t *count) {
+dp_status dp_trajectory_positions(const dp_trajectory *t, double *out, size_t capacity,
+                                  size_t *count) {
   return copy_rows(__func__, t, &dp::Trajectory::positions, 0, out, capacity, count);
 }
 
-dp_status dp_trajectory_velocities(const dp_trajectory *t, double *out, size_t capacity, size_t *count) {
+dp_status dp_trajectory_velocities(const dp_trajectory *t, double *out, size_t capacity,
+                                   size_t *count) {
   return copy_rows(__func__, t, &dp::Trajectory::velocities, 0, out, capacity, count);
 }
 

@@ -2,6 +2,7 @@
 // an object path (robot/robot_plan.hpp).
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 #include "capi/barrier.hpp"
@@ -10,7 +11,6 @@
 #include "capi/handles_geometry.hpp"
 #include "capi/handles_robot.hpp"
 #include "capi/trajectory_info.hpp"
-#include <cstddef>
 #include "core/stop.hpp"
 #include "robot/robot_plan.hpp"
 
@@ -42,22 +42,32 @@ const dp::Scene *committed_scene(const dp_scene *scene, bool required) {
 
 int32_t pair_code(dp::PairReason r) {
   switch (r) {
-    case dp::PairReason::srdf: return DP_PAIR_SRDF;
-    case dp::PairReason::adjacent: return DP_PAIR_ADJACENT;
-    case dp::PairReason::never: return DP_PAIR_NEVER;
-    case dp::PairReason::always: return DP_PAIR_ALWAYS;
+    case dp::PairReason::srdf:
+      return DP_PAIR_SRDF;
+    case dp::PairReason::adjacent:
+      return DP_PAIR_ADJACENT;
+    case dp::PairReason::never:
+      return DP_PAIR_NEVER;
+    case dp::PairReason::always:
+      return DP_PAIR_ALWAYS;
   }
   return DP_PAIR_ADJACENT;
 }
 
 int32_t outcome_code(dp::RobotPlanOutcome o) {
   switch (o) {
-    case dp::RobotPlanOutcome::solved: return DP_ROBOT_PLAN_SOLVED;
-    case dp::RobotPlanOutcome::no_ik: return DP_ROBOT_PLAN_NO_IK;
-    case dp::RobotPlanOutcome::planning_failed: return DP_ROBOT_PLAN_PLANNING_FAILED;
-    case dp::RobotPlanOutcome::timeout: return DP_ROBOT_PLAN_TIMEOUT;
-    case dp::RobotPlanOutcome::cancelled: return DP_ROBOT_PLAN_CANCELLED;
-    case dp::RobotPlanOutcome::in_collision: return DP_ROBOT_PLAN_IN_COLLISION;
+    case dp::RobotPlanOutcome::solved:
+      return DP_ROBOT_PLAN_SOLVED;
+    case dp::RobotPlanOutcome::no_ik:
+      return DP_ROBOT_PLAN_NO_IK;
+    case dp::RobotPlanOutcome::planning_failed:
+      return DP_ROBOT_PLAN_PLANNING_FAILED;
+    case dp::RobotPlanOutcome::timeout:
+      return DP_ROBOT_PLAN_TIMEOUT;
+    case dp::RobotPlanOutcome::cancelled:
+      return DP_ROBOT_PLAN_CANCELLED;
+    case dp::RobotPlanOutcome::in_collision:
+      return DP_ROBOT_PLAN_IN_COLLISION;
   }
   return DP_ROBOT_PLAN_PLANNING_FAILED;
 }
@@ -79,7 +89,8 @@ dp_status dp_robot_check(const dp_robot *robot, const dp_scene *scene, const dou
     const dp::Chain &c = chain_of(robot);
     require_ptr(out, "out");
     const dp::Scene *s = committed_scene(scene, false);
-    const dp::Isometry base = world_T_base ? dp::pose_from7(world_T_base, "world_T_base") : dp::Isometry::Identity();
+    const dp::Isometry base =
+        world_T_base ? dp::pose_from7(world_T_base, "world_T_base") : dp::Isometry::Identity();
     dp::check_joint_vector(c, q, n, true, "q");
     const dp::RobotCollision &rc = robot->collision_model();
     const int frame = rc.model().find_link(c.base);
@@ -95,11 +106,12 @@ dp_status dp_robot_check(const dp_robot *robot, const dp_scene *scene, const dou
   });
 }
 
-dp_status dp_robot_collision_pairs(const dp_robot *robot, int32_t which, int32_t *pairs, int32_t *reasons,
-                                   size_t capacity, size_t *count) {
+dp_status dp_robot_collision_pairs(const dp_robot *robot, int32_t which, int32_t *pairs,
+                                   int32_t *reasons, size_t capacity, size_t *count) {
   return guard(__func__, [&] {
     require_ptr(robot, "robot");
-    dp::require(which == 0 || which == 1, DP_ERR_OUT_OF_RANGE, "which must be 0 (checked) or 1 (disabled)");
+    dp::require(which == 0 || which == 1, DP_ERR_OUT_OF_RANGE,
+                "which must be 0 (checked) or 1 (disabled)");
     const dp::RobotCollision &rc = robot->collision_model();
     const std::vector<dp::LinkPair> &v = which == 0 ? rc.checked_pairs() : rc.disabled_pairs();
     if (!dp::capi::buffer_ready(pairs, capacity, v.size(), count, "pairs")) return;
@@ -132,19 +144,21 @@ void dp_robot_plan_def_init(dp_robot_plan_def *def) {
   def->acceleration_scaling = 1.0;
 }
 
-dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const double *object_poses7, size_t n,
-                        const dp_robot_plan_def *def, dp_trajectory **out) {
+dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const double *object_poses7,
+                        size_t n, const dp_robot_plan_def *def, dp_trajectory **out) {
   if (out) *out = nullptr;
   return guard(__func__, [&] {
     const dp::SteadyClock::time_point started = dp::SteadyClock::now();
     require_ptr(out, "out");
     const dp::Chain &c = chain_of(robot);
     const dp::Scene &s = *committed_scene(scene, true);
-    dp::require(n >= 1, DP_ERR_TOO_FEW_POSES,
-                "the object path is empty (n = 0): give at least one pose world_T_object (a path that "
-                "dp_plan_object did not solve has none)");
+    dp::require(
+        n >= 1, DP_ERR_TOO_FEW_POSES,
+        "the object path is empty (n = 0): give at least one pose world_T_object (a path that "
+        "dp_plan_object did not solve has none)");
     require_ptr(object_poses7, "object_poses7");
-    const dp_robot_plan_def d = dp::capi::read_def(def, dp_robot_plan_def_init, dp::capi::robot_plan_def_v1_size, "def");
+    const dp_robot_plan_def d =
+        dp::capi::read_def(def, dp_robot_plan_def_init, dp::capi::robot_plan_def_v1_size, "def");
     // The clock of the whole call: checking the poses and building the robot's collision
     // model (on first use) spend the limit too.
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user, started);
@@ -159,9 +173,10 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
     info.placed = true;
     dp::pose_to7(o.world_T_base, info.world_T_base.data());
     dp::pose_to7(o.object_T_tool, info.object_T_tool.data());
-    dp::require(std::isfinite(d.default_max_acceleration) && d.default_max_acceleration > 0, DP_ERR_OUT_OF_RANGE,
-                "def->default_max_acceleration must be finite and > 0");
-    dp::capi::resolve_limits(*robot, d.max_velocity, d.max_acceleration, &d.default_max_acceleration, info);
+    dp::require(std::isfinite(d.default_max_acceleration) && d.default_max_acceleration > 0,
+                DP_ERR_OUT_OF_RANGE, "def->default_max_acceleration must be finite and > 0");
+    dp::capi::resolve_limits(*robot, d.max_velocity, d.max_acceleration,
+                             &d.default_max_acceleration, info);
     dp::capi::apply_scaling(d.velocity_scaling, d.acceleration_scaling, info, o.timing);
     info.rate_hz = d.rate_hz;
     o.timing.path_tolerance = d.path_tolerance;
@@ -173,8 +188,10 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
     dp::require(std::isfinite(d.rate_hz) && d.rate_hz > 0 && d.rate_hz <= 1e6, DP_ERR_OUT_OF_RANGE,
                 "def->rate_hz must be in (0, 1e6]");
     for (size_t i = 0; i < dof; ++i)
-      dp::require(o.timing.max_velocity[i] > 0 && o.timing.max_acceleration[i] > 0, DP_ERR_OUT_OF_RANGE,
-                  "the velocity and acceleration limits of joint '" + c.variables[i].name + "' must be > 0");
+      dp::require(o.timing.max_velocity[i] > 0 && o.timing.max_acceleration[i] > 0,
+                  DP_ERR_OUT_OF_RANGE,
+                  "the velocity and acceleration limits of joint '" + c.variables[i].name +
+                      "' must be > 0");
     o.max_translation_step = d.max_translation_step;
     o.max_rotation_step = d.max_rotation_step;
     o.max_joint_step = d.max_joint_step;
@@ -204,7 +221,8 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
       poses.reserve(n);
       for (size_t i = 0; i < n; ++i) {
         dp::stop_every(&limits, i, "checking the object poses");
-        poses.push_back(dp::pose_from7(object_poses7 + 7 * i, "object_poses7[" + std::to_string(i) + "]"));
+        poses.push_back(
+            dp::pose_from7(object_poses7 + 7 * i, "object_poses7[" + std::to_string(i) + "]"));
       }
       const dp::RobotCollision &rc = robot->collision_model(&limits);
       r = dp::plan_robot_along_path(c, rc, s, poses, o);
@@ -212,7 +230,8 @@ dp_status dp_plan_robot(const dp_robot *robot, const dp_scene *scene, const doub
       // A stop before the planner (while checking the poses or building the collision
       // model) is an outcome like one during it.
       if (e.status() != DP_ERR_TIMEOUT && e.status() != DP_ERR_CANCELLED) throw;
-      r.outcome = e.status() == DP_ERR_CANCELLED ? dp::RobotPlanOutcome::cancelled : dp::RobotPlanOutcome::timeout;
+      r.outcome = e.status() == DP_ERR_CANCELLED ? dp::RobotPlanOutcome::cancelled
+                                                 : dp::RobotPlanOutcome::timeout;
       r.message = e.what();
       r.seconds = std::chrono::duration<double>(dp::SteadyClock::now() - started).count();
     }

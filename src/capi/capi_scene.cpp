@@ -92,7 +92,8 @@ dp_status dp_scene_load_v2(const char *json_path, const dp_scene_load_def *def, 
   return guard(__func__, [&] {
     require_ptr(out, "out");
     require_ptr(json_path, "json_path");
-    const dp_scene_load_def d = dp::capi::read_def(def, dp_scene_load_def_init, sizeof(dp_scene_load_def), "def");
+    const dp_scene_load_def d =
+        dp::capi::read_def(def, dp_scene_load_def_init, sizeof(dp_scene_load_def), "def");
     dp::CallLimits limits = dp::capi::call_limits(d.time_limit_s, d.should_stop, d.user);
     auto s = std::make_unique<dp_scene>();
     s->scene = dp::load_scene_json(json_path, &limits);
@@ -167,9 +168,9 @@ dp_status dp_scene_set_constraints(dp_scene *scene, const dp_scene_constraints *
       return;
     }
     const dp_scene_constraints d = dp::capi::read_def(c, dp_scene_constraints_init, sizeof *c, "c");
-    dp::require(d.frame == DP_FRAME_START || d.frame == DP_FRAME_SCENE, DP_ERR_OUT_OF_RANGE,
-                "frame must be DP_FRAME_START (0) or DP_FRAME_SCENE (1), got " +
-                    std::to_string(d.frame));
+    dp::require(
+        d.frame == DP_FRAME_START || d.frame == DP_FRAME_SCENE, DP_ERR_OUT_OF_RANGE,
+        "frame must be DP_FRAME_START (0) or DP_FRAME_SCENE (1), got " + std::to_string(d.frame));
     dp::require((d.bounded & ~(DP_AXIS_ROLL | DP_AXIS_PITCH | DP_AXIS_YAW)) == 0,
                 DP_ERR_OUT_OF_RANGE,
                 "bounded takes DP_AXIS_ROLL, DP_AXIS_PITCH and DP_AXIS_YAW only");

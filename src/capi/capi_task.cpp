@@ -49,7 +49,9 @@ dp_status dp_task_load_json(const char *file, dp_task **out) {
 
 void dp_task_destroy(dp_task *task) { dp::capi::destroy_handle(task, __func__); }
 
-const char *dp_task_file(const dp_task *task) { return dp::capi::live(task, __func__) ? task->spec.file.c_str() : nullptr; }
+const char *dp_task_file(const dp_task *task) {
+  return dp::capi::live(task, __func__) ? task->spec.file.c_str() : nullptr;
+}
 
 dp_status dp_task_create(dp_task **out) {
   if (out) *out = nullptr;
@@ -69,8 +71,8 @@ dp_status dp_task_set_demo(dp_task *task, const dp_demo *demo) {
     require_ptr(task, "task");
     require_ptr(demo, "demo");
     dp::task::TaskSpec &t = task->spec;
-    t.given.demo = std::shared_ptr<dp_demo>(dp::capi::hand_out(std::unique_ptr<dp_demo>(new dp_demo{demo->demo})),
-                                           dp_demo_destroy);
+    t.given.demo = std::shared_ptr<dp_demo>(
+        dp::capi::hand_out(std::unique_ptr<dp_demo>(new dp_demo{demo->demo})), dp_demo_destroy);
     t.recording.reset();
     t.demonstration.clear();
   });
@@ -101,7 +103,9 @@ dp_status dp_task_set_robot(dp_task *task, const dp_robot *robot, const dp_robot
     const dp_robot_plan_def d =
         dp::capi::read_def(def, dp_robot_plan_def_init, dp::capi::robot_plan_def_v1_size, "def");
     const size_t dof = robot->chain.dof();
-    const auto copy = [dof](const double *p) { return p ? std::vector<double>(p, p + dof) : std::vector<double>(); };
+    const auto copy = [dof](const double *p) {
+      return p ? std::vector<double>(p, p + dof) : std::vector<double>();
+    };
     dp::task::GivenInputs &g = t.given;
     g.seed = copy(d.seed);
     g.max_velocity = copy(d.max_velocity);
@@ -151,7 +155,8 @@ dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def, dp_task_r
   const dp_status s = guard(__func__, [&] {
     require_ptr(task, "task");
     require_ptr(out, "out");
-    const dp_task_run_def d = dp::capi::read_def(def, dp_task_run_def_init, sizeof(dp_task_run_def), "def");
+    const dp_task_run_def d =
+        dp::capi::read_def(def, dp_task_run_def_init, sizeof(dp_task_run_def), "def");
     dp::require(!std::isnan(d.time_limit_s), DP_ERR_NOT_FINITE, "def->time_limit_s is NaN");
     dp::require(d.time_limit_s > 0, DP_ERR_OUT_OF_RANGE,
                 "def->time_limit_s must be > 0 (s; DP_NO_TIME_LIMIT or +inf: no limit)");
@@ -181,18 +186,32 @@ dp_status dp_task_run(const dp_task *task, const dp_task_run_def *def, dp_task_r
 
 void dp_task_result_destroy(dp_task_result *result) { dp::capi::destroy_handle(result, __func__); }
 
-int32_t dp_task_result_status(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->status : DP_ERR_NULL_POINTER; }
+int32_t dp_task_result_status(const dp_task_result *r) {
+  return dp::capi::live(r, __func__) ? r->result->status : DP_ERR_NULL_POINTER;
+}
 
-const dp_scene *dp_task_result_scene(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->scene.get() : nullptr; }
-const dp_robot *dp_task_result_robot(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->robot.get() : nullptr; }
-const dp_demo *dp_task_result_demo(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->demo.get() : nullptr; }
-const dp_ranking *dp_task_result_ranking(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->ranking.get() : nullptr; }
-const dp_path *dp_task_result_path(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->path.get() : nullptr; }
+const dp_scene *dp_task_result_scene(const dp_task_result *r) {
+  return dp::capi::live(r, __func__) ? r->result->scene.get() : nullptr;
+}
+const dp_robot *dp_task_result_robot(const dp_task_result *r) {
+  return dp::capi::live(r, __func__) ? r->result->robot.get() : nullptr;
+}
+const dp_demo *dp_task_result_demo(const dp_task_result *r) {
+  return dp::capi::live(r, __func__) ? r->result->demo.get() : nullptr;
+}
+const dp_ranking *dp_task_result_ranking(const dp_task_result *r) {
+  return dp::capi::live(r, __func__) ? r->result->ranking.get() : nullptr;
+}
+const dp_path *dp_task_result_path(const dp_task_result *r) {
+  return dp::capi::live(r, __func__) ? r->result->path.get() : nullptr;
+}
 const dp_trajectory *dp_task_result_trajectory(const dp_task_result *r) {
   return dp::capi::live(r, __func__) ? r->result->trajectory.get() : nullptr;
 }
 
-size_t dp_task_result_stage_count(const dp_task_result *r) { return dp::capi::live(r, __func__) ? r->result->stages.size() : 0; }
+size_t dp_task_result_stage_count(const dp_task_result *r) {
+  return dp::capi::live(r, __func__) ? r->result->stages.size() : 0;
+}
 
 dp_status dp_task_result_stage(const dp_task_result *r, size_t stage, dp_task_stage *out) {
   return guard(__func__, [&] {
@@ -209,8 +228,8 @@ dp_status dp_task_result_stage(const dp_task_result *r, size_t stage, dp_task_st
   });
 }
 
-dp_status dp_task_result_stage_counter(const dp_task_result *r, size_t stage, size_t k, const char **name,
-                                       double *value) {
+dp_status dp_task_result_stage_counter(const dp_task_result *r, size_t stage, size_t k,
+                                       const char **name, double *value) {
   return guard(__func__, [&] {
     const dp::task::StageReport &s = *stage_at(r, stage);
     dp::require(k < s.counters.size(), DP_ERR_OUT_OF_RANGE,
@@ -222,7 +241,9 @@ dp_status dp_task_result_stage_counter(const dp_task_result *r, size_t stage, si
 }
 
 const char *dp_task_result_stage_warning(const dp_task_result *r, size_t stage, size_t k) {
-  if (!dp::capi::live(r, __func__) || stage >= r->result->stages.size() || k >= r->result->stages[stage].warnings.size()) return nullptr;
+  if (!dp::capi::live(r, __func__) || stage >= r->result->stages.size() ||
+      k >= r->result->stages[stage].warnings.size())
+    return nullptr;
   return r->result->stages[stage].warnings[k].c_str();
 }
 

@@ -13,8 +13,8 @@
 #include "capi/handles_vision.hpp"
 #include "capi/progress_relay.hpp"
 #include "core/stop.hpp"
-#include "vision/capture.hpp"
 #include "core/worker.hpp"
+#include "vision/capture.hpp"
 #include "vision/image_input.hpp"
 #include "vision/object_pose.hpp"
 
@@ -36,13 +36,19 @@ void set_null(T **out) {
 
 v::CornerRefinement refinement_of(int32_t r) {
   switch (r) {
-    case DP_CORNERS_EDGES: return v::CornerRefinement::edges;
-    case DP_CORNERS_NONE: return v::CornerRefinement::none;
-    case DP_CORNERS_SUBPIX: return v::CornerRefinement::subpix;
-    case DP_CORNERS_CONTOUR: return v::CornerRefinement::contour;
-    case DP_CORNERS_APRILTAG: return v::CornerRefinement::apriltag;
+    case DP_CORNERS_EDGES:
+      return v::CornerRefinement::edges;
+    case DP_CORNERS_NONE:
+      return v::CornerRefinement::none;
+    case DP_CORNERS_SUBPIX:
+      return v::CornerRefinement::subpix;
+    case DP_CORNERS_CONTOUR:
+      return v::CornerRefinement::contour;
+    case DP_CORNERS_APRILTAG:
+      return v::CornerRefinement::apriltag;
     default:
-      throw Error(DP_ERR_UNKNOWN_NAME, "refinement " + std::to_string(r) + " is not one of DP_CORNERS_*");
+      throw Error(DP_ERR_UNKNOWN_NAME,
+                  "refinement " + std::to_string(r) + " is not one of DP_CORNERS_*");
   }
 }
 
@@ -50,20 +56,30 @@ cv::Mat gray_of(const dp_image *image, dp::CallLimits *limits = nullptr) {
   require_ptr(image, "image");
   v::PixelFormat f;
   switch (image->format) {
-    case DP_PIXEL_GRAY8: f = v::PixelFormat::gray8; break;
-    case DP_PIXEL_BGR8: f = v::PixelFormat::bgr8; break;
-    case DP_PIXEL_RGB8: f = v::PixelFormat::rgb8; break;
+    case DP_PIXEL_GRAY8:
+      f = v::PixelFormat::gray8;
+      break;
+    case DP_PIXEL_BGR8:
+      f = v::PixelFormat::bgr8;
+      break;
+    case DP_PIXEL_RGB8:
+      f = v::PixelFormat::rgb8;
+      break;
     default:
-      throw Error(DP_ERR_UNKNOWN_NAME, "image->format " + std::to_string(image->format) + " is not one of DP_PIXEL_*");
+      throw Error(DP_ERR_UNKNOWN_NAME,
+                  "image->format " + std::to_string(image->format) + " is not one of DP_PIXEL_*");
   }
   return v::gray_from_buffer(image->data, image->width, image->height, image->stride, f, limits);
 }
 
 v::MarkerFinder finder_of(int32_t detector, const char *field) {
   switch (detector) {
-    case DP_DETECTOR_AUTO: return v::MarkerFinder::automatic;
-    case DP_DETECTOR_OPENCV: return v::MarkerFinder::opencv;
-    case DP_DETECTOR_APRILTAG: return v::MarkerFinder::apriltag_library;
+    case DP_DETECTOR_AUTO:
+      return v::MarkerFinder::automatic;
+    case DP_DETECTOR_OPENCV:
+      return v::MarkerFinder::opencv;
+    case DP_DETECTOR_APRILTAG:
+      return v::MarkerFinder::apriltag_library;
     default:
       throw Error(DP_ERR_UNKNOWN_NAME, std::string(field) + " " + std::to_string(detector) +
                                            " is not one of DP_DETECTOR_AUTO, _OPENCV, _APRILTAG");
@@ -81,8 +97,8 @@ struct DetectInput {
   const char *path = nullptr;
 };
 
-void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, dp_marker_quality *quality,
-            size_t capacity, size_t *count) {
+void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out,
+            dp_marker_quality *quality, size_t capacity, size_t *count) {
   const dp_detect_def def = dp::capi::read_def(user, dp_detect_def_init, detect_def_v1_size, "def");
   dp::CallLimits limits = dp::capi::call_limits(def.time_limit_s, def.should_stop, def.user);
   // Without a limit or should_stop the detection runs here; with one, on a worker that
@@ -103,13 +119,13 @@ void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, dp
   // is read where the detection runs. The work owns everything it reads.
   const cv::Mat pixels = in.image ? gray_of(in.image, &limits) : cv::Mat();
   const std::string path = in.path ? in.path : "";
-  std::function<std::vector<v::MarkerDetection>(const v::DetectionStop &)> work = [pixels, path, dict, o, camera](
-                                                                                   const v::DetectionStop &stop) {
-    const cv::Mat gray = path.empty() ? pixels : v::load_gray_image(path);
-    if (camera) v::require_image_size(*camera, gray.size(), "the image");
-    v::MarkerDetector detector(dict, o);
-    return detector.detect(gray, stop);
-  };
+  std::function<std::vector<v::MarkerDetection>(const v::DetectionStop &)> work =
+      [pixels, path, dict, o, camera](const v::DetectionStop &stop) {
+        const cv::Mat gray = path.empty() ? pixels : v::load_gray_image(path);
+        if (camera) v::require_image_size(*camera, gray.size(), "the image");
+        v::MarkerDetector detector(dict, o);
+        return detector.detect(gray, stop);
+      };
   const std::vector<v::MarkerDetection> found =
       limited ? dp::run_on_worker(std::move(work), limits, "detecting markers") : work({});
   if (!dp::capi::buffer_ready(out, capacity, found.size(), count, "out")) return;
@@ -124,18 +140,24 @@ void detect(const DetectInput &in, const dp_detect_def *user, dp_marker *out, dp
     std::memset(&m, 0, sizeof m);
     m.id = found[i].id;
     m.refined = found[i].refined ? 1 : 0;
-    for (int k = 0; k < 4; ++k) m.corners[2 * k] = found[i].corners[k].x, m.corners[2 * k + 1] = found[i].corners[k].y;
+    for (int k = 0; k < 4; ++k)
+      m.corners[2 * k] = found[i].corners[k].x, m.corners[2 * k + 1] = found[i].corners[k].y;
     if (!camera || def.marker_side <= 0) continue;
     // One marker: both planar solutions; the better is reported, the other's RMS tells
     // how ambiguous it is.
-    v::MarkerObject obj{"marker", 0, {v::Marker{m.id, def.marker_side, dp::Isometry::Identity(), v::marker_corners(def.marker_side)}}, true};
+    v::MarkerObject obj{"marker",
+                        0,
+                        {v::Marker{m.id, def.marker_side, dp::Isometry::Identity(),
+                                   v::marker_corners(def.marker_side)}},
+                        true};
     v::MarkerObservation obs{0, {}, true};
     for (int k = 0; k < 4; ++k) obs.corners[k] = {found[i].corners[k].x, found[i].corners[k].y};
     v::Camera local = *camera;
     local.world_T_camera = dp::Isometry::Identity();
     const auto cand = v::view_candidates(local, obj, {obs});
     if (cand.empty()) continue;
-    const v::CameraCorners cc{&local, {obj.markers[0].corners.begin(), obj.markers[0].corners.end()},
+    const v::CameraCorners cc{&local,
+                              {obj.markers[0].corners.begin(), obj.markers[0].corners.end()},
                               {obs.corners.begin(), obs.corners.end()}};
     auto rms = [&](const dp::Isometry &T) {
       double s = 0;
@@ -153,15 +175,18 @@ v::TrackerOptions options_of(const dp_tracker_def &def) {
   v::TrackerOptions o;
   o.detector.refinement = refinement_of(def.refinement);
   o.detector.finder = finder_of(def.detector, "def->detector");
-  require(def.tracking == 0 || def.tracking == 1, DP_ERR_OUT_OF_RANGE, "def->tracking must be 0 or 1");
+  require(def.tracking == 0 || def.tracking == 1, DP_ERR_OUT_OF_RANGE,
+          "def->tracking must be 0 or 1");
   o.detector.tracking = def.tracking == 1;
-  const double values[] = {def.sync_tolerance_s, def.huber_px, def.outlier_marker_px, def.reprojection_gate_px,
-                           def.max_marker_distance_m};
+  const double values[] = {def.sync_tolerance_s, def.huber_px, def.outlier_marker_px,
+                           def.reprojection_gate_px, def.max_marker_distance_m};
   dp::require_finite(values, 5, "def");
-  require(def.reprojection_gate_px > 0, DP_ERR_OUT_OF_RANGE, "def->reprojection_gate_px must be > 0");
+  require(def.reprojection_gate_px > 0, DP_ERR_OUT_OF_RANGE,
+          "def->reprojection_gate_px must be > 0");
   require(def.max_marker_distance_m > v::kMinMarkerDistance, DP_ERR_OUT_OF_RANGE,
           "def->max_marker_distance_m must be > 0.01 m");
-  require(def.sync_tolerance_s >= 0 && def.sync_tolerance_s <= 1, DP_ERR_OUT_OF_RANGE, "def->sync_tolerance_s must be 0..1 s");
+  require(def.sync_tolerance_s >= 0 && def.sync_tolerance_s <= 1, DP_ERR_OUT_OF_RANGE,
+          "def->sync_tolerance_s must be 0..1 s");
   require(def.huber_px > 0, DP_ERR_OUT_OF_RANGE, "def->huber_px must be > 0");
   require(def.outlier_marker_px > 0, DP_ERR_OUT_OF_RANGE, "def->outlier_marker_px must be > 0");
   o.sync_tolerance_s = def.sync_tolerance_s;
@@ -178,7 +203,8 @@ dp_tracker_def read_tracker_def(const dp_tracker_def *user) {
 
 // The names the caller will ask for, checked before any frame is read.
 void check_names(const v::MarkerLayout &layout, const dp_tracker_def &def) {
-  for (const auto &[name, field] : {std::pair{def.moving, "def->moving"}, std::pair{def.fixed, "def->fixed"}}) {
+  for (const auto &[name, field] :
+       {std::pair{def.moving, "def->moving"}, std::pair{def.fixed, "def->fixed"}}) {
     if (!name) continue;
     try {
       layout.object_index(name);
@@ -201,8 +227,8 @@ const v::Tracker &tracker_of(const dp_tracker *t) {
 
 extern "C" {
 
-dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def, dp_marker *out, size_t capacity,
-                            size_t *count) {
+dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def, dp_marker *out,
+                            size_t capacity, size_t *count) {
   return guard(__func__, [&] {
     require_ptr(count, "count");
     require_ptr(image, "image");
@@ -212,8 +238,8 @@ dp_status dp_detect_markers(const dp_image *image, const dp_detect_def *def, dp_
   });
 }
 
-dp_status dp_detect_markers_file(const char *path, const dp_detect_def *def, dp_marker *out, size_t capacity,
-                                 size_t *count) {
+dp_status dp_detect_markers_file(const char *path, const dp_detect_def *def, dp_marker *out,
+                                 size_t capacity, size_t *count) {
   return guard(__func__, [&] {
     require_ptr(path, "path");
     require_ptr(count, "count");
@@ -223,12 +249,14 @@ dp_status dp_detect_markers_file(const char *path, const dp_detect_def *def, dp_
   });
 }
 
-dp_status dp_detect_markers_ex(const dp_image *image, const char *path, const dp_detect_def *def, dp_marker *out,
-                               dp_marker_quality *quality, size_t capacity, size_t *count) {
+dp_status dp_detect_markers_ex(const dp_image *image, const char *path, const dp_detect_def *def,
+                               dp_marker *out, dp_marker_quality *quality, size_t capacity,
+                               size_t *count) {
   return guard(__func__, [&] {
     require_ptr(count, "count");
     require((image != nullptr) != (path != nullptr), DP_ERR_INVALID_ARGUMENT,
-            image ? "both image and path are given; pass one of them" : "image and path are both NULL; pass one of them");
+            image ? "both image and path are given; pass one of them"
+                  : "image and path are both NULL; pass one of them");
     DetectInput in;
     in.image = image;
     in.path = path;
@@ -236,8 +264,9 @@ dp_status dp_detect_markers_ex(const dp_image *image, const char *path, const dp
   });
 }
 
-dp_status dp_tracker_create(const char *const *camera_files, const double *world_T_cameras7, size_t camera_count,
-                            const char *objects_file, const dp_tracker_def *def, dp_tracker **out) {
+dp_status dp_tracker_create(const char *const *camera_files, const double *world_T_cameras7,
+                            size_t camera_count, const char *objects_file,
+                            const dp_tracker_def *def, dp_tracker **out) {
   set_null(out);
   return guard(__func__, [&] {
     require_ptr(out, "out");
@@ -246,7 +275,8 @@ dp_status dp_tracker_create(const char *const *camera_files, const double *world
     require(camera_count >= 1 && camera_count <= 64, DP_ERR_OUT_OF_RANGE,
             "camera_count is " + std::to_string(camera_count) + "; expected 1..64");
     require(world_T_cameras7 || camera_count == 1, DP_ERR_NULL_POINTER,
-            "world_T_cameras7 is NULL with " + std::to_string(camera_count) + " cameras (only one camera may omit its pose)");
+            "world_T_cameras7 is NULL with " + std::to_string(camera_count) +
+                " cameras (only one camera may omit its pose)");
     const dp_tracker_def d = read_tracker_def(def);
     const v::TrackerOptions o = options_of(d);
     v::MarkerLayout layout = v::load_marker_layout(objects_file);
@@ -256,7 +286,9 @@ dp_status dp_tracker_create(const char *const *camera_files, const double *world
       const std::string what = "camera_files[" + std::to_string(i) + "]";
       require_ptr(camera_files[i], what.c_str());
       v::Camera c = v::load_camera(camera_files[i]);
-      if (world_T_cameras7) c.world_T_camera = dp::pose_from7(world_T_cameras7 + 7 * i, "world_T_cameras7[" + std::to_string(i) + "]");
+      if (world_T_cameras7)
+        c.world_T_camera =
+            dp::pose_from7(world_T_cameras7 + 7 * i, "world_T_cameras7[" + std::to_string(i) + "]");
       cams.push_back(std::move(c));
     }
     auto t = std::make_unique<dp_tracker>();
@@ -266,7 +298,8 @@ dp_status dp_tracker_create(const char *const *camera_files, const double *world
 }
 
 dp_status dp_capture(const char *rig_file, const char *objects_file, const dp_tracker_def *def,
-                     dp_frame_progress_fn progress, dp_should_stop_fn should_stop, void *user, dp_tracker **out) {
+                     dp_frame_progress_fn progress, dp_should_stop_fn should_stop, void *user,
+                     dp_tracker **out) {
   set_null(out);
   return guard(__func__, [&] {
     require_ptr(out, "out");
@@ -290,14 +323,15 @@ dp_status dp_capture(const char *rig_file, const char *objects_file, const dp_tr
       // (core/worker.hpp), which asks only whether it was abandoned, between images.
       dp::capi::ProgressRelay relay(progress, user, -1);
       std::function<std::unique_ptr<v::Tracker>(const dp::Abandoned &)> work =
-          [rig = std::move(rig), layout = std::move(layout), o, record = relay.recorder()](const dp::Abandoned &abandoned) {
+          [rig = std::move(rig), layout = std::move(layout), o,
+           record = relay.recorder()](const dp::Abandoned &abandoned) {
             v::CaptureCallbacks cb;
             cb.should_stop = abandoned;
             cb.progress = record;
             return v::run_capture(rig, layout, o, cb);
           };
-      t->tracker =
-          dp::run_on_worker(std::move(work), limits, "capturing the recording", [&relay] { relay.forward(); });
+      t->tracker = dp::run_on_worker(std::move(work), limits, "capturing the recording",
+                                     [&relay] { relay.forward(); });
     }
     *out = dp::capi::hand_out(std::move(t));
   });
@@ -305,7 +339,8 @@ dp_status dp_capture(const char *rig_file, const char *objects_file, const dp_tr
 
 void dp_tracker_destroy(dp_tracker *tracker) { dp::capi::destroy_handle(tracker, __func__); }
 
-dp_status dp_tracker_push_frame(dp_tracker *tracker, uint32_t camera, double t, const dp_image *image) {
+dp_status dp_tracker_push_frame(dp_tracker *tracker, uint32_t camera, double t,
+                                const dp_image *image) {
   return guard(__func__, [&] {
     require_ptr(tracker, "tracker");
     tracker->tracker->push_frame(camera, t, gray_of(image));
@@ -327,18 +362,23 @@ dp_status dp_tracker_flush(dp_tracker *tracker) {
   });
 }
 
-size_t dp_tracker_camera_count(const dp_tracker *tracker) { return dp::capi::live(tracker, __func__) ? tracker->tracker->cameras().size() : 0; }
+size_t dp_tracker_camera_count(const dp_tracker *tracker) {
+  return dp::capi::live(tracker, __func__) ? tracker->tracker->cameras().size() : 0;
+}
 
 size_t dp_tracker_object_count(const dp_tracker *tracker) {
   return dp::capi::live(tracker, __func__) ? tracker->tracker->layout().objects.size() : 0;
 }
 
 const char *dp_tracker_object_name(const dp_tracker *tracker, size_t object) {
-  if (!dp::capi::live(tracker, __func__) || object >= tracker->tracker->layout().objects.size()) return nullptr;
+  if (!dp::capi::live(tracker, __func__) || object >= tracker->tracker->layout().objects.size())
+    return nullptr;
   return tracker->tracker->layout().objects[object].name.c_str();
 }
 
-size_t dp_tracker_frame_count(const dp_tracker *tracker) { return dp::capi::live(tracker, __func__) ? tracker->tracker->frames().size() : 0; }
+size_t dp_tracker_frame_count(const dp_tracker *tracker) {
+  return dp::capi::live(tracker, __func__) ? tracker->tracker->frames().size() : 0;
+}
 
 dp_status dp_tracker_object_pose(const dp_tracker *tracker, size_t frame, size_t object, double *t,
                                  dp_object_pose *out) {
@@ -346,10 +386,12 @@ dp_status dp_tracker_object_pose(const dp_tracker *tracker, size_t frame, size_t
     const v::Tracker &tr = tracker_of(tracker);
     require_ptr(out, "out");
     require(frame < tr.frames().size(), DP_ERR_OUT_OF_RANGE,
-            "frame " + std::to_string(frame) + " >= frame count " + std::to_string(tr.frames().size()) +
+            "frame " + std::to_string(frame) + " >= frame count " +
+                std::to_string(tr.frames().size()) +
                 " (call dp_tracker_flush to close the last frame)");
     require(object < tr.layout().objects.size(), DP_ERR_OUT_OF_RANGE,
-            "object " + std::to_string(object) + " >= object count " + std::to_string(tr.layout().objects.size()));
+            "object " + std::to_string(object) + " >= object count " +
+                std::to_string(tr.layout().objects.size()));
     const v::FrameResult &fr = tr.frames()[frame];
     const v::ObjectEstimate &e = fr.objects[object];
     std::memset(out, 0, sizeof *out);
@@ -369,29 +411,33 @@ dp_status dp_tracker_object_pose(const dp_tracker *tracker, size_t frame, size_t
   });
 }
 
-dp_status dp_tracker_object_cameras(const dp_tracker *tracker, size_t frame, size_t object, uint64_t *used,
-                                    uint64_t *dropped, int32_t *rejected) {
+dp_status dp_tracker_object_cameras(const dp_tracker *tracker, size_t frame, size_t object,
+                                    uint64_t *used, uint64_t *dropped, int32_t *rejected) {
   return guard(__func__, [&] {
     const v::Tracker &tr = tracker_of(tracker);
     require(frame < tr.frames().size() && object < tr.layout().objects.size(), DP_ERR_OUT_OF_RANGE,
-            "frame " + std::to_string(frame) + " or object " + std::to_string(object) + " out of range (" +
-                std::to_string(tr.frames().size()) + " frames, " + std::to_string(tr.layout().objects.size()) +
-                " objects)");
+            "frame " + std::to_string(frame) + " or object " + std::to_string(object) +
+                " out of range (" + std::to_string(tr.frames().size()) + " frames, " +
+                std::to_string(tr.layout().objects.size()) + " objects)");
     const v::ObjectQuality &q = tr.frames()[frame].quality[object];
     uint64_t u = 0, d = 0;
-    for (const v::CameraCheck &c : q.checks) (c.dropped || q.rejected ? d : u) |= uint64_t{1} << c.camera;
+    for (const v::CameraCheck &c : q.checks)
+      (c.dropped || q.rejected ? d : u) |= uint64_t{1} << c.camera;
     if (used) *used = u;
     if (dropped) *dropped = d;
     if (rejected) *rejected = q.rejected ? 1 : 0;
   });
 }
 
-dp_status dp_tracker_sightings(const dp_tracker *tracker, size_t camera, size_t object, size_t *frames) {
+dp_status dp_tracker_sightings(const dp_tracker *tracker, size_t camera, size_t object,
+                               size_t *frames) {
   return guard(__func__, [&] {
     const v::Tracker &tr = tracker_of(tracker);
     require_ptr(frames, "frames");
-    require(camera < tr.cameras().size() && object < tr.layout().objects.size(), DP_ERR_OUT_OF_RANGE,
-            "camera " + std::to_string(camera) + " or object " + std::to_string(object) + " out of range");
+    require(camera < tr.cameras().size() && object < tr.layout().objects.size(),
+            DP_ERR_OUT_OF_RANGE,
+            "camera " + std::to_string(camera) + " or object " + std::to_string(object) +
+                " out of range");
     *frames = tr.sightings(camera, object);
   });
 }
@@ -400,17 +446,20 @@ dp_status dp_tracker_check(const dp_tracker *tracker) {
   return guard(__func__, [&] { tracker_of(tracker).check_consistency(); });
 }
 
-dp_status dp_tracker_camera_report(const dp_tracker *tracker, size_t camera, dp_camera_report *out) {
+dp_status dp_tracker_camera_report(const dp_tracker *tracker, size_t camera,
+                                   dp_camera_report *out) {
   return guard(__func__, [&] {
     const v::Tracker &tr = tracker_of(tracker);
     require_ptr(out, "out");
     require(camera < tr.cameras().size(), DP_ERR_OUT_OF_RANGE,
-            "camera " + std::to_string(camera) + " >= camera count " + std::to_string(tr.cameras().size()));
+            "camera " + std::to_string(camera) + " >= camera count " +
+                std::to_string(tr.cameras().size()));
     const v::CameraStats &s = tr.camera_stats(camera);
     std::memset(out, 0, sizeof *out);
     out->images = static_cast<int64_t>(s.images);
     for (const v::FrameResult &f : tr.frames())
-      if (std::find(f.cameras.begin(), f.cameras.end(), camera) == f.cameras.end()) ++out->frames_without;
+      if (std::find(f.cameras.begin(), f.cameras.end(), camera) == f.cameras.end())
+        ++out->frames_without;
     out->compared = static_cast<int64_t>(s.compared);
     out->disagreed = static_cast<int64_t>(s.disagreed);
     out->lone = static_cast<int64_t>(s.lone);

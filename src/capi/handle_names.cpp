@@ -6,17 +6,28 @@ namespace dp::capi {
 
 const char *handle_type_name(int32_t kind) {
   switch (kind) {
-    case kDemoHandle: return "dp_demo";
-    case kRankingHandle: return "dp_ranking";
-    case kMeshHandle: return "dp_mesh";
-    case kSceneHandle: return "dp_scene";
-    case kPathHandle: return "dp_path";
-    case kRobotHandle: return "dp_robot";
-    case kTrajectoryHandle: return "dp_trajectory";
-    case kTrackerHandle: return "dp_tracker";
-    case kTaskHandle: return "dp_task";
-    case kTaskResultHandle: return "dp_task_result";
-    default: return "no handle";
+    case kDemoHandle:
+      return "dp_demo";
+    case kRankingHandle:
+      return "dp_ranking";
+    case kMeshHandle:
+      return "dp_mesh";
+    case kSceneHandle:
+      return "dp_scene";
+    case kPathHandle:
+      return "dp_path";
+    case kRobotHandle:
+      return "dp_robot";
+    case kTrajectoryHandle:
+      return "dp_trajectory";
+    case kTrackerHandle:
+      return "dp_tracker";
+    case kTaskHandle:
+      return "dp_task";
+    case kTaskResultHandle:
+      return "dp_task_result";
+    default:
+      return "no handle";
   }
 }
 

@@ -1,11 +1,11 @@
 // The record of live handles (capi/handle_registry.hpp). Process state, apart from the
 // templates for the same reason as last_error.cpp: libdemoplan-vision defines these
 // functions as calls into the core's record and must not link this one.
+#include "capi/handle_registry.hpp"
+
 #include <mutex>
 #include <shared_mutex>
 #include <unordered_map>
-
-#include "capi/handle_registry.hpp"
 
 namespace dp::capi {
 namespace {

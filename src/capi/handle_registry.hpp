@@ -89,7 +89,8 @@ bool live(const T *handle, const char *function) noexcept {
   try {
     fail(handle ? DP_ERR_INVALID_ARGUMENT : DP_ERR_NULL_POINTER,
          std::string(function) + ": " +
-             (handle ? handle_problem(handle, handle_kind_v<T>, "the handle") : std::string("the handle is NULL")));
+             (handle ? handle_problem(handle, handle_kind_v<T>, "the handle")
+                     : std::string("the handle is NULL")));
   } catch (...) {
   }
   return false;
@@ -112,8 +113,8 @@ void destroy_handle(T *handle, const char *function) noexcept {
     return;
   }
   try {
-    log(DP_LOG_WARNING, std::string(function) + ": ignored: " +
-                            handle_problem(handle, handle_kind_v<T>, "the handle"));
+    log(DP_LOG_WARNING, std::string(function) +
+                            ": ignored: " + handle_problem(handle, handle_kind_v<T>, "the handle"));
   } catch (...) {
   }
 }

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "demoplan.h"
-#include "plan/object_planning.hpp"
 #include "io/path_json.hpp"
+#include "plan/object_planning.hpp"
 
 struct dp_path {
   dp::plan::ObjectPlanResult result;

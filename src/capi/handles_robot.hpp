@@ -12,11 +12,11 @@
 #include "core/deadline.hpp"
 #include "core/stop.hpp"
 #include "demoplan.h"
+#include "io/trajectory_file.hpp"
 #include "robot/chain.hpp"
 #include "robot/link_geometry.hpp"
 #include "robot/robot_collision.hpp"
 #include "robot/time_parameterization.hpp"
-#include "io/trajectory_file.hpp"
 #include "robot/urdf_model.hpp"
 
 struct dp_robot {
@@ -40,8 +40,8 @@ struct dp_robot {
     while (!lock.try_lock_for(std::chrono::microseconds(500)))
       dp::stop_if(limits, "waiting for another call to build the robot's collision model");
     if (!collision)
-      collision = std::make_shared<const dp::RobotCollision>(model, dp::load_link_meshes(*model, limits),
-                                                             self_collision, rest, limits);
+      collision = std::make_shared<const dp::RobotCollision>(
+          model, dp::load_link_meshes(*model, limits), self_collision, rest, limits);
     return *collision;
   }
   mutable std::timed_mutex collision_mutex;

@@ -17,7 +17,9 @@ void check_scaling(double s, const char *name) {
 
 double chain_acceleration(const dp_robot &robot, size_t k) {
   const int j = robot.chain.variables[k].model_joint;
-  return j >= 0 && static_cast<size_t>(j) < robot.max_acceleration.size() ? robot.max_acceleration[j] : 0.0;
+  return j >= 0 && static_cast<size_t>(j) < robot.max_acceleration.size()
+             ? robot.max_acceleration[j]
+             : 0.0;
 }
 
 void fill_chain_info(const dp_robot &robot, TrajectoryInfo &info) {
@@ -27,8 +29,9 @@ void fill_chain_info(const dp_robot &robot, TrajectoryInfo &info) {
   pose_to7(robot.chain.tool, info.tip_T_tool.data());
 }
 
-void resolve_limits(const dp_robot &robot, const double *def_velocity, const double *def_acceleration,
-                    const double *default_acceleration, TrajectoryInfo &info) {
+void resolve_limits(const dp_robot &robot, const double *def_velocity,
+                    const double *def_acceleration, const double *default_acceleration,
+                    TrajectoryInfo &info) {
   const std::vector<ChainVariable> &vars = robot.chain.variables;
   info.max_velocity.clear();
   info.max_acceleration.clear();
@@ -40,30 +43,36 @@ void resolve_limits(const dp_robot &robot, const double *def_velocity, const dou
     double v = 0, a = 0;
     if (def_velocity) {
       v = def_velocity[k];
-      require(std::isfinite(v) && v > 0, DP_ERR_OUT_OF_RANGE,
-              "def->max_velocity" + at + " is " + std::to_string(v) + ": it must be finite and > 0");
+      require(
+          std::isfinite(v) && v > 0, DP_ERR_OUT_OF_RANGE,
+          "def->max_velocity" + at + " is " + std::to_string(v) + ": it must be finite and > 0");
       info.velocity_from.push_back("def");
     } else {
       v = vars[k].limits.velocity;
-      require(v > 0, DP_ERR_OUT_OF_RANGE,
-              "joint '" + name + "' has no velocity limit in the URDF: give def->max_velocity or a joint_limits.yaml");
+      require(
+          v > 0, DP_ERR_OUT_OF_RANGE,
+          "joint '" + name +
+              "' has no velocity limit in the URDF: give def->max_velocity or a joint_limits.yaml");
       const int j = vars[k].model_joint;
-      info.velocity_from.push_back(j >= 0 && static_cast<size_t>(j) < robot.velocity_from_file.size() &&
-                                           robot.velocity_from_file[j]
-                                       ? "joint_limits"
-                                       : "urdf");
+      info.velocity_from.push_back(
+          j >= 0 && static_cast<size_t>(j) < robot.velocity_from_file.size() &&
+                  robot.velocity_from_file[j]
+              ? "joint_limits"
+              : "urdf");
     }
     if (def_acceleration) {
       a = def_acceleration[k];
       require(std::isfinite(a) && a > 0, DP_ERR_OUT_OF_RANGE,
-              "def->max_acceleration" + at + " is " + std::to_string(a) + ": it must be finite and > 0");
+              "def->max_acceleration" + at + " is " + std::to_string(a) +
+                  ": it must be finite and > 0");
       info.acceleration_from.push_back("def");
     } else if ((a = chain_acceleration(robot, k)) > 0) {
       info.acceleration_from.push_back("joint_limits");
     } else {
       require(default_acceleration != nullptr, DP_ERR_NULL_POINTER,
               "def->max_acceleration is NULL and joint '" + name +
-                  "' has no acceleration limit (URDF has none): give def->max_acceleration or load the robot "
+                  "' has no acceleration limit (URDF has none): give def->max_acceleration or load "
+                  "the robot "
                   "with a joint_limits.yaml (dp_robot_def.joint_limits_path)");
       a = *default_acceleration;
       info.acceleration_from.push_back("default");
@@ -73,7 +82,8 @@ void resolve_limits(const dp_robot &robot, const double *def_velocity, const dou
   }
 }
 
-void apply_scaling(double velocity_scaling, double acceleration_scaling, TrajectoryInfo &info, TimingOptions &o) {
+void apply_scaling(double velocity_scaling, double acceleration_scaling, TrajectoryInfo &info,
+                   TimingOptions &o) {
   check_scaling(velocity_scaling, "def->velocity_scaling");
   check_scaling(acceleration_scaling, "def->acceleration_scaling");
   info.velocity_scaling = velocity_scaling;

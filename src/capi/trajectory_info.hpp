@@ -16,8 +16,9 @@ void fill_chain_info(const dp_robot &robot, TrajectoryInfo &info);
 // came from): the def's arrays (checked finite and > 0, naming the joint), else the
 // robot's; a joint without acceleration limit takes *default_acceleration, or throws
 // NULL_POINTER naming it when default_acceleration is NULL.
-void resolve_limits(const dp_robot &robot, const double *def_velocity, const double *def_acceleration,
-                    const double *default_acceleration, TrajectoryInfo &info);
+void resolve_limits(const dp_robot &robot, const double *def_velocity,
+                    const double *def_acceleration, const double *default_acceleration,
+                    TrajectoryInfo &info);
 
 // Checks the scaling factors (0, 1], records them and puts the scaled limits into o.
 void apply_scaling(double velocity_scaling, double acceleration_scaling, TrajectoryInfo &info,

@@ -64,18 +64,27 @@ int32_t service_unregister_handle(const void *handle, int32_t kind) noexcept {
   return dp::capi::unregister_handle(handle, kind) ? 1 : 0;
 }
 
-int32_t service_live_handle_kind(const void *handle) noexcept { return dp::capi::live_handle_kind(handle); }
+int32_t service_live_handle_kind(const void *handle) noexcept {
+  return dp::capi::live_handle_kind(handle);
+}
 
-const Services services = {sizeof(Services),         DP_VERSION_NUMBER,         service_fail,
-                           service_log,              service_input_limit,       service_set_input_limit,
-                           service_register_handle,  service_unregister_handle, service_live_handle_kind};
+const Services services = {sizeof(Services),
+                           DP_VERSION_NUMBER,
+                           service_fail,
+                           service_log,
+                           service_input_limit,
+                           service_set_input_limit,
+                           service_register_handle,
+                           service_unregister_handle,
+                           service_live_handle_kind};
 
 // $DEMOPLAN_VISION_MODULE when set (the only place tried), else the file next to this
 // library, as installed and as in the build tree.
 std::string module_path() {
   if (const char *e = std::getenv("DEMOPLAN_VISION_MODULE"); e && *e) return e;
   Dl_info info{};
-  if (dladdr(reinterpret_cast<void *>(&module_path), &info) == 0 || !info.dli_fname) return module_file_name();
+  if (dladdr(reinterpret_cast<void *>(&module_path), &info) == 0 || !info.dli_fname)
+    return module_file_name();
   std::error_code ec;
   std::filesystem::path self = std::filesystem::canonical(info.dli_fname, ec);
   if (ec) self = info.dli_fname;
@@ -106,8 +115,8 @@ Loaded load() {
   const Table *table = getter(&services);
   if (!table || table->struct_size != sizeof(Table) || table->version != DP_VERSION_NUMBER) {
     r.error = path + " is the vision module of another demoplan version (" +
-              (table ? std::to_string(table->version) : std::string("none")) + "; this library is " +
-              std::to_string(DP_VERSION_NUMBER) + ")";
+              (table ? std::to_string(table->version) : std::string("none")) +
+              "; this library is " + std::to_string(DP_VERSION_NUMBER) + ")";
     return r;
   }
   r.table = table;
@@ -116,7 +125,9 @@ Loaded load() {
 
 }  // namespace
 
-std::string module_file_name() { return "libdemoplan-vision.so." + std::to_string(DP_VERSION_MAJOR); }
+std::string module_file_name() {
+  return "libdemoplan-vision.so." + std::to_string(DP_VERSION_MAJOR);
+}
 
 dp_status get(const char *function, const Table **table) noexcept {
   *table = nullptr;
@@ -124,12 +135,14 @@ dp_status get(const char *function, const Table **table) noexcept {
     static const Loaded loaded = load();  // once per process, thread-safe
     *table = loaded.table;
     if (loaded.table) return DP_OK;
-    return dp::capi::fail(DP_ERR_UNSUPPORTED, std::string(function) + ": the vision module is not available: " +
-                                                  loaded.error +
-                                                  " (it is installed next to libdemoplan; DEMOPLAN_VISION_MODULE "
-                                                  "names another file)");
+    return dp::capi::fail(DP_ERR_UNSUPPORTED,
+                          std::string(function) +
+                              ": the vision module is not available: " + loaded.error +
+                              " (it is installed next to libdemoplan; DEMOPLAN_VISION_MODULE "
+                              "names another file)");
   } catch (...) {
-    return dp::capi::fail(DP_ERR_OUT_OF_MEMORY, std::string(function) + ": out of memory loading the vision module");
+    return dp::capi::fail(DP_ERR_OUT_OF_MEMORY,
+                          std::string(function) + ": out of memory loading the vision module");
   }
 }
 

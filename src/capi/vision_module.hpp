@@ -17,26 +17,26 @@
 
 // The vision entry points the table carries: all but the *_def_init functions, which
 // stay in the core (filling a def needs no OpenCV, and task files use them).
-#define DP_VISION_FUNCTIONS(X)                                                             \
-  X(dp_detect_markers)                                                                     \
-  X(dp_detect_markers_file)                                                                \
-  X(dp_detect_markers_ex)                                                                  \
-  X(dp_tracker_create)                                                                     \
-  X(dp_capture)                                                                            \
-  X(dp_tracker_destroy)                                                                    \
-  X(dp_tracker_check)                                                                      \
-  X(dp_tracker_camera_report)                                                              \
-  X(dp_tracker_push_frame)                                                                 \
-  X(dp_tracker_push_file)                                                                  \
-  X(dp_tracker_flush)                                                                      \
-  X(dp_tracker_camera_count)                                                               \
-  X(dp_tracker_object_count)                                                               \
-  X(dp_tracker_frame_count)                                                                \
-  X(dp_tracker_object_name)                                                                \
-  X(dp_tracker_object_pose)                                                                \
-  X(dp_tracker_object_cameras)                                                             \
-  X(dp_tracker_sightings)                                                                  \
-  X(dp_tracker_demo)                                                                       \
+#define DP_VISION_FUNCTIONS(X) \
+  X(dp_detect_markers)         \
+  X(dp_detect_markers_file)    \
+  X(dp_detect_markers_ex)      \
+  X(dp_tracker_create)         \
+  X(dp_capture)                \
+  X(dp_tracker_destroy)        \
+  X(dp_tracker_check)          \
+  X(dp_tracker_camera_report)  \
+  X(dp_tracker_push_frame)     \
+  X(dp_tracker_push_file)      \
+  X(dp_tracker_flush)          \
+  X(dp_tracker_camera_count)   \
+  X(dp_tracker_object_count)   \
+  X(dp_tracker_frame_count)    \
+  X(dp_tracker_object_name)    \
+  X(dp_tracker_object_pose)    \
+  X(dp_tracker_object_cameras) \
+  X(dp_tracker_sightings)      \
+  X(dp_tracker_demo)           \
   X(dp_calibrate_rig)
 
 namespace dp::vision_module {
@@ -51,7 +51,7 @@ struct Services {
   dp_status (*set_input_limit)(int32_t kind, uint64_t max_bytes);
   // The record of live handles (capi/handle_registry.hpp): a tracker or demonstration
   // the module makes is recorded in the core's, where every other entry point checks it.
-  int32_t (*register_handle)(const void *handle, int32_t kind);  // DP_OK or OUT_OF_MEMORY
+  int32_t (*register_handle)(const void *handle, int32_t kind);    // DP_OK or OUT_OF_MEMORY
   int32_t (*unregister_handle)(const void *handle, int32_t kind);  // 1 if it was live
   int32_t (*live_handle_kind)(const void *handle);
 };

@@ -19,12 +19,16 @@ const vm::Services *services = nullptr;
 }  // namespace
 
 namespace dp::capi {
-dp_status fail(dp_status status, const std::string &message) { return services->fail(status, message.c_str()); }
+dp_status fail(dp_status status, const std::string &message) {
+  return services->fail(status, message.c_str());
+}
 
 void register_handle(const void *handle, int32_t kind) {
   if (services->register_handle(handle, kind) != DP_OK) throw std::bad_alloc();
 }
-bool unregister_handle(const void *handle, int32_t kind) { return services->unregister_handle(handle, kind) != 0; }
+bool unregister_handle(const void *handle, int32_t kind) {
+  return services->unregister_handle(handle, kind) != 0;
+}
 int32_t live_handle_kind(const void *handle) { return services->live_handle_kind(handle); }
 }  // namespace dp::capi
 
@@ -48,13 +52,13 @@ void set_input_limit(int32_t kind, std::uint64_t max_bytes) {
 
 extern "C" __attribute__((visibility("default"))) const vm::Table *demoplan_vision_module(
     const vm::Services *core) {
-  static const vm::Table table = {
-      sizeof(vm::Table), DP_VERSION_NUMBER,
+  static const vm::Table table = {sizeof(vm::Table), DP_VERSION_NUMBER,
 #define DP_VISION_ENTRY(name) &::name,
-      DP_VISION_FUNCTIONS(DP_VISION_ENTRY)
+                                  DP_VISION_FUNCTIONS(DP_VISION_ENTRY)
 #undef DP_VISION_ENTRY
   };
   // A core of another version gets the table only to read its version, and refuses it.
-  if (core && core->struct_size == sizeof(vm::Services) && core->version == DP_VERSION_NUMBER) services = core;
+  if (core && core->struct_size == sizeof(vm::Services) && core->version == DP_VERSION_NUMBER)
+    services = core;
   return &table;
 }

@@ -71,7 +71,8 @@ void require_input_file(const std::string &path, const std::string &what, std::u
           where(path, what) + ": cannot be opened for reading: " + std::strerror(errno));
 }
 
-std::string read_input_file(const std::string &path, const std::string &what, std::uint64_t max_bytes) {
+std::string read_input_file(const std::string &path, const std::string &what,
+                            std::uint64_t max_bytes) {
   stat_path(path, what, max_bytes);
   const Fd fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
   require(fd.get() >= 0, DP_ERR_IO,

@@ -19,6 +19,7 @@ void require_input_file(const std::string &path, const std::string &what, std::u
 
 // The whole file, after the checks of require_input_file; reads at most max_bytes.
 // Throws DP_ERR_IO.
-std::string read_input_file(const std::string &path, const std::string &what, std::uint64_t max_bytes);
+std::string read_input_file(const std::string &path, const std::string &what,
+                            std::uint64_t max_bytes);
 
 }  // namespace dp

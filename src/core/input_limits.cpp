@@ -8,9 +8,11 @@ namespace dp {
 namespace {
 
 constexpr int32_t first_kind = DP_INPUT_CSV, last_kind = DP_INPUT_IMAGE;
-constexpr std::uint64_t defaults[] = {DP_MAX_CSV_BYTES,  DP_MAX_JSON_BYTES,        DP_MAX_XML_BYTES,
-                                      DP_MAX_MESH_BYTES, DP_MAX_CALIBRATION_BYTES, DP_MAX_IMAGE_BYTES};
-static_assert(sizeof defaults / sizeof defaults[0] == last_kind - first_kind + 1, "one default per kind");
+constexpr std::uint64_t defaults[] = {DP_MAX_CSV_BYTES,         DP_MAX_JSON_BYTES,
+                                      DP_MAX_XML_BYTES,         DP_MAX_MESH_BYTES,
+                                      DP_MAX_CALIBRATION_BYTES, DP_MAX_IMAGE_BYTES};
+static_assert(sizeof defaults / sizeof defaults[0] == last_kind - first_kind + 1,
+              "one default per kind");
 
 // 0 means "the default", so zero-initialised statics need no constructor order.
 std::atomic<std::uint64_t> caps[last_kind - first_kind + 1];

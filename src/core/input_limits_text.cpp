@@ -12,7 +12,8 @@ constexpr int32_t first_kind = DP_INPUT_CSV, last_kind = DP_INPUT_IMAGE;
 
 std::string encode_input_limits() {
   std::string s;
-  for (int32_t k = first_kind; k <= last_kind; ++k) s += (s.empty() ? "" : ",") + std::to_string(input_limit(k));
+  for (int32_t k = first_kind; k <= last_kind; ++k)
+    s += (s.empty() ? "" : ",") + std::to_string(input_limit(k));
   return s;
 }
 

@@ -40,8 +40,8 @@ double env_number(const char *name, double fallback, double min, double max) {
   char *end = nullptr;
   const double x = std::strtod(v, &end);
   require(end != v && *end == '\0' && std::isfinite(x) && x >= min && x <= max, DP_ERR_OUT_OF_RANGE,
-          std::string("environment variable ") + name + " = '" + excerpt(v) + "' is not a number in " +
-              std::to_string(min) + ".." + std::to_string(max));
+          std::string("environment variable ") + name + " = '" + excerpt(v) +
+              "' is not a number in " + std::to_string(min) + ".." + std::to_string(max));
   return x;
 }
 
@@ -75,9 +75,15 @@ bool write_all(int fd, const char *p, size_t n) {
 // Statuses the helper may hand back; anything else from it is a malformed reply.
 bool known_file_status(int32_t s) {
   switch (s) {
-    case DP_ERR_IO: case DP_ERR_PARSE: case DP_ERR_BAD_MESH: case DP_ERR_UNSUPPORTED:
-    case DP_ERR_OUT_OF_RANGE: case DP_ERR_UNKNOWN_NAME: case DP_ERR_NOT_FINITE:
-    case DP_ERR_INVALID_ARGUMENT: case DP_ERR_OUT_OF_MEMORY:
+    case DP_ERR_IO:
+    case DP_ERR_PARSE:
+    case DP_ERR_BAD_MESH:
+    case DP_ERR_UNSUPPORTED:
+    case DP_ERR_OUT_OF_RANGE:
+    case DP_ERR_UNKNOWN_NAME:
+    case DP_ERR_NOT_FINITE:
+    case DP_ERR_INVALID_ARGUMENT:
+    case DP_ERR_OUT_OF_MEMORY:
       return true;
     default:
       return false;
@@ -157,9 +163,12 @@ std::vector<std::string> helper_environment(uint64_t memory_bytes) {
   const std::string limits = "hard_rss_limit_mb=" + mb + ":max_allocation_size_mb=" + mb +
                              ":abort_on_error=0:exitcode=" + std::to_string(loader_exit_sanitizer);
   for (const char *name : {"ASAN_OPTIONS=", "UBSAN_OPTIONS="}) {
-    auto it = std::find_if(env.begin(), env.end(), [&](const std::string &v) { return v.rfind(name, 0) == 0; });
-    if (it == env.end()) env.push_back(std::string(name) + limits);
-    else *it += ":" + limits;  // later options win
+    auto it = std::find_if(env.begin(), env.end(),
+                           [&](const std::string &v) { return v.rfind(name, 0) == 0; });
+    if (it == env.end())
+      env.push_back(std::string(name) + limits);
+    else
+      *it += ":" + limits;  // later options win
   }
   return env;
 }
@@ -197,7 +206,8 @@ pid_t spawn(const std::string &loader, const std::vector<std::string> &argv_s, i
   posix_spawn_file_actions_destroy(&fa);
   posix_spawnattr_destroy(&attr);
   if (rc != 0)
-    throw Error(DP_ERR_IO, "cannot start the isolated loader '" + loader + "': " + std::strerror(rc));
+    throw Error(DP_ERR_IO,
+                "cannot start the isolated loader '" + loader + "': " + std::strerror(rc));
   return pid;
 }
 
@@ -220,8 +230,8 @@ uint64_t frame_size(const std::string &b, uint64_t cap, bool &too_large) {
   return too_large ? 0 : reply_header_bytes + msg + payload;
 }
 
-Reply read_reply(int fd, Child &child, std::chrono::steady_clock::time_point deadline,
-                 uint64_t cap, CallLimits *call) {
+Reply read_reply(int fd, Child &child, std::chrono::steady_clock::time_point deadline, uint64_t cap,
+                 CallLimits *call) {
   Reply r;
   char buf[1 << 16];
   for (;;) {
@@ -286,7 +296,8 @@ std::string decode(const std::string &b, const std::string &what) {
   std::memcpy(&msg_len, b.data() + 8, 4);
   if (status == DP_OK) return b.substr(reply_header_bytes + msg_len);
   const std::string msg = excerpt(b.substr(reply_header_bytes, msg_len), max_reply_message);
-  if (!known_file_status(status)) fail(what, "the loader failed with status " + std::to_string(status) + ": " + msg);
+  if (!known_file_status(status))
+    fail(what, "the loader failed with status " + std::to_string(status) + ": " + msg);
   throw Error(status, msg);
 }
 
@@ -329,7 +340,8 @@ std::string run_isolated(const std::string &loader, const LoaderLimits &limits,
   const dp_status stopped = call ? call->status() : DP_OK;
   if (stopped != DP_OK)
     throw Error(stopped, what + ": " +
-                             (stopped == DP_ERR_CANCELLED ? "cancelled by should_stop" : "the call's time limit ran out") +
+                             (stopped == DP_ERR_CANCELLED ? "cancelled by should_stop"
+                                                          : "the call's time limit ran out") +
                              " while the isolated loader was reading it (the loader was killed)");
   if (reply.timed_out || !ended)
     fail(what, "the loader was killed after " + seconds_text(limits.time_s) +
@@ -340,18 +352,22 @@ std::string run_isolated(const std::string &loader, const LoaderLimits &limits,
     if (WIFSIGNALED(st)) {
       const int sig = WTERMSIG(st);
       if (sig == SIGXCPU || sig == SIGKILL)
-        fail(what, "the loader was killed by " + signal_name(sig) + " after using its CPU-time limit of " +
+        fail(what, "the loader was killed by " + signal_name(sig) +
+                       " after using its CPU-time limit of " +
                        seconds_text(std::ceil(limits.time_s) + 1) + " or exhausting memory");
       fail(what, "the loader crashed with " + signal_name(sig));
     }
     if (built_with_asan && WIFEXITED(st) && WEXITSTATUS(st) == loader_exit_sanitizer)
-      fail(what, "the loader was stopped by AddressSanitizer (a crash, a memory error or its "
-                 "memory limit of " + bytes_text(limits.memory_bytes) + ")");
+      fail(what,
+           "the loader was stopped by AddressSanitizer (a crash, a memory error or its "
+           "memory limit of " +
+               bytes_text(limits.memory_bytes) + ")");
     if (WIFEXITED(st) && WEXITSTATUS(st) == loader_exit_out_of_memory)
       fail(what, "the loader ran out of memory (limit " + bytes_text(limits.memory_bytes) +
                      "; DEMOPLAN_LOADER_MEMORY_LIMIT_MB sets it)");
     if (WIFEXITED(st) && WEXITSTATUS(st) != 0)
-      fail(what, "the loader exited with status " + std::to_string(WEXITSTATUS(st)) + " without a reply");
+      fail(what,
+           "the loader exited with status " + std::to_string(WEXITSTATUS(st)) + " without a reply");
   }
   return decode(reply.bytes, what);
 }
@@ -363,7 +379,8 @@ std::string run_isolated(const char *loader, const std::string &kind, const std:
 }
 
 bool write_loader_reply(dp_status status, const std::string &message, const std::string &payload) {
-  const uint32_t msg_len = static_cast<uint32_t>(std::min<size_t>(message.size(), max_reply_message));
+  const uint32_t msg_len =
+      static_cast<uint32_t>(std::min<size_t>(message.size(), max_reply_message));
   const uint64_t payload_len = payload.size();
   char header[reply_header_bytes];
   std::memcpy(header, reply_magic, 4);

@@ -24,7 +24,7 @@
 namespace dp {
 
 struct LoaderLimits {
-  double time_s = 30;                  // wall clock; the CPU-time limit is 1 s above it
+  double time_s = 30;                       // wall clock; the CPU-time limit is 1 s above it
   std::uint64_t memory_bytes = 4ull << 30;  // address space (under ASan: RSS, one allocation)
 };
 

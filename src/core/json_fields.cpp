@@ -73,8 +73,7 @@ class PathSax : public nlohmann::detail::json_sax_dom_parser<json> {
   }
   std::string path() const {
     std::string p;
-    for (const Frame &f : stack_)
-      p = f.array ? index(p, f.index) : field(p, excerpt(f.key, 40));
+    for (const Frame &f : stack_) p = f.array ? index(p, f.index) : field(p, excerpt(f.key, 40));
     return p;
   }
   std::vector<Frame> stack_;
@@ -92,15 +91,22 @@ json parse_json(const std::string &text, const std::string &syntax_label) {
 
 std::string describe(const json &j) {
   switch (j.type()) {
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array of " + std::to_string(j.size());
-    case json::value_t::string: return "a string";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::null: return "null";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::array:
+      return "an array of " + std::to_string(j.size());
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::null:
+      return "null";
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
-    case json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
+    case json::value_t::number_float:
+      return "a number";
+    default:
+      return "an unsupported value";
   }
 }
 

@@ -29,7 +29,8 @@ std::filesystem::path this_module() {
 
 bool executable(const std::string &path) {
   std::error_code ec;
-  return !path.empty() && std::filesystem::is_regular_file(path, ec) && ::access(path.c_str(), X_OK) == 0;
+  return !path.empty() && std::filesystem::is_regular_file(path, ec) &&
+         ::access(path.c_str(), X_OK) == 0;
 }
 
 }  // namespace

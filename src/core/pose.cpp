@@ -68,9 +68,9 @@ void require_rotation(const Eigen::Matrix3d &R, const std::string &what) {
   require_finite(R.data(), 9, what);
   const double orth = (R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (orth > 1e-6 || R.determinant() < 0)
-    throw Error(DP_ERR_BAD_QUATERNION,
-                what + ": not a rotation matrix (orthonormality error " + std::to_string(orth) +
-                    ", determinant " + std::to_string(R.determinant()) + ")");
+    throw Error(DP_ERR_BAD_QUATERNION, what + ": not a rotation matrix (orthonormality error " +
+                                           std::to_string(orth) + ", determinant " +
+                                           std::to_string(R.determinant()) + ")");
 }
 
 }  // namespace dp

@@ -15,7 +15,8 @@ inline void stop_if(CallLimits *limits, const char *doing) {
   if (!limits) return;
   const dp_status s = limits->poll();
   if (s == DP_OK) return;
-  throw Error(s, std::string(s == DP_ERR_CANCELLED ? "cancelled by should_stop" : "the time limit ran out") +
+  throw Error(s, std::string(s == DP_ERR_CANCELLED ? "cancelled by should_stop"
+                                                   : "the time limit ran out") +
                      " while " + doing);
 }
 

@@ -15,11 +15,16 @@ void require_utf8(const std::string &text, const std::string &source) {
     size_t more = 0;
     bool lead = true;
     unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the first continuation byte
-    if (b < 0x80) more = 0;
-    else if (b >= 0xC2 && b <= 0xDF) more = 1;
-    else if (b >= 0xE0 && b <= 0xEF) more = 2, lo = b == 0xE0 ? 0xA0 : 0x80, hi = b == 0xED ? 0x9F : 0xBF;
-    else if (b >= 0xF0 && b <= 0xF4) more = 3, lo = b == 0xF0 ? 0x90 : 0x80, hi = b == 0xF4 ? 0x8F : 0xBF;
-    else lead = false;  // a continuation byte, or never valid
+    if (b < 0x80)
+      more = 0;
+    else if (b >= 0xC2 && b <= 0xDF)
+      more = 1;
+    else if (b >= 0xE0 && b <= 0xEF)
+      more = 2, lo = b == 0xE0 ? 0xA0 : 0x80, hi = b == 0xED ? 0x9F : 0xBF;
+    else if (b >= 0xF0 && b <= 0xF4)
+      more = 3, lo = b == 0xF0 ? 0x90 : 0x80, hi = b == 0xF4 ? 0x8F : 0xBF;
+    else
+      lead = false;  // a continuation byte, or never valid
     bool ok = lead && i + more < n;
     for (size_t k = 1; ok && k <= more; ++k) {
       const unsigned char c = s[i + k];

@@ -26,7 +26,8 @@ Workers &workers() {
 namespace detail {
 
 [[noreturn]] void worker_stopped(dp_status s, const std::string &while_doing) {
-  throw Error(s, std::string(s == DP_ERR_CANCELLED ? "cancelled by should_stop" : "the time limit ran out") +
+  throw Error(s, std::string(s == DP_ERR_CANCELLED ? "cancelled by should_stop"
+                                                   : "the time limit ran out") +
                      " while " + while_doing);
 }
 

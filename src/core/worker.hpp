@@ -49,8 +49,8 @@ constexpr auto kWorkerPoll = std::chrono::microseconds(500);
 // started). on_poll (may be empty) runs on the calling thread at every poll and once
 // after the work is done (e.g. to forward the work's progress to a user callback).
 template <class T>
-T run_on_worker(std::function<T(const Abandoned &)> work, CallLimits &limits, const std::string &doing,
-                const std::function<void()> &on_poll = {}) {
+T run_on_worker(std::function<T(const Abandoned &)> work, CallLimits &limits,
+                const std::string &doing, const std::function<void()> &on_poll = {}) {
   if (const dp_status s = limits.poll(); s != DP_OK) detail::worker_stopped(s, doing);
   struct Job {
     std::mutex mutex;

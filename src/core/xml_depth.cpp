@@ -55,7 +55,8 @@ void require_xml_depth(const std::string &xml, const std::string &source) {
         throw Error(DP_ERR_PARSE,
                     source + ": line " +
                         std::to_string(1 + std::count(xml.begin(), xml.begin() + i, '\n')) +
-                        ": elements nested deeper than " + std::to_string(max_xml_depth) + " levels");
+                        ": elements nested deeper than " + std::to_string(max_xml_depth) +
+                        " levels");
       i = end;
     }
   }

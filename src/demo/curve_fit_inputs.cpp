@@ -35,8 +35,7 @@ void require_fit_weights(const std::vector<double> &weights, size_t n,
     if (!std::isfinite(weights[i]))
       throw Error(DP_ERR_NOT_FINITE, "curve fit: weight " + std::to_string(i) + " is not finite");
     if (!(weights[i] > 0))
-      throw Error(DP_ERR_OUT_OF_RANGE,
-                  "curve fit: weight " + std::to_string(i) + " is not > 0");
+      throw Error(DP_ERR_OUT_OF_RANGE, "curve fit: weight " + std::to_string(i) + " is not > 0");
   }
 }
 

@@ -68,13 +68,14 @@ std::vector<double> solve_reinsch(const std::vector<double> &t, const std::vecto
     if (j % fit_rows_per_checkpoint == 0) checkpoint();
     const QColumn c(t, j);
     // A(j, j), A(j-1, j) = wr h_j / 6 + wq (Q'Q)(j-1, j), A(j-2, j) = wq (Q'Q)(j-2, j).
-    const double diag = wr * (t[j + 2] - t[j]) / 3 +
-                        wq * (c.q[0] * c.q[0] * iw(j) + c.q[1] * c.q[1] * iw(j + 1) +
-                              c.q[2] * c.q[2] * iw(j + 2));
+    const double diag =
+        wr * (t[j + 2] - t[j]) / 3 +
+        wq * (c.q[0] * c.q[0] * iw(j) + c.q[1] * c.q[1] * iw(j + 1) + c.q[2] * c.q[2] * iw(j + 2));
     double a1 = 0, a2 = 0;
     if (j >= 1) {
       const QColumn a(t, j - 1);
-      a1 = wr * (t[j + 1] - t[j]) / 6 + wq * (a.q[1] * c.q[0] * iw(j) + a.q[2] * c.q[1] * iw(j + 1));
+      a1 =
+          wr * (t[j + 1] - t[j]) / 6 + wq * (a.q[1] * c.q[0] * iw(j) + a.q[2] * c.q[1] * iw(j + 1));
     }
     if (j >= 2) a2 = wq * QColumn(t, j - 2).q[2] * c.q[0] * iw(j);
     l2[j] = j >= 2 ? a2 / l0[j - 2] : 0.0;
@@ -83,8 +84,8 @@ std::vector<double> solve_reinsch(const std::vector<double> &t, const std::vecto
     if (!(pivot > 0))
       throw Error(DP_ERR_OUT_OF_RANGE,
                   "smoothing spline: the system is numerically not positive definite (pivot " +
-                      std::to_string(j) + " of " + std::to_string(m) + ") for smoothing " + num(lambda) +
-                      "; use a smaller smoothing or the polynomial fit");
+                      std::to_string(j) + " of " + std::to_string(m) + ") for smoothing " +
+                      num(lambda) + "; use a smaller smoothing or the polynomial fit");
     l0[j] = std::sqrt(pivot);
     const double rhs = c.q[0] * y[j] + c.q[1] * y[j + 1] + c.q[2] * y[j + 2];
     // Forward substitution, row by row with the factorization: L z = Q'y.

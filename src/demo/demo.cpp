@@ -55,10 +55,10 @@ Demo make_demo(const double *poses7, const double *times, size_t n, const char *
       throw Error(DP_ERR_NOT_FINITE,
                   "times[" + std::to_string(i) + "] (" + label(i) + ") is not finite");
     if (i > 0 && !(times[i] > times[i - 1]))
-      throw Error(DP_ERR_BAD_TIMESTAMPS,
-                  "times[" + std::to_string(i) + "] = " + std::to_string(times[i]) + " (" +
-                      label(i) + ") is not greater than the previous time " +
-                      std::to_string(times[i - 1]));
+      throw Error(DP_ERR_BAD_TIMESTAMPS, "times[" + std::to_string(i) +
+                                             "] = " + std::to_string(times[i]) + " (" + label(i) +
+                                             ") is not greater than the previous time " +
+                                             std::to_string(times[i - 1]));
     d.times[i] = times[i];
   }
   if (confidence) {

@@ -8,9 +8,9 @@
 namespace dp {
 
 struct Demo {
-  std::vector<double> poses7;  // n * 7, quaternions normalised, qw sign as given
-  std::vector<double> times;   // n, strictly increasing, seconds
-  bool has_times = false;      // false: default 1/30 s spacing
+  std::vector<double> poses7;      // n * 7, quaternions normalised, qw sign as given
+  std::vector<double> times;       // n, strictly increasing, seconds
+  bool has_times = false;          // false: default 1/30 s spacing
   std::vector<double> confidence;  // n values in [0, 1], or empty: no confidences
   size_t size() const { return times.size(); }
   bool has_confidence() const { return !confidence.empty(); }

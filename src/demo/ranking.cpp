@@ -136,10 +136,10 @@ void validate_count(const dp_rank_def &def, size_t n, size_t left_out) {
 // their weights when the fit is confidence-weighted.
 struct FitPoints {
   const std::vector<double> *demo_times = nullptr;  // the demonstration's (it outlives this)
-  size_t left_out = 0;             // poses below def.min_confidence
-  std::vector<size_t> index;       // with left_out > 0: the demo index of point k
-  std::vector<double> own_times;   // with left_out > 0: the points' times
-  std::vector<double> weights;     // empty: unweighted
+  size_t left_out = 0;                              // poses below def.min_confidence
+  std::vector<size_t> index;                        // with left_out > 0: the demo index of point k
+  std::vector<double> own_times;                    // with left_out > 0: the points' times
+  std::vector<double> weights;                      // empty: unweighted
 
   // No pointer into this struct itself: it is returned and may be moved.
   const std::vector<double> &times() const { return left_out > 0 ? own_times : *demo_times; }
@@ -216,7 +216,10 @@ struct Candidate {
 Candidate make_candidate(const Demo &demo, const FitPoints &points, int coordinate,
                          const dp_rank_def &def, const Poll &poll) {
   poll.now();
-  Candidate c{coordinate, coordinate_series(demo, coordinate, [&poll](size_t i) { poll.every(i); }), nullptr, {}};
+  Candidate c{coordinate,
+              coordinate_series(demo, coordinate, [&poll](size_t i) { poll.every(i); }),
+              nullptr,
+              {}};
   poll.now();
   c.curve = fit(points, points.gather(c.values, poll), def, poll);
   poll.now();

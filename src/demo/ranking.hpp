@@ -22,8 +22,8 @@ struct KeyPose {
 struct Ranking {
   int coordinate = DP_COORD_X;  // resolved, never AUTO
   int derivative_order = 1;
-  std::vector<double> times;    // the demonstration's
-  std::vector<double> values;   // the coordinate series (angles unwrapped)
+  std::vector<double> times;   // the demonstration's
+  std::vector<double> values;  // the coordinate series (angles unwrapped)
   std::shared_ptr<const FittedCurve> curve;
   std::vector<KeyPose> keyposes;  // best first
   double fit_rms = 0;

@@ -113,8 +113,8 @@ std::optional<std::vector<BoxPiece>> decompose_into_boxes(const Mesh &mesh) {
   const WeldedComponents w = weld_components(mesh);
   const std::vector<std::vector<size_t>> triangles_of = shells(mesh, w);
   const double extent = (mesh.max - mesh.min).cwiseAbs().maxCoeff();
-  const double scale = std::max({extent, mesh.max.cwiseAbs().maxCoeff(),
-                                 mesh.min.cwiseAbs().maxCoeff(), 1e-300});
+  const double scale =
+      std::max({extent, mesh.max.cwiseAbs().maxCoeff(), mesh.min.cwiseAbs().maxCoeff(), 1e-300});
   const double tol = 1e-9 * scale;
   std::vector<BoxPiece> boxes;
   for (const auto &triangles : triangles_of) {

@@ -78,8 +78,7 @@ bool contained(const Solid &inner, const fcl::Transform3d &inner_tf, const Solid
   if (!outer.inside) return false;
   for (const ComponentProbe &c : inner.probes) {
     if (!fits_inside(place(box_of(c), inner_tf), outer_box)) continue;
-    if (outer.inside->inside(outer_tf.inverse() * (inner_tf * c.vertex)))
-      return true;
+    if (outer.inside->inside(outer_tf.inverse() * (inner_tf * c.vertex))) return true;
   }
   return false;
 }
@@ -119,8 +118,8 @@ struct CollisionWorld::Impl {
   std::vector<Obstacle> obstacles;
   std::shared_ptr<const Bvh> object;
   Solid object_solid;
-  fcl::Transform3d mesh_pose;  // object_T_mesh
-  Aabb object_box;             // in the object frame
+  fcl::Transform3d mesh_pose;           // object_T_mesh
+  Aabb object_box;                      // in the object frame
   std::vector<PlacedBox> object_boxes;  // mesh frame; empty unless the mesh is all boxes
   fcl::CollisionRequestd boolean_request{1, false};
   fcl::DistanceRequestd distance_request{true};
@@ -242,8 +241,13 @@ CollisionWorld::CollisionWorld(const std::vector<WorldObstacle> &obstacles,
   impl->obstacles.reserve(obstacles.size());
   for (const WorldObstacle &o : obstacles) {
     require(o.mesh != nullptr, DP_ERR_INTERNAL, "obstacle '" + o.name + "' has no mesh");
-    Obstacle ob{bvh_of(o.mesh), o.pose, bounding_box(*o.mesh, o.pose), solid_of(o.mesh),
-                boxes_of(*o.mesh, o.pose), {}, {}};
+    Obstacle ob{bvh_of(o.mesh),
+                o.pose,
+                bounding_box(*o.mesh, o.pose),
+                solid_of(o.mesh),
+                boxes_of(*o.mesh, o.pose),
+                {},
+                {}};
     for (const PlacedBox &b : ob.boxes) ob.box_boxes.push_back(box_around(b, b.tf));
     impl->obstacles.push_back(std::move(ob));
   }
@@ -262,7 +266,8 @@ CollisionWorld::CollisionWorld(const std::vector<WorldObstacle> &obstacles,
     if (object_mesh->triangles.size() * obstacles[i].mesh->triangles.size() <= kMaxTrianglePairs) {
       ob.triangles.place(*obstacles[i].mesh, TriangleGroups(*obstacles[i].mesh), obstacles[i].pose);
       ob.pair_test = !boxes;
-      if (!impl->object_groups) impl->object_groups = std::make_unique<TriangleGroups>(*object_mesh);
+      if (!impl->object_groups)
+        impl->object_groups = std::make_unique<TriangleGroups>(*object_mesh);
     }
   }
   impl->hints = std::make_unique<std::atomic<std::uint64_t>[]>(obstacles.size());
@@ -275,7 +280,8 @@ size_t CollisionWorld::obstacle_count() const { return impl_->obstacles.size(); 
 
 std::shared_ptr<const Bvh> CollisionWorld::obstacle_hierarchy(size_t i) const {
   require(i < impl_->obstacles.size(), DP_ERR_OUT_OF_RANGE,
-          "obstacle " + std::to_string(i) + " >= obstacle count " + std::to_string(impl_->obstacles.size()));
+          "obstacle " + std::to_string(i) + " >= obstacle count " +
+              std::to_string(impl_->obstacles.size()));
   return impl_->obstacles[i].bvh;
 }
 

@@ -39,10 +39,10 @@ InsideGrid::InsideGrid(std::shared_ptr<const Mesh> mesh) : mesh_(std::move(mesh)
     const Eigen::Vector3d margin = 1e-6 * cell_;
     CellRange r;
     for (int i = 0; i < 3; ++i) {
-      r.lo[i] = std::clamp(static_cast<int>(std::floor((lo[i] - margin[i] - origin_[i]) / cell_[i])),
-                           0, n_[i] - 1);
-      r.hi[i] = std::clamp(static_cast<int>(std::floor((hi[i] + margin[i] - origin_[i]) / cell_[i])),
-                           0, n_[i] - 1);
+      r.lo[i] = std::clamp(
+          static_cast<int>(std::floor((lo[i] - margin[i] - origin_[i]) / cell_[i])), 0, n_[i] - 1);
+      r.hi[i] = std::clamp(
+          static_cast<int>(std::floor((hi[i] + margin[i] - origin_[i]) / cell_[i])), 0, n_[i] - 1);
     }
     return r;
   };
@@ -54,7 +54,8 @@ InsideGrid::InsideGrid(std::shared_ptr<const Mesh> mesh) : mesh_(std::move(mesh)
     double visits = 0;
     for (const auto &t : m.triangles) {
       const CellRange r = range_of(t);
-      visits += double(r.hi.x() - r.lo.x() + 1) * (r.hi.y() - r.lo.y() + 1) * (r.hi.z() - r.lo.z() + 1);
+      visits +=
+          double(r.hi.x() - r.lo.x() + 1) * (r.hi.y() - r.lo.y() + 1) * (r.hi.z() - r.lo.z() + 1);
       if (visits > kMaxVisits) break;
     }
     if (visits <= kMaxVisits || divisions <= 1) break;

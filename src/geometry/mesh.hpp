@@ -37,10 +37,10 @@ Mesh mesh_from_arrays(const double *vertices, size_t n_vertices, const uint32_t 
 // (COLLADA only). Throws IO, UNSUPPORTED, PARSE, BAD_MESH, OUT_OF_RANGE, UNKNOWN_NAME;
 // TIMEOUT / CANCELLED when `limits` (may be null; polled by the own readers every 1024
 // items, every millisecond while the isolated loader runs) say stop.
-Mesh load_mesh(const std::string &path, double scale, int32_t up_axis, CallLimits *limits = nullptr);
+Mesh load_mesh(const std::string &path, double scale, int32_t up_axis,
+               CallLimits *limits = nullptr);
 
 // True if the extension (case-insensitive) is one load_mesh reads.
 bool mesh_extension_supported(const std::string &path);
 
 }  // namespace dp
-

@@ -2,6 +2,8 @@
 // loaders trust the indices they read), so this file checks the indices before
 // post-processing dereferences them. It runs in the isolated loader by default
 // (mesh_load.cpp), so a crash or hang of assimp's never reaches the caller.
+#include "geometry/mesh_import.hpp"
+
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -14,7 +16,6 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
-#include "geometry/mesh_import.hpp"
 #include "geometry/mesh_precheck.hpp"
 
 namespace dp {

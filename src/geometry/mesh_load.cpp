@@ -18,8 +18,8 @@
 namespace dp {
 namespace {
 
-Mesh read_with_assimp(const std::string &data, const std::string &path, const std::string &ext, double scale,
-                      int32_t up_axis, CallLimits *limits) {
+Mesh read_with_assimp(const std::string &data, const std::string &path, const std::string &ext,
+                      double scale, int32_t up_axis, CallLimits *limits) {
   precheck_mesh_data(data, path, ext);
   check_mesh_side_files(data, path, ext);
   stop_if(limits, "checking the mesh file");

@@ -34,13 +34,15 @@ void check_glb(const std::string &d, const std::string &path) {
   constexpr uint32_t json_chunk = 0x4E4F534A;
   size_t pos = 12;
   for (int chunk = 0; pos < length; ++chunk) {
-    require(length - pos >= 8, DP_ERR_PARSE, path + ": GLB chunk " + std::to_string(chunk) + " header is truncated");
+    require(length - pos >= 8, DP_ERR_PARSE,
+            path + ": GLB chunk " + std::to_string(chunk) + " header is truncated");
     const uint32_t size = le32(d, pos), type = le32(d, pos + 4);
     pos += 8;
     require(size <= length - pos, DP_ERR_PARSE,
             path + ": GLB chunk " + std::to_string(chunk) + " declares " + std::to_string(size) +
                 " bytes but " + std::to_string(length - pos) + " are left");
-    require(chunk > 0 || type == json_chunk, DP_ERR_PARSE, path + ": the first GLB chunk is not JSON");
+    require(chunk > 0 || type == json_chunk, DP_ERR_PARSE,
+            path + ": the first GLB chunk is not JSON");
     if (chunk == 0) check_gltf_json(d.substr(pos, size), path);
     pos += size;
   }

@@ -22,7 +22,8 @@ void precheck_mesh_data(const std::string &data, const std::string &path, const 
 // Throws IO when a file the mesh names and assimp would open itself (a glTF's external
 // buffer) exists but is not a regular file or exceeds the mesh cap
 // (mesh_side_files.cpp). Call after precheck_mesh_data.
-void check_mesh_side_files(const std::string &data, const std::string &path, const std::string &ext);
+void check_mesh_side_files(const std::string &data, const std::string &path,
+                           const std::string &ext);
 
 // Throws PARSE for glTF JSON that is malformed or whose buffers, buffer views and
 // accessors have negative or non-integer offsets, lengths or counts, dangling indices,

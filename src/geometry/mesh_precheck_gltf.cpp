@@ -29,8 +29,8 @@ void require_counts(const json &doc, const char *key, std::initializer_list<cons
       if (it == items[i].end()) continue;
       require(it->is_number_unsigned() || (it->is_number_integer() && it->get<int64_t>() >= 0),
               DP_ERR_PARSE,
-              path + ": glTF " + key + "[" + std::to_string(i) + "]." + f + " is " + excerpt(it->dump()) +
-                  ", not a non-negative integer");
+              path + ": glTF " + key + "[" + std::to_string(i) + "]." + f + " is " +
+                  excerpt(it->dump()) + ", not a non-negative integer");
     }
   }
 }
@@ -46,7 +46,8 @@ void require_refs(const json &doc, const char *key, const char *field, const cha
     if (it == items[i].end()) continue;
     require(it->is_number_unsigned() && it->get<uint64_t>() < n, DP_ERR_PARSE,
             path + ": glTF " + key + "[" + std::to_string(i) + "]." + field + " = " +
-                excerpt(it->dump()) + " is not an index into the " + std::to_string(n) + " " + target);
+                excerpt(it->dump()) + " is not an index into the " + std::to_string(n) + " " +
+                target);
   }
 }
 
@@ -58,14 +59,15 @@ void require_views_inside(const json &doc, const std::string &path) {
     const json &v = views[i];
     if (!v.is_object() || !v.contains("buffer") || !v.contains("byteLength")) continue;
     const json &b = buffers[v["buffer"].get<size_t>()];
-    if (!b.is_object() || !b.contains("byteLength") || !b["byteLength"].is_number_unsigned()) continue;
+    if (!b.is_object() || !b.contains("byteLength") || !b["byteLength"].is_number_unsigned())
+      continue;
     const uint64_t offset = v.value("byteOffset", uint64_t{0});
     const uint64_t length = v["byteLength"].get<uint64_t>();
     const uint64_t size = b["byteLength"].get<uint64_t>();
     require(offset <= size && length <= size - offset, DP_ERR_PARSE,
-            path + ": glTF bufferViews[" + std::to_string(i) + "] (offset " + std::to_string(offset) +
-                ", " + std::to_string(length) + " bytes) ends past its buffer of " +
-                std::to_string(size) + " bytes");
+            path + ": glTF bufferViews[" + std::to_string(i) + "] (offset " +
+                std::to_string(offset) + ", " + std::to_string(length) +
+                " bytes) ends past its buffer of " + std::to_string(size) + " bytes");
   }
 }
 

@@ -1,12 +1,13 @@
 // What the own mesh readers share: vertex joining, triangulation, a token scanner and
 // locale-free number parsing.
-#include <Eigen/Geometry>
-#include <clocale>
-#include <charconv>
-#include <cmath>
-#include <cstring>
-#include <cstdlib>
 #include <locale.h>
+
+#include <Eigen/Geometry>
+#include <charconv>
+#include <clocale>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
 
 #include "core/error.hpp"
 #include "core/stop.hpp"
@@ -36,7 +37,9 @@ size_t position_hash(const Eigen::Vector3d &p) {
   return static_cast<size_t>(mix(bits_of(p.x()) ^ mix(bits_of(p.y()) ^ mix(bits_of(p.z())))));
 }
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
 
 // A quad's diagonal a-c lies inside it unless b or d is its reflex corner.
 bool reflex_at_b_or_d(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c,
@@ -47,7 +50,9 @@ bool reflex_at_b_or_d(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const 
 
 }  // namespace
 
-bool has_own_mesh_reader(const std::string &ext) { return ext == "stl" || ext == "obj" || ext == "ply"; }
+bool has_own_mesh_reader(const std::string &ext) {
+  return ext == "stl" || ext == "obj" || ext == "ply";
+}
 
 Mesh read_own_mesh(const std::string &data, const std::string &path, const std::string &ext,
                    double scale, CallLimits *limits) {
@@ -75,7 +80,8 @@ void MeshBuilder::rehash(size_t slots) {
 }
 
 uint32_t MeshBuilder::vertex(const Eigen::Vector3d &p) {
-  if (2 * (mesh_.vertices.size() + 1) > slots_.size()) rehash(std::max<size_t>(64, 2 * slots_.size()));
+  if (2 * (mesh_.vertices.size() + 1) > slots_.size())
+    rehash(std::max<size_t>(64, 2 * slots_.size()));
   const size_t mask = slots_.size() - 1;
   const Eigen::Vector3d key(p.x() + 0.0, p.y() + 0.0, p.z() + 0.0);
   size_t s = position_hash(key) & mask;

@@ -17,12 +17,12 @@ namespace {
 bool ignored_statement(std::string_view k) {
   // Texture and normal data, grouping, smoothing, materials and the free-form
   // geometry statements of the OBJ specification: nothing demoplan keeps.
-  static const char *const words[] = {"vt",     "vn",     "vp",     "o",      "g",        "s",
-                                       "mg",     "usemtl", "mtllib", "cstype", "deg",      "bmat",
-                                       "step",   "curv",   "curv2",  "surf",   "parm",     "trim",
-                                       "hole",   "scrv",   "sp",     "end",    "con",      "bevel",
-                                       "c_interp", "d_interp", "lod", "usemap", "maplib", "shadow_obj",
-                                       "trace_obj", "ctech", "stech", "call",  "csh"};
+  static const char *const words[] = {
+      "vt",     "vn",         "vp",        "o",        "g",        "s",    "mg",
+      "usemtl", "mtllib",     "cstype",    "deg",      "bmat",     "step", "curv",
+      "curv2",  "surf",       "parm",      "trim",     "hole",     "scrv", "sp",
+      "end",    "con",        "bevel",     "c_interp", "d_interp", "lod",  "usemap",
+      "maplib", "shadow_obj", "trace_obj", "ctech",    "stech",    "call", "csh"};
   for (const char *w : words)
     if (k == w) return true;
   return false;
@@ -60,14 +60,16 @@ class ObjReader {
         if (key == "vn") ++vn_.count;
         in_.skip_line();
       } else {
-        fail("unknown statement " + quoted(key) + " (not OBJ, or an OBJ feature demoplan does not read)");
+        fail("unknown statement " + quoted(key) +
+             " (not OBJ, or an OBJ feature demoplan does not read)");
       }
     }
     for (const IndexRange *r : {&v_, &vt_, &vn_})
       if (r->max_index > r->count)
-        throw Error(DP_ERR_BAD_MESH, path_ + ": OBJ line " + std::to_string(r->max_line) + ": " + r->kind +
-                                         " index " + std::to_string(r->max_index) +
-                                         " is out of range (the file has " + std::to_string(r->count) + ")");
+        throw Error(DP_ERR_BAD_MESH, path_ + ": OBJ line " + std::to_string(r->max_line) + ": " +
+                                         r->kind + " index " + std::to_string(r->max_index) +
+                                         " is out of range (the file has " +
+                                         std::to_string(r->count) + ")");
     return build_indexed_mesh(faces_, scale_, limits_);
   }
 
@@ -91,9 +93,11 @@ class ObjReader {
     if (n != 3 && n != 4 && n != 6 && n != 7)
       fail("a vertex has " + std::to_string(n) + " numbers (x y z, then an optional w or colour)");
     if (!p.allFinite())
-      throw Error(DP_ERR_BAD_MESH, path_ + ": OBJ line " + std::to_string(in_.line()) + ": vertex " +
-                                       std::to_string(v_.count + 1) + " is " + non_finite_word(p));
-    require(faces_.positions.size() < UINT32_MAX, DP_ERR_BAD_MESH, path_ + ": more than 2^32-1 vertices");
+      throw Error(DP_ERR_BAD_MESH, path_ + ": OBJ line " + std::to_string(in_.line()) +
+                                       ": vertex " + std::to_string(v_.count + 1) + " is " +
+                                       non_finite_word(p));
+    require(faces_.positions.size() < UINT32_MAX, DP_ERR_BAD_MESH,
+            path_ + ": more than 2^32-1 vertices");
     faces_.positions.push_back(p);
     ++v_.count;
     in_.skip_line();
@@ -102,7 +106,8 @@ class ObjReader {
   // One index of a corner as a 0-based absolute index (positive ones checked at the end).
   uint64_t resolve(std::string_view text, IndexRange &range) {
     int64_t i;
-    if (!parse_integer(text, i)) fail(std::string(range.kind) + " index " + quoted(text) + " is not an integer");
+    if (!parse_integer(text, i))
+      fail(std::string(range.kind) + " index " + quoted(text) + " is not an integer");
     if (i == 0) fail(std::string(range.kind) + " index 0 (OBJ indices start at 1)");
     if (i > 0) {
       if (uint64_t(i) > range.max_index) {
@@ -112,9 +117,10 @@ class ObjReader {
       return uint64_t(i) - 1;
     }
     if (uint64_t(-(i + 1)) >= range.count)
-      throw Error(DP_ERR_BAD_MESH, path_ + ": OBJ line " + std::to_string(in_.line()) + ": " + range.kind +
-                                       " index " + std::to_string(i) + " is out of range (" +
-                                       std::to_string(range.count) + " so far)");
+      throw Error(DP_ERR_BAD_MESH, path_ + ": OBJ line " + std::to_string(in_.line()) + ": " +
+                                       range.kind + " index " + std::to_string(i) +
+                                       " is out of range (" + std::to_string(range.count) +
+                                       " so far)");
     return range.count - uint64_t(-(i + 1)) - 1;
   }
 
@@ -132,7 +138,8 @@ class ObjReader {
       }
       start = slash + 1;
     }
-    const bool ok = !part[0].empty() && (parts < 3 || !part[2].empty()) && (parts != 2 || !part[1].empty());
+    const bool ok =
+        !part[0].empty() && (parts < 3 || !part[2].empty()) && (parts != 2 || !part[1].empty());
     if (!ok) fail("corner " + quoted(t) + " is not v, v/vt, v//vn or v/vt/vn");
     const uint64_t v = resolve(part[0], v_);
     if (parts >= 2 && !part[1].empty()) resolve(part[1], vt_);

@@ -24,25 +24,33 @@ struct TypeInfo {
 
 TypeInfo info(PlyType t) {
   switch (t) {
-    case PlyType::int8: return {1, true, INT8_MIN, INT8_MAX};
-    case PlyType::uint8: return {1, true, 0, UINT8_MAX};
-    case PlyType::int16: return {2, true, INT16_MIN, INT16_MAX};
-    case PlyType::uint16: return {2, true, 0, UINT16_MAX};
-    case PlyType::int32: return {4, true, INT32_MIN, INT32_MAX};
-    case PlyType::uint32: return {4, true, 0, UINT32_MAX};
-    case PlyType::float32: return {4, false, 0, 0};
-    case PlyType::float64: return {8, false, 0, 0};
+    case PlyType::int8:
+      return {1, true, INT8_MIN, INT8_MAX};
+    case PlyType::uint8:
+      return {1, true, 0, UINT8_MAX};
+    case PlyType::int16:
+      return {2, true, INT16_MIN, INT16_MAX};
+    case PlyType::uint16:
+      return {2, true, 0, UINT16_MAX};
+    case PlyType::int32:
+      return {4, true, INT32_MIN, INT32_MAX};
+    case PlyType::uint32:
+      return {4, true, 0, UINT32_MAX};
+    case PlyType::float32:
+      return {4, false, 0, 0};
+    case PlyType::float64:
+      return {8, false, 0, 0};
   }
   return {0, false, 0, 0};
 }
 
 bool parse_type(std::string_view name, PlyType &t) {
   static const std::pair<const char *, PlyType> names[] = {
-      {"char", PlyType::int8},     {"int8", PlyType::int8},       {"uchar", PlyType::uint8},
-      {"uint8", PlyType::uint8},   {"short", PlyType::int16},     {"int16", PlyType::int16},
-      {"ushort", PlyType::uint16}, {"uint16", PlyType::uint16},   {"int", PlyType::int32},
-      {"int32", PlyType::int32},   {"uint", PlyType::uint32},     {"uint32", PlyType::uint32},
-      {"float", PlyType::float32}, {"float32", PlyType::float32}, {"double", PlyType::float64},
+      {"char", PlyType::int8},      {"int8", PlyType::int8},       {"uchar", PlyType::uint8},
+      {"uint8", PlyType::uint8},    {"short", PlyType::int16},     {"int16", PlyType::int16},
+      {"ushort", PlyType::uint16},  {"uint16", PlyType::uint16},   {"int", PlyType::int32},
+      {"int32", PlyType::int32},    {"uint", PlyType::uint32},     {"uint32", PlyType::uint32},
+      {"float", PlyType::float32},  {"float32", PlyType::float32}, {"double", PlyType::float64},
       {"float64", PlyType::float64}};
   for (const auto &[n, type] : names)
     if (name == n) {
@@ -93,7 +101,9 @@ class HeaderParser {
     // ever (fuzz_mesh_ply), and a line cut short is no header.
     const size_t at = d_.find("\nend_header");
     require(at != std::string::npos, DP_ERR_PARSE,
-            path_ + ": PLY header without 'end_header' at the start of a line: the file is truncated or not PLY");
+            path_ +
+                ": PLY header without 'end_header' at the start of a line: the file is truncated "
+                "or not PLY");
     const size_t nl = d_.find('\n', at + 1);
     h_.body = nl == std::string::npos ? d_.size() : nl + 1;
     require_text(h_.body);
@@ -147,8 +157,8 @@ class HeaderParser {
       if (c >= 0x20 || c == '\n' || c == '\r' || c == '\t') continue;
       char hex[8];
       std::snprintf(hex, sizeof hex, "0x%02X", c);
-      throw Error(DP_ERR_PARSE, path_ + ": PLY header line " + std::to_string(line) + ": control byte " +
-                                    hex + " in the header");
+      throw Error(DP_ERR_PARSE, path_ + ": PLY header line " + std::to_string(line) +
+                                    ": control byte " + hex + " in the header");
     }
   }
 
@@ -156,10 +166,15 @@ class HeaderParser {
     if (have_format_) fail("a second 'format' line");
     if (!h_.elements.empty()) fail("'format' after the first element");
     if (w.size() != 2) fail("expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
-    if (w[0] == "ascii") h_.format = PlyFormat::ascii;
-    else if (w[0] == "binary_little_endian") h_.format = PlyFormat::little_endian;
-    else if (w[0] == "binary_big_endian") h_.format = PlyFormat::big_endian;
-    else fail("PLY format " + quoted(w[0]) + " is not ascii, binary_little_endian or binary_big_endian");
+    if (w[0] == "ascii")
+      h_.format = PlyFormat::ascii;
+    else if (w[0] == "binary_little_endian")
+      h_.format = PlyFormat::little_endian;
+    else if (w[0] == "binary_big_endian")
+      h_.format = PlyFormat::big_endian;
+    else
+      fail("PLY format " + quoted(w[0]) +
+           " is not ascii, binary_little_endian or binary_big_endian");
     if (w[1] != "1.0") fail("PLY version " + quoted(w[1]) + " (only 1.0 exists)");
     have_format_ = true;
   }
@@ -168,12 +183,14 @@ class HeaderParser {
     if (!have_format_) fail("'element' before the 'format' line");
     PlyElement e;
     int64_t count;
-    if (w.size() != 2 || !parse_integer(w[1], count) || count < 0) fail("expected 'element NAME COUNT'");
+    if (w.size() != 2 || !parse_integer(w[1], count) || count < 0)
+      fail("expected 'element NAME COUNT'");
     e.name = std::string(w[0]);
     e.count = uint64_t(count);
     e.line = line_;
     for (const PlyElement &other : h_.elements)
-      if (other.name == e.name && (e.name == "vertex" || e.name == "face")) fail("a second '" + e.name + "' element");
+      if (other.name == e.name && (e.name == "vertex" || e.name == "face"))
+        fail("a second '" + e.name + "' element");
     h_.elements.push_back(std::move(e));
   }
 
@@ -186,7 +203,8 @@ class HeaderParser {
       if (w.size() != 4) fail("expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
       if (!parse_type(w[1], p.count_type) || !parse_type(w[2], p.type))
         fail("unknown list types " + quoted(w[1]) + ", " + quoted(w[2]));
-      if (!info(p.count_type).integer) fail("a list's length type must be an integer type, not " + quoted(w[1]));
+      if (!info(p.count_type).integer)
+        fail("a list's length type must be an integer type, not " + quoted(w[1]));
       p.list = true;
       name = w[3];
     } else {
@@ -200,11 +218,13 @@ class HeaderParser {
       if (name == "z") p.role = Role::z;
     }
     if (e.name == "face" && p.list && (name == "vertex_indices" || name == "vertex_index")) {
-      if (!info(p.type).integer) fail("'" + std::string(name) + "' must have an integer item type, not " + quoted(w[2]));
+      if (!info(p.type).integer)
+        fail("'" + std::string(name) + "' must have an integer item type, not " + quoted(w[2]));
       p.role = Role::face_indices;
     }
     for (const PlyProperty &q : e.props)
-      if (p.role != Role::skip && q.role == p.role) fail("a second '" + std::string(name) + "' property");
+      if (p.role != Role::skip && q.role == p.role)
+        fail("a second '" + std::string(name) + "' property");
     e.props.push_back(p);
   }
 
@@ -221,7 +241,8 @@ class HeaderParser {
         return false;
       };
       if (e.name == "vertex") {
-        if (!has(Role::x) || !has(Role::y) || !has(Role::z)) fail("the 'vertex' element has no x, y and z properties");
+        if (!has(Role::x) || !has(Role::y) || !has(Role::z))
+          fail("the 'vertex' element has no x, y and z properties");
         if (e.count >= UINT32_MAX) fail("more vertices than demoplan indexes (2^32-1)");
         h_.vertices = e.count;
       }
@@ -274,7 +295,8 @@ class BinaryBody {
         std::memcpy(&v, &u, sizeof v);
         return v;
       }
-      default: return static_cast<double>(to_integer(t, u));
+      default:
+        return static_cast<double>(to_integer(t, u));
     }
   }
   int64_t integer(PlyType t, const Place &at) { return to_integer(t, take(info(t).size, at)); }
@@ -293,8 +315,9 @@ class BinaryBody {
 
  private:
   [[noreturn]] void truncated(const PlyElement &e, uint64_t i) const {
-    throw Error(DP_ERR_PARSE, path_ + ": truncated PLY: the header declares " + std::to_string(e.count) + " '" +
-                                  e.name + "' elements but the data ends at element " + std::to_string(i));
+    throw Error(DP_ERR_PARSE, path_ + ": truncated PLY: the header declares " +
+                                  std::to_string(e.count) + " '" + e.name +
+                                  "' elements but the data ends at element " + std::to_string(i));
   }
   uint64_t take(int size, const Place &at) {
     if (d_.size() - pos_ < size_t(size)) truncated(*at.element, at.index);
@@ -308,10 +331,14 @@ class BinaryBody {
   }
   static int64_t to_integer(PlyType t, uint64_t u) {
     switch (t) {
-      case PlyType::int8: return static_cast<int8_t>(u);
-      case PlyType::int16: return static_cast<int16_t>(u);
-      case PlyType::int32: return static_cast<int32_t>(u);
-      default: return static_cast<int64_t>(u);
+      case PlyType::int8:
+        return static_cast<int8_t>(u);
+      case PlyType::int16:
+        return static_cast<int16_t>(u);
+      case PlyType::int32:
+        return static_cast<int32_t>(u);
+      default:
+        return static_cast<int64_t>(u);
     }
   }
 
@@ -331,8 +358,9 @@ class AsciiBody {
     if (e.props.empty()) return;  // no items (HeaderParser)
     const uint64_t fit = (in_.left() + 1) / (2 * e.props.size());
     if (e.count > fit)
-      throw Error(DP_ERR_PARSE, path_ + ": truncated PLY: the header declares " + std::to_string(e.count) + " '" +
-                                    e.name + "' elements, more than the " + std::to_string(in_.left()) +
+      throw Error(DP_ERR_PARSE, path_ + ": truncated PLY: the header declares " +
+                                    std::to_string(e.count) + " '" + e.name +
+                                    "' elements, more than the " + std::to_string(in_.left()) +
                                     " bytes left can hold");
   }
   double real(PlyType t, const Place &at) {
@@ -363,8 +391,9 @@ class AsciiBody {
   std::string_view next(const Place &at) {
     std::string_view v;
     if (!in_.token(v))
-      throw Error(DP_ERR_PARSE, path_ + ": truncated PLY: the header declares " + std::to_string(at.element->count) +
-                                    " '" + at.element->name + "' elements but the data ends at element " +
+      throw Error(DP_ERR_PARSE, path_ + ": truncated PLY: the header declares " +
+                                    std::to_string(at.element->count) + " '" + at.element->name +
+                                    "' elements but the data ends at element " +
                                     std::to_string(at.index));
     return v;
   }
@@ -381,7 +410,8 @@ class AsciiBody {
 };
 
 template <typename Body>
-IndexedFaces read_body(const PlyHeader &h, Body &body, const std::string &path, CallLimits *limits) {
+IndexedFaces read_body(const PlyHeader &h, Body &body, const std::string &path,
+                       CallLimits *limits) {
   IndexedFaces out;
   for (const PlyElement &e : h.elements) {
     body.begin(e);
@@ -393,8 +423,10 @@ IndexedFaces read_body(const PlyHeader &h, Body &body, const std::string &path, 
       Eigen::Vector3d p = Eigen::Vector3d::Zero();
       for (const PlyProperty &prop : e.props) {
         if (!prop.list) {
-          if (prop.role == Role::skip) body.skip(prop.type, 1, at);
-          else p[int(prop.role) - int(Role::x)] = body.real(prop.type, at);
+          if (prop.role == Role::skip)
+            body.skip(prop.type, 1, at);
+          else
+            p[int(prop.role) - int(Role::x)] = body.real(prop.type, at);
           continue;
         }
         const int64_t n = body.integer(prop.count_type, at);
@@ -406,12 +438,15 @@ IndexedFaces read_body(const PlyHeader &h, Body &body, const std::string &path, 
         }
         if (n == 0) throw Error(DP_ERR_PARSE, path + ": " + at.text() + " has no vertex indices");
         body.need(prop.type, uint64_t(n), at);
-        if (n >= int64_t(UINT32_MAX)) throw Error(DP_ERR_PARSE, path + ": " + at.text() + " has " + std::to_string(n) + " corners");
+        if (n >= int64_t(UINT32_MAX))
+          throw Error(DP_ERR_PARSE,
+                      path + ": " + at.text() + " has " + std::to_string(n) + " corners");
         for (int64_t k = 0; k < n; ++k) {
           const int64_t v = body.integer(prop.type, at);
           if (v < 0 || uint64_t(v) >= h.vertices)
-            throw Error(DP_ERR_BAD_MESH, path + ": " + at.text() + " uses vertex " + std::to_string(v) +
-                                             ", but the file has only " + std::to_string(h.vertices) + " vertices");
+            throw Error(DP_ERR_BAD_MESH, path + ": " + at.text() + " uses vertex " +
+                                             std::to_string(v) + ", but the file has only " +
+                                             std::to_string(h.vertices) + " vertices");
           out.corners.push_back(static_cast<uint32_t>(v));
         }
         out.sizes.push_back(static_cast<uint32_t>(n));

@@ -23,7 +23,9 @@ float le_float(const std::string &d, size_t at) {
   return f;
 }
 
-bool is_binary(const std::string &d) { return d.size() >= 84 && d.size() == 84 + 50ull * le32(d, 80); }
+bool is_binary(const std::string &d) {
+  return d.size() >= 84 && d.size() == 84 + 50ull * le32(d, 80);
+}
 
 bool looks_ascii(const std::string &d) {
   const size_t first = d.find_first_not_of(" \t\r\n");
@@ -43,8 +45,9 @@ Mesh read_binary(const std::string &d, const std::string &path, double scale, Ca
       const size_t v = at + 12 * k;
       const Eigen::Vector3d p(le_float(d, v), le_float(d, v + 4), le_float(d, v + 8));
       if (!p.allFinite())
-        throw Error(DP_ERR_BAD_MESH, path + ": binary STL triangle " + std::to_string(t) + " vertex " +
-                                         std::to_string(k) + " is " + non_finite_word(p));
+        throw Error(DP_ERR_BAD_MESH, path + ": binary STL triangle " + std::to_string(t) +
+                                         " vertex " + std::to_string(k) + " is " +
+                                         non_finite_word(p));
       corner[k] = builder.vertex(p);
     }
     builder.triangle(corner[0], corner[1], corner[2]);
@@ -63,7 +66,7 @@ class AsciiStl {
 
   Mesh read() {
     std::string_view t;
-    in_.token(t);  // "solid", checked by looks_ascii
+    in_.token(t);     // "solid", checked by looks_ascii
     in_.skip_line();  // the solid's name
     for (;;) {
       if (!in_.token(t)) truncated();
@@ -72,7 +75,9 @@ class AsciiStl {
       } else if (t == "endsolid") {
         in_.skip_line();
         if (!in_.token(t)) break;
-        if (t != "solid") fail("expected another 'solid' or the end of the file after 'endsolid', found " + quoted(t));
+        if (t != "solid")
+          fail("expected another 'solid' or the end of the file after 'endsolid', found " +
+               quoted(t));
         in_.skip_line();
       } else {
         unexpected("'facet' or 'endsolid'", t);
@@ -83,7 +88,8 @@ class AsciiStl {
 
  private:
   [[noreturn]] void fail(const std::string &what) const {
-    throw Error(DP_ERR_PARSE, path_ + ": ASCII STL line " + std::to_string(in_.line()) + ": " + what);
+    throw Error(DP_ERR_PARSE,
+                path_ + ": ASCII STL line " + std::to_string(in_.line()) + ": " + what);
   }
   [[noreturn]] void truncated() const { fail("the file ends before 'endsolid': it is truncated"); }
   // A wrong last token is a file cut short, not a wrong word.

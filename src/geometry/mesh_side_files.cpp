@@ -53,7 +53,8 @@ void check_gltf_buffers(const std::string &json_text, const std::string &path) {
     const std::string uri = b["uri"].get<std::string>();
     if (uri.compare(0, 5, "data:") == 0) continue;  // embedded
     check_side_file(dir / uri, path, "glTF buffer");
-    if (uri.find('%') != std::string::npos) check_side_file(dir / percent_decoded(uri), path, "glTF buffer");
+    if (uri.find('%') != std::string::npos)
+      check_side_file(dir / percent_decoded(uri), path, "glTF buffer");
   }
 }
 
@@ -65,7 +66,8 @@ uint32_t le32(const std::string &d, size_t pos) {
 
 }  // namespace
 
-void check_mesh_side_files(const std::string &data, const std::string &path, const std::string &ext) {
+void check_mesh_side_files(const std::string &data, const std::string &path,
+                           const std::string &ext) {
   if (ext == "gltf") check_gltf_buffers(data, path);
   if (ext == "glb" && data.size() >= 20) check_gltf_buffers(data.substr(20, le32(data, 12)), path);
 }

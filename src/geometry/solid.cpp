@@ -1,13 +1,12 @@
 #include "geometry/solid.hpp"
 
 #include <Eigen/Geometry>
-
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
 #include <tuple>
 #include <vector>
-#include <algorithm>
 
 namespace dp {
 namespace {

@@ -25,7 +25,7 @@ struct TaskConstraints {
   enum class Frame { start, scene };
   Frame frame = Frame::start;
   std::array<bool, 3> rotation_bounded{{false, false, false}};  // roll, pitch, yaw
-  Eigen::Vector3d rpy_min = Eigen::Vector3d::Zero();           // rad, where bounded
+  Eigen::Vector3d rpy_min = Eigen::Vector3d::Zero();            // rad, where bounded
   Eigen::Vector3d rpy_max = Eigen::Vector3d::Zero();
   std::array<bool, 6> locked{{false, false, false, false, false, false}};  // x y z r p y
 

@@ -136,10 +136,11 @@ TriangleGroups::TriangleGroups(const Mesh &mesh) {
     int axis = 0;
     (hi - lo).maxCoeff(&axis);
     const std::size_t mid = b + (e - b) / 2;
-    std::nth_element(order_.begin() + static_cast<std::ptrdiff_t>(b),
-                     order_.begin() + static_cast<std::ptrdiff_t>(mid),
-                     order_.begin() + static_cast<std::ptrdiff_t>(e),
-                     [&](std::uint32_t x, std::uint32_t y) { return centroid[x][axis] < centroid[y][axis]; });
+    std::nth_element(
+        order_.begin() + static_cast<std::ptrdiff_t>(b),
+        order_.begin() + static_cast<std::ptrdiff_t>(mid),
+        order_.begin() + static_cast<std::ptrdiff_t>(e),
+        [&](std::uint32_t x, std::uint32_t y) { return centroid[x][axis] < centroid[y][axis]; });
     todo.emplace_back(mid, e);
     todo.emplace_back(b, mid);
   }
@@ -197,13 +198,16 @@ double triangle_pairs_distance(const PlacedTriangles &a, const PlacedTriangles &
   // bound at once, and most pairs are culled by it.
   if (hint) {
     const std::uint64_t h = hint->load(std::memory_order_relaxed);
-    const std::size_t i = static_cast<std::size_t>(h >> 32), j = static_cast<std::size_t>(h & 0xffffffffu);
+    const std::size_t i = static_cast<std::size_t>(h >> 32),
+                      j = static_cast<std::size_t>(h & 0xffffffffu);
     if (i < a.size() && j < b.size()) consider(i, j);
   }
   if (best > 0)
-    for_near_pairs_nearest_first(a, b, [&] { return best; }, [&](std::size_t i, std::size_t j) {
-      return !may_be_within(a[i], b[j], best) || consider(i, j);
-    });
+    for_near_pairs_nearest_first(
+        a, b, [&] { return best; },
+        [&](std::size_t i, std::size_t j) {
+          return !may_be_within(a[i], b[j], best) || consider(i, j);
+        });
   if (hint && best_i < a.size()) hint->store(pack(best_i, best_j), std::memory_order_relaxed);
   return best;
 }
@@ -222,27 +226,32 @@ bool triangle_pairs_touch(const PlacedTriangles &a, const PlacedTriangles &b,
   };
   if (hint) {
     const std::uint64_t h = hint->load(std::memory_order_relaxed);
-    const std::size_t i = static_cast<std::size_t>(h >> 32), j = static_cast<std::size_t>(h & 0xffffffffu);
+    const std::size_t i = static_cast<std::size_t>(h >> 32),
+                      j = static_cast<std::size_t>(h & 0xffffffffu);
     if (i < a.size() && j < b.size() && touch(i, j)) return true;
   }
   bool found = false;
-  for_near_pairs(a, b, [&] { return touching; }, [&](std::size_t i, std::size_t j) {
-    found = touch(i, j);
-    return !found;
-  });
+  for_near_pairs(
+      a, b, [&] { return touching; },
+      [&](std::size_t i, std::size_t j) {
+        found = touch(i, j);
+        return !found;
+      });
   return found;
 }
 
 void triangle_pairs_within(const PlacedTriangles &a, const PlacedTriangles &b, double reach,
                            std::vector<NearPair> &out) {
-  for_near_pairs(a, b, [reach] { return reach; }, [&](std::size_t i, std::size_t j) {
-    if (!may_be_within(a[i], b[j], reach)) return true;
-    NearPair p;
-    p.distance = fcl::detail::TriangleDistance<double>::triDistance(a[i].v.data(), b[j].v.data(),
-                                                                     p.point_a, p.point_b);
-    if (p.distance < reach) out.push_back(p);
-    return true;
-  });
+  for_near_pairs(
+      a, b, [reach] { return reach; },
+      [&](std::size_t i, std::size_t j) {
+        if (!may_be_within(a[i], b[j], reach)) return true;
+        NearPair p;
+        p.distance = fcl::detail::TriangleDistance<double>::triDistance(
+            a[i].v.data(), b[j].v.data(), p.point_a, p.point_b);
+        if (p.distance < reach) out.push_back(p);
+        return true;
+      });
 }
 
 }  // namespace dp

@@ -35,8 +35,8 @@ class TriangleGroups {
 
  private:
   friend class PlacedTriangles;
-  std::vector<std::uint32_t> order_;                        // mesh triangle per slot
-  std::vector<Eigen::Vector3d> normal_;                     // unit normal per slot (0: degenerate)
+  std::vector<std::uint32_t> order_;                         // mesh triangle per slot
+  std::vector<Eigen::Vector3d> normal_;                      // unit normal per slot (0: degenerate)
   std::vector<std::pair<std::size_t, std::size_t>> ranges_;  // slots [begin, end) per cluster
 };
 

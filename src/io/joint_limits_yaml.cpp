@@ -28,32 +28,39 @@ struct Node {
 }
 
 const char *const subset_hint =
-    " (this reader takes MoveIt's joint_limits.yaml: nested 'key: value' maps of numbers and booleans)";
+    " (this reader takes MoveIt's joint_limits.yaml: nested 'key: value' maps of numbers and "
+    "booleans)";
 
 // A scalar as written: plain, or in single or double quotes (no escapes). `rest` is the
 // text after the colon; returns the scalar and checks nothing but a comment follows.
-std::string read_scalar(const std::string &rest, const std::string &source, int line, const std::string &key) {
+std::string read_scalar(const std::string &rest, const std::string &source, int line,
+                        const std::string &key) {
   size_t i = rest.find_first_not_of(' ');
   if (i == std::string::npos) return "";
   const char c = rest[i];
   if (c == '"' || c == '\'') {
     const size_t end = rest.find(c, i + 1);
-    if (end == std::string::npos) parse_error(source, line, "'" + key + "': unterminated quoted value");
+    if (end == std::string::npos)
+      parse_error(source, line, "'" + key + "': unterminated quoted value");
     const std::string value = rest.substr(i + 1, end - i - 1);
     const size_t after = rest.find_first_not_of(' ', end + 1);
     if (after != std::string::npos && rest[after] != '#')
       parse_error(source, line, "'" + key + "': text after the quoted value");
     return value;
   }
-  if (c == '[' || c == '{' || c == '&' || c == '*' || c == '|' || c == '>' || c == '!' || c == '@' || c == '`')
-    parse_error(source, line, "'" + key + "': '" + std::string(1, c) + "' values are not supported" + subset_hint);
+  if (c == '[' || c == '{' || c == '&' || c == '*' || c == '|' || c == '>' || c == '!' ||
+      c == '@' || c == '`')
+    parse_error(
+        source, line,
+        "'" + key + "': '" + std::string(1, c) + "' values are not supported" + subset_hint);
   // Plain scalar: up to a comment (" #") or the end, trailing blanks dropped.
   std::string value = rest.substr(i);
   const size_t hash = value.find(" #");
   if (hash != std::string::npos) value.erase(hash);
   while (!value.empty() && value.back() == ' ') value.pop_back();
   if (value.find(": ") != std::string::npos || (!value.empty() && value.back() == ':'))
-    parse_error(source, line, "'" + key + "': a map on the same line is not supported" + subset_hint);
+    parse_error(source, line,
+                "'" + key + "': a map on the same line is not supported" + subset_hint);
   return value;
 }
 
@@ -85,11 +92,13 @@ std::unique_ptr<Node> parse_tree(const std::string &text, const std::string &sou
     if (indent == raw.size() || raw[indent] == '#') continue;  // blank or comment line
     const std::string body = raw.substr(indent);
     if (body == "---" || body.rfind("--- ", 0) == 0) {
-      if (content_seen) parse_error(source, line, "a second YAML document ('---') is not supported");
+      if (content_seen)
+        parse_error(source, line, "a second YAML document ('---') is not supported");
       continue;
     }
     if (body == "...") break;
-    if (body[0] == '-') parse_error(source, line, "lists ('- item') are not supported" + std::string(subset_hint));
+    if (body[0] == '-')
+      parse_error(source, line, "lists ('- item') are not supported" + std::string(subset_hint));
     content_seen = true;
     // The key: up to the first ':' followed by a blank or the end.
     std::string key;
@@ -109,7 +118,8 @@ std::unique_ptr<Node> parse_tree(const std::string &text, const std::string &sou
       while (!key.empty() && key.back() == ' ') key.pop_back();
     }
     if (colon == std::string::npos || key.empty())
-      parse_error(source, line, "expected 'key: value' or 'key:', got '" + body + "'" + subset_hint);
+      parse_error(source, line,
+                  "expected 'key: value' or 'key:', got '" + body + "'" + subset_hint);
     const std::string rest = body.substr(colon + 1);
     if (!rest.empty() && rest[0] != ' ')
       parse_error(source, line, "expected a blank after ':' of '" + key + "'");
@@ -129,7 +139,9 @@ std::unique_ptr<Node> parse_tree(const std::string &text, const std::string &sou
     Node &map = *stack.back().map;
     for (const auto &e : map.entries)
       if (e.first == key)
-        parse_error(source, line, "duplicate key '" + key + "' (first on line " + std::to_string(e.second->line) + ")");
+        parse_error(
+            source, line,
+            "duplicate key '" + key + "' (first on line " + std::to_string(e.second->line) + ")");
     auto child = std::make_unique<Node>();
     child->line = line;
     const std::string value = read_scalar(rest, source, line, key);
@@ -165,27 +177,31 @@ struct Reader {
   double number(const Node &n, const std::string &key) const {
     if (n.is_map) parse_error(source, n.line, "'" + key + "' must be a number, not a map");
     const std::string &s = n.scalar;
-    static const char *const non_finite[] = {".inf", ".Inf", ".INF", "+.inf", "-.inf", "-.Inf", "+.Inf",
-                                             "-.INF", "+.INF", ".nan", ".NaN", ".NAN"};
+    static const char *const non_finite[] = {".inf",  ".Inf",  ".INF",  "+.inf", "-.inf", "-.Inf",
+                                             "+.Inf", "-.INF", "+.INF", ".nan",  ".NaN",  ".NAN"};
     for (const char *x : non_finite)
-      require(s != x, DP_ERR_NOT_FINITE, where(n, key) + " is " + s + ": a finite number is needed");
+      require(s != x, DP_ERR_NOT_FINITE,
+              where(n, key) + " is " + s + ": a finite number is needed");
     errno = 0;
     char *end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
     if (end == s.c_str() || *end != '\0' || s.find_first_of("xXnNiI") != std::string::npos)
       parse_error(source, n.line, "'" + key + "' must be a number, got '" + s + "'");
-    require(std::isfinite(v) && errno != ERANGE, DP_ERR_NOT_FINITE, where(n, key) + " is not a finite number");
+    require(std::isfinite(v) && errno != ERANGE, DP_ERR_NOT_FINITE,
+            where(n, key) + " is not a finite number");
     return v;
   }
 
   const Node &map(const Node &n, const std::string &key) const {
-    if (!n.is_map) parse_error(source, n.line, "'" + key + "' must be a map of keys, got '" + n.scalar + "'");
+    if (!n.is_map)
+      parse_error(source, n.line, "'" + key + "' must be a map of keys, got '" + n.scalar + "'");
     return n;
   }
 
   double scaling(const Node &n, const std::string &key) const {
     const double v = number(n, key);
-    require(v > 0 && v <= 1, DP_ERR_OUT_OF_RANGE, where(n, key) + " is " + n.scalar + ": it must be in (0, 1]");
+    require(v > 0 && v <= 1, DP_ERR_OUT_OF_RANGE,
+            where(n, key) + " is " + n.scalar + ": it must be in (0, 1]");
     return v;
   }
 
@@ -199,36 +215,44 @@ struct Reader {
     int position_line = 0;
     for (const auto &[key, child] : n.entries) {
       const std::string k = "joint_limits." + name + "." + key;
-      if (key == "has_velocity_limits") has_v = child.get(), boolean(*child, k);
-      else if (key == "max_velocity") max_v = child.get(), number(*child, k);
-      else if (key == "has_acceleration_limits") has_a = child.get(), boolean(*child, k);
-      else if (key == "max_acceleration") max_a = child.get(), number(*child, k);
+      if (key == "has_velocity_limits")
+        has_v = child.get(), boolean(*child, k);
+      else if (key == "max_velocity")
+        max_v = child.get(), number(*child, k);
+      else if (key == "has_acceleration_limits")
+        has_a = child.get(), boolean(*child, k);
+      else if (key == "max_acceleration")
+        max_a = child.get(), number(*child, k);
       else if (key == "has_position_limits") {
         position_limits = boolean(*child, k);
         position_line = child->line;
-      } else if (key == "min_position" || key == "max_position" || key == "max_jerk" || key == "max_effort" ||
-                 key == "max_deceleration")
+      } else if (key == "min_position" || key == "max_position" || key == "max_jerk" ||
+                 key == "max_effort" || key == "max_deceleration")
         number(*child, k);
-      else if (key == "has_jerk_limits" || key == "has_effort_limits" || key == "has_deceleration_limits" ||
-               key == "angle_wraparound")
+      else if (key == "has_jerk_limits" || key == "has_effort_limits" ||
+               key == "has_deceleration_limits" || key == "angle_wraparound")
         boolean(*child, k);
       else
-        parse_error(source, child->line,
-                    "unknown key '" + key + "' of joint '" + name +
-                        "' (known: has_velocity_limits, max_velocity, has_acceleration_limits, max_acceleration, "
-                        "has_position_limits, min_position, max_position, has_jerk_limits, max_jerk, "
-                        "has_effort_limits, max_effort)");
+        parse_error(
+            source, child->line,
+            "unknown key '" + key + "' of joint '" + name +
+                "' (known: has_velocity_limits, max_velocity, has_acceleration_limits, "
+                "max_acceleration, "
+                "has_position_limits, min_position, max_position, has_jerk_limits, max_jerk, "
+                "has_effort_limits, max_effort)");
     }
     if (position_limits)
-      log(DP_LOG_WARNING, source + ":" + std::to_string(position_line) + ": the position limits of joint '" + name +
+      log(DP_LOG_WARNING, source + ":" + std::to_string(position_line) +
+                              ": the position limits of joint '" + name +
                               "' are not applied: demoplan uses the URDF's");
-    const auto limit = [&](const Node *has, const Node *max, const char *has_key, const char *max_key, bool &flag,
-                           double &value, int &line) {
+    const auto limit = [&](const Node *has, const Node *max, const char *has_key,
+                           const char *max_key, bool &flag, double &value, int &line) {
       const std::string prefix = "joint_limits." + name + ".";
       if (has && boolean(*has, prefix + has_key)) {
         if (!max)
-          parse_error(source, has->line,
-                      "joint '" + name + "': " + has_key + " is true but " + max_key + " is missing");
+          parse_error(
+              source, has->line,
+              "joint '" + name + "': " + has_key + " is true but " + max_key + " is missing");
         value = number(*max, prefix + max_key);
         require(value > 0, DP_ERR_OUT_OF_RANGE,
                 where(*max, prefix + max_key) + " is " + max->scalar + ": it must be > 0");
@@ -239,9 +263,10 @@ struct Reader {
                                 " is not given (MoveIt's rule: only 'true' applies it)");
       }
     };
-    limit(has_v, max_v, "has_velocity_limits", "max_velocity", e.has_velocity, e.max_velocity, e.velocity_line);
-    limit(has_a, max_a, "has_acceleration_limits", "max_acceleration", e.has_acceleration, e.max_acceleration,
-          e.acceleration_line);
+    limit(has_v, max_v, "has_velocity_limits", "max_velocity", e.has_velocity, e.max_velocity,
+          e.velocity_line);
+    limit(has_a, max_a, "has_acceleration_limits", "max_acceleration", e.has_acceleration,
+          e.max_acceleration, e.acceleration_line);
     return e;
   }
 };
@@ -257,7 +282,8 @@ JointLimitsFile parse_joint_limits_yaml(const std::string &text, const std::stri
   for (const auto &[key, child] : root->entries) {
     if (key == "joint_limits") {
       has_joint_limits = true;
-      for (const auto &[joint, node] : r.map(*child, key).entries) f.joints.push_back(r.joint(joint, *node));
+      for (const auto &[joint, node] : r.map(*child, key).entries)
+        f.joints.push_back(r.joint(joint, *node));
     } else if (key == "default_velocity_scaling_factor") {
       f.default_velocity_scaling = r.scaling(*child, key);
     } else if (key == "default_acceleration_scaling_factor") {
@@ -267,7 +293,8 @@ JointLimitsFile parse_joint_limits_yaml(const std::string &text, const std::stri
     } else {
       parse_error(source, child->line,
                   "unknown key '" + key +
-                      "' (known: joint_limits, default_velocity_scaling_factor, default_acceleration_scaling_factor)");
+                      "' (known: joint_limits, default_velocity_scaling_factor, "
+                      "default_acceleration_scaling_factor)");
     }
   }
   require(has_joint_limits || !root->entries.empty(), DP_ERR_PARSE,
@@ -277,11 +304,13 @@ JointLimitsFile parse_joint_limits_yaml(const std::string &text, const std::stri
 
 JointLimitsFile read_joint_limits_yaml(const std::string &file) {
   std::error_code ec;
-  require(!std::filesystem::is_directory(file, ec), DP_ERR_IO, file + ": is a folder, not a joint_limits.yaml file");
+  require(!std::filesystem::is_directory(file, ec), DP_ERR_IO,
+          file + ": is a folder, not a joint_limits.yaml file");
   errno = 0;
   std::ifstream in(file, std::ios::binary);
   require(static_cast<bool>(in), DP_ERR_IO,
-          file + ": cannot be read" + (errno ? std::string(": ") + std::strerror(errno) : std::string()));
+          file + ": cannot be read" +
+              (errno ? std::string(": ") + std::strerror(errno) : std::string()));
   std::ostringstream text;
   text << in.rdbuf();
   require(!in.bad(), DP_ERR_IO, file + ": read error");

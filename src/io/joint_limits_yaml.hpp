@@ -15,17 +15,17 @@ namespace dp::io {
 
 struct JointLimitsEntry {
   std::string joint;
-  int line = 0;                  // line of the joint's key in the file (1-based)
-  bool has_velocity = false;     // has_velocity_limits: true with max_velocity
-  double max_velocity = 0.0;     // rad/s or m/s, > 0
+  int line = 0;               // line of the joint's key in the file (1-based)
+  bool has_velocity = false;  // has_velocity_limits: true with max_velocity
+  double max_velocity = 0.0;  // rad/s or m/s, > 0
   int velocity_line = 0;
-  bool has_acceleration = false; // has_acceleration_limits: true with max_acceleration
-  double max_acceleration = 0.0; // rad/s^2 or m/s^2, > 0
+  bool has_acceleration = false;  // has_acceleration_limits: true with max_acceleration
+  double max_acceleration = 0.0;  // rad/s^2 or m/s^2, > 0
   int acceleration_line = 0;
 };
 
 struct JointLimitsFile {
-  std::string source;  // the file name, for messages
+  std::string source;                    // the file name, for messages
   std::vector<JointLimitsEntry> joints;  // in file order
   // default_velocity_scaling_factor / default_acceleration_scaling_factor, in (0, 1];
   // 1 when absent.

@@ -1,7 +1,6 @@
 #include "io/path_json.hpp"
 
 #include <cmath>
-
 #include <fstream>
 
 #include "core/error.hpp"
@@ -19,8 +18,8 @@ nlohmann::ordered_json pose_json(const double *p7) {
 // n poses of 7 numbers; a count that disagrees with the isometries is a bug.
 nlohmann::ordered_json poses_json(const std::vector<double> &poses7, size_t n, const char *what) {
   require(poses7.size() == 7 * n, DP_ERR_INTERNAL,
-          std::string("path file: ") + what + ": " + std::to_string(poses7.size()) + " numbers for " +
-              std::to_string(n) + " poses");
+          std::string("path file: ") + what + ": " + std::to_string(poses7.size()) +
+              " numbers for " + std::to_string(n) + " poses");
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
   for (size_t i = 0; i < n; ++i) a.push_back(pose_json(&poses7[7 * i]));
   return a;
@@ -101,7 +100,8 @@ nlohmann::ordered_json path_to_json(const ObjectPlanResult &result, const PathNu
   return j;
 }
 
-void write_path_json(const ObjectPlanResult &result, const PathNumbers &numbers, const std::string &file) {
+void write_path_json(const ObjectPlanResult &result, const PathNumbers &numbers,
+                     const std::string &file) {
   const std::string text = path_to_json(result, numbers).dump(1) + "\n";
   std::ofstream f(file, std::ios::binary | std::ios::trunc);
   require(static_cast<bool>(f), DP_ERR_IO, "cannot open '" + file + "' for writing");

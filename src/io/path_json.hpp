@@ -22,16 +22,18 @@ struct PathNumbers {
   const std::vector<std::array<double, 14>> &replaced7;  // original, replacement
 };
 
-nlohmann::ordered_json path_to_json(const plan::ObjectPlanResult &result, const PathNumbers &numbers);
+nlohmann::ordered_json path_to_json(const plan::ObjectPlanResult &result,
+                                    const PathNumbers &numbers);
 
 // Throws dp::Error(DP_ERR_IO) naming the file when it cannot be written.
-void write_path_json(const plan::ObjectPlanResult &result, const PathNumbers &numbers, const std::string &file);
+void write_path_json(const plan::ObjectPlanResult &result, const PathNumbers &numbers,
+                     const std::string &file);
 
 // A path file read back (path_json_read.cpp). The pose numbers are also kept exactly as
 // written: rebuilding 7 numbers from the isometries in `result` may change last bits.
 struct PathFile {
-  plan::ObjectPlanResult result;  // everything the file holds (rank_coordinate stays 0)
-  std::vector<double> poses7, raw7;               // 7 per pose
+  plan::ObjectPlanResult result;     // everything the file holds (rank_coordinate stays 0)
+  std::vector<double> poses7, raw7;  // 7 per pose
   std::vector<std::array<double, 14>> replaced7;  // per replaced: original, replacement
 };
 

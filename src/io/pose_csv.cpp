@@ -64,7 +64,8 @@ int find_group(const std::map<std::string, int> &cols, const std::vector<std::st
   }
   if (found == 0) return 0;
   if (found != static_cast<int>(names.size()))
-    throw Error(DP_ERR_UNKNOWN_NAME, source + ": header has " + names[0] + "... but lacks " + missing);
+    throw Error(DP_ERR_UNKNOWN_NAME,
+                source + ": header has " + names[0] + "... but lacks " + missing);
   return 1;
 }
 
@@ -73,7 +74,8 @@ Layout read_header(const std::vector<std::string> &header, const std::string &so
   for (size_t i = 0; i < header.size(); ++i) {
     if (header[i].empty()) continue;
     if (!cols.emplace(header[i], static_cast<int>(i)).second)
-      throw Error(DP_ERR_PARSE, source + ": column '" + excerpt(header[i]) + "' appears twice in the header");
+      throw Error(DP_ERR_PARSE,
+                  source + ": column '" + excerpt(header[i]) + "' appears twice in the header");
   }
   Layout L;
   if (cols.count("t")) L.t = cols["t"];
@@ -113,8 +115,8 @@ Layout read_header(const std::vector<std::string> &header, const std::string &so
   return L;
 }
 
-double cell_number(const std::vector<std::string> &cells, int col, const std::vector<std::string> &header,
-                   const std::string &where) {
+double cell_number(const std::vector<std::string> &cells, int col,
+                   const std::vector<std::string> &header, const std::string &where) {
   const std::string &s = cells[static_cast<size_t>(col)];
   const std::string what = where + ", column " + std::to_string(col + 1) + " '" +
                            excerpt(header[static_cast<size_t>(col)]) + "'";
@@ -123,7 +125,8 @@ double cell_number(const std::vector<std::string> &cells, int col, const std::ve
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
   // The whole cell: strtod stops at a NUL byte, which must not hide what follows it.
-  require(end == s.c_str() + s.size(), DP_ERR_PARSE, what + ": '" + excerpt(s) + "' is not a number");
+  require(end == s.c_str() + s.size(), DP_ERR_PARSE,
+          what + ": '" + excerpt(s) + "' is not a number");
   // ERANGE is overflow (+-HUGE_VAL) or underflow; a denormal such as 5e-324 is a value.
   require(!(errno == ERANGE && std::isinf(v)), DP_ERR_PARSE,
           what + ": '" + excerpt(s) + "' is beyond the range of a double");

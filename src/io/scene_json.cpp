@@ -11,9 +11,9 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/input_limits.hpp"
+#include "core/json_fields.hpp"
 #include "core/log.hpp"
 #include "core/stop.hpp"
-#include "core/json_fields.hpp"
 
 namespace dp {
 namespace {
@@ -53,11 +53,11 @@ TaskConstraints constraints_of(const json &c) {
   require(c.is_object(), DP_ERR_PARSE, "expected an object, got " + describe(c));
   static const char *known[] = {"frame", "roll_deg", "pitch_deg", "yaw_deg", "locked"};
   for (auto it = c.begin(); it != c.end(); ++it)
-    require(std::find_if(std::begin(known), std::end(known),
-                         [&](const char *k) { return it.key() == k; }) != std::end(known),
-            DP_ERR_PARSE,
-            "unknown key \"" + it.key() +
-                "\" (expected frame, roll_deg, pitch_deg, yaw_deg, locked)");
+    require(
+        std::find_if(std::begin(known), std::end(known),
+                     [&](const char *k) { return it.key() == k; }) != std::end(known),
+        DP_ERR_PARSE,
+        "unknown key \"" + it.key() + "\" (expected frame, roll_deg, pitch_deg, yaw_deg, locked)");
   TaskConstraints t;
   if (const json *f = optional_member(c, "frame", "constraints")) {
     const std::string v = as_string(*f, "constraints.frame");
@@ -69,8 +69,7 @@ TaskConstraints constraints_of(const json &c) {
   for (int i = 0; i < 3; ++i) {
     const json *r = optional_member(c, ranges[i], "constraints");
     if (!r) continue;
-    const std::vector<double> v =
-        as_numbers(*r, 2, std::string("constraints.") + ranges[i]);
+    const std::vector<double> v = as_numbers(*r, 2, std::string("constraints.") + ranges[i]);
     t.rotation_bounded[i] = true;
     t.rpy_min[i] = v[0] * M_PI / 180.0;
     t.rpy_max[i] = v[1] * M_PI / 180.0;
@@ -100,8 +99,8 @@ class SceneReader {
   std::unique_ptr<Scene> read(const json &doc) {
     require(doc.is_object(), DP_ERR_PARSE,
             "the document must be a JSON object, got " + describe(doc));
-    warn_unknown_keys(doc, {"units", "obstacles", "object", "start", "goal", "bounds", "constraints"},
-                      "", path_);
+    warn_unknown_keys(
+        doc, {"units", "obstacles", "object", "start", "goal", "bounds", "constraints"}, "", path_);
     unit_ = unit_of(doc);
     auto scene = std::make_unique<Scene>();
     const json &obstacles = member(doc, "obstacles", "");
@@ -177,7 +176,8 @@ class SceneReader {
     if (!slot)
       with_field(field(where, "mesh"), [&] {
         stop_if(limits_, "loading the scene's meshes");
-        slot = std::make_shared<const Mesh>(load_mesh(std::get<0>(key), std::get<1>(key), up_axis, limits_));
+        slot = std::make_shared<const Mesh>(
+            load_mesh(std::get<0>(key), std::get<1>(key), up_axis, limits_));
       });
     return slot;
   }
@@ -191,7 +191,8 @@ class SceneReader {
 
 }  // namespace
 
-std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::string &path, CallLimits *limits) {
+std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::string &path,
+                                        CallLimits *limits) {
   try {
     const json doc = json_fields::parse_json(text);  // syntax errors and number overflow
     stop_if(limits, "parsing the scene file");
@@ -202,7 +203,8 @@ std::unique_ptr<Scene> parse_scene_json(const std::string &text, const std::stri
 }
 
 std::unique_ptr<Scene> load_scene_json(const std::string &path, CallLimits *limits) {
-  return parse_scene_json(read_input_file(path, "scene file", input_limit(DP_INPUT_JSON)), path, limits);
+  return parse_scene_json(read_input_file(path, "scene file", input_limit(DP_INPUT_JSON)), path,
+                          limits);
 }
 
 }  // namespace dp

@@ -42,19 +42,22 @@ std::string label_of(double v, const std::vector<double> &ticks, bool log) {
 }
 
 // Width of a label in px, roughly (12 px sans-serif): enough to space legend entries.
-double text_width(const std::string &s, double size = 12) { return 0.58 * size * static_cast<double>(s.size()); }
+double text_width(const std::string &s, double size = 12) {
+  return 0.58 * size * static_cast<double>(s.size());
+}
 
 class Writer {
  public:
   explicit Writer(std::ostringstream &o) : o_(o) {}
-  void text(double x, double y, const std::string &s, const char *anchor = "start", const char *extra = "") {
-    o_ << "<text x=\"" << num(x) << "\" y=\"" << num(y) << "\" text-anchor=\"" << anchor << "\"" << extra << ">"
-       << escape(s) << "</text>\n";
+  void text(double x, double y, const std::string &s, const char *anchor = "start",
+            const char *extra = "") {
+    o_ << "<text x=\"" << num(x) << "\" y=\"" << num(y) << "\" text-anchor=\"" << anchor << "\""
+       << extra << ">" << escape(s) << "</text>\n";
   }
   void line(double x0, double y0, double x1, double y1, const std::string &stroke, double width,
             bool dashed = false) {
-    o_ << "<line x1=\"" << num(x0) << "\" y1=\"" << num(y0) << "\" x2=\"" << num(x1) << "\" y2=\"" << num(y1)
-       << "\" stroke=\"" << escape(stroke) << "\" stroke-width=\"" << num(width) << "\""
+    o_ << "<line x1=\"" << num(x0) << "\" y1=\"" << num(y0) << "\" x2=\"" << num(x1) << "\" y2=\""
+       << num(y1) << "\" stroke=\"" << escape(stroke) << "\" stroke-width=\"" << num(width) << "\""
        << (dashed ? " stroke-dasharray=\"6 4\"" : "") << "/>\n";
   }
   std::ostringstream &o_;
@@ -77,14 +80,15 @@ void axes(Writer &w, const Panel &p, const PanelLayout &l) {
     w.text(l.x0 - 6, l.py(v) + 4, label_of(v, yt, l.ylog), "end");
   }
   o << "</g>\n";
-  o << "<rect x=\"" << num(l.x0) << "\" y=\"" << num(l.y0) << "\" width=\"" << num(l.x1 - l.x0) << "\" height=\""
-    << num(l.y1 - l.y0) << "\" fill=\"none\" stroke=\"" << kInk << "\"/>\n";
+  o << "<rect x=\"" << num(l.x0) << "\" y=\"" << num(l.y0) << "\" width=\"" << num(l.x1 - l.x0)
+    << "\" height=\"" << num(l.y1 - l.y0) << "\" fill=\"none\" stroke=\"" << kInk << "\"/>\n";
   o << "<g fill=\"" << kInk << "\">\n";
   w.text((l.x0 + l.x1) / 2, l.y1 + 36, p.x.label, "middle");
   const double yx = p.left + 16, yy = (l.y0 + l.y1) / 2;
   w.text(yx, yy, p.y.label, "middle",
          (" transform=\"rotate(-90 " + num(yx) + " " + num(yy) + ")\"").c_str());
-  w.text(p.left + kMarginLeft, p.top + 16, p.title, "start", " font-weight=\"bold\" font-size=\"13\"");
+  w.text(p.left + kMarginLeft, p.top + 16, p.title, "start",
+         " font-weight=\"bold\" font-size=\"13\"");
   o << "</g>\n";
 }
 
@@ -99,21 +103,23 @@ void legend(Writer &w, const Panel &p) {
   };
   for (const auto &s : p.shapes) {
     if (s.name.empty()) continue;
-    o << "<rect x=\"" << num(x) << "\" y=\"" << num(y - 5) << "\" width=\"16\" height=\"10\" fill=\""
-      << escape(s.fill) << "\" stroke=\"" << escape(s.stroke.empty() ? s.fill : s.stroke) << "\"/>\n";
+    o << "<rect x=\"" << num(x) << "\" y=\"" << num(y - 5)
+      << "\" width=\"16\" height=\"10\" fill=\"" << escape(s.fill) << "\" stroke=\""
+      << escape(s.stroke.empty() ? s.fill : s.stroke) << "\"/>\n";
     advance(s.name);
   }
   for (const auto &l : p.lines) {
     if (l.name.empty()) continue;
     if (l.dots)
-      o << "<circle cx=\"" << num(x + 8) << "\" cy=\"" << num(y) << "\" r=\"2.5\" fill=\"" << escape(l.color)
-        << "\"/>\n";
+      o << "<circle cx=\"" << num(x + 8) << "\" cy=\"" << num(y) << "\" r=\"2.5\" fill=\""
+        << escape(l.color) << "\"/>\n";
     else
       w.line(x, y, x + 16, y, l.color, l.width, l.dashed);
     advance(l.name);
   }
   for (const auto &[name, color] : p.mark_legend) {
-    o << "<circle cx=\"" << num(x + 8) << "\" cy=\"" << num(y) << "\" r=\"4\" fill=\"" << escape(color) << "\"/>\n";
+    o << "<circle cx=\"" << num(x + 8) << "\" cy=\"" << num(y) << "\" r=\"4\" fill=\""
+      << escape(color) << "\"/>\n";
     advance(name);
   }
   o << "</g>\n";
@@ -127,7 +133,8 @@ void data(Writer &w, const Panel &p, const PanelLayout &l, const std::string &cl
       o << "<path fill=\"" << escape(s.fill) << "\" stroke=\"none\" d=\"";
       for (const auto &poly : s.polygons) {
         for (size_t i = 0; i < poly.size(); ++i)
-          o << (i ? " L" : "M") << num(l.px(poly[i].first), 1) << " " << num(l.py(poly[i].second), 1);
+          o << (i ? " L" : "M") << num(l.px(poly[i].first), 1) << " "
+            << num(l.py(poly[i].second), 1);
         o << "Z";
       }
       o << "\"/>\n";
@@ -135,8 +142,8 @@ void data(Writer &w, const Panel &p, const PanelLayout &l, const std::string &cl
     if (!s.edges.empty()) {
       o << "<path fill=\"none\" stroke=\"" << escape(s.stroke) << "\" stroke-width=\"1\" d=\"";
       for (const auto &[a, b] : s.edges)
-        o << "M" << num(l.px(a.first), 1) << " " << num(l.py(a.second), 1) << " L" << num(l.px(b.first), 1) << " "
-          << num(l.py(b.second), 1);
+        o << "M" << num(l.px(a.first), 1) << " " << num(l.py(a.second), 1) << " L"
+          << num(l.px(b.first), 1) << " " << num(l.py(b.second), 1);
       o << "\"/>\n";
     }
   }
@@ -150,7 +157,8 @@ void data(Writer &w, const Panel &p, const PanelLayout &l, const std::string &cl
     if (ln.dots) {
       o << "<g fill=\"" << escape(ln.color) << "\">\n";
       for (size_t i = 0; i < ln.x.size(); ++i)
-        o << "<circle cx=\"" << num(l.px(ln.x[i]), 1) << "\" cy=\"" << num(l.py(ln.y[i]), 1) << "\" r=\"1.8\"/>\n";
+        o << "<circle cx=\"" << num(l.px(ln.x[i]), 1) << "\" cy=\"" << num(l.py(ln.y[i]), 1)
+          << "\" r=\"1.8\"/>\n";
       o << "</g>\n";
       continue;
     }
@@ -162,9 +170,9 @@ void data(Writer &w, const Panel &p, const PanelLayout &l, const std::string &cl
       pts += (pts.empty() ? "" : " ") + pt;
       last = std::move(pt);
     }
-    o << "<polyline fill=\"none\" stroke=\"" << escape(ln.color) << "\" stroke-width=\"" << num(ln.width)
-      << "\" stroke-linejoin=\"round\"" << (ln.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"" << pts
-      << "\"/>\n";
+    o << "<polyline fill=\"none\" stroke=\"" << escape(ln.color) << "\" stroke-width=\""
+      << num(ln.width) << "\" stroke-linejoin=\"round\""
+      << (ln.dashed ? " stroke-dasharray=\"6 4\"" : "") << " points=\"" << pts << "\"/>\n";
   }
   o << "</g>\n";
   // Marks and rule labels are not clipped: a label may reach into the margin.
@@ -172,16 +180,20 @@ void data(Writer &w, const Panel &p, const PanelLayout &l, const std::string &cl
   for (const auto &r : p.rules) {
     if (r.label.empty()) continue;
     if (r.vertical)
-      w.text(l.px(r.at) + 3, l.y0 + 12, r.label, "start", (" fill=\"" + escape(r.color) + "\"").c_str());
+      w.text(l.px(r.at) + 3, l.y0 + 12, r.label, "start",
+             (" fill=\"" + escape(r.color) + "\"").c_str());
     else
-      w.text(l.x1 - 4, l.py(r.at) - 4, r.label, "end", (" fill=\"" + escape(r.color) + "\"").c_str());
+      w.text(l.x1 - 4, l.py(r.at) - 4, r.label, "end",
+             (" fill=\"" + escape(r.color) + "\"").c_str());
   }
   std::vector<LabelSpot> taken;
   for (const auto &m : p.marks) {
-    o << "<circle cx=\"" << num(l.px(m.x)) << "\" cy=\"" << num(l.py(m.y)) << "\" r=\"" << num(m.radius)
-      << "\" fill=\"" << escape(m.color) << "\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
+    o << "<circle cx=\"" << num(l.px(m.x)) << "\" cy=\"" << num(l.py(m.y)) << "\" r=\""
+      << num(m.radius) << "\" fill=\"" << escape(m.color)
+      << "\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n";
     LabelSpot spot;
-    if (!m.label.empty() && place_label(l.px(m.x), l.py(m.y), m.radius, m.label.size(), taken, &spot))
+    if (!m.label.empty() &&
+        place_label(l.px(m.x), l.py(m.y), m.radius, m.label.size(), taken, &spot))
       w.text(spot.x, spot.y, m.label, spot.anchor_end ? "end" : "start",
              (" fill=\"" + escape(m.color) + "\"").c_str());
   }
@@ -216,24 +228,29 @@ bool place_label(double px, double py, double radius, size_t chars, std::vector<
 
 std::string render(const Figure &f) {
   require(valid_id(f.id), DP_ERR_INVALID_ARGUMENT,
-          "figure id '" + excerpt(f.id) + "' must start with a letter and hold only letters, digits, '_' and '-'");
+          "figure id '" + excerpt(f.id) +
+              "' must start with a letter and hold only letters, digits, '_' and '-'");
   require(!f.panels.empty(), DP_ERR_INVALID_ARGUMENT, "figure '" + f.id + "' has no panels");
-  require(std::isfinite(f.width) && std::isfinite(f.height) && f.width > 0 && f.height > 0, DP_ERR_OUT_OF_RANGE,
-          "figure '" + f.id + "': its size must be > 0 px");
+  require(std::isfinite(f.width) && std::isfinite(f.height) && f.width > 0 && f.height > 0,
+          DP_ERR_OUT_OF_RANGE, "figure '" + f.id + "': its size must be > 0 px");
   std::vector<PanelLayout> layouts;
-  for (const auto &p : f.panels) layouts.push_back(layout_panel(p));  // throws before writing anything
+  for (const auto &p : f.panels)
+    layouts.push_back(layout_panel(p));  // throws before writing anything
 
   std::ostringstream o;
   Writer w(o);
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" id=\"" << f.id << "\" width=\"" << num(f.width)
-    << "\" height=\"" << num(f.height) << "\" viewBox=\"0 0 " << num(f.width) << " " << num(f.height)
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" id=\"" << f.id << "\" width=\""
+    << num(f.width) << "\" height=\"" << num(f.height) << "\" viewBox=\"0 0 " << num(f.width) << " "
+    << num(f.height)
     << "\" font-family=\"DejaVu Sans, Liberation Sans, Arial, sans-serif\" font-size=\"12\">\n";
   o << "<title>" << escape(f.title) << "</title>\n";
-  o << "<rect width=\"" << num(f.width) << "\" height=\"" << num(f.height) << "\" fill=\"#ffffff\"/>\n<defs>\n";
+  o << "<rect width=\"" << num(f.width) << "\" height=\"" << num(f.height)
+    << "\" fill=\"#ffffff\"/>\n<defs>\n";
   for (size_t k = 0; k < layouts.size(); ++k) {
     const auto &l = layouts[k];
-    o << "<clipPath id=\"" << f.id << "-clip" << k << "\"><rect x=\"" << num(l.x0) << "\" y=\"" << num(l.y0)
-      << "\" width=\"" << num(l.x1 - l.x0) << "\" height=\"" << num(l.y1 - l.y0) << "\"/></clipPath>\n";
+    o << "<clipPath id=\"" << f.id << "-clip" << k << "\"><rect x=\"" << num(l.x0) << "\" y=\""
+      << num(l.y0) << "\" width=\"" << num(l.x1 - l.x0) << "\" height=\"" << num(l.y1 - l.y0)
+      << "\"/></clipPath>\n";
   }
   o << "</defs>\n";
   for (size_t k = 0; k < layouts.size(); ++k) {

@@ -35,7 +35,7 @@ struct Mark {  // a point with an optional text label beside it
 
 struct Shape {  // filled polygons of one object (e.g. an obstacle's projected triangles)
   std::string name, fill, stroke;
-  std::vector<std::vector<std::pair<double, double>>> polygons;  // data units
+  std::vector<std::vector<std::pair<double, double>>> polygons;                        // data units
   std::vector<std::pair<std::pair<double, double>, std::pair<double, double>>> edges;  // outline
 };
 
@@ -54,7 +54,8 @@ struct Panel {
   std::vector<Line> lines;
   std::vector<Rule> rules;
   std::vector<Mark> marks;
-  std::vector<std::pair<std::string, std::string>> mark_legend;  // legend (text, colour) of the marks
+  std::vector<std::pair<std::string, std::string>>
+      mark_legend;  // legend (text, colour) of the marks
 };
 
 struct Figure {
@@ -70,11 +71,11 @@ constexpr double kMarginLeft = 70, kMarginRight = 16, kMarginTop = 42, kMarginBo
 
 // Where data lands: the plot area of a panel and its resolved axis ranges.
 struct PanelLayout {
-  double x0, y0, x1, y1;           // plot area in px (y0 top, y1 bottom)
-  double xlo, xhi, ylo, yhi;       // the axes' resolved ranges (data units)
+  double x0, y0, x1, y1;      // plot area in px (y0 top, y1 bottom)
+  double xlo, xhi, ylo, yhi;  // the axes' resolved ranges (data units)
   bool xlog = false, ylog = false;
-  double px(double x) const;       // data x -> px
-  double py(double y) const;       // data y -> px (up is smaller)
+  double px(double x) const;  // data x -> px
+  double py(double y) const;  // data y -> px (up is smaller)
 };
 
 // Resolves a panel's ranges (fixed, or from its data; equal aspect applied). Throws

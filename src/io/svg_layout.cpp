@@ -17,7 +17,8 @@ struct Values {
   void add(double value, const std::string &panel, const std::string &what, size_t i) {
     require(std::isfinite(value), DP_ERR_NOT_FINITE,
             "plot '" + panel + "': " + what + "[" + std::to_string(i) + "] is " +
-                (std::isnan(value) ? "NaN" : "infinite") + " (every plotted number must be finite)");
+                (std::isnan(value) ? "NaN" : "infinite") +
+                " (every plotted number must be finite)");
     v.push_back(value);
   }
 };
@@ -28,8 +29,8 @@ void collect(const Panel &p, Values &xs, Values &ys) {
     size_t i = 0;
     for (const auto &poly : s.polygons) {
       require(poly.size() >= 3, DP_ERR_INVALID_ARGUMENT,
-              "plot '" + p.title + "': " + what + " has a polygon of " + std::to_string(poly.size()) +
-                  " points (at least 3)");
+              "plot '" + p.title + "': " + what + " has a polygon of " +
+                  std::to_string(poly.size()) + " points (at least 3)");
       for (const auto &[x, y] : poly) {
         xs.add(x, p.title, what + " x", i);
         ys.add(y, p.title, what + " y", i++);
@@ -45,15 +46,16 @@ void collect(const Panel &p, Values &xs, Values &ys) {
   for (const auto &l : p.lines) {
     const std::string what = "line '" + l.name + "'";
     require(l.x.size() == l.y.size(), DP_ERR_INVALID_ARGUMENT,
-            "plot '" + p.title + "': " + what + " has " + std::to_string(l.x.size()) + " x values and " +
-                std::to_string(l.y.size()) + " y values");
+            "plot '" + p.title + "': " + what + " has " + std::to_string(l.x.size()) +
+                " x values and " + std::to_string(l.y.size()) + " y values");
     for (size_t i = 0; i < l.x.size(); ++i) {
       xs.add(l.x[i], p.title, what + " x", i);
       ys.add(l.y[i], p.title, what + " y", i);
     }
   }
   for (size_t i = 0; i < p.rules.size(); ++i)
-    (p.rules[i].vertical ? xs : ys).add(p.rules[i].at, p.title, "rule '" + p.rules[i].label + "'", i);
+    (p.rules[i].vertical ? xs : ys)
+        .add(p.rules[i].at, p.title, "rule '" + p.rules[i].label + "'", i);
   for (size_t i = 0; i < p.marks.size(); ++i) {
     xs.add(p.marks[i].x, p.title, "mark x", i);
     ys.add(p.marks[i].y, p.title, "mark y", i);
@@ -61,15 +63,17 @@ void collect(const Panel &p, Values &xs, Values &ys) {
 }
 
 // [lo, hi] of an axis: fixed, or the data's with a margin.
-std::pair<double, double> resolve(const Axis &a, const std::vector<double> &v, const std::string &panel,
-                                  const char *which) {
+std::pair<double, double> resolve(const Axis &a, const std::vector<double> &v,
+                                  const std::string &panel, const char *which) {
   const std::string name = "plot '" + panel + "': the " + which + " axis";
   if (!std::isnan(a.lo) || !std::isnan(a.hi)) {
     require(std::isfinite(a.lo) && std::isfinite(a.hi), DP_ERR_NOT_FINITE,
             name + " range needs two finite numbers (lo and hi)");
-    require(a.lo < a.hi, DP_ERR_OUT_OF_RANGE,
-            name + " range [" + num(a.lo, 6) + ", " + num(a.hi, 6) + "] is empty (lo must be < hi)");
-    require(!a.log || a.lo > 0, DP_ERR_OUT_OF_RANGE, name + " is logarithmic: its range must be > 0");
+    require(
+        a.lo < a.hi, DP_ERR_OUT_OF_RANGE,
+        name + " range [" + num(a.lo, 6) + ", " + num(a.hi, 6) + "] is empty (lo must be < hi)");
+    require(!a.log || a.lo > 0, DP_ERR_OUT_OF_RANGE,
+            name + " is logarithmic: its range must be > 0");
     return {a.lo, a.hi};
   }
   double lo = INFINITY, hi = -INFINITY;
@@ -78,8 +82,8 @@ std::pair<double, double> resolve(const Axis &a, const std::vector<double> &v, c
     lo = std::min(lo, x);
     hi = std::max(hi, x);
   }
-  require(!v.empty(), DP_ERR_TOO_FEW_POSES, "plot '" + panel + "' has no data to plot (and no fixed " + which +
-                                                " range)");
+  require(!v.empty(), DP_ERR_TOO_FEW_POSES,
+          "plot '" + panel + "' has no data to plot (and no fixed " + which + " range)");
   require(!a.log || lo <= hi, DP_ERR_OUT_OF_RANGE, name + " is logarithmic and has no value > 0");
   if (a.log) {
     double l = std::log10(lo), h = std::log10(hi);
@@ -118,8 +122,8 @@ PanelLayout layout_panel(const Panel &p) {
   l.y0 = p.top + kMarginTop;
   l.y1 = p.top + p.height - kMarginBottom;
   require(l.x1 - l.x0 >= 10 && l.y1 - l.y0 >= 10, DP_ERR_OUT_OF_RANGE,
-          "plot '" + p.title + "': the panel is too small (" + num(p.width) + " x " + num(p.height) +
-              " px) for its margins");
+          "plot '" + p.title + "': the panel is too small (" + num(p.width) + " x " +
+              num(p.height) + " px) for its margins");
   std::tie(l.xlo, l.xhi) = resolve(p.x, xs.v, p.title, "x");
   std::tie(l.ylo, l.yhi) = resolve(p.y, ys.v, p.title, "y");
   l.xlog = p.x.log;

@@ -17,7 +17,8 @@ void require_points(const Trajectory &t, const std::vector<std::string> &names) 
   require(t.count() > 0, DP_ERR_INVALID_STATE,
           "the trajectory has no points (an unsolved dp_plan_robot result): nothing to write");
   require(names.size() == static_cast<size_t>(t.dof), DP_ERR_INTERNAL,
-          "trajectory with " + std::to_string(t.dof) + " joints but " + std::to_string(names.size()) + " names");
+          "trajectory with " + std::to_string(t.dof) + " joints but " +
+              std::to_string(names.size()) + " names");
 }
 
 json row(const std::vector<double> &v, size_t k, size_t dof) {
@@ -37,7 +38,8 @@ void write_file(const std::string &text, const std::string &file) {
   errno = 0;
   std::ofstream f(file, std::ios::binary | std::ios::trunc);
   require(static_cast<bool>(f), DP_ERR_IO,
-          "cannot open '" + file + "' for writing" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+          "cannot open '" + file + "' for writing" +
+              (errno ? std::string(": ") + std::strerror(errno) : ""));
   f << text;
   f.close();
   require(static_cast<bool>(f), DP_ERR_IO, "cannot write '" + file + "'");
@@ -45,14 +47,18 @@ void write_file(const std::string &text, const std::string &file) {
 
 }  // namespace
 
-json trajectory_to_json(const Trajectory &t, const std::vector<std::string> &names, const TrajectoryInfo &info) {
+json trajectory_to_json(const Trajectory &t, const std::vector<std::string> &names,
+                        const TrajectoryInfo &info) {
   const size_t dof = names.size();
   json j;
   j["format"] = "demoplan.trajectory";
   j["version"] = 2;
-  j["units"] = "rad, rad/s, rad/s^2 (m, m/s, m/s^2 for prismatic joints); poses in m, x y z qw qx qy qz";
+  j["units"] =
+      "rad, rad/s, rad/s^2 (m, m/s, m/s^2 for prismatic joints); poses in m, x y z qw qx qy qz";
   j["robot"] = info.robot;
-  j["chain"] = {{"base_link", info.base_link}, {"tip_link", info.tip_link}, {"tip_T_tool", pose(info.tip_T_tool)}};
+  j["chain"] = {{"base_link", info.base_link},
+                {"tip_link", info.tip_link},
+                {"tip_T_tool", pose(info.tip_T_tool)}};
   j["world_T_base"] = info.placed ? pose(info.world_T_base) : json(nullptr);
   j["grasp"] = info.placed ? json{{"object_T_tool", pose(info.object_T_tool)}} : json(nullptr);
   j["scaling"] = {{"velocity", info.velocity_scaling}, {"acceleration", info.acceleration_scaling}};
@@ -61,9 +67,12 @@ json trajectory_to_json(const Trajectory &t, const std::vector<std::string> &nam
     json l;
     l["joint"] = names[i];
     l["max_velocity"] = i < info.max_velocity.size() ? json(info.max_velocity[i]) : json(nullptr);
-    l["max_acceleration"] = i < info.max_acceleration.size() ? json(info.max_acceleration[i]) : json(nullptr);
-    l["velocity_from"] = i < info.velocity_from.size() ? json(info.velocity_from[i]) : json(nullptr);
-    l["acceleration_from"] = i < info.acceleration_from.size() ? json(info.acceleration_from[i]) : json(nullptr);
+    l["max_acceleration"] =
+        i < info.max_acceleration.size() ? json(info.max_acceleration[i]) : json(nullptr);
+    l["velocity_from"] =
+        i < info.velocity_from.size() ? json(info.velocity_from[i]) : json(nullptr);
+    l["acceleration_from"] =
+        i < info.acceleration_from.size() ? json(info.acceleration_from[i]) : json(nullptr);
     limits.push_back(l);
   }
   j["limits"] = limits;
@@ -87,13 +96,14 @@ json trajectory_to_json(const Trajectory &t, const std::vector<std::string> &nam
   return j;
 }
 
-void write_trajectory_json(const Trajectory &t, const std::vector<std::string> &names, const TrajectoryInfo &info,
-                           const std::string &file) {
+void write_trajectory_json(const Trajectory &t, const std::vector<std::string> &names,
+                           const TrajectoryInfo &info, const std::string &file) {
   require_points(t, names);
   write_file(trajectory_to_json(t, names, info).dump(1) + "\n", file);
 }
 
-void write_trajectory_csv(const Trajectory &t, const std::vector<std::string> &names, const std::string &file) {
+void write_trajectory_csv(const Trajectory &t, const std::vector<std::string> &names,
+                          const std::string &file) {
   require_points(t, names);
   const size_t dof = names.size();
   std::string text = "time_from_start";

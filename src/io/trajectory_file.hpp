@@ -29,7 +29,8 @@ struct TrajectoryInfo {
   double rate_hz = 0.0;
 };
 
-nlohmann::ordered_json trajectory_to_json(const Trajectory &t, const std::vector<std::string> &joint_names,
+nlohmann::ordered_json trajectory_to_json(const Trajectory &t,
+                                          const std::vector<std::string> &joint_names,
                                           const TrajectoryInfo &info);
 
 // Write the file, replacing it. Throw dp::Error: INVALID_STATE (no points: nothing to

@@ -2,6 +2,8 @@
 // by the library as `HELPER KIND FILE TIME_S MEMORY_BYTES ARGS...`, a helper limits its
 // own resources, parses one file with the third-party parser and writes one reply frame
 // to descriptor 3. Whatever the file does to the parser ends this process only.
+#include "loader/loader_main.hpp"
+
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -15,8 +17,6 @@
 #include "core/input_limits.hpp"
 #include "core/isolated_loader.hpp"
 #include "core/sanitizers.hpp"
-#include "loader/loader_main.hpp"
-
 
 namespace {
 

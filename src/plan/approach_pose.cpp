@@ -30,12 +30,14 @@ std::optional<Approach> find_approach(const Se3Setup &setup, const Eigen::Isomet
   // The part's axes first: on a tie the part's own frame wins (parts are modelled along
   // their features more often than scenes are).
   std::vector<Eigen::Vector3d> directions;
-  for (const Eigen::Matrix3d &R : {Eigen::Matrix3d(from.linear()), Eigen::Matrix3d::Identity().eval()})
+  for (const Eigen::Matrix3d &R :
+       {Eigen::Matrix3d(from.linear()), Eigen::Matrix3d::Identity().eval()})
     for (int k = 0; k < 3; ++k)
       for (const double sign : {1.0, -1.0}) {
         const Eigen::Vector3d d = sign * R.col(k);
-        const bool seen = std::any_of(directions.begin(), directions.end(),
-                                      [&](const Eigen::Vector3d &e) { return e.dot(d) > 1 - 1e-9; });
+        const bool seen =
+            std::any_of(directions.begin(), directions.end(),
+                        [&](const Eigen::Vector3d &e) { return e.dot(d) > 1 - 1e-9; });
         if (!seen) directions.push_back(d);
       }
   std::optional<Approach> best;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "plan/free_pose_search.hpp"
 #include "core/rng.hpp"
+#include "plan/free_pose_search.hpp"
 #include "plan/se3_motion_validator.hpp"
 
 namespace dp::plan {
@@ -42,10 +42,11 @@ class Bridge {
       FreePoseSearchOptions f;
       f.first_radius = o_.first_radius;
       f.growth = 1.5;
-      f.max_radius =
-          std::max(f.first_radius, std::min(o_.max_radius, o_.radius_fraction * setup_.distance(a, b)));
+      f.max_radius = std::max(f.first_radius,
+                              std::min(o_.max_radius, o_.radius_fraction * setup_.distance(a, b)));
       f.samples_per_shell = o_.samples_per_shell;
-      const FreePoseSearchResult found = find_free_pose_near(setup_, mid, mix_seed(seed_, ++calls_), f, stop_);
+      const FreePoseSearchResult found =
+          find_free_pose_near(setup_, mid, mix_seed(seed_, ++calls_), f, stop_);
       if (!found.found) return false;
       mid = found.pose;
     }

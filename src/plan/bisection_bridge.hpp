@@ -14,9 +14,9 @@
 #include <cstdint>
 #include <optional>
 
+#include "core/stop_check.hpp"
 #include "plan/path_postprocess.hpp"
 #include "plan/se3_setup.hpp"
-#include "core/stop_check.hpp"
 
 namespace dp::plan {
 

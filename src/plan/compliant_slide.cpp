@@ -22,7 +22,8 @@ struct Step {
 double motion(const Step &s, const Eigen::Isometry3d &q, const Se3Options &o, double R) {
   const Eigen::Vector3d w = s.u.tail<3>() / R;
   const double angle = w.norm();
-  const double turn = angle > 0 ? radius_about(o, q.linear().transpose() * (w / angle)) * angle : 0.0;
+  const double turn =
+      angle > 0 ? radius_about(o, q.linear().transpose() * (w / angle)) * angle : 0.0;
   return s.u.head<3>().norm() + turn;
 }
 

@@ -24,21 +24,21 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "core/stop_check.hpp"
 #include "plan/path_postprocess.hpp"
 #include "plan/se3_setup.hpp"
-#include "core/stop_check.hpp"
 
 namespace dp::plan {
 
 struct SlideOptions {
-  double step = 2e-4;    // m: largest motion of any point of the part per step at first
-  double max_step = 1.6e-3;  // m: the step doubles after each whole step, up to this
-  double reach = 8e-4;   // m: surface pairs nearer than this constrain a step (> step)
-  double keep = 3e-5;    // m: gap every constrained pair keeps
+  double step = 2e-4;            // m: largest motion of any point of the part per step at first
+  double max_step = 1.6e-3;      // m: the step doubles after each whole step, up to this
+  double reach = 8e-4;           // m: surface pairs nearer than this constrain a step (> step)
+  double keep = 3e-5;            // m: gap every constrained pair keeps
   std::size_t max_points = 256;  // nearest pairs used per step
-  int patience = 10;     // steps without progress before giving up
-  double progress = 0.05;  // a step must bring the target this fraction of `step` nearer
-  double finish = 2e-3;  // distance (|dp| + L theta) from which the straight edge is tried
+  int patience = 10;             // steps without progress before giving up
+  double progress = 0.05;        // a step must bring the target this fraction of `step` nearer
+  double finish = 2e-3;          // distance (|dp| + L theta) from which the straight edge is tried
   // Steps at most length_factor x (start-target distance / step) + 20, and max_steps:
   // a slide that wanders that far is not following a contact any more.
   double length_factor = 3.0;

@@ -10,7 +10,9 @@ namespace ob = ompl::base;
 
 ConstrainedSe3Sampler::ConstrainedSe3Sampler(const ob::StateSpace *space, std::uint64_t seed,
                                              std::shared_ptr<const ConstraintFrame> constraints)
-    : SeededStateSampler(space, seed), constraints_(std::move(constraints)), rng_(mix_seed(seed, 7)) {
+    : SeededStateSampler(space, seed),
+      constraints_(std::move(constraints)),
+      rng_(mix_seed(seed, 7)) {
   require(dynamic_cast<const ob::SE3StateSpace *>(space) != nullptr && constraints_ != nullptr,
           DP_ERR_UNSUPPORTED, "constrained sampling needs an SE(3) space and constraints");
 }
@@ -41,8 +43,7 @@ void ConstrainedSe3Sampler::sampleUniformNear(ob::State *state, const ob::State 
   project(state);
 }
 
-void ConstrainedSe3Sampler::sampleGaussian(ob::State *state, const ob::State *mean,
-                                           double stdDev) {
+void ConstrainedSe3Sampler::sampleGaussian(ob::State *state, const ob::State *mean, double stdDev) {
   SeededStateSampler::sampleGaussian(state, mean, stdDev);
   project(state);
 }

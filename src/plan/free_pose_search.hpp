@@ -11,8 +11,8 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 
-#include "plan/se3_setup.hpp"
 #include "core/stop_check.hpp"
+#include "plan/se3_setup.hpp"
 
 namespace dp::plan {
 

@@ -1,5 +1,4 @@
 #include "plan/guided_planner.hpp"
-#include "plan/plan_params.hpp"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -16,12 +15,13 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/pose.hpp"
-#include "plan/ompl_log.hpp"
-#include "plan/planner_registry.hpp"
 #include "core/rng.hpp"
+#include "core/stop_check.hpp"
 #include "plan/bisection_bridge.hpp"
 #include "plan/key_pose_repair.hpp"
-#include "core/stop_check.hpp"
+#include "plan/ompl_log.hpp"
+#include "plan/plan_params.hpp"
+#include "plan/planner_registry.hpp"
 
 namespace dp::plan {
 namespace ob = ompl::base;
@@ -98,7 +98,9 @@ struct Segment {
 
 // Budgets in seconds as deadlines, saturating (core/deadline.hpp): recovery budgets
 // grow without bound, and a caller of the C++ API may pass 1e300 for "no limit".
-SteadyClock::time_point after(SteadyClock::time_point start, double s) { return deadline_after(start, s); }
+SteadyClock::time_point after(SteadyClock::time_point start, double s) {
+  return deadline_after(start, s);
+}
 
 // Budget b (s) as a count of validity checks at cps per second, saturating.
 std::uint64_t checks_for(double b, double cps) {
@@ -138,7 +140,8 @@ std::function<bool()> work_limit(const Se3Setup &setup, std::uint64_t max_checks
 
 class GuidedRun {
  public:
-  GuidedRun(Se3Setup &setup, const GuidedRequest &req, SteadyClock::time_point t0, std::uint64_t checks0)
+  GuidedRun(Se3Setup &setup, const GuidedRequest &req, SteadyClock::time_point t0,
+            std::uint64_t checks0)
       : setup_(setup),
         req_(req),
         t0_(t0),
@@ -212,7 +215,8 @@ void GuidedRun::create_planner(Segment &s, const Waypoint &a, const Waypoint &b)
 // The end of a local move with a budget of its own: `budget` seconds from now (or, with
 // checks_per_second, that many seconds' worth of validity checks), or the call's stop.
 std::function<bool()> GuidedRun::own_budget(double budget, bool by_checks) const {
-  const SteadyClock::time_point until = std::min(after(SteadyClock::now(), budget), stop_.deadline());
+  const SteadyClock::time_point until =
+      std::min(after(SteadyClock::now(), budget), stop_.deadline());
   const std::uint64_t calls0 = setup_.validity_calls();
   const std::uint64_t max_calls = by_checks ? checks_for(budget, req_.checks_per_second)
                                             : std::numeric_limits<std::uint64_t>::max();
@@ -252,9 +256,8 @@ void GuidedRun::attempt(Segment &s, const Waypoint &a, const Waypoint &b, double
   const SteadyClock::time_point until =
       by_checks ? stop_.deadline() : std::min(after(begin, budget), stop_.deadline());
   const std::uint64_t calls0 = setup_.validity_calls();
-  const std::uint64_t max_calls =
-      by_checks ? checks_for(budget, req_.checks_per_second)
-                : std::numeric_limits<std::uint64_t>::max();
+  const std::uint64_t max_calls = by_checks ? checks_for(budget, req_.checks_per_second)
+                                            : std::numeric_limits<std::uint64_t>::max();
   auto over = [this, until, calls0, max_calls] {
     return stop_() || SteadyClock::now() >= until || setup_.validity_calls() - calls0 >= max_calls;
   };
@@ -396,8 +399,8 @@ bool GuidedRun::prepare(std::size_t rank, Waypoint &w) {
     return false;
   }
   if (!fix.changed) return true;
-  result_.replaced.push_back({c.index, c.pose, fix.pose, fix.distance, fix.translation_m,
-                              fix.rotation_rad, fix.method});
+  result_.replaced.push_back(
+      {c.index, c.pose, fix.pose, fix.distance, fix.translation_m, fix.rotation_rad, fix.method});
   w.pose = fix.pose;
   moved_[rank] = true;
   return true;
@@ -426,12 +429,12 @@ bool GuidedRun::insert_next(std::size_t failing) {
       const std::size_t drop = wps_[failing + 1].id >= 0 && moved_[wps_[failing + 1].id]
                                    ? failing + 1
                                : wps_[failing].id >= 0 && moved_[wps_[failing].id] ? failing
-                                                                                    : 0;
+                                                                                   : 0;
       if (drop != 0) {
         result_.skipped.push_back(
-            {wps_[drop].demo_index,
-             "dropped: the segment " + label(wps_[failing]) + " -> " + label(wps_[failing + 1]) +
-                 " failed and its replacement pose may be unreachable"});
+            {wps_[drop].demo_index, "dropped: the segment " + label(wps_[failing]) + " -> " +
+                                        label(wps_[failing + 1]) +
+                                        " failed and its replacement pose may be unreachable"});
         wps_.erase(wps_.begin() + static_cast<std::ptrdiff_t>(drop));
         forget_split_segments();
         return true;
@@ -480,8 +483,8 @@ bool GuidedRun::offer_approach(std::size_t failing) {
             << " mm out of the " << label(end);
   const Waypoint &from = to_goal ? w : end;
   const Waypoint &to = to_goal ? end : w;
-  result_.attempts.push_back({label(from), label(to), "approach slide", 0.0, since(begin),
-                              a.has_value(), outcome.str()});
+  result_.attempts.push_back(
+      {label(from), label(to), "approach slide", 0.0, since(begin), a.has_value(), outcome.str()});
   if (req_.on_attempt) req_.on_attempt(result_.attempts.back(), result_.candidates_inserted);
   if (!a) return false;
   Segment &s = segment(from, to);
@@ -582,8 +585,8 @@ GuidedResult GuidedRun::finish_solved(GuidedResult &r) {
     // best certified path; only the call's stop (time limit, cancel) discards it.
     const bool by_checks = req_.checks_per_second > 0;
     const std::uint64_t calls0 = setup_.validity_calls();
-    const double planned = by_checks ? static_cast<double>(calls0 - checks0_) / req_.checks_per_second
-                                     : since(t0_);
+    const double planned =
+        by_checks ? static_cast<double>(calls0 - checks0_) / req_.checks_per_second : since(t0_);
     const double pp_seconds = std::max(po.min_time, po.time_factor * planned);
     const SteadyClock::time_point pp_deadline =
         po.time_factor > 0 && !by_checks ? std::min(stop_.deadline(), after(pp0, pp_seconds))
@@ -593,8 +596,8 @@ GuidedResult GuidedRun::finish_solved(GuidedResult &r) {
       const std::uint64_t max_calls = checks_for(pp_seconds, req_.checks_per_second);
       pp_work = [this, calls0, max_calls] { return setup_.validity_calls() - calls0 >= max_calls; };
     }
-    const StopCheck pp_budget(pp_deadline, [this] { return stop_(); },
-                              std::chrono::microseconds(100), pp_work);
+    const StopCheck pp_budget(
+        pp_deadline, [this] { return stop_(); }, std::chrono::microseconds(100), pp_work);
     PostprocessResult pp =
         postprocess_path(setup_, raw, mix_seed(req_.seed, kPostStream), stop_, po, &pp_budget);
     r.postprocess_time = since(pp0);
@@ -602,7 +605,8 @@ GuidedResult GuidedRun::finish_solved(GuidedResult &r) {
     r.postprocess_note = pp.note;
     r.path = std::move(pp.path);
   }
-  const auto keys = std::count_if(wps_.begin(), wps_.end(), [](const Waypoint &w) { return w.id >= 0; });
+  const auto keys =
+      std::count_if(wps_.begin(), wps_.end(), [](const Waypoint &w) { return w.id >= 0; });
   std::ostringstream m;
   m << "solved with " << keys << " key pose(s) of " << req_.candidates.size() << " candidate(s)";
   if (wps_.size() - 2 > static_cast<std::size_t>(keys)) m << " and the approach slide(s)";
@@ -631,8 +635,7 @@ GuidedResult GuidedRun::run() {
     if (s.escalations == 0) return first_budget;
     if (!req_.escalate_budgets) return req_.segment_time;
     const double k = static_cast<double>(std::min(s.escalations, 60));
-    return std::min(req_.segment_time,
-                    first_budget * std::pow(req_.budget_growth, k));
+    return std::min(req_.segment_time, first_budget * std::pow(req_.budget_growth, k));
   };
 
   std::string failing_label;

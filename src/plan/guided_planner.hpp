@@ -84,15 +84,16 @@ struct GuidedRequest {
   double segment_time = defaults::segment_time;      // t_e (s)
   double time_limit = defaults::time_limit;          // whole call (s)
   double first_try_time = defaults::first_try_time;  // s, the unguided first try (see above)
-  double first_try_fraction = 0.1;    // of time_limit, caps the first try too
+  double first_try_fraction = 0.1;                   // of time_limit, caps the first try too
   // Budget of an attempt on a segment that still has an unused candidate inside its
   // time span (after the first try): the demonstration has more to offer there, so a
   // long search is wasted. 0: split as soon as the straight edge fails. The paper's loop
   // is escalate_budgets = false with split_try_time = segment_time.
   double split_try_time = defaults::split_try_time;
-  bool escalate_budgets = true;       // false: every attempt after the first gets t_e
-  double budget_growth = defaults::budget_growth;  // the 2 of b0 2^k above (>= 1; 1: every attempt b0)
-  double checks_per_second = 0;       // > 0: attempt budgets in validity checks (see above)
+  bool escalate_budgets = true;  // false: every attempt after the first gets t_e
+  double budget_growth =
+      defaults::budget_growth;   // the 2 of b0 2^k above (>= 1; 1: every attempt b0)
+  double checks_per_second = 0;  // > 0: attempt budgets in validity checks (see above)
   // > 0: the whole call also ends (timeout) after this many validity checks, so a call
   // with checks_per_second is reproducible to its end, whatever the machine's speed.
   std::uint64_t max_checks = 0;
@@ -119,10 +120,10 @@ struct GuidedRequest {
 };
 
 struct SegmentReport {
-  std::string from, to;  // "start", "goal" or "key <demo index>"
+  std::string from, to;                         // "start", "goal" or "key <demo index>"
   std::int64_t from_index = -1, to_index = -2;  // demo indices; -1 start, -2 goal
-  std::string planner;   // "straight edge" when the direct edge was valid
-  double time = 0;       // s, over all attempts
+  std::string planner;                          // "straight edge" when the direct edge was valid
+  double time = 0;                              // s, over all attempts
   int attempts = 0;
   bool solved = false;
   std::size_t states = 0;  // poses of its path

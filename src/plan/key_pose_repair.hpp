@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
+#include "core/stop_check.hpp"
 #include "plan/free_pose_search.hpp"
 #include "plan/se3_setup.hpp"
-#include "core/stop_check.hpp"
 
 namespace dp::plan {
 

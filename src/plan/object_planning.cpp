@@ -1,8 +1,8 @@
 #include "plan/object_planning.hpp"
-#include "plan/plan_params.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
@@ -10,9 +10,8 @@
 #include "core/error.hpp"
 #include "core/pose.hpp"
 #include "demo/ranking.hpp"
+#include "plan/plan_params.hpp"
 #include "plan/se3_motion_validator.hpp"
-
-#include <limits>
 
 namespace dp::plan {
 
@@ -22,7 +21,8 @@ namespace {
 void stop_if(CallLimits &limits, const char *doing) {
   const dp_status s = limits.poll();
   if (s == DP_OK) return;
-  throw Error(s, std::string(s == DP_ERR_CANCELLED ? "cancelled by should_stop" : "the time limit ran out") +
+  throw Error(s, std::string(s == DP_ERR_CANCELLED ? "cancelled by should_stop"
+                                                   : "the time limit ran out") +
                      " while " + doing);
 }
 
@@ -75,8 +75,8 @@ std::vector<std::size_t> subdivision_order(std::size_t n, const std::vector<std:
   std::size_t left = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), false));
   for (std::size_t parts = 2; left > 0 && n > 1; parts *= 2) {
     for (std::size_t j = 1; j < parts && left > 0; j += 2) {
-      const std::size_t i = static_cast<std::size_t>(
-          std::llround(static_cast<double>(j) * static_cast<double>(n - 1) / static_cast<double>(parts)));
+      const std::size_t i = static_cast<std::size_t>(std::llround(
+          static_cast<double>(j) * static_cast<double>(n - 1) / static_cast<double>(parts)));
       if (seen[i]) continue;
       seen[i] = true;
       order.push_back(i);
@@ -115,7 +115,8 @@ void validate(const ObjectPlanOptions &o) {
   // Checked here too (the guided loop checks the others), before any ranking.
   require(!std::isnan(o.time_limit), DP_ERR_NOT_FINITE, "time_limit must be a number, not NaN");
   std::ostringstream m;
-  m << "time_limit = " << o.time_limit << " s must be > 0 (the whole call's budget; +inf: no limit)";
+  m << "time_limit = " << o.time_limit
+    << " s must be > 0 (the whole call's budget; +inf: no limit)";
   require(o.time_limit > 0, DP_ERR_OUT_OF_RANGE, m.str());
 }
 
@@ -134,8 +135,7 @@ dp_rank_def effective_rank_def(const ObjectPlanOptions &o) {
 
 }  // namespace
 
-ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
-                             const ObjectPlanOptions &o) {
+ObjectPlanResult plan_object(const Scene &scene, const Demo *demo, const ObjectPlanOptions &o) {
   // The call's clock starts here: ranking and candidate choice (O(n k) on an n-pose
   // demonstration) spend the same time_limit as planning, and poll should_stop too.
   const SteadyClock::time_point t0 = SteadyClock::now();
@@ -216,8 +216,9 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
         std::vector<std::size_t> rest = subdivision_order(demo->size(), out.candidates);
         // A pose the ranking left out for its confidence is no waypoint either.
         if (demo->has_confidence() && rank.min_confidence > 0)
-          rest.erase(std::remove_if(rest.begin(), rest.end(),
-                                    [&](std::size_t i) { return demo->confidence[i] < rank.min_confidence; }),
+          rest.erase(std::remove_if(
+                         rest.begin(), rest.end(),
+                         [&](std::size_t i) { return demo->confidence[i] < rank.min_confidence; }),
                      rest.end());
         out.subdivision_candidates = rest.size();
         offered.insert(offered.end(), rest.begin(), rest.end());
@@ -257,7 +258,8 @@ ObjectPlanResult plan_object(const Scene &scene, const Demo *demo,
   // insertion path, and the bound min - step / 2 stays within 0.5 mm of the truth.
   out.clearance_step = 10 * o.resolution;
   out.clearance_margin = o.postprocess ? o.clearance_margin : 0;
-  out.min_clearance = path_min_clearance(world, out.guided.path, so.part_radius, out.clearance_step);
+  out.min_clearance =
+      path_min_clearance(world, out.guided.path, so.part_radius, out.clearance_step);
   return out;
 }
 
@@ -271,8 +273,7 @@ double path_min_clearance(const CollisionWorld &world, const std::vector<Eigen::
     const std::size_t n = static_cast<std::size_t>(std::max(1.0, std::ceil(sweep / step)));
     for (std::size_t k = 1; k <= n; ++k) {
       const Eigen::Isometry3d T =
-          k == n ? path[i + 1]
-                 : interpolate_pose(path[i], path[i + 1], static_cast<double>(k) / n);
+          k == n ? path[i + 1] : interpolate_pose(path[i], path[i + 1], static_cast<double>(k) / n);
       best = world.clearance(T, best);
     }
   }

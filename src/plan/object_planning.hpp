@@ -40,17 +40,18 @@ struct ObjectPlanOptions {
   double budget_growth = defaults::budget_growth;    // see guided_planner.hpp and dp_plan_def
   double split_try_time = defaults::split_try_time;  // see guided_planner.hpp and dp_plan_def
   double range = defaults::range;  // 0: the planner's own (DDRRTConnect: see dd_rrt_connect.hpp)
-  double checks_per_second = 0;  // > 0: budgets in validity checks (reproducible)
-  std::uint64_t max_checks = 0;  // > 0: the call ends after this many checks
-  double resolution = defaults::resolution;              // m: certified edge checks (se3_setup.hpp)
-  double clearance_margin = defaults::clearance_margin;  // m: kept by shortcut edges (path_postprocess.hpp)
+  double checks_per_second = 0;    // > 0: budgets in validity checks (reproducible)
+  std::uint64_t max_checks = 0;    // > 0: the call ends after this many checks
+  double resolution = defaults::resolution;  // m: certified edge checks (se3_setup.hpp)
+  double clearance_margin =
+      defaults::clearance_margin;  // m: kept by shortcut edges (path_postprocess.hpp)
   double max_step_m = 0;           // optional extra caps per checked step; 0 = none
   double max_step_rad = 0;
   double rotation_length = 0;  // m per rad; 0: the part's radius from its mesh
   std::size_t max_candidates = defaults::max_candidates;  // 0: no limit
   double min_separation_s = defaults::min_separation_s;
   double free_pose_radius = defaults::free_pose_radius;  // distance units (m)
-  dp_rank_def rank{};              // struct_size 0: dp_rank_def_init's defaults + spline
+  dp_rank_def rank{};  // struct_size 0: dp_rank_def_init's defaults + spline
   bool postprocess = true;
   bool subdivide = true;  // see above
   // Compliant slide, bisection bridge and approach slide before sampling (guided_planner.hpp).
@@ -61,18 +62,18 @@ struct ObjectPlanOptions {
 
 struct ObjectPlanResult {
   GuidedResult guided;
-  std::vector<std::size_t> candidates;  // ranked candidates (demo indices), in rank order
+  std::vector<std::size_t> candidates;     // ranked candidates (demo indices), in rank order
   std::size_t subdivision_candidates = 0;  // offered after them (see above)
-  double rotation_length = 0;           // the L used (m per rad)
-  int rank_coordinate = 0;              // DP_COORD_* fitted (0 without a demonstration)
-  double part_radius = 0;               // R of the certification (m)
-  double resolution = 0;                // certified: no point moved more between checks (m)
+  double rotation_length = 0;              // the L used (m per rad)
+  int rank_coordinate = 0;                 // DP_COORD_* fitted (0 without a demonstration)
+  double part_radius = 0;                  // R of the certification (m)
+  double resolution = 0;                   // certified: no point moved more between checks (m)
   // Smallest distance to the obstacles over the returned path's poses sampled every
   // clearance_step of point motion (vertices included); the true minimum along the path
   // is at least min_clearance - clearance_step / 2. NaN when there is no path.
   double min_clearance = 0;
   double clearance_step = 0;
-  double clearance_margin = 0;          // kept by post-processing's edges (m)
+  double clearance_margin = 0;  // kept by post-processing's edges (m)
 };
 
 // Samples a path every `step` of point motion (vertices included) and returns the

@@ -14,7 +14,9 @@ namespace {
 class EdgeChecker {
  public:
   EdgeChecker(const Se3Setup &setup, const StopCheck &stop, double margin = 0)
-      : setup_(setup), stop_(stop), margin_(margin),
+      : setup_(setup),
+        stop_(stop),
+        margin_(margin),
         scope_(setup.checker(), [&stop] { return stop(); }) {}
   // An edge on (a piece of) the path as planned: the certified check.
   bool ok(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b) const {
@@ -190,7 +192,8 @@ PostprocessResult postprocess_path(Se3Setup &setup, const Path &path, std::uint6
         !random_shortcuts(setup, edges, p, seed, options.shortcut_attempts) ||
         !cut_corners(setup, edges, p, options.smoothing_passes)) {
       if (stop()) {
-        r.note = "post-processing cut short by the time limit or a cancel; path returned as planned";
+        r.note =
+            "post-processing cut short by the time limit or a cancel; path returned as planned";
         return r;
       }
       r.note = "post-processing stopped at its time budget (PostprocessOptions::time_factor)";

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "plan/se3_setup.hpp"
 #include "core/stop_check.hpp"
+#include "plan/se3_setup.hpp"
 
 namespace dp::plan {
 

@@ -14,10 +14,10 @@ struct PlanParam {
   const char *name;
   const char *description;  // unit and meaning, one line
   double min_value;
-  double max_value;         // DBL_MAX: any finite value
-  bool min_exclusive;       // the minimum itself is refused
-  bool integer;             // whole numbers only
-  double default_value;     // from plan_defaults.hpp
+  double max_value;      // DBL_MAX: any finite value
+  bool min_exclusive;    // the minimum itself is refused
+  bool integer;          // whole numbers only
+  double default_value;  // from plan_defaults.hpp
 };
 
 // The table, in a fixed order (dp_plan_param_info's index).

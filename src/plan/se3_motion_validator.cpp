@@ -41,7 +41,6 @@ struct Edge {
   }
 };
 
-
 // Point motion between the poses of the boolean pre-pass that runs before a clearance
 // certification: a collision query costs a fraction of a distance query near contact,
 // so an edge that collides is usually rejected without any distance query.

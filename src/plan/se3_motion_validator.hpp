@@ -29,17 +29,17 @@ std::size_t edge_steps(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
 double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, double radius);
 // The same with R = radius_about(options, the edge's rotation axis): what the
 // certification uses.
-double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b, const Se3Options &options);
+double edge_sweep(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
+                  const Se3Options &options);
 
 // Checks edge a -> b (a is assumed valid, as in OMPL). Without a clearance function: the
 // poses at i / n, i = 1..n, n = edge_steps(). With one (the object planner's case): by
 // the clearance, proven down to intervals of 1e-4 x resolution of point motion and
-// never looser than the discrete rule: unordered, b first, then intervals halved coarse to fine until the
-// clearances at their ends prove them free (sum > the largest point motion across
-// them); ordered, conservative advancement from a.
-// ordered = false finds collisions sooner; ordered = true gives *last_valid_t (if
-// given), the last pose parameter known free.
-// Returns false on a collision or when the checker's interrupt hook fires.
+// never looser than the discrete rule: unordered, b first, then intervals halved coarse to fine
+// until the clearances at their ends prove them free (sum > the largest point motion across them);
+// ordered, conservative advancement from a. ordered = false finds collisions sooner; ordered = true
+// gives *last_valid_t (if given), the last pose parameter known free. Returns false on a collision
+// or when the checker's interrupt hook fires.
 bool check_edge(const PoseChecker &checker, const Eigen::Isometry3d &a, const Eigen::Isometry3d &b,
                 bool ordered, double *last_valid_t = nullptr);
 

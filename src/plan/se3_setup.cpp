@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "plan/ompl_log.hpp"
 #include "core/rng.hpp"
-#include "plan/se3_motion_validator.hpp"
 #include "plan/constrained_sampler.hpp"
+#include "plan/ompl_log.hpp"
+#include "plan/se3_motion_validator.hpp"
 #include "plan/seeded_sampler.hpp"
 
 namespace dp::plan {

@@ -7,15 +7,20 @@
 
 namespace dp::report {
 
-JointsPlot joints_plot_data(const dp_robot *robot, const dp_trajectory *traj, double velocity_scaling) {
+JointsPlot joints_plot_data(const dp_robot *robot, const dp_trajectory *traj,
+                            double velocity_scaling) {
   JointsPlot p;
   p.velocity_scaling = velocity_scaling;
-  p.t = fetch<double>([&](double *b, size_t c, size_t *n) { return dp_trajectory_times(traj, b, c, n); });
+  p.t = fetch<double>(
+      [&](double *b, size_t c, size_t *n) { return dp_trajectory_times(traj, b, c, n); });
   const size_t dof = dp_trajectory_dof(traj);
-  const auto q = fetch<double>([&](double *b, size_t c, size_t *n) { return dp_trajectory_positions(traj, b, c, n); }, dof);
-  const auto v = fetch<double>([&](double *b, size_t c, size_t *n) { return dp_trajectory_velocities(traj, b, c, n); }, dof);
+  const auto q = fetch<double>(
+      [&](double *b, size_t c, size_t *n) { return dp_trajectory_positions(traj, b, c, n); }, dof);
+  const auto v = fetch<double>(
+      [&](double *b, size_t c, size_t *n) { return dp_trajectory_velocities(traj, b, c, n); }, dof);
   std::vector<double> vmax(dp_robot_dof(robot));
-  if (!vmax.empty() && dp_robot_chain_limits(robot, vmax.data(), nullptr, vmax.size()) != DP_OK) vmax.assign(vmax.size(), 0);
+  if (!vmax.empty() && dp_robot_chain_limits(robot, vmax.data(), nullptr, vmax.size()) != DP_OK)
+    vmax.assign(vmax.size(), 0);
   dp_clear_error();
   for (size_t j = 0; j < dof; ++j) {
     JointsPlot::Joint joint;
@@ -29,7 +34,8 @@ JointsPlot joints_plot_data(const dp_robot *robot, const dp_trajectory *traj, do
     for (size_t k = 0; k < vmax.size(); ++k) {
       const int64_t model = dp_robot_chain_joint(robot, k);
       dp_joint_info info;
-      if (model < 0 || dp_robot_joint_info(robot, static_cast<size_t>(model), &info) != DP_OK) continue;
+      if (model < 0 || dp_robot_joint_info(robot, static_cast<size_t>(model), &info) != DP_OK)
+        continue;
       if (joint.name != info.name) continue;
       joint.prismatic = info.type == DP_JOINT_PRISMATIC;
       if (info.has_position_limits) joint.position_limits = std::make_pair(info.lower, info.upper);
@@ -47,7 +53,8 @@ svg::Figure joints_figure(const JointsPlot &p) {
   const double row = 190;
   f.width = 900;
   f.height = row * static_cast<double>(std::max<size_t>(p.joints.size(), 1));
-  const char *colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
+  const char *colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd",
+                          "#8c564b", "#e377c2", "#17becf", "#bcbd22"};
   for (size_t j = 0; j < p.joints.size(); ++j) {
     const auto &joint = p.joints[j];
     const std::string unit = joint.prismatic ? "m" : "rad";
@@ -75,7 +82,8 @@ svg::Figure joints_figure(const JointsPlot &p) {
       vel.rules.push_back({-joint.max_velocity, "-limit", "#d62728"});
       if (p.velocity_scaling > 0 && p.velocity_scaling < 1) {
         const double s = joint.max_velocity * p.velocity_scaling;
-        const std::string label = "scaled limit (x" + svg::tick_label(p.velocity_scaling, 0.01) + ")";
+        const std::string label =
+            "scaled limit (x" + svg::tick_label(p.velocity_scaling, 0.01) + ")";
         vel.rules.push_back({s, label, "#ff9896"});
         vel.rules.push_back({-s, "", "#ff9896"});
       }

@@ -18,7 +18,8 @@ void check(dp_status s) {
 
 std::vector<Point3> positions(const std::vector<double> &poses7) {
   std::vector<Point3> out;
-  for (size_t i = 0; i + 7 <= poses7.size(); i += 7) out.push_back({poses7[i], poses7[i + 1], poses7[i + 2]});
+  for (size_t i = 0; i + 7 <= poses7.size(); i += 7)
+    out.push_back({poses7[i], poses7[i + 1], poses7[i + 2]});
   return out;
 }
 
@@ -31,15 +32,19 @@ PathPlot::Obstacle obstacle(const dp_scene *scene, size_t i) {
   dp_mesh *raw = nullptr;
   check(dp_scene_obstacle_mesh(scene, i, &raw));
   std::unique_ptr<dp_mesh, void (*)(dp_mesh *)> mesh(raw, dp_mesh_destroy);
-  const auto v = fetch<double>([&](double *b, size_t c, size_t *n) { return dp_mesh_vertices(mesh.get(), b, c, n); }, 3);
-  const auto t = fetch<uint32_t>([&](uint32_t *b, size_t c, size_t *n) { return dp_mesh_triangles(mesh.get(), b, c, n); }, 3);
+  const auto v = fetch<double>(
+      [&](double *b, size_t c, size_t *n) { return dp_mesh_vertices(mesh.get(), b, c, n); }, 3);
+  const auto t = fetch<uint32_t>(
+      [&](uint32_t *b, size_t c, size_t *n) { return dp_mesh_triangles(mesh.get(), b, c, n); }, 3);
   auto world = [&](uint32_t k) {
     Point3 p;
     for (int r = 0; r < 3; ++r)
-      p[r] = m[4 * r] * v[3 * k] + m[4 * r + 1] * v[3 * k + 1] + m[4 * r + 2] * v[3 * k + 2] + m[4 * r + 3];
+      p[r] = m[4 * r] * v[3 * k] + m[4 * r + 1] * v[3 * k + 1] + m[4 * r + 2] * v[3 * k + 2] +
+             m[4 * r + 3];
     return p;
   };
-  for (size_t k = 0; k + 3 <= t.size(); k += 3) o.triangles.push_back({world(t[k]), world(t[k + 1]), world(t[k + 2])});
+  for (size_t k = 0; k + 3 <= t.size(); k += 3)
+    o.triangles.push_back({world(t[k]), world(t[k + 1]), world(t[k + 2])});
   return o;
 }
 
@@ -62,7 +67,8 @@ svg::Shape project(const PathPlot::Obstacle &o, int a, int b, bool first) {
   using Key = std::array<long long, 3>;
   std::map<std::pair<Key, Key>, std::vector<int>> faces_of_edge;
   for (const auto &tri : o.triangles) {
-    const double area = (tri[1][a] - tri[0][a]) * (tri[2][b] - tri[0][b]) - (tri[2][a] - tri[0][a]) * (tri[1][b] - tri[0][b]);
+    const double area = (tri[1][a] - tri[0][a]) * (tri[2][b] - tri[0][b]) -
+                        (tri[2][a] - tri[0][a]) * (tri[1][b] - tri[0][b]);
     const double scale = 1e-12;  // m^2: below it the face is edge-on
     const int side = area > scale ? 1 : area < -scale ? -1 : 0;
     if (side != 0) {
@@ -81,9 +87,12 @@ svg::Shape project(const PathPlot::Obstacle &o, int a, int b, bool first) {
   std::set<std::pair<std::pair<long long, long long>, std::pair<long long, long long>>> drawn;
   for (const auto &[edge, sides] : faces_of_edge) {
     // The first side by value: C++17 lambdas cannot capture a structured binding (clang).
-    const bool outline = sides.size() == 1 || std::any_of(sides.begin(), sides.end(), [first = sides[0]](int x) { return x != first; });
+    const bool outline =
+        sides.size() == 1 ||
+        std::any_of(sides.begin(), sides.end(), [first = sides[0]](int x) { return x != first; });
     if (!outline) continue;
-    std::pair<long long, long long> p0{edge.first[a], edge.first[b]}, p1{edge.second[a], edge.second[b]};
+    std::pair<long long, long long> p0{edge.first[a], edge.first[b]},
+        p1{edge.second[a], edge.second[b]};
     if (p0 == p1) continue;  // seen end-on
     if (p1 < p0) std::swap(p0, p1);
     if (!drawn.insert({p0, p1}).second) continue;  // the same line from the far side
@@ -96,20 +105,25 @@ svg::Shape project(const PathPlot::Obstacle &o, int a, int b, bool first) {
 
 PathPlot path_plot_data(const dp_scene *scene, const dp_demo *demo, const dp_path *path) {
   PathPlot p;
-  for (size_t i = 0; i < dp_scene_obstacle_count(scene); ++i) p.obstacles.push_back(obstacle(scene, i));
+  for (size_t i = 0; i < dp_scene_obstacle_count(scene); ++i)
+    p.obstacles.push_back(obstacle(scene, i));
   double pose[7];
   if (dp_scene_start(scene, pose) == DP_OK) p.start = Point3{pose[0], pose[1], pose[2]};
   if (dp_scene_goal(scene, pose) == DP_OK) p.goal = Point3{pose[0], pose[1], pose[2]};
   dp_clear_error();
   if (demo) {
-    p.demo = positions(fetch<double>([&](double *b, size_t c, size_t *n) { return dp_demo_poses(demo, b, c, n); }, 7));
+    p.demo = positions(fetch<double>(
+        [&](double *b, size_t c, size_t *n) { return dp_demo_poses(demo, b, c, n); }, 7));
   }
   if (path) {
-    p.path = positions(fetch<double>([&](double *b, size_t c, size_t *n) { return dp_path_poses(path, b, c, n); }, 7));
-    p.raw_path =
-        positions(fetch<double>([&](double *b, size_t c, size_t *n) { return dp_path_raw_poses(path, b, c, n); }, 7));
+    p.path = positions(fetch<double>(
+        [&](double *b, size_t c, size_t *n) { return dp_path_poses(path, b, c, n); }, 7));
+    p.raw_path = positions(fetch<double>(
+        [&](double *b, size_t c, size_t *n) { return dp_path_raw_poses(path, b, c, n); }, 7));
     if (demo)
-      for (uint64_t i : fetch<uint64_t>([&](uint64_t *b, size_t c, size_t *n) { return dp_path_used_keyposes(path, b, c, n); }))
+      for (uint64_t i : fetch<uint64_t>([&](uint64_t *b, size_t c, size_t *n) {
+             return dp_path_used_keyposes(path, b, c, n);
+           }))
         if (i < p.demo.size()) p.used.push_back({i, p.demo[i]});
   }
   return p;
@@ -118,7 +132,9 @@ PathPlot path_plot_data(const dp_scene *scene, const dp_demo *demo, const dp_pat
 svg::Figure path_figure(const PathPlot &p) {
   svg::Figure f;
   f.id = "path";
-  f.title = "The part's path in the xy, xz and yz planes, with the obstacles, the demonstration and the used key poses";
+  f.title =
+      "The part's path in the xy, xz and yz planes, with the obstacles, the demonstration and the "
+      "used key poses";
   f.width = 1080;
   f.height = 400;
   // The view frames the motion (path, demonstration, start, goal), not a large base plate.
@@ -164,9 +180,11 @@ svg::Figure path_figure(const PathPlot &p) {
       ax.lo = (lo[c] - pad) * 1000;
       ax.hi = (hi[c] + pad) * 1000;
     }
-    for (size_t i = 0; i < p.obstacles.size(); ++i) panel.shapes.push_back(project(p.obstacles[i], a, b, i == 0 && k == 0));
+    for (size_t i = 0; i < p.obstacles.size(); ++i)
+      panel.shapes.push_back(project(p.obstacles[i], a, b, i == 0 && k == 0));
     // The legend is spread over the three panels (each is narrow): `in` is the panel of this entry.
-    auto line = [&](const std::vector<Point3> &pts, const char *name, const char *color, double width, int in) {
+    auto line = [&](const std::vector<Point3> &pts, const char *name, const char *color,
+                    double width, int in) {
       svg::Line l{k == in ? name : "", color, {}, {}, width};
       for (const auto &q : pts) l.x.push_back(q[a] * 1000), l.y.push_back(q[b] * 1000);
       panel.lines.push_back(std::move(l));
@@ -178,9 +196,12 @@ svg::Figure path_figure(const PathPlot &p) {
     }
     if (!p.path.empty()) line(p.path, "planned path", "#ff7f0e", 2.2, 1);
     for (const auto &u : p.used)
-      panel.marks.push_back({u.p[a] * 1000, u.p[b] * 1000, "#" + std::to_string(u.index), "#d62728", 4});
-    if (p.start) panel.marks.push_back({(*p.start)[a] * 1000, (*p.start)[b] * 1000, "start", "#2ca02c", 4.5});
-    if (p.goal) panel.marks.push_back({(*p.goal)[a] * 1000, (*p.goal)[b] * 1000, "goal", "#8c564b", 4.5});
+      panel.marks.push_back(
+          {u.p[a] * 1000, u.p[b] * 1000, "#" + std::to_string(u.index), "#d62728", 4});
+    if (p.start)
+      panel.marks.push_back({(*p.start)[a] * 1000, (*p.start)[b] * 1000, "start", "#2ca02c", 4.5});
+    if (p.goal)
+      panel.marks.push_back({(*p.goal)[a] * 1000, (*p.goal)[b] * 1000, "goal", "#8c564b", 4.5});
     if (k == 2) panel.mark_legend = {{"used key pose (#index)", "#d62728"}};
     f.panels.push_back(std::move(panel));
   }

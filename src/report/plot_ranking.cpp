@@ -16,12 +16,12 @@ RankingPlot ranking_plot_data(const dp_ranking *ranking, const dp_path *path) {
   p.coordinate = name ? name : "?";
   p.angular = coord >= DP_COORD_ROLL;
   p.order = dp_ranking_derivative_order(ranking);
-  const auto keys = fetch<dp_keypose>([&](dp_keypose *b, size_t c, size_t *n) {
-    return dp_ranking_keyposes(ranking, b, c, n);
-  });
+  const auto keys = fetch<dp_keypose>(
+      [&](dp_keypose *b, size_t c, size_t *n) { return dp_ranking_keyposes(ranking, b, c, n); });
   std::vector<uint64_t> used;
   if (path)
-    used = fetch<uint64_t>([&](uint64_t *b, size_t c, size_t *n) { return dp_path_used_keyposes(path, b, c, n); });
+    used = fetch<uint64_t>(
+        [&](uint64_t *b, size_t c, size_t *n) { return dp_path_used_keyposes(path, b, c, n); });
 
   std::vector<const dp_keypose *> by_index(keys.size());
   for (const auto &k : keys)
@@ -33,14 +33,17 @@ RankingPlot ranking_plot_data(const dp_ranking *ranking, const dp_path *path) {
   }
   for (size_t r = 0; r < keys.size(); ++r) {
     const bool is_used = std::find(used.begin(), used.end(), keys[r].index) != used.end();
-    if (r < kTopKeys || is_used) p.keys.push_back({r + 1, keys[r].index, keys[r].t, keys[r].value, keys[r].derivative, is_used});
+    if (r < kTopKeys || is_used)
+      p.keys.push_back(
+          {r + 1, keys[r].index, keys[r].t, keys[r].value, keys[r].derivative, is_used});
   }
   if (keys.size() >= 2) {
     const size_t n = std::clamp<size_t>(keys.size() * 4, 200, 2000);
     p.curve_t.resize(n);
     p.curve_value.resize(n);
     p.curve_derivative.resize(n);
-    const dp_status s = dp_ranking_curve(ranking, n, p.curve_t.data(), p.curve_value.data(), p.curve_derivative.data());
+    const dp_status s = dp_ranking_curve(ranking, n, p.curve_t.data(), p.curve_value.data(),
+                                         p.curve_derivative.data());
     if (s != DP_OK) throw_status(s);
   }
   return p;
@@ -73,10 +76,11 @@ svg::Figure ranking_figure(const RankingPlot &p) {
 
   svg::Panel deriv = value;
   deriv.top = 300;
-  deriv.title = "Derivative D" + std::to_string(p.order) + " of the fit: poses ranked by |D" + std::to_string(p.order) +
-                "|";
+  deriv.title = "Derivative D" + std::to_string(p.order) + " of the fit: poses ranked by |D" +
+                std::to_string(p.order) + "|";
   deriv.y.label = "D" + std::to_string(p.order) + " (" + dunit + ")";
-  deriv.lines = {{"D" + std::to_string(p.order), "#2ca02c", p.curve_t, scaled(p.curve_derivative), 1.8}};
+  deriv.lines = {
+      {"D" + std::to_string(p.order), "#2ca02c", p.curve_t, scaled(p.curve_derivative), 1.8}};
   deriv.rules.push_back({0, "", "#999999"});
 
   for (const auto &key : p.keys) {
@@ -91,7 +95,8 @@ svg::Figure ranking_figure(const RankingPlot &p) {
   }
   // One time axis for both panels.
   if (!p.t.empty()) {
-    double lo = *std::min_element(p.t.begin(), p.t.end()), hi = *std::max_element(p.t.begin(), p.t.end());
+    double lo = *std::min_element(p.t.begin(), p.t.end()),
+           hi = *std::max_element(p.t.begin(), p.t.end());
     if (hi > lo && std::isfinite(lo) && std::isfinite(hi)) {
       const double pad = (hi - lo) * 0.02;
       value.x.lo = deriv.x.lo = lo - pad;

@@ -21,10 +21,10 @@ using Point3 = std::array<double, 3>;
 // (a) The ranked coordinate against time: the demonstration's values, the fitted curve,
 // its derivative D_n, the best-ranked poses and the key poses the path used.
 struct RankingPlot {
-  std::string coordinate;  // "x" .. "yaw", "angle"
-  bool angular = false;    // rad (shown in degrees) rather than m (shown in mm)
-  int order = 1;           // derivative order
-  std::vector<double> t, value;                               // every pose, index order
+  std::string coordinate;        // "x" .. "yaw", "angle"
+  bool angular = false;          // rad (shown in degrees) rather than m (shown in mm)
+  int order = 1;                 // derivative order
+  std::vector<double> t, value;  // every pose, index order
   std::vector<double> curve_t, curve_value, curve_derivative;  // the fit, sampled
   struct Key {
     size_t rank;  // 1 = best
@@ -53,7 +53,8 @@ struct PathPlot {
   std::vector<Key> used;
   std::optional<Point3> start, goal;
 };
-PathPlot path_plot_data(const dp_scene *scene, const dp_demo *demo_or_null, const dp_path *path_or_null);
+PathPlot path_plot_data(const dp_scene *scene, const dp_demo *demo_or_null,
+                        const dp_path *path_or_null);
 svg::Figure path_figure(const PathPlot &plot);
 
 // (c) Joint positions and velocities against their limits.
@@ -69,7 +70,8 @@ struct JointsPlot {
   std::vector<Joint> joints;
   double velocity_scaling = 1;  // what the timing applied to max_velocity
 };
-JointsPlot joints_plot_data(const dp_robot *robot, const dp_trajectory *trajectory, double velocity_scaling);
+JointsPlot joints_plot_data(const dp_robot *robot, const dp_trajectory *trajectory,
+                            double velocity_scaling);
 svg::Figure joints_figure(const JointsPlot &plot);
 
 // (d) Clearance (distance to the nearest obstacle) along the path.

@@ -48,8 +48,8 @@ class Builder {
     const UrdfJoint &joint = model_.joints[j];
     require(joint.type != JointType::floating && joint.type != JointType::planar,
             DP_ERR_UNSUPPORTED,
-            "joint " + quote(joint.name) + " on the chain " + chain_.base + " -> " +
-                chain_.tip + " is " + joint_type_name(joint.type) +
+            "joint " + quote(joint.name) + " on the chain " + chain_.base + " -> " + chain_.tip +
+                " is " + joint_type_name(joint.type) +
                 "; chains support revolute, continuous, prismatic and fixed joints");
     if (down) pending_ = pending_ * joint.origin;
     if (joint.moves()) emit(j, down ? 1.0 : -1.0);
@@ -152,10 +152,10 @@ void check_joint_vector(const Chain &chain, const double *q, size_t n, bool with
                         const std::string &what) {
   require(q != nullptr || n == 0, DP_ERR_NULL_POINTER, what + " is NULL");
   if (n != static_cast<size_t>(chain.dof()))
-    throw Error(DP_ERR_INVALID_ARGUMENT,
-                what + " has " + std::to_string(n) + " values; the chain " + chain.base + " -> " +
-                    chain.tip + " has " + std::to_string(chain.dof()) + " joints (" +
-                    chain.variable_list() + ")");
+    throw Error(DP_ERR_INVALID_ARGUMENT, what + " has " + std::to_string(n) +
+                                             " values; the chain " + chain.base + " -> " +
+                                             chain.tip + " has " + std::to_string(chain.dof()) +
+                                             " joints (" + chain.variable_list() + ")");
   require_finite(q, n, what);
   if (!within_limits) return;
   for (size_t i = 0; i < n; ++i) {
@@ -163,11 +163,10 @@ void check_joint_vector(const Chain &chain, const double *q, size_t n, bool with
     if (!l.has_position) continue;
     constexpr double margin = 1e-9;
     if (q[i] < l.lower - margin || q[i] > l.upper + margin)
-      throw Error(DP_ERR_OUT_OF_RANGE, what + "[" + std::to_string(i) + "] (" +
-                                           chain.variables[i].name + ") is " +
-                                           std::to_string(q[i]) + ", outside its limits [" +
-                                           std::to_string(l.lower) + ", " +
-                                           std::to_string(l.upper) + "]");
+      throw Error(DP_ERR_OUT_OF_RANGE,
+                  what + "[" + std::to_string(i) + "] (" + chain.variables[i].name + ") is " +
+                      std::to_string(q[i]) + ", outside its limits [" + std::to_string(l.lower) +
+                      ", " + std::to_string(l.upper) + "]");
   }
 }
 

@@ -142,8 +142,8 @@ class Solver {
       bool frozen = false;
       for (int i = 0; i < q.size(); ++i) {
         if (!ranges_.clamp[i] || Jw.col(i).isZero(0)) continue;
-        const bool out = (q[i] <= ranges_.lower[i] && dq[i] < 0) ||
-                         (q[i] >= ranges_.upper[i] && dq[i] > 0);
+        const bool out =
+            (q[i] <= ranges_.lower[i] && dq[i] < 0) || (q[i] >= ranges_.upper[i] && dq[i] > 0);
         if (out) {
           Jw.col(i).setZero();
           frozen = true;
@@ -226,7 +226,8 @@ IkResult solve_ik(const Chain &chain, const Isometry &target, const double *seed
     if (result.attempts > 0 && options.should_stop && options.should_stop()) break;
     if (result.attempts > 0) {
       const Ranges &r = solver.ranges();
-      for (int i = 0; i < chain.dof(); ++i) start[i] = r.lower[i] + (r.upper[i] - r.lower[i]) * uniform();
+      for (int i = 0; i < chain.dof(); ++i)
+        start[i] = r.lower[i] + (r.upper[i] - r.lower[i]) * uniform();
     }
     Solver::Attempt a = solver.run(start);
     result.iterations += a.iterations;
@@ -245,9 +246,9 @@ IkResult solve_ik(const Chain &chain, const Isometry &target, const double *seed
     nearest_to_seed(chain, q_seed, a.q);
     s.q = a.q;
     s.distance_to_seed = (a.q - q_seed).norm();
-    const bool known = std::any_of(result.solutions.begin(), result.solutions.end(), [&](const IkSolution &o) {
-      return (o.q - s.q).norm() <= options.distinct_distance;
-    });
+    const bool known = std::any_of(
+        result.solutions.begin(), result.solutions.end(),
+        [&](const IkSolution &o) { return (o.q - s.q).norm() <= options.distinct_distance; });
     if (!known) result.solutions.push_back(s);
     if (static_cast<int>(result.solutions.size()) >= options.max_solutions) {
       ++result.attempts;

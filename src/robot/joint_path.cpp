@@ -15,7 +15,8 @@ constexpr double reversal_margin = 1e-6;
 
 }  // namespace
 
-JointPath::JointPath(const double *waypoints, size_t n, int dof, double tolerance, CallLimits *limits)
+JointPath::JointPath(const double *waypoints, size_t n, int dof, double tolerance,
+                     CallLimits *limits)
     : dof_(dof) {
   const char *doing = "building the blended joint path";
   std::vector<Eigen::VectorXd> pts;
@@ -49,8 +50,8 @@ JointPath::JointPath(const double *waypoints, size_t n, int dof, double toleranc
     }
     const double half = angle[i] / 2;
     // The arc's midpoint lies cut * (1 - cos) / sin from the corner: keep that <= tolerance.
-    cut[i] = std::min({len[i - 1] / 2, len[i] / 2,
-                       tolerance * std::sin(half) / (1 - std::cos(half))});
+    cut[i] =
+        std::min({len[i - 1] / 2, len[i] / 2, tolerance * std::sin(half) / (1 - std::cos(half))});
   }
   for (size_t j = 0; j + 1 < m; ++j) {
     stop_every(limits, j, doing);

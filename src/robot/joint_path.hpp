@@ -30,7 +30,8 @@ class JointPath {
   // waypoints: n * dof doubles, row-major, finite (unchecked). Consecutive duplicates are
   // dropped. tolerance >= 0 (0: no blends, every corner is a stop).
   // limits (may be null) is polled along the waypoints; throws TIMEOUT / CANCELLED.
-  JointPath(const double *waypoints, size_t n, int dof, double tolerance, CallLimits *limits = nullptr);
+  JointPath(const double *waypoints, size_t n, int dof, double tolerance,
+            CallLimits *limits = nullptr);
 
   int dof() const { return dof_; }
   double length() const { return length_; }
@@ -42,8 +43,8 @@ class JointPath {
 
  private:
   void add_line(const Eigen::VectorXd &a, const Eigen::VectorXd &b);
-  void add_arc(const Eigen::VectorXd &start, const Eigen::VectorXd &y1,
-               const Eigen::VectorXd &y2, double radius, double angle);
+  void add_arc(const Eigen::VectorXd &start, const Eigen::VectorXd &y1, const Eigen::VectorXd &y2,
+               double radius, double angle);
   Piece &append(bool arc, double length);
 
   int dof_ = 0;

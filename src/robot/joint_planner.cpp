@@ -36,8 +36,9 @@ namespace {
 
 // Greedy shortcut: from each kept waypoint jump to the farthest later one that a valid
 // straight segment reaches.
-std::vector<std::vector<double>> shortcut(const std::vector<std::vector<double>> &path, double resolution,
-                                          const ConfigValid &valid, const std::function<bool()> &stop) {
+std::vector<std::vector<double>> shortcut(const std::vector<std::vector<double>> &path,
+                                          double resolution, const ConfigValid &valid,
+                                          const std::function<bool()> &stop) {
   std::vector<std::vector<double>> out{path.front()};
   size_t i = 0;
   while (i + 1 < path.size()) {
@@ -96,7 +97,8 @@ JointPlan plan_joint_path(const std::vector<double> &a, const std::vector<double
   planner->setSeed(static_cast<unsigned long>(options.random_seed));
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition([&stop] { return stop(); }));
+  const ob::PlannerStatus status =
+      planner->solve(ob::PlannerTerminationCondition([&stop] { return stop(); }));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     out.status = stop() ? JointPlanStatus::stopped : JointPlanStatus::failed;
     return out;

@@ -14,7 +14,8 @@ Mesh load_urdf_mesh(const std::string &path, CallLimits *limits) {
 }
 
 LinkMeshes load_link_meshes(const RobotModel &model, CallLimits *limits) {
-  return load_link_meshes(model, [limits](const std::string &path) { return load_urdf_mesh(path, limits); }, limits);
+  return load_link_meshes(
+      model, [limits](const std::string &path) { return load_urdf_mesh(path, limits); }, limits);
 }
 
 LinkMeshes load_link_meshes(const RobotModel &model, const MeshLoader &loader, CallLimits *limits) {
@@ -27,10 +28,12 @@ LinkMeshes load_link_meshes(const RobotModel &model, const MeshLoader &loader, C
         meshes.push_back(nullptr);
         continue;
       }
-      const auto key = std::make_pair(s.mesh_path, std::array<double, 3>{s.mesh_scale.x(), s.mesh_scale.y(), s.mesh_scale.z()});
+      const auto key = std::make_pair(
+          s.mesh_path, std::array<double, 3>{s.mesh_scale.x(), s.mesh_scale.y(), s.mesh_scale.z()});
       auto it = cache.find(key);
       if (it == cache.end()) {
-        const std::string who = model.source + ": link '" + link.name + "': collision mesh '" + s.mesh_uri + "'";
+        const std::string who =
+            model.source + ": link '" + link.name + "': collision mesh '" + s.mesh_uri + "'";
         try {
           stop_if(limits, "loading the link meshes");
           Mesh m = loader(s.mesh_path);

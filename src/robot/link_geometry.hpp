@@ -30,7 +30,8 @@ struct LinkMeshes {
 // Throws the loader's error (IO, PARSE, BAD_MESH, UNSUPPORTED...) with the link and the
 // mesh URI in front of its message; TIMEOUT / CANCELLED from limits (polled before every
 // file; null: no limit), which the default loader also polls while a file is parsed.
-LinkMeshes load_link_meshes(const RobotModel &model, const MeshLoader &loader, CallLimits *limits = nullptr);
+LinkMeshes load_link_meshes(const RobotModel &model, const MeshLoader &loader,
+                            CallLimits *limits = nullptr);
 // With load_urdf_mesh(path, limits).
 LinkMeshes load_link_meshes(const RobotModel &model, CallLimits *limits = nullptr);
 

@@ -13,8 +13,10 @@ Isometry joint_transform(const UrdfJoint &joint, double value) {
     case JointType::revolute:
     case JointType::continuous:
       return joint.origin * Eigen::AngleAxisd(value, joint.axis);
-    case JointType::prismatic: return joint.origin * Eigen::Translation3d(value * joint.axis);
-    default: return joint.origin;  // fixed; floating and planar stay at their origin
+    case JointType::prismatic:
+      return joint.origin * Eigen::Translation3d(value * joint.axis);
+    default:
+      return joint.origin;  // fixed; floating and planar stay at their origin
   }
 }
 
@@ -27,7 +29,8 @@ LinkPoses::LinkPoses(const RobotModel &model, std::vector<double> rest)
       if (l.has_position) rest_[j] = std::clamp(0.0, l.lower, l.upper);
     }
   }
-  require(rest_.size() == model.joints.size(), DP_ERR_INTERNAL, "rest values do not match the joints");
+  require(rest_.size() == model.joints.size(), DP_ERR_INTERNAL,
+          "rest values do not match the joints");
   apply_mimic(rest_);
   // Breadth-first from the root: every joint comes after the joint above its parent.
   std::vector<int> links{model.root_link};
@@ -60,8 +63,8 @@ void LinkPoses::from_root(const std::vector<double> &values, std::vector<Isometr
   }
 }
 
-void LinkPoses::in_world(const std::vector<double> &values, int frame, const Isometry &world_T_frame,
-                         std::vector<Isometry> &out) const {
+void LinkPoses::in_world(const std::vector<double> &values, int frame,
+                         const Isometry &world_T_frame, std::vector<Isometry> &out) const {
   from_root(values, out);
   const Isometry world_T_root = world_T_frame * out[frame].inverse();
   for (Isometry &T : out) T = world_T_root * T;

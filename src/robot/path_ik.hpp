@@ -30,7 +30,7 @@ struct PathIkOptions {
 
 struct PathIkResult {
   int dof = 0;
-  std::vector<double> joints;  // count * dof: the solution, or the closest configuration
+  std::vector<double> joints;   // count * dof: the solution, or the closest configuration
   std::vector<uint8_t> solved;  // per sample
   std::vector<size_t> breaks;   // samples i > 0 whose step from i - 1 is a break, and unsolved ones
   bool complete() const { return breaks.empty(); }

@@ -58,8 +58,8 @@ std::string resolve_resource(const std::string &uri, const std::string &base_dir
     const size_t slash = tail.find('/');
     require(slash != std::string::npos && slash > 0 && slash + 1 < tail.size(), DP_ERR_PARSE,
             "'" + uri + "' is not package://<package>/<path>");
-    return resolve_package(tail.substr(0, slash), tail.substr(slash + 1), base_dir,
-                           package_dirs, tried);
+    return resolve_package(tail.substr(0, slash), tail.substr(slash + 1), base_dir, package_dirs,
+                           tried);
   }
   std::string path = uri;
   if (uri.rfind(file, 0) == 0) {

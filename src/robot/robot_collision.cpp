@@ -14,12 +14,12 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "core/input_limits.hpp"
-#include "core/utf8.hpp"
-#include "core/xml_depth.hpp"
 #include "core/input_file.hpp"
+#include "core/input_limits.hpp"
 #include "core/log.hpp"
 #include "core/stop.hpp"
+#include "core/utf8.hpp"
+#include "core/xml_depth.hpp"
 #include "geometry/fcl_bvh.hpp"
 
 namespace dp {
@@ -62,10 +62,14 @@ bool collide(const fcl::CollisionGeometryd *a, const Isometry &ta, const fcl::Co
 
 const char *pair_reason_name(PairReason reason) {
   switch (reason) {
-    case PairReason::srdf: return "srdf";
-    case PairReason::adjacent: return "adjacent";
-    case PairReason::never: return "never";
-    case PairReason::always: return "always";
+    case PairReason::srdf:
+      return "srdf";
+    case PairReason::adjacent:
+      return "adjacent";
+    case PairReason::never:
+      return "never";
+    case PairReason::always:
+      return "always";
   }
   return "unknown";
 }
@@ -153,7 +157,8 @@ RobotCollision::RobotCollision(std::shared_ptr<const RobotModel> model, const Li
                                CallLimits *limits)
     : model_(std::move(model)), poses_(*model_, std::move(rest)), impl_(std::make_unique<Impl>()) {
   const RobotModel &m = *model_;
-  require(meshes.meshes.size() == m.links.size(), DP_ERR_INTERNAL, "link meshes do not match the model");
+  require(meshes.meshes.size() == m.links.size(), DP_ERR_INTERNAL,
+          "link meshes do not match the model");
   std::map<const Mesh *, std::shared_ptr<const Bvh>> built;
   impl_->shapes.resize(m.links.size());
   for (size_t l = 0; l < m.links.size(); ++l) {
@@ -176,7 +181,8 @@ RobotCollision::RobotCollision(std::shared_ptr<const RobotModel> model, const Li
           break;
         case ShapeType::mesh: {
           const std::shared_ptr<const Mesh> &mesh = meshes.meshes[l].at(s);
-          require(mesh != nullptr, DP_ERR_INTERNAL, "link '" + m.links[l].name + "': mesh not loaded");
+          require(mesh != nullptr, DP_ERR_INTERNAL,
+                  "link '" + m.links[l].name + "': mesh not loaded");
           auto &slot = built[mesh.get()];
           if (!slot) {
             stop_if(limits, "building the collision hierarchies of the link meshes");
@@ -219,7 +225,8 @@ void RobotCollision::compute_pairs(const SelfCollisionOptions &options, CallLimi
       const int a = m.find_link(na), b = m.find_link(nb);
       if (a < 0 || b < 0) {
         log(DP_LOG_WARNING, "SRDF disables collisions of '" + na + "' and '" + nb +
-                                "', but the robot has no link '" + (a < 0 ? na : nb) + "': skipped");
+                                "', but the robot has no link '" + (a < 0 ? na : nb) +
+                                "': skipped");
         continue;
       }
       if (a != b) disabled.emplace(key(a, b), PairReason::srdf);
@@ -242,7 +249,8 @@ void RobotCollision::compute_pairs(const SelfCollisionOptions &options, CallLimi
     std::vector<std::pair<int, int>> candidates;
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b)
-        if (has_geometry(a) && has_geometry(b) && !disabled.count({a, b})) candidates.emplace_back(a, b);
+        if (has_geometry(a) && has_geometry(b) && !disabled.count({a, b}))
+          candidates.emplace_back(a, b);
     std::vector<int> hits(candidates.size(), 0);
     std::mt19937_64 rng(options.random_seed);
     const auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
@@ -287,7 +295,8 @@ RobotContact RobotCollision::check(const std::vector<Isometry> &w, const Obstacl
       for (const Shape &s : impl_->shapes[l]) {
         const Isometry t = w[l] * s.link_T_shape;
         for (size_t k = 0; k < o.bvhs.size(); ++k) {
-          if (!sphere_reaches_box(t.translation(), s.radius, o.world_min[k], o.world_max[k])) continue;
+          if (!sphere_reaches_box(t.translation(), s.radius, o.world_min[k], o.world_max[k]))
+            continue;
           if (collide(s.geometry.get(), t, o.bvhs[k].get(), o.poses[k])) {
             c.link = static_cast<int>(l);
             c.obstacle = static_cast<int>(k);

@@ -43,7 +43,7 @@ struct SelfCollisionOptions {
   // Disabled pairs by name (an SRDF's). When set (has_srdf), nothing is computed.
   bool has_srdf = false;
   std::vector<std::pair<std::string, std::string>> srdf_pairs;
-  int samples = 1000;      // random configurations for the never/always test; >= 10
+  int samples = 1000;  // random configurations for the never/always test; >= 10
   uint64_t random_seed = 0;
 };
 

@@ -10,13 +10,13 @@
 #include "core/deadline.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/rng.hpp"
 #include "core/stop.hpp"
+#include "core/stop_check.hpp"
 #include "plan/free_pose_search.hpp"
 #include "plan/object_planning.hpp"
-#include "core/rng.hpp"
 #include "plan/se3_motion_validator.hpp"
 #include "plan/se3_setup.hpp"
-#include "core/stop_check.hpp"
 #include "robot/joint_path.hpp"
 #include "robot/joint_planner.hpp"
 #include "robot/kinematics.hpp"
@@ -33,7 +33,8 @@ struct Interrupted {
 
 void check_options(const Chain &chain, const RobotPlanOptions &o) {
   const auto positive = [](double v, const char *name) {
-    require(std::isfinite(v) && v > 0, DP_ERR_OUT_OF_RANGE, std::string(name) + " must be finite and > 0");
+    require(std::isfinite(v) && v > 0, DP_ERR_OUT_OF_RANGE,
+            std::string(name) + " must be finite and > 0");
   };
   positive(o.max_translation_step, "max_translation_step");
   positive(o.max_rotation_step, "max_rotation_step");
@@ -43,8 +44,8 @@ void check_options(const Chain &chain, const RobotPlanOptions &o) {
   positive(o.min_clearance, "min_clearance");
   positive(o.detour_clearance, "detour_clearance");
   positive(o.max_deviation, "max_deviation");
-  require(o.world_T_base.matrix().allFinite() && o.object_T_tool.matrix().allFinite(), DP_ERR_NOT_FINITE,
-          "world_T_base or object_T_tool is not finite");
+  require(o.world_T_base.matrix().allFinite() && o.object_T_tool.matrix().allFinite(),
+          DP_ERR_NOT_FINITE, "world_T_base or object_T_tool is not finite");
   if (!o.seed.empty()) check_joint_vector(chain, o.seed.data(), o.seed.size(), true, "seed");
 }
 
@@ -59,10 +60,15 @@ class Checker {
  public:
   Checker(const Chain &chain, const RobotCollision &collision, const Scene &scene,
           const RobotPlanOptions &o)
-      : chain_(chain), collision_(collision), scene_(scene), options_(o),
-        obstacles_(scene), tool_T_object_(o.object_T_tool.inverse()),
+      : chain_(chain),
+        collision_(collision),
+        scene_(scene),
+        options_(o),
+        obstacles_(scene),
+        tool_T_object_(o.object_T_tool.inverse()),
         base_link_(collision.model().find_link(chain.base)) {
-    require(base_link_ >= 0, DP_ERR_INTERNAL, "the chain's base is not a link of the collision model");
+    require(base_link_ >= 0, DP_ERR_INTERNAL,
+            "the chain's base is not a link of the collision model");
   }
 
   bool valid(const double *q) {
@@ -108,7 +114,8 @@ class Checker {
   // stage on the twisted puzzle.
   double clearance(const Isometry &world_T_object, double cap = INFINITY) {
     ++object_checks_;
-    const double c = scene_.world().clearance(world_T_object, std::max(cap, options_.min_clearance));
+    const double c =
+        scene_.world().clearance(world_T_object, std::max(cap, options_.min_clearance));
     if (c <= 0) {
       const int hit = scene_.world().first_collision(world_T_object);
       reason_ = hit >= 0 ? "the held object with obstacle '" + scene_.obstacles()[hit].name + "'"
@@ -125,7 +132,8 @@ class Checker {
   // For messages only (a full distance query): "obstacle 'name'".
   std::string nearest_obstacle(const Isometry &world_T_object) const {
     const DistanceQuery d = scene_.world().distance(world_T_object);
-    return d.obstacle >= 0 ? "obstacle '" + scene_.obstacles()[d.obstacle].name + "'" : "an obstacle";
+    return d.obstacle >= 0 ? "obstacle '" + scene_.obstacles()[d.obstacle].name + "'"
+                           : "an obstacle";
   }
 
   const Chain &chain_;
@@ -175,9 +183,9 @@ enum class Follow { ok, deviates, too_close, collides, stopped };
 // until the object moves at most deviation_step between points. stop (may be null) is
 // polled before every bisection: Follow::stopped.
 template <class Eval, class Deviation>
-Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviation, const Metric &metric,
-                     const RobotPlanOptions &o, const ConfigValid &valid, CurvePoint *hit,
-                     const std::function<bool()> *stop) {
+Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviation,
+                     const Metric &metric, const RobotPlanOptions &o, const ConfigValid &valid,
+                     CurvePoint *hit, const std::function<bool()> *stop) {
   constexpr double deviation_step = 2e-4;  // m: a chord of 0.2 mm bends sub-micrometre
   // A point's clearance is asked up to what the intervals beside it can need: 1.1 times
   // the move of the interval being cut (its halves need less), for the ends that of the
@@ -214,7 +222,8 @@ Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviat
     const CurvePoint &l = e.first, &r = e.second;
     const double move = metric(l.T, r.T);
     const bool joints_fine = largest_step(l.q, r.q) <= o.check_resolution;
-    const bool object_fine = l.clearance + r.clearance > 1.1 * move && (!deviation || move <= deviation_step);
+    const bool object_fine =
+        l.clearance + r.clearance > 1.1 * move && (!deviation || move <= deviation_step);
     if (joints_fine && object_fine) continue;
     if (r.u - l.u < 1e-12) {  // cannot be cut further: not certified
       if (hit) *hit = l;
@@ -236,7 +245,8 @@ Follow certify_curve(Checker &checker, const Eval &eval, const Deviation *deviat
 // with the path at the same fraction u.
 Follow follow_segment(Checker &checker, const Config &qa, const Config &qb, const Isometry &A,
                       const Isometry &B, const Metric &metric, const RobotPlanOptions &o,
-                      const ConfigValid &valid, CurvePoint *hit, const std::function<bool()> &stop) {
+                      const ConfigValid &valid, CurvePoint *hit,
+                      const std::function<bool()> &stop) {
   if (!segment_valid(qa, qb, o.check_resolution, valid)) return Follow::collides;
   const auto eval = [&](double u) { return lerp(qa, qb, u); };
   const auto deviation = [&](double u, const Isometry &T) {
@@ -247,8 +257,9 @@ Follow follow_segment(Checker &checker, const Config &qa, const Config &qb, cons
 
 // The robot and the held object along the blended joint path that the timing follows
 // (its samples lie on it), piece by piece. Returns the first failing configuration.
-std::optional<Config> joint_path_collision(Checker &checker, const JointPath &jp, const Metric &metric,
-                                           const RobotPlanOptions &o, const ConfigValid &valid,
+std::optional<Config> joint_path_collision(Checker &checker, const JointPath &jp,
+                                           const Metric &metric, const RobotPlanOptions &o,
+                                           const ConfigValid &valid,
                                            const std::function<bool()> &stop) {
   const int n = jp.dof();
   const auto no_deviation = [](double, const Isometry &) { return 0.0; };
@@ -264,8 +275,9 @@ std::optional<Config> joint_path_collision(Checker &checker, const JointPath &jp
     if (!valid(a.data())) return a;
     if (!valid(b.data())) return b;
     CurvePoint hit{0, {}, Isometry::Identity(), 0};
-    const Follow f = certify_curve(checker, eval, static_cast<const decltype(no_deviation) *>(nullptr), metric,
-                                   o, valid, &hit, &stop);
+    const Follow f =
+        certify_curve(checker, eval, static_cast<const decltype(no_deviation) *>(nullptr), metric,
+                      o, valid, &hit, &stop);
     if (f == Follow::stopped) return std::nullopt;  // as above
     if (f != Follow::ok) return hit.q.empty() ? a : hit.q;
   }
@@ -273,8 +285,8 @@ std::optional<Config> joint_path_collision(Checker &checker, const JointPath &jp
 }
 
 // The slack of the final limit check: rounding of the timing's arithmetic, not excess.
-constexpr double kPositionSlack = 1e-9;       // rad or m
-constexpr double kRelativeRateSlack = 1e-6;   // of each velocity and acceleration limit
+constexpr double kPositionSlack = 1e-9;      // rad or m
+constexpr double kRelativeRateSlack = 1e-6;  // of each velocity and acceleration limit
 constexpr double kAbsoluteRateSlack = 1e-12;
 
 // Position, velocity and acceleration limits of every sample, with a relative margin.
@@ -284,11 +296,13 @@ std::string limit_violation(const Chain &chain, const Trajectory &t, const Timin
     stop_every(o.limits, k, "checking the trajectory against the limits");
     for (int i = 0; i < n; ++i) {
       const JointLimits &l = chain.variables[i].limits;
-      const double q = t.positions[k * n + i], v = t.velocities[k * n + i], a = t.accelerations[k * n + i];
+      const double q = t.positions[k * n + i], v = t.velocities[k * n + i],
+                   a = t.accelerations[k * n + i];
       if ((l.has_position && (q < l.lower - kPositionSlack || q > l.upper + kPositionSlack)) ||
           std::abs(v) > o.max_velocity[i] * (1 + kRelativeRateSlack) + kAbsoluteRateSlack ||
           std::abs(a) > o.max_acceleration[i] * (1 + kRelativeRateSlack) + kAbsoluteRateSlack)
-        return "sample " + std::to_string(k) + " exceeds a limit of joint '" + chain.variables[i].name + "'";
+        return "sample " + std::to_string(k) + " exceeds a limit of joint '" +
+               chain.variables[i].name + "'";
     }
   }
   return "";
@@ -298,12 +312,18 @@ std::string limit_violation(const Chain &chain, const Trajectory &t, const Timin
 
 const char *robot_plan_outcome_name(RobotPlanOutcome outcome) {
   switch (outcome) {
-    case RobotPlanOutcome::solved: return "solved";
-    case RobotPlanOutcome::no_ik: return "no_ik";
-    case RobotPlanOutcome::planning_failed: return "planning_failed";
-    case RobotPlanOutcome::timeout: return "timeout";
-    case RobotPlanOutcome::cancelled: return "cancelled";
-    case RobotPlanOutcome::in_collision: return "in_collision";
+    case RobotPlanOutcome::solved:
+      return "solved";
+    case RobotPlanOutcome::no_ik:
+      return "no_ik";
+    case RobotPlanOutcome::planning_failed:
+      return "planning_failed";
+    case RobotPlanOutcome::timeout:
+      return "timeout";
+    case RobotPlanOutcome::cancelled:
+      return "cancelled";
+    case RobotPlanOutcome::in_collision:
+      return "in_collision";
   }
   return "unknown";
 }
@@ -311,13 +331,13 @@ const char *robot_plan_outcome_name(RobotPlanOutcome outcome) {
 namespace {
 
 // The numbers of the robot stage that are choices, not physics.
-constexpr size_t kMaxInsertions = 10000;        // refinements + detours per call (a guard)
-constexpr int kIkSolutionsPerSample = 8;        // IK solutions searched for a collision-free one
-constexpr double kDetourSearchRadius = 2e-3;    // m (|dp| + L theta): farthest detour pose
-constexpr double kMinRotationLength = 1e-3;     // m per rad for the detour search's metric
+constexpr size_t kMaxInsertions = 10000;      // refinements + detours per call (a guard)
+constexpr int kIkSolutionsPerSample = 8;      // IK solutions searched for a collision-free one
+constexpr double kDetourSearchRadius = 2e-3;  // m (|dp| + L theta): farthest detour pose
+constexpr double kMinRotationLength = 1e-3;   // m per rad for the detour search's metric
 constexpr double kContinuousJointRange = 2 * M_PI;  // +- range planned for a joint without limits
-constexpr int kBlendRounds = 3;                 // rounds of tighter blends after a collision
-constexpr double kBlendShrink = 10;             // each round divides the blend tolerance by this
+constexpr int kBlendRounds = 3;                     // rounds of tighter blends after a collision
+constexpr double kBlendShrink = 10;  // each round divides the blend tolerance by this
 // Offsets of the seed streams of the joint planner (per break) and the detour search.
 constexpr uint64_t kBreakSeedStream = 1000003, kDetourSeedStream = 2000003;
 
@@ -327,10 +347,17 @@ constexpr uint64_t kBreakSeedStream = 1000003, kDetourSeedStream = 2000003;
 // an obstacle, a joint-space plan over a break.
 class PathFollower {
  public:
-  PathFollower(const Chain &chain, const Scene &scene, const RobotPlanOptions &options, Checker &checker,
-               const Metric &metric, const dp::StopCheck &stop, RobotPlanResult &result)
-      : chain_(chain), scene_(scene), options_(options), checker_(checker), metric_(metric), stop_(stop),
-        result_(result), base_T_world_(options.world_T_base.inverse()),
+  PathFollower(const Chain &chain, const Scene &scene, const RobotPlanOptions &options,
+               Checker &checker, const Metric &metric, const dp::StopCheck &stop,
+               RobotPlanResult &result)
+      : chain_(chain),
+        scene_(scene),
+        options_(options),
+        checker_(checker),
+        metric_(metric),
+        stop_(stop),
+        result_(result),
+        base_T_world_(options.world_T_base.inverse()),
         valid_([&checker](const double *q) { return checker.valid(q); }) {}
 
   const ConfigValid &valid() const { return valid_; }
@@ -349,7 +376,8 @@ class PathFollower {
     const std::optional<Config> first = solve_free(0, initial_seed());
     if (!first) {
       result_.outcome = RobotPlanOutcome::no_ik;
-      result_.message = "the first pose of the path has no collision-free IK solution" + last_collision();
+      result_.message =
+          "the first pose of the path has no collision-free IK solution" + last_collision();
       result_.ik_failures = 1;
       return false;
     }
@@ -358,8 +386,11 @@ class PathFollower {
     for (size_t i = 1; i < samples_.size();) {
       if (stop_()) interrupted();
       switch (step(i, path)) {
-        case Step::followed: ++i; break;
-        case Step::inserted: break;  // sample i is the inserted one now
+        case Step::followed:
+          ++i;
+          break;
+        case Step::inserted:
+          break;  // sample i is the inserted one now
         case Step::broken:
           if (!bridge_break(i, path)) return false;
           break;
@@ -376,7 +407,8 @@ class PathFollower {
   Isometry target(size_t i) const { return base_T_world_ * samples_[i] * options_.object_T_tool; }
 
   std::string last_collision() const {
-    return checker_.reason().empty() ? std::string() : " (last collision: " + checker_.reason() + ")";
+    return checker_.reason().empty() ? std::string()
+                                     : " (last collision: " + checker_.reason() + ")";
   }
 
   // Where the motion starts from: the caller's seed, else the middle of every range.
@@ -416,8 +448,8 @@ class PathFollower {
     Config q(r.solutions[0].q.data(), r.solutions[0].q.data() + chain_.dof());
     if (largest_step(prev, q) > options_.max_joint_step || !valid_(q.data())) return Step::broken;
     CurvePoint hit{0, {}, Isometry::Identity(), 0};
-    const Follow f = follow_segment(checker_, prev, q, samples_[i - 1], samples_[i], metric_, options_, valid_,
-                                    &hit, stop_fn());
+    const Follow f = follow_segment(checker_, prev, q, samples_[i - 1], samples_[i], metric_,
+                                    options_, valid_, &hit, stop_fn());
     if (f == Follow::stopped) interrupted();
     if (f == Follow::ok) {
       path.push_back(std::move(q));
@@ -426,7 +458,8 @@ class PathFollower {
     }
     const bool room = result_.refinements + result_.detours < kMaxInsertions;
     if (room && refine(i, f, hit)) return Step::inserted;
-    if (room && f == Follow::too_close && options_.held_object && detour(i, hit)) return Step::inserted;
+    if (room && f == Follow::too_close && options_.held_object && detour(i, hit))
+      return Step::inserted;
     return Step::broken;
   }
 
@@ -461,13 +494,15 @@ class PathFollower {
           so, [this, want](const Isometry &T) { return checker_.clearance(T, want) >= want; });
     }
     const bool at_end = hit.u >= 1.0 && i + 1 < samples_.size();
-    const Isometry near =
-        hit.u > 0.0 && hit.u < 1.0 ? plan::interpolate_pose(samples_[i - 1], samples_[i], hit.u) : samples_[i];
+    const Isometry near = hit.u > 0.0 && hit.u < 1.0
+                              ? plan::interpolate_pose(samples_[i - 1], samples_[i], hit.u)
+                              : samples_[i];
     plan::FreePoseSearchOptions fo;
     fo.first_radius = options_.detour_clearance;
     fo.max_radius = kDetourSearchRadius;
     const plan::FreePoseSearchResult fr = plan::find_free_pose_near(
-        *free_search_, near, dp::mix_seed(options_.random_seed, kDetourSeedStream + result_.detours), fo, stop_);
+        *free_search_, near,
+        dp::mix_seed(options_.random_seed, kDetourSeedStream + result_.detours), fo, stop_);
     if (fr.stopped) interrupted();
     if (!fr.found || !(hit.u < 1.0 || at_end)) return false;
     if (at_end)
@@ -492,8 +527,8 @@ class PathFollower {
     }
     if (!next) {
       result_.outcome = RobotPlanOutcome::no_ik;
-      result_.message = "no collision-free IK solution from path sample " + std::to_string(i) + " of " +
-                        std::to_string(samples_.size()) + " to the end" + last_collision();
+      result_.message = "no collision-free IK solution from path sample " + std::to_string(i) +
+                        " of " + std::to_string(samples_.size()) + " to the end" + last_collision();
       return false;
     }
     JointPlanOptions jo;
@@ -507,7 +542,8 @@ class PathFollower {
     if (jp.status == JointPlanStatus::stopped) interrupted();
     if (jp.status != JointPlanStatus::solved) {
       result_.outcome = RobotPlanOutcome::planning_failed;
-      result_.message = "joint-space planning found no path around the break at sample " + std::to_string(i);
+      result_.message =
+          "joint-space planning found no path around the break at sample " + std::to_string(i);
       return false;
     }
     for (size_t k = 1; k < jp.waypoints.size(); ++k) path.push_back(jp.waypoints[k]);
@@ -524,7 +560,7 @@ class PathFollower {
   RobotPlanResult &result_;
   const Isometry base_T_world_;
   const ConfigValid valid_;
-  std::vector<Isometry> samples_;  // grows where poses are inserted (robot_plan.hpp)
+  std::vector<Isometry> samples_;                // grows where poses are inserted (robot_plan.hpp)
   std::unique_ptr<plan::Se3Setup> free_search_;  // made at the first detour
 };
 
@@ -557,7 +593,8 @@ std::optional<Stopped> time_and_check(const Chain &chain, PathFollower &follower
       double nearest = INFINITY;
       for (size_t k = 0; k < t.count(); ++k) {
         stop_every(&call, k, "locating the collision of the timed trajectory");
-        const double d = largest_step(*hit, Config(&t.positions[k * dof], &t.positions[(k + 1) * dof]));
+        const double d =
+            largest_step(*hit, Config(&t.positions[k * dof], &t.positions[(k + 1) * dof]));
         if (d < nearest) {
           nearest = d;
           bad = k;
@@ -566,15 +603,17 @@ std::optional<Stopped> time_and_check(const Chain &chain, PathFollower &follower
     }
     for (size_t k = 0; k < t.count() && bad == t.count(); ++k) {
       if (stop())
-        return Stopped{stop.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout,
-                       std::string(stop.cancelled() ? "cancelled by should_stop" : "the time limit ran out") +
-                           " while checking the timed trajectory for collisions"};
+        return Stopped{
+            stop.cancelled() ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout,
+            std::string(stop.cancelled() ? "cancelled by should_stop" : "the time limit ran out") +
+                " while checking the timed trajectory for collisions"};
       if (!valid(&t.positions[k * dof])) bad = k;
     }
     if (bad == t.count()) break;
     if (round >= kBlendRounds || timing.path_tolerance == 0)
       return Stopped{RobotPlanOutcome::in_collision,
-                     "the timed trajectory collides at t = " + std::to_string(t.times[bad]) + " s: " + checker.reason()};
+                     "the timed trajectory collides at t = " + std::to_string(t.times[bad]) +
+                         " s: " + checker.reason()};
     timing.path_tolerance = round == kBlendRounds - 1 ? 0.0 : timing.path_tolerance / kBlendShrink;
   }
   const std::string limits = limit_violation(chain, result.trajectory, timing);
@@ -591,24 +630,30 @@ std::string solved_message(const RobotPlanResult &r) {
     char um[32];
     std::snprintf(um, sizeof um, "%.0f", r.largest_detour * 1e6);
     m += ", " + std::to_string(r.detours) +
-         " detour pose(s) where the object path touches an obstacle between its poses (up to " + um + " um off it)";
+         " detour pose(s) where the object path touches an obstacle between its poses (up to " +
+         um + " um off it)";
   }
   return m;
 }
 
-bool stopped_by(const Error &e) { return e.status() == DP_ERR_TIMEOUT || e.status() == DP_ERR_CANCELLED; }
+bool stopped_by(const Error &e) {
+  return e.status() == DP_ERR_TIMEOUT || e.status() == DP_ERR_CANCELLED;
+}
 
 Stopped stopped_outcome(const Error &e) {
-  return {e.status() == DP_ERR_CANCELLED ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout, e.what()};
+  return {e.status() == DP_ERR_CANCELLED ? RobotPlanOutcome::cancelled : RobotPlanOutcome::timeout,
+          e.what()};
 }
 
 }  // namespace
 
 RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &collision,
-                                      const Scene &scene, const std::vector<Isometry> &world_T_object,
+                                      const Scene &scene,
+                                      const std::vector<Isometry> &world_T_object,
                                       const RobotPlanOptions &options) {
   using dp::SteadyClock;
-  const SteadyClock::time_point started = options.started == SteadyClock::time_point{} ? SteadyClock::now() : options.started;
+  const SteadyClock::time_point started =
+      options.started == SteadyClock::time_point{} ? SteadyClock::now() : options.started;
   require(!world_T_object.empty(), DP_ERR_INVALID_ARGUMENT, "the object path has no pose");
   require(chain.dof() > 0, DP_ERR_INVALID_ARGUMENT, "the chain has no moving joint");
   check_options(chain, options);
@@ -635,13 +680,14 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
 
   std::vector<Config> path;
   try {
-    std::vector<Isometry> samples =
-        densify_poses(world_T_object, options.max_translation_step, options.max_rotation_step, &call);
+    std::vector<Isometry> samples = densify_poses(world_T_object, options.max_translation_step,
+                                                  options.max_rotation_step, &call);
     result.samples = samples.size();
     follower.follow(std::move(samples), path);  // false: result's outcome and message say why
   } catch (const Interrupted &e) {
     result.outcome = e.outcome;
-    result.message = e.outcome == RobotPlanOutcome::cancelled ? "cancelled by should_stop" : "the time limit ran out";
+    result.message = e.outcome == RobotPlanOutcome::cancelled ? "cancelled by should_stop"
+                                                              : "the time limit ran out";
   } catch (const Error &e) {
     if (!stopped_by(e)) throw;
     const Stopped s = stopped_outcome(e);
@@ -655,8 +701,8 @@ RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &
   std::vector<double> waypoints = result.waypoints;
   if (path.size() == 1) waypoints.insert(waypoints.end(), path[0].begin(), path[0].end());
   try {
-    if (std::optional<Stopped> s =
-            time_and_check(chain, follower, checker, metric, options, stop, call, std::move(waypoints), result))
+    if (std::optional<Stopped> s = time_and_check(chain, follower, checker, metric, options, stop,
+                                                  call, std::move(waypoints), result))
       return finish(std::move(s));
   } catch (const Error &e) {
     if (!stopped_by(e)) throw;

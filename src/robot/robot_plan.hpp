@@ -16,9 +16,9 @@
 //    a collision-free solution, and DD-RRT-Connect plans a joint path to it (the held
 //    object leaves the path there; it is carried by the robot and checked as such).
 // 4. The joint path is timed (robot/time_parameterization.hpp, under the same deadline
-//    and should_stop) and every delivered sample is checked again: against the limits, and for collisions; the blended path
-//    between the samples too, as in step 2. If a blend cuts a
-//    corner into an obstacle, timing is redone with a smaller blend tolerance.
+//    and should_stop) and every delivered sample is checked again: against the limits, and for
+//    collisions; the blended path between the samples too, as in step 2. If a blend cuts a corner
+//    into an obstacle, timing is redone with a smaller blend tolerance.
 //
 // Collision: every link against the scene's obstacles, the checked self-collision pairs
 // (robot/robot_collision.hpp), and the held object (the scene's object, at the pose the
@@ -50,7 +50,7 @@ constexpr double kRobotPathTolerance = 1e-4;     // rad or m
 struct RobotPlanOptions {
   Isometry world_T_base = Isometry::Identity();   // the chain's base link in the scene
   Isometry object_T_tool = Isometry::Identity();  // the grasp
-  std::vector<double> seed;  // dof values within limits; empty: the middle of each range
+  std::vector<double> seed;             // dof values within limits; empty: the middle of each range
   double max_translation_step = 0.002;  // m, densification of the object path
   double max_rotation_step = 0.02;      // rad
   double max_joint_step = 0.2;          // rad or m: a larger jump is a break
@@ -64,15 +64,15 @@ struct RobotPlanOptions {
   double min_clearance = 2e-6;
   double detour_clearance = 1e-5;
   double max_deviation = 1e-5;
-  IkOptions ik;                         // per sample (attempts: the warm start + restarts)
-  TimingOptions timing;                 // limits (dof values each), blend, rate
+  IkOptions ik;          // per sample (attempts: the warm start + restarts)
+  TimingOptions timing;  // limits (dof values each), blend, rate
   bool self_collision = true;
-  bool held_object = true;              // check the scene's object against the obstacles
-  double time_limit = 10.0;             // s, > 0
+  bool held_object = true;   // check the scene's object against the obstacles
+  double time_limit = 10.0;  // s, > 0
   // When the clock started (the C call, which may have spent some of the limit already);
   // the epoch (default): at the entry of plan_robot_along_path.
   SteadyClock::time_point started{};
-  std::function<bool()> should_stop;    // may be empty
+  std::function<bool()> should_stop;  // may be empty
   uint64_t random_seed = 0;
 };
 
@@ -81,18 +81,18 @@ const char *robot_plan_outcome_name(RobotPlanOutcome outcome);
 
 struct RobotPlanResult {
   RobotPlanOutcome outcome = RobotPlanOutcome::planning_failed;
-  std::string message;  // what happened, for a user
-  Trajectory trajectory;  // timed, when solved; empty otherwise
+  std::string message;            // what happened, for a user
+  Trajectory trajectory;          // timed, when solved; empty otherwise
   std::vector<double> waypoints;  // joint path before timing (count * dof)
-  size_t samples = 0;       // tool poses after densification
-  size_t followed = 0;      // samples reached by following the path
-  size_t breaks = 0;        // gaps bridged (or not) by joint-space planning
-  size_t ik_failures = 0;   // samples without a collision-free IK solution
-  size_t refinements = 0;   // samples inserted on the object path to follow it closely
-  size_t detours = 0;       // poses inserted off the path where it touches an obstacle
-  double largest_detour = 0.0;  // m, |dp| + L theta of the farthest detour pose
-  double blend_tolerance = 0.0;  // path_tolerance finally used by the timing
-  double seconds = 0.0;     // wall time
+  size_t samples = 0;             // tool poses after densification
+  size_t followed = 0;            // samples reached by following the path
+  size_t breaks = 0;              // gaps bridged (or not) by joint-space planning
+  size_t ik_failures = 0;         // samples without a collision-free IK solution
+  size_t refinements = 0;         // samples inserted on the object path to follow it closely
+  size_t detours = 0;             // poses inserted off the path where it touches an obstacle
+  double largest_detour = 0.0;    // m, |dp| + L theta of the farthest detour pose
+  double blend_tolerance = 0.0;   // path_tolerance finally used by the timing
+  double seconds = 0.0;           // wall time
 };
 
 // world_T_object: the object path (>= 1 pose). Throws INVALID_ARGUMENT (empty path,
@@ -101,7 +101,8 @@ struct RobotPlanResult {
 // deadline or should_stop ending any phase (densification, IK, planning, timing, the
 // final checks) is the outcome timeout or cancelled, its message naming the phase.
 RobotPlanResult plan_robot_along_path(const Chain &chain, const RobotCollision &collision,
-                                      const Scene &scene, const std::vector<Isometry> &world_T_object,
+                                      const Scene &scene,
+                                      const std::vector<Isometry> &world_T_object,
                                       const RobotPlanOptions &options);
 
 }  // namespace dp

@@ -29,7 +29,8 @@ Grid make_grid(const JointPath &path, double step, CallLimits *limits) {
     stop_every(limits, p, "laying out the timing grid");
     const JointPath::Piece &piece = path.pieces()[p];
     double stages = std::max(2.0, std::ceil(piece.length / step));
-    if (piece.arc) stages = std::max(stages, std::ceil(piece.length / piece.radius / max_stage_turn));
+    if (piece.arc)
+      stages = std::max(stages, std::ceil(piece.length / piece.radius / max_stage_turn));
     const size_t count = static_cast<size_t>(stages);
     for (size_t i = 0; i < count; ++i) {
       stop_every(limits, g.s.size(), "laying out the timing grid");
@@ -236,8 +237,8 @@ double sample(const JointPath &path, const Grid &g, const Profile &p, const Timi
       const double v = dq[i] * sdot, a = dq[i] * u + ddq[i] * sdot * sdot;
       out.velocities.push_back(v);
       out.accelerations.push_back(a);
-      worst = std::max({worst, std::abs(v) / o.max_velocity[i],
-                        std::sqrt(std::abs(a) / o.max_acceleration[i])});
+      worst = std::max(
+          {worst, std::abs(v) / o.max_velocity[i], std::sqrt(std::abs(a) / o.max_acceleration[i])});
     }
   }
   out.duration = T;

@@ -62,9 +62,9 @@ urdf::ModelInterfaceSharedPtr run_urdfdom(const std::string &xml, const std::str
     throw Error(DP_ERR_PARSE, source + ": " + e.what());
   }
   if (!model)
-    throw Error(DP_ERR_PARSE, source + ": urdfdom rejected the model" +
-                                  (capture.last_error().empty() ? std::string()
-                                                                : ": " + capture.last_error()));
+    throw Error(DP_ERR_PARSE,
+                source + ": urdfdom rejected the model" +
+                    (capture.last_error().empty() ? std::string() : ": " + capture.last_error()));
   return model;
 }
 
@@ -78,13 +78,20 @@ Isometry to_isometry(const urdf::Pose &p) {
 
 JointType to_type(int t, const std::string &joint, const std::string &source) {
   switch (t) {
-    case urdf::Joint::FIXED: return JointType::fixed;
-    case urdf::Joint::REVOLUTE: return JointType::revolute;
-    case urdf::Joint::CONTINUOUS: return JointType::continuous;
-    case urdf::Joint::PRISMATIC: return JointType::prismatic;
-    case urdf::Joint::FLOATING: return JointType::floating;
-    case urdf::Joint::PLANAR: return JointType::planar;
-    default: throw Error(DP_ERR_PARSE, source + ": joint " + quote(joint) + " has an unknown type");
+    case urdf::Joint::FIXED:
+      return JointType::fixed;
+    case urdf::Joint::REVOLUTE:
+      return JointType::revolute;
+    case urdf::Joint::CONTINUOUS:
+      return JointType::continuous;
+    case urdf::Joint::PRISMATIC:
+      return JointType::prismatic;
+    case urdf::Joint::FLOATING:
+      return JointType::floating;
+    case urdf::Joint::PLANAR:
+      return JointType::planar;
+    default:
+      throw Error(DP_ERR_PARSE, source + ": joint " + quote(joint) + " has an unknown type");
   }
 }
 
@@ -166,8 +173,8 @@ CollisionShape convert_shape(const urdf::Collision &c, const std::string &link,
         std::string where;
         for (size_t i = 0; i < tried.size() && i < 6; ++i) where += (i ? ", " : "") + tried[i];
         if (tried.size() > 6) where += ", ...";
-        const std::string msg = who + "mesh " + quote(s.mesh_uri) + " not found (tried " +
-                                where + ")";
+        const std::string msg =
+            who + "mesh " + quote(s.mesh_uri) + " not found (tried " + where + ")";
         if (options.require_meshes)
           throw Error(DP_ERR_IO, msg + "; add the folder holding the package to package_dirs");
         log(DP_LOG_WARNING, msg + "; the shape is dropped");
@@ -175,7 +182,8 @@ CollisionShape convert_shape(const urdf::Collision &c, const std::string &link,
       }
       return s;
     }
-    default: throw Error(DP_ERR_PARSE, who + "geometry of unknown type");
+    default:
+      throw Error(DP_ERR_PARSE, who + "geometry of unknown type");
   }
   const int dims = s.type == ShapeType::box ? 3 : s.type == ShapeType::cylinder ? 2 : 1;
   for (int i = 0; i < dims; ++i)
@@ -188,12 +196,18 @@ CollisionShape convert_shape(const urdf::Collision &c, const std::string &link,
 
 const char *joint_type_name(JointType type) {
   switch (type) {
-    case JointType::fixed: return "fixed";
-    case JointType::revolute: return "revolute";
-    case JointType::continuous: return "continuous";
-    case JointType::prismatic: return "prismatic";
-    case JointType::floating: return "floating";
-    case JointType::planar: return "planar";
+    case JointType::fixed:
+      return "fixed";
+    case JointType::revolute:
+      return "revolute";
+    case JointType::continuous:
+      return "continuous";
+    case JointType::prismatic:
+      return "prismatic";
+    case JointType::floating:
+      return "floating";
+    case JointType::planar:
+      return "planar";
   }
   return "unknown";
 }

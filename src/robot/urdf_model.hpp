@@ -20,8 +20,8 @@ struct JointLimits {
   bool has_position = false;  // false for continuous (and fixed) joints
   double lower = 0.0;         // rad or m
   double upper = 0.0;
-  double velocity = 0.0;      // rad/s or m/s; 0 when the URDF gives none
-  double effort = 0.0;        // N m or N; 0 when the URDF gives none
+  double velocity = 0.0;  // rad/s or m/s; 0 when the URDF gives none
+  double effort = 0.0;    // N m or N; 0 when the URDF gives none
 };
 
 // value = multiplier * value(joint) + offset.
@@ -36,7 +36,7 @@ struct UrdfJoint {
   JointType type = JointType::fixed;
   int parent_link = -1;
   int child_link = -1;
-  Isometry origin = Isometry::Identity();  // parent link frame -> joint (= child) frame
+  Isometry origin = Isometry::Identity();           // parent link frame -> joint (= child) frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // unit, in the joint frame
   JointLimits limits;
   Mimic mimic;

@@ -6,9 +6,9 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "core/utf8.hpp"
 #include "core/xml_depth.hpp"
-#include "core/log.hpp"
 
 namespace dp {
 namespace {
@@ -97,9 +97,8 @@ void check_tree(const std::vector<std::string> &links, const std::vector<JointIn
     std::string list;
     for (size_t i = 0; i < roots.size() && i < 5; ++i) list += (i ? ", " : "") + quote(roots[i]);
     if (roots.size() > 5) list += ", ...";
-    throw Error(DP_ERR_PARSE, source + ": " + std::to_string(roots.size()) +
-                                  " root links (" + list +
-                                  "); every link but one must be the child of a joint");
+    throw Error(DP_ERR_PARSE, source + ": " + std::to_string(roots.size()) + " root links (" +
+                                  list + "); every link but one must be the child of a joint");
   }
   std::set<std::string> reached;
   std::vector<std::string> stack(roots.begin(), roots.end());
@@ -120,8 +119,8 @@ void check_tree(const std::vector<std::string> &links, const std::vector<JointIn
       at = j->parent;
       if (!seen.insert(at).second) break;
     }
-    throw Error(DP_ERR_PARSE, source + ": the joints form a cycle: " + cycle +
-                                  "; a URDF must be a tree");
+    throw Error(DP_ERR_PARSE,
+                source + ": the joints form a cycle: " + cycle + "; a URDF must be a tree");
   }
 }
 
@@ -138,9 +137,8 @@ void check_mimics(const std::vector<JointInfo> &joints, const std::string &sourc
     if (it->second == &j)
       throw Error(DP_ERR_PARSE, source + ": joint " + quote(j.name) + " mimics itself");
     if (!it->second->mimic.empty())
-      throw Error(DP_ERR_PARSE, source + ": joint " + quote(j.name) + " mimics " +
-                                    quote(j.mimic) + ", which itself mimics " +
-                                    quote(it->second->mimic) +
+      throw Error(DP_ERR_PARSE, source + ": joint " + quote(j.name) + " mimics " + quote(j.mimic) +
+                                    ", which itself mimics " + quote(it->second->mimic) +
                                     "; make both follow the leading joint");
   }
 }
@@ -198,9 +196,9 @@ UrdfXml check_urdf_xml(const std::string &xml, const std::string &source) {
     j.row = e->Row();
     const auto [it, fresh] = joint_rows.emplace(j.name, j.row);
     if (!fresh)
-      throw Error(DP_ERR_PARSE, source + ": joint " + quote(j.name) +
-                                    " is defined twice (lines " + std::to_string(it->second) +
-                                    " and " + std::to_string(j.row) + ")");
+      throw Error(DP_ERR_PARSE, source + ": joint " + quote(j.name) + " is defined twice (lines " +
+                                    std::to_string(it->second) + " and " + std::to_string(j.row) +
+                                    ")");
     j.parent = joint_end(e, "parent", j.name, source);
     j.child = joint_end(e, "child", j.name, source);
     for (const std::string *end : {&j.parent, &j.child})

@@ -21,7 +21,8 @@ std::string resolve(const std::string &dir, const std::string &path) {
 Section::Section(const json &obj, std::string where, std::string dir)
     : obj_(obj), where_(std::move(where)), dir_(std::move(dir)) {
   require(obj.is_object(), DP_ERR_PARSE,
-          (where_.empty() ? std::string("the document") : where_) + ": expected an object, got " + describe(obj));
+          (where_.empty() ? std::string("the document") : where_) + ": expected an object, got " +
+              describe(obj));
 }
 
 std::string Section::at(const char *key) const { return json_fields::field(where_, key); }
@@ -53,7 +54,8 @@ bool Section::non_negative(const char *key, double &value) {
 bool Section::count64(const char *key, uint64_t &value) {
   const json *j = find(key);
   if (!j) return false;
-  require(j->is_number_integer(), DP_ERR_PARSE, at(key) + ": expected a whole number, got " + describe(*j));
+  require(j->is_number_integer(), DP_ERR_PARSE,
+          at(key) + ": expected a whole number, got " + describe(*j));
   require(j->is_number_unsigned(), DP_ERR_OUT_OF_RANGE, at(key) + ": must be >= 0");
   value = j->get<uint64_t>();
   return true;
@@ -70,9 +72,11 @@ bool Section::count(const char *key, uint32_t &value) {
 bool Section::integer(const char *key, int32_t &value) {
   const json *j = find(key);
   if (!j) return false;
-  require(j->is_number_integer(), DP_ERR_PARSE, at(key) + ": expected a whole number, got " + describe(*j));
+  require(j->is_number_integer(), DP_ERR_PARSE,
+          at(key) + ": expected a whole number, got " + describe(*j));
   const int64_t v = j->get<int64_t>();
-  require(v >= INT32_MIN && v <= INT32_MAX, DP_ERR_OUT_OF_RANGE, at(key) + ": out of the range of a 32-bit integer");
+  require(v >= INT32_MIN && v <= INT32_MAX, DP_ERR_OUT_OF_RANGE,
+          at(key) + ": out of the range of a 32-bit integer");
   value = static_cast<int32_t>(v);
   return true;
 }
@@ -96,7 +100,8 @@ bool Section::file(const char *key, std::string &value) {
   if (!text(key, value)) return false;
   value = resolve(dir_, value);
   std::error_code ec;
-  require(fs::exists(value, ec), DP_ERR_IO, at(key) + ": '" + excerpt(value, 240) + "' does not exist");
+  require(fs::exists(value, ec), DP_ERR_IO,
+          at(key) + ": '" + excerpt(value, 240) + "' does not exist");
   return true;
 }
 
@@ -109,9 +114,11 @@ bool Section::pose(const char *key, double pose7[7]) {
 bool Section::numbers(const char *key, std::vector<double> &value) {
   const json *j = find(key);
   if (!j) return false;
-  require(j->is_array() && !j->empty(), DP_ERR_PARSE, at(key) + ": expected an array of numbers, got " + describe(*j));
+  require(j->is_array() && !j->empty(), DP_ERR_PARSE,
+          at(key) + ": expected an array of numbers, got " + describe(*j));
   value.clear();
-  for (size_t i = 0; i < j->size(); ++i) value.push_back(json_fields::as_number((*j)[i], json_fields::index(at(key), i)));
+  for (size_t i = 0; i < j->size(); ++i)
+    value.push_back(json_fields::as_number((*j)[i], json_fields::index(at(key), i)));
   return true;
 }
 
@@ -122,7 +129,8 @@ void Section::finish() const {
     if (std::find(known_.begin(), known_.end(), k) != known_.end()) continue;
     std::string list;
     for (const std::string &n : known_) list += (list.empty() ? "" : ", ") + n;
-    throw Error(DP_ERR_PARSE, json_fields::field(where_, excerpt(k, 60)) + ": unknown key (expected one of: " + list + ")");
+    throw Error(DP_ERR_PARSE, json_fields::field(where_, excerpt(k, 60)) +
+                                  ": unknown key (expected one of: " + list + ")");
   }
 }
 

@@ -30,7 +30,7 @@ class Section {
   bool count(const char *key, uint32_t &value);       // an integer >= 0
   bool count64(const char *key, uint64_t &value);
   bool integer(const char *key, int32_t &value);
-  bool flag(const char *key, int32_t &value);          // true / false as 1 / 0
+  bool flag(const char *key, int32_t &value);  // true / false as 1 / 0
   bool text(const char *key, std::string &value);
   // A file that must exist, resolved against the task file's folder.
   bool file(const char *key, std::string &value);

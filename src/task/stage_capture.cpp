@@ -56,8 +56,8 @@ void describe(const dp_tracker *t, size_t poses, StageReport &report) {
     dp_camera_report r;
     check(dp_tracker_camera_report(t, c, &r));
     if (r.frames_without > 0)
-      report.warnings.push_back("camera " + std::to_string(c) + " has no image in " + std::to_string(r.frames_without) +
-                                " frame(s)");
+      report.warnings.push_back("camera " + std::to_string(c) + " has no image in " +
+                                std::to_string(r.frames_without) + " frame(s)");
     if (r.disagreed > 0)
       report.warnings.push_back("camera " + std::to_string(c) + " disagreed with the others in " +
                                 std::to_string(r.disagreed) + " of " + std::to_string(r.compared) +
@@ -85,15 +85,17 @@ void stage_capture(Run &run, StageReport &report) {
     throw Error(DP_ERR_TIMEOUT, "the run's time limit ran out during the capture");
   check(s);
   dp_demo *demo = nullptr;
-  check(dp_tracker_demo(tracker.get(), r.moving.c_str(), r.fixed.c_str(), r.smoothing_sigma_s, &demo));
+  check(dp_tracker_demo(tracker.get(), r.moving.c_str(), r.fixed.c_str(), r.smoothing_sigma_s,
+                        &demo));
   run.result.demo.reset(demo);
   const size_t poses = dp_demo_count(demo);
   // The old demonstration is freed only after its placed copy is made.
   if (!is_identity(r.scene_T_fixed)) run.result.demo.reset(placed(demo, r.scene_T_fixed));
   describe(tracker.get(), poses, report);
-  report.message = std::to_string(poses) + " poses of " + r.moving + " relative to " +
-                   r.fixed + " from " + std::to_string(dp_tracker_frame_count(tracker.get())) + " frames of " +
-                   std::to_string(dp_tracker_camera_count(tracker.get())) + " camera(s)";
+  report.message = std::to_string(poses) + " poses of " + r.moving + " relative to " + r.fixed +
+                   " from " + std::to_string(dp_tracker_frame_count(tracker.get())) +
+                   " frames of " + std::to_string(dp_tracker_camera_count(tracker.get())) +
+                   " camera(s)";
 }
 
 }  // namespace dp::task

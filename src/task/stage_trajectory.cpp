@@ -11,30 +11,34 @@ namespace {
 int stop_of(void *user) { return static_cast<const Run *>(user)->user_stop() ? 1 : 0; }
 
 // A per-joint list of the task file: one value for every joint, or one per joint.
-const double *per_joint(const std::vector<double> &given, size_t dof, const char *field, std::vector<double> &out) {
+const double *per_joint(const std::vector<double> &given, size_t dof, const char *field,
+                        std::vector<double> &out) {
   if (given.empty()) return nullptr;
   out = given.size() == 1 ? std::vector<double>(dof, given[0]) : given;
   require(out.size() == dof, DP_ERR_INVALID_ARGUMENT,
-          std::string("robot.") + field + ": " + std::to_string(given.size()) + " values for a chain of " +
-              std::to_string(dof) + " joints (give one value, or one per joint)");
+          std::string("robot.") + field + ": " + std::to_string(given.size()) +
+              " values for a chain of " + std::to_string(dof) +
+              " joints (give one value, or one per joint)");
   return out.data();
 }
 
 const char *outcome_name(int32_t o) {
-  static const char *const names[] = {"solved", "no_ik", "planning_failed", "timeout", "cancelled", "in_collision"};
+  static const char *const names[] = {"solved",  "no_ik",     "planning_failed",
+                                      "timeout", "cancelled", "in_collision"};
   return o >= 0 && o <= 5 ? names[o] : "unknown";
 }
 
 // dp_plan_robot's def from the task file's robot section.
-dp_robot_plan_def def_from_file(const Run &run, size_t dof, std::vector<double> &vmax, std::vector<double> &amax) {
+dp_robot_plan_def def_from_file(const Run &run, size_t dof, std::vector<double> &vmax,
+                                std::vector<double> &amax) {
   const Robot &r = *run.task.robot;
   dp_robot_plan_def def = run.task.trajectory;
   std::copy(r.base_pose, r.base_pose + 7, def.world_T_base);
   std::copy(r.grasp, r.grasp + 7, def.object_T_tool);
   if (!r.seed_joints.empty()) {
     require(r.seed_joints.size() == dof, DP_ERR_INVALID_ARGUMENT,
-            "robot.seed_joints: " + std::to_string(r.seed_joints.size()) + " values for a chain of " +
-                std::to_string(dof) + " joints");
+            "robot.seed_joints: " + std::to_string(r.seed_joints.size()) +
+                " values for a chain of " + std::to_string(dof) + " joints");
     def.seed = r.seed_joints.data();
   }
   def.max_velocity = per_joint(r.max_velocity, dof, "max_velocity", vmax);
@@ -63,7 +67,8 @@ void stage_trajectory(Run &run, StageReport &report) {
   const dp_robot *robot = run.result.robot.get();
   const size_t dof = dp_robot_dof(robot);
   std::vector<double> vmax, amax;
-  dp_robot_plan_def def = run.task.given.robot ? def_given(run.task.given) : def_from_file(run, dof, vmax, amax);
+  dp_robot_plan_def def =
+      run.task.given.robot ? def_given(run.task.given) : def_from_file(run, dof, vmax, amax);
   def.time_limit_s = run.stage_limit(def.time_limit_s);
   def.should_stop = run.control.should_stop ? stop_of : nullptr;
   def.user = &run;

@@ -12,8 +12,9 @@ void stage_scene(Run &run, StageReport &report) {
     run.result.scene.borrow(given);
     report.count("obstacles", static_cast<double>(dp_scene_obstacle_count(given)));
     report.count("object_triangles", static_cast<double>(dp_scene_object_triangles(given)));
-    report.message = std::string("the caller's scene: moving object '") + dp_scene_object_name(given) +
-                     "' among " + std::to_string(dp_scene_obstacle_count(given)) + " obstacle(s)";
+    report.message = std::string("the caller's scene: moving object '") +
+                     dp_scene_object_name(given) + "' among " +
+                     std::to_string(dp_scene_obstacle_count(given)) + " obstacle(s)";
     return;
   }
   dp_scene_load_def def;
@@ -53,7 +54,8 @@ void stage_robot(Run &run, StageReport &report) {
   std::vector<const char *> dirs, names;
   std::vector<double> values;
   for (const std::string &d : r.package_dirs) dirs.push_back(d.c_str());
-  for (const auto &[name, value] : r.rest_joints) names.push_back(name.c_str()), values.push_back(value);
+  for (const auto &[name, value] : r.rest_joints)
+    names.push_back(name.c_str()), values.push_back(value);
   def.package_dirs = dirs.data();
   def.package_dir_count = dirs.size();
   def.require_meshes = r.require_meshes;
@@ -68,8 +70,9 @@ void stage_robot(Run &run, StageReport &report) {
   run.result.robot.reset(robot);
   report.count("dof", static_cast<double>(dp_robot_dof(robot)));
   report.count("links", static_cast<double>(dp_robot_link_count(robot)));
-  report.message = std::string("robot '") + dp_robot_name(robot) + "', " + std::to_string(dp_robot_dof(robot)) +
-                   " joints from " + (r.base_link.empty() ? std::string("the root") : r.base_link) + " to " +
+  report.message = std::string("robot '") + dp_robot_name(robot) + "', " +
+                   std::to_string(dp_robot_dof(robot)) + " joints from " +
+                   (r.base_link.empty() ? std::string("the root") : r.base_link) + " to " +
                    r.tip_link;
 }
 

@@ -41,13 +41,14 @@ void stage_ranking(Run &run, StageReport &report) {
     best = keys[0];
   }
   report.count("poses", static_cast<double>(dp_ranking_count(ranking)));
-  report.count("below_min_confidence",
-               static_cast<double>(dp_demo_count(run.result.demo.get()) - dp_ranking_count(ranking)));
+  report.count("below_min_confidence", static_cast<double>(dp_demo_count(run.result.demo.get()) -
+                                                           dp_ranking_count(ranking)));
   report.count("fit_rms", dp_ranking_fit_rms(ranking));
   report.count("best_index", static_cast<double>(best.index));
   char text[160];
   std::snprintf(text, sizeof text, "coordinate %s, %s fit; best key pose: index %llu at t = %.3f s",
-                dp_coordinate_name(dp_ranking_coordinate(ranking)), def.fit == DP_FIT_SPLINE ? "spline" : "polynomial",
+                dp_coordinate_name(dp_ranking_coordinate(ranking)),
+                def.fit == DP_FIT_SPLINE ? "spline" : "polynomial",
                 static_cast<unsigned long long>(best.index), best.t);
   report.message = text;
 }
@@ -65,9 +66,17 @@ void stage_plan(Run &run, StageReport &report) {
   check(dp_plan_object(run.result.scene.get(), run.result.demo.get(), &def, &path));
   run.result.path.reset(path);
   const dp_path *p = path;
-  report.count("poses", static_cast<double>(count_of<double>([p](double *b, size_t c, size_t *k) { return dp_path_poses(p, b, c, k); })));
-  report.count("used_key_poses", static_cast<double>(count_of<uint64_t>([p](uint64_t *b, size_t c, size_t *k) { return dp_path_used_keyposes(p, b, c, k); })));
-  report.count("candidates", static_cast<double>(count_of<uint64_t>([p](uint64_t *b, size_t c, size_t *k) { return dp_path_candidates(p, b, c, k); })));
+  report.count("poses", static_cast<double>(count_of<double>([p](double *b, size_t c, size_t *k) {
+                 return dp_path_poses(p, b, c, k);
+               })));
+  report.count("used_key_poses",
+               static_cast<double>(count_of<uint64_t>([p](uint64_t *b, size_t c, size_t *k) {
+                 return dp_path_used_keyposes(p, b, c, k);
+               })));
+  report.count("candidates",
+               static_cast<double>(count_of<uint64_t>([p](uint64_t *b, size_t c, size_t *k) {
+                 return dp_path_candidates(p, b, c, k);
+               })));
   report.count("validity_checks", static_cast<double>(dp_path_validity_checks(p)));
   report.count("seed", static_cast<double>(dp_path_seed(p)));
   dp_path_certificate cert{};
@@ -79,8 +88,10 @@ void stage_plan(Run &run, StageReport &report) {
   if (replaced) check(dp_path_replaced(p, moved.data(), replaced, &replaced));
   for (const dp_replaced_keypose &k : moved) {
     char text[160];
-    std::snprintf(text, sizeof text, "key pose %llu collides as recorded: moved %.2f mm and %.2f deg to a free pose",
-                  static_cast<unsigned long long>(k.index), 1e3 * k.translation_m, k.rotation_rad * 180 / M_PI);
+    std::snprintf(text, sizeof text,
+                  "key pose %llu collides as recorded: moved %.2f mm and %.2f deg to a free pose",
+                  static_cast<unsigned long long>(k.index), 1e3 * k.translation_m,
+                  k.rotation_rad * 180 / M_PI);
     report.warnings.push_back(text);
   }
   const int32_t status = dp_path_status(p);

@@ -63,10 +63,12 @@ void read_robot(Section &top, const std::string &dir, TaskSpec &t) {
   s.numbers("max_velocity", r.max_velocity);
   s.numbers("max_acceleration", r.max_acceleration);
   if (const json *dirs = s.find("package_dirs")) {
-    require(dirs->is_array(), DP_ERR_PARSE, s.at("package_dirs") + ": expected an array of folders, got " +
-                                                json_fields::describe(*dirs));
+    require(dirs->is_array(), DP_ERR_PARSE,
+            s.at("package_dirs") + ": expected an array of folders, got " +
+                json_fields::describe(*dirs));
     for (size_t i = 0; i < dirs->size(); ++i)
-      r.package_dirs.push_back(resolve(dir, json_fields::as_string((*dirs)[i], json_fields::index(s.at("package_dirs"), i))));
+      r.package_dirs.push_back(resolve(
+          dir, json_fields::as_string((*dirs)[i], json_fields::index(s.at("package_dirs"), i))));
   }
   if (const json *rest = s.find("rest_joints")) {
     Section names(*rest, s.at("rest_joints"), dir);
@@ -94,7 +96,8 @@ void read_ranking(Section &top, TaskSpec &t) {
   }
   if (s.text("fit", name)) {
     require(name == "polynomial" || name == "spline", DP_ERR_UNKNOWN_NAME,
-            s.at("fit") + ": unknown fit \"" + excerpt(name) + "\" (expected \"polynomial\" or \"spline\")");
+            s.at("fit") + ": unknown fit \"" + excerpt(name) +
+                "\" (expected \"polynomial\" or \"spline\")");
     t.rank.fit = name == "polynomial" ? DP_FIT_POLYNOMIAL : DP_FIT_SPLINE;
   }
   s.integer("degree", t.rank.degree);
@@ -142,7 +145,8 @@ void read_trajectory(Section &top, TaskSpec &t) {
   dp_robot_plan_def_init(&t.trajectory);
   const json *j = top.find("trajectory");
   if (!j) return;
-  require(t.robot.has_value(), DP_ERR_PARSE, "trajectory: given without \"robot\" (the trajectory needs a robot)");
+  require(t.robot.has_value(), DP_ERR_PARSE,
+          "trajectory: given without \"robot\" (the trajectory needs a robot)");
   Section s(*j, "trajectory", "");
   dp_robot_plan_def &d = t.trajectory;
   s.positive("default_max_acceleration", d.default_max_acceleration);

@@ -39,9 +39,9 @@ struct Robot {
 
 // Inputs given as handles through the C setters (dp_task_set_*) instead of files.
 struct GivenInputs {
-  const dp_scene *scene = nullptr;     // borrowed (the caller keeps it alive)
-  const dp_robot *robot = nullptr;     // borrowed
-  std::shared_ptr<dp_demo> demo;       // the task's own reference to the poses
+  const dp_scene *scene = nullptr;  // borrowed (the caller keeps it alive)
+  const dp_robot *robot = nullptr;  // borrowed
+  std::shared_ptr<dp_demo> demo;    // the task's own reference to the poses
   // With `robot`: dp_plan_robot's def as given, its arrays kept here (pointers unset).
   dp_robot_plan_def trajectory{};
   std::vector<double> seed, max_velocity, max_acceleration;

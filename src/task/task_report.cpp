@@ -27,8 +27,9 @@ std::string report_json(const TaskResult &r) {
   for (const StageReport &s : r.stages) {
     ordered counters = ordered::object();
     for (const auto &[key, value] : s.counters)  // counts print as whole numbers
-      counters[key] = std::floor(value) == value && std::fabs(value) < 9e15 ? ordered(static_cast<int64_t>(value))
-                                                                            : ordered(value);
+      counters[key] = std::floor(value) == value && std::fabs(value) < 9e15
+                          ? ordered(static_cast<int64_t>(value))
+                          : ordered(value);
     stages.push_back({{"name", s.name},
                       {"state", state_name(s.state)},
                       {"status", status_name(s.status)},
@@ -39,16 +40,17 @@ std::string report_json(const TaskResult &r) {
                       {"counters", counters},
                       {"warnings", s.warnings}});
   }
-  const ordered doc = {{"format", "demoplan.report"},
-                       {"version", 1},
-                       {"task", r.task_file},
-                       {"ok", r.status == DP_OK},
-                       {"status", status_name(r.status)},
-                       {"code", r.status},
-                       {"failed_stage", r.failed_stage.empty() ? ordered(nullptr) : ordered(r.failed_stage)},
-                       {"message", r.message},
-                       {"seconds", r.seconds},
-                       {"stages", stages}};
+  const ordered doc = {
+      {"format", "demoplan.report"},
+      {"version", 1},
+      {"task", r.task_file},
+      {"ok", r.status == DP_OK},
+      {"status", status_name(r.status)},
+      {"code", r.status},
+      {"failed_stage", r.failed_stage.empty() ? ordered(nullptr) : ordered(r.failed_stage)},
+      {"message", r.message},
+      {"seconds", r.seconds},
+      {"stages", stages}};
   // Messages quote user files: invalid UTF-8 is replaced rather than thrown on.
   return doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }

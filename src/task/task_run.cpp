@@ -20,8 +20,10 @@ struct StageEntry {
 std::vector<StageEntry> stages_of(const TaskSpec &t) {
   std::vector<StageEntry> s{{"scene", stage_scene}};
   if (t.has_robot()) s.push_back({"robot", stage_robot});
-  if (t.recording) s.push_back({"capture", stage_capture});
-  else s.push_back({"demonstration", stage_demonstration});
+  if (t.recording)
+    s.push_back({"capture", stage_capture});
+  else
+    s.push_back({"demonstration", stage_demonstration});
   s.push_back({"ranking", stage_ranking});
   s.push_back({"plan", stage_plan});
   if (t.has_robot()) s.push_back({"trajectory", stage_trajectory});
@@ -30,9 +32,12 @@ std::vector<StageEntry> stages_of(const TaskSpec &t) {
 
 const char *outcome_of(dp_status s) {
   switch (s) {
-    case DP_ERR_TIMEOUT: return "timeout";
-    case DP_ERR_CANCELLED: return "cancelled";
-    default: return "error";
+    case DP_ERR_TIMEOUT:
+      return "timeout";
+    case DP_ERR_CANCELLED:
+      return "cancelled";
+    default:
+      return "error";
   }
 }
 
@@ -47,7 +52,9 @@ Run::Run(const TaskSpec &t, const RunControl &c, TaskResult &r)
   deadline_ = deadline_after(start_, std::min(c.time_limit_s, t.time_limit_s));
 }
 
-double Run::elapsed_s() const { return std::chrono::duration<double>(SteadyClock::now() - start_).count(); }
+double Run::elapsed_s() const {
+  return std::chrono::duration<double>(SteadyClock::now() - start_).count();
+}
 
 double Run::remaining_s() const {
   if (deadline_ == SteadyClock::time_point::max()) return DP_NO_TIME_LIMIT;

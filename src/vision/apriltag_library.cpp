@@ -19,7 +19,7 @@ namespace {
 struct Family {
   const char *dictionary;  // vision/dictionary.hpp's canonical name
   apriltag_family_t *(*create)();
-  int min_hamming;         // the family's minimum distance between codes
+  int min_hamming;  // the family's minimum distance between codes
 };
 
 const Family kFamilies[] = {
@@ -67,13 +67,15 @@ Detector acquire(const Family &f) {
   Detector d;
   d.family = f.create();
   d.detector = apriltag_detector_create();
-  if (!d.family || !d.detector) throw Error(DP_ERR_OUT_OF_MEMORY, "could not create an AprilTag detector");
+  if (!d.family || !d.detector)
+    throw Error(DP_ERR_OUT_OF_MEMORY, "could not create an AprilTag detector");
   // As many bits corrected as OpenCV's default error correction rate (0.6) allows,
   // within the library's limit of 2: tag16h5 1, the others 2.
   const int bits = std::min(2, static_cast<int>(std::floor(0.6 * (f.min_hamming - 1) / 2)));
   apriltag_detector_add_family_bits(d.detector, d.family, bits);
-  d.detector->nthreads = 1;    // the caller's thread only: deterministic, and workers stay ours
-  d.detector->quad_sigma = 0;  // no blur (with decimate 1 the library would blur the caller's image)
+  d.detector->nthreads = 1;  // the caller's thread only: deterministic, and workers stay ours
+  d.detector->quad_sigma =
+      0;  // no blur (with decimate 1 the library would blur the caller's image)
   return d;
 }
 
@@ -85,13 +87,19 @@ void release(const Family &f, Detector d) {
 
 }  // namespace
 
-bool apriltag_library_detects(const std::string &dictionary_name) { return family_of(dictionary_name) != nullptr; }
+bool apriltag_library_detects(const std::string &dictionary_name) {
+  return family_of(dictionary_name) != nullptr;
+}
 
-std::vector<AprilTagDetection> detect_apriltags(const cv::Mat &gray, const std::string &dictionary_name,
-                                                const AprilTagSettings &settings, const DetectionStop &stop) {
-  require(gray.type() == CV_8UC1, DP_ERR_INVALID_ARGUMENT, "AprilTag detection needs an 8-bit single-channel image");
+std::vector<AprilTagDetection> detect_apriltags(const cv::Mat &gray,
+                                                const std::string &dictionary_name,
+                                                const AprilTagSettings &settings,
+                                                const DetectionStop &stop) {
+  require(gray.type() == CV_8UC1, DP_ERR_INVALID_ARGUMENT,
+          "AprilTag detection needs an 8-bit single-channel image");
   const Family *f = family_of(dictionary_name);
-  require(f != nullptr, DP_ERR_INVALID_ARGUMENT, "the AprilTag library has no family for '" + dictionary_name + "'");
+  require(f != nullptr, DP_ERR_INVALID_ARGUMENT,
+          "the AprilTag library has no family for '" + dictionary_name + "'");
   require(settings.decimate >= 1 && std::isfinite(settings.decimate), DP_ERR_OUT_OF_RANGE,
           "AprilTag decimation must be >= 1");
   if (stop && stop()) throw Error(DP_ERR_CANCELLED, "marker detection abandoned");
@@ -102,10 +110,12 @@ std::vector<AprilTagDetection> detect_apriltags(const cv::Mat &gray, const std::
   d.detector->refine_edges = settings.refine_edges;
   // The library reads the pixels through its own struct (rows `step` bytes apart); with
   // quad_sigma 0 it writes nothing into them.
-  image_u8_t im{gray.cols, gray.rows, static_cast<int32_t>(gray.step), const_cast<uint8_t *>(gray.ptr<uint8_t>())};
+  image_u8_t im{gray.cols, gray.rows, static_cast<int32_t>(gray.step),
+                const_cast<uint8_t *>(gray.ptr<uint8_t>())};
   zarray_t *found = apriltag_detector_detect(d.detector, &im);
   release(*f, d);
-  if (!found) throw Error(DP_ERR_OUT_OF_MEMORY, "the AprilTag library could not allocate its detections");
+  if (!found)
+    throw Error(DP_ERR_OUT_OF_MEMORY, "the AprilTag library could not allocate its detections");
   const std::unique_ptr<zarray_t, void (*)(zarray_t *)> guard(found, apriltag_detections_destroy);
   out.reserve(static_cast<size_t>(zarray_size(found)));
   for (int i = 0; i < zarray_size(found); ++i) {

@@ -21,8 +21,8 @@ namespace dp::vision {
 
 struct AprilTagDetection {
   int id = 0;
-  int hamming = 0;              // bits corrected (0..2)
-  float decision_margin = 0;    // the library's decode quality (higher is better)
+  int hamming = 0;                   // bits corrected (0..2)
+  float decision_margin = 0;         // the library's decode quality (higher is better)
   std::vector<cv::Point2f> corners;  // OpenCV's order and pixel convention (see .cpp)
 };
 
@@ -42,7 +42,9 @@ bool apriltag_library_detects(const std::string &dictionary_name);
 // library's order. One library call (it cannot be interrupted); `stop` is asked before
 // and after it. Throws INVALID_ARGUMENT (another image type or family), CANCELLED.
 // Thread-safe: detectors are pooled per family and used by one call at a time.
-std::vector<AprilTagDetection> detect_apriltags(const cv::Mat &gray, const std::string &dictionary_name,
-                                                const AprilTagSettings &settings, const DetectionStop &stop = {});
+std::vector<AprilTagDetection> detect_apriltags(const cv::Mat &gray,
+                                                const std::string &dictionary_name,
+                                                const AprilTagSettings &settings,
+                                                const DetectionStop &stop = {});
 
 }  // namespace dp::vision

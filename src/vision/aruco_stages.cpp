@@ -27,21 +27,24 @@ bool stopping(const DetectionStop &stop) { return stop && stop(); }
 
 // One threshold scale: the quadrilateral contours that pass OpenCV's shape tests
 // (_findMarkerContours with minSize 0, i.e. without Aruco3).
-void find_marker_contours(const cv::Mat &thresh, const cv::aruco::DetectorParameters &p, std::vector<Quad> &quads,
-                          std::vector<Contour> &contours_out, const DetectionStop &stop) {
+void find_marker_contours(const cv::Mat &thresh, const cv::aruco::DetectorParameters &p,
+                          std::vector<Quad> &quads, std::vector<Contour> &contours_out,
+                          const DetectionStop &stop) {
   const int longest = std::max(thresh.cols, thresh.rows);
   const auto min_perimeter = static_cast<unsigned int>(p.minMarkerPerimeterRate * longest);
   const auto max_perimeter = static_cast<unsigned int>(p.maxMarkerPerimeterRate * longest);
   std::vector<Contour> contours;
   cv::findContours(thresh, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
   // OpenCV squares the longest side in int arithmetic (it wraps past 46340 px).
-  const auto longest_sq = static_cast<int32_t>(static_cast<uint32_t>(longest) * static_cast<uint32_t>(longest));
+  const auto longest_sq =
+      static_cast<int32_t>(static_cast<uint32_t>(longest) * static_cast<uint32_t>(longest));
   for (size_t i = 0; i < contours.size(); ++i) {
     if ((i & 255) == 0 && stopping(stop)) return;
     const Contour &c = contours[i];
     if (c.size() < min_perimeter || c.size() > max_perimeter) continue;
     Contour approx;
-    cv::approxPolyDP(c, approx, static_cast<double>(c.size()) * p.polygonalApproxAccuracyRate, true);
+    cv::approxPolyDP(c, approx, static_cast<double>(c.size()) * p.polygonalApproxAccuracyRate,
+                     true);
     if (approx.size() != 4 || !cv::isContourConvex(approx)) continue;
     double min_dist_sq = static_cast<double>(longest_sq);
     for (int j = 0; j < 4; ++j) {
@@ -54,11 +57,13 @@ void find_marker_contours(const cv::Mat &thresh, const cv::aruco::DetectorParame
     bool near_border = false;
     for (int j = 0; j < 4; ++j)
       if (approx[j].x < p.minDistanceToBorder || approx[j].y < p.minDistanceToBorder ||
-          approx[j].x > thresh.cols - 1 - p.minDistanceToBorder || approx[j].y > thresh.rows - 1 - p.minDistanceToBorder)
+          approx[j].x > thresh.cols - 1 - p.minDistanceToBorder ||
+          approx[j].y > thresh.rows - 1 - p.minDistanceToBorder)
         near_border = true;
     if (near_border) continue;
     Quad q(4);
-    for (int j = 0; j < 4; ++j) q[j] = cv::Point2f(static_cast<float>(approx[j].x), static_cast<float>(approx[j].y));
+    for (int j = 0; j < 4; ++j)
+      q[j] = cv::Point2f(static_cast<float>(approx[j].x), static_cast<float>(approx[j].y));
     quads.push_back(std::move(q));
     contours_out.push_back(c);
   }
@@ -66,12 +71,15 @@ void find_marker_contours(const cv::Mat &thresh, const cv::aruco::DetectorParame
 
 // _detectInitialCandidates: every threshold scale (in parallel, as OpenCV), joined in
 // scale order.
-void initial_candidates(const cv::Mat &gray, const cv::aruco::DetectorParameters &p, std::vector<Quad> &quads,
-                        std::vector<Contour> &contours, const DetectionStop &stop) {
+void initial_candidates(const cv::Mat &gray, const cv::aruco::DetectorParameters &p,
+                        std::vector<Quad> &quads, std::vector<Contour> &contours,
+                        const DetectionStop &stop) {
   require(p.adaptiveThreshWinSizeMin >= 3 && p.adaptiveThreshWinSizeMax >= 3 &&
-              p.adaptiveThreshWinSizeMax >= p.adaptiveThreshWinSizeMin && p.adaptiveThreshWinSizeStep > 0,
+              p.adaptiveThreshWinSizeMax >= p.adaptiveThreshWinSizeMin &&
+              p.adaptiveThreshWinSizeStep > 0,
           DP_ERR_INVALID_ARGUMENT, "detector parameters: bad adaptive threshold window sizes");
-  const int scales = (p.adaptiveThreshWinSizeMax - p.adaptiveThreshWinSizeMin) / p.adaptiveThreshWinSizeStep + 1;
+  const int scales =
+      (p.adaptiveThreshWinSizeMax - p.adaptiveThreshWinSizeMin) / p.adaptiveThreshWinSizeStep + 1;
   std::vector<std::vector<Quad>> quads_at(static_cast<size_t>(scales));
   std::vector<std::vector<Contour>> contours_at(static_cast<size_t>(scales));
   cv::parallel_for_(cv::Range(0, scales), [&](const cv::Range &range) {
@@ -80,8 +88,8 @@ void initial_candidates(const cv::Mat &gray, const cv::aruco::DetectorParameters
       int window = p.adaptiveThreshWinSizeMin + i * p.adaptiveThreshWinSizeStep;
       if (window % 2 == 0) ++window;
       cv::Mat thresh;
-      cv::adaptiveThreshold(gray, thresh, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY_INV, window,
-                            p.adaptiveThreshConstant);
+      cv::adaptiveThreshold(gray, thresh, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY_INV,
+                            window, p.adaptiveThreshConstant);
       if (stopping(stop)) return;
       find_marker_contours(thresh, p, quads_at[i], contours_at[i], stop);
     }
@@ -147,19 +155,27 @@ void close_pairs(const std::vector<Quad> &quads, const std::vector<Contour> &con
     y0 = std::min(y0, c.y), y1 = std::max(y1, c.y);
   }
   std::vector<double> sorted = reach;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2),
+                   sorted.end());
   // Cells of about the typical reach, at most 2048 a side.
   const double cell = std::max({1.0, sorted[n / 2], (x1 - x0) / 2048, (y1 - y0) / 2048});
-  const int nx = static_cast<int>((x1 - x0) / cell) + 1, ny = static_cast<int>((y1 - y0) / cell) + 1;
-  const auto cell_x = [&](double x) { return std::clamp(static_cast<int>(std::floor((x - x0) / cell)), 0, nx - 1); };
-  const auto cell_y = [&](double y) { return std::clamp(static_cast<int>(std::floor((y - y0) / cell)), 0, ny - 1); };
+  const int nx = static_cast<int>((x1 - x0) / cell) + 1,
+            ny = static_cast<int>((y1 - y0) / cell) + 1;
+  const auto cell_x = [&](double x) {
+    return std::clamp(static_cast<int>(std::floor((x - x0) / cell)), 0, nx - 1);
+  };
+  const auto cell_y = [&](double y) {
+    return std::clamp(static_cast<int>(std::floor((y - y0) / cell)), 0, ny - 1);
+  };
   // Compressed rows: the candidates of cell k are members[start[k] .. start[k + 1]).
   std::vector<size_t> start(static_cast<size_t>(nx) * ny + 1, 0), members(n);
-  for (size_t i = 0; i < n; ++i) ++start[static_cast<size_t>(cell_y(centre[i].y)) * nx + cell_x(centre[i].x) + 1];
+  for (size_t i = 0; i < n; ++i)
+    ++start[static_cast<size_t>(cell_y(centre[i].y)) * nx + cell_x(centre[i].x) + 1];
   for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
   {
     std::vector<size_t> fill(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < n; ++i) members[fill[static_cast<size_t>(cell_y(centre[i].y)) * nx + cell_x(centre[i].x)]++] = i;
+    for (size_t i = 0; i < n; ++i)
+      members[fill[static_cast<size_t>(cell_y(centre[i].y)) * nx + cell_x(centre[i].x)]++] = i;
   }
   for (size_t i = 0; i < n; ++i) {
     if ((i & 63) == 0) stop_if(stop);
@@ -171,7 +187,8 @@ void close_pairs(const std::vector<Quad> &quads, const std::vector<Contour> &con
       if (j <= i) return;
       const cv::Point2d d = centre[j] - centre[i];
       if (d.x * d.x + d.y * d.y >= r2) return;
-      if (too_close(quads[i], quads[j], contours[i].size(), contours[j].size(), rate)) later.push_back(j);
+      if (too_close(quads[i], quads[j], contours[i].size(), contours[j].size(), rate))
+        later.push_back(j);
     };
     if (static_cast<double>(cx1 - cx0 + 1) * (cy1 - cy0 + 1) > static_cast<double>(n)) {
       for (size_t j = i + 1; j < n; ++j) consider(j);  // a reach that spans most cells
@@ -233,22 +250,24 @@ void filter_too_close(std::vector<Quad> &quads, std::vector<Contour> &contours, 
 }
 
 // _extractBits: the candidate's cells after removing the perspective, 1 for white.
-cv::Mat extract_bits(const cv::Mat &gray, const Quad &corners, int marker_size, int border_bits, int cell_size,
-                     double cell_margin_rate, double min_stddev_otsu) {
+cv::Mat extract_bits(const cv::Mat &gray, const Quad &corners, int marker_size, int border_bits,
+                     int cell_size, double cell_margin_rate, double min_stddev_otsu) {
   const int with_borders = marker_size + 2 * border_bits;
   const int cell_margin = static_cast<int>(cell_margin_rate * cell_size);
   const int side = with_borders * cell_size;
   cv::Mat target(4, 1, CV_32FC2);
   target.ptr<cv::Point2f>(0)[0] = cv::Point2f(0, 0);
   target.ptr<cv::Point2f>(0)[1] = cv::Point2f(static_cast<float>(side) - 1, 0);
-  target.ptr<cv::Point2f>(0)[2] = cv::Point2f(static_cast<float>(side) - 1, static_cast<float>(side) - 1);
+  target.ptr<cv::Point2f>(0)[2] =
+      cv::Point2f(static_cast<float>(side) - 1, static_cast<float>(side) - 1);
   target.ptr<cv::Point2f>(0)[3] = cv::Point2f(0, static_cast<float>(side) - 1);
   const cv::Mat transformation = cv::getPerspectiveTransform(corners, target);
   cv::Mat flat;
   cv::warpPerspective(gray, flat, transformation, cv::Size(side, side), cv::INTER_NEAREST);
   cv::Mat bits(with_borders, with_borders, CV_8UC1, cv::Scalar::all(0));
   cv::Mat mean, stddev;
-  const cv::Mat inner = flat.colRange(cell_size / 2, flat.cols - cell_size / 2).rowRange(cell_size / 2, flat.rows - cell_size / 2);
+  const cv::Mat inner = flat.colRange(cell_size / 2, flat.cols - cell_size / 2)
+                            .rowRange(cell_size / 2, flat.rows - cell_size / 2);
   cv::meanStdDev(inner, mean, stddev);
   if (stddev.ptr<double>(0)[0] < min_stddev_otsu) {
     bits.setTo(mean.ptr<double>(0)[0] > 127 ? 1 : 0);
@@ -257,9 +276,11 @@ cv::Mat extract_bits(const cv::Mat &gray, const Quad &corners, int marker_size, 
   cv::threshold(flat, flat, 125, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
   for (int y = 0; y < with_borders; ++y)
     for (int x = 0; x < with_borders; ++x) {
-      const cv::Mat square = flat(cv::Rect(x * cell_size + cell_margin, y * cell_size + cell_margin,
-                                           cell_size - 2 * cell_margin, cell_size - 2 * cell_margin));
-      if (static_cast<size_t>(cv::countNonZero(square)) > square.total() / 2) bits.at<unsigned char>(y, x) = 1;
+      const cv::Mat square =
+          flat(cv::Rect(x * cell_size + cell_margin, y * cell_size + cell_margin,
+                        cell_size - 2 * cell_margin, cell_size - 2 * cell_margin));
+      if (static_cast<size_t>(cv::countNonZero(square)) > square.total() / 2)
+        bits.at<unsigned char>(y, x) = 1;
     }
   return bits;
 }
@@ -285,9 +306,10 @@ int border_errors(const cv::Mat &bits, int marker_size, int border) {
 bool identify(const cv::aruco::Dictionary &dictionary, const cv::Mat &gray, const Quad &corners,
               const cv::aruco::DetectorParameters &p, int &id, int &rotation) {
   const cv::Mat bits = extract_bits(gray, corners, dictionary.markerSize, p.markerBorderBits,
-                                    p.perspectiveRemovePixelPerCell, p.perspectiveRemoveIgnoredMarginPerCell,
-                                    p.minOtsuStdDev);
-  const int max_errors = static_cast<int>(dictionary.markerSize * dictionary.markerSize * p.maxErroneousBitsInBorderRate);
+                                    p.perspectiveRemovePixelPerCell,
+                                    p.perspectiveRemoveIgnoredMarginPerCell, p.minOtsuStdDev);
+  const int max_errors = static_cast<int>(dictionary.markerSize * dictionary.markerSize *
+                                          p.maxErroneousBitsInBorderRate);
   if (border_errors(bits, dictionary.markerSize, p.markerBorderBits) > max_errors) return false;
   const cv::Mat only_bits = bits.rowRange(p.markerBorderBits, bits.rows - p.markerBorderBits)
                                 .colRange(p.markerBorderBits, bits.cols - p.markerBorderBits);
@@ -302,7 +324,8 @@ cv::Point3f fit_line(const std::vector<cv::Point2f> &pts) {
     min_x = std::min(min_x, p.x), max_x = std::max(max_x, p.x);
     min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
   }
-  cv::Mat A = cv::Mat::ones(static_cast<int>(pts.size()), 2, CV_32F), B(static_cast<int>(pts.size()), 1, CV_32F), C;
+  cv::Mat A = cv::Mat::ones(static_cast<int>(pts.size()), 2, CV_32F),
+          B(static_cast<int>(pts.size()), 1, CV_32F), C;
   const bool along_x = max_x - min_x > max_y - min_y;
   for (size_t i = 0; i < pts.size(); ++i) {
     A.at<float>(static_cast<int>(i), 0) = along_x ? pts[i].x : pts[i].y;
@@ -345,24 +368,28 @@ void refine_by_contour(const Contour &contour, Quad &corners) {
   cv::Point3f lines[4];
   for (int i = 0; i < 4; ++i) lines[i] = fit_line(side[i]);
   for (int i = 0; i < 4; ++i)
-    corners[i] = inc < 0 ? cross_point(lines[i], lines[(i + 1) % 4]) : cross_point(lines[i], lines[(i + 3) % 4]);
+    corners[i] = inc < 0 ? cross_point(lines[i], lines[(i + 1) % 4])
+                         : cross_point(lines[i], lines[(i + 3) % 4]);
 }
 
 }  // namespace
 
 ArucoDetections detect_aruco(const cv::Mat &gray, const cv::Ptr<cv::aruco::Dictionary> &dictionary,
-                             const cv::aruco::DetectorParameters &params, const DetectionStop &stop) {
+                             const cv::aruco::DetectorParameters &params,
+                             const DetectionStop &stop) {
   require(!gray.empty() && gray.type() == CV_8UC1, DP_ERR_INVALID_ARGUMENT,
           "marker detection needs a non-empty 8-bit single-channel image");
   require(dictionary != nullptr, DP_ERR_INVALID_ARGUMENT, "marker detection needs a dictionary");
   require(!params.useAruco3Detection && !params.detectInvertedMarker && params.markerBorderBits > 0,
           DP_ERR_INVALID_ARGUMENT,
-          "detector parameters: Aruco3 and inverted markers are not supported; markerBorderBits must be > 0");
+          "detector parameters: Aruco3 and inverted markers are not supported; markerBorderBits "
+          "must be > 0");
   ArucoDetections out;
   stop_if(stop);
   if (params.cornerRefinementMethod == cv::aruco::CORNER_REFINE_APRILTAG) {
     // OpenCV's AprilTag quad search replaces the candidate stages: one call, not split.
-    cv::aruco::detectMarkers(gray, dictionary, out.corners, out.ids, cv::makePtr<cv::aruco::DetectorParameters>(params));
+    cv::aruco::detectMarkers(gray, dictionary, out.corners, out.ids,
+                             cv::makePtr<cv::aruco::DetectorParameters>(params));
     stop_if(stop);
     return out;
   }
@@ -399,7 +426,8 @@ ArucoDetections detect_aruco(const cv::Mat &gray, const cv::Ptr<cv::aruco::Dicti
                 params.cornerRefinementMinAccuracy > 0,
             DP_ERR_INVALID_ARGUMENT, "detector parameters: bad corner refinement settings");
     const cv::TermCriteria criteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS,
-                                    params.cornerRefinementMaxIterations, params.cornerRefinementMinAccuracy);
+                                    params.cornerRefinementMaxIterations,
+                                    params.cornerRefinementMinAccuracy);
     const cv::Size window(params.cornerRefinementWinSize, params.cornerRefinementWinSize);
     cv::parallel_for_(cv::Range(0, found), [&](const cv::Range &range) {
       for (int i = range.start; i < range.end; ++i) {

@@ -39,6 +39,7 @@ struct ArucoDetections {
 // 8-bit single-channel image and params with useAruco3Detection and detectInvertedMarker
 // false. Throws INVALID_ARGUMENT otherwise, and CANCELLED ("abandoned") once stop says so.
 ArucoDetections detect_aruco(const cv::Mat &gray, const cv::Ptr<cv::aruco::Dictionary> &dictionary,
-                             const cv::aruco::DetectorParameters &params, const DetectionStop &stop = {});
+                             const cv::aruco::DetectorParameters &params,
+                             const DetectionStop &stop = {});
 
 }  // namespace dp::vision

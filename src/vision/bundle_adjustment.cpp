@@ -46,17 +46,18 @@ struct Layout {
 };
 
 struct Normal {
-  std::vector<Mat6> diag;                                // per block
-  std::map<std::pair<size_t, size_t>, Mat6> coupling;   // (camera block, frame block)
-  Eigen::VectorXd g;                                     // J^T W r
+  std::vector<Mat6> diag;                              // per block
+  std::map<std::pair<size_t, size_t>, Mat6> coupling;  // (camera block, frame block)
+  Eigen::VectorXd g;                                   // J^T W r
   double cost = 0;
   std::vector<double> camera_sq;
   std::vector<size_t> camera_n;
   size_t behind = 0;
 };
 
-Normal linearise(const Layout &lay, const std::vector<Camera> &cameras, const std::vector<Isometry> &boards,
-                 const std::vector<BoardObservation> &obs, double delta, bool with_jacobians) {
+Normal linearise(const Layout &lay, const std::vector<Camera> &cameras,
+                 const std::vector<Isometry> &boards, const std::vector<BoardObservation> &obs,
+                 double delta, bool with_jacobians) {
   Normal N;
   N.camera_sq.assign(lay.cameras, 0.0);
   N.camera_n.assign(lay.cameras, 0);
@@ -70,7 +71,8 @@ Normal linearise(const Layout &lay, const std::vector<Camera> &cameras, const st
     const Eigen::Matrix3d R = camera_T_board.linear();
     std::vector<Eigen::Vector3d> pc(o.board_points.size());
     for (size_t i = 0; i < pc.size(); ++i) pc[i] = camera_T_board * o.board_points[i];
-    const auto px = with_jacobians ? project(cameras[o.camera], pc, jac) : project(cameras[o.camera], pc);
+    const auto px =
+        with_jacobians ? project(cameras[o.camera], pc, jac) : project(cameras[o.camera], pc);
     Mat6 Hcc = Mat6::Zero(), Hbb = Mat6::Zero(), Hcb = Mat6::Zero();
     Vec6 gc = Vec6::Zero(), gb = Vec6::Zero();
     for (size_t i = 0; i < pc.size(); ++i) {
@@ -156,7 +158,8 @@ class SparseSolver {
         }
     for (const auto &[key, H] : N.coupling)  // camera blocks precede frame blocks
       for (int col = 0; col < 6; ++col)
-        for (int row = 0; row < 6; ++row) add(6 * key.first + row, 6 * key.second + col, H(row, col));
+        for (int row = 0; row < 6; ++row)
+          add(6 * key.first + row, 6 * key.second + col, H(row, col));
     t->nnz = k;
     cholmod_sparse *a = cholmod_triplet_to_sparse(t, k, &c_);
     cholmod_free_triplet(&t, &c_);
@@ -182,7 +185,8 @@ class SparseSolver {
     cholmod_free_dense(&b, &c_);
     cholmod_free_sparse(&a, &c_);
     check(sol, "solve");
-    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double *>(sol->x), static_cast<Eigen::Index>(n));
+    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double *>(sol->x),
+                                          static_cast<Eigen::Index>(n));
     cholmod_free_dense(&sol, &c_);
     return x.allFinite();
   }
@@ -190,10 +194,11 @@ class SparseSolver {
  private:
   void check(const void *result, const char *step) {
     if (c_.status == CHOLMOD_OUT_OF_MEMORY)
-      throw Error(DP_ERR_OUT_OF_MEMORY, std::string("bundle adjustment: CHOLMOD ran out of memory in ") + step);
+      throw Error(DP_ERR_OUT_OF_MEMORY,
+                  std::string("bundle adjustment: CHOLMOD ran out of memory in ") + step);
     if (!result || c_.status < 0)
-      throw Error(DP_ERR_INTERNAL, std::string("bundle adjustment: CHOLMOD ") + step + " failed (status " +
-                                       std::to_string(c_.status) + ")");
+      throw Error(DP_ERR_INTERNAL, std::string("bundle adjustment: CHOLMOD ") + step +
+                                       " failed (status " + std::to_string(c_.status) + ")");
   }
 
   cholmod_common c_;
@@ -203,15 +208,18 @@ class SparseSolver {
 }  // namespace
 
 BundleResult adjust_rig(std::vector<Camera> &cameras, std::vector<Isometry> &world_T_boards,
-                        const std::vector<BoardObservation> &observations, const BundleOptions &options) {
+                        const std::vector<BoardObservation> &observations,
+                        const BundleOptions &options) {
   require(options.huber_px > 0 && options.max_iterations >= 0, DP_ERR_OUT_OF_RANGE,
           "bundle adjustment: huber_px must be > 0 and max_iterations >= 0");
   require(!cameras.empty(), DP_ERR_INVALID_ARGUMENT, "bundle adjustment without cameras");
   Layout lay{cameras.size(), world_T_boards.size()};
   std::vector<size_t> camera_seen(lay.cameras, 0), frame_seen(lay.frames, 0);
   for (const BoardObservation &o : observations) {
-    require(o.camera < lay.cameras && o.frame < lay.frames && o.board_points.size() == o.pixels.size(),
-            DP_ERR_INVALID_ARGUMENT, "bundle adjustment: an observation with a bad camera, frame or point count");
+    require(
+        o.camera < lay.cameras && o.frame < lay.frames && o.board_points.size() == o.pixels.size(),
+        DP_ERR_INVALID_ARGUMENT,
+        "bundle adjustment: an observation with a bad camera, frame or point count");
     camera_seen[o.camera] += o.pixels.size();
     frame_seen[o.frame] += o.pixels.size();
   }
@@ -248,9 +256,12 @@ BundleResult adjust_rig(std::vector<Camera> &cameras, std::vector<Isometry> &wor
       std::vector<Camera> cams = cameras;
       std::vector<Isometry> boards = world_T_boards;
       for (size_t c = 1; c < lay.cameras; ++c)
-        cams[c].world_T_camera = retract(cams[c].world_T_camera, x.segment<6>(static_cast<Eigen::Index>(6 * lay.camera_block(c))));
+        cams[c].world_T_camera =
+            retract(cams[c].world_T_camera,
+                    x.segment<6>(static_cast<Eigen::Index>(6 * lay.camera_block(c))));
       for (size_t f = 0; f < lay.frames; ++f)
-        boards[f] = retract(boards[f], x.segment<6>(static_cast<Eigen::Index>(6 * lay.frame_block(f))));
+        boards[f] =
+            retract(boards[f], x.segment<6>(static_cast<Eigen::Index>(6 * lay.frame_block(f))));
       Normal next = linearise(lay, cams, boards, observations, options.huber_px, true);
       if (next.cost <= N.cost) {
         cameras = std::move(cams);
@@ -269,7 +280,8 @@ BundleResult adjust_rig(std::vector<Camera> &cameras, std::vector<Isometry> &wor
   result.final_rms_px = rms_of(N);
   for (size_t c = 0; c < lay.cameras; ++c) {
     result.corners.push_back(N.camera_n[c]);
-    result.rms_px.push_back(N.camera_n[c] ? std::sqrt(N.camera_sq[c] / static_cast<double>(N.camera_n[c])) : HUGE_VAL);
+    result.rms_px.push_back(
+        N.camera_n[c] ? std::sqrt(N.camera_sq[c] / static_cast<double>(N.camera_n[c])) : HUGE_VAL);
   }
   return result;
 }

@@ -29,8 +29,8 @@ struct BundleOptions {
 };
 
 struct BundleResult {
-  std::vector<double> rms_px;  // per camera, over its corners after the adjustment
-  std::vector<size_t> corners; // per camera
+  std::vector<double> rms_px;                   // per camera, over its corners after the adjustment
+  std::vector<size_t> corners;                  // per camera
   double initial_rms_px = 0, final_rms_px = 0;  // over all corners
   int iterations = 0;
 };

@@ -18,8 +18,9 @@ struct CameraViews {
 };
 
 // Intrinsics of camera c from its usable views.
-CameraCalibration calibrate_intrinsics(const std::vector<CharucoView> &views, cv::Size size, size_t c,
-                                       const RigCalibrationOptions &o, CameraViews &used) {
+CameraCalibration calibrate_intrinsics(const std::vector<CharucoView> &views, cv::Size size,
+                                       size_t c, const RigCalibrationOptions &o,
+                                       CameraViews &used) {
   std::vector<std::vector<cv::Point3f>> object;
   std::vector<std::vector<cv::Point2f>> image;
   size_t corners = 0, found = 0;
@@ -30,25 +31,30 @@ CameraCalibration calibrate_intrinsics(const std::vector<CharucoView> &views, cv
     image.emplace_back();
     for (size_t i = 0; i < views[f].pixels.size(); ++i) {
       const auto &p = views[f].object_points[i];
-      object.back().emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-      image.back().emplace_back(static_cast<float>(views[f].pixels[i].x()), static_cast<float>(views[f].pixels[i].y()));
+      object.back().emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                 static_cast<float>(p.z()));
+      image.back().emplace_back(static_cast<float>(views[f].pixels[i].x()),
+                                static_cast<float>(views[f].pixels[i].y()));
     }
     corners += views[f].pixels.size();
     used.frames.push_back(f);
   }
   require(used.frames.size() >= o.min_views, DP_ERR_TOO_FEW_POSES,
-          "camera " + std::to_string(c) + ": the board was found in " + std::to_string(found) + " of " +
-              std::to_string(views.size()) + " images, " + std::to_string(used.frames.size()) + " with at least " +
+          "camera " + std::to_string(c) + ": the board was found in " + std::to_string(found) +
+              " of " + std::to_string(views.size()) + " images, " +
+              std::to_string(used.frames.size()) + " with at least " +
               std::to_string(o.min_corners) + " corners; its calibration needs at least " +
               std::to_string(o.min_views));
   cv::Mat K, dist;
   std::vector<cv::Mat> rvecs, tvecs;
   CameraCalibration out;
   try {
-    out.intrinsic_rms_px = cv::calibrateCamera(object, image, size, K, dist, rvecs, tvecs, 0,
-                                               cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+    out.intrinsic_rms_px = cv::calibrateCamera(
+        object, image, size, K, dist, rvecs, tvecs, 0,
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
   } catch (const cv::Exception &e) {
-    throw Error(DP_ERR_INVALID_ARGUMENT, "camera " + std::to_string(c) + ": OpenCV calibration failed: " + e.err);
+    throw Error(DP_ERR_INVALID_ARGUMENT,
+                "camera " + std::to_string(c) + ": OpenCV calibration failed: " + e.err);
   }
   out.camera.name = "camera " + std::to_string(c);
   out.camera.size = size;
@@ -58,14 +64,15 @@ CameraCalibration calibrate_intrinsics(const std::vector<CharucoView> &views, cv
   out.views = used.frames.size();
   out.corners = corners;
   validate_camera(out.camera);  // a degenerate solve (NaN, fx <= 0) ends here
-  for (size_t i = 0; i < rvecs.size(); ++i) used.camera_T_board.push_back(isometry_from_rvec_tvec(rvecs[i], tvecs[i]));
+  for (size_t i = 0; i < rvecs.size(); ++i)
+    used.camera_T_board.push_back(isometry_from_rvec_tvec(rvecs[i], tvecs[i]));
   return out;
 }
 
 }  // namespace
 
-RigCalibration calibrate_rig(const std::vector<std::vector<CharucoView>> &views, const std::vector<cv::Size> &sizes,
-                             const RigCalibrationOptions &o) {
+RigCalibration calibrate_rig(const std::vector<std::vector<CharucoView>> &views,
+                             const std::vector<cv::Size> &sizes, const RigCalibrationOptions &o) {
   require(!views.empty() && views.size() == sizes.size(), DP_ERR_INVALID_ARGUMENT,
           "rig calibration needs views and an image size for every camera");
   require(o.min_corners >= 6 && o.min_views >= 2, DP_ERR_OUT_OF_RANGE,
@@ -115,8 +122,9 @@ RigCalibration calibrate_rig(const std::vector<std::vector<CharucoView>> &views,
   }
   for (size_t c = 0; c < n; ++c)
     require(placed[c], DP_ERR_INVALID_ARGUMENT,
-            "camera " + std::to_string(c) + " never sees the board in the same frame as camera 0 or a camera "
-            "linked to it: its pose in the rig cannot be found");
+            "camera " + std::to_string(c) +
+                " never sees the board in the same frame as camera 0 or a camera "
+                "linked to it: its pose in the rig cannot be found");
 
   // Board poses: every frame some camera used, seeded from its camera with most corners.
   std::vector<size_t> frames;
@@ -151,9 +159,11 @@ RigCalibration calibrate_rig(const std::vector<std::vector<CharucoView>> &views,
   return rig;
 }
 
-RigCalibration calibrate_rig_folders(const std::vector<std::string> &folders, const RigCalibrationOptions &o,
+RigCalibration calibrate_rig_folders(const std::vector<std::string> &folders,
+                                     const RigCalibrationOptions &o,
                                      const std::function<void(long, long)> &progress) {
-  require(!folders.empty(), DP_ERR_INVALID_ARGUMENT, "rig calibration needs at least one image folder");
+  require(!folders.empty(), DP_ERR_INVALID_ARGUMENT,
+          "rig calibration needs at least one image folder");
   std::vector<std::unique_ptr<FrameSource>> sources;
   long total = 0, done = 0;
   for (const std::string &f : folders) {
@@ -170,9 +180,10 @@ RigCalibration calibrate_rig_folders(const std::vector<std::string> &folders, co
       if (!sources[c]->next(gray, t)) break;
       if (views[c].empty()) sizes[c] = gray.size();
       require(gray.size() == sizes[c], DP_ERR_INVALID_ARGUMENT,
-              "camera " + std::to_string(c) + " ('" + folders[c] + "'): image " + std::to_string(views[c].size()) +
-                  " is " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) + ", the first one " +
-                  std::to_string(sizes[c].width) + "x" + std::to_string(sizes[c].height));
+              "camera " + std::to_string(c) + " ('" + folders[c] + "'): image " +
+                  std::to_string(views[c].size()) + " is " + std::to_string(gray.cols) + "x" +
+                  std::to_string(gray.rows) + ", the first one " + std::to_string(sizes[c].width) +
+                  "x" + std::to_string(sizes[c].height));
       views[c].push_back(detect_charuco(gray, o.board, nullptr));
       if (progress) progress(++done, total);
     }

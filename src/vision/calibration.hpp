@@ -19,9 +19,9 @@
 namespace dp::vision {
 
 struct RigCalibrationOptions {
-  CharucoSpec board;         // the dictionary must be set
-  size_t min_corners = 8;    // a view with fewer chessboard corners is not used
-  size_t min_views = 3;      // per camera, for its intrinsics
+  CharucoSpec board;       // the dictionary must be set
+  size_t min_corners = 8;  // a view with fewer chessboard corners is not used
+  size_t min_views = 3;    // per camera, for its intrinsics
   BundleOptions bundle;
   // Polled between images, between cameras and in the bundle adjustment (which gets
   // it too); null: no limit. One image's decode and detection and one camera's
@@ -30,16 +30,16 @@ struct RigCalibrationOptions {
 };
 
 struct CameraCalibration {
-  Camera camera;               // intrinsics (5 distortion coefficients) and world_T_camera
-  double intrinsic_rms_px = 0; // cv::calibrateCamera's RMS over the camera's own views
-  double rig_rms_px = 0;       // RMS after the bundle adjustment (shared board poses)
+  Camera camera;                // intrinsics (5 distortion coefficients) and world_T_camera
+  double intrinsic_rms_px = 0;  // cv::calibrateCamera's RMS over the camera's own views
+  double rig_rms_px = 0;        // RMS after the bundle adjustment (shared board poses)
   size_t views = 0, corners = 0;
 };
 
 struct RigCalibration {
   std::vector<CameraCalibration> cameras;
-  std::vector<size_t> board_frames;     // frame index of each adjusted board pose
-  std::vector<Isometry> world_T_boards; // board frame: OpenCV 4.6's (charuco.hpp)
+  std::vector<size_t> board_frames;      // frame index of each adjusted board pose
+  std::vector<Isometry> world_T_boards;  // board frame: OpenCV 4.6's (charuco.hpp)
   BundleResult bundle;
 };
 

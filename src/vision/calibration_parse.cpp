@@ -16,8 +16,9 @@ cv::Mat read_matrix(const cv::FileStorage &fs, const char *key, const std::strin
   require(!node.empty() && !node.isNone(), DP_ERR_PARSE, where + ": missing field '" + key + "'");
   cv::Mat m;
   node >> m;
-  require(!m.empty() && m.channels() == 1, DP_ERR_PARSE,
-          where + ": field '" + key + "' is not an OpenCV matrix (!!opencv-matrix / opencv-matrix)");
+  require(
+      !m.empty() && m.channels() == 1, DP_ERR_PARSE,
+      where + ": field '" + key + "' is not an OpenCV matrix (!!opencv-matrix / opencv-matrix)");
   m.convertTo(m, CV_64F);
   return m;
 }
@@ -64,9 +65,10 @@ DictionaryData parse_dictionary_text(const std::string &text, const std::string 
     require(n.isInt() && m.isInt(), DP_ERR_PARSE, where + " lacks integer nmarkers and markersize");
     const int count = static_cast<int>(n);
     d.marker_size = static_cast<int>(m);
-    require(count >= 1 && count <= 100000 && d.marker_size >= 2 && d.marker_size <= 16, DP_ERR_PARSE,
-            where + ": nmarkers must be 1..100000 and markersize 2..16");
-    if (fs["maxCorrectionBits"].isInt()) d.max_correction = static_cast<int>(fs["maxCorrectionBits"]);
+    require(count >= 1 && count <= 100000 && d.marker_size >= 2 && d.marker_size <= 16,
+            DP_ERR_PARSE, where + ": nmarkers must be 1..100000 and markersize 2..16");
+    if (fs["maxCorrectionBits"].isInt())
+      d.max_correction = static_cast<int>(fs["maxCorrectionBits"]);
     const int bits_n = d.marker_size * d.marker_size;
     for (int i = 0; i < count; ++i) {
       const std::string key = "marker_" + std::to_string(i);

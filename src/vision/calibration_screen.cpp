@@ -36,11 +36,14 @@ void screen_yaml_aliases(const std::string &t, const std::string &where) {
     }
     const bool node_start = std::isspace(static_cast<unsigned char>(prev)) || prev == ':' ||
                             prev == '-' || prev == '[' || prev == '{' || prev == ',';
-    if (c == '#' && std::isspace(static_cast<unsigned char>(prev))) comment = true;
-    else if ((c == '"' || c == '\'') && node_start) quote = c;
+    if (c == '#' && std::isspace(static_cast<unsigned char>(prev)))
+      comment = true;
+    else if ((c == '"' || c == '\'') && node_start)
+      quote = c;
     else if ((c == '&' || c == '*') && node_start && i + 1 < t.size() && anchor_char(t[i + 1]))
       throw Error(DP_ERR_PARSE, where + ": line " + std::to_string(line) + ": a YAML " +
-                                    (c == '&' ? "anchor" : "alias") + " ('" + excerpt(t.substr(i, 16)) +
+                                    (c == '&' ? "anchor" : "alias") + " ('" +
+                                    excerpt(t.substr(i, 16)) +
                                     "...'); calibration files hold plain values only");
   }
 }

@@ -18,8 +18,9 @@ bool known_dist_length(size_t n) {
 }
 
 cv::Mat dist_mat(const Camera &c) {
-  return c.dist.empty() ? cv::Mat() : cv::Mat(1, static_cast<int>(c.dist.size()), CV_64F,
-                                              const_cast<double *>(c.dist.data()));
+  return c.dist.empty() ? cv::Mat()
+                        : cv::Mat(1, static_cast<int>(c.dist.size()), CV_64F,
+                                  const_cast<double *>(c.dist.data()));
 }
 
 }  // namespace
@@ -27,11 +28,14 @@ cv::Mat dist_mat(const Camera &c) {
 Camera load_camera(const std::string &path) {
   // Read once, here: the checks of read_text_file (regular file, size cap) and the
   // screen of what OpenCV mishandles are ours; OpenCV then parses in the isolated loader.
-  const std::string text = read_text_file(path, "calibration file", input_limit(DP_INPUT_CALIBRATION));
+  const std::string text =
+      read_text_file(path, "calibration file", input_limit(DP_INPUT_CALIBRATION));
   const std::string where = "calibration file '" + path + "'";
   screen_filestorage_text(text, where);
-  Camera c = isolation_enabled() ? decode_camera(run_isolated(calibration_loader, "camera", path, {where}, where), where)
-                                 : parse_camera_text(text, where);
+  Camera c =
+      isolation_enabled()
+          ? decode_camera(run_isolated(calibration_loader, "camera", path, {where}, where), where)
+          : parse_camera_text(text, where);
   c.name = path;
   validate_camera(c);
   return c;
@@ -63,8 +67,7 @@ void validate_camera(const Camera &c) {
   require(known_dist_length(c.dist.size()), DP_ERR_PARSE,
           where + ": " + std::to_string(c.dist.size()) +
               " distortion coefficients; OpenCV models have 4, 5, 8, 12 or 14");
-  require(c.size.width > 0 && c.size.height > 0 && c.size.width <= 65536 &&
-              c.size.height <= 65536,
+  require(c.size.width > 0 && c.size.height > 0 && c.size.width <= 65536 && c.size.height <= 65536,
           DP_ERR_OUT_OF_RANGE,
           where + ": image size " + std::to_string(c.size.width) + "x" +
               std::to_string(c.size.height) + " is not 1..65536 on each side");

@@ -13,7 +13,7 @@
 namespace dp::vision {
 
 struct Camera {
-  std::string name;        // names the camera in messages (file path or "camera 2")
+  std::string name;  // names the camera in messages (file path or "camera 2")
   cv::Matx33d K = cv::Matx33d::eye();
   std::vector<double> dist;  // 0, 4, 5, 8, 12 or 14 coefficients in OpenCV's order
   cv::Size size;             // image size the calibration is valid for

@@ -23,6 +23,7 @@ struct CaptureCallbacks {
 // the tracker do, BAD_TIMESTAMPS (check_stream_durations, before any frame is read; a
 // timestamps file whose count differs from the frames), INCONSISTENT, CANCELLED.
 std::unique_ptr<Tracker> run_capture(const std::vector<RigCamera> &rig, const MarkerLayout &layout,
-                                     const TrackerOptions &options, const CaptureCallbacks &callbacks = {});
+                                     const TrackerOptions &options,
+                                     const CaptureCallbacks &callbacks = {});
 
 }  // namespace dp::vision

@@ -13,13 +13,15 @@ cv::Ptr<cv::aruco::CharucoBoard> make_charuco_board(const CharucoSpec &spec) {
               spec.marker < spec.square,
           DP_ERR_OUT_OF_RANGE,
           "ChArUco board needs at least 2x2 squares and 0 < marker < square length");
-  require(spec.dictionary.dict != nullptr, DP_ERR_INVALID_ARGUMENT, "ChArUco board without a dictionary");
+  require(spec.dictionary.dict != nullptr, DP_ERR_INVALID_ARGUMENT,
+          "ChArUco board without a dictionary");
   const int markers = spec.squares_x * spec.squares_y / 2;
   require(markers <= spec.dictionary.size(), DP_ERR_OUT_OF_RANGE,
-          "a " + std::to_string(spec.squares_x) + "x" + std::to_string(spec.squares_y) + " board needs " +
-              std::to_string(markers) + " markers; " + spec.dictionary.name + " has " +
-              std::to_string(spec.dictionary.size()));
-  return cv::aruco::CharucoBoard::create(spec.squares_x, spec.squares_y, static_cast<float>(spec.square),
+          "a " + std::to_string(spec.squares_x) + "x" + std::to_string(spec.squares_y) +
+              " board needs " + std::to_string(markers) + " markers; " + spec.dictionary.name +
+              " has " + std::to_string(spec.dictionary.size()));
+  return cv::aruco::CharucoBoard::create(spec.squares_x, spec.squares_y,
+                                         static_cast<float>(spec.square),
                                          static_cast<float>(spec.marker), spec.dictionary.dict);
 }
 
@@ -67,11 +69,13 @@ CharucoView detect_charuco(const cv::Mat &gray, const CharucoSpec &spec, const C
 
 RefinedPose charuco_pose(const Camera &camera, const CharucoView &view) {
   require(view.pixels.size() >= 4, DP_ERR_TOO_FEW_POSES,
-          "a board pose needs at least 4 chessboard corners, found " + std::to_string(view.pixels.size()));
+          "a board pose needs at least 4 chessboard corners, found " +
+              std::to_string(view.pixels.size()));
   std::vector<cv::Point3d> obj;
   std::vector<cv::Point2d> img;
   for (size_t i = 0; i < view.pixels.size(); ++i) {
-    obj.emplace_back(view.object_points[i].x(), view.object_points[i].y(), view.object_points[i].z());
+    obj.emplace_back(view.object_points[i].x(), view.object_points[i].y(),
+                     view.object_points[i].z());
     img.emplace_back(view.pixels[i].x(), view.pixels[i].y());
   }
   cv::Mat rvec, tvec;

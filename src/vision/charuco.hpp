@@ -22,10 +22,10 @@ struct CharucoSpec {
 };
 
 struct CharucoView {
-  std::vector<int> ids;                    // chessboard corner ids
+  std::vector<int> ids;                        // chessboard corner ids
   std::vector<Eigen::Vector3d> object_points;  // board frame
   std::vector<Eigen::Vector2d> pixels;
-  size_t markers = 0;                      // ArUco markers detected on the board
+  size_t markers = 0;  // ArUco markers detected on the board
 };
 
 // Throws OUT_OF_RANGE for fewer than 2 squares per side or sizes that are not

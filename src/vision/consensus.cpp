@@ -39,8 +39,9 @@ std::vector<ViewObservation> without(const std::vector<ViewObservation> &views, 
 
 // The camera's own fit, and where the camera would have to be for it to agree with
 // `others_world_T_object`.
-void diagnose(const std::vector<Camera> &cameras, const MarkerObject &object, const ViewObservation &view,
-              const Isometry *others_world_T_object, const PoseOptions &options, CameraCheck &check) {
+void diagnose(const std::vector<Camera> &cameras, const MarkerObject &object,
+              const ViewObservation &view, const Isometry *others_world_T_object,
+              const PoseOptions &options, CameraCheck &check) {
   const ObjectEstimate own = estimate_object(cameras, object, {view}, nullptr, options);
   check.own_found = own.found;
   if (!own.found) return;
@@ -54,9 +55,11 @@ void diagnose(const std::vector<Camera> &cameras, const MarkerObject &object, co
 
 }  // namespace
 
-ConsensusEstimate estimate_with_consensus(const std::vector<Camera> &cameras, const MarkerObject &object,
-                                          const std::vector<ViewObservation> &views_in, const Isometry *prior,
-                                          const PoseOptions &options, double gate_px) {
+ConsensusEstimate estimate_with_consensus(const std::vector<Camera> &cameras,
+                                          const MarkerObject &object,
+                                          const std::vector<ViewObservation> &views_in,
+                                          const Isometry *prior, const PoseOptions &options,
+                                          double gate_px) {
   ConsensusEstimate out;
   std::vector<ViewObservation> views;
   for (const ViewObservation &v : views_in)
@@ -64,7 +67,8 @@ ConsensusEstimate estimate_with_consensus(const std::vector<Camera> &cameras, co
   if (views.empty()) return out;
   for (const ViewObservation &v : views) out.checks.push_back(CameraCheck{v.camera});
   auto check_of = [&](size_t camera) -> CameraCheck & {
-    return *std::find_if(out.checks.begin(), out.checks.end(), [&](const CameraCheck &c) { return c.camera == camera; });
+    return *std::find_if(out.checks.begin(), out.checks.end(),
+                         [&](const CameraCheck &c) { return c.camera == camera; });
   };
 
   std::vector<ViewObservation> active = views;
@@ -95,7 +99,8 @@ ConsensusEstimate estimate_with_consensus(const std::vector<Camera> &cameras, co
     out.estimate = est;
     for (CameraCheck &c : out.checks) {
       if (!c.dropped) continue;
-      const auto &v = *std::find_if(views.begin(), views.end(), [&](const ViewObservation &o) { return o.camera == c.camera; });
+      const auto &v = *std::find_if(views.begin(), views.end(),
+                                    [&](const ViewObservation &o) { return o.camera == c.camera; });
       c.rms_px = view_rms(cameras[c.camera], object, v, est.world_T_object);
       diagnose(cameras, object, v, &est.world_T_object, options, c);
     }
@@ -111,8 +116,10 @@ ConsensusEstimate estimate_with_consensus(const std::vector<Camera> &cameras, co
   }
   for (CameraCheck &c : out.checks) {
     c.dropped = true;
-    const auto &v = *std::find_if(views.begin(), views.end(), [&](const ViewObservation &o) { return o.camera == c.camera; });
-    const ObjectEstimate others = estimate_object(cameras, object, without(views, c.camera), prior, options);
+    const auto &v = *std::find_if(views.begin(), views.end(),
+                                  [&](const ViewObservation &o) { return o.camera == c.camera; });
+    const ObjectEstimate others =
+        estimate_object(cameras, object, without(views, c.camera), prior, options);
     if (others.found) c.rms_px = view_rms(cameras[c.camera], object, v, others.world_T_object);
     diagnose(cameras, object, v, others.found ? &others.world_T_object : nullptr, options, c);
   }

@@ -16,8 +16,8 @@ namespace dp::vision {
 // How one camera's view of the object fared.
 struct CameraCheck {
   size_t camera = 0;
-  double rms_px = 0;       // median per-marker RMS of its corners at the final pose
-  bool dropped = false;    // disagreed with the pose of the others
+  double rms_px = 0;     // median per-marker RMS of its corners at the final pose
+  bool dropped = false;  // disagreed with the pose of the others
   // For a dropped camera (diagnosis): the camera's own fit, and the world_T_camera at
   // which its own fit would agree with the others (when the others found a pose).
   bool own_found = false;
@@ -33,8 +33,10 @@ struct ConsensusEstimate {
 };
 
 // estimate_object over the views, then the gate above (gate_px > 0).
-ConsensusEstimate estimate_with_consensus(const std::vector<Camera> &cameras, const MarkerObject &object,
-                                          const std::vector<ViewObservation> &views, const Isometry *prior,
-                                          const PoseOptions &options, double gate_px);
+ConsensusEstimate estimate_with_consensus(const std::vector<Camera> &cameras,
+                                          const MarkerObject &object,
+                                          const std::vector<ViewObservation> &views,
+                                          const Isometry *prior, const PoseOptions &options,
+                                          double gate_px);
 
 }  // namespace dp::vision

@@ -28,8 +28,9 @@ cv::Rect window_around(const Quad &q, const DetectorOptions &o, cv::Size image, 
   }
   const double size = std::max(x1 - x0, y1 - y0);
   const double m = std::max<double>(o.roi_min_margin_px, o.roi_margin * size) * (1 + grow);
-  const cv::Rect r(cv::Point(static_cast<int>(std::floor(x0 - m)), static_cast<int>(std::floor(y0 - m))),
-                   cv::Point(static_cast<int>(std::ceil(x1 + m)) + 1, static_cast<int>(std::ceil(y1 + m)) + 1));
+  const cv::Rect r(
+      cv::Point(static_cast<int>(std::floor(x0 - m)), static_cast<int>(std::floor(y0 - m))),
+      cv::Point(static_cast<int>(std::ceil(x1 + m)) + 1, static_cast<int>(std::ceil(y1 + m)) + 1));
   return r & cv::Rect(cv::Point(0, 0), image);
 }
 
@@ -53,10 +54,18 @@ cv::Ptr<cv::aruco::DetectorParameters> make_params(CornerRefinement r) {
   auto p = cv::aruco::DetectorParameters::create();
   switch (r) {
     case CornerRefinement::edges:
-    case CornerRefinement::none: p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE; break;
-    case CornerRefinement::subpix: p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX; break;
-    case CornerRefinement::contour: p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_CONTOUR; break;
-    case CornerRefinement::apriltag: p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_APRILTAG; break;
+    case CornerRefinement::none:
+      p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
+      break;
+    case CornerRefinement::subpix:
+      p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+      break;
+    case CornerRefinement::contour:
+      p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_CONTOUR;
+      break;
+    case CornerRefinement::apriltag:
+      p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_APRILTAG;
+      break;
   }
   // cornerSubPix stops when a step is below this; OpenCV's 0.1 px default is coarse.
   p->cornerRefinementMinAccuracy = 0.01;
@@ -67,13 +76,15 @@ cv::Ptr<cv::aruco::DetectorParameters> make_params(CornerRefinement r) {
 // search): same id, centres closer than a third of its size. Several markers may share
 // an id; only such twins are merged, keeping a refined one, then the first.
 std::vector<MarkerDetection> merge_twins(std::vector<MarkerDetection> found) {
-  std::stable_sort(found.begin(), found.end(), [](const MarkerDetection &a, const MarkerDetection &b) {
-    return a.id != b.id ? a.id < b.id : a.refined > b.refined;
-  });
+  std::stable_sort(found.begin(), found.end(),
+                   [](const MarkerDetection &a, const MarkerDetection &b) {
+                     return a.id != b.id ? a.id < b.id : a.refined > b.refined;
+                   });
   std::vector<MarkerDetection> out;
   for (const MarkerDetection &d : found) {
     const bool twin = std::any_of(out.begin(), out.end(), [&](const MarkerDetection &o) {
-      return o.id == d.id && cv::norm(centre(o.corners) - centre(d.corners)) < mean_side(o.corners) / 3;
+      return o.id == d.id &&
+             cv::norm(centre(o.corners) - centre(d.corners)) < mean_side(o.corners) / 3;
     });
     if (!twin) out.push_back(d);
   }
@@ -96,25 +107,31 @@ MarkerDetector::MarkerDetector(const Dictionary &dictionary, const DetectorOptio
     : dictionary_(dictionary), options_(options) {
   require(dictionary_.dict != nullptr, DP_ERR_INTERNAL, "MarkerDetector: null dictionary");
   require(options_.full_frame_interval >= 1 && options_.lost_full_frame_interval >= 1 &&
-              options_.max_missed >= 0 && options_.roi_margin >= 0 && options_.roi_min_margin_px >= 0 &&
-              options_.full_frame_max_side >= 64,
+              options_.max_missed >= 0 && options_.roi_margin >= 0 &&
+              options_.roi_min_margin_px >= 0 && options_.full_frame_max_side >= 64,
           DP_ERR_OUT_OF_RANGE,
           "detector options: intervals must be >= 1, max_missed and margins >= 0, "
           "full_frame_max_side >= 64");
   coarse_ = make_params(CornerRefinement::none);
   fine_ = make_params(options_.refinement);
   const CornerRefinement r = options_.refinement;
-  const bool library_refines =
-      r == CornerRefinement::edges || r == CornerRefinement::none || r == CornerRefinement::apriltag;
+  const bool library_refines = r == CornerRefinement::edges || r == CornerRefinement::none ||
+                               r == CornerRefinement::apriltag;
   const bool library_family = dictionary_.apriltag && apriltag_library_detects(dictionary_.name);
   switch (options_.finder) {
-    case MarkerFinder::automatic: library_ = library_family && library_refines; break;
-    case MarkerFinder::opencv: library_ = false; break;
+    case MarkerFinder::automatic:
+      library_ = library_family && library_refines;
+      break;
+    case MarkerFinder::opencv:
+      library_ = false;
+      break;
     case MarkerFinder::apriltag_library:
       require(library_family, DP_ERR_INVALID_ARGUMENT,
-              "the AprilTag library detects DICT_APRILTAG_16h5, _25h9, _36h10 and _36h11, not " + dictionary_.name);
+              "the AprilTag library detects DICT_APRILTAG_16h5, _25h9, _36h10 and _36h11, not " +
+                  dictionary_.name);
       require(library_refines, DP_ERR_INVALID_ARGUMENT,
-              "the subpix and contour refinements are OpenCV's and need its detector; with the AprilTag library "
+              "the subpix and contour refinements are OpenCV's and need its detector; with the "
+              "AprilTag library "
               "use edges, none or apriltag");
       library_ = true;
       break;
@@ -131,7 +148,8 @@ bool MarkerDetector::refine(const cv::Mat &gray, MarkerDetection &d, double sear
   const EdgeFit fit = refine_quad(gray, d.corners, search_px);
   if (!fit.ok) return false;
   int id = -1, rotation = -1;
-  if (!read_marker(gray, fit.corners, dictionary_, id, rotation) || id != d.id || rotation != 0) return false;
+  if (!read_marker(gray, fit.corners, dictionary_, id, rotation) || id != d.id || rotation != 0)
+    return false;
   d.corners = fit.corners;
   d.refined = true;
   return true;
@@ -141,15 +159,16 @@ static void stop_if(const DetectionStop &stop) {
   if (stop && stop()) throw Error(DP_ERR_CANCELLED, "marker detection abandoned");
 }
 
-std::vector<MarkerDetection> MarkerDetector::run(const cv::Mat &image,
-                                                 const cv::Ptr<cv::aruco::DetectorParameters> &params,
-                                                 cv::Point2f offset, const DetectionStop &stop, float decimate) const {
+std::vector<MarkerDetection> MarkerDetector::run(
+    const cv::Mat &image, const cv::Ptr<cv::aruco::DetectorParameters> &params, cv::Point2f offset,
+    const DetectionStop &stop, float decimate) const {
   if (library_) {
     AprilTagSettings settings;
     settings.decimate = decimate;
     // Quads found at a reduced size are fitted again at full resolution by the library.
     settings.refine_edges = options_.refinement == CornerRefinement::apriltag || decimate > 1;
-    const std::vector<AprilTagDetection> tags = detect_apriltags(image, dictionary_.name, settings, stop);
+    const std::vector<AprilTagDetection> tags =
+        detect_apriltags(image, dictionary_.name, settings, stop);
     std::vector<MarkerDetection> out(tags.size());
     for (size_t i = 0; i < tags.size(); ++i) {
       out[i].id = tags[i].id;
@@ -175,8 +194,10 @@ std::vector<MarkerDetection> MarkerDetector::run(const cv::Mat &image,
   return out;
 }
 
-std::vector<MarkerDetection> MarkerDetector::search_windows(const cv::Mat &gray, const std::vector<Quad> &quads,
-                                                            const std::vector<int> &grow, const DetectionStop &stop) {
+std::vector<MarkerDetection> MarkerDetector::search_windows(const cv::Mat &gray,
+                                                            const std::vector<Quad> &quads,
+                                                            const std::vector<int> &grow,
+                                                            const DetectionStop &stop) {
   std::vector<cv::Rect> windows;
   for (size_t i = 0; i < quads.size(); ++i) {
     const cv::Rect r = window_around(quads[i], options_, gray.size(), grow.empty() ? 0 : grow[i]);
@@ -185,7 +206,8 @@ std::vector<MarkerDetection> MarkerDetector::search_windows(const cv::Mat &gray,
   std::vector<MarkerDetection> found;
   for (const cv::Rect &r : merge_windows(windows)) {
     ++stats_.window_searches;
-    auto part = run(gray(r), fine_, cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y)), stop);
+    auto part =
+        run(gray(r), fine_, cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y)), stop);
     // OpenCV's raw corners are within ~1.5 px: a short search suffices.
     if (options_.refinement == CornerRefinement::edges)
       for (MarkerDetection &d : part) {
@@ -197,10 +219,12 @@ std::vector<MarkerDetection> MarkerDetector::search_windows(const cv::Mat &gray,
   return found;
 }
 
-std::vector<MarkerDetection> MarkerDetector::search_full(const cv::Mat &gray, const DetectionStop &stop) {
+std::vector<MarkerDetection> MarkerDetector::search_full(const cv::Mat &gray,
+                                                         const DetectionStop &stop) {
   ++stats_.full_searches;
   const int longest = std::max(gray.cols, gray.rows);
-  const int scale = std::max(1, (longest + options_.full_frame_max_side - 1) / options_.full_frame_max_side);
+  const int scale =
+      std::max(1, (longest + options_.full_frame_max_side - 1) / options_.full_frame_max_side);
   if (scale == 1 || library_) {
     // The library searches the whole image itself (at half size when it is large).
     std::vector<MarkerDetection> found = run(gray, fine_, {0, 0}, stop, scale == 1 ? 1.0f : 2.0f);
@@ -222,8 +246,10 @@ std::vector<MarkerDetection> MarkerDetector::search_full(const cv::Mat &gray, co
     // i*s .. i*s+s-1, whose centre is (i + 0.5) * s - 0.5.
     for (auto &p : d.corners)
       p = (p + cv::Point2f(0.5f, 0.5f)) * static_cast<float>(scale) - cv::Point2f(0.5f, 0.5f);
-    if (options_.refinement == CornerRefinement::edges && refine(gray, d, 1.5 * scale + 1.0)) found.push_back(d);
-    else retry.push_back(d.corners);
+    if (options_.refinement == CornerRefinement::edges && refine(gray, d, 1.5 * scale + 1.0))
+      found.push_back(d);
+    else
+      retry.push_back(d.corners);
   }
   // Markers not confirmed at full resolution are searched again there, in windows.
   const auto again = search_windows(gray, retry, {}, stop);
@@ -266,7 +292,8 @@ void MarkerDetector::update_tracks(const std::vector<MarkerDetection> &found) {
   tracks_ = std::move(next);
 }
 
-std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat &gray, const DetectionStop &stop) {
+std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat &gray,
+                                                    const DetectionStop &stop) {
   require(!gray.empty() && gray.type() == CV_8UC1, DP_ERR_INVALID_ARGUMENT,
           "marker detection needs a non-empty 8-bit single-channel image");
   ++stats_.frames;

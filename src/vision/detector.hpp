@@ -52,18 +52,18 @@ struct DetectorOptions {
   int max_missed = 3;                // frames a lost marker keeps its search window
   double roi_margin = 0.6;           // window = marker box grown by this x its size per side
   int roi_min_margin_px = 12;
-  int full_frame_max_side = 1024;    // longer images are downscaled for the full search
-                                     // (the AprilTag library: its quads found at half size)
+  int full_frame_max_side = 1024;  // longer images are downscaled for the full search
+                                   // (the AprilTag library: its quads found at half size)
   MarkerFinder finder = MarkerFinder::automatic;
 };
 
 struct MarkerDetection {
   int id = 0;
-  Quad corners{};        // detectMarkers' order (clockwise from the marker's top-left)
-  bool refined = true;   // false: the chosen refinement failed, corners are OpenCV's raw ones
-  bool by_library = false;       // found by the AprilTag library (else by OpenCV)
-  int hamming = -1;              // the library's corrected bits; -1: OpenCV
-  float decision_margin = -1;    // the library's decode margin; -1: OpenCV
+  Quad corners{};              // detectMarkers' order (clockwise from the marker's top-left)
+  bool refined = true;         // false: the chosen refinement failed, corners are OpenCV's raw ones
+  bool by_library = false;     // found by the AprilTag library (else by OpenCV)
+  int hamming = -1;            // the library's corrected bits; -1: OpenCV
+  float decision_margin = -1;  // the library's decode margin; -1: OpenCV
 };
 
 class MarkerDetector {
@@ -95,11 +95,14 @@ class MarkerDetector {
 
   std::vector<MarkerDetection> search_full(const cv::Mat &gray, const DetectionStop &stop);
   std::vector<MarkerDetection> search_windows(const cv::Mat &gray, const std::vector<Quad> &quads,
-                                              const std::vector<int> &grow, const DetectionStop &stop);
+                                              const std::vector<int> &grow,
+                                              const DetectionStop &stop);
   // One search of `image` (a window of the frame at `offset`, or the whole frame); the
   // AprilTag library finds its quads at 1/decimate of the size.
-  std::vector<MarkerDetection> run(const cv::Mat &image, const cv::Ptr<cv::aruco::DetectorParameters> &params,
-                                   cv::Point2f offset, const DetectionStop &stop, float decimate = 1) const;
+  std::vector<MarkerDetection> run(const cv::Mat &image,
+                                   const cv::Ptr<cv::aruco::DetectorParameters> &params,
+                                   cv::Point2f offset, const DetectionStop &stop,
+                                   float decimate = 1) const;
   // Edge refinement of a quad believed to be marker `id`; false if it does not hold.
   bool refine(const cv::Mat &gray, MarkerDetection &d, double search_px) const;
   void update_tracks(const std::vector<MarkerDetection> &found);

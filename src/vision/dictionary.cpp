@@ -32,10 +32,10 @@ int find_predefined(const std::string &key) {
 const std::vector<std::string> &dictionary_names() {
   // Order = cv::aruco::PREDEFINED_DICTIONARY_NAME (OpenCV 4.6).
   static const std::vector<std::string> names = {
-      "DICT_4X4_50",       "DICT_4X4_100",        "DICT_4X4_250",        "DICT_4X4_1000",
-      "DICT_5X5_50",       "DICT_5X5_100",        "DICT_5X5_250",        "DICT_5X5_1000",
-      "DICT_6X6_50",       "DICT_6X6_100",        "DICT_6X6_250",        "DICT_6X6_1000",
-      "DICT_7X7_50",       "DICT_7X7_100",        "DICT_7X7_250",        "DICT_7X7_1000",
+      "DICT_4X4_50",         "DICT_4X4_100",       "DICT_4X4_250",       "DICT_4X4_1000",
+      "DICT_5X5_50",         "DICT_5X5_100",       "DICT_5X5_250",       "DICT_5X5_1000",
+      "DICT_6X6_50",         "DICT_6X6_100",       "DICT_6X6_250",       "DICT_6X6_1000",
+      "DICT_7X7_50",         "DICT_7X7_100",       "DICT_7X7_250",       "DICT_7X7_1000",
       "DICT_ARUCO_ORIGINAL", "DICT_APRILTAG_16h5", "DICT_APRILTAG_25h9", "DICT_APRILTAG_36h10",
       "DICT_APRILTAG_36h11"};
   return names;
@@ -50,9 +50,8 @@ Dictionary dictionary_by_name(const std::string &name) {
   if (index < 0) {
     std::string list;
     for (const auto &n : dictionary_names()) list += (list.empty() ? "" : ", ") + n;
-    throw Error(DP_ERR_UNKNOWN_NAME, "unknown marker dictionary '" + name +
-                                         "'; expected one of " + list +
-                                         " (or {\"file\": ...} for a custom one)");
+    throw Error(DP_ERR_UNKNOWN_NAME, "unknown marker dictionary '" + name + "'; expected one of " +
+                                         list + " (or {\"file\": ...} for a custom one)");
   }
   Dictionary d;
   d.name = dictionary_names()[static_cast<size_t>(index)];
@@ -62,12 +61,15 @@ Dictionary dictionary_by_name(const std::string &name) {
 }
 
 Dictionary dictionary_from_file(const std::string &path) {
-  const std::string text = read_text_file(path, "dictionary file", input_limit(DP_INPUT_CALIBRATION));
+  const std::string text =
+      read_text_file(path, "dictionary file", input_limit(DP_INPUT_CALIBRATION));
   const std::string where = "dictionary file '" + path + "'";
   screen_filestorage_text(text, where);
-  const DictionaryData data = isolation_enabled()
-                                  ? decode_dictionary(run_isolated(calibration_loader, "dictionary", path, {where}, where), where)
-                                  : parse_dictionary_text(text, where);
+  const DictionaryData data =
+      isolation_enabled()
+          ? decode_dictionary(run_isolated(calibration_loader, "dictionary", path, {where}, where),
+                              where)
+          : parse_dictionary_text(text, where);
   cv::Mat bits(data.marker_size, data.marker_size, CV_8UC1), bytes;
   for (const std::string &code : data.codes) {
     for (size_t j = 0; j < code.size(); ++j) bits.data[j] = code[j] == '1' ? 1 : 0;

@@ -19,7 +19,8 @@ bool last_number(const std::string &stem, double &value) {
   size_t begin = end;
   while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
   // "1702890000.125": the digits found are the fraction; take the integer part too.
-  if (begin >= 2 && stem[begin - 1] == '.' && std::isdigit(static_cast<unsigned char>(stem[begin - 2]))) {
+  if (begin >= 2 && stem[begin - 1] == '.' &&
+      std::isdigit(static_cast<unsigned char>(stem[begin - 2]))) {
     begin -= 1;
     while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
   }
@@ -35,7 +36,8 @@ double time_unit_seconds(const std::string &unit, const std::string &field) {
   if (unit == "ms") return 1e-3;
   if (unit == "us") return 1e-6;
   if (unit == "ns") return 1e-9;
-  throw Error(DP_ERR_UNKNOWN_NAME, field + ": unknown time unit '" + unit + "'; expected s, ms, us or ns");
+  throw Error(DP_ERR_UNKNOWN_NAME,
+              field + ": unknown time unit '" + unit + "'; expected s, ms, us or ns");
 }
 
 std::vector<double> times_from_file_names(const std::vector<std::string> &files, double unit_s,
@@ -52,7 +54,8 @@ std::vector<double> times_from_file_names(const std::vector<std::string> &files,
     require(i == 0 || times[i] > times[i - 1], DP_ERR_BAD_TIMESTAMPS,
             what + ": the times in the file names do not increase in name order: '" +
                 std::filesystem::path(files[i - (i ? 1 : 0)]).filename().string() + "' then '" +
-                std::filesystem::path(files[i]).filename().string() + "' (pad the numbers with zeros so that name order is time order)");
+                std::filesystem::path(files[i]).filename().string() +
+                "' (pad the numbers with zeros so that name order is time order)");
   }
   return times;
 }

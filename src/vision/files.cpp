@@ -9,11 +9,13 @@
 
 namespace dp::vision {
 
-void require_readable_file(const std::string &path, const std::string &what, std::uint64_t max_bytes) {
+void require_readable_file(const std::string &path, const std::string &what,
+                           std::uint64_t max_bytes) {
   require_input_file(path, what, max_bytes);
 }
 
-std::string read_text_file(const std::string &path, const std::string &what, std::uint64_t max_bytes) {
+std::string read_text_file(const std::string &path, const std::string &what,
+                           std::uint64_t max_bytes) {
   return read_input_file(path, what, max_bytes);
 }
 

@@ -10,9 +10,11 @@ namespace dp::vision {
 
 // Throws IO unless `path` is an existing, readable regular file of at most max_bytes.
 // `what` names it ("calibration file", "image").
-void require_readable_file(const std::string &path, const std::string &what, std::uint64_t max_bytes);
+void require_readable_file(const std::string &path, const std::string &what,
+                           std::uint64_t max_bytes);
 
 // Whole file as text. Throws IO.
-std::string read_text_file(const std::string &path, const std::string &what, std::uint64_t max_bytes);
+std::string read_text_file(const std::string &path, const std::string &what,
+                           std::uint64_t max_bytes);
 
 }  // namespace dp::vision

@@ -26,7 +26,8 @@ bool is_image(const std::filesystem::path &p) {
 
 class FolderSource : public FrameSource {
  public:
-  FolderSource(const std::string &folder, double fps) : folder_(folder), fps_(fps), files_(image_files(folder)) {}
+  FolderSource(const std::string &folder, double fps)
+      : folder_(folder), fps_(fps), files_(image_files(folder)) {}
   bool next(cv::Mat &gray, double &t) override {
     if (index_ >= files_.size()) return false;
     gray = load_gray_image(files_[index_]);
@@ -50,21 +51,25 @@ class VideoSource : public FrameSource {
       : path_(path), fps_(fps), container_times_(container_times) {
     require_readable_file(path, "video", UINT64_MAX);  // streamed: no cap
     require(open_video_quietly(capture_, path), DP_ERR_PARSE,
-            "video '" + path + "' cannot be opened by OpenCV's FFmpeg backend (not a video, or a codec it lacks)");
+            "video '" + path +
+                "' cannot be opened by OpenCV's FFmpeg backend (not a video, or a codec it lacks)");
     count_ = static_cast<long>(capture_.get(cv::CAP_PROP_FRAME_COUNT));
     if (count_ <= 0) count_ = -1;
   }
   bool next(cv::Mat &gray, double &t) override {
     cv::Mat frame;
     if (!capture_.read(frame) || frame.empty()) return false;
-    if (frame.channels() == 1) gray = frame;
-    else cv::cvtColor(frame, gray, frame.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    if (frame.channels() == 1)
+      gray = frame;
+    else
+      cv::cvtColor(frame, gray, frame.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
     if (container_times_) {
       // The presentation time of the frame just read.
       t = capture_.get(cv::CAP_PROP_POS_MSEC) * 1e-3;
       require(std::isfinite(t) && (index_ == 0 || t > last_t_), DP_ERR_BAD_TIMESTAMPS,
-              "video '" + path_ + "': frame " + std::to_string(index_) + " has container time " + std::to_string(t) +
-                  " s, not after the previous frame's " + std::to_string(last_t_) +
+              "video '" + path_ + "': frame " + std::to_string(index_) + " has container time " +
+                  std::to_string(t) + " s, not after the previous frame's " +
+                  std::to_string(last_t_) +
                   " s (give the camera a timestamps file or an fps instead)");
       last_t_ = t;
       ++index_;
@@ -90,12 +95,14 @@ class VideoSource : public FrameSource {
 
 std::vector<std::string> image_files(const std::string &folder) {
   std::error_code ec;
-  require(std::filesystem::is_directory(folder, ec), DP_ERR_IO, "image folder '" + folder + "' does not exist");
+  require(std::filesystem::is_directory(folder, ec), DP_ERR_IO,
+          "image folder '" + folder + "' does not exist");
   std::vector<std::string> files;
   for (const auto &e : std::filesystem::directory_iterator(folder, ec))
     if (e.is_regular_file() && is_image(e.path())) files.push_back(e.path().string());
   require(!ec, DP_ERR_IO, "cannot list image folder '" + folder + "': " + ec.message());
-  require(!files.empty(), DP_ERR_INVALID_ARGUMENT, "image folder '" + folder + "' holds no image files");
+  require(!files.empty(), DP_ERR_INVALID_ARGUMENT,
+          "image folder '" + folder + "' holds no image files");
   std::sort(files.begin(), files.end());
   return files;
 }

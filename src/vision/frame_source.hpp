@@ -31,6 +31,7 @@ std::unique_ptr<FrameSource> open_image_folder(const std::string &folder, double
 // A video file, timed index / fps or, with container_times, by the container's
 // presentation time of each frame (which must increase: BAD_TIMESTAMPS otherwise). Throws
 // IO (missing) or PARSE (no codec can open it).
-std::unique_ptr<FrameSource> open_video(const std::string &path, double fps, bool container_times = false);
+std::unique_ptr<FrameSource> open_video(const std::string &path, double fps,
+                                        bool container_times = false);
 
 }  // namespace dp::vision

@@ -19,17 +19,17 @@ struct CameraCorners {
 };
 
 struct RefineOptions {
-  double huber_px = 1.5;   // residuals beyond this count linearly, not quadratically
+  double huber_px = 1.5;  // residuals beyond this count linearly, not quadratically
   int max_iterations = 30;
 };
 
 struct RefinedPose {
   Isometry world_T_object = Isometry::Identity();
-  double rms_px = 0;      // plain RMS over all corners (pixel distance)
-  double cost = 0;        // Huber cost, the minimised quantity
+  double rms_px = 0;  // plain RMS over all corners (pixel distance)
+  double cost = 0;    // Huber cost, the minimised quantity
   size_t corners = 0;
-  size_t inliers = 0;     // corners whose residual is at most 3 * huber_px
-  bool behind = false;    // some point lay behind a camera: the seed was not usable
+  size_t inliers = 0;   // corners whose residual is at most 3 * huber_px
+  bool behind = false;  // some point lay behind a camera: the seed was not usable
   // 1-sigma uncertainties from the Gauss-Newton normal equations, with the noise
   // level estimated from the residuals (floored at 0.1 px).
   double sigma_position_m = 0;

@@ -20,8 +20,9 @@ cv::Mat load_gray_image(const std::string &path) {
     throw Error(DP_ERR_PARSE, "image '" + path + "' cannot be decoded: " + e.err);
   }
   require(!img.empty(), DP_ERR_PARSE,
-          "image '" + path + "' cannot be decoded (corrupt, truncated or not an image format "
-          "OpenCV reads)");
+          "image '" + path +
+              "' cannot be decoded (corrupt, truncated or not an image format "
+              "OpenCV reads)");
   return img;
 }
 
@@ -36,7 +37,8 @@ cv::Mat gray_from_buffer(const uint8_t *data, int width, int height, size_t stri
   require(stride >= row, DP_ERR_OUT_OF_RANGE,
           "image stride " + std::to_string(stride) + " is less than a row (" + std::to_string(row) +
               " bytes)");
-  const cv::Mat view(height, width, channels == 1 ? CV_8UC1 : CV_8UC3, const_cast<uint8_t *>(data), stride);
+  const cv::Mat view(height, width, channels == 1 ? CV_8UC1 : CV_8UC3, const_cast<uint8_t *>(data),
+                     stride);
   cv::Mat gray(height, width, CV_8UC1);
   // In bands of rows (each pixel on its own, so the bands give the whole image's result).
   const int band = static_cast<int>(std::max<size_t>(1, (size_t{4} << 20) / row));
@@ -44,8 +46,11 @@ cv::Mat gray_from_buffer(const uint8_t *data, int width, int height, size_t stri
     stop_if(limits, "copying the image");
     const cv::Range rows(r0, std::min(height, r0 + band));
     cv::Mat out = gray.rowRange(rows);
-    if (format == PixelFormat::gray8) view.rowRange(rows).copyTo(out);
-    else cv::cvtColor(view.rowRange(rows), out, format == PixelFormat::bgr8 ? cv::COLOR_BGR2GRAY : cv::COLOR_RGB2GRAY);
+    if (format == PixelFormat::gray8)
+      view.rowRange(rows).copyTo(out);
+    else
+      cv::cvtColor(view.rowRange(rows), out,
+                   format == PixelFormat::bgr8 ? cv::COLOR_BGR2GRAY : cv::COLOR_RGB2GRAY);
   }
   return gray;
 }
@@ -55,10 +60,13 @@ cv::Mat to_gray(const cv::Mat &image, const std::string &what) {
   require(image.depth() == CV_8U, DP_ERR_INVALID_ARGUMENT, what + " must have 8-bit channels");
   if (image.channels() == 1) return image;
   cv::Mat gray;
-  if (image.channels() == 3) cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
-  else if (image.channels() == 4) cv::cvtColor(image, gray, cv::COLOR_BGRA2GRAY);
-  else throw Error(DP_ERR_INVALID_ARGUMENT, what + " has " + std::to_string(image.channels()) +
-                                                " channels; expected 1, 3 or 4");
+  if (image.channels() == 3)
+    cv::cvtColor(image, gray, cv::COLOR_BGR2GRAY);
+  else if (image.channels() == 4)
+    cv::cvtColor(image, gray, cv::COLOR_BGRA2GRAY);
+  else
+    throw Error(DP_ERR_INVALID_ARGUMENT, what + " has " + std::to_string(image.channels()) +
+                                             " channels; expected 1, 3 or 4");
   return gray;
 }
 

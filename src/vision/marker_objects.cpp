@@ -5,8 +5,8 @@
 
 #include "core/error.hpp"
 #include "core/input_limits.hpp"
-#include "vision/files.hpp"
 #include "core/json_fields.hpp"
+#include "vision/files.hpp"
 
 namespace dp::vision {
 
@@ -79,7 +79,8 @@ void finalize_layout(MarkerLayout &layout, const std::string &source) {
       require(layout.objects[k].name != o.name, DP_ERR_INVALID_ARGUMENT,
               field + ": duplicate object name (also objects[" + std::to_string(k) + "])");
     require(!o.markers.empty(), DP_ERR_PARSE, field + ": no markers");
-    require(o.dictionary < layout.dictionaries.size(), DP_ERR_INTERNAL, field + ": bad dictionary index");
+    require(o.dictionary < layout.dictionaries.size(), DP_ERR_INTERNAL,
+            field + ": bad dictionary index");
     const Dictionary &dict = layout.dictionaries[o.dictionary];
     for (size_t mi = 0; mi < o.markers.size(); ++mi) {
       Marker &m = o.markers[mi];
@@ -98,11 +99,11 @@ void finalize_layout(MarkerLayout &layout, const std::string &source) {
       const auto it = layout.by_id.find(key);
       if (it != layout.by_id.end()) {
         const MarkerObject &other = layout.objects[it->second.first];
-        throw Error(DP_ERR_INVALID_ARGUMENT,
-                    mf + ": marker id " + std::to_string(m.id) + " of " + dict.name +
-                        " is also used by object '" + other.name + "' (markers[" +
-                        std::to_string(it->second.second) +
-                        "]); every marker must identify one object");
+        throw Error(DP_ERR_INVALID_ARGUMENT, mf + ": marker id " + std::to_string(m.id) + " of " +
+                                                 dict.name + " is also used by object '" +
+                                                 other.name + "' (markers[" +
+                                                 std::to_string(it->second.second) +
+                                                 "]); every marker must identify one object");
       }
       layout.by_id[key] = {oi, mi};
     }
@@ -123,7 +124,8 @@ MarkerLayout parse_marker_layout(const nlohmann::json &j, const std::string &sou
   MarkerLayout layout;
   const bool has_default = j.contains("dictionary");
   size_t default_dict = 0;
-  if (has_default) default_dict = add_dictionary(layout, j["dictionary"], source + " dictionary", base_dir);
+  if (has_default)
+    default_dict = add_dictionary(layout, j["dictionary"], source + " dictionary", base_dir);
   require(j.contains("objects") && j["objects"].is_array(), DP_ERR_PARSE,
           source + ": missing array \"objects\"");
   for (size_t oi = 0; oi < j["objects"].size(); ++oi) {
@@ -136,7 +138,8 @@ MarkerLayout parse_marker_layout(const nlohmann::json &j, const std::string &sou
     if (jo.contains("dictionary")) {
       o.dictionary = add_dictionary(layout, jo["dictionary"], field + ".dictionary", base_dir);
     } else {
-      require(has_default, DP_ERR_PARSE, field + ": no dictionary (give one at the top or per object)");
+      require(has_default, DP_ERR_PARSE,
+              field + ": no dictionary (give one at the top or per object)");
       o.dictionary = default_dict;
     }
     require(jo.contains("markers") && jo["markers"].is_array(), DP_ERR_PARSE,
@@ -150,10 +153,12 @@ MarkerLayout parse_marker_layout(const nlohmann::json &j, const std::string &sou
               mf + ": needs a number \"side\" (edge length of the black square)");
       Marker m;
       const auto id = jm["id"].get<long long>();
-      require(id >= 0 && id <= 1000000, DP_ERR_OUT_OF_RANGE, mf + ".id " + std::to_string(id) + " is out of range");
+      require(id >= 0 && id <= 1000000, DP_ERR_OUT_OF_RANGE,
+              mf + ".id " + std::to_string(id) + " is out of range");
       m.id = static_cast<int>(id);
       m.side = jm["side"].get<double>() * unit;
-      if (jm.contains("pose")) m.object_T_marker = json_fields::as_pose(jm["pose"], mf + ".pose", unit);
+      if (jm.contains("pose"))
+        m.object_T_marker = json_fields::as_pose(jm["pose"], mf + ".pose", unit);
       o.markers.push_back(m);
     }
     layout.objects.push_back(std::move(o));
@@ -166,7 +171,8 @@ MarkerLayout load_marker_layout(const std::string &path) {
   const std::string text = read_text_file(path, "marker layout", input_limit(DP_INPUT_JSON));
   nlohmann::json j;
   try {
-    j = json_fields::parse_json(text, "not valid JSON");  // syntax errors and numbers beyond a double
+    j = json_fields::parse_json(text,
+                                "not valid JSON");  // syntax errors and numbers beyond a double
   } catch (const Error &e) {
     throw Error(e.status(), "marker layout '" + path + "': " + e.what());
   }

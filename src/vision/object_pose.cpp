@@ -54,7 +54,8 @@ CameraCorners corners_of(const Camera &camera, const MarkerObject &object,
   return cc;
 }
 
-std::vector<CameraCorners> all_corners(const std::vector<Camera> &cameras, const MarkerObject &object,
+std::vector<CameraCorners> all_corners(const std::vector<Camera> &cameras,
+                                       const MarkerObject &object,
                                        const std::vector<ViewObservation> &views) {
   std::vector<CameraCorners> out;
   for (const ViewObservation &v : views)
@@ -85,7 +86,8 @@ std::vector<std::vector<double>> marker_rms(const std::vector<CameraCorners> &co
 
 // Refines every seed over all views; distinct results, lowest cost first.
 std::vector<RefinedPose> refine_all(const std::vector<CameraCorners> &corners,
-                                    const std::vector<Isometry> &seeds, const RefineOptions &options) {
+                                    const std::vector<Isometry> &seeds,
+                                    const RefineOptions &options) {
   std::vector<RefinedPose> results;
   for (const Isometry &s : seeds) {
     RefinedPose r = refine_pose(corners, s, options);
@@ -131,12 +133,15 @@ std::vector<Isometry> view_candidates(const Camera &camera, const MarkerObject &
   bool coplanar = object.planar;
   if (!coplanar) {
     const Marker &first = object.markers[markers[0].marker];
-    const Eigen::Vector3d n = first.object_T_marker.linear().col(2), c = first.object_T_marker.translation();
+    const Eigen::Vector3d n = first.object_T_marker.linear().col(2),
+                          c = first.object_T_marker.translation();
     double worst = 0;
-    for (const auto &p : obj) worst = std::max(worst, std::abs(n.dot(Eigen::Vector3d(p.x, p.y, p.z) - c)));
+    for (const auto &p : obj)
+      worst = std::max(worst, std::abs(n.dot(Eigen::Vector3d(p.x, p.y, p.z) - c)));
     coplanar = worst <= 1e-6 + 1e-4 * first.side;
   }
-  std::vector<Isometry> out = solve(camera, obj, img, coplanar ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_SQPNP);
+  std::vector<Isometry> out =
+      solve(camera, obj, img, coplanar ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_SQPNP);
   if (out.empty() && !coplanar) out = solve(camera, obj, img, cv::SOLVEPNP_EPNP);
   return out;
 }
@@ -147,7 +152,8 @@ ObjectEstimate estimate_object(const std::vector<Camera> &cameras, const MarkerO
   ObjectEstimate est;
   std::vector<ViewObservation> views;
   for (const ViewObservation &v : views_in) {
-    require(v.camera < cameras.size(), DP_ERR_INTERNAL, "estimate_object: camera index out of range");
+    require(v.camera < cameras.size(), DP_ERR_INTERNAL,
+            "estimate_object: camera index out of range");
     if (!v.markers.empty()) views.push_back(v);
   }
   if (views.empty()) return est;
@@ -186,8 +192,10 @@ ObjectEstimate estimate_object(const std::vector<Camera> &cameras, const MarkerO
       for (size_t v = 0; v < views.size(); ++v) {
         ViewObservation k{views[v].camera, {}};
         for (size_t m = 0; m < views[v].markers.size(); ++m) {
-          if (rms[v][m] > options.outlier_marker_px) ++dropped;
-          else k.markers.push_back(views[v].markers[m]), ++remaining;
+          if (rms[v][m] > options.outlier_marker_px)
+            ++dropped;
+          else
+            k.markers.push_back(views[v].markers[m]), ++remaining;
         }
         if (!k.markers.empty()) kept.push_back(k);
       }

@@ -49,7 +49,7 @@ struct ObjectEstimate {
   bool found = false;  // false: no camera saw the object in this frame
   Isometry world_T_object = Isometry::Identity();
   double rms_px = 0;
-  double confidence = 0;  // 0..1, see estimate_object
+  double confidence = 0;                      // 0..1, see estimate_object
   int cameras = 0, markers = 0, corners = 0;  // used in the final fit
   int rejected_markers = 0;
   bool ambiguous = false;

@@ -13,10 +13,12 @@ namespace {
 // Bilinear grey value; NaN outside the image.
 double pixel(const cv::Mat &g, double x, double y) {
   if (x < 0 || y < 0 || x > g.cols - 1 || y > g.rows - 1) return NAN;
-  const int x0 = std::min(static_cast<int>(x), g.cols - 2), y0 = std::min(static_cast<int>(y), g.rows - 2);
+  const int x0 = std::min(static_cast<int>(x), g.cols - 2),
+            y0 = std::min(static_cast<int>(y), g.rows - 2);
   const double fx = x - x0, fy = y - y0;
   const uint8_t *r0 = g.ptr<uint8_t>(y0), *r1 = g.ptr<uint8_t>(y0 + 1);
-  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
+         fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
 struct Line {
@@ -93,7 +95,8 @@ std::vector<Eigen::Vector2d> edge_points(const cv::Mat &g, const Eigen::Vector2d
     int best = 0;
     double rise = 0;
     for (int i = -reach; i <= reach; ++i) {
-      const double r = prof[static_cast<size_t>(half + i + span)] - prof[static_cast<size_t>(half + i - span)];
+      const double r =
+          prof[static_cast<size_t>(half + i + span)] - prof[static_cast<size_t>(half + i - span)];
       if (r > rise) rise = r, best = i;
     }
     if (rise < 8.0 || best == -reach || best == reach) continue;
@@ -161,7 +164,8 @@ EdgeFit refine_quad(const cv::Mat &gray, const Quad &quad, double search_px) {
     fit.residual_px = std::sqrt(sq / std::max<size_t>(used, 1));
     fit.coverage = tried ? static_cast<double>(found) / static_cast<double>(tried) : 0.0;
   }
-  for (int i = 0; i < 4; ++i) fit.corners[i] = cv::Point2f(static_cast<float>(c[i].x()), static_cast<float>(c[i].y()));
+  for (int i = 0; i < 4; ++i)
+    fit.corners[i] = cv::Point2f(static_cast<float>(c[i].x()), static_cast<float>(c[i].y()));
   // Still a convex, clockwise quad close to where it started.
   bool convex = true;
   for (int i = 0; i < 4; ++i) {
@@ -169,18 +173,22 @@ EdgeFit refine_quad(const cv::Mat &gray, const Quad &quad, double search_px) {
     convex = convex && u.x() * v.y() - u.y() * v.x() > 0;
   }
   double moved = 0;
-  for (int i = 0; i < 4; ++i) moved = std::max(moved, std::hypot(c[i].x() - quad[i].x, c[i].y() - quad[i].y));
-  fit.ok = convex && fit.coverage >= 0.6 && fit.residual_px <= 0.5 && moved <= 2.0 * search_px + 2.0;
+  for (int i = 0; i < 4; ++i)
+    moved = std::max(moved, std::hypot(c[i].x() - quad[i].x, c[i].y() - quad[i].y));
+  fit.ok =
+      convex && fit.coverage >= 0.6 && fit.residual_px <= 0.5 && moved <= 2.0 * search_px + 2.0;
   return fit;
 }
 
 bool read_marker(const cv::Mat &gray, const Quad &quad, const Dictionary &dictionary, int &id,
                  int &rotation) {
   const int bits = dictionary.dict->markerSize, cells = bits + 2;
-  const std::vector<cv::Point2f> src = {{0, 0}, {static_cast<float>(cells), 0},
+  const std::vector<cv::Point2f> src = {{0, 0},
+                                        {static_cast<float>(cells), 0},
                                         {static_cast<float>(cells), static_cast<float>(cells)},
                                         {0, static_cast<float>(cells)}};
-  const cv::Matx33d H = cv::getPerspectiveTransform(src, std::vector<cv::Point2f>(quad.begin(), quad.end()));
+  const cv::Matx33d H =
+      cv::getPerspectiveTransform(src, std::vector<cv::Point2f>(quad.begin(), quad.end()));
   auto at = [&](double u, double v) {
     const cv::Vec3d p = H * cv::Vec3d(u, v, 1.0);
     return pixel(gray, p[0] / p[2], p[1] / p[2]);
@@ -203,7 +211,8 @@ bool read_marker(const cv::Mat &gray, const Quad &quad, const Dictionary &dictio
   for (int i = 0; i < cells; ++i) {
     border.insert(border.end(), {value.at<double>(0, i), value.at<double>(cells - 1, i),
                                  value.at<double>(i, 0), value.at<double>(i, cells - 1)});
-    for (double v : {at(i + 0.5, -0.35), at(i + 0.5, cells + 0.35), at(-0.35, i + 0.5), at(cells + 0.35, i + 0.5)})
+    for (double v : {at(i + 0.5, -0.35), at(i + 0.5, cells + 0.35), at(-0.35, i + 0.5),
+                     at(cells + 0.35, i + 0.5)})
       if (!std::isnan(v)) outside.push_back(v);
   }
   if (outside.size() < border.size() / 2) return false;
@@ -214,12 +223,16 @@ bool read_marker(const cv::Mat &gray, const Quad &quad, const Dictionary &dictio
   const double threshold = 0.5 * (black + white);
   int bad_border = 0;
   for (int i = 0; i < cells; ++i)
-    bad_border += (value.at<double>(0, i) > threshold) + (value.at<double>(cells - 1, i) > threshold) +
-                  (i > 0 && i < cells - 1 ? (value.at<double>(i, 0) > threshold) + (value.at<double>(i, cells - 1) > threshold) : 0);
+    bad_border +=
+        (value.at<double>(0, i) > threshold) + (value.at<double>(cells - 1, i) > threshold) +
+        (i > 0 && i < cells - 1
+             ? (value.at<double>(i, 0) > threshold) + (value.at<double>(i, cells - 1) > threshold)
+             : 0);
   if (bad_border > 1) return false;
   cv::Mat code(bits, bits, CV_8UC1);
   for (int r = 0; r < bits; ++r)
-    for (int k = 0; k < bits; ++k) code.at<uint8_t>(r, k) = value.at<double>(r + 1, k + 1) > threshold ? 1 : 0;
+    for (int k = 0; k < bits; ++k)
+      code.at<uint8_t>(r, k) = value.at<double>(r + 1, k + 1) > threshold ? 1 : 0;
   return dictionary.dict->identify(code, id, rotation, 0.6);
 }
 

@@ -44,13 +44,14 @@ void check_stream_durations(const std::vector<StreamTiming> &streams) {
     (in ? others : odd) += (((in ? others : odd).empty()) ? "" : "; ") + describe(*t);
     same_rate = same_rate && t->fps == timed[best]->fps;
   }
-  const std::string cause =
-      same_rate ? "a dropped or extra frame, which without timestamps cannot be located and would pair every later "
-                  "frame with the wrong instant"
-                : "a wrong \"fps\" or a dropped or extra frame";
-  const std::string msg = majority ? "a camera's recording does not span the same time as the others': " + odd +
-                                         " (the others: " + others + ")"
-                                   : "the cameras' recordings span different times: " + odd;
+  const std::string cause = same_rate ? "a dropped or extra frame, which without timestamps cannot "
+                                        "be located and would pair every later "
+                                        "frame with the wrong instant"
+                                      : "a wrong \"fps\" or a dropped or extra frame";
+  const std::string msg =
+      majority ? "a camera's recording does not span the same time as the others': " + odd +
+                     " (the others: " + others + ")"
+               : "the cameras' recordings span different times: " + odd;
   throw Error(DP_ERR_BAD_TIMESTAMPS,
               msg + ". Likely " + cause +
                   ". Give each camera a \"timestamps\" file (frames are then paired by time within "

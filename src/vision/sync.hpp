@@ -18,9 +18,9 @@
 namespace dp::vision {
 
 struct StreamTiming {
-  std::string name;   // the camera, for messages ("camera 2 (cam2.yml)")
-  std::string source; // its folder or video
-  long frames = -1;   // -1: unknown (some videos)
+  std::string name;    // the camera, for messages ("camera 2 (cam2.yml)")
+  std::string source;  // its folder or video
+  long frames = -1;    // -1: unknown (some videos)
   double fps = 30;
   bool timestamps = false;
 };

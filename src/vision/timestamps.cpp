@@ -24,14 +24,17 @@ std::vector<double> load_timestamps(const std::string &path, const std::string &
     char *end = nullptr;
     errno = 0;
     const double t = std::strtod(start, &end);
-    require(end != start && line.find_first_not_of(" \t\r", static_cast<size_t>(end - line.c_str())) == std::string::npos,
-            DP_ERR_PARSE, where + ": '" + line.substr(b, 40) + "' is not one number (seconds)");
+    require(
+        end != start && line.find_first_not_of(" \t\r", static_cast<size_t>(end - line.c_str())) ==
+                            std::string::npos,
+        DP_ERR_PARSE, where + ": '" + line.substr(b, 40) + "' is not one number (seconds)");
     require(std::isfinite(t) && errno != ERANGE, DP_ERR_NOT_FINITE, where + ": time is not finite");
     require(out.empty() || t > out.back(), DP_ERR_BAD_TIMESTAMPS,
             where + ": time " + line.substr(b, 40) + " is not later than the previous one");
     out.push_back(t);
   }
-  require(!out.empty(), DP_ERR_TOO_FEW_POSES, what + ": timestamps file '" + path + "' holds no time");
+  require(!out.empty(), DP_ERR_TOO_FEW_POSES,
+          what + ": timestamps file '" + path + "' holds no time");
   return out;
 }
 

@@ -24,19 +24,23 @@ Tracker::Tracker(std::vector<Camera> cameras, MarkerLayout layout, const Tracker
     : cameras_(std::move(cameras)), layout_(std::move(layout)), options_(options) {
   require(!cameras_.empty(), DP_ERR_INVALID_ARGUMENT, "a tracker needs at least one camera");
   require(cameras_.size() <= kMaxCameras, DP_ERR_OUT_OF_RANGE,
-          std::to_string(cameras_.size()) + " cameras; a tracker takes 1.." + std::to_string(kMaxCameras));
+          std::to_string(cameras_.size()) + " cameras; a tracker takes 1.." +
+              std::to_string(kMaxCameras));
   for (const Camera &c : cameras_) validate_camera(c);
   require(!layout_.objects.empty() && !layout_.dictionaries.empty(), DP_ERR_INVALID_ARGUMENT,
           "a tracker needs a marker layout with at least one object");
-  require(std::isfinite(options_.sync_tolerance_s) && options_.sync_tolerance_s >= 0, DP_ERR_OUT_OF_RANGE,
-          "sync_tolerance_s must be finite and >= 0");
-  require(std::isfinite(options_.reprojection_gate_px) && options_.reprojection_gate_px > 0, DP_ERR_OUT_OF_RANGE,
-          "reprojection_gate_px must be finite and > 0");
-  require(std::isfinite(options_.max_marker_distance_m) && options_.max_marker_distance_m > kMinMarkerDistance,
-          DP_ERR_OUT_OF_RANGE, "max_marker_distance_m must be finite and > " + num(kMinMarkerDistance) + " m");
+  require(std::isfinite(options_.sync_tolerance_s) && options_.sync_tolerance_s >= 0,
+          DP_ERR_OUT_OF_RANGE, "sync_tolerance_s must be finite and >= 0");
+  require(std::isfinite(options_.reprojection_gate_px) && options_.reprojection_gate_px > 0,
+          DP_ERR_OUT_OF_RANGE, "reprojection_gate_px must be finite and > 0");
+  require(std::isfinite(options_.max_marker_distance_m) &&
+              options_.max_marker_distance_m > kMinMarkerDistance,
+          DP_ERR_OUT_OF_RANGE,
+          "max_marker_distance_m must be finite and > " + num(kMinMarkerDistance) + " m");
   for (size_t c = 0; c < cameras_.size(); ++c) {
     detectors_.emplace_back();
-    for (const Dictionary &d : layout_.dictionaries) detectors_.back().emplace_back(d, options_.detector);
+    for (const Dictionary &d : layout_.dictionaries)
+      detectors_.back().emplace_back(d, options_.detector);
   }
   sightings_.assign(cameras_.size(), std::vector<size_t>(layout_.objects.size(), 0));
   last_detections_.resize(cameras_.size());
@@ -46,8 +50,10 @@ Tracker::Tracker(std::vector<Camera> cameras, MarkerLayout layout, const Tracker
 
 void Tracker::push_frame(size_t camera, double t, const cv::Mat &image) {
   require(camera < cameras_.size(), DP_ERR_OUT_OF_RANGE,
-          "camera index " + std::to_string(camera) + " >= camera count " + std::to_string(cameras_.size()));
-  require(std::isfinite(t), DP_ERR_NOT_FINITE, "frame time of camera " + std::to_string(camera) + " is not finite");
+          "camera index " + std::to_string(camera) + " >= camera count " +
+              std::to_string(cameras_.size()));
+  require(std::isfinite(t), DP_ERR_NOT_FINITE,
+          "frame time of camera " + std::to_string(camera) + " is not finite");
   const std::string what = "image of camera " + std::to_string(camera) + " at t = " + num(t);
   const cv::Mat gray = to_gray(image, what);
   require_image_size(cameras_[camera], gray.size(), what);
@@ -59,8 +65,9 @@ void Tracker::push_frame(size_t camera, double t, const cv::Mat &image) {
     if (joins)
       for (size_t c : pending_.cameras)
         require(c != camera, DP_ERR_BAD_TIMESTAMPS,
-                what + ": camera " + std::to_string(camera) + " already has an image in the frame at t = " +
-                    num(pending_.t) + " (times closer than sync_tolerance_s = " + num(tol) + ")");
+                what + ": camera " + std::to_string(camera) +
+                    " already has an image in the frame at t = " + num(pending_.t) +
+                    " (times closer than sync_tolerance_s = " + num(tol) + ")");
   } else {
     require(t > last_closed_t_ + tol, DP_ERR_BAD_TIMESTAMPS,
             what + " is not later than the previous frame at t = " + num(last_closed_t_));
@@ -92,7 +99,8 @@ void Tracker::push_frame(size_t camera, double t, const cv::Mat &image) {
       const auto it = layout_.by_id.find({d, m.id});
       if (it == layout_.by_id.end()) continue;  // a marker of no object: ignored
       // Two markers with one layout id in one image: which is the object's is unknown.
-      const auto copies = std::count_if(found.begin(), found.end(), [&](const MarkerDetection &o) { return o.id == m.id; });
+      const auto copies = std::count_if(found.begin(), found.end(),
+                                        [&](const MarkerDetection &o) { return o.id == m.id; });
       if (copies > 1) continue;
       const size_t object = it->second.first;
       const Marker &marker = layout_.objects[object].markers[it->second.second];
@@ -104,7 +112,9 @@ void Tracker::push_frame(size_t camera, double t, const cv::Mat &image) {
       ImplausibleMarkers &bad = implausible_[object];
       ++bad.sightings;
       if (!(distance >= kMinMarkerDistance && distance <= options_.max_marker_distance_m)) {
-        if (bad.count++ == 0) bad.id = m.id, bad.camera = camera, bad.side_m = marker.side, bad.width_px = width, bad.distance_m = distance;
+        if (bad.count++ == 0)
+          bad.id = m.id, bad.camera = camera, bad.side_m = marker.side, bad.width_px = width,
+          bad.distance_m = distance;
         ++stats_[camera].implausible;
         continue;
       }
@@ -140,11 +150,13 @@ void Tracker::close_frame() {
     // used only when nothing better saw the object.
     auto &views = pending_.views[o];
     const bool any_refined = std::any_of(views.begin(), views.end(), [](const ViewObservation &v) {
-      return std::any_of(v.markers.begin(), v.markers.end(), [](const MarkerObservation &m) { return m.refined; });
+      return std::any_of(v.markers.begin(), v.markers.end(),
+                         [](const MarkerObservation &m) { return m.refined; });
     });
     if (any_refined)
       for (auto &v : views)
-        v.markers.erase(std::remove_if(v.markers.begin(), v.markers.end(), [](const MarkerObservation &m) { return !m.refined; }),
+        v.markers.erase(std::remove_if(v.markers.begin(), v.markers.end(),
+                                       [](const MarkerObservation &m) { return !m.refined; }),
                         v.markers.end());
     // The most recent pose of this object, if recent enough to break an ambiguity.
     const Isometry *prior = nullptr;
@@ -154,8 +166,8 @@ void Tracker::close_frame() {
         prior = &frames_[n - 1 - k].objects[o].world_T_object;
         break;
       }
-    ConsensusEstimate ce = estimate_with_consensus(cameras_, layout_.objects[o], views, prior, options_.pose,
-                                                   options_.reprojection_gate_px);
+    ConsensusEstimate ce = estimate_with_consensus(cameras_, layout_.objects[o], views, prior,
+                                                   options_.pose, options_.reprojection_gate_px);
     record(ce);
     r.objects.push_back(ce.estimate);
     r.quality.push_back(ObjectQuality{std::move(ce.checks), ce.rejected});
@@ -178,7 +190,8 @@ void Tracker::record(const ConsensusEstimate &ce) {
       if (!c.dropped) continue;
       ++s.disagreed;
       if (s.disagree_rms_px.size() < kKeep) s.disagree_rms_px.push_back(c.rms_px);
-      if (c.has_implied && s.implied_world_T_camera.size() < kKeep) s.implied_world_T_camera.push_back(c.implied_world_T_camera);
+      if (c.has_implied && s.implied_world_T_camera.size() < kKeep)
+        s.implied_world_T_camera.push_back(c.implied_world_T_camera);
     }
     if (c.own_found && s.own_rms_px.size() < kKeep) s.own_rms_px.push_back(c.own_rms_px);
   }
@@ -188,7 +201,8 @@ RelativePoses Tracker::relative_poses(const std::string &moving, const std::stri
                                       double smoothing_sigma_s) const {
   const size_t m = layout_.object_index(moving), f = layout_.object_index(fixed);
   require(m != f, DP_ERR_INVALID_ARGUMENT,
-          "the moving and the fixed object are both '" + moving + "': a part relative to itself is the identity");
+          "the moving and the fixed object are both '" + moving +
+              "': a part relative to itself is the identity");
   require(std::isfinite(smoothing_sigma_s) && smoothing_sigma_s >= 0, DP_ERR_OUT_OF_RANGE,
           "smoothing sigma must be finite and >= 0 s");
   RelativePoses out;
@@ -207,7 +221,8 @@ RelativePoses Tracker::relative_poses(const std::string &moving, const std::stri
   return out;
 }
 
-Demo Tracker::demo(const std::string &moving, const std::string &fixed, double smoothing_sigma_s) const {
+Demo Tracker::demo(const std::string &moving, const std::string &fixed,
+                   double smoothing_sigma_s) const {
   const RelativePoses rel = relative_poses(moving, fixed, smoothing_sigma_s);
   if (rel.times.size() < 2) {
     const size_t m = layout_.object_index(moving), f = layout_.object_index(fixed);
@@ -220,14 +235,16 @@ Demo Tracker::demo(const std::string &moving, const std::string &fixed, double s
       return n ? " (rejected by the consistency gate in " + std::to_string(n) + ")" : std::string();
     };
     throw Error(DP_ERR_TOO_FEW_POSES,
-                "'" + moving + "' and '" + fixed + "' were both found in " + std::to_string(rel.times.size()) +
-                    " of " + std::to_string(frames_.size()) + " frames ('" + moving + "' in " +
-                    std::to_string(seen_m) + rejected(rejected_m) + ", '" + fixed + "' in " + std::to_string(seen_f) +
+                "'" + moving + "' and '" + fixed + "' were both found in " +
+                    std::to_string(rel.times.size()) + " of " + std::to_string(frames_.size()) +
+                    " frames ('" + moving + "' in " + std::to_string(seen_m) +
+                    rejected(rejected_m) + ", '" + fixed + "' in " + std::to_string(seen_f) +
                     rejected(rejected_f) + "); a demonstration needs at least 2");
   }
   std::vector<double> poses7(7 * rel.times.size());
   for (size_t i = 0; i < rel.times.size(); ++i) pose_to7(rel.fixed_T_moving[i], &poses7[7 * i]);
-  return make_demo(poses7.data(), rel.times.data(), rel.times.size(), "frames", rel.confidence.data());
+  return make_demo(poses7.data(), rel.times.data(), rel.times.size(), "frames",
+                   rel.confidence.data());
 }
 
 }  // namespace dp::vision

@@ -63,20 +63,20 @@ struct ObjectQuality {
 };
 
 struct FrameResult {
-  double t = 0;                      // time of the frame's first image
-  std::vector<size_t> cameras;       // cameras that delivered an image to this frame
+  double t = 0;                         // time of the frame's first image
+  std::vector<size_t> cameras;          // cameras that delivered an image to this frame
   std::vector<ObjectEstimate> objects;  // one per layout object, in layout order
   std::vector<ObjectQuality> quality;   // the same order
-  size_t markers_detected = 0;       // over all cameras, including unknown ids
+  size_t markers_detected = 0;          // over all cameras, including unknown ids
 };
 
 // Relative poses of one object to another, for every frame where both were found.
 struct RelativePoses {
   std::vector<double> times;
   std::vector<Isometry> fixed_T_moving;
-  std::vector<size_t> frames;  // index of each pose's frame in Tracker::frames()
+  std::vector<size_t> frames;      // index of each pose's frame in Tracker::frames()
   std::vector<double> confidence;  // the lower of both objects' confidence in that frame
-  size_t missing = 0;          // frames where either object was not found
+  size_t missing = 0;              // frames where either object was not found
 };
 
 // Cameras one tracker takes (dp_tracker_create, dp_capture, dp_calibrate_rig: 1..64).
@@ -130,7 +130,8 @@ class Tracker {
 
   // The same as a demonstration. Throws TOO_FEW_POSES (with the counts of frames where
   // each object was seen) when fewer than 2 frames have both objects.
-  Demo demo(const std::string &moving, const std::string &fixed, double smoothing_sigma_s = 0) const;
+  Demo demo(const std::string &moving, const std::string &fixed,
+            double smoothing_sigma_s = 0) const;
 
  private:
   struct Pending {

@@ -14,7 +14,8 @@ bool open_video_quietly(cv::VideoCapture &capture, const std::string &path) {
     // setenv once, before any video of ours is opened; overwrite = 0 keeps a racing
     // value set by the host.
     ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);
-    log(DP_LOG_DEBUG, "set OPENCV_FFMPEG_LOGLEVEL=-8: FFmpeg's messages would bypass the log callback");
+    log(DP_LOG_DEBUG,
+        "set OPENCV_FFMPEG_LOGLEVEL=-8: FFmpeg's messages would bypass the log callback");
   });
   return capture.open(path, cv::CAP_FFMPEG);
 }

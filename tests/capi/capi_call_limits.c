@@ -43,7 +43,8 @@ static double *zigzag(size_t n) {
   int j;
   if (!w) return NULL;
   for (i = 0; i < n; ++i)
-    for (j = 0; j < 6; ++j) w[6 * i + j] = 0.5 * sin(0.001 * (double)i * (j + 1)) + ((i & 1) ? 0.01 : 0.0);
+    for (j = 0; j < 6; ++j)
+      w[6 * i + j] = 0.5 * sin(0.001 * (double)i * (j + 1)) + ((i & 1) ? 0.01 : 0.0);
   return w;
 }
 
@@ -168,8 +169,9 @@ static void test_mesh_and_scene(void) {
   sdef.struct_size = 3;
   CHECK_STATUS(dp_scene_load_v2("limits_grid_scene.json", &sdef, &scene), DP_ERR_BAD_STRUCT_SIZE);
   /* NULL def: dp_scene_load's behaviour. */
-  CHECK_STATUS(dp_scene_load_v2(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", NULL, &scene),
-               DP_OK);
+  CHECK_STATUS(
+      dp_scene_load_v2(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", NULL, &scene),
+      DP_OK);
   CHECK(scene != NULL && dp_scene_obstacle_count(scene) == 1);
   dp_scene_destroy(scene);
 }
@@ -178,15 +180,17 @@ static void test_mesh_and_scene(void) {
  * shape the mesh `mesh`. */
 static void write_two_link_urdf(const char *path, const char *mesh) {
   char text[2048];
-  snprintf(text, sizeof text,
-           "<robot name=\"two\">\n"
-           "  <link name=\"base\"><collision><geometry><mesh filename=\"%s\"/></geometry></collision></link>\n"
-           "  <link name=\"tip\"><collision><origin xyz=\"0 0 2\"/><geometry><mesh filename=\"%s\"/>"
-           "</geometry></collision></link>\n"
-           "  <joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"tip\"/>"
-           "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>\n"
-           "</robot>\n",
-           mesh, mesh);
+  snprintf(
+      text, sizeof text,
+      "<robot name=\"two\">\n"
+      "  <link name=\"base\"><collision><geometry><mesh "
+      "filename=\"%s\"/></geometry></collision></link>\n"
+      "  <link name=\"tip\"><collision><origin xyz=\"0 0 2\"/><geometry><mesh filename=\"%s\"/>"
+      "</geometry></collision></link>\n"
+      "  <joint name=\"j\" type=\"revolute\"><parent link=\"base\"/><child link=\"tip\"/>"
+      "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>\n"
+      "</robot>\n",
+      mesh, mesh);
   write_text(path, text);
 }
 
@@ -205,8 +209,8 @@ static void test_robot_load(void) {
   write_two_link_urdf("limits_box_robot.urdf", "limits_box.obj");
 
   dp_robot_def_init(&def);
-  CHECK(def.collision_at_load == 0 && def.time_limit_s == DP_NO_TIME_LIMIT && def.should_stop == NULL &&
-        def.user == NULL);
+  CHECK(def.collision_at_load == 0 && def.time_limit_s == DP_NO_TIME_LIMIT &&
+        def.should_stop == NULL && def.user == NULL);
   def.tip_link = "tip";
   def.collision_at_load = 1;
   def.should_stop = stop_at_third;
@@ -240,7 +244,8 @@ static void test_robot_load(void) {
   /* Built on first use (the default, and a def from before the fields): the mesh is
    * needed then. */
   def.struct_size = (uint32_t)offsetof(dp_robot_def, collision_at_load);
-  CHECK_STATUS(dp_robot_load_urdf("limits_box_robot.urdf", &def, &r), DP_ERR_IO); /* require_meshes */
+  CHECK_STATUS(dp_robot_load_urdf("limits_box_robot.urdf", &def, &r),
+               DP_ERR_IO); /* require_meshes */
   def.require_meshes = 0;
   CHECK_STATUS(dp_robot_load_urdf("limits_box_robot.urdf", &def, &r), DP_OK);
   CHECK(r != NULL);
@@ -258,7 +263,9 @@ static void test_robot_load(void) {
     dp_robot_def_init(&def);
     def.tip_link = "tip";
     CHECK_STATUS(dp_robot_load_urdf("limits_grid_robot.urdf", &def, &r), DP_OK);
-    CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_OK);
+    CHECK_STATUS(
+        dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene),
+        DP_OK);
     dp_robot_plan_def_init(&pdef);
     pdef.should_stop = stop_at_third;
     calls = 0;
@@ -285,7 +292,8 @@ static void test_robot_load(void) {
 /* True if a stop message names one of the timing's stages (robot/time_parameterization). */
 static int names_timing(const char *m) {
   return strstr(m, "timing") != NULL || strstr(m, "laying out the samples") != NULL ||
-         strstr(m, "sampling the trajectory") != NULL || strstr(m, "stretching the profile") != NULL;
+         strstr(m, "sampling the trajectory") != NULL ||
+         strstr(m, "stretching the profile") != NULL;
 }
 
 /* dp_plan_robot's timing polls should_stop: the Nextage-like robot of capi_robot moves L
@@ -313,8 +321,11 @@ static void test_plan_robot_timing(void) {
   rdef.rest_joint_values = rest_values;
   rdef.rest_joint_count = 2;
   CHECK_STATUS(dp_robot_load_urdf(NEXTAGE, &rdef, &r), DP_OK);
-  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_OK);
-  CHECK_STATUS(dp_demo_load_csv(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/true_path.csv", &demo), DP_OK);
+  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene),
+               DP_OK);
+  CHECK_STATUS(
+      dp_demo_load_csv(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/true_path.csv", &demo),
+      DP_OK);
   CHECK_STATUS(dp_demo_pose(demo, 0, poses, NULL), DP_OK);
   CHECK_STATUS(dp_demo_pose(demo, 30, poses + 7, NULL), DP_OK); /* 17 mm on */
   dp_robot_plan_def_init(&def);
@@ -342,14 +353,16 @@ static void test_plan_robot_timing(void) {
     CHECK_STATUS(dp_trajectory_plan_report(t, &rep), DP_OK);
     if (rep.outcome != DP_ROBOT_PLAN_CANCELLED || calls != k || dp_trajectory_count(t) != 0) {
       all_cancelled = 0;
-      fprintf(stderr, "K = %d: outcome %d after %d calls: %s\n", k, rep.outcome, calls, dp_trajectory_message(t));
+      fprintf(stderr, "K = %d: outcome %d after %d calls: %s\n", k, rep.outcome, calls,
+              dp_trajectory_message(t));
     }
     in_timing = names_timing(dp_trajectory_message(t));
     dp_trajectory_destroy(t);
     t = NULL;
     if (!all_cancelled) break;
   }
-  printf("dp_plan_robot at %.0f Hz: cancelled while timing at should_stop's call %d\n", def.rate_hz, k - 1);
+  printf("dp_plan_robot at %.0f Hz: cancelled while timing at should_stop's call %d\n", def.rate_hz,
+         k - 1);
   CHECK(all_cancelled);
   CHECK(in_timing);
   dp_demo_destroy(demo);
@@ -363,9 +376,10 @@ static void test_plan_robot_timing(void) {
  * detectMarkers took 85 s. */
 static unsigned char *textured_squares(int side, size_t *stride) {
   static const unsigned char pattern[50] = {
-      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x29, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x69, 0x4d, 0x72,
-      0x97, 0xbc, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x73, 0x73,
-      0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xff, 0xff};
+      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x29, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+      0xff, 0x69, 0x4d, 0x72, 0x97, 0xbc, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73,
+      0x73, 0x73, 0x73, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xff, 0xff};
   size_t i;
   unsigned char *px;
   *stride = (size_t)side + 7;
@@ -380,7 +394,8 @@ static int same_markers(const dp_marker *a, size_t na, const dp_marker *b, size_
   size_t i;
   if (na != nb) return 0;
   for (i = 0; i < na; ++i)
-    if (a[i].id != b[i].id || memcmp(a[i].corners, b[i].corners, sizeof a[i].corners) != 0) return 0;
+    if (a[i].id != b[i].id || memcmp(a[i].corners, b[i].corners, sizeof a[i].corners) != 0)
+      return 0;
   return 1;
 }
 

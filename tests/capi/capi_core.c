@@ -27,7 +27,8 @@ int main(void) {
   CHECK(strstr(dp_status_string(DP_ERR_PARSE), "DP_ERR_PARSE") != NULL);
   CHECK(strcmp(dp_status_string(-9999), "unknown status") == 0);
   /* Every defined status has its own text. */
-  for (i = 0; i >= DP_ERR_NO_SOLUTION; --i) CHECK(strcmp(dp_status_string(i), "unknown status") != 0);
+  for (i = 0; i >= DP_ERR_NO_SOLUTION; --i)
+    CHECK(strcmp(dp_status_string(i), "unknown status") != 0);
 
   dp_clear_error();
   CHECK(strcmp(dp_last_error(), "") == 0);

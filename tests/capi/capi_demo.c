@@ -260,7 +260,8 @@ int main(void) {
   CHECK_STATUS(dp_demo_load_csv("noheader.csv", &demo), DP_ERR_PARSE);
   write_file("unknown.csv", "a,b,c\n1,2,3\n4,5,6\n");
   CHECK_STATUS(dp_demo_load_csv("unknown.csv", &demo), DP_ERR_UNKNOWN_NAME);
-  write_file("good.csv", "t,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n0,0,0,0,0,0,0\n0.1,10,0,0,0,90,0\n");
+  write_file("good.csv",
+             "t,x_mm,y_mm,z_mm,roll_deg,pitch_deg,yaw_deg\n0,0,0,0,0,0,0\n0.1,10,0,0,0,90,0\n");
   CHECK_STATUS(dp_demo_load_csv("good.csv", &demo), DP_OK);
   CHECK_STATUS(dp_demo_pose(demo, 1, pose, &t), DP_OK);
   CHECK_NEAR(pose[0], 0.01, 1e-15);

@@ -69,21 +69,25 @@ static void *plan_and_write(void *arg) {
   pdef.seed = 5;
   pdef.checks_per_second = 1e5;
   pdef.time_limit = 120; /* a safety net only */
-  if ((s = dp_plan_object(scene, demo, &pdef, &path)) != DP_OK) return fail(j, s, "dp_plan_object"), NULL;
+  if ((s = dp_plan_object(scene, demo, &pdef, &path)) != DP_OK)
+    return fail(j, s, "dp_plan_object"), NULL;
   if (dp_path_status(path) != DP_PLAN_SOLVED) j->failed = 1;
   if ((s = dp_path_write_json(path, j->path_file)) != DP_OK) fail(j, s, "dp_path_write_json");
   dp_path_poses(path, NULL, 0, &n);
   poses = malloc((7 * n + 1) * sizeof *poses);
   if (poses && dp_path_poses(path, poses, n, &n) == DP_OK) {
-    const double base[7] = {-0.45, 0.2, 0.0, 1, 0, 0, 0}, grasp[7] = {-0.046, 0.0, 0.15, 1, 0, 0, 0};
+    const double base[7] = {-0.45, 0.2, 0.0, 1, 0, 0, 0},
+                 grasp[7] = {-0.046, 0.0, 0.15, 1, 0, 0, 0};
     dp_robot_plan_def_init(&rdef);
     memcpy(rdef.world_T_base, base, sizeof base);
     memcpy(rdef.object_T_tool, grasp, sizeof grasp);
     rdef.velocity_scaling = 0.5;
     rdef.time_limit_s = 120; /* a safety net only */
     s = dp_plan_robot(robot, scene, poses, n, &rdef, &traj);
-    if (s != DP_OK) fail(j, s, "dp_plan_robot");
-    else if (dp_trajectory_count(traj) < 2) fail(j, s, dp_trajectory_message(traj));
+    if (s != DP_OK)
+      fail(j, s, "dp_plan_robot");
+    else if (dp_trajectory_count(traj) < 2)
+      fail(j, s, dp_trajectory_message(traj));
     else {
       if ((s = dp_trajectory_write_json(traj, j->json_file)) != DP_OK) fail(j, s, "write_json");
       if ((s = dp_trajectory_write_csv(traj, j->csv_file)) != DP_OK) fail(j, s, "write_csv");
@@ -154,7 +158,8 @@ int main(void) {
   CHECK(!runs[0].failed);
   plan_and_write(&runs[1]);
   compare(&runs[0], &runs[1]);
-  for (i = 0; i < THREADS; ++i) CHECK(pthread_create(&t[i], NULL, plan_and_write, &runs[2 + i]) == 0);
+  for (i = 0; i < THREADS; ++i)
+    CHECK(pthread_create(&t[i], NULL, plan_and_write, &runs[2 + i]) == 0);
   for (i = 0; i < THREADS; ++i) pthread_join(t[i], NULL);
   for (i = 0; i < THREADS; ++i) compare(&runs[0], &runs[2 + i]);
   {

@@ -18,7 +18,8 @@ static void ply_unknown_header_keyword(void) {
   for (k = 0; k < 2; ++k) {
     dp_mesh *mesh = NULL;
     setenv("DEMOPLAN_ISOLATION", isolation[k], 1);
-    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_unknown_header_keyword.ply", NULL, &mesh), DP_ERR_PARSE);
+    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_unknown_header_keyword.ply", NULL, &mesh),
+                 DP_ERR_PARSE);
     CHECK_MESSAGE("PLY header line 4: unknown header keyword 'pr]operty'");
     CHECK(mesh == NULL);
   }
@@ -48,7 +49,8 @@ static void ply_nul_bytes_in_header(void) {
   for (k = 0; k < 2; ++k) {
     dp_mesh *mesh = NULL;
     setenv("DEMOPLAN_ISOLATION", isolation[k], 1);
-    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_nul_bytes_in_header.ply", NULL, &mesh), DP_ERR_PARSE);
+    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_nul_bytes_in_header.ply", NULL, &mesh),
+                 DP_ERR_PARSE);
     CHECK_MESSAGE("PLY header line 4: control byte 0x00 in the header");
     CHECK(mesh == NULL);
   }
@@ -65,7 +67,8 @@ static void ply_format_line_glued_to_ply(void) {
   for (k = 0; k < 2; ++k) {
     dp_mesh *mesh = NULL;
     setenv("DEMOPLAN_ISOLATION", isolation[k], 1);
-    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_format_line_glued_to_ply.ply", NULL, &mesh), DP_ERR_PARSE);
+    CHECK_STATUS(dp_mesh_load(REGRESSIONS "ply_format_line_glued_to_ply.ply", NULL, &mesh),
+                 DP_ERR_PARSE);
     CHECK_MESSAGE("PLY header line 8: control byte 0x1A in the header");
     CHECK(mesh == NULL);
   }

@@ -68,7 +68,8 @@ static void wrong_type_and_foreign_pointers(void) {
   CHECK_MESSAGE("demo is a dp_mesh, not a dp_demo");
   CHECK(dp_mesh_triangle_count((const dp_mesh *)demo) == 0);
   CHECK_MESSAGE("the handle is a dp_demo, not a dp_mesh");
-  CHECK_STATUS(dp_demo_poses((const dp_demo *)not_a_handle, out, 1, &count), DP_ERR_INVALID_ARGUMENT);
+  CHECK_STATUS(dp_demo_poses((const dp_demo *)not_a_handle, out, 1, &count),
+               DP_ERR_INVALID_ARGUMENT);
   CHECK_MESSAGE("not a live dp_demo");
   /* Destroying through the wrong function frees nothing; the handle stays usable. */
   dp_demo_destroy((dp_demo *)mesh);

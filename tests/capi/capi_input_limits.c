@@ -43,15 +43,18 @@ static void test_csv_and_scene(void) {
 
   /* A mesh named in a scene file gets the mesh cap, the scene file the JSON cap. */
   CHECK_STATUS(dp_set_input_limit(DP_INPUT_MESH, 1000), DP_OK);
-  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_ERR_IO);
+  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene),
+               DP_ERR_IO);
   CHECK_MESSAGE("1000-byte limit");
   CHECK_MESSAGE("G.stl");
   CHECK_STATUS(dp_set_input_limit(DP_INPUT_MESH, 0), DP_OK);
   CHECK_STATUS(dp_set_input_limit(DP_INPUT_JSON, 100), DP_OK);
-  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_ERR_IO);
+  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene),
+               DP_ERR_IO);
   CHECK_MESSAGE("scene file");
   CHECK_STATUS(dp_set_input_limit(DP_INPUT_JSON, 0), DP_OK);
-  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_OK);
+  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene),
+               DP_OK);
   dp_scene_destroy(scene);
 }
 

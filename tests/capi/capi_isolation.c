@@ -21,23 +21,25 @@
  * helper (STL, OBJ and PLY have readers of their own, in this process). */
 static const char *one_triangle_dae(void) {
   static const char *path = "capi_isolation_triangle.dae";
-  write_text(path,
-             "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
-             "version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh><source id=\"p\">"
-             "<float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common>"
-             "<accessor source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/>"
-             "<param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor>"
-             "</technique_common></source><vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/>"
-             "</vertices><triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>"
-             "<p>0 1 2</p></triangles></mesh></geometry></library_geometries><library_visual_scenes>"
-             "<visual_scene id=\"s\"><node><instance_geometry url=\"#g\"/></node></visual_scene>"
-             "</library_visual_scenes><scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n");
+  write_text(
+      path,
+      "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+      "version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh><source id=\"p\">"
+      "<float_array id=\"pa\" count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common>"
+      "<accessor source=\"#pa\" count=\"3\" stride=\"3\"><param name=\"X\" type=\"float\"/>"
+      "<param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor>"
+      "</technique_common></source><vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/>"
+      "</vertices><triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>"
+      "<p>0 1 2</p></triangles></mesh></geometry></library_geometries><library_visual_scenes>"
+      "<visual_scene id=\"s\"><node><instance_geometry url=\"#g\"/></node></visual_scene>"
+      "</library_visual_scenes><scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n");
   return path;
 }
 
 static void hostile_meshes_are_parse_errors(void) {
   dp_mesh *mesh = (dp_mesh *)1;
-  CHECK_STATUS(dp_mesh_load(HOSTILE "dae_float_array_without_count.dae", NULL, &mesh), DP_ERR_PARSE);
+  CHECK_STATUS(dp_mesh_load(HOSTILE "dae_float_array_without_count.dae", NULL, &mesh),
+               DP_ERR_PARSE);
   CHECK(mesh == NULL);
   CHECK_MESSAGE("dae_float_array_without_count.dae");
   CHECK_MESSAGE(SEGFAULT);
@@ -55,8 +57,9 @@ static void hostile_meshes_are_parse_errors(void) {
 static void hostile_calibration_files_are_parse_errors(void) {
   /* The marker layout is read first; the calibration files then fail. */
   const char *objects = "capi_isolation_objects.json";
-  const char layout[] = "{\"dictionary\": \"DICT_4X4_50\", \"objects\": [{\"name\": \"A\", "
-                        "\"markers\": [{\"id\": 0, \"side\": 0.05}]}]}";
+  const char layout[] =
+      "{\"dictionary\": \"DICT_4X4_50\", \"objects\": [{\"name\": \"A\", "
+      "\"markers\": [{\"id\": 0, \"side\": 0.05}]}]}";
   const char *cameras[1] = {HOSTILE "xml_truncated_after_attribute.xml"};
   dp_tracker *tracker = NULL;
   FILE *f = fopen(objects, "wb");
@@ -84,7 +87,8 @@ static void environment_switches(void) {
   dp_mesh_destroy(mesh);
   unsetenv("DEMOPLAN_ISOLATION");
   /* Nor do the formats with readers of their own. */
-  CHECK_STATUS(dp_mesh_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/L.stl", NULL, &mesh), DP_OK);
+  CHECK_STATUS(dp_mesh_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/L.stl", NULL, &mesh),
+               DP_OK);
   dp_mesh_destroy(mesh);
   unsetenv("DEMOPLAN_LOADER_DIR");
   setenv("DEMOPLAN_LOADER_MEMORY_LIMIT_MB", "lots", 1);

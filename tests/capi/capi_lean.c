@@ -11,7 +11,8 @@
 #include "pose_array_job.h"
 
 static void check_nothing_of_vision_mapped(const char *after) {
-  static const char *const parts[] = {"libopencv", "libapriltag", "libdemoplan-vision", "libtbb", "libgdal"};
+  static const char *const parts[] = {"libopencv", "libapriltag", "libdemoplan-vision", "libtbb",
+                                      "libgdal"};
   size_t i;
   for (i = 0; i < sizeof parts / sizeof parts[0]; ++i) {
     const int m = dp_mapped(parts[i]);

@@ -27,9 +27,7 @@ static void write_bytes(const char *path, const char *data, size_t n) {
   fclose(f);
 }
 
-static void check_short_message(void) {
-  CHECK(strlen(dp_last_error()) < 600);
-}
+static void check_short_message(void) { CHECK(strlen(dp_last_error()) < 600); }
 
 static void test_sizes(void) {
   double poses[14] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0};
@@ -79,8 +77,11 @@ static void test_special_files(void) {
 }
 
 static void test_csv(void) {
-  static const char bom[] = "\xEF\xBB\xBFt,x,y,z,qw,qx,qy,qz\n0.5,0,0,0,1,0,0,0\n0.75,1,0,0,1,0,0,0\n";
-  static const char nul[] = "x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n0,0,1\0" "23,1,0,0,0\n";
+  static const char bom[] =
+      "\xEF\xBB\xBFt,x,y,z,qw,qx,qy,qz\n0.5,0,0,0,1,0,0,0\n0.75,1,0,0,1,0,0,0\n";
+  static const char nul[] =
+      "x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n0,0,1\0"
+      "23,1,0,0,0\n";
   dp_demo *demo = NULL;
   double pose[7], t = 0;
   char *big;
@@ -135,7 +136,8 @@ static void test_json_numbers(void) {
   write_text("limits_objects.json",
              "{\"dictionary\": \"DICT_6X6_250\", \"objects\": [{\"name\": \"L\", \"markers\": "
              "[{\"id\": 1, \"side\": 1e400}]}]}");
-  CHECK_STATUS(dp_tracker_create(cams, NULL, 1, "limits_objects.json", NULL, &tracker), DP_ERR_PARSE);
+  CHECK_STATUS(dp_tracker_create(cams, NULL, 1, "limits_objects.json", NULL, &tracker),
+               DP_ERR_PARSE);
   CHECK_MESSAGE("objects[0].markers[0].side");
   CHECK_MESSAGE("1e400");
   write_text("limits_rig.json",
@@ -144,8 +146,9 @@ static void test_json_numbers(void) {
   write_text("limits_objects.json",
              "{\"dictionary\": \"DICT_6X6_250\", \"objects\": [{\"name\": \"L\", \"markers\": "
              "[{\"id\": 1, \"side\": 0.04}]}]}");
-  CHECK_STATUS(dp_capture("limits_rig.json", "limits_objects.json", NULL, NULL, NULL, NULL, &tracker),
-               DP_ERR_PARSE);
+  CHECK_STATUS(
+      dp_capture("limits_rig.json", "limits_objects.json", NULL, NULL, NULL, NULL, &tracker),
+      DP_ERR_PARSE);
   CHECK_MESSAGE("cameras[0].world_T_camera.xyz[1]");
   write_text("limits_scene.json", "{\"units\": \"m\", \"bounds\": {\"min\": [0, 0, 1e999]}}");
   CHECK_STATUS(dp_scene_load("limits_scene.json", &scene), DP_ERR_PARSE);
@@ -155,7 +158,8 @@ static void test_json_numbers(void) {
   memcpy(with_nul, yaml, sizeof yaml);
   with_nul[40] = '\0';
   write_bytes("limits_cam.yml", with_nul, sizeof yaml - 1);
-  CHECK_STATUS(dp_tracker_create(cams, NULL, 1, "limits_objects.json", NULL, &tracker), DP_ERR_PARSE);
+  CHECK_STATUS(dp_tracker_create(cams, NULL, 1, "limits_objects.json", NULL, &tracker),
+               DP_ERR_PARSE);
   CHECK_MESSAGE("NUL");
   CHECK(tracker == NULL && scene == NULL);
 }
@@ -194,7 +198,8 @@ static void test_ik_limits(void) {
   CHECK_STATUS(dp_robot_ik(r, far, zero, 6, &def, q, &res), DP_ERR_TIMEOUT);
   CHECK_MESSAGE("time_limit_s ran out");
   /* Cut short: it tried, but far fewer than the attempts asked for. */
-  CHECK(res.solved == 0 && res.attempts > 0 && res.attempts < def.max_attempts && res.position_error > 0.8);
+  CHECK(res.solved == 0 && res.attempts > 0 && res.attempts < def.max_attempts &&
+        res.position_error > 0.8);
 
   def.time_limit_s = DP_NO_TIME_LIMIT;
   def.should_stop = stop_after_calls;
@@ -238,12 +243,15 @@ static void test_capture(void) {
   if (!f) return;
   fputs("{\"cameras\": [", f);
   for (i = 0; i < 65; ++i)
-    fprintf(f, "%s{\"calibration\": \"nonexistent%d.yml\", \"images\": \".\", \"world_T_camera\": "
-               "{\"xyz\": [0, 0, 0]}}", i ? ", " : "", i);
+    fprintf(f,
+            "%s{\"calibration\": \"nonexistent%d.yml\", \"images\": \".\", \"world_T_camera\": "
+            "{\"xyz\": [0, 0, 0]}}",
+            i ? ", " : "", i);
   fputs("]}", f);
   fclose(f);
-  CHECK_STATUS(dp_capture("limits_65.json", "limits_objects.json", NULL, NULL, NULL, NULL, &tracker),
-               DP_ERR_OUT_OF_RANGE);
+  CHECK_STATUS(
+      dp_capture("limits_65.json", "limits_objects.json", NULL, NULL, NULL, NULL, &tracker),
+      DP_ERR_OUT_OF_RANGE);
   CHECK_MESSAGE("65 cameras");
 
   write_text("limits_cam.yml",
@@ -256,8 +264,9 @@ static void test_capture(void) {
   write_text("limits_video_rig.json",
              "{\"cameras\": [{\"calibration\": \"limits_cam.yml\", \"video\": \"limits_bad.mp4\", "
              "\"world_T_camera\": {\"xyz\": [0, 0, 0]}}]}");
-  CHECK_STATUS(dp_capture("limits_video_rig.json", "limits_objects.json", NULL, NULL, NULL, NULL, &tracker),
-               DP_ERR_PARSE);
+  CHECK_STATUS(
+      dp_capture("limits_video_rig.json", "limits_objects.json", NULL, NULL, NULL, NULL, &tracker),
+      DP_ERR_PARSE);
   CHECK_MESSAGE("limits_bad.mp4");
   CHECK(tracker == NULL);
 }
@@ -306,7 +315,8 @@ static void test_plan_big_demo(void) {
   double start[7], goal[7], *poses;
   size_t i;
   int k, max_candidates[2] = {10, 0};
-  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_OK);
+  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene),
+               DP_OK);
   if (!scene) return;
   CHECK_STATUS(dp_scene_start(scene, start), DP_OK);
   CHECK_STATUS(dp_scene_goal(scene, goal), DP_OK);
@@ -339,7 +349,8 @@ static void test_plan_big_demo(void) {
     CHECK(dp_path_status(path) == DP_PLAN_CANCELLED);
     CHECK(calls == 3);
     CHECK(strstr(dp_path_message(path), "cancelled by should_stop while") != NULL);
-    CHECK(strstr(dp_path_message(path), "1000000 poses") != NULL || strstr(dp_path_message(path), "rank") != NULL);
+    CHECK(strstr(dp_path_message(path), "1000000 poses") != NULL ||
+          strstr(dp_path_message(path), "rank") != NULL);
     dp_path_destroy(path);
     path = NULL;
   }

@@ -50,7 +50,8 @@ static void test_gltf(void) {
   unlink("side_fifo.bin");
   CHECK(mkfifo("side_fifo.bin", 0600) == 0);
   write_text("side_fifo.gltf",
-             "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"uri\": \"side_fifo.bin\", \"byteLength\": 36}]}");
+             "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"uri\": \"side_fifo.bin\", "
+             "\"byteLength\": 36}]}");
   CHECK_STATUS(dp_mesh_load("side_fifo.gltf", NULL, &mesh), DP_ERR_IO);
   CHECK_MESSAGE("side_fifo.bin");
   CHECK_MESSAGE("glTF buffer");
@@ -59,7 +60,8 @@ static void test_gltf(void) {
   unlink("side fifo.bin");
   CHECK(mkfifo("side fifo.bin", 0600) == 0);
   write_text("side_fifo_pct.gltf",
-             "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"uri\": \"side%20fifo.bin\", \"byteLength\": 36}]}");
+             "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"uri\": \"side%20fifo.bin\", "
+             "\"byteLength\": 36}]}");
   CHECK_STATUS(dp_mesh_load("side_fifo_pct.gltf", NULL, &mesh), DP_ERR_IO);
   CHECK_MESSAGE("side fifo.bin");
 }

@@ -139,11 +139,12 @@ done:
 /* A file with only the keys the accessors need; `poses`, `raw`, `segments`, `replaced`
  * and the header fields substituted into it. */
 static void minimal(char *out, size_t size, const char *format, const char *version,
-                    const char *status, const char *poses, const char *raw,
-                    const char *segments, const char *replaced) {
+                    const char *status, const char *poses, const char *raw, const char *segments,
+                    const char *replaced) {
   snprintf(out, size,
            "{\"format\": %s, \"version\": %s, \"status\": %s,\n"
-           " \"message\": \"made by hand\", \"planner\": \"RRTConnect\", \"seed\": 18446744073709551615,\n"
+           " \"message\": \"made by hand\", \"planner\": \"RRTConnect\", \"seed\": "
+           "18446744073709551615,\n"
            " \"poses\": %s,\n \"raw_poses\": %s,\n"
            " \"used_key_poses\": [7], \"candidates\": [7, 3],\n"
            " \"segments\": %s,\n \"replaced\": %s,\n"
@@ -153,11 +154,11 @@ static void minimal(char *out, size_t size, const char *format, const char *vers
 
 #define FMT "\"demoplan.path\""
 #define POSES "[[0.1, 0.2, 0.3, 1, 0, 0, 0], [0.4, 0.5, 0.6, 0, 1, 0, 0]]"
-#define SEGS                                                                                  \
-  "[{\"from\": \"start\", \"to\": \"key 7\", \"planner\": \"straight edge\", \"time_s\": 0.5,"   \
+#define SEGS                                                                                   \
+  "[{\"from\": \"start\", \"to\": \"key 7\", \"planner\": \"straight edge\", \"time_s\": 0.5," \
   " \"attempts\": 1, \"solved\": true}, {\"from\": \"key 7\", \"to\": \"goal\","               \
   " \"planner\": \"RRTConnect\", \"time_s\": 0.25, \"attempts\": 3, \"solved\": true}]"
-#define REPL                                                                                  \
+#define REPL                                                                                       \
   "[{\"index\": 7, \"original\": [1, 2, 3, 1, 0, 0, 0], \"replacement\": [1, 2, 3.5, 0, 0, 0, 1]," \
   " \"distance\": 0.5, \"translation_m\": 0.5, \"rotation_rad\": 0}]"
 
@@ -190,7 +191,8 @@ static void hand_made_file_loads(void) {
   CHECK(n == 1 && idx[0] == 7);
   CHECK_STATUS(dp_path_segments(p, s, 4, &n), DP_OK);
   CHECK(n == 2);
-  CHECK(s[0].from == DP_WAYPOINT_START && s[0].to == 7 && s[1].from == 7 && s[1].to == DP_WAYPOINT_GOAL);
+  CHECK(s[0].from == DP_WAYPOINT_START && s[0].to == 7 && s[1].from == 7 &&
+        s[1].to == DP_WAYPOINT_GOAL);
   CHECK(strcmp(s[0].planner, "straight edge") == 0 && strcmp(s[1].planner, "RRTConnect") == 0);
   CHECK(s[1].attempts == 3 && s[1].time_s == 0.25 && s[1].solved == 1);
   CHECK_STATUS(dp_path_replaced(p, r, 2, &n), DP_OK);
@@ -202,7 +204,8 @@ static void hand_made_file_loads(void) {
 
 /* Writes `text`, loads it: the status must be `expected`, *out NULL, and the message
  * must name the file and `needle` (and `needle2` if not NULL). */
-static void bad_file(const char *text, dp_status expected, const char *needle, const char *needle2) {
+static void bad_file(const char *text, dp_status expected, const char *needle,
+                     const char *needle2) {
   static char not_a_path;
   const char *file = "capi_path_load_bad.json";
   dp_path *p = (dp_path *)(void *)&not_a_path; /* not NULL: the call must clear it */
@@ -246,52 +249,60 @@ static void bad_files_are_rejected(void) {
   minimal(t, sizeof t, FMT, "1", "\"done\"", POSES, "[]", SEGS, REPL);
   bad_file(t, DP_ERR_UNKNOWN_NAME, "\"done\"", "infeasible");
 
-  minimal(t, sizeof t, FMT, "1", "\"solved\"", "[[0, 0, 0, 1, 0, 0, 0], [0, 0, 1, 0, 0, 0]]", "[]", SEGS, REPL);
+  minimal(t, sizeof t, FMT, "1", "\"solved\"", "[[0, 0, 0, 1, 0, 0, 0], [0, 0, 1, 0, 0, 0]]", "[]",
+          SEGS, REPL);
   bad_file(t, DP_ERR_PARSE, "poses[1]", "7 numbers");
-  minimal(t, sizeof t, FMT, "1", "\"solved\"", "[[0, 0, 0, 1, 0, 0, 0], [0, 0, null, 1, 0, 0, 0]]", "[]", SEGS,
-          REPL);
+  minimal(t, sizeof t, FMT, "1", "\"solved\"", "[[0, 0, 0, 1, 0, 0, 0], [0, 0, null, 1, 0, 0, 0]]",
+          "[]", SEGS, REPL);
   bad_file(t, DP_ERR_NOT_FINITE, "poses[1][2]", NULL);
-  minimal(t, sizeof t, FMT, "1", "\"solved\"", "[[0, 0, 0, 1, 0, 0, 0], [0, 0, \"1\", 1, 0, 0, 0]]", "[]", SEGS,
-          REPL);
+  minimal(t, sizeof t, FMT, "1", "\"solved\"", "[[0, 0, 0, 1, 0, 0, 0], [0, 0, \"1\", 1, 0, 0, 0]]",
+          "[]", SEGS, REPL);
   bad_file(t, DP_ERR_PARSE, "poses[1][2]", "a string");
   minimal(t, sizeof t, FMT, "1", "\"solved\"", POSES, "[[0, 0, 0, 0.9, 0, 0, 0]]", SEGS, REPL);
   bad_file(t, DP_ERR_BAD_QUATERNION, "raw_poses[0]", "norm");
-  minimal(t, sizeof t, FMT, "1", "\"solved\"", POSES, "[]", SEGS,
-          "[{\"index\": 7, \"original\": [1, 2, 3, 0, 0, 0, 0], \"replacement\": [1, 2, 3, 1, 0, 0, 0],"
-          " \"distance\": 0, \"translation_m\": 0, \"rotation_rad\": 0}]");
+  minimal(
+      t, sizeof t, FMT, "1", "\"solved\"", POSES, "[]", SEGS,
+      "[{\"index\": 7, \"original\": [1, 2, 3, 0, 0, 0, 0], \"replacement\": [1, 2, 3, 1, 0, 0, 0],"
+      " \"distance\": 0, \"translation_m\": 0, \"rotation_rad\": 0}]");
   bad_file(t, DP_ERR_BAD_QUATERNION, "replaced[0].original", NULL);
   minimal(t, sizeof t, FMT, "1", "\"solved\"", "[[0, 0, 0, 1, 0, 0, 0]]", "[]", SEGS, REPL);
   bad_file(t, DP_ERR_PARSE, "poses", "at least the start and the goal");
   minimal(t, sizeof t, FMT, "1", "\"solved\"", "{}", "[]", SEGS, REPL);
   bad_file(t, DP_ERR_PARSE, "poses", "expected an array");
 
-  minimal(t, sizeof t, FMT, "1", "\"solved\"", POSES, "[]",
-          "[{\"from\": \"key x\", \"to\": \"goal\", \"planner\": \"p\", \"time_s\": 0, \"attempts\": 1,"
-          " \"solved\": true}]",
-          REPL);
+  minimal(
+      t, sizeof t, FMT, "1", "\"solved\"", POSES, "[]",
+      "[{\"from\": \"key x\", \"to\": \"goal\", \"planner\": \"p\", \"time_s\": 0, \"attempts\": 1,"
+      " \"solved\": true}]",
+      REPL);
   bad_file(t, DP_ERR_PARSE, "segments[0].from", "\"key x\"");
   minimal(t, sizeof t, FMT, "1", "\"solved\"", POSES, "[]",
-          "[{\"from\": \"start\", \"to\": \"goal\", \"planner\": \"p\", \"time_s\": -1, \"attempts\": 1,"
+          "[{\"from\": \"start\", \"to\": \"goal\", \"planner\": \"p\", \"time_s\": -1, "
+          "\"attempts\": 1,"
           " \"solved\": true}]",
           REPL);
   bad_file(t, DP_ERR_OUT_OF_RANGE, "segments[0].time_s", NULL);
   minimal(t, sizeof t, FMT, "1", "\"solved\"", POSES, "[]",
-          "[{\"from\": \"start\", \"to\": \"goal\", \"planner\": \"p\", \"time_s\": 0, \"attempts\": 1.5,"
+          "[{\"from\": \"start\", \"to\": \"goal\", \"planner\": \"p\", \"time_s\": 0, "
+          "\"attempts\": 1.5,"
           " \"solved\": true}]",
           REPL);
   bad_file(t, DP_ERR_PARSE, "segments[0].attempts", "integer");
   minimal(t, sizeof t, FMT, "1", "\"solved\"", POSES, "[]",
-          "[{\"from\": \"start\", \"to\": \"goal\", \"planner\": \"p\", \"time_s\": 0, \"attempts\": 1}]", REPL);
+          "[{\"from\": \"start\", \"to\": \"goal\", \"planner\": \"p\", \"time_s\": 0, "
+          "\"attempts\": 1}]",
+          REPL);
   bad_file(t, DP_ERR_PARSE, "segments[0].solved: missing", NULL);
 
   /* A required key missing: "segments" (the whole of it) is named. */
-  bad_file("{\"format\": \"demoplan.path\", \"version\": 1, \"status\": \"timeout\", \"message\": \"\","
-           " \"planner\": \"DDRRTConnect\", \"seed\": 1, \"poses\": [], \"raw_poses\": [],"
-           " \"used_key_poses\": [], \"candidates\": [], \"replaced\": [], \"validity_checks\": 0,"
-           " \"total_time_s\": 1}",
-           DP_ERR_PARSE, "segments: missing", NULL);
-  bad_file("{\"format\": \"demoplan.path\", \"version\": 1, \"units\": \"mm\"}", DP_ERR_UNSUPPORTED, "units",
-           "\"m\"");
+  bad_file(
+      "{\"format\": \"demoplan.path\", \"version\": 1, \"status\": \"timeout\", \"message\": \"\","
+      " \"planner\": \"DDRRTConnect\", \"seed\": 1, \"poses\": [], \"raw_poses\": [],"
+      " \"used_key_poses\": [], \"candidates\": [], \"replaced\": [], \"validity_checks\": 0,"
+      " \"total_time_s\": 1}",
+      DP_ERR_PARSE, "segments: missing", NULL);
+  bad_file("{\"format\": \"demoplan.path\", \"version\": 1, \"units\": \"mm\"}", DP_ERR_UNSUPPORTED,
+           "units", "\"m\"");
 }
 
 /* fuzz_path_json's first finding: a path file whose pose numbers are not what the
@@ -301,8 +312,10 @@ static void bad_files_are_rejected(void) {
 static void loaded_file_rewrites_bit_for_bit(void) {
   const char *file = "capi_path_load_rewritten.json";
   dp_path *loaded = NULL, *again = NULL;
-  CHECK_STATUS(dp_path_load_json(DEMOPLAN_SOURCE_DIR "/tests/fuzz/regressions/path_json_loaded_poses_rewritten.json",
-                                 &loaded), DP_OK);
+  CHECK_STATUS(dp_path_load_json(DEMOPLAN_SOURCE_DIR
+                                 "/tests/fuzz/regressions/path_json_loaded_poses_rewritten.json",
+                                 &loaded),
+               DP_OK);
   if (!loaded) return;
   CHECK_STATUS(dp_path_write_json(loaded, file), DP_OK);
   CHECK_STATUS(dp_path_load_json(file, &again), DP_OK);

@@ -129,7 +129,7 @@ static dp_plan_def reproducible_def(uint64_t seed) {
   dp_plan_def_init(&def);
   def.seed = seed;
   def.checks_per_second = 1e5; /* budgets in collision checks: same path on any machine */
-  def.time_limit = 60;          /* a safety net only */
+  def.time_limit = 60;         /* a safety net only */
   return def;
 }
 
@@ -154,8 +154,8 @@ static void test_guided(const dp_scene *scene, const dp_demo *demo) {
   CHECK_STATUS(dp_plan_object(scene, demo, &def, &a), DP_OK);
   CHECK(a != NULL);
   if (!a) return;
-  printf("guided L: %s in %.1f ms, %llu checks\n", dp_path_message(a),
-         1e3 * dp_path_total_time(a), (unsigned long long)dp_path_validity_checks(a));
+  printf("guided L: %s in %.1f ms, %llu checks\n", dp_path_message(a), 1e3 * dp_path_total_time(a),
+         (unsigned long long)dp_path_validity_checks(a));
   CHECK(dp_path_status(a) == DP_PLAN_SOLVED);
   CHECK(progress_calls >= 1);
   CHECK(strcmp(dp_path_planner(a), "DDRRTConnect") == 0);

@@ -82,7 +82,8 @@ static void planning_checks_the_same_range(void) {
   dp_scene *scene = NULL;
   dp_path *path = NULL;
   dp_plan_def def;
-  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_OK);
+  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene),
+               DP_OK);
   if (!scene) return;
   dp_plan_def_init(&def);
   def.free_pose_radius = 0;

@@ -1,8 +1,8 @@
 /* C API: robots from the project's URDF models, FK, IK (solved and unreachable),
  * timing of a joint path, trajectory buffers, planning along the L insertion path,
  * collision checks, and bad inputs. */
-#include <stdint.h>
 #include <float.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "check.h"
@@ -29,13 +29,16 @@ static void test_load_and_info(void) {
   CHECK_STATUS(dp_robot_load_urdf(NULL, NULL, &r), DP_ERR_NULL_POINTER);
   CHECK(r == NULL);
   CHECK_STATUS(dp_robot_load_urdf("/nonexistent.urdf", NULL, &r), DP_ERR_IO);
-  CHECK_STATUS(dp_robot_from_urdf_string("<robot name='x'><link name='a'>", NULL, NULL, &r), DP_ERR_PARSE);
+  CHECK_STATUS(dp_robot_from_urdf_string("<robot name='x'><link name='a'>", NULL, NULL, &r),
+               DP_ERR_PARSE);
   CHECK_MESSAGE("XML error");
   /* Not UTF-8: TinyXML read past the end of the text on the 0xF8 lead byte (fuzz_urdf). */
-  CHECK_STATUS(dp_robot_from_urdf_string("<robot name='x'><link name='a\xf8\xf8'/></robot>", NULL, NULL, &r),
-               DP_ERR_PARSE);
+  CHECK_STATUS(
+      dp_robot_from_urdf_string("<robot name='x'><link name='a\xf8\xf8'/></robot>", NULL, NULL, &r),
+      DP_ERR_PARSE);
   CHECK_MESSAGE("byte 0xF8 is not UTF-8");
-  CHECK_STATUS(dp_robot_load_urdf(DEMOPLAN_SOURCE_DIR "/tests/data/hostile/urdf_name_with_byte_f8.urdf", NULL, &r),
+  CHECK_STATUS(dp_robot_load_urdf(
+                   DEMOPLAN_SOURCE_DIR "/tests/data/hostile/urdf_name_with_byte_f8.urdf", NULL, &r),
                DP_ERR_PARSE);
   CHECK_MESSAGE("line 2: byte 0xF8 is not UTF-8");
   CHECK(r == NULL);
@@ -127,7 +130,8 @@ static void test_fk_ik(void) {
 
 static void test_timing(void) {
   dp_robot *r = load(UR5E, "base", "tool0");
-  const double path[18] = {0, -1, 1, -1, 1, 0, 0.5, -1.2, 1.3, -0.8, 1.1, 0.2, 1.0, -0.9, 1.0, -1.0, 0.9, 0.4};
+  const double path[18] = {0,    -1,  1,   -1,  1,    0,   0.5,  -1.2, 1.3,
+                           -0.8, 1.1, 0.2, 1.0, -0.9, 1.0, -1.0, 0.9,  0.4};
   const double acc[6] = {2, 2, 2, 4, 4, 4};
   dp_timing_def def;
   dp_trajectory *t = (dp_trajectory *)1;
@@ -217,8 +221,11 @@ static void test_plan_robot(void) {
   rdef.rest_joint_values = rest_values;
   rdef.rest_joint_count = 2;
   CHECK_STATUS(dp_robot_load_urdf(NEXTAGE, &rdef, &r), DP_OK);
-  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_OK);
-  CHECK_STATUS(dp_demo_load_csv(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/true_path.csv", &demo), DP_OK);
+  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene),
+               DP_OK);
+  CHECK_STATUS(
+      dp_demo_load_csv(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/true_path.csv", &demo),
+      DP_OK);
   CHECK_STATUS(dp_demo_poses(demo, NULL, 0, &n), DP_OK);
   poses = malloc(7 * n * sizeof *poses);
   CHECK_STATUS(dp_demo_poses(demo, poses, n, &n), DP_OK);

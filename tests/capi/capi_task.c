@@ -46,23 +46,30 @@ static void test_load_errors(void) {
   CHECK_STATUS(dp_task_load_json("bad_task.json", &t), DP_ERR_PARSE);
   CHECK_MESSAGE("bad_task.json");
 
-  check_load_fails(", \"planning\": {\"segmnt_time\": 2}", DP_ERR_PARSE, "planning.segmnt_time: unknown key");
+  check_load_fails(", \"planning\": {\"segmnt_time\": 2}", DP_ERR_PARSE,
+                   "planning.segmnt_time: unknown key");
   check_load_fails(", \"robott\": {}", DP_ERR_PARSE, "robott: unknown key");
   check_load_fails(", \"ranking\": {\"fit\": \"cubic\"}", DP_ERR_UNKNOWN_NAME, "ranking.fit");
-  check_load_fails(", \"ranking\": {\"coordinate\": \"w\"}", DP_ERR_UNKNOWN_NAME, "ranking.coordinate");
-  check_load_fails(", \"ranking\": {\"min_confidence\": -0.5}", DP_ERR_OUT_OF_RANGE, "ranking.min_confidence");
+  check_load_fails(", \"ranking\": {\"coordinate\": \"w\"}", DP_ERR_UNKNOWN_NAME,
+                   "ranking.coordinate");
+  check_load_fails(", \"ranking\": {\"min_confidence\": -0.5}", DP_ERR_OUT_OF_RANGE,
+                   "ranking.min_confidence");
   check_load_fails(", \"ranking\": {\"weight_by_confidence\": 1}", DP_ERR_PARSE,
                    "ranking.weight_by_confidence: expected true or false");
   check_load_fails(", \"planning\": {\"seed\": \"one\"}", DP_ERR_PARSE, "planning.seed");
   check_load_fails(", \"planning\": {\"seed\": -1}", DP_ERR_OUT_OF_RANGE, "planning.seed");
-  check_load_fails(", \"planning\": {\"time_limit\": 0}", DP_ERR_OUT_OF_RANGE, "planning.time_limit");
-  check_load_fails(", \"planning\": {\"postprocess\": 1}", DP_ERR_PARSE, "planning.postprocess: expected true or false");
-  check_load_fails(", \"trajectory\": {\"rate_hz\": 50}", DP_ERR_PARSE, "trajectory: given without \"robot\"");
+  check_load_fails(", \"planning\": {\"time_limit\": 0}", DP_ERR_OUT_OF_RANGE,
+                   "planning.time_limit");
+  check_load_fails(", \"planning\": {\"postprocess\": 1}", DP_ERR_PARSE,
+                   "planning.postprocess: expected true or false");
+  check_load_fails(", \"trajectory\": {\"rate_hz\": 50}", DP_ERR_PARSE,
+                   "trajectory: given without \"robot\"");
   check_load_fails(", \"version\": 2", DP_ERR_UNSUPPORTED, "version");
   check_load_fails(", \"recording\": {\"rig\": \"r.json\"}", DP_ERR_IO, "recording.rig");
-  check_load_fails(", \"robot\": {\"urdf\": \"" EXAMPLES "/robots/nextage_like.urdf\"}", DP_ERR_PARSE,
-                   "robot.tip_link: missing");
-  check_load_fails(", \"robot\": {\"urdf\": \"" EXAMPLES "/robots/nextage_like.urdf\", \"tip_link\": \"T\", "
+  check_load_fails(", \"robot\": {\"urdf\": \"" EXAMPLES "/robots/nextage_like.urdf\"}",
+                   DP_ERR_PARSE, "robot.tip_link: missing");
+  check_load_fails(", \"robot\": {\"urdf\": \"" EXAMPLES
+                   "/robots/nextage_like.urdf\", \"tip_link\": \"T\", "
                    "\"grasp\": {\"xyz\": [0, 0, 0], \"quat_wxyz\": [2, 0, 0, 0]}}",
                    DP_ERR_BAD_QUATERNION, "robot.grasp");
 
@@ -83,7 +90,8 @@ typedef struct Watch {
   int stop;
 } Watch;
 
-static void on_progress(const char *stage, int64_t done, int64_t total, double elapsed_s, void *user) {
+static void on_progress(const char *stage, int64_t done, int64_t total, double elapsed_s,
+                        void *user) {
   Watch *w = (Watch *)user;
   CHECK(elapsed_s >= 0);
   if (done != 0 || total != -1) return;
@@ -110,7 +118,8 @@ static double counter(const dp_task_result *r, size_t stage, const char *name) {
 }
 
 static void test_csv_task_runs_to_a_trajectory(void) {
-  static const char *const names[] = {"scene", "robot", "demonstration", "ranking", "plan", "trajectory"};
+  static const char *const names[] = {"scene",   "robot", "demonstration",
+                                      "ranking", "plan",  "trajectory"};
   dp_task *t = NULL;
   dp_task_result *r = NULL;
   dp_task_run_def def;
@@ -170,7 +179,8 @@ static void test_csv_task_runs_to_a_trajectory(void) {
   CHECK(rep.outcome == DP_ROBOT_PLAN_SOLVED);
   CHECK(dp_trajectory_count(dp_task_result_trajectory(r)) > 10);
   CHECK(counter(r, 5, "points") == (double)dp_trajectory_count(dp_task_result_trajectory(r)));
-  CHECK_NEAR(counter(r, 5, "duration_s"), dp_trajectory_duration(dp_task_result_trajectory(r)), 1e-12);
+  CHECK_NEAR(counter(r, 5, "duration_s"), dp_trajectory_duration(dp_task_result_trajectory(r)),
+             1e-12);
   CHECK(counter(r, 5, "velocity_scaling") == 0.5); /* the task file's robot.velocity_scaling */
   CHECK(strstr(dp_task_result_report_json(r), "\"ok\": true") != NULL);
   CHECK(strstr(dp_task_result_report_json(r), "\"failed_stage\": null") != NULL);
@@ -189,7 +199,9 @@ static void test_csv_task_runs_to_a_trajectory(void) {
     }
     page[len] = 0;
     CHECK(strncmp(page, "<!DOCTYPE html>", 15) == 0);
-    CHECK(strstr(page, "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" id=\"ranking\"") != NULL);
+    CHECK(
+        strstr(page, "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" id=\"ranking\"") !=
+        NULL);
     CHECK(strstr(page, "id=\"path\"") != NULL && strstr(page, "id=\"clearance\"") != NULL);
     CHECK(strstr(page, "id=\"joints\"") != NULL);
     CHECK(strstr(page, "<script") == NULL);
@@ -263,7 +275,9 @@ static void check_stopped(dp_task_result *r, dp_status status, size_t failed, co
   CHECK(dp_task_result_status(r) == status);
   for (i = 0; i < dp_task_result_stage_count(r); ++i) {
     CHECK_STATUS(dp_task_result_stage(r, i, &s), DP_OK);
-    CHECK(s.state == (i < failed ? DP_STAGE_DONE : i == failed ? DP_STAGE_FAILED : DP_STAGE_NOT_RUN));
+    CHECK(s.state == (i < failed    ? DP_STAGE_DONE
+                      : i == failed ? DP_STAGE_FAILED
+                                    : DP_STAGE_NOT_RUN));
     if (i == failed) {
       CHECK(s.status == status);
       CHECK(strcmp(s.outcome, outcome) == 0);

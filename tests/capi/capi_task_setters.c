@@ -59,7 +59,8 @@ static dp_robot *nextage(const char *tip) {
 }
 
 static void test_built_task_runs_to_a_trajectory(void) {
-  static const char *const names[] = {"scene", "robot", "demonstration", "ranking", "plan", "trajectory"};
+  static const char *const names[] = {"scene",   "robot", "demonstration",
+                                      "ranking", "plan",  "trajectory"};
   dp_task *t = NULL;
   dp_task_result *r = NULL;
   dp_scene *scene = NULL;

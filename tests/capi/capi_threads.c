@@ -233,8 +233,10 @@ static void *error_main(void *arg) {
   int k;
   snprintf(file, sizeof file, "capi_threads_missing_%d.csv", (int)i);
   for (k = 0; k < 200; ++k) {
-    if (dp_demo_load_csv(file, &demo) != DP_ERR_IO || !strstr(dp_last_error(), file)) return (void *)1;
-    if (k % 50 == 0 && dp_set_log_callback(count_log, NULL, DP_LOG_DEBUG) != DP_OK) return (void *)1;
+    if (dp_demo_load_csv(file, &demo) != DP_ERR_IO || !strstr(dp_last_error(), file))
+      return (void *)1;
+    if (k % 50 == 0 && dp_set_log_callback(count_log, NULL, DP_LOG_DEBUG) != DP_OK)
+      return (void *)1;
   }
   {
     /* A scene with an unknown key loads with a warning, logged on this thread. */
@@ -249,9 +251,11 @@ static void test_errors_per_thread(void) {
   pthread_t t[THREADS];
   intptr_t i;
   write_text(WARNING_SCENE,
-             "{\"obstacles\": [{\"name\": \"G\", \"mesh\": \"" SRC "examples/scenes/l_insertion/G.stl\","
+             "{\"obstacles\": [{\"name\": \"G\", \"mesh\": \"" SRC
+             "examples/scenes/l_insertion/G.stl\","
              " \"pose\": {\"xyz\": [0, 0, 0], \"quat_wxyz\": [1, 0, 0, 0]}}],"
-             " \"object\": {\"name\": \"L\", \"mesh\": \"" SRC "examples/scenes/l_insertion/L.stl\"},"
+             " \"object\": {\"name\": \"L\", \"mesh\": \"" SRC
+             "examples/scenes/l_insertion/L.stl\"},"
              " \"start\": {\"xyz\": [0.044, 0, 0.04], \"quat_wxyz\": [1, 0, 0, 0]},"
              " \"goal\": {\"xyz\": [0.0625, 0, 0.0009], \"quat_wxyz\": [1, 0, 0, 0]},"
              " \"bounds\": {\"min\": [-0.09, -0.03, -0.005], \"max\": [0.14, 0.03, 0.07]},"

@@ -11,7 +11,8 @@
 #define NEXTAGE DEMOPLAN_SOURCE_DIR "/examples/robots/nextage_like.urdf"
 #define PI 3.141592653589793
 
-static const double path[18] = {0, -1, 1, -1, 1, 0, 0.5, -1.2, 1.3, -0.8, 1.1, 0.2, 1.0, -0.9, 1.0, -1.0, 0.9, 0.4};
+static const double path[18] = {0,    -1,  1,   -1,  1,    0,   0.5,  -1.2, 1.3,
+                                -0.8, 1.1, 0.2, 1.0, -0.9, 1.0, -1.0, 0.9,  0.4};
 static const double acc[6] = {2, 2, 2, 4, 4, 4};
 
 static char *read_text(const char *file) {
@@ -79,7 +80,8 @@ static void test_writers(void) {
   if (text) {
     CHECK(strstr(text, "\"format\": \"demoplan.trajectory\"") != NULL);
     CHECK(strstr(text, "\"version\": 2") != NULL);
-    CHECK(strstr(text, "\"robot\": \"ur5e_like\"") != NULL || strstr(text, "\"robot\": \"") != NULL);
+    CHECK(strstr(text, "\"robot\": \"ur5e_like\"") != NULL ||
+          strstr(text, "\"robot\": \"") != NULL);
     CHECK(strstr(text, "\"base_link\": \"base\"") != NULL);
     CHECK(strstr(text, "\"tip_link\": \"tool0\"") != NULL);
     CHECK(strstr(text, "\"world_T_base\": null") != NULL); /* no scene placement here */
@@ -157,7 +159,8 @@ static void test_empty_trajectory(void) {
   rdef.base_link = "WAIST";
   rdef.tip_link = "RARM_JOINT5_Link";
   CHECK_STATUS(dp_robot_load_urdf(NEXTAGE, &rdef, &r), DP_OK);
-  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene), DP_OK);
+  CHECK_STATUS(dp_scene_load(DEMOPLAN_SOURCE_DIR "/examples/scenes/l_insertion/scene.json", &scene),
+               DP_OK);
   dp_robot_plan_def_init(&def);
   CHECK(def.velocity_scaling == 1.0 && def.acceleration_scaling == 1.0);
   def.should_stop = stop_now;
@@ -203,7 +206,8 @@ static void test_scaling(void) {
   def.velocity_scaling = 0.5;
   def.acceleration_scaling = 0.25;
   CHECK_STATUS(dp_robot_time_parameterize(r, path, 3, &def, &slow), DP_OK);
-  CHECK_NEAR(dp_trajectory_duration(slow), 2 * dp_trajectory_duration(full), 0.01 * dp_trajectory_duration(full));
+  CHECK_NEAR(dp_trajectory_duration(slow), 2 * dp_trajectory_duration(full),
+             0.01 * dp_trajectory_duration(full));
   n = dp_trajectory_count(slow);
   vel = malloc(6 * n * sizeof *vel);
   accel = malloc(6 * n * sizeof *accel);
@@ -214,7 +218,7 @@ static void test_scaling(void) {
       CHECK(fabs(vel[6 * i + j]) <= 0.5 * PI * (1 + 1e-9));
       CHECK(fabs(accel[6 * i + j]) <= 0.25 * acc[j] * (1 + 1e-9));
     }
-  CHECK(max_abs(vel, 6 * n) > 0); 
+  CHECK(max_abs(vel, 6 * n) > 0);
   free(vel);
   free(accel);
   def.struct_size = (uint32_t)offsetof(dp_timing_def, velocity_scaling);
@@ -259,7 +263,7 @@ static void test_joint_limits(void) {
       "  elbow_joint: {}\n";
   char text[2048];
   const char *names[6] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                          "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+                          "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
   dp_robot *r = NULL;
   dp_robot_def rdef;
   double v[6], a[6], vs = 0, as = 0;
@@ -285,11 +289,11 @@ static void test_joint_limits(void) {
   write_text("joint_limits_test.yaml", text);
   CHECK_STATUS(dp_robot_load_urdf(UR5E, &rdef, &r), DP_OK);
   CHECK_STATUS(dp_robot_chain_limits(r, v, a, 6), DP_OK);
-  CHECK_NEAR(v[0], 1.5, 0);          /* from the file */
-  CHECK_NEAR(v[1], PI, 1e-12);       /* has_velocity_limits false: the URDF's */
+  CHECK_NEAR(v[0], 1.5, 0);    /* from the file */
+  CHECK_NEAR(v[1], PI, 1e-12); /* has_velocity_limits false: the URDF's */
   CHECK_NEAR(a[0], 3, 0);
   CHECK_NEAR(a[1], 2.5, 0);
-  CHECK_NEAR(a[2], 0, 0);            /* not in the file: none */
+  CHECK_NEAR(a[2], 0, 0); /* not in the file: none */
   CHECK_NEAR(a[5], 4, 0);
   CHECK_STATUS(dp_robot_chain_limits(r, v, NULL, 5), DP_ERR_INVALID_ARGUMENT);
   CHECK_STATUS(dp_robot_default_scaling(r, &vs, &as), DP_OK);
@@ -306,8 +310,9 @@ static void test_joint_limits(void) {
   strcpy(text, "joint_limits:\n");
   for (j = 0; j < 6; ++j) {
     char entry[200];
-    sprintf(entry, "  %s:\n    has_velocity_limits: true\n    max_velocity: %g\n"
-                   "    has_acceleration_limits: true\n    max_acceleration: %g\n",
+    sprintf(entry,
+            "  %s:\n    has_velocity_limits: true\n    max_velocity: %g\n"
+            "    has_acceleration_limits: true\n    max_acceleration: %g\n",
             names[j], 1.0 + 0.1 * (double)j, 2.0 + (double)j);
     strcat(text, entry);
   }
@@ -346,32 +351,41 @@ static void test_joint_limits(void) {
       dp_status status;
       const char *message;
     } bad[] = {
-        {"joint_limits:\n  elbow_joint:\n    max_velocty: 1\n", DP_ERR_PARSE, ":3: unknown key 'max_velocty'"},
-        {"joint_limit:\n  elbow_joint:\n    max_velocity: 1\n", DP_ERR_PARSE, ":1: unknown key 'joint_limit'"},
+        {"joint_limits:\n  elbow_joint:\n    max_velocty: 1\n", DP_ERR_PARSE,
+         ":3: unknown key 'max_velocty'"},
+        {"joint_limit:\n  elbow_joint:\n    max_velocity: 1\n", DP_ERR_PARSE,
+         ":1: unknown key 'joint_limit'"},
         {"joint_limits:\n  elbow_joint:\n    has_velocity_limits: yes please\n", DP_ERR_PARSE,
          ":3: 'joint_limits.elbow_joint.has_velocity_limits' must be true or false"},
-        {"joint_limits:\n  elbow_joint:\n    has_acceleration_limits: true\n    max_acceleration: fast\n",
+        {"joint_limits:\n  elbow_joint:\n    has_acceleration_limits: true\n    max_acceleration: "
+         "fast\n",
          DP_ERR_PARSE, ":4: 'joint_limits.elbow_joint.max_acceleration' must be a number"},
         {"joint_limits:\n  elbow_joint:\n    has_acceleration_limits: true\n", DP_ERR_PARSE,
-         ":3: joint 'elbow_joint': has_acceleration_limits is true but max_acceleration is missing"},
-        {"joint_limits:\n  elbow_joint:\n    has_acceleration_limits: true\n    max_acceleration: -1\n",
-         DP_ERR_OUT_OF_RANGE, ":4: 'joint_limits.elbow_joint.max_acceleration' is -1: it must be > 0"},
-        {"joint_limits:\n  elbow_joint:\n    has_acceleration_limits: true\n    max_acceleration: .inf\n",
+         ":3: joint 'elbow_joint': has_acceleration_limits is true but max_acceleration is "
+         "missing"},
+        {"joint_limits:\n  elbow_joint:\n    has_acceleration_limits: true\n    max_acceleration: "
+         "-1\n",
+         DP_ERR_OUT_OF_RANGE,
+         ":4: 'joint_limits.elbow_joint.max_acceleration' is -1: it must be > 0"},
+        {"joint_limits:\n  elbow_joint:\n    has_acceleration_limits: true\n    max_acceleration: "
+         ".inf\n",
          DP_ERR_NOT_FINITE, ":4: 'joint_limits.elbow_joint.max_acceleration'"},
-        {"joint_limits:\n  no_such_joint:\n    has_acceleration_limits: true\n    max_acceleration: 1\n",
+        {"joint_limits:\n  no_such_joint:\n    has_acceleration_limits: true\n    "
+         "max_acceleration: 1\n",
          DP_ERR_UNKNOWN_NAME, ":2: 'no_such_joint' is not a joint of robot"},
         {"joint_limits:\n  elbow_joint:\n    max_velocity: 1\n    max_velocity: 2\n", DP_ERR_PARSE,
          ":4: duplicate key 'max_velocity' (first on line 3)"},
         {"joint_limits:\n  elbow_joint:\n\thas_velocity_limits: true\n", DP_ERR_PARSE, ":3: a tab"},
         {"joint_limits:\n  - elbow_joint\n", DP_ERR_PARSE, ":2: lists"},
-        {"joint_limits:\n  elbow_joint:\n    has_velocity_limits: true\n   max_velocity: 1\n", DP_ERR_PARSE,
-         ":4: the indentation of 'max_velocity' matches no enclosing map"},
+        {"joint_limits:\n  elbow_joint:\n    has_velocity_limits: true\n   max_velocity: 1\n",
+         DP_ERR_PARSE, ":4: the indentation of 'max_velocity' matches no enclosing map"},
         {"joint_limits:\n", DP_ERR_PARSE, ":1: 'joint_limits' has no value"},
         {"joint_limits: 3\n", DP_ERR_PARSE, ":1: 'joint_limits' must be a map"},
         {"default_velocity_scaling_factor: 1.5\n", DP_ERR_OUT_OF_RANGE,
          ":1: 'default_velocity_scaling_factor' is 1.5: it must be in (0, 1]"},
         {"# only a comment\n", DP_ERR_PARSE, "empty"},
-        {"joint_limits:\n  elbow_joint:\n    max_velocity 1\n", DP_ERR_PARSE, ":3: expected 'key: value'"},
+        {"joint_limits:\n  elbow_joint:\n    max_velocity 1\n", DP_ERR_PARSE,
+         ":3: expected 'key: value'"},
     };
     size_t i;
     for (i = 0; i < sizeof bad / sizeof bad[0]; ++i) {

@@ -21,7 +21,9 @@ static void remember_progress(int64_t done, int64_t total, void *user) {
   last[1] = total;
 }
 
-static double norm4(const double *q) { return sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]); }
+static double norm4(const double *q) {
+  return sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+}
 
 static void defaults_and_bad_images(void) {
   static uint8_t pixels[64 * 48 * 3];
@@ -101,7 +103,8 @@ static void defaults_and_bad_images(void) {
   dd.camera_file = "/nonexistent/camera.yml";
   CHECK_STATUS(dp_detect_markers(&img, &dd, markers, 4, &count), DP_ERR_IO);
   dp_detect_def_init(&dd);
-  CHECK_STATUS(dp_detect_markers_file("/nonexistent/image.png", &dd, markers, 4, &count), DP_ERR_IO);
+  CHECK_STATUS(dp_detect_markers_file("/nonexistent/image.png", &dd, markers, 4, &count),
+               DP_ERR_IO);
   CHECK_MESSAGE("/nonexistent/image.png");
   CHECK_STATUS(dp_detect_markers_file(NULL, &dd, markers, 4, &count), DP_ERR_NULL_POINTER);
 }
@@ -148,8 +151,9 @@ static void calibration_arguments(const char *folder_without_board) {
       CHECK(cd.time_limit_s == DP_NO_TIME_LIMIT && cd.should_stop == NULL);
       cd.should_stop = stop_after_five;
       cd.user = &calls;
-      CHECK_STATUS(dp_calibrate_rig(one, 1, &cd, "calibration_cancelled", remember_progress, progress, out),
-                   DP_ERR_CANCELLED);
+      CHECK_STATUS(
+          dp_calibrate_rig(one, 1, &cd, "calibration_cancelled", remember_progress, progress, out),
+          DP_ERR_CANCELLED);
       CHECK_MESSAGE("should_stop");
       CHECK(calls == 6 && progress[0] < 88);
       CHECK(stat("calibration_cancelled", &st) != 0);
@@ -206,7 +210,8 @@ static void recording(const char *dir) {
   CHECK_STATUS(dp_detect_markers_file(frame, &dd, markers, 64, &count), DP_OK);
   CHECK(count == n);
   for (i = 0; i < count; ++i) {
-    CHECK((markers[i].id >= 0 && markers[i].id <= 5) || (markers[i].id >= 10 && markers[i].id <= 14));
+    CHECK((markers[i].id >= 0 && markers[i].id <= 5) ||
+          (markers[i].id >= 10 && markers[i].id <= 14));
     for (k = 0; k < 4; ++k) {
       CHECK(markers[i].corners[2 * k] >= 0 && markers[i].corners[2 * k] <= 1279);
       CHECK(markers[i].corners[2 * k + 1] >= 0 && markers[i].corners[2 * k + 1] <= 719);
@@ -228,7 +233,8 @@ static void recording(const char *dir) {
   CHECK(dp_tracker_frame_count(NULL) == 0);
   CHECK_STATUS(dp_tracker_object_pose(capture, 3, 1, &t, &pose), DP_OK);
   CHECK_NEAR(t, 0.3, 1e-9); /* 10 Hz */
-  CHECK(pose.found == 1 && pose.cameras >= 2 && pose.markers >= 3 && pose.corners == 4 * pose.markers);
+  CHECK(pose.found == 1 && pose.cameras >= 2 && pose.markers >= 3 &&
+        pose.corners == 4 * pose.markers);
   CHECK(pose.rms_px < 1.0 && pose.confidence > 0.5 && pose.sigma_position_m < 0.001);
   CHECK_NEAR(norm4(pose.pose + 3), 1.0, 1e-9);
   CHECK_STATUS(dp_tracker_object_pose(capture, frames, 0, &t, &pose), DP_ERR_OUT_OF_RANGE);
@@ -296,18 +302,23 @@ static void recording(const char *dir) {
   CHECK_STATUS(dp_capture(rig, objects, &td, NULL, NULL, NULL, &none), DP_ERR_NOT_FINITE);
   /* A def from before the field: no limit (the NaN is not read). */
   td.struct_size = (uint32_t)offsetof(dp_tracker_def, time_limit_s);
-  CHECK_STATUS(dp_capture(rig, objects, &td, NULL, stop_after_five, &calls, &none), DP_ERR_CANCELLED);
+  CHECK_STATUS(dp_capture(rig, objects, &td, NULL, stop_after_five, &calls, &none),
+               DP_ERR_CANCELLED);
   CHECK(calls == 6);
 
   /* Cancellation and bad files. */
   calls = 0;
-  CHECK_STATUS(dp_capture(rig, objects, NULL, NULL, stop_after_five, &calls, &none), DP_ERR_CANCELLED);
+  CHECK_STATUS(dp_capture(rig, objects, NULL, NULL, stop_after_five, &calls, &none),
+               DP_ERR_CANCELLED);
   CHECK(none == NULL && calls == 6);
   CHECK_MESSAGE("should_stop");
-  CHECK_STATUS(dp_capture("/nonexistent/rig.json", objects, NULL, NULL, NULL, NULL, &none), DP_ERR_IO);
-  CHECK_STATUS(dp_capture(rig, "/nonexistent/objects.json", NULL, NULL, NULL, NULL, &none), DP_ERR_IO);
+  CHECK_STATUS(dp_capture("/nonexistent/rig.json", objects, NULL, NULL, NULL, NULL, &none),
+               DP_ERR_IO);
+  CHECK_STATUS(dp_capture(rig, "/nonexistent/objects.json", NULL, NULL, NULL, NULL, &none),
+               DP_ERR_IO);
   CHECK_STATUS(dp_capture(NULL, objects, NULL, NULL, NULL, NULL, &none), DP_ERR_NULL_POINTER);
-  CHECK_STATUS(dp_capture(rig, rig, NULL, NULL, NULL, NULL, &none), DP_ERR_PARSE); /* not a layout */
+  CHECK_STATUS(dp_capture(rig, rig, NULL, NULL, NULL, NULL, &none),
+               DP_ERR_PARSE); /* not a layout */
 
   /* One camera, frames pushed as files: G_T_L as the three-camera capture has it
    * (world frames differ, relative poses do not), within a single view's accuracy. */
@@ -317,7 +328,8 @@ static void recording(const char *dir) {
     snprintf(frame, sizeof frame, "%s/camera1/frame_%04u.jpg", dir, (unsigned)i);
     CHECK_STATUS(dp_tracker_push_file(single, 0, 0.1 * (double)i, frame), DP_OK);
   }
-  CHECK_STATUS(dp_tracker_push_file(single, 0, 0.4, frame), DP_ERR_BAD_TIMESTAMPS); /* twice in a frame */
+  CHECK_STATUS(dp_tracker_push_file(single, 0, 0.4, frame),
+               DP_ERR_BAD_TIMESTAMPS); /* twice in a frame */
   CHECK_STATUS(dp_tracker_push_file(single, 0, 0.2, frame), DP_ERR_BAD_TIMESTAMPS); /* backwards */
   CHECK_STATUS(dp_tracker_push_file(single, 1, 0.5, frame), DP_ERR_OUT_OF_RANGE);
   CHECK_STATUS(dp_tracker_push_file(single, 0, NAN, frame), DP_ERR_NOT_FINITE);
@@ -361,7 +373,8 @@ int main(void) {
   recording(DEMOPLAN_RECORDING_DIR);
 #else
   calibration_arguments(NULL);
-  printf("capi_vision: no example recording in this build (vision tests off): its checks skipped\n");
+  printf(
+      "capi_vision: no example recording in this build (vision tests off): its checks skipped\n");
 #endif
   return dp_test_finish("capi_vision");
 }

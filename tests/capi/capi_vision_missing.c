@@ -10,12 +10,12 @@
 #include "maps.h"
 #include "pose_array_job.h"
 
-#define CHECK_UNSUPPORTED(call)                                   \
-  do {                                                            \
-    dp_clear_error();                                             \
-    CHECK_STATUS(call, DP_ERR_UNSUPPORTED);                       \
-    CHECK_MESSAGE("the vision module is not available");          \
-    CHECK_MESSAGE(expected);                                      \
+#define CHECK_UNSUPPORTED(call)                          \
+  do {                                                   \
+    dp_clear_error();                                    \
+    CHECK_STATUS(call, DP_ERR_UNSUPPORTED);              \
+    CHECK_MESSAGE("the vision module is not available"); \
+    CHECK_MESSAGE(expected);                             \
   } while (0)
 
 int main(int argc, char **argv) {

@@ -31,7 +31,8 @@ int main(void) {
   int i;
   CHECK(dp_mapped("libdemoplan-vision") == 0);
   CHECK(pthread_barrier_init(&start, NULL, THREADS) == 0);
-  for (i = 0; i < THREADS; ++i) CHECK(pthread_create(&threads[i], NULL, first_call, &results[i]) == 0);
+  for (i = 0; i < THREADS; ++i)
+    CHECK(pthread_create(&threads[i], NULL, first_call, &results[i]) == 0);
   for (i = 0; i < THREADS; ++i) {
     CHECK(pthread_join(threads[i], NULL) == 0);
     CHECK_STATUS(results[i], DP_OK);

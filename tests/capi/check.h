@@ -12,37 +12,36 @@
 static int dp_test_failures = 0;
 static int dp_test_checks = 0;
 
-#define CHECK(cond)                                                              \
-  do {                                                                           \
-    ++dp_test_checks;                                                            \
-    if (!(cond)) {                                                               \
-      ++dp_test_failures;                                                        \
-      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond);   \
-    }                                                                            \
+#define CHECK(cond)                                                            \
+  do {                                                                         \
+    ++dp_test_checks;                                                          \
+    if (!(cond)) {                                                             \
+      ++dp_test_failures;                                                      \
+      fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+    }                                                                          \
   } while (0)
 
 /* The call must return `expected`; a failure also prints dp_last_error(). */
-#define CHECK_STATUS(call, expected)                                                      \
-  do {                                                                                    \
-    dp_status s_ = (call);                                                                \
-    ++dp_test_checks;                                                                     \
-    if (s_ != (expected)) {                                                               \
-      ++dp_test_failures;                                                                 \
-      fprintf(stderr, "%s:%d: %s returned %s, expected %s; last error: %s\n", __FILE__,   \
-              __LINE__, #call, dp_status_string(s_), dp_status_string(expected),          \
-              dp_last_error());                                                           \
-    }                                                                                     \
+#define CHECK_STATUS(call, expected)                                                              \
+  do {                                                                                            \
+    dp_status s_ = (call);                                                                        \
+    ++dp_test_checks;                                                                             \
+    if (s_ != (expected)) {                                                                       \
+      ++dp_test_failures;                                                                         \
+      fprintf(stderr, "%s:%d: %s returned %s, expected %s; last error: %s\n", __FILE__, __LINE__, \
+              #call, dp_status_string(s_), dp_status_string(expected), dp_last_error());          \
+    }                                                                                             \
   } while (0)
 
 /* The last error message must contain `needle`. */
-#define CHECK_MESSAGE(needle)                                                              \
-  do {                                                                                     \
-    ++dp_test_checks;                                                                      \
-    if (!strstr(dp_last_error(), (needle))) {                                              \
-      ++dp_test_failures;                                                                  \
-      fprintf(stderr, "%s:%d: last error '%s' lacks '%s'\n", __FILE__, __LINE__,           \
-              dp_last_error(), (needle));                                                  \
-    }                                                                                      \
+#define CHECK_MESSAGE(needle)                                                                     \
+  do {                                                                                            \
+    ++dp_test_checks;                                                                             \
+    if (!strstr(dp_last_error(), (needle))) {                                                     \
+      ++dp_test_failures;                                                                         \
+      fprintf(stderr, "%s:%d: last error '%s' lacks '%s'\n", __FILE__, __LINE__, dp_last_error(), \
+              (needle));                                                                          \
+    }                                                                                             \
   } while (0)
 
 #define CHECK_NEAR(a, b, tol) CHECK(fabs((double)(a) - (double)(b)) <= (tol))

@@ -49,13 +49,17 @@ static int dp_job_rank_and_plan(void) {
   dp_job_box(0.05, vertices, indices);
   dp_plan_def_init(&def);
   def.seed = 1;
-  if (dp_demo_from_poses(poses, NULL, 40, &demo) != DP_OK || dp_demo_rank(demo, NULL, &ranking) != DP_OK ||
+  if (dp_demo_from_poses(poses, NULL, 40, &demo) != DP_OK ||
+      dp_demo_rank(demo, NULL, &ranking) != DP_OK ||
       dp_mesh_from_arrays(vertices, 8, indices, 12, &wall) != DP_OK ||
-      dp_mesh_from_arrays(vertices, 8, indices, 12, &part) != DP_OK || dp_scene_create(NULL, &scene) != DP_OK ||
+      dp_mesh_from_arrays(vertices, 8, indices, 12, &part) != DP_OK ||
+      dp_scene_create(NULL, &scene) != DP_OK ||
       dp_scene_add_obstacle(scene, "post", wall, far_away) != DP_OK ||
-      dp_scene_set_object(scene, "part", part, NULL) != DP_OK || dp_scene_set_start(scene, poses) != DP_OK ||
-      dp_scene_set_goal(scene, poses + 39 * 7) != DP_OK || dp_scene_set_bounds(scene, lo, hi) != DP_OK ||
-      dp_scene_commit(scene) != DP_OK || dp_plan_object(scene, demo, &def, &path) != DP_OK) {
+      dp_scene_set_object(scene, "part", part, NULL) != DP_OK ||
+      dp_scene_set_start(scene, poses) != DP_OK ||
+      dp_scene_set_goal(scene, poses + 39 * 7) != DP_OK ||
+      dp_scene_set_bounds(scene, lo, hi) != DP_OK || dp_scene_commit(scene) != DP_OK ||
+      dp_plan_object(scene, demo, &def, &path) != DP_OK) {
     fprintf(stderr, "pose-array job failed: %s\n", dp_last_error());
   } else if (dp_path_status(path) != DP_PLAN_SOLVED) {
     fprintf(stderr, "pose-array job: path not solved: %s\n", dp_path_message(path));

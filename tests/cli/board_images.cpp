@@ -37,10 +37,12 @@ int main(int argc, char **argv) {
     const cv::Matx33d &K = b.cameras[c].K;
     // The calibration's world is camera 0.
     double camera0_T_camera[7];
-    dp::pose_to7(b.cameras[0].world_T_camera.inverse() * b.cameras[c].world_T_camera, camera0_T_camera);
-    truth << (c ? ", " : "") << "{\"width\": " << b.cameras[c].size.width << ", \"height\": "
-          << b.cameras[c].size.height << ", \"fx\": " << K(0, 0) << ", \"fy\": " << K(1, 1)
-          << ", \"cx\": " << K(0, 2) << ", \"cy\": " << K(1, 2) << ", \"camera0_T_camera\": [";
+    dp::pose_to7(b.cameras[0].world_T_camera.inverse() * b.cameras[c].world_T_camera,
+                 camera0_T_camera);
+    truth << (c ? ", " : "") << "{\"width\": " << b.cameras[c].size.width
+          << ", \"height\": " << b.cameras[c].size.height << ", \"fx\": " << K(0, 0)
+          << ", \"fy\": " << K(1, 1) << ", \"cx\": " << K(0, 2) << ", \"cy\": " << K(1, 2)
+          << ", \"camera0_T_camera\": [";
     for (int i = 0; i < 7; ++i) truth << (i ? ", " : "") << camera0_T_camera[i];
     truth << "]}";
   }

@@ -5,11 +5,10 @@
  * argument --without-vision it expects that call to fail with DP_ERR_UNSUPPORTED and a
  * message naming the module (which run.sh has moved away). Exit status 0 means it
  * worked. */
+#include <demoplan.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-
-#include <demoplan.h>
 
 /* Writes a one-triangle binary STL and loads it; 0 when it has one triangle. */
 static int load_a_mesh(void) {
@@ -45,7 +44,8 @@ static int detect_markers(int without_vision) {
   s = dp_detect_markers(&img, NULL, NULL, 0, &count);
   if (without_vision) {
     if (s != DP_ERR_UNSUPPORTED || !strstr(dp_last_error(), "libdemoplan-vision.so")) {
-      fprintf(stderr, "without the vision module: %s, '%s'\n", dp_status_string(s), dp_last_error());
+      fprintf(stderr, "without the vision module: %s, '%s'\n", dp_status_string(s),
+              dp_last_error());
       return 1;
     }
     printf("markers: %s\n", dp_last_error());

@@ -78,9 +78,11 @@ bool tally_on() {
 void require_expected(dp_status s, const char *call) {
   if (tally_on()) ++tally()[{call, s}];
   if (s == DP_OK) return;
-  if (!expected_status(s)) fail(std::string(call) + " returned " + dp_status_string(s) + ": " + dp_last_error());
+  if (!expected_status(s))
+    fail(std::string(call) + " returned " + dp_status_string(s) + ": " + dp_last_error());
   // Bad input gets a message a user can act on, never an empty one.
-  if (!*dp_last_error()) fail(std::string(call) + " returned " + dp_status_string(s) + " without a message");
+  if (!*dp_last_error())
+    fail(std::string(call) + " returned " + dp_status_string(s) + " without a message");
 }
 
 }  // namespace fuzz

@@ -4,12 +4,12 @@
 // fuzz_require(); any status the header documents for bad input is a pass.
 #pragma once
 
+#include <demoplan.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-
-#include <demoplan.h>
 
 namespace fuzz {
 

@@ -7,9 +7,9 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   if (size < 7) return 0;
-  static const char *const dictionaries[] = {"DICT_6X6_250", "DICT_5X5_100", "DICT_4X4_50",
-                                             "DICT_APRILTAG_36h11", "DICT_APRILTAG_16h5",
-                                             "DICT_ARUCO_ORIGINAL", "tag25h9", "DICT_7X7_1000"};
+  static const char *const dictionaries[] = {
+      "DICT_6X6_250",       "DICT_5X5_100",        "DICT_4X4_50", "DICT_APRILTAG_36h11",
+      "DICT_APRILTAG_16h5", "DICT_ARUCO_ORIGINAL", "tag25h9",     "DICT_7X7_1000"};
   dp_image image;
   image.width = 1 + data[0];
   image.height = 1 + data[1];
@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   dp_detect_def def;
   dp_detect_def_init(&def);
   def.dictionary = dictionaries[data[4] % 8];
-  def.refinement = data[5] % 5;  // DP_CORNERS_*
+  def.refinement = data[5] % 5;      // DP_CORNERS_*
   def.detector = (data[5] / 5) % 3;  // DP_DETECTOR_*
   const uint8_t *pixels = data + 6;
   const size_t n_pixels = size - 6;

@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   const std::string file = fuzz::write_file("dictionary.yml", data, size);
   std::vector<uint8_t> pixels(64 * 64, 255);
   for (int y = 16; y < 48; ++y)
-    for (int x = 16; x < 48; ++x) pixels[y * 64 + x] = (x < 20 || x >= 44 || y < 20 || y >= 44) ? 0 : 255;
+    for (int x = 16; x < 48; ++x)
+      pixels[y * 64 + x] = (x < 20 || x >= 44 || y < 20 || y >= 44) ? 0 : 255;
   const dp_image image = {pixels.data(), 64, 64, 64, DP_PIXEL_GRAY8};
   dp_detect_def def;
   dp_detect_def_init(&def);

@@ -35,7 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     fuzz::require(nt > 0 && nv > 0, "a loaded mesh without triangles");
     std::vector<uint32_t> tri(nt * 3);
     size_t n = 0;
-    fuzz::require(dp_mesh_triangles(mesh, tri.data(), nt, &n) == DP_OK && n == nt, "dp_mesh_triangles");
+    fuzz::require(dp_mesh_triangles(mesh, tri.data(), nt, &n) == DP_OK && n == nt,
+                  "dp_mesh_triangles");
     for (uint32_t i : tri) fuzz::require(i < nv, "a triangle index beyond the vertices");
     dp_mesh_destroy(mesh);
   }

@@ -23,14 +23,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   fuzz::require((s == DP_OK) == (path != nullptr), "handle and status disagree");
   if (!path) return 0;
   const std::string again = fuzz::dir() + "/again.json";
-  fuzz::require(dp_path_write_json(path, again.c_str()) == DP_OK, "dp_path_write_json of a loaded path");
+  fuzz::require(dp_path_write_json(path, again.c_str()) == DP_OK,
+                "dp_path_write_json of a loaded path");
   dp_path *reread = nullptr;
   const dp_status s2 = dp_path_load_json(again.c_str(), &reread);
   if (s2 != DP_OK) fuzz::fail(std::string("a written path does not load: ") + dp_last_error());
   const std::vector<double> a = poses_of(path), b = poses_of(reread);
-  fuzz::require(a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0),
+  fuzz::require(a.size() == b.size() &&
+                    (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0),
                 "poses changed through write and load");
-  fuzz::require(dp_path_status(path) == dp_path_status(reread), "status changed through write and load");
+  fuzz::require(dp_path_status(path) == dp_path_status(reread),
+                "status changed through write and load");
   dp_path_destroy(reread);
   dp_path_destroy(path);
   return 0;

@@ -28,7 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   dp_tracker_def_init(&def);
   def.time_limit_s = 5;
   dp_tracker *tracker = nullptr;
-  const dp_status s = dp_capture(rig.c_str(), objects.c_str(), &def, nullptr, nullptr, nullptr, &tracker);
+  const dp_status s =
+      dp_capture(rig.c_str(), objects.c_str(), &def, nullptr, nullptr, nullptr, &tracker);
   fuzz::require_expected(s, "dp_capture");
   fuzz::require((s == DP_OK) == (tracker != nullptr), "handle and status disagree");
   dp_tracker_destroy(tracker);

@@ -6,7 +6,8 @@
 #include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
-  const std::string xml(reinterpret_cast<const char *>(data), size);  // stops at a NUL, as C callers do
+  const std::string xml(reinterpret_cast<const char *>(data),
+                        size);  // stops at a NUL, as C callers do
   dp_robot *robot = nullptr;
   const dp_status s = dp_robot_from_urdf_string(xml.c_str(), fuzz::dir().c_str(), nullptr, &robot);
   fuzz::require_expected(s, "dp_robot_from_urdf_string");

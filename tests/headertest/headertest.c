@@ -5,5 +5,6 @@ int headertest_c99(void);
 int headertest_c99(void) {
   dp_rank_def def;
   dp_rank_def_init(&def);
-  return (int)def.struct_size + DP_VERSION_NUMBER + (int)sizeof(dp_keypose) + (int)sizeof(dp_contact);
+  return (int)def.struct_size + DP_VERSION_NUMBER + (int)sizeof(dp_keypose) +
+         (int)sizeof(dp_contact);
 }

@@ -1,9 +1,8 @@
 // Compiled as C++17 with -Wall -Wextra -pedantic -Werror: the header alone must pass.
 // Also the released layouts (abi_layout.hpp, scripts/gen-abi-layout): a struct whose
 // released fields moved fails here.
-#include "demoplan.h"
-
 #include "abi_layout.hpp"
+#include "demoplan.h"
 
 int headertest_cxx17();
 int headertest_cxx17() {

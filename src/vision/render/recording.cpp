@@ -37,7 +37,8 @@ const Box kGBoard{{-0.085, 0.094, -0.010}, {0.195, 0.100, 0.060}, 0.80f};
 // (object +z for side faces, +y for top and bottom), x = y cross z, as OpenCV's
 // marker frame (x right, y up seen from outside).
 Isometry face_pose(const Box &b, const Eigen::Vector3d &n) {
-  const Eigen::Vector3d up = std::abs(n.z()) > 0.5 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d up =
+      std::abs(n.z()) > 0.5 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
   Isometry T = Isometry::Identity();
   T.linear().col(0) = up.cross(n);
   T.linear().col(1) = up;
@@ -55,7 +56,8 @@ void add_box(std::vector<Plane> &out, const Box &b, const Isometry &world_T_obje
       n[axis] = sign;
       // The face's extent along its own x (up x n) and y (up).
       const Isometry F = face_pose(b, n);
-      const double w = std::abs(F.linear().col(0).dot(size)), h = std::abs(F.linear().col(1).dot(size));
+      const double w = std::abs(F.linear().col(0).dot(size)),
+                   h = std::abs(F.linear().col(1).dot(size));
       out.push_back(solid_plane(world_T_object * F, w, h, b.albedo));
     }
 }
@@ -105,7 +107,8 @@ Recording l_insertion_recording(const std::string &demo_csv, const RecordingOpti
   require(o.every >= 1 && o.image.width >= 320 && o.image.height >= 240 && o.supersampling >= 1 &&
               o.cameras >= 1 && o.cameras <= 3 && o.jpeg_quality >= 1 && o.jpeg_quality <= 100,
           DP_ERR_OUT_OF_RANGE,
-          "recording: every >= 1, image at least 320x240, supersampling >= 1, 1..3 cameras, JPEG quality 1..100");
+          "recording: every >= 1, image at least 320x240, supersampling >= 1, 1..3 cameras, JPEG "
+          "quality 1..100");
   const Demo demo = load_pose_csv(demo_csv);
   Recording r;
   r.options = o;
@@ -113,29 +116,36 @@ Recording l_insertion_recording(const std::string &demo_csv, const RecordingOpti
     r.times.push_back(demo.times[i]);
     r.G_T_L.push_back(pose_from7(&demo.poses7[7 * i], "demonstration pose"));
   }
-  require(r.times.size() >= 2, DP_ERR_TOO_FEW_POSES, "recording: fewer than 2 poses in '" + demo_csv + "'");
+  require(r.times.size() >= 2, DP_ERR_TOO_FEW_POSES,
+          "recording: fewer than 2 poses in '" + demo_csv + "'");
   // The recording's frame times are index / fps (as a camera's): the demonstration's
   // own spacing, which must then be uniform.
   r.fps = 1.0 / (r.times[1] - r.times[0]);
   for (size_t i = 0; i < r.times.size(); ++i)
-    require(std::abs(r.times[i] - r.times[0] - static_cast<double>(i) / r.fps) < 1e-6, DP_ERR_BAD_TIMESTAMPS,
+    require(std::abs(r.times[i] - r.times[0] - static_cast<double>(i) / r.fps) < 1e-6,
+            DP_ERR_BAD_TIMESTAMPS,
             "recording: '" + demo_csv + "' is not sampled at a constant rate");
 
   r.layout.dictionaries.push_back(dictionary_by_name("DICT_5X5_100"));
   MarkerObject L{"L", 0, {}, false}, G{"G", 0, {}, false};
-  const Eigen::Vector3d px = Eigen::Vector3d::UnitX(), py = Eigen::Vector3d::UnitY(), pz = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d px = Eigen::Vector3d::UnitX(), py = Eigen::Vector3d::UnitY(),
+                        pz = Eigen::Vector3d::UnitZ();
   L.markers = {marker_on(kLCube, -py, 10, 0.030, 0, 0), marker_on(kLCube, px, 11, 0.030, 0, 0),
                marker_on(kLCube, -px, 12, 0.030, 0, 0), marker_on(kLCube, py, 13, 0.030, 0, 0),
                marker_on(kLCube, pz, 14, 0.030, 0, 0)};
   // Plate markers around the block (plate face centre x = 0.055), board markers above it.
-  G.markers = {marker_on(kGPlate, pz, 0, 0.040, -0.105, -0.065), marker_on(kGPlate, pz, 1, 0.040, 0.105, -0.065),
-               marker_on(kGPlate, pz, 2, 0.040, -0.105, 0.060), marker_on(kGPlate, pz, 3, 0.040, 0.105, 0.060),
-               marker_on(kGBoard, -py, 4, 0.040, -0.075, 0.005), marker_on(kGBoard, -py, 5, 0.040, 0.075, 0.005)};
+  G.markers = {marker_on(kGPlate, pz, 0, 0.040, -0.105, -0.065),
+               marker_on(kGPlate, pz, 1, 0.040, 0.105, -0.065),
+               marker_on(kGPlate, pz, 2, 0.040, -0.105, 0.060),
+               marker_on(kGPlate, pz, 3, 0.040, 0.105, 0.060),
+               marker_on(kGBoard, -py, 4, 0.040, -0.075, 0.005),
+               marker_on(kGBoard, -py, 5, 0.040, 0.075, 0.005)};
   r.layout.objects = {L, G};
   finalize_layout(r.layout, "L insertion recording");
   for (const MarkerObject &obj : r.layout.objects)
     for (const Marker &m : obj.markers)
-      r.marker_planes.push_back(marker_plane(r.layout.dictionaries[0], m.id, m.side, Isometry::Identity()));
+      r.marker_planes.push_back(
+          marker_plane(r.layout.dictionaries[0], m.id, m.side, Isometry::Identity()));
   r.table.width = r.table.height = 2.0;
   r.table.texture = clutter_texture(2048, o.seed);
   r.table.back_albedo = 0.2f;
@@ -144,19 +154,21 @@ Recording l_insertion_recording(const std::string &demo_csv, const RecordingOpti
   // cameras look at the groove from the front (-y) at 0.45-0.55 m, 40-55 degrees up.
   r.world_T_G = yaw_pose({-0.05, 0.0, 0.016}, 20);
   const Eigen::Vector3d target = r.world_T_G * Eigen::Vector3d(0.055, 0, 0.03);
-  const double azimuth[3] = {-140, -95, -45}, elevation[3] = {45, 55, 40}, radius[3] = {0.50, 0.45, 0.55};
+  const double azimuth[3] = {-140, -95, -45}, elevation[3] = {45, 55, 40},
+               radius[3] = {0.50, 0.45, 0.55};
   const double scale = o.image.width / 1280.0;
   for (size_t c = 0; c < o.cameras; ++c) {
     Camera cam;
     cam.name = "camera " + std::to_string(c);
     cam.size = o.image;
     const double k = static_cast<double>(c);
-    cam.K = cv::Matx33d((1300 + 20 * k) * scale, 0, (o.image.width - 1) / 2.0 + 3 * k - 3, 0, (1300 + 20 * k) * scale,
-                        (o.image.height - 1) / 2.0 - 2 * k + 2, 0, 0, 1);
+    cam.K = cv::Matx33d((1300 + 20 * k) * scale, 0, (o.image.width - 1) / 2.0 + 3 * k - 3, 0,
+                        (1300 + 20 * k) * scale, (o.image.height - 1) / 2.0 - 2 * k + 2, 0, 0, 1);
     cam.dist = {-0.08 + 0.03 * k, 0.05, 0.0003, -0.0002, -0.01};
     const double az = azimuth[c] * kDeg, el = elevation[c] * kDeg;
     const Eigen::Vector3d eye =
-        target + radius[c] * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+        target + radius[c] * Eigen::Vector3d(std::cos(el) * std::cos(az),
+                                             std::cos(el) * std::sin(az), std::sin(el));
     cam.world_T_camera = look_at(eye, target);
     r.cameras.push_back(cam);
   }
@@ -210,8 +222,10 @@ void write_recording(const Recording &r, const std::string &dir) {
   for (size_t c = 0; c < r.cameras.size(); ++c) {
     const std::string name = "camera" + std::to_string(c);
     save_camera(r.cameras[c], (fs::path(dir) / (name + ".yml")).string());
-    cams.push_back({{"calibration", name + ".yml"}, {"world_T_camera", pose_json(r.cameras[c].world_T_camera)},
-                    {"images", name}, {"fps", r.fps}});
+    cams.push_back({{"calibration", name + ".yml"},
+                    {"world_T_camera", pose_json(r.cameras[c].world_T_camera)},
+                    {"images", name},
+                    {"fps", r.fps}});
   }
   write_text("rig.json", nlohmann::json({{"units", "m"}, {"cameras", cams}}).dump(2) + "\n");
 
@@ -222,17 +236,21 @@ void write_recording(const Recording &r, const std::string &dir) {
       markers.push_back({{"id", m.id}, {"side", m.side}, {"pose", pose_json(m.object_T_marker)}});
     objects.push_back({{"name", o.name}, {"markers", markers}});
   }
-  write_text("objects.json",
-             nlohmann::json({{"units", "m"}, {"dictionary", r.layout.dictionaries[0].name}, {"objects", objects}}).dump(2) + "\n");
+  write_text("objects.json", nlohmann::json({{"units", "m"},
+                                             {"dictionary", r.layout.dictionaries[0].name},
+                                             {"objects", objects}})
+                                     .dump(2) +
+                                 "\n");
 
-  std::string truth = "# ground truth of the example recording: G_T_L of the frames (the demonstration's poses)\n"
-                      "t,x,y,z,qw,qx,qy,qz\n";
+  std::string truth =
+      "# ground truth of the example recording: G_T_L of the frames (the demonstration's poses)\n"
+      "t,x,y,z,qw,qx,qy,qz\n";
   char line[256];
   for (size_t i = 0; i < r.times.size(); ++i) {
     double p[7];
     pose_to7(r.G_T_L[i], p);
-    std::snprintf(line, sizeof line, "%.9f,%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f\n", static_cast<double>(i) / r.fps,
-                  p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
+    std::snprintf(line, sizeof line, "%.9f,%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f\n",
+                  static_cast<double>(i) / r.fps, p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
     truth += line;
   }
   write_text("truth.csv", truth);
@@ -248,8 +266,8 @@ void write_recording(const Recording &r, const std::string &dir) {
     for (size_t f = 0; f < r.times.size(); ++f) {
       std::snprintf(line, sizeof line, "frame_%04zu.jpg", f);
       const std::string path = (folder / line).string();
-      require(cv::imwrite(path, renderer.render(r.planes(f), r.render_options(f, c)), jpeg), DP_ERR_IO,
-              "cannot write '" + path + "'");
+      require(cv::imwrite(path, renderer.render(r.planes(f), r.render_options(f, c)), jpeg),
+              DP_ERR_IO, "cannot write '" + path + "'");
     }
   }
 }

@@ -14,30 +14,30 @@
 #include <string>
 #include <vector>
 
-#include "vision/render/renderer.hpp"
 #include "vision/marker_objects.hpp"
+#include "vision/render/renderer.hpp"
 
 namespace dp::vision::render {
 
 struct RecordingOptions {
-  size_t every = 3;              // use every n-th pose of the demonstration (30 Hz / 3)
+  size_t every = 3;  // use every n-th pose of the demonstration (30 Hz / 3)
   cv::Size image{1280, 720};
   int supersampling = 2;
-  double noise_sigma = 2.0;      // grey levels
+  double noise_sigma = 2.0;  // grey levels
   double blur_sigma_px = 0.7;
   uint64_t seed = 11;
-  size_t cameras = 3;            // the first 1..3 of the rig's cameras
-  int jpeg_quality = 95;         // 1..100
+  size_t cameras = 3;     // the first 1..3 of the rig's cameras
+  int jpeg_quality = 95;  // 1..100
 };
 
 struct Recording {
   RecordingOptions options;
-  std::vector<Camera> cameras;    // options.cameras (default three), about 0.5 m from G
-  MarkerLayout layout;            // "L" (index 0), "G" (index 1); DICT_5X5_100
-  std::vector<double> times;      // s, those of the demonstration's poses used
-  std::vector<Isometry> G_T_L;    // ground truth = the demonstration's poses used
+  std::vector<Camera> cameras;  // options.cameras (default three), about 0.5 m from G
+  MarkerLayout layout;          // "L" (index 0), "G" (index 1); DICT_5X5_100
+  std::vector<double> times;    // s, those of the demonstration's poses used
+  std::vector<Isometry> G_T_L;  // ground truth = the demonstration's poses used
   Isometry world_T_G = Isometry::Identity();
-  double fps = 10;                // frame rate of the recording (30 / every)
+  double fps = 10;  // frame rate of the recording (30 / every)
 
   std::vector<Plane> planes(size_t frame) const;
   RenderOptions render_options(size_t frame, size_t camera) const;

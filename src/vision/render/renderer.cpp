@@ -38,7 +38,8 @@ CameraPlane to_camera(const Plane &p, const Isometry &camera_T_world) {
   for (int sx = -1; sx <= 1; sx += 2)
     for (int sy = -1; sy <= 1; sy += 2) {
       const Eigen::Vector3d q = c.origin + sx * c.half_w * c.ex + sy * c.half_h * c.ey;
-      if (q.z() <= 1e-6) all_front = false;
+      if (q.z() <= 1e-6)
+        all_front = false;
       else {
         x0 = std::min(x0, q.x() / q.z()), x1 = std::max(x1, q.x() / q.z());
         y0 = std::min(y0, q.y() / q.z()), y1 = std::max(y1, q.y() / q.z());
@@ -55,11 +56,13 @@ float sample(const Plane &p, double lx, double ly, bool front) {
   const cv::Mat &t = p.texture;
   const double tx = std::clamp((lx / p.width + 0.5) * t.cols - 0.5, 0.0, t.cols - 1.0);
   const double ty = std::clamp((0.5 - ly / p.height) * t.rows - 0.5, 0.0, t.rows - 1.0);
-  const int x = std::min(static_cast<int>(tx), t.cols - 1), y = std::min(static_cast<int>(ty), t.rows - 1);
+  const int x = std::min(static_cast<int>(tx), t.cols - 1),
+            y = std::min(static_cast<int>(ty), t.rows - 1);
   const int x1 = std::min(x + 1, t.cols - 1), y1 = std::min(y + 1, t.rows - 1);
   const double fx = tx - x, fy = ty - y;
   const float *r0 = t.ptr<float>(y), *r1 = t.ptr<float>(y1);
-  return static_cast<float>((1 - fy) * ((1 - fx) * r0[x] + fx * r0[x1]) + fy * ((1 - fx) * r1[x] + fx * r1[x1]));
+  return static_cast<float>((1 - fy) * ((1 - fx) * r0[x] + fx * r0[x1]) +
+                            fy * ((1 - fx) * r1[x] + fx * r1[x1]));
 }
 
 }  // namespace
@@ -78,11 +81,14 @@ Renderer::Renderer(const Camera &camera) : camera_(camera) {
   for (int j = 0; j < gh; ++j)
     for (int i = 0; i < gw; ++i) nodes.emplace_back((i - 1) * step, (j - 1) * step);
   const std::vector<Eigen::Vector2d> n = undistort(camera_, nodes);
-  auto node = [&](int i, int j) -> const Eigen::Vector2d & { return n[static_cast<size_t>(j) * gw + i]; };
+  auto node = [&](int i, int j) -> const Eigen::Vector2d & {
+    return n[static_cast<size_t>(j) * gw + i];
+  };
   std::array<std::array<double, 4>, step> weights;
   for (int k = 0; k < step; ++k) {
     const double t = static_cast<double>(k) / step, t2 = t * t, t3 = t2 * t;
-    weights[k] = {0.5 * (-t3 + 2 * t2 - t), 0.5 * (3 * t3 - 5 * t2 + 2), 0.5 * (-3 * t3 + 4 * t2 + t), 0.5 * (t3 - t2)};
+    weights[k] = {0.5 * (-t3 + 2 * t2 - t), 0.5 * (3 * t3 - 5 * t2 + 2),
+                  0.5 * (-3 * t3 + 4 * t2 + t), 0.5 * (t3 - t2)};
   }
   rays_.create(h, w, CV_64FC2);
   for (int v = 0; v < h; ++v)
@@ -97,7 +103,8 @@ Renderer::Renderer(const Camera &camera) : camera_(camera) {
 }
 
 cv::Mat Renderer::render(const std::vector<Plane> &planes, const RenderOptions &o) const {
-  require(o.supersampling >= 1 && o.supersampling <= 8, DP_ERR_OUT_OF_RANGE, "supersampling must be 1..8");
+  require(o.supersampling >= 1 && o.supersampling <= 8, DP_ERR_OUT_OF_RANGE,
+          "supersampling must be 1..8");
   const int w = camera_.size.width, h = camera_.size.height, ss = o.supersampling;
   const Isometry camera_T_world = camera_.world_T_camera.inverse();
   std::vector<CameraPlane> cp;
@@ -119,7 +126,8 @@ cv::Mat Renderer::render(const std::vector<Plane> &planes, const RenderOptions &
           }
         auto &list = tile_planes[static_cast<size_t>(ty) * tiles_x + tx];
         for (size_t i = 0; i < cp.size(); ++i)
-          if (cp[i].x1 >= x0 && cp[i].x0 <= x1 && cp[i].y1 >= y0 && cp[i].y0 <= y1) list.push_back(static_cast<int>(i));
+          if (cp[i].x1 >= x0 && cp[i].x0 <= x1 && cp[i].y1 >= y0 && cp[i].y0 <= y1)
+            list.push_back(static_cast<int>(i));
       }
   });
 
@@ -152,7 +160,8 @@ cv::Mat Renderer::render(const std::vector<Plane> &planes, const RenderOptions &
       for (int u = 0; u < w; ++u) {
         const cv::Vec2d r = rays_.at<cv::Vec2d>(v, u);
         int hit;
-        centre.at<float>(v, u) = cast(r[0], r[1], tile_planes[static_cast<size_t>(v / kTile) * tiles_x + u / kTile], hit);
+        centre.at<float>(v, u) = cast(
+            r[0], r[1], tile_planes[static_cast<size_t>(v / kTile) * tiles_x + u / kTile], hit);
         plane.at<int>(v, u) = hit;
       }
   });
@@ -176,21 +185,25 @@ cv::Mat Renderer::render(const std::vector<Plane> &planes, const RenderOptions &
           const cv::Vec2d r = rays_.at<cv::Vec2d>(v, u);
           const int ul = std::max(u - 1, 0), ur = std::min(u + 1, w - 1);
           const int vu = std::max(v - 1, 0), vd = std::min(v + 1, h - 1);
-          const cv::Vec2d du = (rays_.at<cv::Vec2d>(v, ur) - rays_.at<cv::Vec2d>(v, ul)) / static_cast<double>(ur - ul);
-          const cv::Vec2d dv = (rays_.at<cv::Vec2d>(vd, u) - rays_.at<cv::Vec2d>(vu, u)) / static_cast<double>(vd - vu);
+          const cv::Vec2d du = (rays_.at<cv::Vec2d>(v, ur) - rays_.at<cv::Vec2d>(v, ul)) /
+                               static_cast<double>(ur - ul);
+          const cv::Vec2d dv = (rays_.at<cv::Vec2d>(vd, u) - rays_.at<cv::Vec2d>(vu, u)) /
+                               static_cast<double>(vd - vu);
           const auto &list = tile_planes[static_cast<size_t>(v / kTile) * tiles_x + u / kTile];
           double sum = 0;
           for (int sy = 0; sy < ss; ++sy)
             for (int sx = 0; sx < ss; ++sx) {
               const double ou = (sx + 0.5) / ss - 0.5, ov = (sy + 0.5) / ss - 0.5;
               int hit;
-              sum += cast(r[0] + ou * du[0] + ov * dv[0], r[1] + ou * du[1] + ov * dv[1], list, hit);
+              sum +=
+                  cast(r[0] + ou * du[0] + ov * dv[0], r[1] + ou * du[1] + ov * dv[1], list, hit);
             }
           value = sum / (ss * ss);
         }
         const double gx = o.lighting.gradient_x * (static_cast<double>(u) / w - 0.5);
         const double gy = o.lighting.gradient_y * (static_cast<double>(v) / h - 0.5);
-        albedo.at<float>(v, u) = static_cast<float>(value * o.lighting.gain * (1 + gx + gy) + o.lighting.offset);
+        albedo.at<float>(v, u) =
+            static_cast<float>(value * o.lighting.gain * (1 + gx + gy) + o.lighting.offset);
       }
   });
 
@@ -207,8 +220,8 @@ cv::Mat Renderer::render(const std::vector<Plane> &planes, const RenderOptions &
   return out;
 }
 
-Plane marker_plane(const Dictionary &dictionary, int id, double side, const Isometry &world_T_marker,
-                   int quiet_zone_bits, int pixels_per_bit) {
+Plane marker_plane(const Dictionary &dictionary, int id, double side,
+                   const Isometry &world_T_marker, int quiet_zone_bits, int pixels_per_bit) {
   const int bits = dictionary.dict->markerSize + 2;  // code plus the black border
   cv::Mat marker;
   cv::aruco::drawMarker(dictionary.dict, id, bits * pixels_per_bit, marker, 1);
@@ -224,14 +237,15 @@ Plane marker_plane(const Dictionary &dictionary, int id, double side, const Isom
   return p;
 }
 
-Plane charuco_plane(const cv::Ptr<cv::aruco::CharucoBoard> &board, const Isometry &world_T_board, double margin,
-                    int pixels_per_square) {
+Plane charuco_plane(const cv::Ptr<cv::aruco::CharucoBoard> &board, const Isometry &world_T_board,
+                    double margin, int pixels_per_square) {
   const cv::Size squares = board->getChessboardSize();
   const double square = board->getSquareLength();
   const double w = squares.width * square, h = squares.height * square;
   const int pad = static_cast<int>(std::lround(margin / square * pixels_per_square));
   cv::Mat drawn, padded;
-  board->draw(cv::Size(squares.width * pixels_per_square, squares.height * pixels_per_square), drawn, 0, 1);
+  board->draw(cv::Size(squares.width * pixels_per_square, squares.height * pixels_per_square),
+              drawn, 0, 1);
   cv::copyMakeBorder(drawn, padded, pad, pad, pad, pad, cv::BORDER_CONSTANT, cv::Scalar(255));
   Plane p;
   p.width = w + 2.0 * pad * square / pixels_per_square;

@@ -25,7 +25,7 @@ struct Plane {
   double width = 0, height = 0;  // metres
   cv::Mat texture;               // CV_32FC1 in [0, 1], row 0 at y = +height/2; empty: albedo
   float albedo = 0.5f;
-  float back_albedo = 0.8f;      // the back side is plain (paper, plastic)
+  float back_albedo = 0.8f;  // the back side is plain (paper, plastic)
 };
 
 struct Lighting {
@@ -34,12 +34,12 @@ struct Lighting {
 };
 
 struct RenderOptions {
-  int supersampling = 3;       // rays per pixel along each axis
-  bool adaptive = true;        // supersample only pixels next to an edge (same result, faster)
-  float background = 0.3f;     // rays that hit nothing
+  int supersampling = 3;    // rays per pixel along each axis
+  bool adaptive = true;     // supersample only pixels next to an edge (same result, faster)
+  float background = 0.3f;  // rays that hit nothing
   Lighting lighting;
-  double blur_sigma_px = 0;    // Gaussian optical blur
-  double noise_sigma = 0;      // Gaussian sensor noise, grey levels of 255
+  double blur_sigma_px = 0;  // Gaussian optical blur
+  double noise_sigma = 0;    // Gaussian sensor noise, grey levels of 255
   uint64_t seed = 1;
 };
 

@@ -17,8 +17,8 @@ struct Box {
   float albedo;
 };
 
-const Box kG{{0.08, 0.05, 0.025}, {0, 0, 0.025}, 0.72f};   // origin at its bottom centre
-const Box kL{{0.025, 0.025, 0.06}, {0, 0, 0}, 0.66f};      // origin at its centre
+const Box kG{{0.08, 0.05, 0.025}, {0, 0, 0.025}, 0.72f};  // origin at its bottom centre
+const Box kL{{0.025, 0.025, 0.06}, {0, 0, 0}, 0.66f};     // origin at its centre
 
 enum Face { kPosX, kNegX, kPosY, kNegY, kTop, kBottom };
 
@@ -26,12 +26,24 @@ enum Face { kPosX, kNegX, kPosY, kNegY, kTop, kBottom };
 Isometry face_pose(const Box &b, Face f) {
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ(), up = Eigen::Vector3d::UnitZ();
   switch (f) {
-    case kPosX: n = Eigen::Vector3d::UnitX(); break;
-    case kNegX: n = -Eigen::Vector3d::UnitX(); break;
-    case kPosY: n = Eigen::Vector3d::UnitY(); break;
-    case kNegY: n = -Eigen::Vector3d::UnitY(); break;
-    case kTop: n = Eigen::Vector3d::UnitZ(), up = Eigen::Vector3d::UnitY(); break;
-    case kBottom: n = -Eigen::Vector3d::UnitZ(), up = Eigen::Vector3d::UnitY(); break;
+    case kPosX:
+      n = Eigen::Vector3d::UnitX();
+      break;
+    case kNegX:
+      n = -Eigen::Vector3d::UnitX();
+      break;
+    case kPosY:
+      n = Eigen::Vector3d::UnitY();
+      break;
+    case kNegY:
+      n = -Eigen::Vector3d::UnitY();
+      break;
+    case kTop:
+      n = Eigen::Vector3d::UnitZ(), up = Eigen::Vector3d::UnitY();
+      break;
+    case kBottom:
+      n = -Eigen::Vector3d::UnitZ(), up = Eigen::Vector3d::UnitY();
+      break;
   }
   Isometry T = Isometry::Identity();
   T.linear().col(2) = n;
@@ -44,9 +56,14 @@ Isometry face_pose(const Box &b, Face f) {
 // Width and height of a face in its own frame.
 Eigen::Vector2d face_size(const Box &b, Face f) {
   switch (f) {
-    case kPosX: case kNegX: return {2 * b.half.y(), 2 * b.half.z()};
-    case kPosY: case kNegY: return {2 * b.half.x(), 2 * b.half.z()};
-    default: return {2 * b.half.x(), 2 * b.half.y()};
+    case kPosX:
+    case kNegX:
+      return {2 * b.half.y(), 2 * b.half.z()};
+    case kPosY:
+    case kNegY:
+      return {2 * b.half.x(), 2 * b.half.z()};
+    default:
+      return {2 * b.half.x(), 2 * b.half.y()};
   }
 }
 
@@ -103,13 +120,14 @@ Scenario insertion_scenario(const ScenarioOptions &o) {
                marker_on(kL, kTop, 14, 0.030, 0, 0)};
   G.markers = {marker_on(kG, kTop, 0, 0.040, -0.052, 0), marker_on(kG, kTop, 1, 0.040, 0.052, 0),
                marker_on(kG, kNegY, 2, 0.035, -0.04, 0), marker_on(kG, kNegY, 3, 0.035, 0.04, 0),
-               marker_on(kG, kPosX, 4, 0.035, 0, 0),      marker_on(kG, kNegX, 5, 0.035, 0, 0),
+               marker_on(kG, kPosX, 4, 0.035, 0, 0),     marker_on(kG, kNegX, 5, 0.035, 0, 0),
                marker_on(kG, kPosY, 6, 0.035, 0, 0)};
   s.layout.objects = {L, G};
   finalize_layout(s.layout, "insertion scenario");
   for (const MarkerObject &obj : s.layout.objects)
     for (const Marker &m : obj.markers)
-      s.marker_planes.push_back(marker_plane(s.layout.dictionaries[0], m.id, m.side, Isometry::Identity()));
+      s.marker_planes.push_back(
+          marker_plane(s.layout.dictionaries[0], m.id, m.side, Isometry::Identity()));
   s.table = Plane();
   s.table.width = s.table.height = 2.0;
   s.table.texture = clutter_texture(2048, o.seed);
@@ -129,14 +147,16 @@ Scenario insertion_scenario(const ScenarioOptions &o) {
     cam.dist = {-0.10 + 0.02 * k, 0.06, 0.0004, -0.0002, -0.01};
     const double az = azimuth[c] * kDeg, el = 40 * kDeg;
     const Eigen::Vector3d eye =
-        target + radius[c] * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+        target + radius[c] * Eigen::Vector3d(std::cos(el) * std::cos(az),
+                                             std::cos(el) * std::sin(az), std::sin(el));
     cam.world_T_camera = look_at(eye, target);
     s.cameras.push_back(cam);
   }
 
   // L: from above-left of G, tilted, over to G and down onto its top.
   const Isometry G_pose = pose({0.01, -0.005, 0}, 0, 0, 10);
-  const Eigen::Vector3d start(-0.14, -0.03, 0.20), above(0.01, -0.005, 0.19), rest(0.01, -0.005, 0.05 + 0.06 + 0.002);
+  const Eigen::Vector3d start(-0.14, -0.03, 0.20), above(0.01, -0.005, 0.19),
+      rest(0.01, -0.005, 0.05 + 0.06 + 0.002);
   for (size_t i = 0; i < o.frames; ++i) {
     const double u = static_cast<double>(i) / static_cast<double>(o.frames - 1);
     const double a = smoothstep(u / 0.7), d = smoothstep((u - 0.6) / 0.4);
@@ -164,7 +184,8 @@ std::vector<Plane> Scenario::planes(size_t frame) const {
   if (options.hand) {
     // A flat hand 15 mm off L's -y face, sliding across that face's marker.
     const double slide = 0.035 * std::sin(0.35 * static_cast<double>(frame));
-    const Isometry hand = world_T_L[frame] * face_pose(kL, kNegY) * Eigen::Translation3d(0.045 + slide, -0.02, 0.015);
+    const Isometry hand =
+        world_T_L[frame] * face_pose(kL, kNegY) * Eigen::Translation3d(0.045 + slide, -0.02, 0.015);
     out.push_back(solid_plane(hand, 0.07, 0.09, 0.55f));
   }
   return out;

@@ -17,13 +17,13 @@ namespace dp::vision::render {
 struct ScenarioOptions {
   size_t frames = 24;
   double rate_hz = 30.0;
-  size_t cameras = 3;            // 1..3 of the rig
+  size_t cameras = 3;  // 1..3 of the rig
   cv::Size image{1920, 1080};
   int supersampling = 3;
-  double noise_sigma = 2.0;      // grey levels
+  double noise_sigma = 2.0;  // grey levels
   double blur_sigma_px = 0.7;
   bool lighting_changes = true;
-  bool hand = true;              // an occluding hand next to L
+  bool hand = true;  // an occluding hand next to L
   uint64_t seed = 7;
 };
 

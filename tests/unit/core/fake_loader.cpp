@@ -49,8 +49,7 @@ std::string misbehave(const std::string &kind, const std::string &file) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  return dp::loader_main(argc, argv, [](const std::string &kind, const std::string &file,
-                                        const std::vector<std::string> &) {
-    return misbehave(kind, file);
-  });
+  return dp::loader_main(argc, argv,
+                         [](const std::string &kind, const std::string &file,
+                            const std::vector<std::string> &) { return misbehave(kind, file); });
 }

@@ -1,6 +1,8 @@
 // Input files (issue 16): only regular files are read, a FIFO without a writer never
 // blocks, devices and directories are DP_ERR_IO naming the file, and the size cap is
 // checked before reading.
+#include "core/input_file.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -11,7 +13,6 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/input_file.hpp"
 
 namespace {
 
@@ -41,7 +42,8 @@ TEST(InputFile, FifoWithoutWriterIsIoAtOnce) {
   EXPECT_EQ(status_of([&] { dp::read_input_file(fifo, "pose CSV", 1 << 20); }, &msg), DP_ERR_IO);
   EXPECT_NE(msg.find(fifo), std::string::npos) << msg;
   EXPECT_NE(msg.find("a FIFO, not a regular file"), std::string::npos) << msg;
-  EXPECT_EQ(status_of([&] { dp::require_input_file(fifo, "mesh file", 1 << 20); }, &msg), DP_ERR_IO);
+  EXPECT_EQ(status_of([&] { dp::require_input_file(fifo, "mesh file", 1 << 20); }, &msg),
+            DP_ERR_IO);
   EXPECT_NE(msg.find("a FIFO, not a regular file"), std::string::npos) << msg;
   unlink(fifo.c_str());
   rmdir(dir.c_str());
@@ -49,12 +51,14 @@ TEST(InputFile, FifoWithoutWriterIsIoAtOnce) {
 
 TEST(InputFile, DevicesAndDirectoriesAreIo) {
   std::string msg;
-  EXPECT_EQ(status_of([&] { dp::read_input_file("/dev/zero", "scene file", 1 << 20); }, &msg), DP_ERR_IO);
+  EXPECT_EQ(status_of([&] { dp::read_input_file("/dev/zero", "scene file", 1 << 20); }, &msg),
+            DP_ERR_IO);
   EXPECT_NE(msg.find("scene file '/dev/zero': is a character device"), std::string::npos) << msg;
   EXPECT_EQ(status_of([&] { dp::read_input_file("/tmp", "path file", 1 << 20); }, &msg), DP_ERR_IO);
   EXPECT_NE(msg.find("is a directory"), std::string::npos) << msg;
-  EXPECT_EQ(status_of([&] { dp::read_input_file("/nonexistent/x.json", "path file", 1 << 20); }, &msg),
-            DP_ERR_IO);
+  EXPECT_EQ(
+      status_of([&] { dp::read_input_file("/nonexistent/x.json", "path file", 1 << 20); }, &msg),
+      DP_ERR_IO);
   EXPECT_NE(msg.find("file not found"), std::string::npos) << msg;
 }
 
@@ -63,7 +67,8 @@ TEST(InputFile, SizeCapIsCheckedBeforeReading) {
   std::ofstream(file) << std::string(1000, 'a');
   std::string msg;
   EXPECT_EQ(status_of([&] { dp::read_input_file(file, "pose CSV", 999); }, &msg), DP_ERR_IO);
-  EXPECT_NE(msg.find("1000 bytes, more than the 999-byte limit of a pose CSV"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("1000 bytes, more than the 999-byte limit of a pose CSV"), std::string::npos)
+      << msg;
   EXPECT_EQ(status_of([&] { dp::require_input_file(file, "pose CSV", 999); }, &msg), DP_ERR_IO);
   EXPECT_EQ(dp::read_input_file(file, "pose CSV", 1000), std::string(1000, 'a'));
   EXPECT_NO_THROW(dp::require_input_file(file, "pose CSV", 1000));

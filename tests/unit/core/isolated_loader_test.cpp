@@ -24,7 +24,8 @@ struct Outcome {
 Outcome run(const std::string &kind, dp::LoaderLimits limits = quick) {
   Outcome o;
   try {
-    o.text = dp::run_isolated(FAKE_LOADER, limits, kind, "/data/part.ply", {}, "mesh file 'part.ply'");
+    o.text =
+        dp::run_isolated(FAKE_LOADER, limits, kind, "/data/part.ply", {}, "mesh file 'part.ply'");
   } catch (const dp::Error &e) {
     o.status = e.status();
     o.text = e.what();
@@ -61,8 +62,9 @@ TEST(IsolatedLoader, ACrashIsAParseErrorNamingTheSignal) {
   // ASan catches SIGSEGV itself and reports; its report is the helper's exit code.
   o = run("segv");
   EXPECT_EQ(o.status, DP_ERR_PARSE);
-  EXPECT_TRUE(has(o.text, dp::built_with_asan ? "mesh file 'part.ply': the loader was stopped by AddressSanitizer"
-                                              : "mesh file 'part.ply': the loader crashed with SIGSEGV"))
+  EXPECT_TRUE(has(o.text, dp::built_with_asan
+                              ? "mesh file 'part.ply': the loader was stopped by AddressSanitizer"
+                              : "mesh file 'part.ply': the loader crashed with SIGSEGV"))
       << o.text;
 }
 
@@ -78,8 +80,11 @@ TEST(IsolatedLoader, RunningOutOfMemoryNamesTheLimit) {
   // Under ASan the limit is ASan's RSS limit (no address-space limit: its shadow memory).
   const Outcome o = run("alloc", {10.0, 256ull << 20});
   EXPECT_EQ(o.status, DP_ERR_PARSE);
-  EXPECT_TRUE(has(o.text, dp::built_with_asan ? "stopped by AddressSanitizer (a crash, a memory error or its memory limit of 256 MiB)"
-                                              : "the loader ran out of memory (limit 256 MiB"))
+  EXPECT_TRUE(has(
+      o.text,
+      dp::built_with_asan
+          ? "stopped by AddressSanitizer (a crash, a memory error or its memory limit of 256 MiB)"
+          : "the loader ran out of memory (limit 256 MiB"))
       << o.text;
 }
 
@@ -101,7 +106,8 @@ TEST(IsolatedLoader, AMissingHelperIsAnIoError) {
     EXPECT_EQ(e.status(), DP_ERR_IO);
     msg = e.what();
   }
-  EXPECT_TRUE(has(msg, "cannot start the isolated loader '/nonexistent/demoplan-mesh-loader'")) << msg;
+  EXPECT_TRUE(has(msg, "cannot start the isolated loader '/nonexistent/demoplan-mesh-loader'"))
+      << msg;
 }
 
 TEST(IsolatedLoader, SettingsComeFromTheEnvironment) {

@@ -1,11 +1,12 @@
 // parse_json (issue 16): a number beyond the range of a double is DP_ERR_PARSE naming
 // its field, and syntax errors quote only a short excerpt of the input.
+#include "core/json_fields.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "core/error.hpp"
-#include "core/json_fields.hpp"
 
 namespace {
 
@@ -21,9 +22,11 @@ std::string parse_error(const std::string &text, dp_status expected = DP_ERR_PAR
 }
 
 TEST(ParseJson, OverflowNamesTheField) {
-  std::string m = parse_error(R"({"cameras": [{"a": 1}, {"world_T_camera": {"xyz": [0, 1e400, 0]}}]})");
-  EXPECT_NE(m.find("cameras[1].world_T_camera.xyz[1]: the number 1e400 is beyond the range of a double"),
-            std::string::npos)
+  std::string m =
+      parse_error(R"({"cameras": [{"a": 1}, {"world_T_camera": {"xyz": [0, 1e400, 0]}}]})");
+  EXPECT_NE(
+      m.find("cameras[1].world_T_camera.xyz[1]: the number 1e400 is beyond the range of a double"),
+      std::string::npos)
       << m;
   m = parse_error(R"({"side": -1e999})");
   EXPECT_NE(m.find("side: the number -1e999"), std::string::npos) << m;

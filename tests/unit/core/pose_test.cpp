@@ -1,12 +1,13 @@
 // Pose conversions: RPY convention, quaternion validation, matrices, compose/inverse,
 // checked on many seeded random poses against independent Eigen constructions.
+#include "core/pose.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "core/error.hpp"
-#include "core/pose.hpp"
 #include "demoplan.h"
 
 namespace {
@@ -85,7 +86,8 @@ TEST(PoseApi, ComposeInverseRelativeAgreeWithEigen) {
     ASSERT_EQ(dp_pose_relative(a, b, rel), DP_OK);
     EXPECT_NEAR((dp::pose_from7(ab, "ab").matrix() - (A * B).matrix()).norm(), 0, 1e-12);
     EXPECT_NEAR((dp::pose_from7(ainv, "ainv").matrix() - A.inverse().matrix()).norm(), 0, 1e-12);
-    EXPECT_NEAR((dp::pose_from7(rel, "rel").matrix() - (A.inverse() * B).matrix()).norm(), 0, 1e-12);
+    EXPECT_NEAR((dp::pose_from7(rel, "rel").matrix() - (A.inverse() * B).matrix()).norm(), 0,
+                1e-12);
     EXPECT_GE(ab[3], 0.0);
   }
 }

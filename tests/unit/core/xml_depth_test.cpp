@@ -28,7 +28,8 @@ TEST(XmlDepth, TheLimitItselfIsAcceptedOneMoreIsNot) {
 
 TEST(XmlDepth, SiblingsSelfClosingTagsCommentsAndQuotesDoNotNest) {
   std::string flat = "<robot>";
-  for (int i = 0; i < 1000; ++i) flat += "<link name='a>b'/><!-- <x> --><![CDATA[<y>]]><?pi <z>?><c></c>";
+  for (int i = 0; i < 1000; ++i)
+    flat += "<link name='a>b'/><!-- <x> --><![CDATA[<y>]]><?pi <z>?><c></c>";
   flat += "</robot>";
   EXPECT_NO_THROW(dp::require_xml_depth(flat, "f"));
 }

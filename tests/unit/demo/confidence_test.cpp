@@ -20,7 +20,8 @@ using dp_test::expect_error;
 
 std::vector<double> linspace(double a, double b, size_t n) {
   std::vector<double> v(n);
-  for (size_t i = 0; i < n; ++i) v[i] = a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
+  for (size_t i = 0; i < n; ++i)
+    v[i] = a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
   return v;
 }
 
@@ -43,7 +44,8 @@ TEST(WeightedPolynomial, IntegerWeightEqualsRepeatedPoints) {
   // a degree-5 polynomial moves by about 1e-11 over that).
   std::vector<double> tr, yr;
   for (size_t i = 0; i < t.size(); ++i)
-    for (int k = 0; k < static_cast<int>(w[i]); ++k) tr.push_back(t[i] + 1e-12 * k), yr.push_back(y[i]);
+    for (int k = 0; k < static_cast<int>(w[i]); ++k)
+      tr.push_back(t[i] + 1e-12 * k), yr.push_back(y[i]);
   const auto weighted = dp::fit_polynomial(t, y, 5, {}, w);
   const auto repeated = dp::fit_polynomial(tr, yr, 5);
   const auto plain = dp::fit_polynomial(t, y, 5);
@@ -51,7 +53,8 @@ TEST(WeightedPolynomial, IntegerWeightEqualsRepeatedPoints) {
   for (double x : linspace(0, 3, 31)) {
     EXPECT_NEAR(weighted->evaluate(x, 0), repeated->evaluate(x, 0), 1e-9) << x;
     EXPECT_NEAR(weighted->evaluate(x, 1), repeated->evaluate(x, 1), 1e-8) << x;
-    differs_from_plain = std::max(differs_from_plain, std::abs(weighted->evaluate(x, 0) - plain->evaluate(x, 0)));
+    differs_from_plain =
+        std::max(differs_from_plain, std::abs(weighted->evaluate(x, 0) - plain->evaluate(x, 0)));
   }
   EXPECT_GT(differs_from_plain, 1e-4);  // the weights did change the fit
 }
@@ -62,7 +65,8 @@ TEST(WeightedSpline, ConstantWeightEqualsScaledSmoothing) {
   const std::vector<double> y = noisy_wave(t, 4);
   for (double lambda : {1e-3, 0.5, 20.0}) {
     const double c = 4.0;
-    const auto weighted = dp::fit_smoothing_spline(t, y, lambda, {}, std::vector<double>(t.size(), c));
+    const auto weighted =
+        dp::fit_smoothing_spline(t, y, lambda, {}, std::vector<double>(t.size(), c));
     const auto scaled = dp::fit_smoothing_spline(t, y, lambda / c);
     for (double x : linspace(0, 3, 25)) {
       EXPECT_NEAR(weighted->evaluate(x, 0), scaled->evaluate(x, 0), 1e-9) << lambda << " " << x;
@@ -76,7 +80,8 @@ TEST(WeightedFits, UnitWeightsAreBitIdentical) {
   const std::vector<double> t = linspace(0, 2, 50);
   const std::vector<double> y = noisy_wave(t, 5);
   const std::vector<double> ones(t.size(), 1.0);
-  const auto s1 = dp::fit_smoothing_spline(t, y, 0.01), s2 = dp::fit_smoothing_spline(t, y, 0.01, {}, ones);
+  const auto s1 = dp::fit_smoothing_spline(t, y, 0.01),
+             s2 = dp::fit_smoothing_spline(t, y, 0.01, {}, ones);
   for (double x : linspace(0, 2, 17)) EXPECT_EQ(s1->evaluate(x, 1), s2->evaluate(x, 1)) << x;
 }
 
@@ -107,10 +112,11 @@ TEST(WeightedSpline, WeightedResidualsAreOrthogonalToLines) {
 TEST(WeightedFits, BadWeightsAreNamed) {
   const std::vector<double> t = linspace(0, 1, 10), y(10, 1.0);
   std::vector<double> w(10, 1.0);
-  expect_error([&] { dp::fit_polynomial(t, y, 2, {}, std::vector<double>(9, 1.0)); }, DP_ERR_INVALID_ARGUMENT,
-                "9 weights for 10 points");
+  expect_error([&] { dp::fit_polynomial(t, y, 2, {}, std::vector<double>(9, 1.0)); },
+               DP_ERR_INVALID_ARGUMENT, "9 weights for 10 points");
   w[4] = 0;
-  expect_error([&] { dp::fit_smoothing_spline(t, y, 0.1, {}, w); }, DP_ERR_OUT_OF_RANGE, "weight 4 is not > 0");
+  expect_error([&] { dp::fit_smoothing_spline(t, y, 0.1, {}, w); }, DP_ERR_OUT_OF_RANGE,
+               "weight 4 is not > 0");
   w[4] = NAN;
   expect_error([&] { dp::fit_polynomial(t, y, 2, {}, w); }, DP_ERR_NOT_FINITE, "weight 4");
 }
@@ -138,7 +144,8 @@ GlitchedDemo glitched_insertion() {
   for (size_t i : g.glitches) {
     double *p = &g.demo.poses7[7 * i + 3];
     const Eigen::Quaterniond q(p[0], p[1], p[2], p[3]);
-    const Eigen::Quaterniond flipped = q * Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()));
+    const Eigen::Quaterniond flipped =
+        q * Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()));
     p[0] = flipped.w(), p[1] = flipped.x(), p[2] = flipped.y(), p[3] = flipped.z();
     confidence[i] = 0.1;
   }
@@ -166,7 +173,8 @@ TEST(ConfidenceRanking, GlitchFramesNoLongerRankFirst) {
   def.weight_by_confidence = 0;
   const dp::Ranking plain = dp::rank_demo(g.demo, def);
   // Fooled: its best pose lies next to the glitches (t = 1.37 s here), not at the turn.
-  EXPECT_GT(std::abs(plain.keyposes[0].t - g.turn_t), 0.25) << "unweighted best at t = " << plain.keyposes[0].t;
+  EXPECT_GT(std::abs(plain.keyposes[0].t - g.turn_t), 0.25)
+      << "unweighted best at t = " << plain.keyposes[0].t;
   def.fit = DP_FIT_POLYNOMIAL;  // the paper's fit is fooled too (it ranks an end first)
   EXPECT_GT(std::abs(dp::rank_demo(g.demo, def).keyposes[0].t - g.turn_t), 0.25);
   def.weight_by_confidence = 1;
@@ -202,7 +210,8 @@ TEST(ConfidenceRanking, KeyPosesKeepTheirDemonstrationIndexAndValues) {
 }
 
 TEST(ConfidenceRanking, WithoutConfidencesTheOptionsChangeNothing) {
-  const auto demo = dp_test::demo_from_profile(dp_test::uniform_times(90), dp_test::l_insertion(3.0));
+  const auto demo =
+      dp_test::demo_from_profile(dp_test::uniform_times(90), dp_test::l_insertion(3.0));
   ASSERT_FALSE(demo.has_confidence());
   dp_rank_def def = pitch_spline();
   const dp::Ranking a = dp::rank_demo(demo, def);
@@ -220,9 +229,11 @@ TEST(ConfidenceRanking, TooFewLeftAndBadThresholdsAreNamed) {
   const GlitchedDemo g = glitched_insertion();
   dp_rank_def def = pitch_spline();
   def.min_confidence = 0.99;  // above every pose
-  expect_error([&] { dp::rank_demo(g.demo, def); }, DP_ERR_TOO_FEW_POSES, "120 more are below def->min_confidence");
+  expect_error([&] { dp::rank_demo(g.demo, def); }, DP_ERR_TOO_FEW_POSES,
+               "120 more are below def->min_confidence");
   def.min_confidence = 1.5;
-  expect_error([&] { dp::rank_demo(g.demo, def); }, DP_ERR_OUT_OF_RANGE, "def->min_confidence is 1.5");
+  expect_error([&] { dp::rank_demo(g.demo, def); }, DP_ERR_OUT_OF_RANGE,
+               "def->min_confidence is 1.5");
   def.min_confidence = NAN;
   expect_error([&] { dp::rank_demo(g.demo, def); }, DP_ERR_NOT_FINITE, "def->min_confidence");
 }
@@ -231,8 +242,9 @@ TEST(DemoConfidence, ValuesAreValidated) {
   const double poses[14] = {0, 0, 0, 1, 0, 0, 0, 0.1, 0, 0, 1, 0, 0, 0};
   const double bad[2] = {0.5, 1.2}, nan[2] = {NAN, 0.5}, ok[2] = {0, 1};
   expect_error([&] { dp::make_demo(poses, nullptr, 2, "poses7", bad); }, DP_ERR_OUT_OF_RANGE,
-                "confidence[1] (poses7[1]) is 1.2");
-  expect_error([&] { dp::make_demo(poses, nullptr, 2, "poses7", nan); }, DP_ERR_NOT_FINITE, "confidence[0]");
+               "confidence[1] (poses7[1]) is 1.2");
+  expect_error([&] { dp::make_demo(poses, nullptr, 2, "poses7", nan); }, DP_ERR_NOT_FINITE,
+               "confidence[0]");
   const dp::Demo d = dp::make_demo(poses, nullptr, 2, "poses7", ok);
   EXPECT_TRUE(d.has_confidence());
   EXPECT_EQ(d.confidence_at(0), 0.0);

@@ -4,15 +4,14 @@
 // done here to get the same data on every platform).
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <memory>
 #include <random>
-#include <vector>
-
-#include <gtest/gtest.h>
-
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/pose.hpp"
@@ -87,7 +86,8 @@ inline Profile l_insertion(double T, double sigma_m = 0, double sigma_rad = 0, u
 }
 
 // Calls f and checks it throws dp::Error with `status` and a message containing `text`.
-inline void expect_error(const std::function<void()> &f, dp_status status, const std::string &text) {
+inline void expect_error(const std::function<void()> &f, dp_status status,
+                         const std::string &text) {
   try {
     f();
     ADD_FAILURE() << "expected dp::Error " << status << " (" << text << ")";

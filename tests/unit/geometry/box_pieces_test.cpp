@@ -15,8 +15,8 @@ namespace {
 using dp::Isometry;
 
 struct BoxSpec {
-  Isometry pose;          // mesh_T_box (centre)
-  Eigen::Vector3d half;   // half extents
+  Isometry pose;         // mesh_T_box (centre)
+  Eigen::Vector3d half;  // half extents
 };
 
 Isometry at(double x, double y, double z, double roll = 0, double pitch = 0, double yaw = 0) {
@@ -71,12 +71,11 @@ TEST(BoxPieces, RotatedBoxesTouchingAtFacesEdgesAndCornersStayApart) {
   // A foot and a leg standing on its end (they share a face patch and two corners), a
   // block touching the foot along an edge, one touching at a corner only, and one that
   // overlaps the foot.
-  const std::vector<BoxSpec> specs = {
-      {R * at(0, 0, 0), {0.05, 0.01, 0.0025}},
-      {R * at(-0.045, 0, 0.0125), {0.005, 0.01, 0.01}},
-      {R * at(0.06, 0.02, 0), {0.01, 0.01, 0.0025}},
-      {R * at(0.06, -0.02, 0.005), {0.01, 0.01, 0.0025}},
-      {R * at(0.02, 0, 0.002), {0.01, 0.005, 0.002}}};
+  const std::vector<BoxSpec> specs = {{R * at(0, 0, 0), {0.05, 0.01, 0.0025}},
+                                      {R * at(-0.045, 0, 0.0125), {0.005, 0.01, 0.01}},
+                                      {R * at(0.06, 0.02, 0), {0.01, 0.01, 0.0025}},
+                                      {R * at(0.06, -0.02, 0.005), {0.01, 0.01, 0.0025}},
+                                      {R * at(0.02, 0, 0.002), {0.01, 0.005, 0.002}}};
   const auto pieces = dp::decompose_into_boxes(boxes_mesh(specs));
   ASSERT_TRUE(pieces.has_value());
   ASSERT_EQ(pieces->size(), specs.size());
@@ -108,8 +107,9 @@ TEST(BoxPieces, AnythingButBoxesFallsBackToTriangles) {
     const size_t n = m.vertices.size();
     m.vertices.insert(m.vertices.end(), {{5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 1}});
     const uint32_t a = static_cast<uint32_t>(n);
-    m.triangles.insert(m.triangles.end(),
-                       {{a, a + 2, a + 1}, {a, a + 1, a + 3}, {a, a + 3, a + 2}, {a + 1, a + 2, a + 3}});
+    m.triangles.insert(
+        m.triangles.end(),
+        {{a, a + 2, a + 1}, {a, a + 1, a + 3}, {a, a + 3, a + 2}, {a + 1, a + 2, a + 3}});
   }));
   // A face split into four triangles around a centre vertex.
   EXPECT_FALSE(changed([](dp::Mesh &m) {
@@ -117,8 +117,8 @@ TEST(BoxPieces, AnythingButBoxesFallsBackToTriangles) {
     std::vector<std::array<uint32_t, 3>> kept;
     std::vector<uint32_t> top;
     for (const auto &t : m.triangles) {
-      const bool up = m.vertices[t[0]].z() > 0.5 && m.vertices[t[1]].z() > 0.5 &&
-                      m.vertices[t[2]].z() > 0.5;
+      const bool up =
+          m.vertices[t[0]].z() > 0.5 && m.vertices[t[1]].z() > 0.5 && m.vertices[t[2]].z() > 0.5;
       if (!up) kept.push_back(t);
     }
     m.triangles = kept;
@@ -159,8 +159,8 @@ void expect_same_answers(const std::string &scene_dir, const std::vector<std::st
     const Eigen::Vector3d p = lo + (hi - lo).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
     // Mostly small tilts, as in an insertion, and some large ones.
     const double s = i % 4 == 0 ? 3.0 : 0.3;
-    const Isometry T = at(p.x(), p.y(), p.z(), s * (u(rng) - 0.5), s * (u(rng) - 0.5),
-                          s * (u(rng) - 0.5));
+    const Isometry T =
+        at(p.x(), p.y(), p.z(), s * (u(rng) - 0.5), s * (u(rng) - 0.5), s * (u(rng) - 0.5));
     const int a = boxes.first_collision(T), b = triangles.first_collision(T);
     ASSERT_EQ(a >= 0, b >= 0) << "pose " << i << " at " << p.transpose();
     colliding += a >= 0;

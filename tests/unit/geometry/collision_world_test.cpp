@@ -161,8 +161,8 @@ TEST(CollisionWorld, APartInsideAClosedObstacleCollides) {
     EXPECT_TRUE(q.colliding);
     EXPECT_EQ(q.distance, 0);
   }
-  EXPECT_EQ(w.first_collision(at(1.8)), 0);     // piercing the big cube's face
-  EXPECT_EQ(w.first_collision(at(2.3)), -1);    // outside, 0.05 from its face
+  EXPECT_EQ(w.first_collision(at(1.8)), 0);   // piercing the big cube's face
+  EXPECT_EQ(w.first_collision(at(2.3)), -1);  // outside, 0.05 from its face
   EXPECT_NEAR(w.distance(at(2.3)).distance, 0.05, 1e-9);
 }
 
@@ -331,9 +331,9 @@ TEST(CollisionWorld, ConcurrentQueriesMatchSequential) {
 TEST(CollisionWorld, NearPointsAreTheConstraintsOfAContactStep) {
   for (const bool box_test : {true, false}) {
     SCOPED_TRACE(box_test ? "box test" : "triangle pairs");
-    const dp::CollisionWorld w({{"left", cube(), at(-1.0004)}, {"right", cube(), at(1.0007)},
-                                {"far", cube(), at(0, 5)}},
-                               cube(), Isometry::Identity(), box_test);
+    const dp::CollisionWorld w(
+        {{"left", cube(), at(-1.0004)}, {"right", cube(), at(1.0007)}, {"far", cube(), at(0, 5)}},
+        cube(), Isometry::Identity(), box_test);
     std::vector<dp::NearPoints> near;
     ASSERT_TRUE(w.near_points(Isometry::Identity(), 1e-3, 256, near));
     ASSERT_FALSE(near.empty());

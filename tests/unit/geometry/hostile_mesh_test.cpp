@@ -58,7 +58,8 @@ TEST(HostileMesh, UnboundedAllocationsStopAtTheLoadersLimit) {
   // helper has no address-space limit and ASan's allocator reports instead.
   const Outcome o = load(hostile + "dae_bad_polylist_index.dae");
   EXPECT_EQ(o.status, DP_ERR_PARSE) << o.message;
-  EXPECT_NE(o.message.find("dae_bad_polylist_index.dae': the loader "), std::string::npos) << o.message;
+  EXPECT_NE(o.message.find("dae_bad_polylist_index.dae': the loader "), std::string::npos)
+      << o.message;
 }
 
 TEST(HostileMesh, TenThousandNestedColladaNodesCrashTheLoaderNotUs) {
@@ -68,10 +69,12 @@ TEST(HostileMesh, TenThousandNestedColladaNodesCrashTheLoaderNotUs) {
   for (int i = 0; i < 10000; ++i) nodes += "</node>";
   const std::string path = dir.path("nested.dae");
   testfiles::write_file(
-      path, "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
-            "version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">" +
-                nodes + "</visual_scene></library_visual_scenes><scene><instance_visual_scene "
-                        "url=\"#s\"/></scene></COLLADA>\n");
+      path,
+      "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+      "version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">" +
+          nodes +
+          "</visual_scene></library_visual_scenes><scene><instance_visual_scene "
+          "url=\"#s\"/></scene></COLLADA>\n");
   const Outcome o = load(path);
   EXPECT_EQ(o.status, DP_ERR_PARSE) << o.message;
   EXPECT_NE(o.message.find("nested.dae"), std::string::npos) << o.message;
@@ -84,7 +87,8 @@ TEST(HostileMesh, PlyHeadersThatMadeAssimpSpinAreParseErrors) {
                      "PLY element 'face' declares 5 items but no properties");
   expect_parse_error("ply_binary_3e9_vertices.ply",
                      "PLY element 'vertex' declares 3000000000 items but no properties");
-  expect_parse_error("ply_glued_end_header.ply", "PLY header line 7: 'end_header' must be alone on its line");
+  expect_parse_error("ply_glued_end_header.ply",
+                     "PLY header line 7: 'end_header' must be alone on its line");
 }
 
 TEST(HostileMesh, GltfOffsetsAndGlbChunkLengthsAreCheckedBeforeAssimp) {
@@ -98,7 +102,8 @@ TEST(HostileMesh, GltfOffsetsAndGlbChunkLengthsAreCheckedBeforeAssimp) {
 
 TEST(HostileMesh, AnAsciiStlFacetWithTwoVerticesIsAParseError) {
   // assimp leaked on this error path.
-  expect_parse_error("stl_facet_with_two_vertices.stl", "ASCII STL line 6: a facet with 2 vertices");
+  expect_parse_error("stl_facet_with_two_vertices.stl",
+                     "ASCII STL line 6: a facet with 2 vertices");
 }
 
 TEST(HostileMesh, IsolationOffReadsTrustedFilesInProcessWithTheSameResult) {

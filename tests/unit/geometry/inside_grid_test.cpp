@@ -12,7 +12,8 @@
 namespace {
 
 std::shared_ptr<const dp::Mesh> scene_mesh(const std::string &scene, const std::string &file) {
-  const std::string path = std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/" + scene + "/" + file;
+  const std::string path =
+      std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/" + scene + "/" + file;
   return std::make_shared<const dp::Mesh>(dp::load_mesh(path, 1.0, 0));
 }
 
@@ -44,11 +45,12 @@ int disagreements(const std::shared_ptr<const dp::Mesh> &mesh, int n, std::uint6
 }
 
 TEST(InsideGrid, AgreesWithTheExactTestOnCadShells) {
-  for (const auto &[scene, file] : {std::pair<std::string, std::string>{"tenon_rolled", "mortise_a.stl"},
-                                    {"tenon_rolled", "mortise_b.stl"},
-                                    {"tenon_rolled", "base.stl"},
-                                    {"twisted_puzzle", "key.stl"},
-                                    {"twisted_puzzle", "plate.stl"}}) {
+  for (const auto &[scene, file] :
+       {std::pair<std::string, std::string>{"tenon_rolled", "mortise_a.stl"},
+        {"tenon_rolled", "mortise_b.stl"},
+        {"tenon_rolled", "base.stl"},
+        {"twisted_puzzle", "key.stl"},
+        {"twisted_puzzle", "plate.stl"}}) {
     const auto mesh = scene_mesh(scene, file);
     ASSERT_TRUE(dp::mesh_is_closed(*mesh)) << file;
     EXPECT_EQ(disagreements(mesh, 20000, 1), 0) << scene << "/" << file;

@@ -195,7 +195,8 @@ std::vector<BadCase> bad_cases() {
   c.push_back({"cut_glb_msg.glb", cut(glb(box), 0.5), DP_ERR_PARSE, "truncated GLB"});
   c.push_back({"solid_garbage.stl", "solid x\nthis is not\nan stl\n", DP_ERR_PARSE, "endsolid"});
   c.push_back({"nul.obj", std::string("v 0 0 0\0v 1 1 1\n", 16), DP_ERR_PARSE, "binary data"});
-  c.push_back({"text.obj2.obj", "just some words\n", DP_ERR_PARSE, "line 1: unknown statement 'just'"});
+  c.push_back(
+      {"text.obj2.obj", "just some words\n", DP_ERR_PARSE, "line 1: unknown statement 'just'"});
   // Files that parse but hold no usable triangles.
   c.push_back({"empty_solid.stl", "solid x\nendsolid x\n", DP_ERR_BAD_MESH, "no triangles"});
   c.push_back({"lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\np 1\n", DP_ERR_BAD_MESH,

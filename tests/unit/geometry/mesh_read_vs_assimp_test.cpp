@@ -77,12 +77,14 @@ void expect_same(const std::string &path, Coordinates coordinates, double scale 
     for (int k = 0; k < 3; ++k)
       for (int c = 0; c < 3; ++c)
         if (!same_number(a[t][k][c], b[t][k][c], coordinates) && differ++ == 0)
-          ADD_FAILURE() << "triangle " << t << " corner " << k << ": " << a[t][k][c] << " vs assimp's " << b[t][k][c];
+          ADD_FAILURE() << "triangle " << t << " corner " << k << ": " << a[t][k][c]
+                        << " vs assimp's " << b[t][k][c];
   EXPECT_EQ(differ, 0u);
   // A binary STL is a list of triangles in both: the same arrays, in the same order
   // (what the planner's collision structures are built from).
   if (coordinates == Coordinates::exact && path.size() > 4 &&
-      (path.compare(path.size() - 4, 4, ".stl") == 0 || path.compare(path.size() - 4, 4, ".STL") == 0)) {
+      (path.compare(path.size() - 4, 4, ".stl") == 0 ||
+       path.compare(path.size() - 4, 4, ".STL") == 0)) {
     EXPECT_TRUE(own.triangles == ref.triangles);
     EXPECT_TRUE(own.vertices == ref.vertices);
   }
@@ -92,7 +94,8 @@ void expect_same(const std::string &path, Coordinates coordinates, double scale 
 Coordinates coordinates_of(const std::string &path) {
   const std::string head = read_file(path).substr(0, 512);
   const bool text = path.size() > 4 && (path.compare(path.size() - 4, 4, ".obj") == 0 ||
-                                        head.compare(0, 5, "solid") == 0 || head.find("format ascii") != std::string::npos ||
+                                        head.compare(0, 5, "solid") == 0 ||
+                                        head.find("format ascii") != std::string::npos ||
                                         head.find("property double") != std::string::npos);
   return text ? Coordinates::text : Coordinates::exact;
 }
@@ -107,7 +110,8 @@ std::vector<std::string> mesh_files_under(const fs::path &dir) {
         p.find("/fuzz/regressions/") != std::string::npos)
       continue;
     std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     if (ext == ".stl" || ext == ".obj" || ext == ".ply") out.push_back(p);
   }
   std::sort(out.begin(), out.end());
@@ -195,8 +199,9 @@ TEST_F(WrittenForms, Stl) {
   std::string crlf;
   for (char c : two) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
   expect_same(put("two_solids.STL", crlf), Coordinates::text);
-  expect_same(put("exp.stl", "solid e\nfacet normal 0 0 1\n outer loop\n  vertex 1.25e-1 -0 +0\n"
-                             "  vertex 2.5E+0 0.0 0\n  vertex 0 1e0 -3.75\n endloop\nendfacet\nendsolid e\n"),
+  expect_same(put("exp.stl",
+                  "solid e\nfacet normal 0 0 1\n outer loop\n  vertex 1.25e-1 -0 +0\n"
+                  "  vertex 2.5E+0 0.0 0\n  vertex 0 1e0 -3.75\n endloop\nendfacet\nendsolid e\n"),
               Coordinates::text);
 }
 
@@ -215,7 +220,8 @@ TEST_F(WrittenForms, Obj) {
                   "f -4 -3 -2 -1\nf -1 -2 -3 -4\n"
                   "l 1 2 3\np 1 2\nf 6 7\n"),
               Coordinates::text);
-  expect_same(put("crlf.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\n\r\nf 1 2 3\r\n"), Coordinates::text);
+  expect_same(put("crlf.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\n\r\nf 1 2 3\r\n"),
+              Coordinates::text);
   // A face before the vertices it names (positive indices count from the file's start).
   expect_same(put("forward.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"), Coordinates::text);
 }
@@ -226,7 +232,8 @@ TEST_F(WrittenForms, Ply) {
   // Big-endian, double coordinates among other properties, ushort lengths and indices,
   // an element demoplan skips, comments.
   for (const bool big : {true, false}) {
-    std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+    std::string s = std::string("ply\nformat ") +
+                    (big ? "binary_big_endian" : "binary_little_endian") +
                     " 1.0\ncomment written by the test\nobj_info none\nelement vertex 8\n"
                     "property float nx\nproperty double x\nproperty double y\nproperty double z\n"
                     "property uchar red\nelement face 6\nproperty uchar flags\n"
@@ -246,12 +253,13 @@ TEST_F(WrittenForms, Ply) {
     expect_same(put(big ? "big.ply" : "little.ply", s), Coordinates::exact);
   }
   // Integer coordinates, signed char lengths, a concave quad, a line and a point.
-  expect_same(put("int.ply",
-                  "ply\nformat ascii 1.0\nelement vertex 5\nproperty short x\nproperty short y\n"
-                  "property int z\nelement face 4\nproperty list char uint vertex_indices\nend_header\n"
-                  "0 0 0\n4 0 0\n4 4 0\n3 1 0\n0 4 0\n"
-                  "4 0 1 2 3\n3 0 2 4\n2 0 1\n1 4\n"),
-              Coordinates::exact);
+  expect_same(
+      put("int.ply",
+          "ply\nformat ascii 1.0\nelement vertex 5\nproperty short x\nproperty short y\n"
+          "property int z\nelement face 4\nproperty list char uint vertex_indices\nend_header\n"
+          "0 0 0\n4 0 0\n4 4 0\n3 1 0\n0 4 0\n"
+          "4 0 1 2 3\n3 0 2 4\n2 0 1\n1 4\n"),
+      Coordinates::exact);
 }
 
 TEST_F(WrittenForms, TenThousandTriangleSpheresInEachFormat) {
@@ -278,9 +286,10 @@ TEST_F(WrittenForms, TenThousandTriangleSpheresInEachFormat) {
   for (const auto &p : v) obj << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
   for (const auto &f : t) obj << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
   expect_same(put("sphere.obj", obj.str()), Coordinates::text);
-  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(v.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                    std::to_string(t.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(v.size()) +
+      "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+      std::to_string(t.size()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   for (const auto &p : v)
     for (int k = 0; k < 3; ++k) put_f32(ply, float(p[k]), false);
   for (const auto &f : t) {

@@ -17,7 +17,8 @@ namespace {
 using dp::Isometry;
 
 std::shared_ptr<const dp::Mesh> scene_mesh(const std::string &scene, const std::string &file) {
-  const std::string path = std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/" + scene + "/" + file;
+  const std::string path =
+      std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/" + scene + "/" + file;
   return std::make_shared<const dp::Mesh>(dp::load_mesh(path, 1.0, 0));
 }
 
@@ -26,7 +27,8 @@ Isometry random_pose(std::mt19937_64 &rng, const Eigen::Vector3d &lo, const Eige
   std::uniform_real_distribution<double> u(0, 1);
   Isometry T = Isometry::Identity();
   T.translation() = lo + (hi - lo).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
-  T.linear() = dp::rpy_to_matrix(tilt * (u(rng) - 0.5), tilt * (u(rng) - 0.5), tilt * (u(rng) - 0.5));
+  T.linear() =
+      dp::rpy_to_matrix(tilt * (u(rng) - 0.5), tilt * (u(rng) - 0.5), tilt * (u(rng) - 0.5));
   return T;
 }
 
@@ -120,7 +122,8 @@ TEST(TrianglePairs, AHintFromAnotherMeshIsHarmless) {
   const dp::PlacedTriangles moving(far_triangle, dp::TriangleGroups(far_triangle),
                                    Isometry::Identity());
   const double inf = std::numeric_limits<double>::infinity();
-  for (const std::uint64_t h : {std::uint64_t{0}, (std::uint64_t{7} << 32) | 9, ~std::uint64_t{0}}) {
+  for (const std::uint64_t h :
+       {std::uint64_t{0}, (std::uint64_t{7} << 32) | 9, ~std::uint64_t{0}}) {
     std::atomic<std::uint64_t> hint{h};
     EXPECT_FALSE(dp::triangle_pairs_touch(moving, fixed, &hint));
     EXPECT_NEAR(dp::triangle_pairs_distance(moving, fixed, inf, &hint), 2.0, 1e-12);

@@ -1,5 +1,7 @@
 // Pose CSV: every column form of DESIGN.md parses to the same poses, and every kind of
 // broken file gets its own status with the line and column in the message.
+#include "io/pose_csv.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "io/pose_csv.hpp"
 
 namespace {
 
@@ -37,8 +38,10 @@ void expect_reference(const dp::Demo &d, double tol) {
 TEST(PoseCsv, QuaternionWithTimes) {
   const Eigen::Quaterniond q(dp::rpy_to_matrix(kRoll, kPitch, kYaw));
   char text[512];
-  std::snprintf(text, sizeof text, "t,x,y,z,qw,qx,qy,qz\n0.5,0.1,0.2,0.3,1,0,0,0\n0.75,1,2,3,%.17g,%.17g,%.17g,%.17g\n",
-                q.w(), q.x(), q.y(), q.z());
+  std::snprintf(
+      text, sizeof text,
+      "t,x,y,z,qw,qx,qy,qz\n0.5,0.1,0.2,0.3,1,0,0,0\n0.75,1,2,3,%.17g,%.17g,%.17g,%.17g\n", q.w(),
+      q.x(), q.y(), q.z());
   const dp::Demo d = dp::parse_pose_csv(text, "demo.csv");
   expect_reference(d, 1e-12);
   EXPECT_TRUE(d.has_times);
@@ -47,7 +50,8 @@ TEST(PoseCsv, QuaternionWithTimes) {
 }
 
 TEST(PoseCsv, RpyRadiansWithoutTimesUsesDefaultSpacing) {
-  const dp::Demo d = dp::parse_pose_csv("x,y,z,roll,pitch,yaw\n0.1,0.2,0.3,0,0,0\n1,2,3,0.1,0.2,0.3\n", "d");
+  const dp::Demo d =
+      dp::parse_pose_csv("x,y,z,roll,pitch,yaw\n0.1,0.2,0.3,0,0,0\n1,2,3,0.1,0.2,0.3\n", "d");
   expect_reference(d, 1e-12);
   EXPECT_FALSE(d.has_times);
   EXPECT_DOUBLE_EQ(d.times[1], 1.0 / 30.0);
@@ -56,16 +60,18 @@ TEST(PoseCsv, RpyRadiansWithoutTimesUsesDefaultSpacing) {
 TEST(PoseCsv, MillimetresDegreesSpacesCommentsAndExtraColumns) {
   const double deg = 180.0 / M_PI;
   char text[512];
-  std::snprintf(text, sizeof text,
-                "# captured by hand\n frame , x_mm, y_mm, z_mm, roll_deg, pitch_deg, yaw_deg, note\n"
-                "\n1, 100, 200, 300, 0, 0, 0, a\n2, 1000, 2000, 3000, %.17g, %.17g, %.17g, b\n",
-                kRoll * deg, kPitch * deg, kYaw * deg);
+  std::snprintf(
+      text, sizeof text,
+      "# captured by hand\n frame , x_mm, y_mm, z_mm, roll_deg, pitch_deg, yaw_deg, note\n"
+      "\n1, 100, 200, 300, 0, 0, 0, a\n2, 1000, 2000, 3000, %.17g, %.17g, %.17g, b\n",
+      kRoll * deg, kPitch * deg, kYaw * deg);
   expect_reference(dp::parse_pose_csv(text, "d"), 1e-12);
 }
 
 TEST(PoseCsv, RotationMatrixColumns) {
   const Eigen::Matrix3d R = dp::rpy_to_matrix(kRoll, kPitch, kYaw);
-  std::string text = "x,y,z,r11,r12,r13,r21,r22,r23,r31,r32,r33\n0.1,0.2,0.3,1,0,0,0,1,0,0,0,1\n1,2,3";
+  std::string text =
+      "x,y,z,r11,r12,r13,r21,r22,r23,r31,r32,r33\n0.1,0.2,0.3,1,0,0,0,1,0,0,0,1\n1,2,3";
   char buf[64];
   for (int k = 0; k < 9; ++k) {
     std::snprintf(buf, sizeof buf, ",%.17g", R(k / 3, k % 3));
@@ -98,16 +104,19 @@ TEST(PoseCsv, BadFiles) {
   EXPECT_EQ(status_of("x,y,z,roll,pitch,yaw\n0,0,0,0,0,0\n0,0,,0,0,0\n"), DP_ERR_PARSE);
   EXPECT_EQ(status_of("x,y,z,roll,pitch,yaw\n0,0,0,0,0,0\n"), DP_ERR_TOO_FEW_POSES);
   // Bad quaternion on the second data row = line 3.
-  EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n0,0,0,0,0,0,0\n", &msg), DP_ERR_BAD_QUATERNION);
+  EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n0,0,0,0,0,0,0\n", &msg),
+            DP_ERR_BAD_QUATERNION);
   EXPECT_NE(msg.find("line 3"), std::string::npos);
   EXPECT_EQ(status_of("x,y,z,r11,r12,r13,r21,r22,r23,r31,r32,r33\n0,0,0,1,0,0,0,1,0,0,0,1\n"
                       "0,0,0,2,0,0,0,1,0,0,0,1\n"),
             DP_ERR_BAD_QUATERNION);
   // Timestamps that repeat or go backwards, named by line.
-  EXPECT_EQ(status_of("t,x,y,z,roll,pitch,yaw\n0,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n", &msg),
-            DP_ERR_BAD_TIMESTAMPS);
+  EXPECT_EQ(
+      status_of("t,x,y,z,roll,pitch,yaw\n0,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n0.1,0,0,0,0,0,0\n", &msg),
+      DP_ERR_BAD_TIMESTAMPS);
   EXPECT_NE(msg.find("line 4"), std::string::npos);
-  EXPECT_EQ(status_of("t,x,y,z,roll,pitch,yaw\n1,0,0,0,0,0,0\n0.5,0,0,0,0,0,0\n"), DP_ERR_BAD_TIMESTAMPS);
+  EXPECT_EQ(status_of("t,x,y,z,roll,pitch,yaw\n1,0,0,0,0,0,0\n0.5,0,0,0,0,0,0\n"),
+            DP_ERR_BAD_TIMESTAMPS);
 }
 
 TEST(PoseCsv, MissingFileIsIo) {
@@ -122,8 +131,8 @@ TEST(PoseCsv, MissingFileIsIo) {
 
 // Issue 16: defects an integrator met with real exports and odd but legal input.
 TEST(PoseCsv, ByteOrderMarkKeepsTheTimeColumn) {
-  const dp::Demo d =
-      dp::parse_pose_csv("\xEF\xBB\xBFt,x,y,z,qw,qx,qy,qz\n0.5,0,0,0,1,0,0,0\n0.75,1,0,0,1,0,0,0\n", "bom.csv");
+  const dp::Demo d = dp::parse_pose_csv(
+      "\xEF\xBB\xBFt,x,y,z,qw,qx,qy,qz\n0.5,0,0,0,1,0,0,0\n0.75,1,0,0,1,0,0,0\n", "bom.csv");
   ASSERT_EQ(d.size(), 2u);
   EXPECT_TRUE(d.has_times);
   EXPECT_EQ(d.times[0], 0.5);
@@ -132,16 +141,17 @@ TEST(PoseCsv, ByteOrderMarkKeepsTheTimeColumn) {
 
 TEST(PoseCsv, NulInsideACellIsNotANumber) {
   std::string msg;
-  const std::string text = std::string("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n0,0,1") + '\0' +
-                           "23,1,0,0,0\n";
+  const std::string text =
+      std::string("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n0,0,1") + '\0' + "23,1,0,0,0\n";
   EXPECT_EQ(status_of(text, &msg), DP_ERR_PARSE);
   EXPECT_NE(msg.find("line 3, column 3 'z'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("1\\x0023"), std::string::npos) << msg;  // quoted, NUL escaped
-  EXPECT_EQ(std::string(msg.c_str()), msg);                  // no NUL in the message
+  EXPECT_EQ(std::string(msg.c_str()), msg);                   // no NUL in the message
 }
 
 TEST(PoseCsv, DenormalsAreNumbersOverflowIsNot) {
-  const dp::Demo d = dp::parse_pose_csv("x,y,z,qw,qx,qy,qz\n5e-324,0,0,1,0,0,0\n1,0,0,1,0,0,0\n", "d.csv");
+  const dp::Demo d =
+      dp::parse_pose_csv("x,y,z,qw,qx,qy,qz\n5e-324,0,0,1,0,0,0\n1,0,0,1,0,0,0\n", "d.csv");
   EXPECT_EQ(d.poses7[0], 5e-324);
   std::string msg;
   EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz\n1e400,0,0,1,0,0,0\n1,0,0,1,0,0,0\n", &msg), DP_ERR_PARSE);
@@ -183,19 +193,22 @@ TEST(PoseCsv, ConfidenceColumnIsKept) {
       "capture.csv");
   ASSERT_TRUE(d.has_confidence());
   EXPECT_EQ(d.confidence, (std::vector<double>{0.92, 0.25}));
-  const dp::Demo without = dp::parse_pose_csv("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n1,0,0,1,0,0,0\n", "a.csv");
+  const dp::Demo without =
+      dp::parse_pose_csv("x,y,z,qw,qx,qy,qz\n0,0,0,1,0,0,0\n1,0,0,1,0,0,0\n", "a.csv");
   EXPECT_FALSE(without.has_confidence());
   EXPECT_EQ(without.confidence_at(1), 1.0);
 }
 
 TEST(PoseCsv, BadConfidenceNamesTheLine) {
   std::string message;
-  EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz,confidence\n0,0,0,1,0,0,0,0.5\n# a comment\n1,0,0,1,0,0,0,1.5\n",
-                      &message),
-            DP_ERR_OUT_OF_RANGE);
+  EXPECT_EQ(
+      status_of("x,y,z,qw,qx,qy,qz,confidence\n0,0,0,1,0,0,0,0.5\n# a comment\n1,0,0,1,0,0,0,1.5\n",
+                &message),
+      DP_ERR_OUT_OF_RANGE);
   EXPECT_NE(message.find("demo.csv: line 4"), std::string::npos) << message;
   EXPECT_NE(message.find("is 1.5"), std::string::npos) << message;
-  EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz,confidence\n0,0,0,1,0,0,0,\n1,0,0,1,0,0,0,1\n", &message), DP_ERR_PARSE);
+  EXPECT_EQ(status_of("x,y,z,qw,qx,qy,qz,confidence\n0,0,0,1,0,0,0,\n1,0,0,1,0,0,0,1\n", &message),
+            DP_ERR_PARSE);
   EXPECT_NE(message.find("'confidence': empty cell"), std::string::npos) << message;
 }
 

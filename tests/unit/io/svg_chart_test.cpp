@@ -1,5 +1,7 @@
 // The SVG chart writer: where data lands, axis ranges and ticks, escaping, and the
 // statuses of bad input (NaN, empty, mismatched sizes, bad ids).
+#include "io/svg_chart.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "io/svg_chart.hpp"
 #include "io/svg_text.hpp"
 
 namespace {
@@ -54,8 +55,8 @@ std::string message_of(const Figure &f) {
 
 TEST(SvgText, EscapesMarkupQuotesAndControlBytes) {
   EXPECT_EQ(escape("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&apos;");
-  EXPECT_EQ(escape("x\x01y"), "x\xEF\xBF\xBDy");         // XML forbids U+0001
-  EXPECT_EQ(escape("bad\xC3"), "bad\xEF\xBF\xBD");        // a cut UTF-8 sequence
+  EXPECT_EQ(escape("x\x01y"), "x\xEF\xBF\xBDy");                // XML forbids U+0001
+  EXPECT_EQ(escape("bad\xC3"), "bad\xEF\xBF\xBD");              // a cut UTF-8 sequence
   EXPECT_EQ(escape("\xC3\xA9t\xC3\xA9"), "\xC3\xA9t\xC3\xA9");  // valid UTF-8 stays
   EXPECT_EQ(escape("tab\tnl\n"), "tab\tnl\n");
 }
@@ -125,7 +126,8 @@ TEST(SvgLayout, LogAxisPutsDecadesEvenly) {
   EXPECT_NEAR(l.py(1) - l.py(10), l.py(0.1) - l.py(1), 1e-9);
   EXPECT_DOUBLE_EQ(l.py(0), l.y1);  // touching (0) is drawn at the low end
   const std::string svg = render(figure_of(p));
-  for (const char *t : {">0.01<", ">0.1<", ">1<", ">10<", ">100<"}) EXPECT_NE(svg.find(t), std::string::npos) << t;
+  for (const char *t : {">0.01<", ">0.1<", ">1<", ">10<", ">100<"})
+    EXPECT_NE(svg.find(t), std::string::npos) << t;
 }
 
 TEST(SvgTicks, OneTwoFiveSteps) {
@@ -246,14 +248,15 @@ TEST(SvgLabels, CrowdedMarksNeverOverlapTheirLabels) {
   EXPECT_FALSE(placed[4]);
   ASSERT_EQ(taken.size(), 4u);
   EXPECT_FALSE(spots[0].anchor_end);
-  EXPECT_GT(spots[0].left, 100);   // right of the mark
+  EXPECT_GT(spots[0].left, 100);      // right of the mark
   EXPECT_LT(spots[0].bottom, 100.5);  // above its centre line
   EXPECT_TRUE(spots[2].anchor_end);
   EXPECT_LT(spots[2].right, 100);  // left of the mark
   for (size_t a = 0; a < taken.size(); ++a)
     for (size_t b = a + 1; b < taken.size(); ++b) {
       const LabelSpot &s = taken[a], &t = taken[b];
-      EXPECT_FALSE(s.left < t.right && t.left < s.right && s.top < t.bottom && t.top < s.bottom) << a << " " << b;
+      EXPECT_FALSE(s.left < t.right && t.left < s.right && s.top < t.bottom && t.top < s.bottom)
+          << a << " " << b;
     }
   // A mark far away gets its first choice again.
   LabelSpot far;
@@ -264,8 +267,10 @@ TEST(SvgLabels, CrowdedMarksNeverOverlapTheirLabels) {
   for (int i = 0; i < 6; ++i) p.marks.push_back({2.0, 0.5, "#" + std::to_string(i), "#d62728", 4});
   const std::string svg = render(figure_of(p));
   size_t circles = 0, labels = 0;
-  for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1)) ++circles;
-  for (int i = 0; i < 6; ++i) labels += svg.find(">#" + std::to_string(i) + "<") != std::string::npos;
+  for (size_t at = svg.find("<circle"); at != std::string::npos; at = svg.find("<circle", at + 1))
+    ++circles;
+  for (int i = 0; i < 6; ++i)
+    labels += svg.find(">#" + std::to_string(i) + "<") != std::string::npos;
   EXPECT_GE(circles, 6u);
   EXPECT_EQ(labels, 4u);
 }

@@ -57,9 +57,9 @@ TEST(ApproachPose, NoneForATrappedOrAFreePose) {
   // A box around the bar with 0.5 mm of play: no slide reaches the 1 mm minimum.
   test::SlotWorld cage;
   const Eigen::Vector3d h = cage.bar_half + Eigen::Vector3d::Constant(5e-4);
-  cage.blocks = {{{-1, -1, h.z()}, {1, 1, 1}},     {{-1, -1, -1}, {1, 1, -h.z()}},
-                 {{-1, -1, -1}, {1, -h.y(), 1}},   {{-1, h.y(), -1}, {1, 1, 1}},
-                 {{-1, -1, -1}, {-h.x(), 1, 1}},   {{h.x(), -1, -1}, {1, 1, 1}}};
+  cage.blocks = {{{-1, -1, h.z()}, {1, 1, 1}},   {{-1, -1, -1}, {1, 1, -h.z()}},
+                 {{-1, -1, -1}, {1, -h.y(), 1}}, {{-1, h.y(), -1}, {1, 1, 1}},
+                 {{-1, -1, -1}, {-h.x(), 1, 1}}, {{h.x(), -1, -1}, {1, 1, 1}}};
   const Eigen::Isometry3d upright = Eigen::Isometry3d::Identity();
   ASSERT_TRUE(cage.valid(upright));
   plan::Se3Setup caged(cage.options(), cage.validity(), cage.clearance_fn());
@@ -89,7 +89,8 @@ TEST(ApproachPose, TheGuidedLoopOffersTheGoalsSlide) {
   EXPECT_TRUE(offered);
   ASSERT_EQ(r.status, plan::PlanStatus::solved) << r.message;
   bool in_segments = false;
-  for (const auto &s : r.segments) in_segments = in_segments || s.to == "goal" && s.from == "goal approach";
+  for (const auto &s : r.segments)
+    in_segments = in_segments || s.to == "goal" && s.from == "goal approach";
   EXPECT_TRUE(in_segments);
   EXPECT_TRUE(r.used_key_poses.empty());  // the approach is no demonstration pose
 }

@@ -55,8 +55,9 @@ Isometry3d at(double x, double y = 0, double yaw = 0) {
 
 struct PegInTube {
   explicit PegInTube(bool closed, bool box_test = true)
-      : world(tube(closed), box(Vector3d(-kHalfLength, -kHalfSide, -kHalfSide),
-                                Vector3d(kHalfLength, kHalfSide, kHalfSide)),
+      : world(tube(closed),
+              box(Vector3d(-kHalfLength, -kHalfSide, -kHalfSide),
+                  Vector3d(kHalfLength, kHalfSide, kHalfSide)),
               Isometry3d::Identity(), box_test),
         setup(options(1e-4), validity(), clearance()),
         fine(options(1e-5), validity(), clearance()) {
@@ -85,7 +86,8 @@ struct PegInTube {
     dp::plan::Se3Setup plain(o, validity());
     for (std::size_t i = 0; i + 1 < p.size(); ++i)
       if (!plain.check_motion(p[i], p[i + 1]))
-        return ::testing::AssertionFailure() << "edge " << i << " of " << p.size() - 1 << " collides";
+        return ::testing::AssertionFailure()
+               << "edge " << i << " of " << p.size() - 1 << " collides";
     return ::testing::AssertionSuccess();
   }
 
@@ -107,7 +109,11 @@ TEST(CompliantSlide, TurnsThePegSquareBeforeItEnters) {
     ASSERT_TRUE(s.setup.is_valid(target));
     ASSERT_FALSE(s.setup.check_motion(from, target));  // it turns too late on the way
     const dp::plan::SlideResult r = dp::plan::slide_toward(s.setup, from, target, no_stop());
-    EXPECT_TRUE(r.reached) << r.why << " after " << r.path.size() << " poses, at " << r.path.back().translation().transpose() << " yaw " << std::atan2(r.path.back().linear()(1, 0), r.path.back().linear()(0, 0)) * 180 / M_PI;
+    EXPECT_TRUE(r.reached) << r.why << " after " << r.path.size() << " poses, at "
+                           << r.path.back().translation().transpose() << " yaw "
+                           << std::atan2(r.path.back().linear()(1, 0),
+                                         r.path.back().linear()(0, 0)) *
+                                  180 / M_PI;
     ASSERT_GE(r.path.size(), 2u);
     EXPECT_TRUE(r.path.front().isApprox(from, 0));
     EXPECT_TRUE(r.path.back().isApprox(target, 0));

@@ -1,8 +1,9 @@
 // DDRRTConnect as an OMPL planner: declared parameters, solving in our SE(3) setup and
 // in plain OMPL setups, validity of every returned edge, determinism, the dynamic
 // domain at work, and the termination condition.
-#include <gtest/gtest.h>
+#include "plan/dd_rrt_connect.hpp"
 
+#include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -14,7 +15,6 @@
 
 #include "core/error.hpp"
 #include "path_check.hpp"
-#include "plan/dd_rrt_connect.hpp"
 #include "plan/se3_setup.hpp"
 #include "retry_timing.hpp"
 #include "slot_world.hpp"
@@ -130,11 +130,11 @@ TEST(DDRRTConnect, ClearRestartsTheRandomStream) {
   plan::DDRRTConnect planner(setup.si());
   planner.setSeed(3);
   planner.setRange(0.05);
-  const Outcome a = solve(setup, planner, world.start(), world.demonstration()[19].pose,
-                          kSafetyBudget);
+  const Outcome a =
+      solve(setup, planner, world.start(), world.demonstration()[19].pose, kSafetyBudget);
   planner.clear();
-  const Outcome b = solve(setup, planner, world.start(), world.demonstration()[19].pose,
-                          kSafetyBudget);
+  const Outcome b =
+      solve(setup, planner, world.start(), world.demonstration()[19].pose, kSafetyBudget);
   ASSERT_EQ(a.status, ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_TRUE(test::same_bits(a.path, b.path));
 }
@@ -160,8 +160,8 @@ TEST(DDRRTConnect, PlannerDataHoldsBothTrees) {
   plan::Se3Setup setup(world.options(), world.validity());
   plan::DDRRTConnect planner(setup.si());
   planner.setRange(0.05);
-  const Outcome r = solve(setup, planner, world.start(), world.demonstration()[19].pose,
-                          kSafetyBudget);
+  const Outcome r =
+      solve(setup, planner, world.start(), world.demonstration()[19].pose, kSafetyBudget);
   ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
   ob::PlannerData data(setup.si());
   planner.getPlannerData(data);

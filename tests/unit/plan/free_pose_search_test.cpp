@@ -1,10 +1,11 @@
 // The neighbourhood search that replaces a colliding key pose: it finds a nearby free
 // pose, reports the displacement it made, is deterministic, and gives up beyond its
 // radius.
+#include "plan/free_pose_search.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "plan/free_pose_search.hpp"
 #include "slot_world.hpp"
 
 namespace {

@@ -1,19 +1,18 @@
 // The demonstration-guided loop on the slot world: solved with valid paths, key poses
 // used in demonstration order, reproducible from the seed, time limit and cancel
 // honoured, colliding candidates replaced or skipped, bad requests rejected.
+#include "plan/guided_planner.hpp"
+
 #include <gtest/gtest.h>
-
-#include <map>
-
-#include <limits>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
+#include <map>
 
 #include "core/error.hpp"
 #include "path_check.hpp"
-#include "plan/guided_planner.hpp"
 #include "retry_timing.hpp"
 #include "slot_world.hpp"
 
@@ -124,14 +123,13 @@ TEST(GuidedPlanner, KeyPosesBeatNoKeyPosesForTheSameWork) {
       plan::Se3Setup setup(world.options(), world.validity());
       plan::GuidedRequest q = counted(slot_request(world, seed));
       q.planner = "RRTConnect";
-      q.segment_time = 2.0;  // 200 000 checks
+      q.segment_time = 2.0;   // 200 000 checks
       q.max_checks = 400000;  // the same work for both: two attempts' worth
       if (!with_keys) q.candidates.clear();
       const plan::GuidedResult r = plan::plan_guided(setup, q);
       (with_keys ? guided : unguided) += r.status == plan::PlanStatus::solved;
       if (!with_keys)
-        EXPECT_TRUE(r.status == plan::PlanStatus::solved ||
-                    r.status == plan::PlanStatus::timeout);
+        EXPECT_TRUE(r.status == plan::PlanStatus::solved || r.status == plan::PlanStatus::timeout);
     }
   }
   EXPECT_EQ(guided, 5);

@@ -1,5 +1,7 @@
 // Candidate choice and subdivision order of object planning, and the part radius, on
 // the project's L insertion scene and demonstration.
+#include "plan/object_planning.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 #include "demo/ranking.hpp"
 #include "io/pose_csv.hpp"
 #include "io/scene_json.hpp"
-#include "plan/object_planning.hpp"
 
 namespace {
 
@@ -22,7 +23,8 @@ std::string scene_file(const std::string &file) {
 
 TEST(ObjectPlanning, SubdivisionOrderVisitsEveryIndexOnceMiddleFirst) {
   for (std::size_t n : {1u, 2u, 3u, 7u, 262u, 1000u}) {
-    const std::vector<std::size_t> taken = n >= 100 ? std::vector<std::size_t>{0, 5} : std::vector<std::size_t>{};
+    const std::vector<std::size_t> taken =
+        n >= 100 ? std::vector<std::size_t>{0, 5} : std::vector<std::size_t>{};
     const auto order = plan::subdivision_order(n, taken);
     std::set<std::size_t> all(order.begin(), order.end());
     all.insert(taken.begin(), taken.end());

@@ -1,9 +1,10 @@
 // Path post-processing: shorter paths whose every edge is still valid (re-checked
 // independently), exact endpoints, determinism, and the fall-back to the input.
+#include "plan/path_postprocess.hpp"
+
 #include <gtest/gtest.h>
 
 #include "path_check.hpp"
-#include "plan/path_postprocess.hpp"
 #include "slot_world.hpp"
 
 namespace {

@@ -1,6 +1,8 @@
 // Planners by name: the required baselines exist, names are forgiving, unknown names get
 // a message that lists the known ones, and every registered planner solves an easy
 // problem through the guided loop with a valid path.
+#include "plan/planner_registry.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 #include "path_check.hpp"
 #include "plan/dd_rrt_connect.hpp"
 #include "plan/guided_planner.hpp"
-#include "plan/planner_registry.hpp"
 #include "retry_timing.hpp"
 #include "slot_world.hpp"
 

@@ -1,7 +1,8 @@
 // The SE(3) setup: distance weighting, conversions, option checks, and the motion
 // validator's resolution in metres and radians, checked against recorded poses.
-#include <gtest/gtest.h>
+#include "plan/se3_setup.hpp"
 
+#include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
@@ -11,7 +12,6 @@
 #include "core/error.hpp"
 #include "path_check.hpp"
 #include "plan/se3_motion_validator.hpp"
-#include "plan/se3_setup.hpp"
 #include "plan/seeded_sampler.hpp"
 #include "slot_world.hpp"
 
@@ -197,7 +197,8 @@ TEST(Se3MotionValidator, APartBoxBoundsARotationByTheRadiusAboutItsAxis) {
     Eigen::Isometry3d B = random_pose(rng, 0.05);
     if (c % 2 == 0) {  // a roll about the key's own axis by up to 90 degrees
       B = A;
-      B.linear() = A.linear() * Eigen::AngleAxisd(0.04 * c, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      B.linear() =
+          A.linear() * Eigen::AngleAxisd(0.04 * c, Eigen::Vector3d::UnitX()).toRotationMatrix();
     }
     ASSERT_TRUE(setup.check_motion(A, B));
     const double dr = test::rotation_angle(A, B);
@@ -268,13 +269,15 @@ TEST(Se3MotionValidator, ClearanceMarginHoldsAlongTheWholeEdge) {
     rec.poses.push_back(T);
     return std::min(cap, std::max(0.0, 0.05 - T.translation().x()));
   };
-  plan::Se3Setup setup(o, [](const Eigen::Isometry3d &T) { return T.translation().x() < 0.05; },
-                       clearance);
+  plan::Se3Setup setup(
+      o, [](const Eigen::Isometry3d &T) { return T.translation().x() < 0.05; }, clearance);
   // Up to 1 mm before the wall: keeps a 0.5 mm margin; up to 0.3 mm before: does not.
-  EXPECT_TRUE(setup.check_motion_clear(pose(-0.1, 0, 0, 0, 0, 0), pose(0.049, 0, 0, 0, 0, 0), 0.5e-3));
+  EXPECT_TRUE(
+      setup.check_motion_clear(pose(-0.1, 0, 0, 0, 0, 0), pose(0.049, 0, 0, 0, 0, 0), 0.5e-3));
   // Far from the wall the steps are long (conservative advancement), not 0.1 mm.
   EXPECT_LT(rec.poses.size(), 100u);
-  EXPECT_FALSE(setup.check_motion_clear(pose(-0.1, 0, 0, 0, 0, 0), pose(0.0497, 0, 0, 0, 0, 0), 0.5e-3));
+  EXPECT_FALSE(
+      setup.check_motion_clear(pose(-0.1, 0, 0, 0, 0, 0), pose(0.0497, 0, 0, 0, 0, 0), 0.5e-3));
   EXPECT_TRUE(setup.check_motion(pose(-0.1, 0, 0, 0, 0, 0), pose(0.0497, 0, 0, 0, 0, 0)));
 }
 

@@ -3,10 +3,9 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/distance.h>
 
-#include <limits>
-
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/pose.hpp"
 

@@ -1,10 +1,10 @@
 // The toy world the planning tests rely on: its box overlap test against a brute-force
 // point test, and the facts that make it a narrow passage.
+#include "slot_world.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
-
-#include "slot_world.hpp"
 
 namespace {
 

@@ -1,15 +1,15 @@
 // Task constraints (rotation ranges, locked axes): checks and projection, sampling inside
 // them, guided planning that keeps every state inside them, the repair of tracker-like
 // key poses (projection, neighbours, search), and bad constraints rejected.
-#include <gtest/gtest.h>
+#include "geometry/task_constraints.hpp"
 
+#include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 
 #include <cmath>
 #include <memory>
 
 #include "core/error.hpp"
-#include "geometry/task_constraints.hpp"
 #include "path_check.hpp"
 #include "plan/constrained_sampler.hpp"
 #include "plan/guided_planner.hpp"
@@ -176,7 +176,8 @@ TEST(ConstrainedPlanning, EveryStateOfThePathSatisfiesTheConstraints) {
     ASSERT_EQ(r.status, plan::PlanStatus::solved) << r.message;
     for (const auto &paths : {r.raw_path, r.path})
       for (std::size_t i = 0; i < paths.size(); ++i)
-        EXPECT_EQ(s.options().constraints->violation(paths[i]), "") << "seed " << seed << " pose " << i;
+        EXPECT_EQ(s.options().constraints->violation(paths[i]), "")
+            << "seed " << seed << " pose " << i;
     const auto valid = [&](const Eigen::Isometry3d &T) { return s.world.valid(T); };
     EXPECT_EQ(test::recheck(r.path, valid, 0.05e-3, 0.05 * kDeg), "");
     // Drifted key poses were repaired, and the repair says how and how far.

@@ -47,10 +47,12 @@ TEST(PathFigure, ACubeSeenAlongAnAxisIsASquareOutline) {
   for (const auto &panel : f.panels) {
     ASSERT_EQ(panel.shapes.size(), 1u);
     const auto &s = panel.shapes[0];
-    EXPECT_EQ(s.polygons.size(), 4u) << panel.title;  // the two faces facing the view; sides are edge-on
-    EXPECT_EQ(s.edges.size(), 4u) << panel.title;     // the square; no triangulation diagonal
+    EXPECT_EQ(s.polygons.size(), 4u)
+        << panel.title;  // the two faces facing the view; sides are edge-on
+    EXPECT_EQ(s.edges.size(), 4u) << panel.title;  // the square; no triangulation diagonal
     for (const auto &[a, b] : s.edges)
-      for (double c : {a.first, a.second, b.first, b.second}) EXPECT_NEAR(std::fabs(c), 500, 1e-6);  // mm
+      for (double c : {a.first, a.second, b.first, b.second})
+        EXPECT_NEAR(std::fabs(c), 500, 1e-6);  // mm
     EXPECT_TRUE(panel.equal_aspect);
   }
   EXPECT_EQ(f.panels[0].shapes[0].name, "obstacles");
@@ -81,7 +83,7 @@ TEST(RankingFigure, AnglesInDegreesPositionsInMillimetres) {
   EXPECT_NEAR(f.panels[0].marks[0].y, 0.5 * 180 / M_PI, 1e-12);
   EXPECT_EQ(f.panels[0].marks[0].label, "#1");
   EXPECT_EQ(f.panels[0].marks[0].color, "#d62728");  // used by the path
-  EXPECT_EQ(f.panels[0].x.lo, f.panels[1].x.lo);      // one time axis
+  EXPECT_EQ(f.panels[0].x.lo, f.panels[1].x.lo);     // one time axis
   EXPECT_EQ(render_status(f), DP_OK);
   p.angular = false;
   p.coordinate = "z";
@@ -192,8 +194,9 @@ TEST(ReportPage, AnEmptyRunSaysWhatIsMissing) {
   const std::string page = report_html(r);
   EXPECT_EQ(page.find("<svg"), std::string::npos);
   EXPECT_NE(page.find("t&lt;1&gt;.json"), std::string::npos);
-  EXPECT_NE(page.find("No scene: the scene stage failed: scene: cannot read &apos;a&amp;b.json&apos;"),
-            std::string::npos);
+  EXPECT_NE(
+      page.find("No scene: the scene stage failed: scene: cannot read &apos;a&amp;b.json&apos;"),
+      std::string::npos);
   EXPECT_NE(page.find("No ranking: the task has no ranking stage."), std::string::npos);
   EXPECT_NE(page.find("No trajectory: the task names no robot."), std::string::npos);
 }

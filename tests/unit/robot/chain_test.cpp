@@ -1,10 +1,11 @@
 // Chains: which joints a base -> tip path holds, the tool frame, and bad names or vectors.
+#include "robot/chain.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/error.hpp"
-#include "robot/chain.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/urdf_model.hpp"
 #include "robot_data.hpp"
@@ -53,7 +54,8 @@ TEST(Chain, FloatingJointOnThePathIsUnsupported) {
   const dp::RobotModel m = dp::parse_urdf(R"(<robot name="r"><link name="a"/><link name="b"/>
     <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint></robot>)",
                                           "", {});
-  expect_error([&] { dp::make_chain(m, "a", "b"); }, DP_ERR_UNSUPPORTED, "'free' on the chain a -> b is floating");
+  expect_error([&] { dp::make_chain(m, "a", "b"); }, DP_ERR_UNSUPPORTED,
+               "'free' on the chain a -> b is floating");
 }
 
 TEST(Chain, TooManyJointsIsUnsupported) {
@@ -80,7 +82,8 @@ TEST(Chain, JointVectorChecks) {
   EXPECT_NO_THROW(dp::check_joint_vector(c, bad, 7, false, "q"));
   bad[1] = std::nan("");
   expect_error([&] { dp::check_joint_vector(c, bad, 7, false, "q"); }, DP_ERR_NOT_FINITE, "q");
-  expect_error([&] { dp::check_joint_vector(c, nullptr, 7, false, "q"); }, DP_ERR_NULL_POINTER, "q is NULL");
+  expect_error([&] { dp::check_joint_vector(c, nullptr, 7, false, "q"); }, DP_ERR_NULL_POINTER,
+               "q is NULL");
 }
 
 }  // namespace

@@ -1,13 +1,14 @@
 // IK: round trips from FK of random configurations (6-DOF UR5e, 7-DOF Nextage arm with
 // waist, an underactuated arm), limits, the seed's solution first, distinct solutions,
 // unreachable targets with their residual, determinism and bad inputs.
+#include "robot/ik.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <random>
 
 #include "core/error.hpp"
-#include "robot/ik.hpp"
 #include "robot/urdf_model.hpp"
 #include "robot_data.hpp"
 
@@ -98,7 +99,8 @@ TEST(Ik, SeedNearASolutionReturnsIt) {
     dp::JointVector q = random_q(c, rng);
     const dp::Isometry target = dp::forward_kinematics(c, q.data()).isometry();
     dp::JointVector seed = q;
-    for (int i = 0; i < c.dof(); ++i) seed[i] += std::uniform_real_distribution<double>(-0.05, 0.05)(rng);
+    for (int i = 0; i < c.dof(); ++i)
+      seed[i] += std::uniform_real_distribution<double>(-0.05, 0.05)(rng);
     for (int i = 0; i < c.dof(); ++i)
       seed[i] = std::clamp(seed[i], c.variables[i].limits.lower, c.variables[i].limits.upper);
     const dp::IkResult r = dp::solve_ik(c, target, seed.data(), c.dof(), {});
@@ -128,7 +130,8 @@ TEST(Ik, DistinctSolutionsSortedByDistanceToSeed) {
     EXPECT_NEAR(r.solutions[i].distance_to_seed,
                 (r.solutions[i].q - Eigen::Map<const dp::JointVector>(seed, 6)).norm(), 1e-12);
     if (i) EXPECT_GE(r.solutions[i].distance_to_seed, r.solutions[i - 1].distance_to_seed);
-    for (size_t j = 0; j < i; ++j) EXPECT_GT((r.solutions[i].q - r.solutions[j].q).norm(), o.distinct_distance);
+    for (size_t j = 0; j < i; ++j)
+      EXPECT_GT((r.solutions[i].q - r.solutions[j].q).norm(), o.distinct_distance);
   }
   // The seed is near q: the first solution is q itself.
   EXPECT_LE((r.solutions[0].q - Eigen::Map<const dp::JointVector>(q, 6)).norm(), 1e-4);
@@ -156,7 +159,8 @@ TEST(Ik, RespectsJointLimits) {
   const dp::Chain box = dp::make_chain(m, "base", "tool0");
   const dp::RobotModel full = dp::load_urdf(dp_test::project_robot("ur5e_like.urdf"), {});
   const double behind[6] = {1.8, -1.0, 0.5, 0.0, 0.3, 0.0};
-  const dp::Isometry target = dp::forward_kinematics(dp::make_chain(full, "base", "tool0"), behind).isometry();
+  const dp::Isometry target =
+      dp::forward_kinematics(dp::make_chain(full, "base", "tool0"), behind).isometry();
   const double seed[6] = {0, 0, 0, 0, 0, 0};
   dp::IkOptions o;
   o.max_attempts = 100;
@@ -205,12 +209,15 @@ TEST(Ik, BadInputs) {
   const dp::Chain c = dp::make_chain(m, "WAIST", "RARM_JOINT5_Link");
   const double seed[7] = {0, 0, -0.5, -1, 0, 0, 0};
   const dp::Isometry target = dp::forward_kinematics(c, seed).isometry();
-  expect_error([&] { dp::solve_ik(c, target, seed, 6, {}); }, DP_ERR_INVALID_ARGUMENT, "seed has 6 values");
+  expect_error([&] { dp::solve_ik(c, target, seed, 6, {}); }, DP_ERR_INVALID_ARGUMENT,
+               "seed has 6 values");
   double outside[7] = {0, 0, -0.5, 1, 0, 0, 0};
-  expect_error([&] { dp::solve_ik(c, target, outside, 7, {}); }, DP_ERR_OUT_OF_RANGE, "seed[3] (RARM_JOINT2)");
+  expect_error([&] { dp::solve_ik(c, target, outside, 7, {}); }, DP_ERR_OUT_OF_RANGE,
+               "seed[3] (RARM_JOINT2)");
   dp::IkOptions o;
   o.position_tolerance = 0;
-  expect_error([&] { dp::solve_ik(c, target, seed, 7, o); }, DP_ERR_OUT_OF_RANGE, "position_tolerance");
+  expect_error([&] { dp::solve_ik(c, target, seed, 7, o); }, DP_ERR_OUT_OF_RANGE,
+               "position_tolerance");
   o = {};
   o.max_attempts = 0;
   expect_error([&] { dp::solve_ik(c, target, seed, 7, o); }, DP_ERR_OUT_OF_RANGE, "max_attempts");
@@ -218,7 +225,8 @@ TEST(Ik, BadInputs) {
   nan_target.translation().x() = std::nan("");
   expect_error([&] { dp::solve_ik(c, nan_target, seed, 7, {}); }, DP_ERR_NOT_FINITE, "target");
   const dp::Chain none = dp::make_chain(m, "WAIST", "WAIST");
-  expect_error([&] { dp::solve_ik(none, target, nullptr, 0, {}); }, DP_ERR_INVALID_ARGUMENT, "no moving joint");
+  expect_error([&] { dp::solve_ik(none, target, nullptr, 0, {}); }, DP_ERR_INVALID_ARGUMENT,
+               "no moving joint");
 }
 
 }  // namespace

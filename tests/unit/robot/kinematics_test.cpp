@@ -1,6 +1,8 @@
 // Forward kinematics against independent references: the UR5e's official DH formulas,
 // the vendor Nextage URDF (for the project's own model), chain inversion, finite
 // differences for the Jacobian; and the no-allocation promise of the hot path.
+#include "robot/kinematics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -10,7 +12,6 @@
 #include <random>
 
 #include "robot/chain.hpp"
-#include "robot/kinematics.hpp"
 #include "robot/urdf_model.hpp"
 #include "robot_data.hpp"
 
@@ -82,12 +83,14 @@ TEST(Kinematics, Ur5eVendorUrdfMatchesOfficialDh) {
             "wrist_3_joint");
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   const Eigen::Vector3d home = dp::forward_kinematics(c, zero).translation;
-  EXPECT_NEAR((home - Eigen::Vector3d(-0.8172, -0.2329, 0.0628)).norm(), 0, 1e-9) << home.transpose();
+  EXPECT_NEAR((home - Eigen::Vector3d(-0.8172, -0.2329, 0.0628)).norm(), 0, 1e-9)
+      << home.transpose();
   std::mt19937_64 rng(20240601);
   double worst_p = 0, worst_r = 0;
   for (int k = 0; k < 1000; ++k) {
     const std::vector<double> q = random_q(c, rng);
-    const auto [dpos, drot] = difference(dp::forward_kinematics(c, q.data()).isometry(), ur5e_dh(q.data()));
+    const auto [dpos, drot] =
+        difference(dp::forward_kinematics(c, q.data()).isometry(), ur5e_dh(q.data()));
     worst_p = std::max(worst_p, dpos);
     worst_r = std::max(worst_r, drot);
   }
@@ -105,7 +108,8 @@ TEST(Kinematics, Ur5eLikeModelMatchesOfficialDh) {
   std::mt19937_64 rng(7);
   for (int k = 0; k < 1000; ++k) {
     const std::vector<double> q = random_q(c, rng);
-    const auto [dpos, drot] = difference(dp::forward_kinematics(c, q.data()).isometry(), ur5e_dh(q.data()));
+    const auto [dpos, drot] =
+        difference(dp::forward_kinematics(c, q.data()).isometry(), ur5e_dh(q.data()));
     ASSERT_LE(dpos, 1e-12) << k;
     ASSERT_LE(drot, 1e-12) << k;
   }
@@ -187,7 +191,8 @@ TEST(Kinematics, ChainsThroughTheTreeComposeLikeTransforms) {
     std::vector<double> qr_same = qr;
     qr_same[0] = ql[0];  // both arms hang from the same waist angle
     const dp::Isometry wr_same = dp::forward_kinematics(right, qr_same.data()).isometry();
-    auto [p2, r2] = difference(dp::forward_kinematics(across, qa.data()).isometry(), wl.inverse() * wr_same);
+    auto [p2, r2] =
+        difference(dp::forward_kinematics(across, qa.data()).isometry(), wl.inverse() * wr_same);
     EXPECT_LE(std::max(p2, r2), 1e-12);
   }
 }
@@ -206,7 +211,8 @@ void expect_jacobian_matches(const dp::Chain &c, uint64_t seed) {
       std::vector<double> qp = q, qm = q;
       qp[i] += h;
       qm[i] -= h;
-      const dp::Frame fp = dp::forward_kinematics(c, qp.data()), fm = dp::forward_kinematics(c, qm.data());
+      const dp::Frame fp = dp::forward_kinematics(c, qp.data()),
+                      fm = dp::forward_kinematics(c, qm.data());
       const Eigen::Vector3d v = (fp.translation - fm.translation) / (2 * h);
       const Eigen::AngleAxisd aa(Eigen::Matrix3d(fp.rotation * fm.rotation.transpose()));
       const Eigen::Vector3d w = aa.angle() * aa.axis() / (2 * h);
@@ -236,13 +242,16 @@ TEST(Kinematics, MimicAndPrismaticJoints) {
       <origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>
       <limit lower="-3" upper="3" velocity="1" effort="1"/>
       <mimic joint="spin" multiplier="-2" offset="0.1"/></joint>
-  </robot>)", "", {});
+  </robot>)",
+                                          "", {});
   const dp::Chain c = dp::make_chain(m, "a", "d");
   ASSERT_EQ(c.variable_list(), "lead, spin");
   const double q[2] = {0.3, 0.4};
   const dp::Frame f = dp::forward_kinematics(c, q);
   // spin turns -0.4 about z; follow turns -2 * 0.4 + 0.1 about z.
-  EXPECT_NEAR((f.translation - Eigen::Vector3d(0.3 + 0.5 * std::cos(-0.4), 0.5 * std::sin(-0.4), 0)).norm(), 0, 1e-15);
+  EXPECT_NEAR(
+      (f.translation - Eigen::Vector3d(0.3 + 0.5 * std::cos(-0.4), 0.5 * std::sin(-0.4), 0)).norm(),
+      0, 1e-15);
   const double yaw = std::atan2(f.rotation(1, 0), f.rotation(0, 0));
   EXPECT_NEAR(yaw, -0.4 - 0.8 + 0.1, 1e-15);
   expect_jacobian_matches(c, 4);

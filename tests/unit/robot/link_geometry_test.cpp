@@ -1,6 +1,8 @@
 // Collision meshes of URDF links through the geometry module's loader: the vendor meshes
 // load (COLLADA kept z-up, STL), files are shared, URDF scales apply, and an unreadable
 // mesh names its link.
+#include "robot/link_geometry.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -8,7 +10,6 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "robot/link_geometry.hpp"
 #include "robot_data.hpp"
 
 namespace {
@@ -82,7 +83,8 @@ TEST(LinkGeometry, UnreadableMeshNamesTheLink) {
     ADD_FAILURE() << "garbage mesh loaded";
   } catch (const dp::Error &e) {
     EXPECT_TRUE(e.status() == DP_ERR_PARSE || e.status() == DP_ERR_BAD_MESH) << e.what();
-    EXPECT_NE(std::string(e.what()).find("link 'arm': collision mesh 'bad.stl'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("link 'arm': collision mesh 'bad.stl'"), std::string::npos)
+        << e.what();
   }
   fs::remove_all(dir);
 }

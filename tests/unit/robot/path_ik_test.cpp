@@ -1,13 +1,14 @@
 // IK along an object path with a fixed grasp: a path traced by a smooth joint motion is
 // followed on the same branch without breaks; leaving the workspace is reported as
 // breaks; densification bounds the steps.
+#include "robot/path_ik.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 
 #include "core/error.hpp"
-#include "robot/path_ik.hpp"
 #include "robot/urdf_model.hpp"
 #include "robot_data.hpp"
 
@@ -47,7 +48,8 @@ TEST(PathIk, FollowsATracedPathOnOneBranch) {
   const double q0[6] = {0.2, -1.4, 1.6, -1.0, 1.2, 0.1}, q1[6] = {1.1, -1.0, 1.2, -1.6, 0.9, 0.8};
   std::vector<std::vector<double>> truth;
   const std::vector<dp::Isometry> path = traced_path(s, q0, q1, 200, truth);
-  const dp::PathIkResult r = dp::ik_along_path(s.chain, path, s.object_T_tool, s.world_T_base, q0, 6, {});
+  const dp::PathIkResult r =
+      dp::ik_along_path(s.chain, path, s.object_T_tool, s.world_T_base, q0, 6, {});
   ASSERT_EQ(r.count(), 200u);
   EXPECT_TRUE(r.complete());
   for (size_t i = 0; i < r.count(); ++i) {
@@ -55,7 +57,8 @@ TEST(PathIk, FollowsATracedPathOnOneBranch) {
     double err = 0;
     for (int k = 0; k < 6; ++k) err = std::max(err, std::abs(r.joints[i * 6 + k] - truth[i][k]));
     EXPECT_LE(err, 1e-3) << "sample " << i << " left the branch";
-    const dp::Isometry tool = s.world_T_base * dp::forward_kinematics(s.chain, &r.joints[i * 6]).isometry();
+    const dp::Isometry tool =
+        s.world_T_base * dp::forward_kinematics(s.chain, &r.joints[i * 6]).isometry();
     EXPECT_LE((tool.translation() - (path[i] * s.object_T_tool).translation()).norm(), 1e-5);
   }
 }
@@ -64,7 +67,8 @@ TEST(PathIk, UnreachableStretchIsABreak) {
   const Rig s;
   const double q0[6] = {0.2, -1.4, 1.6, -1.0, 1.2, 0.1};
   std::vector<dp::Isometry> path;
-  const dp::Isometry start = s.world_T_base * dp::forward_kinematics(s.chain, q0).isometry() * s.object_T_tool.inverse();
+  const dp::Isometry start =
+      s.world_T_base * dp::forward_kinematics(s.chain, q0).isometry() * s.object_T_tool.inverse();
   for (int i = 0; i < 30; ++i) {
     dp::Isometry p = start;
     const double out = i >= 10 && i < 20 ? 1.5 : 0.0;  // 1.5 m away for samples 10..19
@@ -73,12 +77,14 @@ TEST(PathIk, UnreachableStretchIsABreak) {
   }
   dp::PathIkOptions o;
   o.ik.max_attempts = 5;
-  const dp::PathIkResult r = dp::ik_along_path(s.chain, path, s.object_T_tool, s.world_T_base, q0, 6, o);
+  const dp::PathIkResult r =
+      dp::ik_along_path(s.chain, path, s.object_T_tool, s.world_T_base, q0, 6, o);
   EXPECT_FALSE(r.complete());
   for (int i = 0; i < 30; ++i) EXPECT_EQ(r.solved[i] == 1, i < 10 || i >= 20) << i;
   // Every unsolved sample is a break; coming back at 20 may or may not jump.
   for (int i = 10; i < 20; ++i)
-    EXPECT_NE(std::find(r.breaks.begin(), r.breaks.end(), static_cast<size_t>(i)), r.breaks.end()) << i;
+    EXPECT_NE(std::find(r.breaks.begin(), r.breaks.end(), static_cast<size_t>(i)), r.breaks.end())
+        << i;
   EXPECT_EQ(std::count(r.breaks.begin(), r.breaks.end(), 5u), 0);
 }
 
@@ -91,7 +97,8 @@ TEST(PathIk, DensifyBoundsTheSteps) {
   EXPECT_TRUE(d.back().isApprox(two.back()));
   for (size_t i = 1; i < d.size(); ++i) {
     EXPECT_LE((d[i].translation() - d[i - 1].translation()).norm(), 0.01 + 1e-12);
-    EXPECT_LE(Eigen::AngleAxisd(d[i].linear() * d[i - 1].linear().transpose()).angle(), 0.05 + 1e-12);
+    EXPECT_LE(Eigen::AngleAxisd(d[i].linear() * d[i - 1].linear().transpose()).angle(),
+              0.05 + 1e-12);
   }
   EXPECT_THROW(dp::densify_poses(two, 0, 0.05), dp::Error);
 }

@@ -50,11 +50,11 @@ void expect_error(F &&f, dp_status status, const std::string &fragment) {
 }  // namespace dp_test
 
 // Skips the test when `path` is missing (fails under CI=true).
-#define REQUIRE_FILE(path)                                                               \
-  do {                                                                                   \
-    const std::string p_ = (path);                                                       \
-    if (!std::filesystem::exists(p_)) {                                                  \
+#define REQUIRE_FILE(path)                                                                      \
+  do {                                                                                          \
+    const std::string p_ = (path);                                                              \
+    if (!std::filesystem::exists(p_)) {                                                         \
       if (dp_test::under_ci()) FAIL() << p_ << " is missing (CI=true: shared data must exist)"; \
-      GTEST_SKIP() << p_ << " is missing; set DEMOPLAN_SHARED_DIR to the shared data";   \
-    }                                                                                    \
+      GTEST_SKIP() << p_ << " is missing; set DEMOPLAN_SHARED_DIR to the shared data";          \
+    }                                                                                           \
   } while (0)

@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "io/scene_json.hpp"
 #include "io/path_json.hpp"
+#include "io/scene_json.hpp"
 #include "plan/se3_motion_validator.hpp"
 #include "robot/kinematics.hpp"
 #include "robot/link_geometry.hpp"
@@ -27,9 +27,11 @@ dp::Isometry translation(double x, double y, double z) {
 }
 
 std::vector<dp::Isometry> saved_path(const std::string &name) {
-  const dp::io::PathFile f = dp::io::read_path_json(std::string(DEMOPLAN_SOURCE_DIR) + "/tests/data/" + name);
+  const dp::io::PathFile f =
+      dp::io::read_path_json(std::string(DEMOPLAN_SOURCE_DIR) + "/tests/data/" + name);
   std::vector<dp::Isometry> out;
-  for (size_t i = 0; i < f.poses7.size() / 7; ++i) out.push_back(dp::pose_from7(&f.poses7[7 * i], "pose"));
+  for (size_t i = 0; i < f.poses7.size() / 7; ++i)
+    out.push_back(dp::pose_from7(&f.poses7[7 * i], "pose"));
   return out;
 }
 
@@ -43,22 +45,24 @@ TEST_P(RobotFollow, SucceedsAndTheTimedTrajectoryIsFreeAtFineSteps) {
   rest[model->find_joint("LARM_JOINT2")] = -1.57;
   const dp::RobotCollision rc(model, dp::load_link_meshes(*model), {}, rest);
   const dp::Chain chain = dp::make_chain(*model, "WAIST", "RARM_JOINT5_Link");
-  const auto scene =
-      dp::load_scene_json(std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/l_insertion/scene.json");
+  const auto scene = dp::load_scene_json(std::string(DEMOPLAN_SOURCE_DIR) +
+                                         "/examples/scenes/l_insertion/scene.json");
   const std::vector<dp::Isometry> path = saved_path(GetParam());
 
   // The path itself touches G between two of its poses (what made the stage fail).
   bool touches = false;
   for (size_t i = 1; i < path.size() && !touches; ++i)
     for (int k = 1; k < 1000 && !touches; ++k)
-      touches = scene->world().first_collision(dp::plan::interpolate_pose(path[i - 1], path[i], k / 1000.0)) >= 0;
+      touches = scene->world().first_collision(
+                    dp::plan::interpolate_pose(path[i - 1], path[i], k / 1000.0)) >= 0;
   EXPECT_TRUE(touches) << "the fixture no longer shows the problem";
 
   // The settings of dp_plan_robot's defaults and `demoplan trajectory`.
   dp::RobotPlanOptions o;
   o.world_T_base = translation(-0.45, 0.2, 0);
   o.object_T_tool = translation(-0.046, 0, 0.15);
-  for (const dp::ChainVariable &v : chain.variables) o.timing.max_velocity.push_back(v.limits.velocity);
+  for (const dp::ChainVariable &v : chain.variables)
+    o.timing.max_velocity.push_back(v.limits.velocity);
   o.timing.max_acceleration.assign(7, 1.0);
   o.timing.path_tolerance = 1e-4;
   o.time_limit = 60;  // generous for sanitizer builds
@@ -77,7 +81,8 @@ TEST_P(RobotFollow, SucceedsAndTheTimedTrajectoryIsFreeAtFineSteps) {
   const int waist = model->find_link("WAIST");
   const dp::Isometry tool_T_object = o.object_T_tool.inverse();
   const auto object_at = [&](const double *q) {
-    return dp::Isometry(o.world_T_base * dp::forward_kinematics(chain, q).isometry() * tool_T_object);
+    return dp::Isometry(o.world_T_base * dp::forward_kinematics(chain, q).isometry() *
+                        tool_T_object);
   };
   std::vector<dp::Isometry> links;
   std::vector<double> q(n);
@@ -96,13 +101,17 @@ TEST_P(RobotFollow, SucceedsAndTheTimedTrajectoryIsFreeAtFineSteps) {
   }
   // L starts and ends where the path does.
   EXPECT_LE((object_at(&t.positions[0]).translation() - path.front().translation()).norm(), 1e-5);
-  EXPECT_LE((object_at(&t.positions[(t.count() - 1) * n]).translation() - path.back().translation()).norm(), 1e-5);
+  EXPECT_LE((object_at(&t.positions[(t.count() - 1) * n]).translation() - path.back().translation())
+                .norm(),
+            1e-5);
 }
 
 INSTANTIATE_TEST_SUITE_P(LInsertion, RobotFollow,
-                         ::testing::Values("l_insertion_seed5_path.json", "l_insertion_seed1_path.json"),
+                         ::testing::Values("l_insertion_seed5_path.json",
+                                           "l_insertion_seed1_path.json"),
                          [](const ::testing::TestParamInfo<const char *> &i) {
-                           return std::string(i.param).find("seed5") != std::string::npos ? "Seed5" : "Seed1";
+                           return std::string(i.param).find("seed5") != std::string::npos ? "Seed5"
+                                                                                          : "Seed1";
                          });
 
 }  // namespace

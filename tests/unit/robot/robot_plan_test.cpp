@@ -2,14 +2,16 @@
 // links and self-collision pairs, joint-space planning, and the "done when":
 // the Nextage-like model carrying L through the L insertion scene, every sample of the
 // trajectory within the limits and collision-free.
+#include "robot/robot_plan.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <memory>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -22,7 +24,6 @@
 #include "robot/link_geometry.hpp"
 #include "robot/link_poses.hpp"
 #include "robot/robot_collision.hpp"
-#include "robot/robot_plan.hpp"
 #include "robot_data.hpp"
 
 namespace {
@@ -32,7 +33,9 @@ std::shared_ptr<const dp::RobotModel> nextage() {
       dp::load_urdf(dp_test::project_robot("nextage_like.urdf"), {}));
 }
 
-std::string scene_dir() { return std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/l_insertion"; }
+std::string scene_dir() {
+  return std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/l_insertion";
+}
 
 std::vector<dp::Isometry> true_path() {
   const dp::Demo d = dp::load_pose_csv(scene_dir() + "/true_path.csv");
@@ -69,8 +72,10 @@ TEST(LinkPoses, TipMatchesChainForwardKinematics) {
   const auto model = nextage();
   const dp::LinkPoses poses(*model);
   std::mt19937_64 rng(9);
-  for (const auto &[base, tip] : std::vector<std::pair<std::string, std::string>>{
-           {"WAIST", "RARM_JOINT5_Link"}, {"RARM_JOINT5_Link", "WAIST"}, {"LARM_JOINT5_Link", "RARM_JOINT5_Link"}}) {
+  for (const auto &[base, tip] :
+       std::vector<std::pair<std::string, std::string>>{{"WAIST", "RARM_JOINT5_Link"},
+                                                        {"RARM_JOINT5_Link", "WAIST"},
+                                                        {"LARM_JOINT5_Link", "RARM_JOINT5_Link"}}) {
     const dp::Chain chain = dp::make_chain(*model, base, tip);
     const int b = model->find_link(base), t = model->find_link(tip);
     std::vector<dp::Isometry> links;
@@ -83,7 +88,8 @@ TEST(LinkPoses, TipMatchesChainForwardKinematics) {
       const dp::Isometry place = pose(0.3, -0.2, 0.1, 0.7);
       poses.in_world(poses.joint_values(chain, q.data()), b, place, links);
       const dp::Isometry fk = place * dp::forward_kinematics(chain, q.data()).isometry();
-      EXPECT_LE((links[t].matrix() - fk.matrix()).cwiseAbs().maxCoeff(), 1e-12) << base << " -> " << tip;
+      EXPECT_LE((links[t].matrix() - fk.matrix()).cwiseAbs().maxCoeff(), 1e-12)
+          << base << " -> " << tip;
       EXPECT_LE((links[b].matrix() - place.matrix()).cwiseAbs().maxCoeff(), 1e-12);
     }
   }
@@ -115,7 +121,8 @@ TEST(RobotCollision, ComputedPairsAreAdjacentNeverAndAlways) {
 }
 
 TEST(RobotCollision, SrdfPairsReplaceTheComputedOnes) {
-  const std::string vendor_srdf = dp_test::shared_robot("nextage/nextage_moveit_config/config/NextageOpen.srdf");
+  const std::string vendor_srdf =
+      dp_test::shared_robot("nextage/nextage_moveit_config/config/NextageOpen.srdf");
   REQUIRE_FILE(vendor_srdf);
   const auto pairs = dp::load_srdf_disabled_pairs(vendor_srdf);
   ASSERT_GT(pairs.size(), 20u);
@@ -131,7 +138,8 @@ TEST(RobotCollision, SrdfPairsReplaceTheComputedOnes) {
 
 TEST(RobotCollision, VendorMeshesLoadAndCollide) {
   REQUIRE_FILE(dp_test::vendor_nextage());
-  const auto model = std::make_shared<const dp::RobotModel>(dp::load_urdf(dp_test::vendor_nextage(), {}));
+  const auto model =
+      std::make_shared<const dp::RobotModel>(dp::load_urdf(dp_test::vendor_nextage(), {}));
   dp::SelfCollisionOptions o;
   o.samples = 20;  // meshes are slow; the test is about loading and checking
   const dp::RobotCollision rc(model, dp::load_link_meshes(*model), o);
@@ -139,16 +147,16 @@ TEST(RobotCollision, VendorMeshesLoadAndCollide) {
   std::vector<dp::Isometry> links;
   // The right arm folded across the chest against the arm stretched out to the side.
   const double folded[7] = {0, -1.2, 0, -2.0, 0, 0, 0};
-  rc.poses().in_world(rc.poses().joint_values(chain, folded), model->find_link("WAIST"), dp::Isometry::Identity(),
-                      links);
+  rc.poses().in_world(rc.poses().joint_values(chain, folded), model->find_link("WAIST"),
+                      dp::Isometry::Identity(), links);
   const dp::RobotContact c = rc.check(links, nullptr, true);
   std::printf("vendor Nextage, folded arm: %s\n", rc.describe(c, nullptr).c_str());
   EXPECT_TRUE(rc.has_geometry(model->find_link("WAIST")));
   EXPECT_FALSE(rc.checked_pairs().empty());
   // Far apart hands do not collide: the right arm stretched sideways.
   const double out[7] = {0, 1.0, -1.2, 0, 0, 0, 0};
-  rc.poses().in_world(rc.poses().joint_values(chain, out), model->find_link("WAIST"), dp::Isometry::Identity(),
-                      links);
+  rc.poses().in_world(rc.poses().joint_values(chain, out), model->find_link("WAIST"),
+                      dp::Isometry::Identity(), links);
   const dp::RobotContact free = rc.check(links, nullptr, true);
   std::printf("vendor Nextage, arm out: %s\n", rc.describe(free, nullptr).c_str());
 }
@@ -167,8 +175,10 @@ TEST(RobotCollision, LinksAgainstObstacles) {
   EXPECT_LT(rc.check(links, &obstacles, false).link, 0);
   rc.poses().in_world(rc.poses().joint_values(chain, q), waist, dp::Isometry::Identity(), links);
   const dp::Isometry world_T_hand = links[model->find_link("RARM_JOINT5_Link")];
-  rc.poses().in_world(rc.poses().joint_values(chain, q), waist, pose(0, 0, 0).inverse() *
-                          dp::Isometry(Eigen::Translation3d(-world_T_hand.translation())), links);
+  rc.poses().in_world(
+      rc.poses().joint_values(chain, q), waist,
+      pose(0, 0, 0).inverse() * dp::Isometry(Eigen::Translation3d(-world_T_hand.translation())),
+      links);
   const dp::RobotContact c = rc.check(links, &obstacles, false);
   EXPECT_GE(c.link, 0);
   EXPECT_EQ(c.obstacle, 0);
@@ -178,7 +188,9 @@ TEST(RobotCollision, LinksAgainstObstacles) {
 // A joint path around a forbidden box in 2-D, from the planner: every segment checks
 // free at the resolution, and the ends are the ones asked for.
 TEST(JointPlanner, PlansAroundAnObstacleAndIsDeterministic) {
-  const dp::ConfigValid valid = [](const double *q) { return !(std::abs(q[0]) < 0.5 && q[1] < 0.8); };
+  const dp::ConfigValid valid = [](const double *q) {
+    return !(std::abs(q[0]) < 0.5 && q[1] < 0.8);
+  };
   dp::JointPlanOptions o;
   o.lower = {-2, -2};
   o.upper = {2, 2};
@@ -212,7 +224,8 @@ TEST(RobotPlan, NextageCarriesLThroughTheLInsertion) {
   dp::RobotPlanOptions o;
   o.world_T_base = l_insertion_world_T_base();
   o.object_T_tool = l_insertion_grasp();
-  for (const dp::ChainVariable &v : chain.variables) o.timing.max_velocity.push_back(v.limits.velocity);
+  for (const dp::ChainVariable &v : chain.variables)
+    o.timing.max_velocity.push_back(v.limits.velocity);
   o.timing.max_acceleration.assign(7, 1.0);
   o.timing.path_tolerance = 1e-4;
   o.time_limit = 60;  // generous for sanitizer builds; a Release run takes about 0.1 s
@@ -236,7 +249,8 @@ TEST(RobotPlan, NextageCarriesLThroughTheLInsertion) {
       ASSERT_GE(q[i], l.lower - 1e-9) << k;
       ASSERT_LE(q[i], l.upper + 1e-9) << k;
       worst_v = std::max(worst_v, std::abs(t.velocities[k * n + i]) / o.timing.max_velocity[i]);
-      worst_a = std::max(worst_a, std::abs(t.accelerations[k * n + i]) / o.timing.max_acceleration[i]);
+      worst_a =
+          std::max(worst_a, std::abs(t.accelerations[k * n + i]) / o.timing.max_acceleration[i]);
     }
     rc.poses().in_world(rc.poses().joint_values(chain, q), waist, o.world_T_base, links);
     const dp::RobotContact c = rc.check(links, &obstacles, true);

@@ -1,6 +1,8 @@
 // Time parameterization: limits at every sample, positions on the (blended) path, the
 // analytic optimum on a straight segment, consistency of positions, velocities and
 // accelerations, stops at reversals, and bad inputs.
+#include "robot/time_parameterization.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -9,8 +11,6 @@
 
 #include "core/error.hpp"
 #include "robot/joint_path.hpp"
-#include "robot/time_parameterization.hpp"
-
 #include "robot_data.hpp"
 
 namespace {
@@ -31,7 +31,8 @@ double distance_to_polyline(const std::vector<double> &w, int dof, const double 
   for (size_t i = 0; i + 1 < w.size() / dof; ++i) {
     const Eigen::Map<const Eigen::VectorXd> a(&w[i * dof], dof), b(&w[(i + 1) * dof], dof);
     const Eigen::VectorXd d = b - a;
-    const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double t =
+        d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
     best = std::min(best, (a + t * d - p).norm());
   }
   return best;
@@ -48,8 +49,10 @@ void expect_valid(const dp::Trajectory &tr, const std::vector<double> &w, int do
   for (size_t j = 1; j < n; ++j) {
     const double dt = tr.times[j] - tr.times[j - 1];
     EXPECT_GT(dt, 0);
-    if (j + 1 < n) EXPECT_NEAR(dt, 1 / o.rate_hz, 1e-9);
-    else EXPECT_LE(dt, 1 / o.rate_hz + 1e-9);
+    if (j + 1 < n)
+      EXPECT_NEAR(dt, 1 / o.rate_hz, 1e-9);
+    else
+      EXPECT_LE(dt, 1 / o.rate_hz + 1e-9);
   }
   const size_t last = (n - 1) * dof, m = w.size() / dof;
   for (int i = 0; i < dof; ++i) {
@@ -95,7 +98,7 @@ TEST(TimeParameterization, StraightSegmentIsTheAnalyticOptimum) {
     EXPECT_NEAR(tr.duration, T, 2e-3 * T) << L;
     EXPECT_LE(tr.duration, T * 1.002);
     EXPECT_GE(tr.duration, T * (1 - 1e-9));  // nothing beats the optimum
-    EXPECT_LE(tr.time_scaling, 1 + 1e-9);  // rounding only: lines meet limits exactly
+    EXPECT_LE(tr.time_scaling, 1 + 1e-9);    // rounding only: lines meet limits exactly
     expect_valid(tr, w, 1, o);
   }
 }
@@ -213,8 +216,8 @@ TEST(TimeParameterization, SinglePointPathStaysPut) {
 
 TEST(TimeParameterization, BadInputs) {
   const std::vector<double> w = {0, 0, 1, 1};
-  expect_error([&] { dp::time_parameterize(w.data(), 1, 2, limits(2, 1, 1)); }, DP_ERR_TOO_FEW_POSES,
-               "at least 2 waypoints");
+  expect_error([&] { dp::time_parameterize(w.data(), 1, 2, limits(2, 1, 1)); },
+               DP_ERR_TOO_FEW_POSES, "at least 2 waypoints");
   dp::TimingOptions o = limits(2, 1, 1);
   o.max_velocity[1] = 0;
   expect_error([&] { dp::time_parameterize(w.data(), 2, 2, o); }, DP_ERR_OUT_OF_RANGE,
@@ -225,15 +228,17 @@ TEST(TimeParameterization, BadInputs) {
                "max_acceleration has 1 values, expected 2");
   o = limits(2, 1, 1);
   o.max_acceleration[0] = NAN;
-  expect_error([&] { dp::time_parameterize(w.data(), 2, 2, o); }, DP_ERR_NOT_FINITE, "max_acceleration");
+  expect_error([&] { dp::time_parameterize(w.data(), 2, 2, o); }, DP_ERR_NOT_FINITE,
+               "max_acceleration");
   o = limits(2, 1, 1);
   o.rate_hz = 0;
   expect_error([&] { dp::time_parameterize(w.data(), 2, 2, o); }, DP_ERR_OUT_OF_RANGE, "rate_hz");
   o = limits(2, 1e-9, 1);
-  expect_error([&] { dp::time_parameterize(w.data(), 2, 2, o); }, DP_ERR_OUT_OF_RANGE, "10^8 samples");
+  expect_error([&] { dp::time_parameterize(w.data(), 2, 2, o); }, DP_ERR_OUT_OF_RANGE,
+               "10^8 samples");
   const std::vector<double> nan_w = {0, 0, NAN, 1};
-  expect_error([&] { dp::time_parameterize(nan_w.data(), 2, 2, limits(2, 1, 1)); }, DP_ERR_NOT_FINITE,
-               "waypoints");
+  expect_error([&] { dp::time_parameterize(nan_w.data(), 2, 2, limits(2, 1, 1)); },
+               DP_ERR_NOT_FINITE, "waypoints");
 }
 
 }  // namespace

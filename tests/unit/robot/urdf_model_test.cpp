@@ -1,5 +1,7 @@
 // URDF loading: the vendor files in the shared data, every supported element from small
 // inline robots, and each kind of bad input with its status and message.
+#include "robot/urdf_model.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,7 +13,6 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "robot/resource_path.hpp"
-#include "robot/urdf_model.hpp"
 #include "robot_data.hpp"
 
 namespace {
@@ -160,7 +161,8 @@ TEST(UrdfModel, PackageDirsAreSearchedFirst) {
   std::vector<std::string> tried;
   const std::string found = dp::resolve_resource(
       "package://ur_description/meshes/ur5e/collision/base.stl", "", {dir}, &tried);
-  EXPECT_EQ(found, fs::path(dir + "/ur_description/meshes/ur5e/collision/base.stl").lexically_normal());
+  EXPECT_EQ(found,
+            fs::path(dir + "/ur_description/meshes/ur5e/collision/base.stl").lexically_normal());
   // A folder named like the package is the package itself.
   const std::string pkg = dp_test::shared_robot("ur5e/ur_description");
   EXPECT_EQ(dp::resolve_resource("package://ur_description/meshes/ur5e/collision/base.stl", "",
@@ -180,10 +182,12 @@ TEST(UrdfModel, MissingMeshIsIoUnlessOptional) {
   const dp::RobotModel m = parse(xml, lenient);
   EXPECT_TRUE(m.links[0].collision.empty());
   EXPECT_NE(log.joined().find("dropped"), std::string::npos);
-  expect_error([&] {
-    parse(R"(<robot name="r"><link name="a"><collision><geometry>
+  expect_error(
+      [&] {
+        parse(R"(<robot name="r"><link name="a"><collision><geometry>
       <mesh filename="http://example.com/m.stl"/></geometry></collision></link></robot>)");
-  }, DP_ERR_UNSUPPORTED, "only package://");
+      },
+      DP_ERR_UNSUPPORTED, "only package://");
 }
 
 TEST(UrdfModel, MalformedInputsHaveSpecificMessages) {
@@ -194,7 +198,8 @@ TEST(UrdfModel, MalformedInputsHaveSpecificMessages) {
   expect_error([] { parse("<robot name='r'><link/></robot>"); }, DP_ERR_PARSE, "has no name");
   expect_error([] { parse("<robot name='r'><link name='a'/><link name='a'/></robot>"); },
                DP_ERR_PARSE, "link 'a' is defined twice");
-  const std::string joint = "<joint name='j' type='fixed'><parent link='a'/><child link='%'/></joint>";
+  const std::string joint =
+      "<joint name='j' type='fixed'><parent link='a'/><child link='%'/></joint>";
   auto with_child = [&](const std::string &child) {
     std::string j = joint;
     j.replace(j.find('%'), 1, child);
@@ -205,41 +210,64 @@ TEST(UrdfModel, MalformedInputsHaveSpecificMessages) {
   expect_error([&] { parse(with_child("a")); }, DP_ERR_PARSE, "connects link 'a' to itself");
   expect_error([] { parse("<robot name='r'><link name='a'/><link name='b'/></robot>"); },
                DP_ERR_PARSE, "2 root links ('a', 'b')");
-  expect_error([] {
-    parse("<robot name='r'><link name='a'/><link name='b'/><link name='c'/>"
-          "<joint name='ab' type='fixed'><parent link='a'/><child link='b'/></joint>"
-          "<joint name='cb' type='fixed'><parent link='c'/><child link='b'/></joint></robot>");
-  }, DP_ERR_PARSE, "child of two joints, 'ab' and 'cb'");
-  expect_error([] {
-    parse("<robot name='r'><link name='a'/><link name='b'/><link name='c'/>"
-          "<joint name='ab' type='fixed'><parent link='a'/><child link='b'/></joint>"
-          "<joint name='bc' type='fixed'><parent link='b'/><child link='c'/></joint>"
-          "<joint name='ca' type='fixed'><parent link='c'/><child link='a'/></joint></robot>");
-  }, DP_ERR_PARSE, "cycle");
-  expect_error([] {
-    parse("<robot name='r'><link name='a'/><link name='b'/>"
-          "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
-          "<origin xyz='${x} 0 0'/><limit lower='0' upper='1' velocity='1' effort='1'/></joint></robot>");
-  }, DP_ERR_PARSE, "expand the file with xacro");
-  expect_error([] {
-    parse("<robot name='r'><link name='a'/><link name='b'/>"
-          "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
-          "<limit lower='0' upper='1' velocity='1' effort='1'/><mimic joint='k'/></joint></robot>");
-  }, DP_ERR_PARSE, "mimics joint 'k', which is not defined");
+  expect_error(
+      [] {
+        parse(
+            "<robot name='r'><link name='a'/><link name='b'/><link name='c'/>"
+            "<joint name='ab' type='fixed'><parent link='a'/><child link='b'/></joint>"
+            "<joint name='cb' type='fixed'><parent link='c'/><child link='b'/></joint></robot>");
+      },
+      DP_ERR_PARSE, "child of two joints, 'ab' and 'cb'");
+  expect_error(
+      [] {
+        parse(
+            "<robot name='r'><link name='a'/><link name='b'/><link name='c'/>"
+            "<joint name='ab' type='fixed'><parent link='a'/><child link='b'/></joint>"
+            "<joint name='bc' type='fixed'><parent link='b'/><child link='c'/></joint>"
+            "<joint name='ca' type='fixed'><parent link='c'/><child link='a'/></joint></robot>");
+      },
+      DP_ERR_PARSE, "cycle");
+  expect_error(
+      [] {
+        parse(
+            "<robot name='r'><link name='a'/><link name='b'/>"
+            "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
+            "<origin xyz='${x} 0 0'/><limit lower='0' upper='1' velocity='1' "
+            "effort='1'/></joint></robot>");
+      },
+      DP_ERR_PARSE, "expand the file with xacro");
+  expect_error(
+      [] {
+        parse(
+            "<robot name='r'><link name='a'/><link name='b'/>"
+            "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
+            "<limit lower='0' upper='1' velocity='1' effort='1'/><mimic "
+            "joint='k'/></joint></robot>");
+      },
+      DP_ERR_PARSE, "mimics joint 'k', which is not defined");
   // urdfdom's own checks come back with its message.
-  expect_error([] {
-    parse("<robot name='r'><link name='a'/><link name='b'/>"
-          "<joint name='j' type='revolute'><parent link='a'/><child link='b'/></joint></robot>");
-  }, DP_ERR_PARSE, "urdfdom rejected the model");
-  expect_error([] {
-    parse("<robot name='r'><link name='a'/><link name='b'/>"
-          "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
-          "<limit lower='2' upper='1' velocity='1' effort='1'/></joint></robot>");
-  }, DP_ERR_PARSE, "lower limit");
-  expect_error([] {
-    parse("<robot name='r'><link name='a'><collision><geometry><box size='0 1 1'/></geometry>"
-          "</collision></link></robot>");
-  }, DP_ERR_PARSE, "size that is not > 0");
+  expect_error(
+      [] {
+        parse(
+            "<robot name='r'><link name='a'/><link name='b'/>"
+            "<joint name='j' type='revolute'><parent link='a'/><child link='b'/></joint></robot>");
+      },
+      DP_ERR_PARSE, "urdfdom rejected the model");
+  expect_error(
+      [] {
+        parse(
+            "<robot name='r'><link name='a'/><link name='b'/>"
+            "<joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
+            "<limit lower='2' upper='1' velocity='1' effort='1'/></joint></robot>");
+      },
+      DP_ERR_PARSE, "lower limit");
+  expect_error(
+      [] {
+        parse(
+            "<robot name='r'><link name='a'><collision><geometry><box size='0 1 1'/></geometry>"
+            "</collision></link></robot>");
+      },
+      DP_ERR_PARSE, "size that is not > 0");
 }
 
 TEST(UrdfModel, DeeplyNestedXmlIsAParseErrorNotAStackOverflow) {
@@ -248,13 +276,14 @@ TEST(UrdfModel, DeeplyNestedXmlIsAParseErrorNotAStackOverflow) {
   for (int i = 0; i < 20000; ++i) deep += "<visual>";
   for (int i = 0; i < 20000; ++i) deep += "</visual>";
   deep += "</link></robot>";
-  expect_error([&] { parse(deep); }, DP_ERR_PARSE, "line 2: elements nested deeper than 256 levels");
+  expect_error([&] { parse(deep); }, DP_ERR_PARSE,
+               "line 2: elements nested deeper than 256 levels");
   // A long chain of links is flat XML: 2,000 links load.
   std::string chain = "<robot name='r'><link name='l0'/>";
   for (int i = 1; i < 2000; ++i)
     chain += "<joint name='j" + std::to_string(i) + "' type='fixed'><parent link='l" +
-             std::to_string(i - 1) + "'/><child link='l" + std::to_string(i) + "'/></joint><link name='l" +
-             std::to_string(i) + "'/>";
+             std::to_string(i - 1) + "'/><child link='l" + std::to_string(i) +
+             "'/></joint><link name='l" + std::to_string(i) + "'/>";
   chain += "</robot>";
   EXPECT_NO_THROW(parse(chain));
 }
@@ -263,7 +292,8 @@ TEST(UrdfModel, UnreadableFileIsIo) {
   expect_error([] { dp::load_urdf("/nonexistent/robot.urdf", {}); }, DP_ERR_IO, "file not found");
   expect_error([] { dp::load_urdf(fs::temp_directory_path().string(), {}); }, DP_ERR_IO,
                "is a directory");
-  const fs::path empty = fs::temp_directory_path() / ("dp_empty_" + std::to_string(getpid()) + ".urdf");
+  const fs::path empty =
+      fs::temp_directory_path() / ("dp_empty_" + std::to_string(getpid()) + ".urdf");
   std::ofstream(empty).close();
   expect_error([&] { dp::load_urdf(empty.string(), {}); }, DP_ERR_PARSE, "XML error");
   fs::remove(empty);

@@ -25,13 +25,11 @@
 
 namespace {
 
-
 constexpr double kMm = 1e-3;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kStep = 0.01 * kMm;  // no point of the part moves more between checks
 
 using namespace scene_test_support;
-
 
 // q = a * b (w x y z in elements 3..6 of a Pose, or plain arrays)
 std::array<double, 4> qmul(const std::array<double, 4> &a, const std::array<double, 4> &b) {
@@ -46,9 +44,8 @@ std::array<double, 4> conj(const std::array<double, 4> &q) { return {q[0], -q[1]
 // roll, pitch, yaw (rad) with R = Rz(yaw) Ry(pitch) Rx(roll)
 std::array<double, 3> rpy(const std::array<double, 4> &q) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double r20 = 2 * (x * z - w * y), r21 = 2 * (y * z + w * x),
-               r22 = 1 - 2 * (x * x + y * y), r10 = 2 * (x * y + w * z),
-               r00 = 1 - 2 * (y * y + z * z);
+  const double r20 = 2 * (x * z - w * y), r21 = 2 * (y * z + w * x), r22 = 1 - 2 * (x * x + y * y),
+               r10 = 2 * (x * y + w * z), r00 = 1 - 2 * (y * y + z * z);
   return {std::atan2(r21, r22), std::asin(std::max(-1.0, std::min(1.0, -r20))),
           std::atan2(r10, r00)};
 }
@@ -121,8 +118,8 @@ MeshInfo mesh_info(const std::string &file) {
   for (size_t i = 0; i < id.size(); ++i) {
     const std::array<double, 3> key{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
     id[i] = ids.emplace(key, ids.size()).first->second;
-    info.radius = std::max(info.radius, std::sqrt(key[0] * key[0] + key[1] * key[1] +
-                                                  key[2] * key[2]));
+    info.radius =
+        std::max(info.radius, std::sqrt(key[0] * key[0] + key[1] * key[1] + key[2] * key[2]));
   }
   info.distinct_vertices = ids.size();
   const size_t nt = t.size() / 3;
@@ -158,9 +155,9 @@ struct HardCase {
   std::vector<std::string> meshes;  // every STL file of the scene
   const char *object;
   const char *object_mesh;
-  double radius_mm;                 // README: largest vertex distance of the part
+  double radius_mm;  // README: largest vertex distance of the part
   size_t true_poses, demo_poses, lead_in;
-  double rate;                      // demo rate, Hz
+  double rate;  // demo rate, Hz
   double tremor_mm, drift_mm, wobble_deg, tremor_deg;
   std::vector<int> drift_axes;
   Constraints constraints;
@@ -249,8 +246,10 @@ TEST_P(HardScene, TruePathIsCollisionFreeAtTenMicrometres) {
   }
   EXPECT_GT(least, 0.15 * kMm);
   EXPECT_LT(least, 0.6 * kMm) << "the path should be tight somewhere";
-  std::printf("[ %s ] true path: %zu poses, %.1f mm, %zu checks, all free, least clearance "
-              "%.3f mm\n", GetParam().name, path.size(), length / kMm, m.checks, least / kMm);
+  std::printf(
+      "[ %s ] true path: %zu poses, %.1f mm, %zu checks, all free, least clearance "
+      "%.3f mm\n",
+      GetParam().name, path.size(), length / kMm, m.checks, least / kMm);
 }
 
 TEST_P(HardScene, StartGoalAndTruePathSatisfyTheConstraints) {
@@ -307,8 +306,7 @@ TEST_P(HardScene, DemoHasTheDocumentedSizeRateAndNoise) {
   }
   EXPECT_EQ(n, (truth.size() - 1) / stride + 1);
   for (int k = 0; k < 3; ++k) {
-    const bool drift =
-        std::find(c.drift_axes.begin(), c.drift_axes.end(), k) != c.drift_axes.end();
+    const bool drift = std::find(c.drift_axes.begin(), c.drift_axes.end(), k) != c.drift_axes.end();
     const double rms = std::sqrt(sq[k] / double(n));
     if (drift) {
       EXPECT_GT(rms, c.tremor_mm * kMm) << "axis " << k << " drifts";
@@ -348,8 +346,10 @@ TEST_P(HardScene, MostEngagedDemoPosesCollideAndAFewLeaveTheBounds) {
   EXPECT_LE(bad, demo.size() * 9 / 10) << "free-space poses stay free";
   EXPECT_GE(outside, 1u);
   EXPECT_LE(outside, 15u);
-  std::printf("[ %s ] demo: %zu poses, %zu collide, %zu engaged (%zu collide), %zu outside "
-              "the bounds\n", c.name, demo.size(), bad, engaged, engaged_bad, outside);
+  std::printf(
+      "[ %s ] demo: %zu poses, %zu collide, %zu engaged (%zu collide), %zu outside "
+      "the bounds\n",
+      c.name, demo.size(), bad, engaged, engaged_bad, outside);
 }
 
 TEST_P(HardScene, UnguidedRRTConnectDoesNotSolveItWithin40000Checks) {
@@ -359,7 +359,7 @@ TEST_P(HardScene, UnguidedRRTConnectDoesNotSolveItWithin40000Checks) {
     def.planner = "RRTConnect";
     def.seed = seed;
     def.checks_per_second = 20000;  // budgets counted in collision checks: deterministic
-    def.time_limit = 20.0;  // a safety net: the work limit ends the call
+    def.time_limit = 20.0;          // a safety net: the work limit ends the call
     def.max_checks = 40000;
     def.segment_time = 2.0;
     def.postprocess = 0;
@@ -376,18 +376,54 @@ TEST_P(HardScene, UnguidedRRTConnectDoesNotSolveItWithin40000Checks) {
 
 INSTANTIATE_TEST_SUITE_P(
     hard_scenes, HardScene,
-    ::testing::Values(
-        HardCase{"l_insertion_mesh", {"G"}, {"G.stl", "L.stl"}, "L", "L.stl", 70.718,
-                 280, 298, 18, 30.0, 0.5, 3.0, 2.0, 0.5, {1},
-                 {true, {-2, 2}, {-20, 5}, {-2, 2}, {"y"}}},
-        HardCase{"tenon_rolled", {"base", "mortise_a", "mortise_b"},
-                 {"base.stl", "mortise_a.stl", "mortise_b.stl", "tenon.stl"}, "tenon",
-                 "tenon.stl", 92.744, 280, 298, 18, 30.0, 0.5, 3.0, 2.0, 0.5, {1},
-                 {true, {-30, 10}, {-15, 15}, {-15, 15}, {}}},
-        HardCase{"twisted_puzzle", {"plate_a", "plate_b", "stop", "base"},
-                 {"plate.stl", "stop.stl", "base.stl", "key.stl"}, "key", "key.stl", 75.107,
-                 235, 89, 0, 10.0, 1.0, 3.0, 2.0, 1.0, {1, 2},
-                 {true, {-120, 30}, {-30, 30}, {-30, 30}, {}}}),
+    ::testing::Values(HardCase{"l_insertion_mesh",
+                               {"G"},
+                               {"G.stl", "L.stl"},
+                               "L",
+                               "L.stl",
+                               70.718,
+                               280,
+                               298,
+                               18,
+                               30.0,
+                               0.5,
+                               3.0,
+                               2.0,
+                               0.5,
+                               {1},
+                               {true, {-2, 2}, {-20, 5}, {-2, 2}, {"y"}}},
+                      HardCase{"tenon_rolled",
+                               {"base", "mortise_a", "mortise_b"},
+                               {"base.stl", "mortise_a.stl", "mortise_b.stl", "tenon.stl"},
+                               "tenon",
+                               "tenon.stl",
+                               92.744,
+                               280,
+                               298,
+                               18,
+                               30.0,
+                               0.5,
+                               3.0,
+                               2.0,
+                               0.5,
+                               {1},
+                               {true, {-30, 10}, {-15, 15}, {-15, 15}, {}}},
+                      HardCase{"twisted_puzzle",
+                               {"plate_a", "plate_b", "stop", "base"},
+                               {"plate.stl", "stop.stl", "base.stl", "key.stl"},
+                               "key",
+                               "key.stl",
+                               75.107,
+                               235,
+                               89,
+                               0,
+                               10.0,
+                               1.0,
+                               3.0,
+                               2.0,
+                               1.0,
+                               {1, 2},
+                               {true, {-120, 30}, {-30, 30}, {-30, 30}, {}}}),
     [](const ::testing::TestParamInfo<HardCase> &info) { return std::string(info.param.name); });
 
 // --------------------------------------------------------------------------------------
@@ -491,15 +527,15 @@ TEST(HardSceneTwistedPuzzle, TurnIsFreeOnlyWithTheBladeInTheGap) {
     if (x >= 5.9 && x <= 7.1) continue;
     bool hit = false;
     for (int k = 0; k <= 90 && !hit; ++k)
-      hit = colliding(s.p, interpolate(pose(x * kMm, 0, 0, start), pose(x * kMm, 0, 0, goal),
-                                       k / 90.0));
+      hit = colliding(s.p,
+                      interpolate(pose(x * kMm, 0, 0, start), pose(x * kMm, 0, 0, goal), k / 90.0));
     EXPECT_TRUE(hit) << "blade back face at x " << x;
   }
   for (double x : {6.25, 6.5, 6.75}) {
     bool hit = false;
     for (int k = 0; k <= 90 && !hit; ++k)
-      hit = colliding(s.p, interpolate(pose(x * kMm, 0, 0, start), pose(x * kMm, 0, 0, goal),
-                                       k / 90.0));
+      hit = colliding(s.p,
+                      interpolate(pose(x * kMm, 0, 0, start), pose(x * kMm, 0, 0, goal), k / 90.0));
     EXPECT_FALSE(hit) << "blade back face at x " << x;
   }
 }

@@ -23,17 +23,15 @@
 
 namespace {
 
-
 constexpr double kMm = 1e-3;
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kMaxStep = 0.1 * kMm;         // dense checks: at most 0.1 mm ...
-constexpr double kMaxTurn = 0.1 * kDeg;        // ... and 0.1 degree between checked poses
-constexpr double kTremorPos = 0.5 * kMm;       // documented tremor, RMS per axis
-constexpr double kTremorRot = 0.5 * kDeg;      // documented tremor, RMS per rotation-vector axis
+constexpr double kMaxStep = 0.1 * kMm;     // dense checks: at most 0.1 mm ...
+constexpr double kMaxTurn = 0.1 * kDeg;    // ... and 0.1 degree between checked poses
+constexpr double kTremorPos = 0.5 * kMm;   // documented tremor, RMS per axis
+constexpr double kTremorRot = 0.5 * kDeg;  // documented tremor, RMS per rotation-vector axis
 constexpr double kRate = 30.0;
 
 using namespace scene_test_support;
-
 
 // Number of intervals so that consecutive checked poses are at most kMaxStep and kMaxTurn
 // apart (the position moves uniformly with s, slerp turns uniformly with s).
@@ -138,8 +136,8 @@ TEST_P(Scene, LoadsWithItsPartsAndValidStartAndGoal) {
 TEST_P(Scene, StraightStartToGoalMotionCollides) {
   const Motion m = check_dense(scene_.p, {start_, goal_});
   EXPECT_GT(m.collisions, 0u) << "the straight motion from start to goal must not be free";
-  std::printf("[ %s ] straight start-to-goal: %zu of %zu checked poses collide\n",
-              GetParam().name, m.collisions, m.checks);
+  std::printf("[ %s ] straight start-to-goal: %zu of %zu checked poses collide\n", GetParam().name,
+              m.collisions, m.checks);
 }
 
 TEST_P(Scene, TruePathRunsFromStartToGoalInsideTheBounds) {
@@ -242,13 +240,15 @@ TEST_P(Scene, DemoHasSomeCollidingPoses) {
   std::printf("[ %s ] demo: %zu of %zu poses collide\n", GetParam().name, bad, demo.size());
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ExampleScenes, Scene,
-    ::testing::Values(SceneCase{"l_insertion", {"G"}, "L"},
-                      SceneCase{"tenon_insertion",
-                                {"base", "mortise_a", "backstop", "mortise_b"}, "tenon"},
-                      SceneCase{"offset_peg", {"housing"}, "peg"}),
-    [](const ::testing::TestParamInfo<SceneCase> &info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(ExampleScenes, Scene,
+                         ::testing::Values(SceneCase{"l_insertion", {"G"}, "L"},
+                                           SceneCase{"tenon_insertion",
+                                                     {"base", "mortise_a", "backstop", "mortise_b"},
+                                                     "tenon"},
+                                           SceneCase{"offset_peg", {"housing"}, "peg"}),
+                         [](const ::testing::TestParamInfo<SceneCase> &info) {
+                           return std::string(info.param.name);
+                         });
 
 // --------------------------------------------------------------------------------------
 // The obvious ways in fail
@@ -292,8 +292,8 @@ TEST(LInsertion, HorizontalDropIntoTheGrooveCollidesAtEveryX) {
   const std::vector<double> free_x =
       free_drops(s.p, -50 * kMm, 138 * kMm, 0.1 * kMm, 20 * kMm, goal[2], 0.25 * kMm, &columns);
   EXPECT_EQ(columns, 1881u);
-  EXPECT_TRUE(free_x.empty()) << free_x.size() << " free drops, the first at x = "
-                              << free_x.front() / kMm << " mm";
+  EXPECT_TRUE(free_x.empty()) << free_x.size()
+                              << " free drops, the first at x = " << free_x.front() / kMm << " mm";
   // The goal itself is free: it is the way down, not the goal, that is blocked.
   EXPECT_FALSE(colliding(s.p, goal));
 }
@@ -310,8 +310,13 @@ TEST(LInsertion, ToeFirstEntryNeedsATiltWithinANarrowBand) {
   auto pose_at_tilt = [](double deg) {
     const double a = deg * kDeg, xt = 95 * kMm, zt = 0.2 * kMm + 5.5 * kMm * std::tan(a);
     // origin = toe - R_y(a) (50 mm, 0, 0); R_y(a) tips the toe down
-    return Pose{xt - 50 * kMm * std::cos(a), 0, zt + 50 * kMm * std::sin(a), std::cos(a / 2), 0,
-                std::sin(a / 2), 0};
+    return Pose{xt - 50 * kMm * std::cos(a),
+                0,
+                zt + 50 * kMm * std::sin(a),
+                std::cos(a / 2),
+                0,
+                std::sin(a / 2),
+                0};
   };
   for (double deg : {0.0, 2.0, 4.0, 4.8, 7.2, 8.0, 10.0, 20.0})
     EXPECT_TRUE(colliding(s.p, pose_at_tilt(deg))) << deg << " degrees";
@@ -331,11 +336,11 @@ TEST(TenonInsertion, LevelTenonLoweredFromAboveCollidesAtEveryX) {
   ASSERT_EQ(goal[3], 1.0);
   ASSERT_NEAR(goal[2], 30 * kMm, 1e-9);
   size_t columns = 0;
-  const std::vector<double> free_x = free_drops(s.p, -100 * kMm, 200 * kMm, 0.25 * kMm,
-                                                110 * kMm, goal[2], 0.25 * kMm, &columns);
+  const std::vector<double> free_x =
+      free_drops(s.p, -100 * kMm, 200 * kMm, 0.25 * kMm, 110 * kMm, goal[2], 0.25 * kMm, &columns);
   EXPECT_EQ(columns, 1201u);
-  EXPECT_TRUE(free_x.empty()) << free_x.size() << " free drops, the first at x = "
-                              << free_x.front() / kMm << " mm";
+  EXPECT_TRUE(free_x.empty()) << free_x.size()
+                              << " free drops, the first at x = " << free_x.front() / kMm << " mm";
 }
 
 TEST(TenonInsertion, LevelTenonOnTheAxisIsTrappedBetweenBackstopAndB) {
@@ -366,11 +371,11 @@ TEST(OffsetPeg, UprightPegLoweredFromAboveCollidesAtEveryX) {
   ASSERT_EQ(goal[3], 1.0);
   ASSERT_NEAR(goal[2], -19.5 * kMm, 1e-9);
   size_t columns = 0;
-  const std::vector<double> free_x = free_drops(s.p, -20 * kMm, 60 * kMm, 0.25 * kMm,
-                                                55 * kMm, goal[2], 0.25 * kMm, &columns);
+  const std::vector<double> free_x =
+      free_drops(s.p, -20 * kMm, 60 * kMm, 0.25 * kMm, 55 * kMm, goal[2], 0.25 * kMm, &columns);
   EXPECT_EQ(columns, 321u);
-  EXPECT_TRUE(free_x.empty()) << free_x.size() << " free drops, the first at x = "
-                              << free_x.front() / kMm << " mm";
+  EXPECT_TRUE(free_x.empty()) << free_x.size()
+                              << " free drops, the first at x = " << free_x.front() / kMm << " mm";
 }
 
 TEST(OffsetPeg, PegMustBeWhollyInTheCavityToCrossIt) {

@@ -45,7 +45,8 @@ fcl::Transform3d to_fcl(const Pose &p) {
 
 Pose from_fcl(const fcl::Transform3d &t) {
   const Eigen::Quaterniond q(t.linear());
-  return {t.translation().x(), t.translation().y(), t.translation().z(), q.w(), q.x(), q.y(), q.z()};
+  return {
+      t.translation().x(), t.translation().y(), t.translation().z(), q.w(), q.x(), q.y(), q.z()};
 }
 
 Pose pose_of(const json &a) {
@@ -108,14 +109,15 @@ std::shared_ptr<Bvh> object_of(const std::string &task, double *radius) {
   const json s = json::parse(std::ifstream(scene_path));
   EXPECT_EQ(s.value("units", "m"), "m") << scene_path;
   EXPECT_FALSE(s.at("object").contains("mesh_pose")) << scene_path;
-  const std::string mesh_path =
-      scene_path.substr(0, scene_path.rfind('/') + 1) + s.at("object").at("mesh").get<std::string>();
+  const std::string mesh_path = scene_path.substr(0, scene_path.rfind('/') + 1) +
+                                s.at("object").at("mesh").get<std::string>();
   MeshHandle mesh;
   EXPECT_EQ(dp_mesh_load(mesh_path.c_str(), nullptr, &mesh.p), DP_OK) << dp_last_error();
   return mesh.p ? to_bvh(mesh.p, radius) : nullptr;
 }
 
-bool meshes_collide(const Bvh &a, const fcl::Transform3d &ta, const Bvh &b, const fcl::Transform3d &tb) {
+bool meshes_collide(const Bvh &a, const fcl::Transform3d &ta, const Bvh &b,
+                    const fcl::Transform3d &tb) {
   const fcl::CollisionRequestd request(1, false);
   fcl::CollisionResultd result;
   fcl::collide(&a, ta, &b, tb, request, result);
@@ -123,7 +125,9 @@ bool meshes_collide(const Bvh &a, const fcl::Transform3d &ta, const Bvh &b, cons
 }
 
 // |dp| + r theta: how far any point of an object of radius r moves, at most.
-double motion(const Pose &a, const Pose &b, double r) { return distance(a, b) + r * turn_angle(a, b); }
+double motion(const Pose &a, const Pose &b, double r) {
+  return distance(a, b) + r * turn_angle(a, b);
+}
 
 int seeds_per_task() { return dp::built_with_asan ? 2 : 20; }
 
@@ -156,7 +160,8 @@ TEST_P(ShippedTask, EverySeedGivesAnExecutableCollisionFreeTrajectory) {
     const Pose world_T_base = pose_of(tj.at("world_T_base"));
     const Pose object_T_tool = pose_of(tj.at("grasp").at("object_T_tool"));
     const fcl::Transform3d tool_T_object = to_fcl(object_T_tool).inverse();
-    const double v_scale = tj.at("scaling").at("velocity"), a_scale = tj.at("scaling").at("acceleration");
+    const double v_scale = tj.at("scaling").at("velocity"),
+                 a_scale = tj.at("scaling").at("acceleration");
     const size_t dof = tj.at("joint_names").size();
     ASSERT_EQ(dof, dp_robot_dof(robot));
     std::vector<double> vmax, amax;
@@ -170,7 +175,8 @@ TEST_P(ShippedTask, EverySeedGivesAnExecutableCollisionFreeTrajectory) {
 
     const auto object_at = [&](const std::vector<double> &q) {
       Pose base_T_tool;
-      EXPECT_EQ(dp_robot_fk(robot, q.data(), q.size(), base_T_tool.data()), DP_OK) << dp_last_error();
+      EXPECT_EQ(dp_robot_fk(robot, q.data(), q.size(), base_T_tool.data()), DP_OK)
+          << dp_last_error();
       return from_fcl(to_fcl(world_T_base) * to_fcl(base_T_tool) * tool_T_object);
     };
     const auto object_free = [&](const Pose &p, std::string *hit) {
@@ -236,11 +242,12 @@ TEST_P(ShippedTask, EverySeedGivesAnExecutableCollisionFreeTrajectory) {
           for (size_t j = 0; j < dof; ++j) qs[j] = prev[j] + u * (q[j] - prev[j]);
           std::string hit;
           ASSERT_TRUE(object_free(object_at(qs), &hit))
-              << "between points " << i - 1 << " and " << i << " (u = " << u << "): the object touches "
-              << hit;
+              << "between points " << i - 1 << " and " << i << " (u = " << u
+              << "): the object touches " << hit;
           ++object_checks;
           if (s == n || s % robot_every == 0) {
-            ASSERT_TRUE(robot_free(qs)) << "between points " << i - 1 << " and " << i << " (u = " << u << ")";
+            ASSERT_TRUE(robot_free(qs))
+                << "between points " << i - 1 << " and " << i << " (u = " << u << ")";
             ++robot_checks;
           }
         }
@@ -260,8 +267,11 @@ TEST_P(ShippedTask, EverySeedGivesAnExecutableCollisionFreeTrajectory) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Tasks, ShippedTask,
-                         ::testing::Values("l_insertion_csv", "l_insertion_mesh_csv", "offset_peg_csv",
-                                           "tenon_insertion_csv", "tenon_rolled_csv", "twisted_puzzle_csv"),
-                         [](const ::testing::TestParamInfo<const char *> &info) { return std::string(info.param); });
+                         ::testing::Values("l_insertion_csv", "l_insertion_mesh_csv",
+                                           "offset_peg_csv", "tenon_insertion_csv",
+                                           "tenon_rolled_csv", "twisted_puzzle_csv"),
+                         [](const ::testing::TestParamInfo<const char *> &info) {
+                           return std::string(info.param);
+                         });
 
 }  // namespace

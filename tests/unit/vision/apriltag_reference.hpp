@@ -16,8 +16,8 @@
 namespace dp::vision {
 
 // The photos' base names (NAME.jpg and NAME.txt).
-inline const char *const kAprilTagPhotos[] = {"33369213973_9d9bb4cc96_c", "34085369442_304b6bafd9_c",
-                                              "34139872896_defdb2f8d9_c"};
+inline const char *const kAprilTagPhotos[] = {
+    "33369213973_9d9bb4cc96_c", "34085369442_304b6bafd9_c", "34139872896_defdb2f8d9_c"};
 
 struct AprilTagReference {
   int id;
@@ -49,18 +49,21 @@ struct Recall {
   double worst_corner_px = 0;
 };
 
-inline Recall recall_of(const std::vector<MarkerDetection> &found, const std::vector<AprilTagReference> &reference) {
+inline Recall recall_of(const std::vector<MarkerDetection> &found,
+                        const std::vector<AprilTagReference> &reference) {
   Recall r;
   r.reference = reference.size();
   std::vector<bool> used(reference.size(), false);
   for (const MarkerDetection &d : found) {
-    const cv::Point2d c = 0.25 * cv::Point2d(d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
+    const cv::Point2d c =
+        0.25 * cv::Point2d(d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
     size_t best = reference.size();
     double best_d = 3.0;  // px between centres
     for (size_t i = 0; i < reference.size(); ++i) {
       const auto &q = reference[i].corners;
       const cv::Point2d rc = 0.25 * (q[0] + q[1] + q[2] + q[3]) - cv::Point2d(0.5, 0.5);
-      if (!used[i] && reference[i].id == d.id && cv::norm(rc - c) < best_d) best_d = cv::norm(rc - c), best = i;
+      if (!used[i] && reference[i].id == d.id && cv::norm(rc - c) < best_d)
+        best_d = cv::norm(rc - c), best = i;
     }
     if (best == reference.size()) {
       ++r.unmatched_detections;

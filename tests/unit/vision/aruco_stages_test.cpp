@@ -2,15 +2,16 @@
 // and corners bit for bit on the shared real photos, rendered frames, noise and
 // a textured image of many small squares, for every refinement it replaces; the stages
 // stop when asked, and a detection abandoned on its worker ends (core/worker.hpp).
+#include "vision/aruco_stages.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstring>
 #include <opencv2/aruco.hpp>
 
-#include "test_support.hpp"
-#include "vision/aruco_stages.hpp"
 #include "core/worker.hpp"
+#include "test_support.hpp"
 #include "vision/detector.hpp"
 #include "vision/image_input.hpp"
 
@@ -25,13 +26,15 @@ const std::string kContrib = "markers/opencv_contrib_4.6.0/";
 // 1024 px, where OpenCV's detectMarkers took 85 s).
 cv::Mat textured_squares(int side) {
   static const unsigned char pattern[50] = {
-      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x29, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x69, 0x4d, 0x72,
-      0x97, 0xbc, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x73, 0x73,
-      0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xff, 0xff};
+      0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x29, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff,
+      0xff, 0x69, 0x4d, 0x72, 0x97, 0xbc, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73, 0x73,
+      0x73, 0x73, 0x73, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xff, 0xff};
   const size_t stride = static_cast<size_t>(side) + 7;
   cv::Mat m(side, side, CV_8UC1);
   for (int y = 0; y < side; ++y)
-    for (int x = 0; x < side; ++x) m.at<uint8_t>(y, x) = pattern[(static_cast<size_t>(y) * stride + x) % 50];
+    for (int x = 0; x < side; ++x)
+      m.at<uint8_t>(y, x) = pattern[(static_cast<size_t>(y) * stride + x) % 50];
   return m;
 }
 
@@ -51,8 +54,8 @@ cv::Ptr<cv::aruco::DetectorParameters> params(int method) {
 }
 
 // Same ids, same order, same corners to the last bit; returns the markers found.
-size_t expect_same_as_opencv(const cv::Mat &gray, const cv::Ptr<cv::aruco::Dictionary> &dict, int method,
-                             const std::string &what) {
+size_t expect_same_as_opencv(const cv::Mat &gray, const cv::Ptr<cv::aruco::Dictionary> &dict,
+                             int method, const std::string &what) {
   std::vector<std::vector<cv::Point2f>> corners;
   std::vector<int> ids;
   cv::aruco::detectMarkers(gray, dict, corners, ids, params(method));
@@ -63,23 +66,30 @@ size_t expect_same_as_opencv(const cv::Mat &gray, const cv::Ptr<cv::aruco::Dicti
     EXPECT_EQ(mine.corners[i].size(), 4u);
     EXPECT_EQ(std::memcmp(mine.corners[i].data(), corners[i].data(), 4 * sizeof(cv::Point2f)), 0)
         << what << ", refinement " << method << ", marker " << i << " (id " << ids[i] << "): ("
-        << mine.corners[i][0].x << ", " << mine.corners[i][0].y << ") against OpenCV's (" << corners[i][0].x << ", "
-        << corners[i][0].y << ")";
+        << mine.corners[i][0].x << ", " << mine.corners[i][0].y << ") against OpenCV's ("
+        << corners[i][0].x << ", " << corners[i][0].y << ")";
   }
   return ids.size();
 }
 
 TEST(ArucoStages, SameMarkersAsOpenCVOnTheRealPhotos) {
   DP_SHARED_FILE(custom, kContrib + "tutorial_dict.yml");
-  const cv::Ptr<cv::aruco::Dictionary> d6 = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250);
+  const cv::Ptr<cv::aruco::Dictionary> d6 =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250);
   const cv::Ptr<cv::aruco::Dictionary> tutorial = dictionary_from_file(custom).dict;
-  const cv::Ptr<cv::aruco::Dictionary> april = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
+  const cv::Ptr<cv::aruco::Dictionary> april =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
   const std::vector<std::pair<std::string, cv::Ptr<cv::aruco::Dictionary>>> photos = {
-      {kContrib + "singlemarkersoriginal.jpg", d6}, {kContrib + "gboriginal.png", tutorial},
-      {kContrib + "choriginal.jpg", d6},            {kContrib + "chocclusion_original.jpg", d6},
-      {kContrib + "diamondmarkers.png", tutorial},  {kContrib + "img_00.jpg", d6},
-      {kContrib + "img_02.jpg", d6},                {kContrib + "img_03.jpg", d6},
-      {kContrib + "board.jpg", d6},                 {kContrib + "charucoboard.jpg", d6},
+      {kContrib + "singlemarkersoriginal.jpg", d6},
+      {kContrib + "gboriginal.png", tutorial},
+      {kContrib + "choriginal.jpg", d6},
+      {kContrib + "chocclusion_original.jpg", d6},
+      {kContrib + "diamondmarkers.png", tutorial},
+      {kContrib + "img_00.jpg", d6},
+      {kContrib + "img_02.jpg", d6},
+      {kContrib + "img_03.jpg", d6},
+      {kContrib + "board.jpg", d6},
+      {kContrib + "charucoboard.jpg", d6},
       {"markers/apriltag/33369213973_9d9bb4cc96_c.jpg", april},
       {"markers/apriltag/34085369442_304b6bafd9_c.jpg", april},
       {"markers/apriltag/34139872896_defdb2f8d9_c.jpg", april}};
@@ -87,7 +97,8 @@ TEST(ArucoStages, SameMarkersAsOpenCVOnTheRealPhotos) {
   for (const auto &[relative, dict] : photos) {
     DP_SHARED_FILE(path, relative);
     const cv::Mat gray = load_gray_image(path);
-    for (int method : {cv::aruco::CORNER_REFINE_NONE, cv::aruco::CORNER_REFINE_SUBPIX, cv::aruco::CORNER_REFINE_CONTOUR})
+    for (int method : {cv::aruco::CORNER_REFINE_NONE, cv::aruco::CORNER_REFINE_SUBPIX,
+                       cv::aruco::CORNER_REFINE_CONTOUR})
       markers += expect_same_as_opencv(gray, dict, method, relative);
   }
   // 6 + 35 + 17 + 13 + 10 + 17 + 16 + 17 + 35 + 17 + 11 + 4 + 7 markers, three times.
@@ -97,22 +108,27 @@ TEST(ArucoStages, SameMarkersAsOpenCVOnTheRealPhotos) {
 TEST(ArucoStages, SameMarkersAsOpenCVOnRenderedFrames) {
   // The example recording (examples/recordings/l_insertion): rendered frames of two
   // cameras with noise, blur and the occluding hand.
-  const cv::Ptr<cv::aruco::Dictionary> d5 = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_5X5_100);
+  const cv::Ptr<cv::aruco::Dictionary> d5 =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_5X5_100);
   size_t markers = 0;
   for (const char *camera : {"camera0", "camera1"})
-    for (const char *frame : {"frame_0002.jpg", "frame_0039.jpg", "frame_0056.jpg", "frame_0080.jpg"}) {
-      const std::string path =
-          std::string(DEMOPLAN_SOURCE_DIR) + "/examples/recordings/l_insertion/" + camera + "/" + frame;
+    for (const char *frame :
+         {"frame_0002.jpg", "frame_0039.jpg", "frame_0056.jpg", "frame_0080.jpg"}) {
+      const std::string path = std::string(DEMOPLAN_SOURCE_DIR) +
+                               "/examples/recordings/l_insertion/" + camera + "/" + frame;
       const cv::Mat gray = load_gray_image(path);
-      for (int method : {cv::aruco::CORNER_REFINE_NONE, cv::aruco::CORNER_REFINE_SUBPIX, cv::aruco::CORNER_REFINE_CONTOUR})
+      for (int method : {cv::aruco::CORNER_REFINE_NONE, cv::aruco::CORNER_REFINE_SUBPIX,
+                         cv::aruco::CORNER_REFINE_CONTOUR})
         markers += expect_same_as_opencv(gray, d5, method, path);
     }
   EXPECT_GT(markers, 50u);
 }
 
 TEST(ArucoStages, SameResultAsOpenCVOnNoiseAndTexture) {
-  const cv::Ptr<cv::aruco::Dictionary> d6 = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250);
-  const cv::Ptr<cv::aruco::Dictionary> april = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
+  const cv::Ptr<cv::aruco::Dictionary> d6 =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250);
+  const cv::Ptr<cv::aruco::Dictionary> april =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
   for (int method : {cv::aruco::CORNER_REFINE_NONE, cv::aruco::CORNER_REFINE_CONTOUR}) {
     expect_same_as_opencv(noise(256), d6, method, "noise");
     // 256 px: OpenCV itself takes a fraction of a second here (minutes at 1024).
@@ -121,7 +137,8 @@ TEST(ArucoStages, SameResultAsOpenCVOnNoiseAndTexture) {
 }
 
 TEST(ArucoStages, StopsWhenAsked) {
-  const cv::Ptr<cv::aruco::Dictionary> april = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
+  const cv::Ptr<cv::aruco::Dictionary> april =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
   const cv::Mat texture = textured_squares(512);
   for (int method : {cv::aruco::CORNER_REFINE_NONE, cv::aruco::CORNER_REFINE_APRILTAG}) {
     // The candidate stages ask thousands of times on this image (its contours and
@@ -138,8 +155,10 @@ TEST(ArucoStages, StopsWhenAsked) {
       EXPECT_EQ(e.status(), DP_ERR_CANCELLED);
       EXPECT_NE(std::string(e.what()).find("abandoned"), std::string::npos);
     }
-    if (method == cv::aruco::CORNER_REFINE_APRILTAG) EXPECT_EQ(asked, 2);
-    else EXPECT_GE(asked, 20);
+    if (method == cv::aruco::CORNER_REFINE_APRILTAG)
+      EXPECT_EQ(asked, 2);
+    else
+      EXPECT_GE(asked, 20);
   }
   // The tracker's detector passes the stop on (and keeps its tracks): to these stages
   // with OpenCV's search, to the one AprilTag library call (asked before and after it).
@@ -178,22 +197,24 @@ TEST(DetectionWorker, AbandonedDetectionEnds) {
     EXPECT_NE(std::string(e.what()).find("detecting markers"), std::string::npos) << e.what();
   }
   EXPECT_EQ(polls, 3);
-  EXPECT_GE(on_poll, 2);     // at every poll but the first (before the start)
-  wait_for_workers();        // returns: the abandoned worker stopped at a step
+  EXPECT_GE(on_poll, 2);  // at every poll but the first (before the start)
+  wait_for_workers();     // returns: the abandoned worker stopped at a step
   EXPECT_EQ(workers_running(), 0u);
 
   // Its result and its errors come back when it is not stopped; on_poll runs once after.
   CallLimits none;
   on_poll = 0;
-  const Found found = run_on_worker(std::function<Found(const Abandoned &)>([](const Abandoned &) { return Found(3); }),
-                                    none, "counting", [&on_poll] { ++on_poll; });
+  const Found found = run_on_worker(
+      std::function<Found(const Abandoned &)>([](const Abandoned &) { return Found(3); }), none,
+      "counting", [&on_poll] { ++on_poll; });
   EXPECT_EQ(found.size(), 3u);
   EXPECT_GE(on_poll, 1);
-  EXPECT_THROW(run_on_worker(std::function<Found(const Abandoned &)>([](const Abandoned &) -> Found {
-                               throw Error(DP_ERR_PARSE, "from the worker");
-                             }),
-                             none, "failing"),
-               Error);
+  EXPECT_THROW(
+      run_on_worker(std::function<Found(const Abandoned &)>([](const Abandoned &) -> Found {
+                      throw Error(DP_ERR_PARSE, "from the worker");
+                    }),
+                    none, "failing"),
+      Error);
   wait_for_workers();
   EXPECT_EQ(workers_running(), 0u);
 }

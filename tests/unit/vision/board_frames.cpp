@@ -19,12 +19,14 @@ BoardFrames make() {
   // World: z up. Cameras 0.5-0.6 m in front (-y) of the board's mean position, spread
   // 0.35 m sideways and 0.1 m in height, looking at it.
   const Eigen::Vector3d target(0, 0, 0);
-  const double xs[3] = {-0.18, 0.02, 0.20}, zs[3] = {0.08, -0.03, 0.05}, ys[3] = {-0.55, -0.60, -0.50};
+  const double xs[3] = {-0.18, 0.02, 0.20}, zs[3] = {0.08, -0.03, 0.05},
+               ys[3] = {-0.55, -0.60, -0.50};
   for (int c = 0; c < 3; ++c) {
     Camera cam;
     cam.name = "board camera " + std::to_string(c);
     cam.size = {800, 600};
-    cam.K = cv::Matx33d(640 + 25 * c, 0, 399.5 + 6 * c - 5, 0, 642 + 25 * c, 299.5 - 4 * c + 3, 0, 0, 1);
+    cam.K = cv::Matx33d(640 + 25 * c, 0, 399.5 + 6 * c - 5, 0, 642 + 25 * c, 299.5 - 4 * c + 3, 0,
+                        0, 1);
     cam.dist = {-0.12 + 0.04 * c, 0.08, 0.0005, -0.0003, -0.02};
     cam.world_T_camera = render::look_at({xs[c], ys[c], zs[c]}, target);
     b.cameras.push_back(cam);
@@ -41,10 +43,12 @@ BoardFrames make() {
   const double tilt_z[12] = {0, 0, 0, 30, -30, 20, -20, -20, 25, -35, 35, 10};
   const double spin[12] = {0, 10, -10, 5, -5, 20, -15, 0, 12, -20, 8, -6};
   for (int f = 0; f < 12; ++f) {
-    const Eigen::Vector3d centre(0.03 * std::sin(1.3 * f), 0.06 * std::cos(0.9 * f), 0.03 * std::cos(1.7 * f));
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(tilt_z[f] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                              Eigen::AngleAxisd(tilt_x[f] * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix() *
-                              Eigen::AngleAxisd(spin[f] * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix() * base;
+    const Eigen::Vector3d centre(0.03 * std::sin(1.3 * f), 0.06 * std::cos(0.9 * f),
+                                 0.03 * std::cos(1.7 * f));
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(tilt_z[f] * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+        Eigen::AngleAxisd(tilt_x[f] * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+        Eigen::AngleAxisd(spin[f] * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix() * base;
     Isometry T = Isometry::Identity();
     T.linear() = R;
     T.translation() = centre - R * Eigen::Vector3d(w / 2, h / 2, 0);
@@ -66,7 +70,8 @@ BoardFrames make() {
       o.blur_sigma_px = 0.6;
       o.seed = 100 * c + f;
       o.lighting.gain = 1.0 + 0.1 * std::sin(static_cast<double>(f + c));
-      b.images.back().push_back(renderer.render({backdrop, render::charuco_plane(board, b.world_T_boards[f])}, o));
+      b.images.back().push_back(
+          renderer.render({backdrop, render::charuco_plane(board, b.world_T_boards[f])}, o));
     }
   }
   return b;

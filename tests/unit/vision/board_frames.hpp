@@ -12,9 +12,9 @@ namespace dp::vision::test {
 
 struct BoardFrames {
   CharucoSpec spec;
-  std::vector<Camera> cameras;                 // the truth, world_T_camera included
-  std::vector<Isometry> world_T_boards;        // per frame
-  std::vector<std::vector<cv::Mat>> images;    // [camera][frame], 8-bit grey, 800x600
+  std::vector<Camera> cameras;               // the truth, world_T_camera included
+  std::vector<Isometry> world_T_boards;      // per frame
+  std::vector<std::vector<cv::Mat>> images;  // [camera][frame], 8-bit grey, 800x600
 };
 
 const BoardFrames &board_frames();

@@ -1,6 +1,8 @@
 // Rig calibration on rendered ChArUco views with known intrinsics and extrinsics: the
 // renderer's board, OpenCV's intrinsics per camera, the bundle-adjusted extrinsics, and
 // the C entry point with its files.
+#include "vision/calibration.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,7 +11,6 @@
 #include "board_frames.hpp"
 #include "demoplan.h"
 #include "test_support.hpp"
-#include "vision/calibration.hpp"
 #include "vision/object_pose.hpp"
 #include "vision/rig.hpp"
 
@@ -79,9 +80,11 @@ TEST(Calibration, RecoversIntrinsicsAndExtrinsicsOfARenderedRig) {
     EXPECT_LT(rig.cameras[c].rig_rms_px, 0.25) << c;
     // world = camera 0: compare camera 0 -> camera c with the truth.
     const Isometry truth_0_T_c = world0.inverse() * truth.world_T_camera;
-    EXPECT_LT(1000 * (est.world_T_camera.translation() - truth_0_T_c.translation()).norm(), 2.0) << c;
+    EXPECT_LT(1000 * (est.world_T_camera.translation() - truth_0_T_c.translation()).norm(), 2.0)
+        << c;
     EXPECT_LT(kDeg * rotation_distance(est.world_T_camera, truth_0_T_c), 0.1) << c;
-    RecordProperty("camera" + std::to_string(c) + "_rig_rms_px", std::to_string(rig.cameras[c].rig_rms_px));
+    RecordProperty("camera" + std::to_string(c) + "_rig_rms_px",
+                   std::to_string(rig.cameras[c].rig_rms_px));
   }
   EXPECT_TRUE(rig.cameras[0].camera.world_T_camera.isApprox(Isometry::Identity()));
   EXPECT_LE(rig.bundle.final_rms_px, rig.bundle.initial_rms_px);
@@ -105,16 +108,21 @@ TEST(Calibration, BundleAdjustmentRepairsPerturbedExtrinsics) {
       obs.push_back({c, f, views()[c][f].object_points, views()[c][f].pixels});
   // The gauge: camera 0 stays where it is; perturb the others and the boards.
   for (size_t c = 1; c < 3; ++c) {
-    cams[c].world_T_camera.translation() += Eigen::Vector3d(0.02, -0.015, 0.01) * static_cast<double>(c);
-    cams[c].world_T_camera.linear() = cams[c].world_T_camera.linear() *
-                                      Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    cams[c].world_T_camera.translation() +=
+        Eigen::Vector3d(0.02, -0.015, 0.01) * static_cast<double>(c);
+    cams[c].world_T_camera.linear() =
+        cams[c].world_T_camera.linear() *
+        Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   }
   for (Isometry &T : boards) T.translation() += Eigen::Vector3d(0.01, 0.01, -0.01);
   const BundleResult r = adjust_rig(cams, boards, obs);
   EXPECT_GT(r.initial_rms_px, 20.0);
   EXPECT_LT(r.final_rms_px, 0.2);
   for (size_t c = 1; c < 3; ++c) {
-    EXPECT_LT(1000 * (cams[c].world_T_camera.translation() - b.cameras[c].world_T_camera.translation()).norm(), 1.0);
+    EXPECT_LT(
+        1000 * (cams[c].world_T_camera.translation() - b.cameras[c].world_T_camera.translation())
+                   .norm(),
+        1.0);
     EXPECT_LT(kDeg * rotation_distance(cams[c].world_T_camera, b.cameras[c].world_T_camera), 0.05);
   }
   EXPECT_TRUE(cams[0].world_T_camera.isApprox(b.cameras[0].world_T_camera));
@@ -126,7 +134,8 @@ TEST(Calibration, BadRigsAreRejectedWithTheirReason) {
   auto split = views();
   for (size_t f = 0; f < 6; ++f) split[2][f] = CharucoView();
   for (size_t f = 6; f < 12; ++f) split[0][f] = split[1][f] = CharucoView();
-  EXPECT_DP_ERROR(calibrate_rig(split, sizes(b), options()), DP_ERR_INVALID_ARGUMENT, "camera 2 never sees");
+  EXPECT_DP_ERROR(calibrate_rig(split, sizes(b), options()), DP_ERR_INVALID_ARGUMENT,
+                  "camera 2 never sees");
   // Too few views for camera 1's intrinsics.
   auto few = views();
   for (size_t f = 2; f < 12; ++f) few[1][f] = CharucoView();
@@ -157,7 +166,8 @@ TEST(Calibration, CEntryPointWritesARigFileThatLoads) {
     EXPECT_EQ(total, 36);
     *static_cast<long *>(user) = static_cast<long>(done);
   };
-  ASSERT_EQ(dp_calibrate_rig(paths.data(), 3, &def, out_dir.c_str(), progress, &last, out), DP_OK) << dp_last_error();
+  ASSERT_EQ(dp_calibrate_rig(paths.data(), 3, &def, out_dir.c_str(), progress, &last, out), DP_OK)
+      << dp_last_error();
   EXPECT_EQ(last, 36);
   const RigCalibration direct = calibrate_rig(views(), sizes(b), options());
   for (size_t c = 0; c < 3; ++c) {
@@ -165,7 +175,8 @@ TEST(Calibration, CEntryPointWritesARigFileThatLoads) {
     EXPECT_EQ(out[c].views, 12);
     EXPECT_NEAR(out[c].camera_matrix[0], direct.cameras[c].camera.K(0, 0), 1e-6);
     EXPECT_NEAR(out[c].rig_rms_px, direct.cameras[c].rig_rms_px, 1e-9);
-    EXPECT_NEAR(out[c].world_T_camera[0], direct.cameras[c].camera.world_T_camera.translation().x(), 1e-9);
+    EXPECT_NEAR(out[c].world_T_camera[0], direct.cameras[c].camera.world_T_camera.translation().x(),
+                1e-9);
   }
   // The rig file is the capture's: calibrations and poses load back.
   const auto rig = load_rig(out_dir + "/rig.json");

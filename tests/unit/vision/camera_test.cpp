@@ -75,37 +75,49 @@ TEST(Camera, CorruptFilesAreParseErrors) {
   EXPECT_DP_ERROR(load_camera(write_temp("binary.yml", std::string("\x89PNG\r\n\x1a\n\0\0", 10))),
                   DP_ERR_PARSE, "binary.yml");
   const std::string truncated = std::string(kValidYaml).substr(0, 180);
-  EXPECT_DP_ERROR(load_camera(write_temp("truncated.yml", truncated)), DP_ERR_PARSE, "truncated.yml");
+  EXPECT_DP_ERROR(load_camera(write_temp("truncated.yml", truncated)), DP_ERR_PARSE,
+                  "truncated.yml");
 }
 
 TEST(Camera, MissingOrMisshapenFieldsAreNamed) {
   EXPECT_DP_ERROR(load_camera(write_temp("nok.yml", yaml_with("camera_matrix", "camera_matri"))),
                   DP_ERR_PARSE, "camera_matrix");
-  EXPECT_DP_ERROR(load_camera(write_temp("nodist.yml", yaml_with("distortion_coefficients", "dist"))),
-                  DP_ERR_PARSE, "distortion_coefficients");
-  EXPECT_DP_ERROR(load_camera(write_temp("now.yml", yaml_with("image_width: 640", "image_widht: 640"))),
-                  DP_ERR_PARSE, "image_width");
-  EXPECT_DP_ERROR(load_camera(write_temp("k32.yml", yaml_with("rows: 3\n   cols: 3\n   dt: d\n   data: [ 500., 0., 320., 0., 510., 240., 0., 0., 1. ]",
-                                                             "rows: 3\n   cols: 2\n   dt: d\n   data: [ 500., 0., 320., 0., 510., 240. ]"))),
-                  DP_ERR_PARSE, "expected 3x3");
-  EXPECT_DP_ERROR(load_camera(write_temp("d3.yml", yaml_with("cols: 5\n   dt: d\n   data: [ 0.1, -0.2, 0., 0., 0.05 ]",
-                                                             "cols: 3\n   dt: d\n   data: [ 0.1, -0.2, 0. ]"))),
+  EXPECT_DP_ERROR(
+      load_camera(write_temp("nodist.yml", yaml_with("distortion_coefficients", "dist"))),
+      DP_ERR_PARSE, "distortion_coefficients");
+  EXPECT_DP_ERROR(
+      load_camera(write_temp("now.yml", yaml_with("image_width: 640", "image_widht: 640"))),
+      DP_ERR_PARSE, "image_width");
+  EXPECT_DP_ERROR(
+      load_camera(write_temp(
+          "k32.yml",
+          yaml_with("rows: 3\n   cols: 3\n   dt: d\n   data: [ 500., 0., 320., 0., 510., 240., 0., "
+                    "0., 1. ]",
+                    "rows: 3\n   cols: 2\n   dt: d\n   data: [ 500., 0., 320., 0., 510., 240. ]"))),
+      DP_ERR_PARSE, "expected 3x3");
+  EXPECT_DP_ERROR(load_camera(write_temp(
+                      "d3.yml", yaml_with("cols: 5\n   dt: d\n   data: [ 0.1, -0.2, 0., 0., 0.05 ]",
+                                          "cols: 3\n   dt: d\n   data: [ 0.1, -0.2, 0. ]"))),
                   DP_ERR_PARSE, "3 distortion coefficients");
 }
 
 TEST(Camera, ImpossibleValuesAreRejected) {
-  EXPECT_DP_ERROR(load_camera(write_temp("fx.yml", yaml_with("500.", "-500."))), DP_ERR_OUT_OF_RANGE, "fx");
+  EXPECT_DP_ERROR(load_camera(write_temp("fx.yml", yaml_with("500.", "-500."))),
+                  DP_ERR_OUT_OF_RANGE, "fx");
   EXPECT_DP_ERROR(load_camera(write_temp("nan.yml", yaml_with("510.", ".nan"))), DP_ERR_NOT_FINITE,
                   "camera_matrix");
-  EXPECT_DP_ERROR(load_camera(write_temp("size.yml", yaml_with("image_height: 480", "image_height: 0"))),
-                  DP_ERR_OUT_OF_RANGE, "0");
+  EXPECT_DP_ERROR(
+      load_camera(write_temp("size.yml", yaml_with("image_height: 480", "image_height: 0"))),
+      DP_ERR_OUT_OF_RANGE, "0");
 }
 
 TEST(Camera, ImageSizeMismatchNamesBothSizes) {
   const Camera c = example_camera();
   EXPECT_NO_THROW(require_image_size(c, {1920, 1080}, "frame 3"));
-  EXPECT_DP_ERROR(require_image_size(c, {1280, 720}, "frame 3"), DP_ERR_INVALID_ARGUMENT, "1280x720");
-  EXPECT_DP_ERROR(require_image_size(c, {1280, 720}, "frame 3"), DP_ERR_INVALID_ARGUMENT, "1920x1080");
+  EXPECT_DP_ERROR(require_image_size(c, {1280, 720}, "frame 3"), DP_ERR_INVALID_ARGUMENT,
+                  "1280x720");
+  EXPECT_DP_ERROR(require_image_size(c, {1280, 720}, "frame 3"), DP_ERR_INVALID_ARGUMENT,
+                  "1920x1080");
 }
 
 TEST(Camera, ProjectionJacobianMatchesFiniteDifferences) {

@@ -40,13 +40,16 @@ Files write_files(const render::Scenario &s, const std::string &tag) {
     for (const Marker &m : o.markers) {
       double p[7];
       pose_to7(m.object_T_marker, p);
-      markers.push_back({{"id", m.id}, {"side", m.side},
-                         {"pose", {{"xyz", {p[0], p[1], p[2]}}, {"quat_wxyz", {p[3], p[4], p[5], p[6]}}}}});
+      markers.push_back(
+          {{"id", m.id},
+           {"side", m.side},
+           {"pose", {{"xyz", {p[0], p[1], p[2]}}, {"quat_wxyz", {p[3], p[4], p[5], p[6]}}}}});
     }
     objects.push_back({{"name", o.name}, {"markers", markers}});
   }
-  f.objects = test::write_temp(tag + "_objects.json",
-                               json({{"dictionary", s.layout.dictionaries[0].name}, {"objects", objects}}).dump(1));
+  f.objects = test::write_temp(
+      tag + "_objects.json",
+      json({{"dictionary", s.layout.dictionaries[0].name}, {"objects", objects}}).dump(1));
   return f;
 }
 
@@ -68,7 +71,8 @@ TEST(CapiVision, DetectsMarkersInAFileWithTheBufferRule) {
   ASSERT_EQ(dp_detect_markers_file(path.c_str(), &def, nullptr, 0, &n), DP_OK) << dp_last_error();
   EXPECT_EQ(n, 6u);
   std::vector<dp_marker> m(3);
-  EXPECT_EQ(dp_detect_markers_file(path.c_str(), &def, m.data(), m.size(), &n), DP_ERR_BUFFER_TOO_SMALL);
+  EXPECT_EQ(dp_detect_markers_file(path.c_str(), &def, m.data(), m.size(), &n),
+            DP_ERR_BUFFER_TOO_SMALL);
   EXPECT_EQ(n, 6u);
   m.resize(n);
   ASSERT_EQ(dp_detect_markers_file(path.c_str(), &def, m.data(), m.size(), &n), DP_OK);
@@ -87,7 +91,8 @@ TEST(CapiVision, DetectsMarkersInAFileWithTheBufferRule) {
   def.refinement = 17;
   EXPECT_EQ(dp_detect_markers_file(path.c_str(), &def, nullptr, 0, &n), DP_ERR_UNKNOWN_NAME);
   EXPECT_EQ(dp_detect_markers_file("/nonexistent.png", nullptr, nullptr, 0, &n), DP_ERR_IO);
-  EXPECT_EQ(dp_detect_markers_file(path.c_str(), nullptr, nullptr, 0, nullptr), DP_ERR_NULL_POINTER);
+  EXPECT_EQ(dp_detect_markers_file(path.c_str(), nullptr, nullptr, 0, nullptr),
+            DP_ERR_NULL_POINTER);
   // A calibration of another size.
   DP_SHARED_FILE(calib, "markers/opencv_contrib_4.6.0/tutorial_camera_charuco.yml");
   dp_detect_def_init(&def);
@@ -109,7 +114,8 @@ TEST(CapiVision, DetectorChoiceAndQuality) {
   EXPECT_EQ(def.detector, DP_DETECTOR_AUTO);
   def.dictionary = "tag36h11";
   size_t n = 0;
-  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_OK) << dp_last_error();
+  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_OK)
+      << dp_last_error();
   EXPECT_EQ(n, 25u);  // the reference's 25 tags
   std::vector<dp_marker> m(n);
   std::vector<dp_marker_quality> q(n);
@@ -128,39 +134,53 @@ TEST(CapiVision, DetectorChoiceAndQuality) {
   // OpenCV's search on the same photo: fewer tags, no library quality.
   def.detector = DP_DETECTOR_OPENCV;
   size_t with_opencv = 0;
-  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &with_opencv), DP_OK);
+  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &with_opencv),
+            DP_OK);
   EXPECT_LT(with_opencv, n);
   ASSERT_GT(with_opencv, 0u);
-  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, m.data(), q.data(), n, &with_opencv), DP_OK);
+  ASSERT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, m.data(), q.data(), n, &with_opencv),
+            DP_OK);
   EXPECT_EQ(q[0].detector, DP_DETECTOR_OPENCV);
   EXPECT_EQ(q[0].hamming, -1);
   EXPECT_EQ(q[0].decision_margin, -1);
   // The library only for its families and refinements; a bad detector; image xor path.
   def.detector = DP_DETECTOR_APRILTAG;
   def.dictionary = "DICT_6X6_250";
-  EXPECT_EQ(dp_detect_markers_ex(nullptr, aruco.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
-  EXPECT_NE(std::string(dp_last_error()).find("DICT_6X6_250"), std::string::npos) << dp_last_error();
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, aruco.c_str(), &def, nullptr, nullptr, 0, &n),
+            DP_ERR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(dp_last_error()).find("DICT_6X6_250"), std::string::npos)
+      << dp_last_error();
   def.dictionary = "tag36h11";
   def.refinement = DP_CORNERS_SUBPIX;
-  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n),
+            DP_ERR_INVALID_ARGUMENT);
   def.refinement = DP_CORNERS_EDGES;
   def.detector = 9;
-  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_UNKNOWN_NAME);
-  EXPECT_NE(std::string(dp_last_error()).find("def->detector"), std::string::npos) << dp_last_error();
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n),
+            DP_ERR_UNKNOWN_NAME);
+  EXPECT_NE(std::string(dp_last_error()).find("def->detector"), std::string::npos)
+      << dp_last_error();
   dp_detect_def_init(&def);
-  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, nullptr), DP_ERR_NULL_POINTER);
-  EXPECT_EQ(dp_detect_markers_ex(nullptr, "/nonexistent.png", &def, nullptr, nullptr, 0, &n), DP_ERR_IO);
-  EXPECT_NE(std::string(dp_last_error()).find("/nonexistent.png"), std::string::npos) << dp_last_error();
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, nullptr),
+            DP_ERR_NULL_POINTER);
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, "/nonexistent.png", &def, nullptr, nullptr, 0, &n),
+            DP_ERR_IO);
+  EXPECT_NE(std::string(dp_last_error()).find("/nonexistent.png"), std::string::npos)
+      << dp_last_error();
   def.struct_size = 3;
-  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_BAD_STRUCT_SIZE);
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n),
+            DP_ERR_BAD_STRUCT_SIZE);
   dp_detect_def_init(&def);
   def.time_limit_s = NAN;
-  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_NOT_FINITE);
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, tags.c_str(), &def, nullptr, nullptr, 0, &n),
+            DP_ERR_NOT_FINITE);
   dp_detect_def_init(&def);
-  EXPECT_EQ(dp_detect_markers_ex(nullptr, nullptr, &def, nullptr, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(dp_detect_markers_ex(nullptr, nullptr, &def, nullptr, nullptr, 0, &n),
+            DP_ERR_INVALID_ARGUMENT);
   const uint8_t pixels[64] = {0};
   const dp_image img{pixels, 8, 8, 8, DP_PIXEL_GRAY8};
-  EXPECT_EQ(dp_detect_markers_ex(&img, tags.c_str(), &def, nullptr, nullptr, 0, &n), DP_ERR_INVALID_ARGUMENT);
+  EXPECT_EQ(dp_detect_markers_ex(&img, tags.c_str(), &def, nullptr, nullptr, 0, &n),
+            DP_ERR_INVALID_ARGUMENT);
   ASSERT_EQ(dp_detect_markers_ex(&img, nullptr, &def, nullptr, nullptr, 0, &n), DP_OK);
   EXPECT_EQ(n, 0u);
   // A def from before the field: the library where it can (the default).
@@ -180,7 +200,8 @@ TEST(CapiVision, MarkerPosesNeedACameraAndASide) {
   def.marker_side = 0.02;
   std::vector<dp_marker> m(64);
   size_t n = 0;
-  ASSERT_EQ(dp_detect_markers_file(path.c_str(), &def, m.data(), m.size(), &n), DP_OK) << dp_last_error();
+  ASSERT_EQ(dp_detect_markers_file(path.c_str(), &def, m.data(), m.size(), &n), DP_OK)
+      << dp_last_error();
   ASSERT_GE(n, 10u);
   for (size_t i = 0; i < n; ++i) {
     EXPECT_EQ(m[i].has_pose, 1);
@@ -189,7 +210,8 @@ TEST(CapiVision, MarkerPosesNeedACameraAndASide) {
     EXPECT_GE(m[i].alternative_rms_px, m[i].rms_px);
   }
   def.marker_side = -1;
-  EXPECT_EQ(dp_detect_markers_file(path.c_str(), &def, m.data(), m.size(), &n), DP_ERR_OUT_OF_RANGE);
+  EXPECT_EQ(dp_detect_markers_file(path.c_str(), &def, m.data(), m.size(), &n),
+            DP_ERR_OUT_OF_RANGE);
 }
 
 TEST(CapiVision, TrackerMatchesTheCppTrackerAndBuildsADemo) {
@@ -198,14 +220,17 @@ TEST(CapiVision, TrackerMatchesTheCppTrackerAndBuildsADemo) {
   const Files files = write_files(s, "push");
   const auto names = c_strings(files.cameras);
   dp_tracker *t = nullptr;
-  ASSERT_EQ(dp_tracker_create(names.data(), files.poses7.data(), names.size(), files.objects.c_str(), nullptr, &t), DP_OK)
+  ASSERT_EQ(dp_tracker_create(names.data(), files.poses7.data(), names.size(),
+                              files.objects.c_str(), nullptr, &t),
+            DP_OK)
       << dp_last_error();
   Tracker cpp(s.cameras, s.layout);
   const size_t frames = 4;
   for (size_t f = 0; f < frames; ++f)
     for (size_t c = 0; c < 3; ++c) {
       const dp_image img = image_of(r.images[f][c]);
-      ASSERT_EQ(dp_tracker_push_frame(t, static_cast<uint32_t>(c), s.times[f], &img), DP_OK) << dp_last_error();
+      ASSERT_EQ(dp_tracker_push_frame(t, static_cast<uint32_t>(c), s.times[f], &img), DP_OK)
+          << dp_last_error();
       cpp.push_frame(c, s.times[f], r.images[f][c]);
     }
   ASSERT_EQ(dp_tracker_flush(t), DP_OK);
@@ -224,7 +249,8 @@ TEST(CapiVision, TrackerMatchesTheCppTrackerAndBuildsADemo) {
       ASSERT_EQ(p.found, 1);
       const Isometry a = pose_from7(p.pose, "pose");
       // The files round-trip the calibration exactly, so the poses agree closely.
-      EXPECT_LT((a.translation() - cpp.frames()[f].objects[o].world_T_object.translation()).norm(), 1e-9);
+      EXPECT_LT((a.translation() - cpp.frames()[f].objects[o].world_T_object.translation()).norm(),
+                1e-9);
       EXPECT_GT(p.confidence, 0.5);
     }
   dp_object_pose p;
@@ -239,7 +265,8 @@ TEST(CapiVision, TrackerMatchesTheCppTrackerAndBuildsADemo) {
   EXPECT_EQ(dp_tracker_push_frame(t, 0, 1.0, &bad), DP_ERR_INVALID_ARGUMENT);
   bad.format = 42;
   EXPECT_EQ(dp_tracker_push_frame(t, 0, 1.0, &bad), DP_ERR_UNKNOWN_NAME);
-  EXPECT_EQ(dp_tracker_push_frame(t, 9, 1.0, &bad), DP_ERR_UNKNOWN_NAME);  // format is checked first
+  EXPECT_EQ(dp_tracker_push_frame(t, 9, 1.0, &bad),
+            DP_ERR_UNKNOWN_NAME);  // format is checked first
   EXPECT_EQ(dp_tracker_push_file(t, 0, 1.0, "/nonexistent.png"), DP_ERR_IO);
   EXPECT_EQ(dp_tracker_frame_count(t), frames);
 
@@ -259,23 +286,34 @@ TEST(CapiVision, CreateRejectsBadRigs) {
   const Files files = write_files(render::insertion_scenario(o), "bad");
   const auto names = c_strings(files.cameras);
   dp_tracker *t = reinterpret_cast<dp_tracker *>(1);
-  EXPECT_EQ(dp_tracker_create(names.data(), nullptr, 3, files.objects.c_str(), nullptr, &t), DP_ERR_NULL_POINTER);
+  EXPECT_EQ(dp_tracker_create(names.data(), nullptr, 3, files.objects.c_str(), nullptr, &t),
+            DP_ERR_NULL_POINTER);
   EXPECT_EQ(t, nullptr);
-  EXPECT_EQ(dp_tracker_create(names.data(), files.poses7.data(), 0, files.objects.c_str(), nullptr, &t), DP_ERR_OUT_OF_RANGE);
+  EXPECT_EQ(
+      dp_tracker_create(names.data(), files.poses7.data(), 0, files.objects.c_str(), nullptr, &t),
+      DP_ERR_OUT_OF_RANGE);
   std::vector<double> nan = files.poses7;
   nan[9] = NAN;
-  EXPECT_EQ(dp_tracker_create(names.data(), nan.data(), 3, files.objects.c_str(), nullptr, &t), DP_ERR_NOT_FINITE);
-  EXPECT_NE(std::string(dp_last_error()).find("world_T_cameras7[1]"), std::string::npos) << dp_last_error();
+  EXPECT_EQ(dp_tracker_create(names.data(), nan.data(), 3, files.objects.c_str(), nullptr, &t),
+            DP_ERR_NOT_FINITE);
+  EXPECT_NE(std::string(dp_last_error()).find("world_T_cameras7[1]"), std::string::npos)
+      << dp_last_error();
   const std::string corrupt = test::write_temp("corrupt_cam.yml", "camera_matrix: [");
   std::vector<const char *> with_corrupt = names;
   with_corrupt[2] = corrupt.c_str();
-  EXPECT_EQ(dp_tracker_create(with_corrupt.data(), files.poses7.data(), 3, files.objects.c_str(), nullptr, &t), DP_ERR_PARSE);
+  EXPECT_EQ(dp_tracker_create(with_corrupt.data(), files.poses7.data(), 3, files.objects.c_str(),
+                              nullptr, &t),
+            DP_ERR_PARSE);
   dp_tracker_def def;
   dp_tracker_def_init(&def);
   def.huber_px = 0;
-  EXPECT_EQ(dp_tracker_create(names.data(), files.poses7.data(), 3, files.objects.c_str(), &def, &t), DP_ERR_OUT_OF_RANGE);
+  EXPECT_EQ(
+      dp_tracker_create(names.data(), files.poses7.data(), 3, files.objects.c_str(), &def, &t),
+      DP_ERR_OUT_OF_RANGE);
   def.struct_size = 3;
-  EXPECT_EQ(dp_tracker_create(names.data(), files.poses7.data(), 3, files.objects.c_str(), &def, &t), DP_ERR_BAD_STRUCT_SIZE);
+  EXPECT_EQ(
+      dp_tracker_create(names.data(), files.poses7.data(), 3, files.objects.c_str(), &def, &t),
+      DP_ERR_BAD_STRUCT_SIZE);
 }
 
 int stop_after_two(void *user) { return ++*static_cast<int *>(user) > 2; }
@@ -289,15 +327,23 @@ TEST(CapiVision, CaptureRunsARigOfImageFolders) {
   for (size_t c = 0; c < 3; ++c) {
     const std::string dir = test::temp_path("rig_images_" + std::to_string(c));
     std::filesystem::create_directories(dir);
-    for (size_t f = 0; f < frames; ++f) cv::imwrite(dir + "/frame_" + std::to_string(1000 + f) + ".png", r.images[f][c]);
-    cams.push_back({{"calibration", files.cameras[c]},
-                    {"world_T_camera", {{"xyz", {files.poses7[7 * c], files.poses7[7 * c + 1], files.poses7[7 * c + 2]}},
-                                        {"quat_wxyz", {files.poses7[7 * c + 3], files.poses7[7 * c + 4], files.poses7[7 * c + 5], files.poses7[7 * c + 6]}}}},
-                    {"images", dir}, {"fps", 30}});
+    for (size_t f = 0; f < frames; ++f)
+      cv::imwrite(dir + "/frame_" + std::to_string(1000 + f) + ".png", r.images[f][c]);
+    cams.push_back(
+        {{"calibration", files.cameras[c]},
+         {"world_T_camera",
+          {{"xyz", {files.poses7[7 * c], files.poses7[7 * c + 1], files.poses7[7 * c + 2]}},
+           {"quat_wxyz",
+            {files.poses7[7 * c + 3], files.poses7[7 * c + 4], files.poses7[7 * c + 5],
+             files.poses7[7 * c + 6]}}}},
+         {"images", dir},
+         {"fps", 30}});
   }
   const std::string rig = test::write_temp("rig.json", json({{"cameras", cams}}).dump(1));
   dp_tracker *t = nullptr;
-  ASSERT_EQ(dp_capture(rig.c_str(), files.objects.c_str(), nullptr, nullptr, nullptr, nullptr, &t), DP_OK) << dp_last_error();
+  ASSERT_EQ(dp_capture(rig.c_str(), files.objects.c_str(), nullptr, nullptr, nullptr, nullptr, &t),
+            DP_OK)
+      << dp_last_error();
   ASSERT_EQ(dp_tracker_frame_count(t), frames);
   dp_demo *demo = nullptr;
   ASSERT_EQ(dp_tracker_demo(t, "L", "G", 0.0, &demo), DP_OK) << dp_last_error();
@@ -305,16 +351,23 @@ TEST(CapiVision, CaptureRunsARigOfImageFolders) {
     double pose[7], time;
     ASSERT_EQ(dp_demo_pose(demo, f, pose, &time), DP_OK);
     EXPECT_NEAR(time, static_cast<double>(f) / 30.0, 1e-12);
-    EXPECT_LT((pose_from7(pose, "pose").translation() - s.truth_G_T_L(f).translation()).norm(), 0.001);
+    EXPECT_LT((pose_from7(pose, "pose").translation() - s.truth_G_T_L(f).translation()).norm(),
+              0.001);
   }
   dp_demo_destroy(demo);
   dp_tracker_destroy(t);
 
   int polls = 0;
-  EXPECT_EQ(dp_capture(rig.c_str(), files.objects.c_str(), nullptr, nullptr, stop_after_two, &polls, &t), DP_ERR_CANCELLED);
+  EXPECT_EQ(
+      dp_capture(rig.c_str(), files.objects.c_str(), nullptr, nullptr, stop_after_two, &polls, &t),
+      DP_ERR_CANCELLED);
   EXPECT_EQ(t, nullptr);
-  const std::string no_images = test::write_temp("rig_bad.json", R"({"cameras": [{"calibration": "x.yml", "world_T_camera": {"xyz": [0,0,0]}}]})");
-  EXPECT_EQ(dp_capture(no_images.c_str(), files.objects.c_str(), nullptr, nullptr, nullptr, nullptr, &t), DP_ERR_IO);
+  const std::string no_images = test::write_temp(
+      "rig_bad.json",
+      R"({"cameras": [{"calibration": "x.yml", "world_T_camera": {"xyz": [0,0,0]}}]})");
+  EXPECT_EQ(
+      dp_capture(no_images.c_str(), files.objects.c_str(), nullptr, nullptr, nullptr, nullptr, &t),
+      DP_ERR_IO);
 }
 
 }  // namespace

@@ -30,22 +30,26 @@ struct Outcome {
 };
 
 // dp_capture of a rig and objects file written from JSON.
-void capture(const json &rig, const json &objects, Outcome &out, const dp_tracker_def *def = nullptr,
-             const std::string &tag = "case") {
+void capture(const json &rig, const json &objects, Outcome &out,
+             const dp_tracker_def *def = nullptr, const std::string &tag = "case") {
   const std::string rig_path = test::write_json(tag + "_rig.json", rig);
   const std::string objects_path = test::write_json(tag + "_objects.json", objects);
   dp_tracker_destroy(out.tracker);  // an Outcome may be reused: free the last capture's
   out.tracker = nullptr;
-  out.status = dp_capture(rig_path.c_str(), objects_path.c_str(), def, nullptr, nullptr, nullptr, &out.tracker);
+  out.status = dp_capture(rig_path.c_str(), objects_path.c_str(), def, nullptr, nullptr, nullptr,
+                          &out.tracker);
   out.message = out.status == DP_OK ? "" : dp_last_error();
 }
 
-bool has(const std::string &message, const std::string &text) { return message.find(text) != std::string::npos; }
+bool has(const std::string &message, const std::string &text) {
+  return message.find(text) != std::string::npos;
+}
 
 // The image files of camera c of the small recording, in name (= frame) order.
 std::vector<fs::path> frames_of(size_t c) {
   std::vector<fs::path> files;
-  for (const auto &e : fs::directory_iterator(test::small_recording().rig["cameras"][c]["images"].get<std::string>()))
+  for (const auto &e : fs::directory_iterator(
+           test::small_recording().rig["cameras"][c]["images"].get<std::string>()))
     files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
@@ -67,7 +71,8 @@ std::string edited_folder(size_t c, const std::string &tag, size_t skip, long wi
 
 size_t frame_count() {
   size_t n = 0;
-  for (const auto &e : fs::directory_iterator(test::small_recording().rig["cameras"][0]["images"].get<std::string>()))
+  for (const auto &e : fs::directory_iterator(
+           test::small_recording().rig["cameras"][0]["images"].get<std::string>()))
     n += e.is_regular_file();
   return n;
 }
@@ -89,7 +94,9 @@ double median_error(const Outcome &o) {
     EXPECT_EQ(dp_demo_pose(demo, i, p, &t), DP_OK);
     for (size_t k = 0; k < truth.size(); ++k)
       if (std::abs(truth.times[k] - t) < 1e-6)
-        err.push_back((pose_from7(p, "captured").translation() - pose_from7(&truth.poses7[7 * k], "truth").translation()).norm());
+        err.push_back((pose_from7(p, "captured").translation() -
+                       pose_from7(&truth.poses7[7 * k], "truth").translation())
+                          .norm());
   }
   dp_demo_destroy(demo);
   EXPECT_GE(err.size(), truth.size() - 1);
@@ -115,11 +122,13 @@ TEST(CaptureChecks, AGoodRecordingPassesEveryGate) {
   EXPECT_LT(median_error(o), 0.001);
   uint64_t used = 0, dropped = 9;
   int32_t rejected = 9;
-  ASSERT_EQ(dp_tracker_object_cameras(o.tracker, 0, 1, &used, &dropped, &rejected), DP_OK) << dp_last_error();
+  ASSERT_EQ(dp_tracker_object_cameras(o.tracker, 0, 1, &used, &dropped, &rejected), DP_OK)
+      << dp_last_error();
   EXPECT_EQ(used, 0b111u);  // G, seen by all three
   EXPECT_EQ(dropped, 0u);
   EXPECT_EQ(rejected, 0);
-  EXPECT_EQ(dp_tracker_object_cameras(o.tracker, frame_count(), 0, nullptr, nullptr, nullptr), DP_ERR_OUT_OF_RANGE);
+  EXPECT_EQ(dp_tracker_object_cameras(o.tracker, frame_count(), 0, nullptr, nullptr, nullptr),
+            DP_ERR_OUT_OF_RANGE);
 }
 
 TEST(CaptureChecks, AnInvertedExtrinsicFailsNamingTheCameraAndTheCause) {
@@ -162,7 +171,9 @@ TEST(CaptureChecks, ACameraPositionInMillimetresIsNamed) {
   Outcome o;
   capture(rig, r.objects, o);
   EXPECT_EQ(o.status, DP_ERR_INCONSISTENT) << o.message;
-  EXPECT_TRUE(has(o.message, "camera 0 (") && has(o.message, "1000 times") && has(o.message, "in mm")) << o.message;
+  EXPECT_TRUE(has(o.message, "camera 0 (") && has(o.message, "1000 times") &&
+              has(o.message, "in mm"))
+      << o.message;
 }
 
 TEST(CaptureChecks, WrongIntrinsicsFailNamingTheCameraFile) {
@@ -177,7 +188,8 @@ TEST(CaptureChecks, WrongIntrinsicsFailNamingTheCameraFile) {
   Outcome o;
   capture(rig, r.objects, o);
   EXPECT_EQ(o.status, DP_ERR_INCONSISTENT) << o.message;
-  EXPECT_TRUE(has(o.message, "camera 1 (") && has(o.message, "wrong_intrinsics.yml") && has(o.message, "intrinsics"))
+  EXPECT_TRUE(has(o.message, "camera 1 (") && has(o.message, "wrong_intrinsics.yml") &&
+              has(o.message, "intrinsics"))
       << o.message;
 }
 
@@ -210,7 +222,8 @@ TEST(CaptureChecks, ADroppedFrameWithoutTimestampsNamesThatCamera) {
   capture(rig, r.objects, o);
   EXPECT_EQ(o.status, DP_ERR_BAD_TIMESTAMPS) << o.message;
   const std::string odd = o.message.substr(0, o.message.find("(the others"));
-  EXPECT_TRUE(has(odd, "camera 2 (") && has(odd, "cam2_dropped") && has(odd, std::to_string(frame_count() - 1) + " frames"))
+  EXPECT_TRUE(has(odd, "camera 2 (") && has(odd, "cam2_dropped") &&
+              has(odd, std::to_string(frame_count() - 1) + " frames"))
       << o.message;
   EXPECT_FALSE(has(odd, "camera 0 (") || has(odd, "camera 1 (")) << o.message;
   EXPECT_TRUE(has(o.message, "timestamps")) << o.message;
@@ -233,7 +246,8 @@ TEST(CaptureChecks, WithTimestampsADroppedFrameIsPairedByTimeAndCounted) {
   const size_t n = frame_count();
   rig["cameras"][2]["images"] = edited_folder(2, "cam2_dropped_timed", 5);
   for (size_t c = 0; c < 3; ++c)
-    rig["cameras"][c]["timestamps"] = timestamps_file("times" + std::to_string(c) + ".txt", fps, n, c == 2 ? 5 : -1);
+    rig["cameras"][c]["timestamps"] =
+        timestamps_file("times" + std::to_string(c) + ".txt", fps, n, c == 2 ? 5 : -1);
   Outcome o;
   capture(rig, r.objects, o);
   ASSERT_EQ(o.status, DP_OK) << o.message;
@@ -277,10 +291,11 @@ TEST(CaptureChecks, TimesFromFileNamesPairADroppedFrame) {
   const double fps = rig["cameras"][0]["fps"].get<double>();
   const size_t n = frame_count();
   for (size_t c = 0; c < 3; ++c) {
-    rig["cameras"][c]["images"] =
-        renamed_folder(c, "cam" + std::to_string(c) + "_clock", c == 2 ? 5 : -1, [&](size_t i, const fs::path &f) {
+    rig["cameras"][c]["images"] = renamed_folder(
+        c, "cam" + std::to_string(c) + "_clock", c == 2 ? 5 : -1, [&](size_t i, const fs::path &f) {
           // e.g. cam0_1702890000125.jpg: a millisecond clock that starts far from 0.
-          return "cam" + std::to_string(c) + "_" + std::to_string(1702890000000LL + std::llround(1000.0 * i / fps)) +
+          return "cam" + std::to_string(c) + "_" +
+                 std::to_string(1702890000000LL + std::llround(1000.0 * i / fps)) +
                  f.extension().string();
         });
     rig["cameras"][c]["timestamps"] = {{"from", "file_names"}, {"unit", "ms"}};
@@ -300,9 +315,10 @@ TEST(CaptureChecks, TimesFromFileNamesPairADroppedFrame) {
   EXPECT_NEAR(t1 - t0, std::llround(1000.0 / fps) * 1e-3, 1e-6);
 
   // Names whose numbers are not zero-padded: name order is not time order.
-  rig["cameras"][1]["images"] = renamed_folder(1, "cam1_unpadded", -1, [&](size_t i, const fs::path &f) {
-    return "t_" + std::to_string(95 + i) + f.extension().string();
-  });
+  rig["cameras"][1]["images"] =
+      renamed_folder(1, "cam1_unpadded", -1, [&](size_t i, const fs::path &f) {
+        return "t_" + std::to_string(95 + i) + f.extension().string();
+      });
   rig["cameras"][1]["timestamps"] = {{"from", "file_names"}};
   capture(rig, r.objects, o, nullptr, "unpadded");
   EXPECT_EQ(o.status, DP_ERR_BAD_TIMESTAMPS) << o.message;
@@ -310,9 +326,11 @@ TEST(CaptureChecks, TimesFromFileNamesPairADroppedFrame) {
               has(o.message, "pad the numbers"))
       << o.message;
   // A name without a number; a unit, a source and an image folder that do not fit.
-  rig["cameras"][1]["images"] = renamed_folder(1, "cam1_words", -1, [&](size_t i, const fs::path &f) {
-    return std::string(i == 3 ? "frame" : "frame_") + (i == 3 ? "" : std::to_string(10 + i)) + f.extension().string();
-  });
+  rig["cameras"][1]["images"] =
+      renamed_folder(1, "cam1_words", -1, [&](size_t i, const fs::path &f) {
+        return std::string(i == 3 ? "frame" : "frame_") + (i == 3 ? "" : std::to_string(10 + i)) +
+               f.extension().string();
+      });
   capture(rig, r.objects, o, nullptr, "words");
   EXPECT_EQ(o.status, DP_ERR_PARSE) << o.message;
   EXPECT_TRUE(has(o.message, "'frame.") && has(o.message, "no number")) << o.message;
@@ -380,7 +398,8 @@ TEST(CaptureChecks, AHalfRateCameraOverTheSameSecondsPairsEveryOtherFrame) {
   fs::create_directories(dst);
   const std::vector<fs::path> files = frames_of(1);
   size_t kept = 0;
-  for (size_t i = 0; i < files.size(); i += 2, ++kept) fs::copy_file(files[i], dst / files[i].filename());
+  for (size_t i = 0; i < files.size(); i += 2, ++kept)
+    fs::copy_file(files[i], dst / files[i].filename());
   // Odd counts: the halved camera lasts (n+1)/2 frames at half rate, within a frame.
   rig["cameras"][1]["images"] = dst.string();
   rig["cameras"][1]["fps"] = rig["cameras"][1]["fps"].get<double>() / 2;
@@ -404,7 +423,8 @@ TEST(CaptureChecks, ObjectNamesAreCheckedBeforeAnyFrameIsOpened) {
   Outcome o;
   capture(rig, r.objects, o, &def);
   EXPECT_EQ(o.status, DP_ERR_UNKNOWN_NAME) << o.message;
-  EXPECT_TRUE(has(o.message, "def->moving") && has(o.message, "'X'") && has(o.message, "L, G")) << o.message;
+  EXPECT_TRUE(has(o.message, "def->moving") && has(o.message, "'X'") && has(o.message, "L, G"))
+      << o.message;
   def.moving = "G";
   capture(rig, r.objects, o, &def);
   EXPECT_EQ(o.status, DP_ERR_INVALID_ARGUMENT) << o.message;
@@ -467,7 +487,8 @@ TEST(CaptureChecks, GateFieldsAreValidatedAndOldDefsGetTheirDefaults) {
 // The C++ pipeline, for the per-frame record of who was dropped.
 std::unique_ptr<Tracker> run(const json &rig) {
   const std::string path = test::write_json("cpp_rig.json", rig);
-  return run_capture(load_rig(path), load_marker_layout(test::small_recording().dir + "/objects.json"), {});
+  return run_capture(load_rig(path),
+                     load_marker_layout(test::small_recording().dir + "/objects.json"), {});
 }
 
 TEST(CaptureChecks, ACameraOutOfStepInOneFrameIsDroppedThereAndReported) {
@@ -492,7 +513,8 @@ TEST(CaptureChecks, ACameraOutOfStepInOneFrameIsDroppedThereAndReported) {
   EXPECT_EQ(tracker->camera_stats(0).disagreed, 0u);
   const Demo truth = load_pose_csv(r.dir + "/truth.csv");
   const Isometry G_T_L = f.objects[1].world_T_object.inverse() * f.objects[0].world_T_object;
-  EXPECT_LT((G_T_L.translation() - pose_from7(&truth.poses7[7 * 4], "truth").translation()).norm(), 0.001);
+  EXPECT_LT((G_T_L.translation() - pose_from7(&truth.poses7[7 * 4], "truth").translation()).norm(),
+            0.001);
 
   // The same through the C API: the capture passes, frame 4 names who was left out.
   Outcome o;
@@ -500,7 +522,8 @@ TEST(CaptureChecks, ACameraOutOfStepInOneFrameIsDroppedThereAndReported) {
   ASSERT_EQ(o.status, DP_OK) << o.message;
   uint64_t used = 0, left_out = 0;
   int32_t rejected = 9;
-  ASSERT_EQ(dp_tracker_object_cameras(o.tracker, 4, 0, &used, &left_out, &rejected), DP_OK) << dp_last_error();
+  ASSERT_EQ(dp_tracker_object_cameras(o.tracker, 4, 0, &used, &left_out, &rejected), DP_OK)
+      << dp_last_error();
   EXPECT_EQ(left_out, 0b010u);
   EXPECT_EQ(used & 0b010u, 0u);
   EXPECT_NE(used, 0u);
@@ -527,7 +550,8 @@ TEST(CaptureChecks, TwoCamerasThatDisagreeLeaveTheObjectMissing) {
   ASSERT_EQ(o.status, DP_OK) << o.message;
   uint64_t used = 9, dropped = 0;
   int32_t rejected = 0;
-  ASSERT_EQ(dp_tracker_object_cameras(o.tracker, 4, 0, &used, &dropped, &rejected), DP_OK) << dp_last_error();
+  ASSERT_EQ(dp_tracker_object_cameras(o.tracker, 4, 0, &used, &dropped, &rejected), DP_OK)
+      << dp_last_error();
   EXPECT_EQ(rejected, 1);
   EXPECT_EQ(used, 0u);
   EXPECT_EQ(dropped, 0b11u);
@@ -549,7 +573,8 @@ TEST(CaptureChecks, PushedFramesOfADisagreeingPairAreRejectedAndTheVerdictSaysWh
     std::sort(files[c].begin(), files[c].end());
   }
   for (size_t k = 0; k < files[0].size(); ++k)
-    for (size_t c = 0; c < 2; ++c) t.push_image_file(c, static_cast<double>(k) / cams[c].fps, files[c][k].string());
+    for (size_t c = 0; c < 2; ++c)
+      t.push_image_file(c, static_cast<double>(k) / cams[c].fps, files[c][k].string());
   t.flush();
   // G is seen by both cameras in every frame, so it is rejected in every frame.
   EXPECT_DP_ERROR(t.demo("L", "G"), DP_ERR_TOO_FEW_POSES, "rejected by the consistency gate in");

@@ -107,7 +107,8 @@ TEST(Detector, TrackingAgreesWithSearchingEveryFrame) {
       const auto a = tracked.detect(r.images[f][c]);
       const auto b = untracked.detect(r.images[f][c]);
       auto find = [](const std::vector<MarkerDetection> &v, int id) {
-        return std::find_if(v.begin(), v.end(), [&](const MarkerDetection &x) { return x.id == id; });
+        return std::find_if(v.begin(), v.end(),
+                            [&](const MarkerDetection &x) { return x.id == id; });
       };
       for (const MarkerDetection &m : b) {
         ++whole_total;
@@ -115,13 +116,15 @@ TEST(Detector, TrackingAgreesWithSearchingEveryFrame) {
         // A marker tracked in the previous frame is never lost while the full search
         // sees it; one that (re)appears may wait for the next full search.
         if (find(previous, m.id) != previous.end())
-          ASSERT_NE(it, a.end()) << "camera " << c << " frame " << f << ": tracking lost marker " << m.id;
+          ASSERT_NE(it, a.end()) << "camera " << c << " frame " << f << ": tracking lost marker "
+                                 << m.id;
         if (it == a.end()) continue;
         ++recalled;
         if (!it->refined || !m.refined) continue;
         for (int k = 0; k < 4; ++k) EXPECT_LT(cv::norm(it->corners[k] - m.corners[k]), 0.1) << m.id;
       }
-      for (const MarkerDetection &m : a) EXPECT_NE(r.scenario.layout.by_id.count({0, m.id}), 0u) << m.id;
+      for (const MarkerDetection &m : a)
+        EXPECT_NE(r.scenario.layout.by_id.count({0, m.id}), 0u) << m.id;
       previous = a;
     }
     // 12 frames: full searches at frames 0 and 10, plus a few after a loss. This

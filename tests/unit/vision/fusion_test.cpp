@@ -41,9 +41,11 @@ std::vector<CameraCorners> observe(const std::vector<Camera> &cams, const Isomet
   for (const Camera &c : cams) {
     CameraCorners cc{&c, {}, {}};
     for (int i = 0; i < 8; ++i)
-      cc.object_points.emplace_back(i & 1 ? 0.03 : -0.03, i & 2 ? 0.03 : -0.03, i & 4 ? 0.03 : -0.03);
+      cc.object_points.emplace_back(i & 1 ? 0.03 : -0.03, i & 2 ? 0.03 : -0.03,
+                                    i & 4 ? 0.03 : -0.03);
     std::vector<Eigen::Vector3d> pc;
-    for (const auto &p : cc.object_points) pc.push_back(c.world_T_camera.inverse() * world_T_object * p);
+    for (const auto &p : cc.object_points)
+      pc.push_back(c.world_T_camera.inverse() * world_T_object * p);
     for (const auto &px : project(c, pc)) cc.pixels.push_back(px + Eigen::Vector2d(n(rng), n(rng)));
     out.push_back(cc);
   }
@@ -52,7 +54,8 @@ std::vector<CameraCorners> observe(const std::vector<Camera> &cams, const Isomet
 
 Isometry perturb(const Isometry &T, double angle, double shift) {
   Isometry P = T;
-  P.linear() = T.linear() * Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  P.linear() = T.linear() *
+               Eigen::AngleAxisd(angle, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   P.translation() += Eigen::Vector3d(shift, -shift, 0.5 * shift);
   return P;
 }
@@ -113,7 +116,8 @@ TEST(Fusion, RefusesTooFewCornersAndFlagsPointsBehindTheCamera) {
   CameraCorners three = views[0];
   three.object_points.resize(3);
   three.pixels.resize(3);
-  EXPECT_DP_ERROR(refine_pose({three}, Isometry::Identity()), DP_ERR_INVALID_ARGUMENT, "at least 4 corners");
+  EXPECT_DP_ERROR(refine_pose({three}, Isometry::Identity()), DP_ERR_INVALID_ARGUMENT,
+                  "at least 4 corners");
   // A seed that puts the object behind the camera cannot be refined.
   Isometry behind = cams[0].world_T_camera * Eigen::Translation3d(0, 0, -0.3);
   EXPECT_TRUE(refine_pose(views, behind).behind);

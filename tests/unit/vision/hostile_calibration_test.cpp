@@ -67,9 +67,10 @@ TEST(HostileCalibration, PlainTextThatMerelyLooksLikeAnAliasIsRead) {
 }
 
 TEST(HostileCalibration, ADictionaryFileReadsTheSameIsolatedOrNot) {
-  const std::string f = test::write_temp(
-      "dict3.yml", "%YAML:1.0\nnmarkers: 2\nmarkersize: 3\nmaxCorrectionBits: 1\n"
-                   "marker_0: \"101010101\"\nmarker_1: \"110011001\"\n");
+  const std::string f =
+      test::write_temp("dict3.yml",
+                       "%YAML:1.0\nnmarkers: 2\nmarkersize: 3\nmaxCorrectionBits: 1\n"
+                       "marker_0: \"101010101\"\nmarker_1: \"110011001\"\n");
   const Dictionary isolated = dictionary_from_file(f);
   setenv("DEMOPLAN_ISOLATION", "off", 1);
   const Dictionary in_process = dictionary_from_file(f);

@@ -85,17 +85,19 @@ TEST(MarkerLayout, CustomDictionaryFile) {
 
 TEST(MarkerLayout, MalformedDictionaryFileIsRejectedSafely) {
   // A code longer than markersize^2 would overflow OpenCV's own reader.
-  const std::string bad = test::write_temp("long_code.yml",
-                                           "%YAML:1.0\nnmarkers: 1\nmarkersize: 3\nmarker_0: \"1010101011111111\"\n");
+  const std::string bad = test::write_temp(
+      "long_code.yml", "%YAML:1.0\nnmarkers: 1\nmarkersize: 3\nmarker_0: \"1010101011111111\"\n");
   EXPECT_DP_ERROR(dictionary_from_file(bad), DP_ERR_PARSE, "marker_0 must be 9 characters");
-  const std::string missing = test::write_temp("missing_code.yml", "%YAML:1.0\nnmarkers: 2\nmarkersize: 3\nmarker_0: \"101010101\"\n");
+  const std::string missing = test::write_temp(
+      "missing_code.yml", "%YAML:1.0\nnmarkers: 2\nmarkersize: 3\nmarker_0: \"101010101\"\n");
   EXPECT_DP_ERROR(dictionary_from_file(missing), DP_ERR_PARSE, "marker_1");
 }
 
 TEST(MarkerLayout, DuplicateIdsAcrossObjectsAreRejected) {
   json j = two_objects();
   j["objects"][1]["markers"][0]["id"] = 2;
-  EXPECT_DP_ERROR(parse(j), DP_ERR_INVALID_ARGUMENT, "marker id 2 of DICT_6X6_250 is also used by object 'L'");
+  EXPECT_DP_ERROR(parse(j), DP_ERR_INVALID_ARGUMENT,
+                  "marker id 2 of DICT_6X6_250 is also used by object 'L'");
   // The same id in different dictionaries is fine: they are different markers.
   j["objects"][1]["dictionary"] = "DICT_APRILTAG_36h11";
   EXPECT_NO_THROW(parse(j));
@@ -142,7 +144,8 @@ TEST(MarkerLayout, StructuralErrorsNameTheField) {
 }
 
 TEST(MarkerLayout, FilesAreReadWithTheirErrors) {
-  EXPECT_DP_ERROR(load_marker_layout("/nonexistent/layout.json"), DP_ERR_IO, "/nonexistent/layout.json");
+  EXPECT_DP_ERROR(load_marker_layout("/nonexistent/layout.json"), DP_ERR_IO,
+                  "/nonexistent/layout.json");
   EXPECT_DP_ERROR(load_marker_layout(test::write_temp("bad.json", "{\"objects\": [")), DP_ERR_PARSE,
                   "not valid JSON");
   const MarkerLayout l = load_marker_layout(test::write_temp("good.json", two_objects().dump()));

@@ -44,7 +44,8 @@ ViewObservation see(const std::vector<Camera> &cams, size_t c, const MarkerObjec
   ViewObservation v{c, {}};
   for (size_t k = 0; k < o.markers.size(); ++k) {
     std::vector<Eigen::Vector3d> pc;
-    for (const auto &p : o.markers[k].corners) pc.push_back(cams[c].world_T_camera.inverse() * world_T_object * p);
+    for (const auto &p : o.markers[k].corners)
+      pc.push_back(cams[c].world_T_camera.inverse() * world_T_object * p);
     const auto px = project(cams[c], pc);
     MarkerObservation m{k, {}};
     for (int i = 0; i < 4; ++i) m.corners[i] = px[i] + Eigen::Vector2d(n(rng), n(rng));
@@ -90,7 +91,8 @@ TEST(ObjectPose, AmbiguousSingleMarkerFollowsThePreviousPose) {
     const ObjectEstimate e = estimate_object(cams, o, {v}, &truth);
     ASSERT_TRUE(e.found);
     ambiguous += e.ambiguous;
-    right_with_prior += rotation_distance(e.world_T_object, truth) < rotation_distance(e.world_T_object, mirror);
+    right_with_prior +=
+        rotation_distance(e.world_T_object, truth) < rotation_distance(e.world_T_object, mirror);
     if (e.ambiguous) EXPECT_LE(e.confidence, 0.5);
   }
   EXPECT_GE(ambiguous, trials / 2);
@@ -105,8 +107,8 @@ TEST(ObjectPose, SecondCameraResolvesTheAmbiguityWithoutPrior) {
   std::mt19937_64 rng(3);
   for (int t = 0; t < 30; ++t) {
     const Isometry truth = tilted(12 + t);
-    const ObjectEstimate e =
-        estimate_object(cams, o, {see(cams, 0, o, truth, 0.4, rng), see(cams, 1, o, truth, 0.4, rng)}, nullptr);
+    const ObjectEstimate e = estimate_object(
+        cams, o, {see(cams, 0, o, truth, 0.4, rng), see(cams, 1, o, truth, 0.4, rng)}, nullptr);
     ASSERT_TRUE(e.found);
     EXPECT_EQ(e.cameras, 2);
     EXPECT_LT(rotation_distance(e.world_T_object, truth), 2 * kDeg) << t;
@@ -121,7 +123,8 @@ TEST(ObjectPose, MarkerThatDoesNotFitIsDropped) {
   const MarkerObject &L = s.layout.objects[0];
   std::mt19937_64 rng(4);
   std::vector<ViewObservation> views;
-  for (size_t c = 0; c < s.cameras.size(); ++c) views.push_back(see(s.cameras, c, L, s.world_T_L[0], 0.2, rng));
+  for (size_t c = 0; c < s.cameras.size(); ++c)
+    views.push_back(see(s.cameras, c, L, s.world_T_L[0], 0.2, rng));
   // Corrupt one marker in camera 0 as a hand covering two of its corners would.
   ASSERT_FALSE(views[0].markers.empty());
   views[0].markers[0].corners[1] += Eigen::Vector2d(15, 9);

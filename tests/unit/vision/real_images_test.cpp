@@ -41,17 +41,21 @@ void check_gold(CornerRefinement refinement, double tolerance_px) {
   for (const auto &[file, entry] : gold.items()) {
     if (file[0] == '_' || !entry.contains("markers") || entry["markers"].empty()) continue;
     const std::string name = entry["dictionary"].get<std::string>();
-    const Dictionary dict = name.rfind("DICT_", 0) == 0 ? dictionary_by_name(name) : dictionary_from_file(custom_dict);
+    const Dictionary dict =
+        name.rfind("DICT_", 0) == 0 ? dictionary_by_name(name) : dictionary_from_file(custom_dict);
     DP_SHARED_FILE(image_path, kContrib + file);
     const auto found = detect_once(load_gray_image(image_path), dict, refinement);
     ++images;
     for (const auto &m : entry["markers"]) {
       const int id = m["id"].get<int>();
-      const auto it = std::find_if(found.begin(), found.end(), [&](const MarkerDetection &d) { return d.id == id; });
+      const auto it = std::find_if(found.begin(), found.end(),
+                                   [&](const MarkerDetection &d) { return d.id == id; });
       ASSERT_NE(it, found.end()) << file << ": marker " << id << " not found";
       for (int k = 0; k < 4; ++k) {
-        EXPECT_NEAR(it->corners[k].x, m["corners_xy"][k][0].get<double>(), tolerance_px) << file << " id " << id << " corner " << k;
-        EXPECT_NEAR(it->corners[k].y, m["corners_xy"][k][1].get<double>(), tolerance_px) << file << " id " << id << " corner " << k;
+        EXPECT_NEAR(it->corners[k].x, m["corners_xy"][k][0].get<double>(), tolerance_px)
+            << file << " id " << id << " corner " << k;
+        EXPECT_NEAR(it->corners[k].y, m["corners_xy"][k][1].get<double>(), tolerance_px)
+            << file << " id " << id << " corner " << k;
         ++corners;
       }
     }
@@ -81,15 +85,18 @@ TEST(RealImages, RefinedMarkerCornersAreCloserToTheBoardThanOpenCvs) {
       double sq = 0, in = 0;
       size_t n = 0;
       for (const MarkerDetection &m : detect_once(gray, spec.dictionary, r)) {
-        const size_t k = static_cast<size_t>(std::find(board->ids.begin(), board->ids.end(), m.id) - board->ids.begin());
+        const size_t k = static_cast<size_t>(std::find(board->ids.begin(), board->ids.end(), m.id) -
+                                             board->ids.begin());
         if (k >= board->ids.size()) continue;
         std::vector<Eigen::Vector3d> pc;
-        for (const auto &p : board->objPoints[k]) pc.push_back(pose.world_T_object * Eigen::Vector3d(p.x, p.y, p.z));
+        for (const auto &p : board->objPoints[k])
+          pc.push_back(pose.world_T_object * Eigen::Vector3d(p.x, p.y, p.z));
         const auto truth = project(camera, pc);
         const cv::Point2f c = 0.25f * (m.corners[0] + m.corners[1] + m.corners[2] + m.corners[3]);
         for (int i = 0; i < 4; ++i) {
           const Eigen::Vector2d e(m.corners[i].x - truth[i].x(), m.corners[i].y - truth[i].y());
-          const Eigen::Vector2d out = Eigen::Vector2d(m.corners[i].x - c.x, m.corners[i].y - c.y).normalized();
+          const Eigen::Vector2d out =
+              Eigen::Vector2d(m.corners[i].x - c.x, m.corners[i].y - c.y).normalized();
           sq += e.squaredNorm();
           in -= e.dot(out);
           ++n;
@@ -129,8 +136,8 @@ TEST(RealImages, ChArUcoBoardPoseFitsItsCalibration) {
   }
 }
 
-std::vector<MarkerDetection> detect_with(const cv::Mat &gray, const Dictionary &d, CornerRefinement r,
-                                         MarkerFinder finder) {
+std::vector<MarkerDetection> detect_with(const cv::Mat &gray, const Dictionary &d,
+                                         CornerRefinement r, MarkerFinder finder) {
   DetectorOptions o;
   o.tracking = false;
   o.refinement = r;
@@ -170,14 +177,17 @@ TEST(RealImages, AprilTagLibraryFindsEveryReferenceTag) {
     EXPECT_LE(cv_recall.found, lib.found) << name;
     // The default refinement from the library's quads: the same tags, corners moved by
     // demoplan's edge fit (a different estimate, not a worse one: no ground truth here).
-    const Recall edges = recall_of(detect_with(gray, dict, CornerRefinement::edges, MarkerFinder::automatic), reference);
+    const Recall edges = recall_of(
+        detect_with(gray, dict, CornerRefinement::edges, MarkerFinder::automatic), reference);
     EXPECT_EQ(edges.found, reference.size()) << name;
-    for (Recall *t : {&library_total, &opencv_total, &edges_total}) t->reference += reference.size();
+    for (Recall *t : {&library_total, &opencv_total, &edges_total})
+      t->reference += reference.size();
     library_total.found += lib.found;
     opencv_total.found += cv_recall.found;
     edges_total.found += edges.found;
     library_total.worst_corner_px = std::max(library_total.worst_corner_px, lib.worst_corner_px);
-    opencv_total.worst_corner_px = std::max(opencv_total.worst_corner_px, cv_recall.worst_corner_px);
+    opencv_total.worst_corner_px =
+        std::max(opencv_total.worst_corner_px, cv_recall.worst_corner_px);
     edges_total.worst_corner_px = std::max(edges_total.worst_corner_px, edges.worst_corner_px);
   }
   EXPECT_EQ(library_total.reference, 47u);
@@ -192,10 +202,11 @@ TEST(RealImages, AprilTagLibraryFindsEveryReferenceTag) {
 TEST(RealImages, AprilTagLibraryOnlyWhereItCan) {
   DetectorOptions o;
   o.finder = MarkerFinder::apriltag_library;
-  EXPECT_DP_ERROR(MarkerDetector(dictionary_by_name("DICT_6X6_250"), o), DP_ERR_INVALID_ARGUMENT, "DICT_6X6_250");
+  EXPECT_DP_ERROR(MarkerDetector(dictionary_by_name("DICT_6X6_250"), o), DP_ERR_INVALID_ARGUMENT,
+                  "DICT_6X6_250");
   o.refinement = CornerRefinement::subpix;
-  EXPECT_DP_ERROR(MarkerDetector(dictionary_by_name("DICT_APRILTAG_36h11"), o), DP_ERR_INVALID_ARGUMENT,
-                  "need its detector");
+  EXPECT_DP_ERROR(MarkerDetector(dictionary_by_name("DICT_APRILTAG_36h11"), o),
+                  DP_ERR_INVALID_ARGUMENT, "need its detector");
   // Automatic: OpenCV where the library cannot serve.
   o.finder = MarkerFinder::automatic;
   DP_SHARED_FILE(image, std::string("markers/apriltag/") + kAprilTagPhotos[2] + ".jpg");
@@ -208,15 +219,18 @@ TEST(RealImages, AprilTagLibraryOnlyWhereItCan) {
 TEST(RealImages, AprilTagCornersMatchTheApriltagLibrary) {
   const Dictionary dict = dictionary_by_name("DICT_APRILTAG_36h11");
   size_t matched = 0;
-  for (const char *name : {"33369213973_9d9bb4cc96_c", "34085369442_304b6bafd9_c", "34139872896_defdb2f8d9_c"}) {
+  for (const char *name :
+       {"33369213973_9d9bb4cc96_c", "34085369442_304b6bafd9_c", "34139872896_defdb2f8d9_c"}) {
     DP_SHARED_FILE(image, std::string("markers/apriltag/") + name + ".jpg");
     DP_SHARED_FILE(text, std::string("markers/apriltag/") + name + ".txt");
     const auto reference = read_reference(text);
     ASSERT_FALSE(reference.empty()) << text;
-    const auto found = detect_with(load_gray_image(image), dict, CornerRefinement::apriltag, MarkerFinder::opencv);
+    const auto found =
+        detect_with(load_gray_image(image), dict, CornerRefinement::apriltag, MarkerFinder::opencv);
     for (const MarkerDetection &d : found) {
       // Every tag in these photos has id 0: match by id, then by the nearest centre.
-      const cv::Point2d c = 0.25 * cv::Point2d(d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
+      const cv::Point2d c =
+          0.25 * cv::Point2d(d.corners[0] + d.corners[1] + d.corners[2] + d.corners[3]);
       const AprilTagReference *best = nullptr;
       double best_d = 1e9;
       for (const auto &r : reference) {
@@ -230,7 +244,8 @@ TEST(RealImages, AprilTagCornersMatchTheApriltagLibrary) {
       // reference's pixel convention is OpenCV's plus 0.5 px.
       for (int k = 0; k < 4; ++k) {
         const cv::Point2d ref = best->corners[(5 - k) % 4] - cv::Point2d(0.5, 0.5);
-        EXPECT_LT(cv::norm(cv::Point2d(d.corners[k]) - ref), 0.5) << name << " tag at " << c << " corner " << k;
+        EXPECT_LT(cv::norm(cv::Point2d(d.corners[k]) - ref), 0.5)
+            << name << " tag at " << c << " corner " << k;
       }
       ++matched;
     }

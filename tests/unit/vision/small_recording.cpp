@@ -19,10 +19,11 @@ const SmallRecording &small_recording() {
       r.dir = made;
     } else {
       r.dir = temp_path("small_recording");
-      render::write_recording(render::l_insertion_recording(
-                                  std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/l_insertion/demo.csv",
-                                  render::small_recording_options()),
-                              r.dir);
+      render::write_recording(
+          render::l_insertion_recording(
+              std::string(DEMOPLAN_SOURCE_DIR) + "/examples/scenes/l_insertion/demo.csv",
+              render::small_recording_options()),
+          r.dir);
     }
     std::ifstream(r.dir + "/rig.json") >> r.rig;
     std::ifstream(r.dir + "/objects.json") >> r.objects;
@@ -48,7 +49,8 @@ void rig_pose(const nlohmann::json &rig, size_t c, double out7[7]) {
 }
 
 void set_rig_pose(nlohmann::json &rig, size_t c, const double p[7]) {
-  rig["cameras"][c]["world_T_camera"] = {{"xyz", {p[0], p[1], p[2]}}, {"quat_wxyz", {p[3], p[4], p[5], p[6]}}};
+  rig["cameras"][c]["world_T_camera"] = {{"xyz", {p[0], p[1], p[2]}},
+                                         {"quat_wxyz", {p[3], p[4], p[5], p[6]}}};
 }
 
 }  // namespace dp::vision::test

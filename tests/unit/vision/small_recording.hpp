@@ -10,9 +10,9 @@
 namespace dp::vision::test {
 
 struct SmallRecording {
-  std::string dir;       // rig.json, objects.json, camera<i>.yml, camera<i>/, truth.csv
-  std::string scratch;   // a per-process folder for derived files
-  nlohmann::json rig;    // rig.json with absolute paths
+  std::string dir;      // rig.json, objects.json, camera<i>.yml, camera<i>/, truth.csv
+  std::string scratch;  // a per-process folder for derived files
+  nlohmann::json rig;   // rig.json with absolute paths
   nlohmann::json objects;
 };
 

@@ -86,8 +86,10 @@ TEST(SyntheticAccuracy, OneCameraAloneReportsOnlyWhatItSees) {
         if (!est.found) continue;
         // A pose from one view: looser, but never made up.
         const Isometry truth = o == 0 ? s.world_T_L[f] : s.world_T_G[f];
-        EXPECT_LT((est.world_T_object.translation() - truth.translation()).norm(), 0.003) << "camera " << c << " frame " << f;
-        EXPECT_LT(rotation_distance(est.world_T_object, truth) * kDeg, 1.5) << "camera " << c << " frame " << f;
+        EXPECT_LT((est.world_T_object.translation() - truth.translation()).norm(), 0.003)
+            << "camera " << c << " frame " << f;
+        EXPECT_LT(rotation_distance(est.world_T_object, truth) * kDeg, 1.5)
+            << "camera " << c << " frame " << f;
       }
     EXPECT_EQ(t.sightings(0, 1), r.images.size()) << "every camera sees G throughout";
   }

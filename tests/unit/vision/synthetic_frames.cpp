@@ -13,7 +13,8 @@ const RenderedScenario &insertion_frames() {
     for (size_t f = 0; f < r.scenario.times.size(); ++f) {
       r.images.emplace_back();
       for (size_t c = 0; c < renderers.size(); ++c)
-        r.images.back().push_back(renderers[c].render(r.scenario.planes(f), r.scenario.render_options(f, c)));
+        r.images.back().push_back(
+            renderers[c].render(r.scenario.planes(f), r.scenario.render_options(f, c)));
     }
     return r;
   }();

@@ -26,13 +26,13 @@ inline std::string shared_file(const std::string &relative) {
 }
 
 // Declares `var` = path of a shared file; skips the test without it (fails under CI).
-#define DP_SHARED_FILE(var, relative)                                                       \
-  const std::string var = ::dp::vision::test::shared_file(relative);                        \
-  if (var.empty()) {                                                                        \
-    const std::string why = std::string("shared test data ") + DEMOPLAN_SHARED_DIR + "/" + \
-                            (relative) + " is missing";                                     \
-    if (::dp::vision::test::under_ci()) FAIL() << why << " (CI=true: shared data is required)"; \
-    GTEST_SKIP() << why << "; set -DDEMOPLAN_SHARED_DIR=... to run this test";             \
+#define DP_SHARED_FILE(var, relative)                                                              \
+  const std::string var = ::dp::vision::test::shared_file(relative);                               \
+  if (var.empty()) {                                                                               \
+    const std::string why =                                                                        \
+        std::string("shared test data ") + DEMOPLAN_SHARED_DIR + "/" + (relative) + " is missing"; \
+    if (::dp::vision::test::under_ci()) FAIL() << why << " (CI=true: shared data is required)";    \
+    GTEST_SKIP() << why << "; set -DDEMOPLAN_SHARED_DIR=... to run this test";                     \
   }
 
 // A file in a per-process temporary directory, removed with the directory at exit.
@@ -60,16 +60,16 @@ inline std::string write_temp(const std::string &name, const std::string &conten
 }
 
 // Runs `expr`, expects a dp::Error with `expected_status` whose message contains `text`.
-#define EXPECT_DP_ERROR(expr, expected_status, text)                                          \
-  do {                                                                               \
-    try {                                                                            \
-      expr;                                                                          \
-      ADD_FAILURE() << #expr << " did not throw";                                    \
-    } catch (const ::dp::Error &e) {                                                 \
-      EXPECT_EQ(e.status(), expected_status) << e.what();                                     \
-      EXPECT_NE(std::string(e.what()).find(text), std::string::npos)                 \
-          << "message '" << e.what() << "' lacks '" << (text) << "'";                \
-    }                                                                                \
+#define EXPECT_DP_ERROR(expr, expected_status, text)                  \
+  do {                                                                \
+    try {                                                             \
+      expr;                                                           \
+      ADD_FAILURE() << #expr << " did not throw";                     \
+    } catch (const ::dp::Error &e) {                                  \
+      EXPECT_EQ(e.status(), expected_status) << e.what();             \
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos)  \
+          << "message '" << e.what() << "' lacks '" << (text) << "'"; \
+    }                                                                 \
   } while (0)
 
 }  // namespace dp::vision::test

@@ -42,12 +42,15 @@ TEST(Tracker, BadFramesFailWithoutChangingAnything) {
   t.push_frame(0, 0.0, rig.blank);
   EXPECT_DP_ERROR(t.push_frame(3, 0.0, rig.blank), DP_ERR_OUT_OF_RANGE, "camera index 3");
   EXPECT_DP_ERROR(t.push_frame(1, NAN, rig.blank), DP_ERR_NOT_FINITE, "camera 1");
-  EXPECT_DP_ERROR(t.push_frame(1, 0.0, cv::Mat(720, 1280, CV_8UC1, cv::Scalar(0))), DP_ERR_INVALID_ARGUMENT,
+  EXPECT_DP_ERROR(t.push_frame(1, 0.0, cv::Mat(720, 1280, CV_8UC1, cv::Scalar(0))),
+                  DP_ERR_INVALID_ARGUMENT,
                   "1280x720 but camera 'synthetic camera 1' is calibrated for 1920x1080");
-  EXPECT_DP_ERROR(t.push_frame(1, 0.0, cv::Mat(1080, 1920, CV_32FC1)), DP_ERR_INVALID_ARGUMENT, "8-bit");
+  EXPECT_DP_ERROR(t.push_frame(1, 0.0, cv::Mat(1080, 1920, CV_32FC1)), DP_ERR_INVALID_ARGUMENT,
+                  "8-bit");
   EXPECT_DP_ERROR(t.push_frame(1, 0.0, cv::Mat()), DP_ERR_INVALID_ARGUMENT, "empty");
   EXPECT_DP_ERROR(t.push_frame(0, 0.001, rig.blank), DP_ERR_BAD_TIMESTAMPS, "already has an image");
-  EXPECT_DP_ERROR(t.push_frame(1, -0.1, rig.blank), DP_ERR_BAD_TIMESTAMPS, "earlier than the open frame");
+  EXPECT_DP_ERROR(t.push_frame(1, -0.1, rig.blank), DP_ERR_BAD_TIMESTAMPS,
+                  "earlier than the open frame");
   // Still usable: the open frame takes the other cameras, then closes.
   t.push_frame(1, 0.001, cv::Mat(1080, 1920, CV_8UC3, cv::Scalar(10, 20, 30)));
   t.push_frame(2, 0.002, rig.blank);
@@ -56,22 +59,27 @@ TEST(Tracker, BadFramesFailWithoutChangingAnything) {
   ASSERT_EQ(t.frames().size(), 2u);
   EXPECT_EQ(t.frames()[0].cameras, (std::vector<size_t>{0, 1, 2}));
   EXPECT_EQ(t.frames()[1].cameras, (std::vector<size_t>{0}));
-  EXPECT_DP_ERROR(t.push_frame(0, 1 / 30.0, rig.blank), DP_ERR_BAD_TIMESTAMPS, "not later than the previous frame");
+  EXPECT_DP_ERROR(t.push_frame(0, 1 / 30.0, rig.blank), DP_ERR_BAD_TIMESTAMPS,
+                  "not later than the previous frame");
 }
 
 TEST(Tracker, ImageFilesThatAreMissingOrCorrupt) {
   Rig rig;
   Tracker t(rig.s.cameras, rig.s.layout);
-  EXPECT_DP_ERROR(t.push_image_file(0, 0, "/nonexistent/frame.png"), DP_ERR_IO, "/nonexistent/frame.png");
-  EXPECT_DP_ERROR(t.push_image_file(0, 0, std::filesystem::temp_directory_path().string()), DP_ERR_IO,
-                  "not a regular file");
-  EXPECT_DP_ERROR(t.push_image_file(0, 0, test::write_temp("garbage.png", "not a PNG at all")), DP_ERR_PARSE,
-                  "cannot be decoded");
+  EXPECT_DP_ERROR(t.push_image_file(0, 0, "/nonexistent/frame.png"), DP_ERR_IO,
+                  "/nonexistent/frame.png");
+  EXPECT_DP_ERROR(t.push_image_file(0, 0, std::filesystem::temp_directory_path().string()),
+                  DP_ERR_IO, "not a regular file");
+  EXPECT_DP_ERROR(t.push_image_file(0, 0, test::write_temp("garbage.png", "not a PNG at all")),
+                  DP_ERR_PARSE, "cannot be decoded");
   // A PNG cut in half.
   std::vector<uint8_t> png;
   cv::imencode(".png", rig.blank, png);
-  EXPECT_DP_ERROR(t.push_image_file(0, 0, test::write_temp("cut.png", std::string(png.begin(), png.begin() + png.size() / 2))),
-                  DP_ERR_PARSE, "cut.png");
+  EXPECT_DP_ERROR(
+      t.push_image_file(
+          0, 0,
+          test::write_temp("cut.png", std::string(png.begin(), png.begin() + png.size() / 2))),
+      DP_ERR_PARSE, "cut.png");
   const std::string small = test::temp_path("small.png");
   cv::imwrite(small, cv::Mat(100, 200, CV_8UC1, cv::Scalar(0)));
   EXPECT_DP_ERROR(t.push_image_file(0, 0, small), DP_ERR_INVALID_ARGUMENT, "200x100");
@@ -97,7 +105,8 @@ TEST(Tracker, FramesWithoutMarkersAreMissingNotInvented) {
   const RelativePoses rel = t.relative_poses("L", "G");
   EXPECT_TRUE(rel.times.empty());
   EXPECT_EQ(rel.missing, 5u);
-  EXPECT_DP_ERROR(t.demo("L", "G"), DP_ERR_TOO_FEW_POSES, "both found in 0 of 5 frames ('L' in 0, 'G' in 0)");
+  EXPECT_DP_ERROR(t.demo("L", "G"), DP_ERR_TOO_FEW_POSES,
+                  "both found in 0 of 5 frames ('L' in 0, 'G' in 0)");
   EXPECT_DP_ERROR(t.demo("L", "H"), DP_ERR_UNKNOWN_NAME, "no marker object named 'H'");
   EXPECT_DP_ERROR(t.relative_poses("L", "G", -1), DP_ERR_OUT_OF_RANGE, "smoothing");
 }
@@ -124,7 +133,8 @@ TEST(Tracker, ACameraThatNeverSeesAnObjectChangesNothing) {
   EXPECT_EQ(with_blind.sightings(3, 1), 0u);
   for (size_t f = 0; f < 4; ++f)
     for (size_t o = 0; o < 2; ++o) {
-      const ObjectEstimate &a = three.frames()[f].objects[o], &b = with_blind.frames()[f].objects[o];
+      const ObjectEstimate &a = three.frames()[f].objects[o],
+                           &b = with_blind.frames()[f].objects[o];
       ASSERT_EQ(a.found, b.found);
       EXPECT_EQ(b.cameras, a.cameras);
       EXPECT_LT((a.world_T_object.translation() - b.world_T_object.translation()).norm(), 1e-12);
@@ -163,14 +173,22 @@ TEST(ImageInput, BuffersWithStrideAndColourOrders) {
   for (int r = 0; r < 4; ++r) std::memcpy(padded.ptr(r), bgr.ptr(r), 15);
   cv::Mat expect;
   cv::cvtColor(bgr, expect, cv::COLOR_BGR2GRAY);
-  EXPECT_EQ(cv::norm(gray_from_buffer(padded.data, 5, 4, 24, PixelFormat::bgr8), expect, cv::NORM_INF), 0);
+  EXPECT_EQ(
+      cv::norm(gray_from_buffer(padded.data, 5, 4, 24, PixelFormat::bgr8), expect, cv::NORM_INF),
+      0);
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  EXPECT_EQ(cv::norm(gray_from_buffer(rgb.data, 5, 4, 15, PixelFormat::rgb8), expect, cv::NORM_INF), 0);
-  EXPECT_EQ(cv::norm(gray_from_buffer(expect.data, 5, 4, 5, PixelFormat::gray8), expect, cv::NORM_INF), 0);
-  EXPECT_DP_ERROR(gray_from_buffer(nullptr, 5, 4, 15, PixelFormat::bgr8), DP_ERR_NULL_POINTER, "NULL");
-  EXPECT_DP_ERROR(gray_from_buffer(bgr.data, 5, 4, 14, PixelFormat::bgr8), DP_ERR_OUT_OF_RANGE, "stride 14");
-  EXPECT_DP_ERROR(gray_from_buffer(bgr.data, 0, 4, 15, PixelFormat::bgr8), DP_ERR_OUT_OF_RANGE, "0x4");
+  EXPECT_EQ(cv::norm(gray_from_buffer(rgb.data, 5, 4, 15, PixelFormat::rgb8), expect, cv::NORM_INF),
+            0);
+  EXPECT_EQ(
+      cv::norm(gray_from_buffer(expect.data, 5, 4, 5, PixelFormat::gray8), expect, cv::NORM_INF),
+      0);
+  EXPECT_DP_ERROR(gray_from_buffer(nullptr, 5, 4, 15, PixelFormat::bgr8), DP_ERR_NULL_POINTER,
+                  "NULL");
+  EXPECT_DP_ERROR(gray_from_buffer(bgr.data, 5, 4, 14, PixelFormat::bgr8), DP_ERR_OUT_OF_RANGE,
+                  "stride 14");
+  EXPECT_DP_ERROR(gray_from_buffer(bgr.data, 0, 4, 15, PixelFormat::bgr8), DP_ERR_OUT_OF_RANGE,
+                  "0x4");
 }
 
 }  // namespace
