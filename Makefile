@@ -3,12 +3,13 @@
 BUILD_DIR ?= build
 ASAN_DIR ?= build-asan
 TSAN_DIR ?= build-tsan
+TIDY_DIR ?= build-tidy
 FUZZ_SECONDS ?= 60
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test asan-configure asan-build test-asan fuzz-build fuzz tsan-build test-tsan bench install clean python-cdecl rust-bindgen
+.PHONY: all deps configure build demo test format lint asan-configure asan-build test-asan fuzz-build fuzz tsan-build test-tsan bench install clean python-cdecl rust-bindgen
 
 all: build
 
@@ -73,6 +74,20 @@ test-tsan: tsan-build
 	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/sanitizers/tsan.supp" \
 	  ctest --test-dir $(TSAN_DIR) --output-on-failure -R '^capi_(threads|determinism)$$'
 
+# Style and static analysis with Debian's clang-format and clang-tidy 14 (install-deps
+# --clang): `make format` rewrites the C and C++ sources in the style of .clang-format;
+# `make lint` changes nothing and fails on a file not so formatted (scripts/format
+# --check) or on a clang-tidy finding in the library or the tool (scripts/tidy, the
+# checks of .clang-tidy; its compile commands in $(TIDY_DIR)). CI runs `make lint`.
+format:
+	scripts/install-deps --clang
+	scripts/format
+
+lint:
+	scripts/install-deps --clang
+	scripts/format --check
+	scripts/tidy $(TIDY_DIR)
+
 bench: build
 	scripts/bench $(BUILD_DIR)
 
@@ -91,4 +106,4 @@ install: build
 	cmake --install $(BUILD_DIR)
 
 clean:
-	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(TSAN_DIR)
+	rm -rf $(BUILD_DIR) $(ASAN_DIR) $(TSAN_DIR) $(TIDY_DIR)

@@ -1421,6 +1421,11 @@ DP_API dp_status dp_robot_collision_pairs(const dp_robot *robot, int32_t which, 
 #define DP_ROBOT_PLAN_CANCELLED 4       /* def->should_stop asked to stop             */
 #define DP_ROBOT_PLAN_IN_COLLISION 5    /* the timed trajectory could not be made free */
 
+/** Static name of a DP_ROBOT_PLAN_* value ("solved", "no_ik", "planning_failed",
+ *  "timeout", "cancelled", "in_collision"; as in the trajectory reports), or NULL if
+ *  unknown. */
+DP_API const char *dp_robot_plan_outcome_name(int32_t outcome);
+
 typedef struct dp_robot_plan_def {
   uint32_t struct_size;
   /** world_T_base: the chain's base link in the scene frame. Default identity. */

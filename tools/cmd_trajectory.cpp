@@ -3,8 +3,8 @@
 //  [--joint-limits joint_limits.yaml] [--velocity-scaling S] [--acceleration-scaling S]
 //  [--rate HZ] --out TRAJ.json [--csv TRAJ.csv] [--json] [--progress]`: the robot's joint
 // trajectory carrying the scene's object along a planned object path (dp_plan_robot).
-// PATH.json is read for its "poses" (and "status", the format that `demoplan plan --out`
-// writes). TRAJ.json is written by dp_trajectory_write_json (shaped like ROS
+// PATH.json is a path file (docs/file-formats.md), as `demoplan plan --out` writes it,
+// read by dp_path_load_json. TRAJ.json is written by dp_trajectory_write_json (shaped like ROS
 // trajectory_msgs/JointTrajectory, docs/file-formats.md), TRAJ.csv by
 // dp_trajectory_write_csv. Exits 3 when no trajectory was found (nothing is written
 // then), after printing the report; 1 for bad input (an empty path file among them).
@@ -74,53 +74,33 @@ std::vector<double> per_joint(const std::string &text, size_t dof, const std::st
   return v;
 }
 
+// The poses of a path file, read by dp_path_load_json (the library's one reader of the
+// format, which names the file and the field of any error).
 std::vector<double> read_path(const std::string &file) {
-  std::ifstream in(file);
-  if (!in) throw cli::CallError(DP_ERR_IO, file + ": cannot be opened");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception &e) {
-    throw cli::CallError(DP_ERR_PARSE, file + ": not JSON: " + e.what());
-  }
-  if (!j.is_object() || !j.contains("poses") || !j["poses"].is_array())
-    throw cli::CallError(DP_ERR_PARSE, file + ": no \"poses\" array");
-  if (j["poses"].empty()) {
-    std::string why = "\"poses\" is empty";
-    if (j.contains("status") && j["status"].is_string()) {
-      why += " (status \"" + j["status"].get<std::string>() + "\"";
-      if (j.contains("message") && j["message"].is_string() &&
-          !j["message"].get<std::string>().empty())
-        why += ": " + j["message"].get<std::string>();
-      why += ")";
-    }
+  dp_path *p = nullptr;
+  cli::check(dp_path_load_json(file.c_str(), &p));
+  std::unique_ptr<dp_path, void (*)(dp_path *)> owner(p, dp_path_destroy);
+  size_t n = 0;
+  cli::check(dp_path_poses(p, nullptr, 0, &n));
+  if (n == 0) {
+    const char *status = dp_plan_status_name(dp_path_status(p));
+    std::string why = std::string("\"poses\" is empty (status \"") + (status ? status : "?") + "\"";
+    if (*dp_path_message(p)) why += std::string(": ") + dp_path_message(p);
     throw cli::CallError(
         DP_ERR_TOO_FEW_POSES,
         file + ": " + why +
-            ": the object path has no pose for the robot to follow. `demoplan plan` exits 3 "
+            "): the object path has no pose for the robot to follow. `demoplan plan` exits 3 "
             "when it finds no path; plan again (e.g. with a larger --time-limit) and use its "
             "--out only when it exits 0");
   }
-  std::vector<double> poses;
-  for (size_t i = 0; i < j["poses"].size(); ++i) {
-    const nlohmann::json &p = j["poses"][i];
-    if (!p.is_array() || p.size() != 7)
-      throw cli::CallError(DP_ERR_PARSE, file + ": poses[" + std::to_string(i) +
-                                             "] is not an array of 7 numbers x,y,z,qw,qx,qy,qz");
-    for (const nlohmann::json &x : p) {
-      if (!x.is_number())
-        throw cli::CallError(DP_ERR_PARSE,
-                             file + ": poses[" + std::to_string(i) + "] holds a non-number");
-      poses.push_back(x.get<double>());
-    }
-  }
+  std::vector<double> poses(7 * n);
+  cli::check(dp_path_poses(p, poses.data(), n, &n));
   return poses;
 }
 
 const char *outcome_name(int32_t o) {
-  static const char *const names[] = {"solved",  "no_ik",     "planning_failed",
-                                      "timeout", "cancelled", "in_collision"};
-  return o >= 0 && o <= 5 ? names[o] : "unknown";
+  const char *name = dp_robot_plan_outcome_name(o);
+  return name ? name : "unknown";
 }
 
 nlohmann::json report_json(const dp_trajectory *t, const dp_robot_plan_report &r) {
@@ -290,7 +270,8 @@ cli::Register reg([](CLI::App &app) {
   auto *cmd = app.add_subcommand(
       "trajectory", "Joint trajectory of a robot carrying the scene's object along an object path");
   cmd->add_option("--scene", o->scene, "Scene JSON (obstacles and the held object)")->required();
-  cmd->add_option("--path", o->path, "Object path JSON with \"poses\": [[x,y,z,qw,qx,qy,qz], ...]")
+  cmd->add_option("--path", o->path,
+                  "Object path file (format demoplan.path), as `demoplan plan --out` writes")
       ->required();
   cmd->add_option("--robot", o->robot, "URDF file")->required();
   cmd->add_option("--base", o->base, "Base link of the chain")->required();

@@ -263,4 +263,12 @@ const char *dp_trajectory_message(const dp_trajectory *trajectory) {
   return dp::capi::live(trajectory, __func__) ? trajectory->message.c_str() : nullptr;
 }
 
+const char *dp_robot_plan_outcome_name(int32_t outcome) {
+  // The core's names, found through the one mapping of outcomes to codes.
+  using O = dp::RobotPlanOutcome;
+  for (O o : {O::solved, O::no_ik, O::planning_failed, O::timeout, O::cancelled, O::in_collision})
+    if (outcome_code(o) == outcome) return dp::robot_plan_outcome_name(o);
+  return nullptr;
+}
+
 }  // extern "C"

@@ -23,9 +23,8 @@ const double *per_joint(const std::vector<double> &given, size_t dof, const char
 }
 
 const char *outcome_name(int32_t o) {
-  static const char *const names[] = {"solved",  "no_ik",     "planning_failed",
-                                      "timeout", "cancelled", "in_collision"};
-  return o >= 0 && o <= 5 ? names[o] : "unknown";
+  const char *name = dp_robot_plan_outcome_name(o);
+  return name ? name : "unknown";
 }
 
 // dp_plan_robot's def from the task file's robot section.

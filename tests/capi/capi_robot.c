@@ -348,7 +348,23 @@ static void test_plan_robot(void) {
   dp_scene_destroy(scene);
 }
 
+/* The outcome names the reports use, from the library (one table, in the core). */
+static void test_outcome_names(void) {
+  static const char *const names[] = {"solved",  "no_ik",     "planning_failed",
+                                      "timeout", "cancelled", "in_collision"};
+  static const int32_t codes[] = {DP_ROBOT_PLAN_SOLVED,          DP_ROBOT_PLAN_NO_IK,
+                                  DP_ROBOT_PLAN_PLANNING_FAILED, DP_ROBOT_PLAN_TIMEOUT,
+                                  DP_ROBOT_PLAN_CANCELLED,       DP_ROBOT_PLAN_IN_COLLISION};
+  for (size_t i = 0; i < sizeof codes / sizeof codes[0]; ++i) {
+    const char *name = dp_robot_plan_outcome_name(codes[i]);
+    CHECK(name != NULL && strcmp(name, names[i]) == 0);
+  }
+  CHECK(dp_robot_plan_outcome_name(-1) == NULL);
+  CHECK(dp_robot_plan_outcome_name(6) == NULL);
+}
+
 int main(void) {
+  test_outcome_names();
   test_load_and_info();
   test_fk_ik();
   test_timing();

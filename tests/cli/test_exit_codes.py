@@ -129,9 +129,16 @@ class ExitCodeTest(CliTestCase):
         self.assertFalse(os.path.exists(self.tmp_path("t.json")))
 
     def test_trajectory_out_of_reach_exits_3_and_writes_nothing(self):
+        # A path file of the documented format (docs/file-formats.md) made by hand: its
+        # required keys only.
+        pose = [0.0, 0.0, 0.1, 1.0, 0.0, 0.0, 0.0]
         path = self.tmp_path("path.json")
         with open(path, "w") as f:
-            json.dump({"poses": [[0.0, 0.0, 0.1, 1.0, 0.0, 0.0, 0.0]]}, f)
+            json.dump({"format": "demoplan.path", "version": 1, "status": "solved",
+                       "message": "", "planner": "by hand", "seed": 0, "poses": [pose, pose],
+                       "raw_poses": [pose, pose], "used_key_poses": [], "candidates": [],
+                       "segments": [], "replaced": [], "validity_checks": 0,
+                       "total_time_s": 0.0}, f)
         out = self.tmp_path("t.json")
         far = list(NEXTAGE_BASE_POSE)
         far[0] = -3.0
@@ -143,6 +150,16 @@ class ExitCodeTest(CliTestCase):
         self.assertEqual(report["outcome"], "no_ik")
         self.assertIsNone(report["out"])
         self.assertFalse(os.path.exists(out))
+
+    def test_trajectory_of_a_file_that_is_not_a_path_file_is_a_parse_error(self):
+        path = self.tmp_path("poses.json")
+        with open(path, "w") as f:
+            json.dump({"poses": [[0.0, 0.0, 0.1, 1.0, 0.0, 0.0, 0.0]]}, f)
+        r = run("trajectory", "--scene", L_SCENE, "--path", path, "--robot", NEXTAGE,
+                "--base", NEXTAGE_BASE, "--tip", NEXTAGE_TIP, "--grasp", csv(NEXTAGE_GRASP),
+                "--out", self.tmp_path("t.json"), "--json")
+        self.assertJsonError(r, 1, "DP_ERR_PARSE", path, "format")
+        self.assertFalse(os.path.exists(self.tmp_path("t.json")))
 
     def test_ik_without_a_solution_exits_3(self):
         r = run("robot", "ik", NEXTAGE, "--base", NEXTAGE_BASE, "--tip", NEXTAGE_TIP,

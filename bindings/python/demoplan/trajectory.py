@@ -4,12 +4,15 @@ from ._args import path_in
 from ._arrays import doubles_in, read_rows
 from ._defs import make_def
 from ._handle import Handle
-from ._lib import MACROS, ffi, lib, struct_dict, text
+from ._lib import ffi, lib, struct_dict, text
 from .errors import argument_error
 
-ROBOT_PLAN_OUTCOMES = {MACROS["DP_ROBOT_PLAN_" + n.upper()]: n for n in
-                       ("solved", "no_ik", "planning_failed", "timeout", "cancelled",
-                        "in_collision")}
+
+
+def robot_plan_outcome_name(outcome):
+    """The library's name of a DP_ROBOT_PLAN_* value, or the number as text if unknown."""
+    name = text(lib.dp_robot_plan_outcome_name(outcome))
+    return name if name is not None else str(outcome)
 
 
 class Trajectory(Handle):
@@ -68,7 +71,7 @@ class Trajectory(Handle):
         lib.dp_trajectory_plan_report(self._handle, r)
         values = struct_dict(r[0])
         del values["reserved"]
-        values["outcome"] = ROBOT_PLAN_OUTCOMES.get(values["outcome"], str(values["outcome"]))
+        values["outcome"] = robot_plan_outcome_name(values["outcome"])
         return values
 
     @property

@@ -4430,6 +4430,12 @@ extern "C" {
         count: *mut usize,
     ) -> dp_status;
 }
+extern "C" {
+    #[doc = " Static name of a DP_ROBOT_PLAN_* value (\"solved\", \"no_ik\", \"planning_failed\","]
+    #[doc = "  \"timeout\", \"cancelled\", \"in_collision\"; as in the trajectory reports), or NULL if"]
+    #[doc = "  unknown."]
+    pub fn dp_robot_plan_outcome_name(outcome: i32) -> *const ::std::os::raw::c_char;
+}
 #[repr(C)]
 #[derive(Debug, Copy, Clone)]
 pub struct dp_robot_plan_def {
