@@ -6,15 +6,29 @@
 
 namespace dp::task {
 
+namespace {
+
+// The scene stage's counts and message; `whose` is "" or "the caller's scene: ".
+void report_scene(const dp_scene *scene, const char *whose, StageReport &report) {
+  report.count("obstacles", static_cast<double>(dp_scene_obstacle_count(scene)));
+  report.count("object_triangles", static_cast<double>(dp_scene_object_triangles(scene)));
+  report.message = std::string(whose) + "moving object '" + dp_scene_object_name(scene) +
+                   "' among " + std::to_string(dp_scene_obstacle_count(scene)) + " obstacle(s)";
+}
+
+// The robot stage's counts; its message says where the robot came from.
+void count_robot(const dp_robot *robot, StageReport &report) {
+  report.count("dof", static_cast<double>(dp_robot_dof(robot)));
+  report.count("links", static_cast<double>(dp_robot_link_count(robot)));
+}
+
+}  // namespace
+
 void stage_scene(Run &run, StageReport &report) {
   if (const dp_scene *given = run.task.given.scene) {
     run.stage_limit(DP_NO_TIME_LIMIT);
     run.result.scene.borrow(given);
-    report.count("obstacles", static_cast<double>(dp_scene_obstacle_count(given)));
-    report.count("object_triangles", static_cast<double>(dp_scene_object_triangles(given)));
-    report.message = std::string("the caller's scene: moving object '") +
-                     dp_scene_object_name(given) + "' among " +
-                     std::to_string(dp_scene_obstacle_count(given)) + " obstacle(s)";
+    report_scene(given, "the caller's scene: ", report);
     return;
   }
   dp_scene_load_def def;
@@ -25,18 +39,14 @@ void stage_scene(Run &run, StageReport &report) {
   dp_scene *scene = nullptr;
   check(dp_scene_load_v2(run.task.scene.c_str(), &def, &scene));
   run.result.scene.reset(scene);
-  report.count("obstacles", static_cast<double>(dp_scene_obstacle_count(scene)));
-  report.count("object_triangles", static_cast<double>(dp_scene_object_triangles(scene)));
-  report.message = std::string("moving object '") + dp_scene_object_name(scene) + "' among " +
-                   std::to_string(dp_scene_obstacle_count(scene)) + " obstacle(s)";
+  report_scene(scene, "", report);
 }
 
 void stage_robot(Run &run, StageReport &report) {
   if (const dp_robot *given = run.task.given.robot) {
     run.stage_limit(DP_NO_TIME_LIMIT);
     run.result.robot.borrow(given);
-    report.count("dof", static_cast<double>(dp_robot_dof(given)));
-    report.count("links", static_cast<double>(dp_robot_link_count(given)));
+    count_robot(given, report);
     report.message = std::string("the caller's robot '") + dp_robot_name(given) + "', " +
                      std::to_string(dp_robot_dof(given)) + " joints";
     return;
@@ -68,8 +78,7 @@ void stage_robot(Run &run, StageReport &report) {
   dp_robot *robot = nullptr;
   check(dp_robot_load_urdf(r.urdf.c_str(), &def, &robot));
   run.result.robot.reset(robot);
-  report.count("dof", static_cast<double>(dp_robot_dof(robot)));
-  report.count("links", static_cast<double>(dp_robot_link_count(robot)));
+  count_robot(robot, report);
   report.message = std::string("robot '") + dp_robot_name(robot) + "', " +
                    std::to_string(dp_robot_dof(robot)) + " joints from " +
                    (r.base_link.empty() ? std::string("the root") : r.base_link) + " to " +

@@ -82,15 +82,31 @@ void require_image_size(const Camera &camera, cv::Size image, const std::string 
               std::to_string(camera.size.width) + "x" + std::to_string(camera.size.height));
 }
 
-std::vector<Eigen::Vector2d> project(const Camera &camera,
-                                     const std::vector<Eigen::Vector3d> &points_camera) {
-  std::vector<Eigen::Vector2d> out(points_camera.size());
-  if (points_camera.empty()) return out;
+namespace {
+
+// Pixels of camera-frame points through OpenCV's model; with `J`, also its 2N x (10 +
+// ndist) Jacobian (d/drvec, d/dtvec, d/df, d/dc, d/ddist).
+std::vector<cv::Point2d> project_cv(const Camera &camera,
+                                    const std::vector<Eigen::Vector3d> &points_camera, cv::Mat *J) {
   std::vector<cv::Point3d> in(points_camera.size());
   for (size_t i = 0; i < in.size(); ++i)
     in[i] = {points_camera[i].x(), points_camera[i].y(), points_camera[i].z()};
   std::vector<cv::Point2d> px;
-  cv::projectPoints(in, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera.K, dist_mat(camera), px);
+  if (in.empty()) return px;
+  if (J)
+    cv::projectPoints(in, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera.K, dist_mat(camera), px,
+                      *J);
+  else
+    cv::projectPoints(in, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera.K, dist_mat(camera), px);
+  return px;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> project(const Camera &camera,
+                                     const std::vector<Eigen::Vector3d> &points_camera) {
+  const std::vector<cv::Point2d> px = project_cv(camera, points_camera, nullptr);
+  std::vector<Eigen::Vector2d> out(px.size());
   for (size_t i = 0; i < px.size(); ++i) out[i] = {px[i].x, px[i].y};
   return out;
 }
@@ -99,16 +115,11 @@ std::vector<Eigen::Vector2d> project(const Camera &camera,
                                      const std::vector<Eigen::Vector3d> &points_camera,
                                      std::vector<double> &jacobians) {
   jacobians.assign(6 * points_camera.size(), 0.0);
-  std::vector<Eigen::Vector2d> out(points_camera.size());
-  if (points_camera.empty()) return out;
-  std::vector<cv::Point3d> in(points_camera.size());
-  for (size_t i = 0; i < in.size(); ++i)
-    in[i] = {points_camera[i].x(), points_camera[i].y(), points_camera[i].z()};
-  std::vector<cv::Point2d> px;
-  cv::Mat J;  // 2N x (10 + ndist): d/drvec, d/dtvec, d/df, d/dc, d/ddist
   // With rvec = tvec = 0 the point is already in the camera frame, so d/dtvec is
   // exactly d(pixel)/d(point): OpenCV's own distortion model, differentiated.
-  cv::projectPoints(in, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), camera.K, dist_mat(camera), px, J);
+  cv::Mat J;
+  const std::vector<cv::Point2d> px = project_cv(camera, points_camera, &J);
+  std::vector<Eigen::Vector2d> out(px.size());
   for (size_t i = 0; i < px.size(); ++i) {
     out[i] = {px[i].x, px[i].y};
     for (int r = 0; r < 2; ++r)
