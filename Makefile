@@ -60,19 +60,20 @@ fuzz-build: asan-configure
 fuzz: fuzz-build
 	scripts/fuzz $(ASAN_DIR) $(FUZZ_SECONDS)
 
-# The thread tests (capi_threads, capi_determinism) under ThreadSanitizer (clang); only
-# they, the library and its loader helpers are built.
+# The thread tests (capi_threads, capi_determinism, capi_vision_threads: the vision
+# module's load raced by 8 threads) under ThreadSanitizer (clang); only they, the library,
+# the vision module and the loader helpers are built.
 tsan-build:
 	scripts/install-deps --clang
 	cmake -S . -B $(TSAN_DIR) -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
 	  -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$(SAN_OPT)" \
 	  "-DCMAKE_C_FLAGS_RELEASE=$(SAN_OPT)" -DDEMOPLAN_TSAN=ON \
 	  -DDEMOPLAN_BUILD_BENCH=OFF -DDEMOPLAN_BUILD_TOOLS=OFF $(CMAKE_FLAGS)
-	cmake --build $(TSAN_DIR) -j $(JOBS) --target capi_threads capi_determinism
+	cmake --build $(TSAN_DIR) -j $(JOBS) --target capi_threads capi_determinism capi_vision_threads
 
 test-tsan: tsan-build
 	TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tests/sanitizers/tsan.supp" \
-	  ctest --test-dir $(TSAN_DIR) --output-on-failure -R '^capi_(threads|determinism)$$'
+	  ctest --test-dir $(TSAN_DIR) --output-on-failure -R '^capi_(threads|determinism|vision_threads)$$'
 
 # Style and static analysis with Debian's clang-format and clang-tidy 14 (install-deps
 # --clang): `make format` rewrites the C and C++ sources in the style of .clang-format;
