@@ -238,7 +238,9 @@ TEST(Spline, LargeSmoothingTendsToTheLeastSquaresLine) {
       dist = std::max(dist, std::abs(f - (my + slope * (d.t[i] - mt))));
     }
     EXPECT_GT(rss, previous_rss) << "lambda " << lambda;
-    if (lambda >= 1e4) EXPECT_LT(dist, 0.05 * previous_dist) << "lambda " << lambda;
+    if (lambda >= 1e4) {
+      EXPECT_LT(dist, 0.05 * previous_dist) << "lambda " << lambda;
+    }
     previous_rss = rss;
     previous_dist = dist;
   }
