@@ -10,8 +10,16 @@
 
 #define HOSTILE DEMOPLAN_SOURCE_DIR "/tests/data/hostile/"
 
-/* ASan catches a segfault itself and reports it; the helper then ends with its code. */
+/* ASan catches a segfault itself and reports it; the helper then ends with its code.
+ * (gcc says ASan is on with __SANITIZE_ADDRESS__, clang 14 with __has_feature.) */
 #if defined(__SANITIZE_ADDRESS__)
+#define DP_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DP_TEST_ASAN 1
+#endif
+#endif
+#ifdef DP_TEST_ASAN
 #define SEGFAULT "the loader was stopped by AddressSanitizer"
 #else
 #define SEGFAULT "the loader crashed with SIGSEGV"

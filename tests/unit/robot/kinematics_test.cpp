@@ -11,13 +11,15 @@
 #include <new>
 #include <random>
 
+#include "core/sanitizers.hpp"
 #include "robot/chain.hpp"
 #include "robot/urdf_model.hpp"
 #include "robot_data.hpp"
 
 // Counts heap allocations while `counting` is set (the no-allocation test). AddressSanitizer
-// owns the allocator in sanitized builds, so the count is not taken there.
-#if defined(__SANITIZE_ADDRESS__)
+// owns the allocator in sanitized builds, so the count is not taken there (DP_ASAN: gcc's
+// and clang's ways of saying so; clang 14 has no __SANITIZE_ADDRESS__).
+#if defined(DP_ASAN)
 #define DP_COUNT_ALLOCATIONS 0
 #else
 #define DP_COUNT_ALLOCATIONS 1
