@@ -34,7 +34,9 @@ void expect_descending_with_ties_by_index(const dp::Ranking &r) {
   for (size_t i = 1; i < r.keyposes.size(); ++i) {
     const double a = std::abs(r.keyposes[i - 1].derivative), b = std::abs(r.keyposes[i].derivative);
     ASSERT_GE(a, b) << "rank " << i;
-    if (a == b) ASSERT_LT(r.keyposes[i - 1].index, r.keyposes[i].index) << "rank " << i;
+    if (a == b) {
+      ASSERT_LT(r.keyposes[i - 1].index, r.keyposes[i].index) << "rank " << i;
+    }
   }
 }
 

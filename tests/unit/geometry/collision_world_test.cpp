@@ -342,7 +342,9 @@ TEST(CollisionWorld, NearPointsAreTheConstraintsOfAContactStep) {
     bool left = false, right = false;
     for (std::size_t i = 0; i < near.size(); ++i) {
       const dp::NearPoints &p = near[i];
-      if (i > 0) EXPECT_LE(near[i - 1].distance, p.distance);
+      if (i > 0) {
+        EXPECT_LE(near[i - 1].distance, p.distance);
+      }
       EXPECT_NE(p.obstacle, 2);  // 4 m away
       EXPECT_NEAR((p.point_object - p.point_obstacle).norm(), p.distance, 1e-12);
       const double face = p.obstacle == 0 ? -0.5 : 0.5;

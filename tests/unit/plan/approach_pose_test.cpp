@@ -90,7 +90,7 @@ TEST(ApproachPose, TheGuidedLoopOffersTheGoalsSlide) {
   ASSERT_EQ(r.status, plan::PlanStatus::solved) << r.message;
   bool in_segments = false;
   for (const auto &s : r.segments)
-    in_segments = in_segments || s.to == "goal" && s.from == "goal approach";
+    in_segments = in_segments || (s.to == "goal" && s.from == "goal approach");
   EXPECT_TRUE(in_segments);
   EXPECT_TRUE(r.used_key_poses.empty());  // the approach is no demonstration pose
 }

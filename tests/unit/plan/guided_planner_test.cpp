@@ -128,8 +128,9 @@ TEST(GuidedPlanner, KeyPosesBeatNoKeyPosesForTheSameWork) {
       if (!with_keys) q.candidates.clear();
       const plan::GuidedResult r = plan::plan_guided(setup, q);
       (with_keys ? guided : unguided) += r.status == plan::PlanStatus::solved;
-      if (!with_keys)
+      if (!with_keys) {
         EXPECT_TRUE(r.status == plan::PlanStatus::solved || r.status == plan::PlanStatus::timeout);
+      }
     }
   }
   EXPECT_EQ(guided, 5);

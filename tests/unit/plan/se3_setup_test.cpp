@@ -205,9 +205,10 @@ TEST(Se3MotionValidator, APartBoxBoundsARotationByTheRadiusAboutItsAxis) {
     std::vector<std::pair<double, Eigen::Isometry3d>> along;
     for (const auto &T : rec.poses) along.push_back({plan::edge_sweep(A, T, o), T});
     EXPECT_LE(largest_corner_step(A, along, h), o.resolution + 1e-12) << c;
-    if (c % 2 == 0 && c > 0)
+    if (c % 2 == 0 && c > 0) {
       EXPECT_EQ(rec.poses.size(), static_cast<std::size_t>(std::ceil(about_x * dr / o.resolution)))
           << c;
+    }
   }
 }
 

@@ -37,7 +37,9 @@ TEST(SlotWorld, BoxOverlapAgreesWithPointSampling) {
           hit = inside(T * local, box);
         }
     const bool sat = dp::test::box_overlaps(T, half, box);
-    if (hit) EXPECT_TRUE(sat) << c;
+    if (hit) {
+      EXPECT_TRUE(sat) << c;
+    }
     sat ? ++overlaps : ++separated;
   }
   // Both outcomes occur often, so the check above means something.

@@ -129,7 +129,9 @@ TEST(Ik, DistinctSolutionsSortedByDistanceToSeed) {
     expect_reaches(c, r.solutions[i].q, target, o);
     EXPECT_NEAR(r.solutions[i].distance_to_seed,
                 (r.solutions[i].q - Eigen::Map<const dp::JointVector>(seed, 6)).norm(), 1e-12);
-    if (i) EXPECT_GE(r.solutions[i].distance_to_seed, r.solutions[i - 1].distance_to_seed);
+    if (i) {
+      EXPECT_GE(r.solutions[i].distance_to_seed, r.solutions[i - 1].distance_to_seed);
+    }
     for (size_t j = 0; j < i; ++j)
       EXPECT_GT((r.solutions[i].q - r.solutions[j].q).norm(), o.distinct_distance);
   }

@@ -243,7 +243,9 @@ TEST(RobotPlan, NextageCarriesLThroughTheLInsertion) {
   double worst_v = 0, worst_a = 0;
   for (size_t k = 0; k < t.count(); ++k) {
     const double *q = &t.positions[k * n];
-    if (k > 0) EXPECT_NEAR(t.times[k] - t.times[k - 1], 0.01, 0.01 + 1e-12);
+    if (k > 0) {
+      EXPECT_NEAR(t.times[k] - t.times[k - 1], 0.01, 0.01 + 1e-12);
+    }
     for (int i = 0; i < n; ++i) {
       const dp::JointLimits &l = chain.variables[i].limits;
       ASSERT_GE(q[i], l.lower - 1e-9) << k;

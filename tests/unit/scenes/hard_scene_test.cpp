@@ -268,9 +268,13 @@ TEST_P(HardScene, StartGoalAndTruePathSatisfyTheConstraints) {
       EXPECT_LE(a[k] / kDeg, range[k][1] + tol) << names[k] << " pose " << i;
     }
     for (const std::string &l : c.locked) {
-      if (l.size() == 1) EXPECT_NEAR(poses[i][l[0] - 'x'], start_[l[0] - 'x'], 1e-9) << l;
+      if (l.size() == 1) {
+        EXPECT_NEAR(poses[i][l[0] - 'x'], start_[l[0] - 'x'], 1e-9) << l;
+      }
       for (int k = 0; k < 3; ++k)
-        if (l == names[k]) EXPECT_NEAR(a[k], 0.0, tol) << l;
+        if (l == names[k]) {
+          EXPECT_NEAR(a[k], 0.0, tol) << l;
+        }
     }
   }
   if (c.frame_start)  // ranges contain 0 for frame start

@@ -115,9 +115,10 @@ TEST(Detector, TrackingAgreesWithSearchingEveryFrame) {
         const auto it = find(a, m.id);
         // A marker tracked in the previous frame is never lost while the full search
         // sees it; one that (re)appears may wait for the next full search.
-        if (find(previous, m.id) != previous.end())
+        if (find(previous, m.id) != previous.end()) {
           ASSERT_NE(it, a.end()) << "camera " << c << " frame " << f << ": tracking lost marker "
                                  << m.id;
+        }
         if (it == a.end()) continue;
         ++recalled;
         if (!it->refined || !m.refined) continue;

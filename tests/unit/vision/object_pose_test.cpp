@@ -93,7 +93,9 @@ TEST(ObjectPose, AmbiguousSingleMarkerFollowsThePreviousPose) {
     ambiguous += e.ambiguous;
     right_with_prior +=
         rotation_distance(e.world_T_object, truth) < rotation_distance(e.world_T_object, mirror);
-    if (e.ambiguous) EXPECT_LE(e.confidence, 0.5);
+    if (e.ambiguous) {
+      EXPECT_LE(e.confidence, 0.5);
+    }
   }
   EXPECT_GE(ambiguous, trials / 2);
   // Not all: with noise the true branch sometimes is no local minimum at all (one
