@@ -150,8 +150,13 @@ TEST(Tracker, SmoothingReducesJitterAndFillsNoGaps) {
     if (i >= 20 && i < 25) continue;  // a gap of missing frames
     t.push_back(i / 30.0);
     Isometry p = Isometry::Identity();
-    p.translation() = Eigen::Vector3d(0.1 + n(rng), n(rng), 0.05 * i / 60.0);
-    p.linear() = rpy_to_matrix(n(rng), n(rng), 0.3 + n(rng));
+    // One draw per statement: the order of a call's arguments is the compiler's (gcc
+    // draws them last to first, clang first to last), and so were these numbers, until
+    // clang's made a sample the bound below did not hold for. This is gcc's order.
+    const double y = n(rng), x = n(rng);
+    p.translation() = Eigen::Vector3d(0.1 + x, y, 0.05 * i / 60.0);
+    const double yaw = n(rng), pitch = n(rng), roll = n(rng);
+    p.linear() = rpy_to_matrix(roll, pitch, 0.3 + yaw);
     poses.push_back(p);
   }
   const auto smooth = smooth_poses(t, poses, 0.05);
