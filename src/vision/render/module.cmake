@@ -9,11 +9,12 @@ dp_module(render
   SOURCES recording.cpp renderer.cpp scenario.cpp)
 target_link_libraries(demoplan_render INTERFACE demoplan_internal)
 add_dependencies(demoplan_render ${DEMOPLAN_LOADERS})
-# The clang ASan+UBSan build (-O1 with libFuzzer's coverage hooks on every object) made
-# rendering the example recording take over 15 minutes (53 s in gcc's -O2 ASan build):
-# the renderer is the tests' instrument, not code under test, so there it keeps the
-# sanitizers but is compiled at -O2 without the coverage hooks.
+# The renderer is the tests' instrument, not code under test: in the clang ASan+UBSan
+# build (-O1, libFuzzer's coverage hooks on every object) it is compiled like a release
+# build, -O2 without sanitizers or hooks. Instrumented, rendering the example recording
+# took 700 s and each test that renders frames about 250 s (a Detector test: 274 s
+# instrumented, 69 s at -O2 with ASan and UBSan, 20 s uninstrumented, under load 4).
 if(DEMOPLAN_FUZZ)
-  target_compile_options(demoplan_render PRIVATE -O2
+  target_compile_options(demoplan_render PRIVATE -O2 -fno-sanitize=address,undefined
     -fno-sanitize-coverage=inline-8bit-counters,indirect-calls,trace-cmp,pc-table)
 endif()
