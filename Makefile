@@ -30,9 +30,10 @@ test: build
 
 # One clang build under ASan+UBSan ($(ASAN_DIR), DEMOPLAN_FUZZ) serves both the unit and
 # C API tests and the libFuzzer targets of tests/fuzz: every object carries the sanitizers
-# and libFuzzer's coverage hooks, only the fuzzers link libFuzzer. -O1 and line tables only
-# (enough for the sanitizers' stacks) instead of -O2 -g, and no benchmarks, to compile less.
-SAN_OPT = -O1 -gline-tables-only -DNDEBUG
+# and libFuzzer's coverage hooks, only the fuzzers link libFuzzer. -O2 (at -O1 clang left
+# Eigen's small-vector code out of line: a geometry test took 260 s, most of it in Eigen's
+# evaluators) with line tables only (enough for the sanitizers' stacks), no benchmarks.
+SAN_OPT = -O2 -gline-tables-only -DNDEBUG
 ASAN_CMAKE = -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
   "-DCMAKE_CXX_FLAGS_RELEASE=$(SAN_OPT)" "-DCMAKE_C_FLAGS_RELEASE=$(SAN_OPT)" \
   -DDEMOPLAN_FUZZ=ON -DDEMOPLAN_BUILD_BENCH=OFF $(CMAKE_FLAGS)
