@@ -12,7 +12,6 @@
 #include "core/worker.hpp"
 #include "vision/calibration.hpp"
 
-using dp::Error;
 using dp::require;
 using dp::capi::guard;
 using dp::capi::require_ptr;

@@ -11,7 +11,6 @@ const char *last_error_text();
 void clear_last_error();
 }  // namespace dp::capi
 
-using dp::Error;
 using dp::capi::guard;
 using dp::capi::require_ptr;
 

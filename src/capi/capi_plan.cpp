@@ -13,7 +13,6 @@
 #include "io/path_json.hpp"
 #include "plan/planner_registry.hpp"
 
-using dp::Error;
 using dp::capi::guard;
 using dp::capi::require_ptr;
 

@@ -8,7 +8,6 @@
 #include "capi/handles_geometry.hpp"
 #include "io/scene_json.hpp"
 
-using dp::Error;
 using dp::capi::guard;
 using dp::capi::require_ptr;
 

@@ -47,7 +47,7 @@ std::string find_loader(const std::string &name) {
   }
   std::string list;
   for (const std::filesystem::path &d : dirs) {
-    const std::string p = (d / name).string();
+    std::string p = (d / name).string();
     if (executable(p)) return p;
     list += (list.empty() ? "" : ", ") + excerpt(p, 256);
   }

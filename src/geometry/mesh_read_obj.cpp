@@ -181,7 +181,7 @@ class ObjReader {
 }  // namespace
 
 Mesh read_obj(const std::string &d, const std::string &path, double scale, CallLimits *limits) {
-  require(std::memchr(d.data(), '\0', d.size()) == nullptr, DP_ERR_PARSE,
+  require(d.find('\0') == std::string::npos, DP_ERR_PARSE,
           path + ": binary data in a .obj file, which must be text");
   return ObjReader(d, path, scale, limits).read();
 }

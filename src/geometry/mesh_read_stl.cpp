@@ -31,7 +31,7 @@ bool looks_ascii(const std::string &d) {
   const size_t first = d.find_first_not_of(" \t\r\n");
   return first != std::string::npos && d.compare(first, 5, "solid") == 0 &&
          (first + 5 == d.size() || std::strchr(" \t\r\n", d[first + 5])) &&
-         std::memchr(d.data(), '\0', d.size()) == nullptr;
+         d.find('\0') == std::string::npos;
 }
 
 Mesh read_binary(const std::string &d, const std::string &path, double scale, CallLimits *limits) {

@@ -42,7 +42,7 @@ std::string read_scalar(const std::string &rest, const std::string &source, int 
     const size_t end = rest.find(c, i + 1);
     if (end == std::string::npos)
       parse_error(source, line, "'" + key + "': unterminated quoted value");
-    const std::string value = rest.substr(i + 1, end - i - 1);
+    std::string value = rest.substr(i + 1, end - i - 1);
     const size_t after = rest.find_first_not_of(' ', end + 1);
     if (after != std::string::npos && rest[after] != '#')
       parse_error(source, line, "'" + key + "': text after the quoted value");

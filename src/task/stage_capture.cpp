@@ -1,6 +1,6 @@
 // The capture stage: a recording through dp_capture, the demonstration fixed_T_moving
 // from dp_tracker_demo, placed in the scene frame by the recording's fixed_pose.
-#include <cstring>
+#include <algorithm>
 #include <memory>
 
 #include "core/error.hpp"
@@ -29,7 +29,7 @@ struct CaptureWatch {
 
 bool is_identity(const double p[7]) {
   static const double id[7] = {0, 0, 0, 1, 0, 0, 0};
-  return std::memcmp(p, id, sizeof id) == 0;
+  return std::equal(p, p + 7, id);  // by value: -0 is 0
 }
 
 // fixed_T_moving -> scene_T_moving.

@@ -44,7 +44,7 @@ DictionaryData decode_dictionary(const std::string &bytes, const std::string &wh
   // The bounds parse_dictionary_text enforces, again: the reply is not trusted.
   require(d.marker_size >= 2 && d.marker_size <= 16 && count >= 1 && count <= 100000, DP_ERR_PARSE,
           where + ": the isolated loader's reply has a malformed dictionary");
-  const size_t n = static_cast<size_t>(d.marker_size * d.marker_size);
+  const size_t n = static_cast<size_t>(d.marker_size) * static_cast<size_t>(d.marker_size);
   r.require_items(count, n);
   d.codes.assign(count, std::string(n, '0'));
   for (std::string &code : d.codes) {

@@ -11,7 +11,7 @@ namespace dp::vision {
 namespace {
 
 // One camera's frames with their times (timestamps file or index / fps).
-struct Stream {
+struct CameraStream {
   std::unique_ptr<FrameSource> source;
   const std::vector<double> *timestamps = nullptr;  // null: index / fps
   std::string camera;
@@ -46,12 +46,12 @@ std::unique_ptr<Tracker> run_capture(const std::vector<RigCamera> &rig, const Ma
                                      const TrackerOptions &options,
                                      const CaptureCallbacks &callbacks) {
   std::vector<Camera> cameras;
-  std::vector<Stream> streams;
+  std::vector<CameraStream> streams;
   std::vector<StreamTiming> timing;
   long total = 0;
   for (const RigCamera &rc : rig) {
     cameras.push_back(rc.camera);
-    Stream s;
+    CameraStream s;
     s.source = rc.video.empty() ? open_image_folder(rc.images, rc.fps)
                                 : open_video(rc.video, rc.fps, rc.video_times);
     s.timestamps = rc.timestamps.empty() ? nullptr : &rc.timestamps;
@@ -70,7 +70,7 @@ std::unique_ptr<Tracker> run_capture(const std::vector<RigCamera> &rig, const Ma
   // Before any frame is decoded: counts that cannot pair (sync.hpp).
   check_stream_durations(timing);
   auto tracker = std::make_unique<Tracker>(cameras, layout, options);
-  for (Stream &s : streams) s.advance();
+  for (CameraStream &s : streams) s.advance();
   size_t reported = 0;
   while (true) {
     if (callbacks.should_stop && callbacks.should_stop())

@@ -74,7 +74,7 @@ std::vector<Eigen::Vector2d> edge_points(const cv::Mat &g, const Eigen::Vector2d
     const double x = s / kStep + half;
     const int i = std::clamp(static_cast<int>(std::floor(x)), 0, 2 * half - 1);
     const double f = x - i;
-    return (1 - f) * prof[static_cast<size_t>(i)] + f * prof[static_cast<size_t>(i + 1)];
+    return (1 - f) * prof[static_cast<size_t>(i)] + f * prof[static_cast<size_t>(i) + 1];
   };
   std::vector<Eigen::Vector2d> out;
   tried = 0;
@@ -95,8 +95,8 @@ std::vector<Eigen::Vector2d> edge_points(const cv::Mat &g, const Eigen::Vector2d
     int best = 0;
     double rise = 0;
     for (int i = -reach; i <= reach; ++i) {
-      const double r =
-          prof[static_cast<size_t>(half + i + span)] - prof[static_cast<size_t>(half + i - span)];
+      const int above = half + i + span, below = half + i - span;
+      const double r = prof[static_cast<size_t>(above)] - prof[static_cast<size_t>(below)];
       if (r > rise) rise = r, best = i;
     }
     if (rise < 8.0 || best == -reach || best == reach) continue;
