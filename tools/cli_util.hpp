@@ -27,6 +27,17 @@ struct ExitCode {
 // Throws CallError with dp_last_error() when s is not DP_OK.
 void check(dp_status s);
 
+// Copies a buffer out by the header's rule (ask the count, then fill): `per_item` values
+// per counted item. get(buffer, capacity, count) is the C call.
+template <class T, class Get>
+std::vector<T> fetch(Get get, size_t per_item = 1) {
+  size_t n = 0;
+  check(get(nullptr, 0, &n));
+  std::vector<T> v(n * per_item);
+  check(get(v.data(), n, &n));
+  return v;
+}
+
 // dp_plan_def as dp_plan_def_init leaves it: flags take their defaults from here, so the
 // CLI never restates the library's.
 dp_plan_def default_plan_def();

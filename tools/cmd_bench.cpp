@@ -301,10 +301,9 @@ void run_recheck(const RecheckOptions &o) {
     throw std::runtime_error(o.path + ": status \"" +
                              std::string(dp_plan_status_name(dp_path_status(p))) +
                              "\": no path to re-check");
-  size_t n = 0;
-  cli::check(dp_path_poses(p, nullptr, 0, &n));
-  std::vector<double> poses(7 * n);
-  cli::check(dp_path_poses(p, poses.data(), n, &n));
+  const std::vector<double> poses = cli::fetch<double>(
+      [p](double *b, size_t c, size_t *count) { return dp_path_poses(p, b, c, count); }, 7);
+  const size_t n = poses.size() / 7;
   const recheck::PathChecker checker(o.scene, scene);
   const recheck::Result r = checker.check(poses.data(), n, o.resolution);
   if (o.json) {

@@ -63,16 +63,6 @@ const char *waypoint(int64_t id, char *buf, size_t n) {
   return buf;
 }
 
-// Copies a buffer out by the header's rule: `per_item` values per counted item.
-template <class T, class Get>
-std::vector<T> fetch(Get get, size_t per_item = 1) {
-  size_t n = 0;
-  cli::check(get(nullptr, 0, &n));
-  std::vector<T> v(n * per_item);
-  cli::check(get(v.data(), n, &n));
-  return v;
-}
-
 // Progress of the planning call on stderr, at most twice a second.
 struct PlanProgress {
   double last_s = -1.0;
@@ -170,17 +160,17 @@ void run_checked(const PlanOptions &o) {
   cli::check(dp_path_get_certificate(p, &cert));
   if (!o.out.empty()) cli::check(dp_path_write_json(p, o.out.c_str()));
 
-  const auto poses =
-      fetch<double>([p](double *b, size_t c, size_t *n) { return dp_path_poses(p, b, c, n); }, 7);
-  const auto raw = fetch<double>(
+  const auto poses = cli::fetch<double>(
+      [p](double *b, size_t c, size_t *n) { return dp_path_poses(p, b, c, n); }, 7);
+  const auto raw = cli::fetch<double>(
       [p](double *b, size_t c, size_t *n) { return dp_path_raw_poses(p, b, c, n); }, 7);
-  const auto used = fetch<uint64_t>(
+  const auto used = cli::fetch<uint64_t>(
       [p](uint64_t *b, size_t c, size_t *n) { return dp_path_used_keyposes(p, b, c, n); });
-  const auto cands = fetch<uint64_t>(
+  const auto cands = cli::fetch<uint64_t>(
       [p](uint64_t *b, size_t c, size_t *n) { return dp_path_candidates(p, b, c, n); });
-  const auto segs = fetch<dp_path_segment>(
+  const auto segs = cli::fetch<dp_path_segment>(
       [p](dp_path_segment *b, size_t c, size_t *n) { return dp_path_segments(p, b, c, n); });
-  const auto replaced = fetch<dp_replaced_keypose>(
+  const auto replaced = cli::fetch<dp_replaced_keypose>(
       [p](dp_replaced_keypose *b, size_t c, size_t *n) { return dp_path_replaced(p, b, c, n); });
   const char *status = dp_plan_status_name(dp_path_status(p));
   char a[32], b[32];

@@ -80,9 +80,9 @@ std::vector<double> read_path(const std::string &file) {
   dp_path *p = nullptr;
   cli::check(dp_path_load_json(file.c_str(), &p));
   std::unique_ptr<dp_path, void (*)(dp_path *)> owner(p, dp_path_destroy);
-  size_t n = 0;
-  cli::check(dp_path_poses(p, nullptr, 0, &n));
-  if (n == 0) {
+  std::vector<double> poses = cli::fetch<double>(
+      [p](double *b, size_t c, size_t *n) { return dp_path_poses(p, b, c, n); }, 7);
+  if (poses.empty()) {
     const char *status = dp_plan_status_name(dp_path_status(p));
     std::string why = std::string("\"poses\" is empty (status \"") + (status ? status : "?") + "\"";
     if (*dp_path_message(p)) why += std::string(": ") + dp_path_message(p);
@@ -93,8 +93,6 @@ std::vector<double> read_path(const std::string &file) {
             "when it finds no path; plan again (e.g. with a larger --time-limit) and use its "
             "--out only when it exits 0");
   }
-  std::vector<double> poses(7 * n);
-  cli::check(dp_path_poses(p, poses.data(), n, &n));
   return poses;
 }
 
