@@ -14,28 +14,72 @@ cv::Mat dist_of(const Camera &c) {
   return c.dist.empty() ? cv::Mat() : cv::Mat(c.dist, true).reshape(1, 1);
 }
 
-// Runs solvePnPGeneric; returns the finite solutions ordered by reprojection error.
-std::vector<Isometry> solve(const Camera &camera, const std::vector<cv::Point3d> &obj,
-                            const std::vector<cv::Point2d> &img, cv::SolvePnPMethod method) {
+bool close_poses(const Isometry &a, const Isometry &b) {
+  return rotation_distance(a, b) < 0.02 && (a.translation() - b.translation()).norm() < 0.002;
+}
+
+// solvePnPGeneric's finite solutions, camera_T_object, for pixels seen through K and dist.
+std::vector<Isometry> pnp_solutions(const std::vector<cv::Point3d> &obj,
+                                    const std::vector<cv::Point2d> &img, const cv::Matx33d &K,
+                                    const cv::Mat &dist, cv::SolvePnPMethod method) {
   std::vector<cv::Mat> rvecs, tvecs;
-  cv::Mat errors;
   try {
-    cv::solvePnPGeneric(obj, img, camera.K, dist_of(camera), rvecs, tvecs, false, method,
-                        cv::noArray(), cv::noArray(), errors);
+    cv::solvePnPGeneric(obj, img, K, dist, rvecs, tvecs, false, method);
   } catch (const cv::Exception &) {
     return {};  // degenerate geometry (e.g. collinear corners): no candidate from here
   }
-  std::vector<std::pair<double, Isometry>> sols;
+  std::vector<Isometry> out;
   for (size_t i = 0; i < rvecs.size(); ++i) {
     cv::Mat r, t;
     rvecs[i].convertTo(r, CV_64F);
     tvecs[i].convertTo(t, CV_64F);
-    if (!cv::checkRange(r) || !cv::checkRange(t)) continue;
-    const double e = errors.empty() ? 0.0 : errors.at<double>(static_cast<int>(i));
-    sols.emplace_back(std::isfinite(e) ? e : HUGE_VAL, isometry_from_rvec_tvec(r, t));
+    if (cv::checkRange(r) && cv::checkRange(t)) out.push_back(isometry_from_rvec_tvec(r, t));
   }
-  std::stable_sort(sols.begin(), sols.end(),
-                   [](const auto &a, const auto &b) { return a.first < b.first; });
+  return out;
+}
+
+// RMS reprojection error (px) of camera_T_object; HUGE_VAL with a point behind the camera.
+double reprojection_rms(const Camera &camera, const std::vector<cv::Point3d> &obj,
+                        const std::vector<cv::Point2d> &img, const Isometry &camera_T_object) {
+  std::vector<Eigen::Vector3d> pc;
+  for (const cv::Point3d &p : obj) {
+    pc.push_back(camera_T_object * Eigen::Vector3d(p.x, p.y, p.z));
+    if (pc.back().z() <= 1e-9) return HUGE_VAL;
+  }
+  const std::vector<Eigen::Vector2d> px = project(camera, pc);
+  double s = 0;
+  for (size_t i = 0; i < px.size(); ++i)
+    s += (px[i] - Eigen::Vector2d(img[i].x, img[i].y)).squaredNorm();
+  const double rms = std::sqrt(s / static_cast<double>(px.size()));
+  return std::isfinite(rms) ? rms : HUGE_VAL;
+}
+
+// OpenCV 4.6's IPPE hands its poses out as rotation vectors, which it derives wrongly
+// within about 1e-6 rad of a half turn: a marker squarely facing the camera (a half turn
+// about an axis in the image plane; exactly what a drawn or rendered test image gives)
+// comes back unrotated, tens of pixels off, or as NaN. When the best IPPE fit is poor,
+// SQPnP (a global solver for any 4 or more points, planar ones included, exact there) is
+// asked too and its pose ranked with the others.
+constexpr double kPoorFitPx = 0.5;
+
+// The finite solutions of solvePnPGeneric ordered by reprojection error, with SQPnP's
+// when it is new and the best fit of another method is poor.
+std::vector<Isometry> solve(const Camera &camera, const std::vector<cv::Point3d> &obj,
+                            const std::vector<cv::Point2d> &img, cv::SolvePnPMethod method) {
+  std::vector<std::pair<double, Isometry>> sols;
+  for (const Isometry &T : pnp_solutions(obj, img, camera.K, dist_of(camera), method))
+    sols.emplace_back(reprojection_rms(camera, obj, img, T), T);
+  auto by_error = [](const auto &a, const auto &b) { return a.first < b.first; };
+  std::stable_sort(sols.begin(), sols.end(), by_error);
+  if (method != cv::SOLVEPNP_SQPNP && (sols.empty() || !(sols.front().first <= kPoorFitPx))) {
+    for (const Isometry &T :
+         pnp_solutions(obj, img, camera.K, dist_of(camera), cv::SOLVEPNP_SQPNP)) {
+      const bool known = std::any_of(sols.begin(), sols.end(),
+                                     [&](const auto &s) { return close_poses(s.second, T); });
+      if (!known) sols.emplace_back(reprojection_rms(camera, obj, img, T), T);
+    }
+    std::stable_sort(sols.begin(), sols.end(), by_error);
+  }
   std::vector<Isometry> out;
   for (auto &s : sols) out.push_back(s.second);
   return out;
@@ -61,10 +105,6 @@ std::vector<CameraCorners> all_corners(const std::vector<Camera> &cameras,
   for (const ViewObservation &v : views)
     if (!v.markers.empty()) out.push_back(corners_of(cameras[v.camera], object, v.markers));
   return out;
-}
-
-bool close_poses(const Isometry &a, const Isometry &b) {
-  return rotation_distance(a, b) < 0.02 && (a.translation() - b.translation()).norm() < 0.002;
 }
 
 // Per-marker RMS (px) at a pose, keyed by (view, marker position in the view).

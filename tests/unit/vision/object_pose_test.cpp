@@ -1,6 +1,6 @@
 // Per-object pose from marker corners: IPPE_SQUARE's two solutions for one marker,
-// the choice between them by other cameras and by the previous pose, and rejection of
-// a marker whose corners do not fit.
+// the choice between them by other cameras and by the previous pose, rejection of a
+// marker whose corners do not fit, and a marker squarely facing the camera.
 #include "vision/object_pose.hpp"
 
 #include <gtest/gtest.h>
@@ -136,6 +136,34 @@ TEST(ObjectPose, MarkerThatDoesNotFitIsDropped) {
   EXPECT_EQ(e.rejected_markers, 1);
   EXPECT_LT((e.world_T_object.translation() - s.world_T_L[0].translation()).norm(), 0.0005);
   EXPECT_LT(e.rms_px, 0.5);
+}
+
+// A marker squarely facing the camera is a half turn about an axis in the image plane,
+// where OpenCV 4.6's IPPE returns no rotation (96 px off) or NaN; SQPnP answers then.
+TEST(ObjectPose, MarkerSquarelyFacingTheCameraHasItsPose) {
+  const MarkerObject o = one_marker_object(0.048);
+  Camera cam = camera_at({0, 0, 1});
+  cam.world_T_camera = Isometry::Identity();
+  std::mt19937_64 rng(5);
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                  Eigen::Vector3d(1, 1, 0).normalized()};
+  for (double x : {-0.036, 0.0, 0.05}) {
+    for (const Eigen::Vector3d &axis : axes) {
+      Isometry truth = Isometry::Identity();
+      truth.linear() = Eigen::AngleAxisd(M_PI, axis).toRotationMatrix();
+      truth.translation() = Eigen::Vector3d(x, 0.01, 0.2);
+      const ViewObservation v = see({cam}, 0, o, truth, 0.0, rng);
+      const auto cand = view_candidates(cam, o, v.markers);
+      ASSERT_FALSE(cand.empty());
+      EXPECT_LT(rotation_distance(cand[0], truth), 1e-6)
+          << "x " << x << " axis " << axis.transpose();
+      EXPECT_LT((cand[0].translation() - truth.translation()).norm(), 1e-7);
+      const ObjectEstimate e = estimate_object({cam}, o, {v}, nullptr);
+      ASSERT_TRUE(e.found) << "x " << x << " axis " << axis.transpose();
+      EXPECT_LT(e.rms_px, 1e-3);
+      EXPECT_LT(rotation_distance(e.world_T_object, truth), 1e-6);
+    }
+  }
 }
 
 TEST(ObjectPose, NoViewsMeansNotFound) {
