@@ -6,11 +6,12 @@
 // -> SOLVEPNP_IPPE (both), markers on several faces -> SOLVEPNP_SQPNP (unique).
 // (cv::aruco::estimatePoseSingleMarkers is avoided: it returns NaN with IPPE_SQUARE
 // in OpenCV 4.6.) When IPPE's best fit is poor -- it fails within 1e-6 rad of a half
-// turn, a marker squarely facing the camera -- SQPnP's pose is a candidate too. Every candidate of every camera seeds a refinement over all cameras
-// (fusion.hpp); the lowest cost wins, so a wrong planar flip in one camera is voted
-// down by the others. When the best alternative fits nearly as well (one camera, one
-// planar face, far away) the choice is ambiguous: the candidate closest to the
-// previous pose of the object wins, and the confidence is halved.
+// turn, a marker squarely facing the camera -- SQPnP's pose is a candidate too. Every
+// candidate of every camera seeds a refinement over all cameras (fusion.hpp); the
+// lowest cost wins, so a wrong planar flip in one camera is voted down by the others.
+// When the best alternative fits nearly as well (one camera, one planar face, far away)
+// the choice is ambiguous: the candidate closest to the previous pose of the object
+// wins, and the confidence is halved.
 #pragma once
 
 #include <array>
