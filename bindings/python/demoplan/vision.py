@@ -203,9 +203,9 @@ class Tracker(Handle):
         lib.dp_tracker_sightings(self._handle, camera, self._object(obj), frames)
         return int(frames[0])
 
-    def demo(self, moving, fixed=None, smoothing_sigma_s=0.0):
-        """The demonstration fixed_T_moving over the frames where both were found
-        (``fixed`` None: world_T_moving), optionally Gaussian-smoothed."""
+    def demo(self, moving, fixed, smoothing_sigma_s=0.0):
+        """The demonstration fixed_T_moving over the frames where both objects (names)
+        were found, optionally Gaussian-smoothed."""
         out = ffi.new("dp_demo **")
         lib.dp_tracker_demo(self._handle, name_in(moving, "moving"), name_in(fixed, "fixed"),
                             smoothing_sigma_s, out)

@@ -3,7 +3,8 @@
 //! A safe binding of the demoplan C library (`include/demoplan.h`, through the raw
 //! declarations of `demoplan-sys`): demonstrations and their ranked key poses, meshes
 //! and scenes, demonstration-guided object planning, robots (URDF, FK, IK, collision)
-//! and their timed trajectories, and task files that run the whole job in one call
+//! and their timed trajectories, marker detection and multi-camera tracking
+//! ([`detect_markers`], [`Tracker`]), and task files that run the whole job in one call
 //! ([`Task`]). Handles own their C object and free it on drop; every
 //! fallible call returns [`Result`], whose [`Error`] carries the [`Status`] and the
 //! library's `dp_last_error()` message. Poses are `[f64; 7]` = x, y, z (m), qw, qx, qy,
@@ -40,6 +41,8 @@
 mod demo;
 mod error;
 mod ffi;
+mod limits;
+mod log;
 mod mesh;
 mod plan;
 mod poses;
@@ -49,12 +52,16 @@ mod robot_def;
 mod scene;
 mod stop;
 mod task;
+mod tracker;
 mod trajectory;
 mod trajectory_def;
 mod version;
+mod vision;
 
 pub use demo::{Demo, DEFAULT_RATE_HZ};
 pub use error::{Error, Result, Status};
+pub use limits::{input_limit, set_input_limit, InputKind};
+pub use log::{clear_log_callback, set_log_callback, LogLevel};
 pub use mesh::{Mesh, MeshLoadDef, UpAxis};
 pub use plan::{
     plan_object, plan_params, planner_names, Certificate, PlanDef, PlanParam, PlanStatus,
@@ -71,6 +78,11 @@ pub use scene::{
     axis, CommitError, ConstraintFrame, Constraints, Contact, Obstacle, Scene, SceneBuilder,
 };
 pub use task::{Borrowed, Stage, StageState, Task, TaskResult, TaskRunDef};
+pub use tracker::{CameraReport, ObjectCameras, ObjectPose, Tracker, TrackerDef};
 pub use trajectory::{plan_robot, PlanReport, RobotPlanOutcome, Trajectory};
 pub use trajectory_def::{RobotPlanDef, TimingDef};
 pub use version::{version_number, version_string, HEADER_VERSION};
+pub use vision::{
+    detect_markers, detect_markers_file, DetectDef, Detector, Image, Marker, MarkerQuality,
+    PixelFormat, Refinement,
+};
