@@ -114,3 +114,33 @@ macro_rules! handle {
     };
 }
 pub(crate) use handle;
+
+/// A def's C struct with its `dp_*_def_init` defaults.
+pub(crate) fn init_def<T>(init: unsafe extern "C" fn(*mut T)) -> T {
+    let mut raw = std::mem::MaybeUninit::<T>::zeroed();
+    // SAFETY: a plain C struct of numbers and pointers (all-zero is a valid value), and
+    // the init function fills every field.
+    unsafe {
+        init(raw.as_mut_ptr());
+        raw.assume_init()
+    }
+}
+
+/// What every def type has: `Default` (its `new()`: the library's defaults), and `Send`
+/// and `Sync`.
+macro_rules! def_traits {
+    ($name:ident) => {
+        impl Default for $name {
+            fn default() -> $name {
+                $name::new()
+            }
+        }
+
+        // SAFETY: the def's C struct keeps its pointers NULL; only the copy made for a
+        // call points at the def's own strings and arrays and at its stop flag (an
+        // atomic), which the def keeps alive and unchanged during the call.
+        unsafe impl Send for $name {}
+        unsafe impl Sync for $name {}
+    };
+}
+pub(crate) use def_traits;

@@ -5,7 +5,7 @@ use std::path::Path;
 use demoplan_sys as sys;
 
 use crate::error::{check, invalid, Result};
-use crate::ffi::{c_path, handle, out_handle, read_items};
+use crate::ffi::{c_path, def_traits, handle, init_def, out_handle, read_items};
 
 /// How COLLADA's up axis is handled (`DP_UP_AXIS_*`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -22,22 +22,12 @@ pub struct MeshLoadDef {
     raw: sys::dp_mesh_load_def,
 }
 
-// SAFETY: the callback pointers stay NULL (this binding sets no callback).
-unsafe impl Send for MeshLoadDef {}
-unsafe impl Sync for MeshLoadDef {}
-
-impl Default for MeshLoadDef {
-    fn default() -> MeshLoadDef {
-        MeshLoadDef::new()
-    }
-}
+def_traits!(MeshLoadDef);
 
 impl MeshLoadDef {
     /// The defaults: scale 1, `UpAxis::Keep`, no time limit.
     pub fn new() -> MeshLoadDef {
-        // SAFETY: a plain C struct; the init function fills every field.
-        let mut raw: sys::dp_mesh_load_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_mesh_load_def_init(&mut raw) };
+        let raw = init_def(sys::dp_mesh_load_def_init);
         MeshLoadDef { raw }
     }
 

@@ -10,7 +10,9 @@ use demoplan_sys as sys;
 
 use crate::demo::Demo;
 use crate::error::{check, Result};
-use crate::ffi::{c_path, c_string, handle, opt_ptr, out_handle, read_items, string_from};
+use crate::ffi::{
+    c_path, c_string, def_traits, handle, init_def, opt_ptr, out_handle, read_items, string_from,
+};
 use crate::poses::Pose;
 use crate::ranking::RankDef;
 use crate::scene::Scene;
@@ -25,23 +27,12 @@ pub struct PlanDef {
     stop: StopFlag,
 }
 
-// SAFETY: raw's pointers stay NULL until a call points them at the owned fields above
-// (the stop flag is an atomic).
-unsafe impl Send for PlanDef {}
-unsafe impl Sync for PlanDef {}
-
-impl Default for PlanDef {
-    fn default() -> PlanDef {
-        PlanDef::new()
-    }
-}
+def_traits!(PlanDef);
 
 impl PlanDef {
     /// The defaults: DDRRTConnect, seed 1, 30 s, post-processing on.
     pub fn new() -> PlanDef {
-        // SAFETY: a plain C struct; the init function fills every field.
-        let mut raw: sys::dp_plan_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_plan_def_init(&mut raw) };
+        let raw = init_def(sys::dp_plan_def_init);
         PlanDef {
             raw,
             planner: None,

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use demoplan_sys as sys;
 
 use crate::error::{check, Error, Result, Status};
-use crate::ffi::{handle, read_items, string_from};
+use crate::ffi::{def_traits, handle, init_def, read_items, string_from};
 use crate::poses::Pose;
 use crate::stop::StopFlag;
 
@@ -92,23 +92,12 @@ pub struct RankDef {
     stop: StopFlag,
 }
 
-// SAFETY: the def's callback pointers stay NULL until a call sets them to the stop
-// flag, an atomic.
-unsafe impl Send for RankDef {}
-unsafe impl Sync for RankDef {}
-
-impl Default for RankDef {
-    fn default() -> RankDef {
-        RankDef::new()
-    }
-}
+def_traits!(RankDef);
 
 impl RankDef {
     /// The library's defaults: `Coordinate::Auto`, polynomial of degree 7, D_1.
     pub fn new() -> RankDef {
-        // SAFETY: a plain C struct; dp_rank_def_init fills every field.
-        let mut raw: sys::dp_rank_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_rank_def_init(&mut raw) };
+        let raw = init_def(sys::dp_rank_def_init);
         RankDef {
             raw,
             stop: StopFlag::default(),

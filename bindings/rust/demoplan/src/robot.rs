@@ -6,7 +6,7 @@ use std::ptr;
 use demoplan_sys as sys;
 
 use crate::error::{check, invalid, Result};
-use crate::ffi::{c_path, c_string, handle, out_handle, string_from};
+use crate::ffi::{c_path, c_string, def_traits, handle, init_def, out_handle, string_from};
 use crate::poses::Pose;
 use crate::robot_def::RobotDef;
 use crate::scene::Scene;
@@ -68,22 +68,12 @@ pub struct IkDef {
     raw: sys::dp_ik_def,
 }
 
-// SAFETY: the callback pointers stay NULL (this binding sets no callback).
-unsafe impl Send for IkDef {}
-unsafe impl Sync for IkDef {}
-
-impl Default for IkDef {
-    fn default() -> IkDef {
-        IkDef::new()
-    }
-}
+def_traits!(IkDef);
 
 impl IkDef {
     /// The defaults: 1e-5 m and rad, 60 iterations, 200 attempts, seed 0.
     pub fn new() -> IkDef {
-        // SAFETY: a plain C struct; the init function fills every field.
-        let mut raw: sys::dp_ik_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_ik_def_init(&mut raw) };
+        let raw = init_def(sys::dp_ik_def_init);
         IkDef { raw }
     }
 

@@ -7,7 +7,7 @@ use std::path::Path;
 use demoplan_sys as sys;
 
 use crate::error::Result;
-use crate::ffi::{c_path, c_string, opt_ptr};
+use crate::ffi::{c_path, c_string, def_traits, init_def, opt_ptr};
 use crate::poses::Pose;
 
 /// Options of [`crate::Robot::load_urdf`], from `dp_robot_def_init`'s defaults.
@@ -23,15 +23,7 @@ pub struct RobotDef {
     joint_limits_path: Option<CString>,
 }
 
-// SAFETY: raw's pointers stay NULL until a call points them at the owned fields above.
-unsafe impl Send for RobotDef {}
-unsafe impl Sync for RobotDef {}
-
-impl Default for RobotDef {
-    fn default() -> RobotDef {
-        RobotDef::new()
-    }
-}
+def_traits!(RobotDef);
 
 /// A RobotDef's C struct and the pointer arrays it points into, alive together.
 pub(crate) struct RawRobotDef<'a> {
@@ -44,9 +36,7 @@ pub(crate) struct RawRobotDef<'a> {
 impl RobotDef {
     /// The defaults: no chain (model information only), meshes required.
     pub fn new() -> RobotDef {
-        // SAFETY: a plain C struct; the init function fills every field.
-        let mut raw: sys::dp_robot_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_robot_def_init(&mut raw) };
+        let raw = init_def(sys::dp_robot_def_init);
         RobotDef {
             raw,
             base_link: None,

@@ -9,7 +9,7 @@ use std::ptr;
 use demoplan_sys as sys;
 
 use crate::error::{check, Error, Result};
-use crate::ffi::{c_path, c_string, handle, out_handle, string_from};
+use crate::ffi::{c_path, c_string, handle, init_def, out_handle, string_from};
 use crate::mesh::Mesh;
 use crate::poses::Pose;
 
@@ -61,10 +61,7 @@ impl Default for Constraints {
 }
 
 fn raw_constraints() -> sys::dp_scene_constraints {
-    // SAFETY: a plain C struct; the init function fills every field.
-    let mut raw: sys::dp_scene_constraints = unsafe { std::mem::zeroed() };
-    unsafe { sys::dp_scene_constraints_init(&mut raw) };
-    raw
+    init_def(sys::dp_scene_constraints_init)
 }
 
 impl Constraints {

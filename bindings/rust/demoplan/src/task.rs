@@ -13,7 +13,7 @@ use demoplan_sys as sys;
 
 use crate::demo::Demo;
 use crate::error::{check, Error, Result, Status};
-use crate::ffi::{c_path, handle, out_handle, string_from};
+use crate::ffi::{c_path, def_traits, handle, init_def, out_handle, string_from};
 use crate::plan::{PlanDef, PlannedPath};
 use crate::ranking::{RankDef, Ranking};
 use crate::robot::Robot;
@@ -41,22 +41,12 @@ pub struct TaskRunDef {
     stop: StopFlag,
 }
 
-// SAFETY: the callback pointers stay NULL until a call sets them to the stop flag.
-unsafe impl Send for TaskRunDef {}
-unsafe impl Sync for TaskRunDef {}
-
-impl Default for TaskRunDef {
-    fn default() -> TaskRunDef {
-        TaskRunDef::new()
-    }
-}
+def_traits!(TaskRunDef);
 
 impl TaskRunDef {
     /// The defaults: no time limit, the task file's seeds.
     pub fn new() -> TaskRunDef {
-        // SAFETY: a plain C struct; the init function fills every field.
-        let mut raw: sys::dp_task_run_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_task_run_def_init(&mut raw) };
+        let raw = init_def(sys::dp_task_run_def_init);
         TaskRunDef {
             raw,
             stop: StopFlag::default(),

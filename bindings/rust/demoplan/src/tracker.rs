@@ -15,7 +15,9 @@ use demoplan_sys as sys;
 
 use crate::demo::Demo;
 use crate::error::{check, invalid, Error, Result, Status};
-use crate::ffi::{c_path, c_string, handle, opt_ptr, out_handle, poses_ptr, string_from};
+use crate::ffi::{
+    c_path, c_string, def_traits, handle, init_def, opt_ptr, out_handle, poses_ptr, string_from,
+};
 use crate::poses::Pose;
 use crate::vision::{Detector, Image, Refinement};
 
@@ -29,22 +31,12 @@ pub struct TrackerDef {
     stop: Option<Arc<AtomicBool>>,
 }
 
-// SAFETY: raw's pointers stay NULL until a call points them at the owned fields above.
-unsafe impl Send for TrackerDef {}
-unsafe impl Sync for TrackerDef {}
-
-impl Default for TrackerDef {
-    fn default() -> TrackerDef {
-        TrackerDef::new()
-    }
-}
+def_traits!(TrackerDef);
 
 impl TrackerDef {
     /// The defaults: edge refinement, frame-to-frame tracking, 8 ms pairing, 4 px gates.
     pub fn new() -> TrackerDef {
-        // SAFETY: a plain C struct; the init function fills every field.
-        let mut raw: sys::dp_tracker_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_tracker_def_init(&mut raw) };
+        let raw = init_def(sys::dp_tracker_def_init);
         TrackerDef {
             raw,
             moving: None,

@@ -6,7 +6,7 @@ use demoplan_sys as sys;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
-use crate::ffi::opt_slice_ptr;
+use crate::ffi::{def_traits, init_def, opt_slice_ptr};
 use crate::poses::Pose;
 use crate::stop::StopFlag;
 
@@ -18,22 +18,12 @@ pub struct TimingDef {
     max_acceleration: Option<Vec<f64>>,
 }
 
-// SAFETY: raw's pointers stay NULL until a call points them at the owned arrays above.
-unsafe impl Send for TimingDef {}
-unsafe impl Sync for TimingDef {}
-
-impl Default for TimingDef {
-    fn default() -> TimingDef {
-        TimingDef::new()
-    }
-}
+def_traits!(TimingDef);
 
 impl TimingDef {
     /// The defaults: the robot's limits, blends of 0.01, 100 Hz, no scaling.
     pub fn new() -> TimingDef {
-        // SAFETY: a plain C struct; the init function fills every field.
-        let mut raw: sys::dp_timing_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_timing_def_init(&mut raw) };
+        let raw = init_def(sys::dp_timing_def_init);
         TimingDef {
             raw,
             max_velocity: None,
@@ -106,22 +96,12 @@ pub struct RobotPlanDef {
     stop: StopFlag,
 }
 
-// SAFETY: as TimingDef.
-unsafe impl Send for RobotPlanDef {}
-unsafe impl Sync for RobotPlanDef {}
-
-impl Default for RobotPlanDef {
-    fn default() -> RobotPlanDef {
-        RobotPlanDef::new()
-    }
-}
+def_traits!(RobotPlanDef);
 
 impl RobotPlanDef {
     /// The defaults: base and grasp at identity, 10 s, 100 Hz, all checks on.
     pub fn new() -> RobotPlanDef {
-        // SAFETY: a plain C struct; the init function fills every field.
-        let mut raw: sys::dp_robot_plan_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_robot_plan_def_init(&mut raw) };
+        let raw = init_def(sys::dp_robot_plan_def_init);
         RobotPlanDef {
             raw,
             seed: None,

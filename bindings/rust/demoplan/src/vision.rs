@@ -11,7 +11,7 @@ use std::sync::Arc;
 use demoplan_sys as sys;
 
 use crate::error::{check, invalid, Result, Status};
-use crate::ffi::{c_path, c_string, opt_ptr};
+use crate::ffi::{c_path, c_string, def_traits, init_def, opt_ptr};
 use crate::poses::Pose;
 use crate::stop::StopFlag;
 
@@ -197,22 +197,12 @@ pub struct DetectDef {
     stop: StopFlag,
 }
 
-// SAFETY: raw's pointers stay NULL until a call points them at the owned fields above.
-unsafe impl Send for DetectDef {}
-unsafe impl Sync for DetectDef {}
-
-impl Default for DetectDef {
-    fn default() -> DetectDef {
-        DetectDef::new()
-    }
-}
+def_traits!(DetectDef);
 
 impl DetectDef {
     /// The defaults: DICT_6X6_250, edge refinement, no poses, no time limit.
     pub fn new() -> DetectDef {
-        // SAFETY: a plain C struct; the init function fills every field.
-        let mut raw: sys::dp_detect_def = unsafe { std::mem::zeroed() };
-        unsafe { sys::dp_detect_def_init(&mut raw) };
+        let raw = init_def(sys::dp_detect_def_init);
         DetectDef {
             raw,
             dictionary: None,

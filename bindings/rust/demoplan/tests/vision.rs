@@ -99,6 +99,16 @@ fn write_files(dir: &Path) -> Files {
     }
 }
 
+/// Detection with the drawn camera and the markers' side: every marker gets a pose.
+fn posed_def(files: &Files) -> DetectDef {
+    DetectDef::new()
+        .dictionary_file(&files.dictionary)
+        .unwrap()
+        .camera_file(&files.camera)
+        .unwrap()
+        .marker_side(SIDE)
+}
+
 /// Where marker i is seen from the camera: 0.2 m ahead, 72 px (0.036 m) left or right of
 /// the principal point, its face towards the camera (180 degrees about x).
 fn expected_camera_t_marker(i: usize) -> Pose {
@@ -141,12 +151,7 @@ fn detects_drawn_markers_at_their_pixels() {
     }
 
     // With the camera and the side, each marker's pose.
-    let posed = DetectDef::new()
-        .dictionary_file(&files.dictionary)
-        .unwrap()
-        .camera_file(&files.camera)
-        .unwrap()
-        .marker_side(SIDE);
+    let posed = posed_def(&files);
     let mut markers = detect_markers(&image, &posed).unwrap();
     markers.sort_by_key(|m| m.id);
     for (i, m) in markers.iter().enumerate() {
@@ -195,12 +200,7 @@ fn detection_errors_name_what_is_wrong() {
         "DICT_9X9_7",
     );
     let half = Image::new(&pixels, WIDTH / 2, HEIGHT, PixelFormat::Gray8).unwrap();
-    let posed = DetectDef::new()
-        .dictionary_file(&files.dictionary)
-        .unwrap()
-        .camera_file(&files.camera)
-        .unwrap()
-        .marker_side(SIDE);
+    let posed = posed_def(&files);
     assert_err(
         detect_markers(&half, &posed),
         Status::InvalidArgument,
