@@ -332,7 +332,8 @@ typedef struct dp_rank_def {
    *  with the largest peak of |fitted first derivative| / span of the fitted curve,
    *  i.e. the coordinate whose change is most concentrated in time (ties: the earlier
    *  in x..yaw order). If none qualifies, the one with the largest span after
-   *  dividing positions by 0.1 m per rad. */
+   *  dividing positions by 0.1 m per rad, with a DP_LOG_WARNING: the key poses of a
+   *  demonstration that still (a frozen tracker) reflect its noise. */
   int32_t coordinate;
   /** DP_FIT_*. Default DP_FIT_POLYNOMIAL (the paper's). Prefer DP_FIT_SPLINE for long
    *  demonstrations: a global polynomial bends most at its ends and may then rank the

@@ -25,11 +25,15 @@ const char *const exit_codes_help =
     "With --json, every error is also printed on stdout as JSON:\n"
     "  {\"ok\": false, \"exit_code\": N, \"error\": {\"kind\", \"status\", \"code\", "
     "\"message\"}}\n"
-    "Progress lines go to stderr when it is a terminal (not with --json), or with --progress.";
+    "Progress lines go to stderr when it is a terminal (not with --json), or with --progress;\n"
+    "the library's warnings always go to stderr.";
 
-// Library warnings and errors while progress is shown (OMPL's own chatter is left out).
+// Library warnings always (a warning a scripted run never shows is lost: a mesh's dropped
+// primitives, a still demonstration), and its errors too while progress is shown (the
+// error that ends a command is printed by fail() anyway). OMPL's own chatter is left out.
 void log_to_stderr(int32_t level, const char *message, void *) {
   if (std::strncmp(message, "OMPL: ", 6) == 0 && level < DP_LOG_ERROR) return;
+  if (level >= DP_LOG_ERROR && !cli::progress_enabled()) return;
   std::fprintf(stderr, "demoplan: %s: %s\n",
                level >= DP_LOG_ERROR     ? "error"
                : level >= DP_LOG_WARNING ? "warning"
@@ -66,7 +70,7 @@ int main(int argc, char **argv) {
   // Progress is decided before any command runs (callbacks run during parse).
   app.parse_complete_callback([&] {
     cli::progress_enabled() = progress_flag || (!cli::json_mode() && isatty(STDERR_FILENO));
-    if (cli::progress_enabled()) dp_set_log_callback(log_to_stderr, nullptr, DP_LOG_WARNING);
+    dp_set_log_callback(log_to_stderr, nullptr, DP_LOG_WARNING);
   });
   try {
     app.parse(argc, argv);

@@ -1,7 +1,7 @@
 """Scripts can rely on the CLI: every command's exit code (0 done, 1 bad input or a
 failed library call, 2 bad command line, 3 no solution within the limits) and, with
 --json, its error as JSON on stdout; --version, --help's exit-code table, progress lines
-on stderr only when asked for (stderr is a pipe here)."""
+on stderr only when asked for (stderr is a pipe here), the library's warnings always."""
 
 import json
 import os
@@ -202,6 +202,23 @@ class ExitCodeTest(CliTestCase):
         self.assertIn("demoplan trajectory: loading the robot", t.stderr)
         self.assertIn("demoplan trajectory: solved", t.stderr)
         self.assertEqual(json.loads(t.stdout)["outcome"], "solved")  # stdout stays JSON
+
+    def test_library_warnings_reach_stderr_without_progress(self):
+        # A demonstration that never moves (a frozen tracker) still ranks, exit 0, but the
+        # warning that its key poses are noise reaches a scripted caller's stderr, and
+        # --json's stdout stays JSON.
+        still = self.tmp_path("still.csv")
+        with open(still, "w") as f:
+            f.write("t,x,y,z,qw,qx,qy,qz\n")
+            for i in range(20):
+                f.write("%.1f,0.044,0,0.04,1,0,0,0\n" % (0.1 * i))
+        for extra in ((), ("--json",)):
+            r = run("rank", "--demo", still, "--top", 1, *extra)
+            self.assertSucceeded(r)
+            self.assertIn("demoplan: warning: ranking: no coordinate of the demonstration spans",
+                          r.stderr)
+            self.assertNotIn("warning", r.stdout)
+        json.loads(r.stdout)
 
 
 if __name__ == "__main__":

@@ -6,14 +6,46 @@
 
 #include <cmath>
 #include <functional>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "demo_data.hpp"
 
 namespace {
 
 using dp_test::kPi;
+
+// Collects the library's warnings while it lives (the log sink is process-wide; the
+// tests of this program run one at a time).
+class WarningCapture {
+ public:
+  WarningCapture() {
+    lines().clear();
+    dp::set_log_sink(&WarningCapture::sink, nullptr, DP_LOG_WARNING);
+  }
+  ~WarningCapture() { dp::set_log_sink(nullptr, nullptr, DP_LOG_WARNING); }
+  std::vector<std::string> take() {
+    std::lock_guard<std::mutex> lock(mutex());
+    return std::move(lines());
+  }
+
+ private:
+  static std::mutex &mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static std::vector<std::string> &lines() {
+    static std::vector<std::string> v;
+    return v;
+  }
+  static void sink(int32_t, const char *message, void *) {
+    std::lock_guard<std::mutex> lock(mutex());
+    lines().emplace_back(message);
+  }
+};
 
 dp_rank_def defaults() {
   dp_rank_def def;
@@ -175,10 +207,29 @@ TEST(Auto, FallsBackToTheWidestSpanWhenNothingQualifies) {
     c[0] = 0.004 * u, c[1] = c[2] = c[3] = c[4] = 0.0, c[5] = 0.03 * u * u * u;
   });
   dp_rank_def def = defaults();
+  WarningCapture warnings;
   EXPECT_EQ(dp::rank_demo(demo, def).coordinate, DP_COORD_X);
   def.min_range_m = 0.5;
   def.min_range_rad = 0.5;
   EXPECT_EQ(dp::rank_demo(demo, def).coordinate, DP_COORD_X);
+  // The ranking of a demonstration this still reflects noise: each call says so, naming
+  // the thresholds and the coordinate it fell back to.
+  const std::vector<std::string> lines = warnings.take();
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NE(lines[0].find("no coordinate of the demonstration spans min_range_m (0.005 m)"),
+            std::string::npos)
+      << lines[0];
+  EXPECT_NE(lines[1].find("ranked by the widest, x (span 0.004 m)"), std::string::npos) << lines[1];
+}
+
+TEST(Auto, NoWarningWhenACoordinateQualifies) {
+  const auto t = dp_test::uniform_times(60);
+  const auto demo = dp_test::demo_from_profile(t, [&](double x, double c[6]) {
+    c[0] = 0.05 * x / t.back(), c[1] = c[2] = c[3] = c[4] = c[5] = 0.0;
+  });
+  WarningCapture warnings;
+  EXPECT_EQ(dp::rank_demo(demo, defaults()).coordinate, DP_COORD_X);
+  EXPECT_TRUE(warnings.take().empty());
 }
 
 TEST(Auto, TiesGoToTheEarlierCoordinate) {

@@ -338,7 +338,8 @@ pub struct dp_rank_def {
     #[doc = "  with the largest peak of |fitted first derivative| / span of the fitted curve,"]
     #[doc = "  i.e. the coordinate whose change is most concentrated in time (ties: the earlier"]
     #[doc = "  in x..yaw order). If none qualifies, the one with the largest span after"]
-    #[doc = "  dividing positions by 0.1 m per rad."]
+    #[doc = "  dividing positions by 0.1 m per rad, with a DP_LOG_WARNING: the key poses of a"]
+    #[doc = "  demonstration that still (a frozen tracker) reflect its noise."]
     pub coordinate: i32,
     #[doc = " DP_FIT_*. Default DP_FIT_POLYNOMIAL (the paper's). Prefer DP_FIT_SPLINE for long"]
     #[doc = "  demonstrations: a global polynomial bends most at its ends and may then rank the"]
