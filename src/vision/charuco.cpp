@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
+#include "vision/object_pose.hpp"
 
 namespace dp::vision {
 
@@ -78,11 +79,13 @@ RefinedPose charuco_pose(const Camera &camera, const CharucoView &view) {
                      view.object_points[i].z());
     img.emplace_back(view.pixels[i].x(), view.pixels[i].y());
   }
-  cv::Mat rvec, tvec;
-  // The board is planar: IPPE gives the (better) planar solution as the seed.
-  cv::solvePnP(obj, img, camera.K, cv::Mat(camera.dist, true).reshape(1, 1), rvec, tvec, false,
-               cv::SOLVEPNP_IPPE);
-  const Isometry seed = isometry_from_rvec_tvec(rvec, tvec);
+  // The board is planar: IPPE gives the (better) planar solution as the seed (SQPnP's
+  // when IPPE fails, a board squarely facing the camera: object_pose.hpp).
+  const std::vector<Isometry> seeds = pnp_candidates(camera, obj, img, cv::SOLVEPNP_IPPE);
+  require(!seeds.empty(), DP_ERR_INVALID_ARGUMENT,
+          "no board pose from " + std::to_string(obj.size()) +
+              " chessboard corners (collinear corners?)");
+  const Isometry &seed = seeds.front();
   // With world = camera, world_T_object is camera_T_board.
   Camera local = camera;
   local.world_T_camera = Isometry::Identity();

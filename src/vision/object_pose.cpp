@@ -62,10 +62,11 @@ double reprojection_rms(const Camera &camera, const std::vector<cv::Point3d> &ob
 // asked too and its pose ranked with the others.
 constexpr double kPoorFitPx = 0.5;
 
-// The finite solutions of solvePnPGeneric ordered by reprojection error, with SQPnP's
-// when it is new and the best fit of another method is poor.
-std::vector<Isometry> solve(const Camera &camera, const std::vector<cv::Point3d> &obj,
-                            const std::vector<cv::Point2d> &img, cv::SolvePnPMethod method) {
+}  // namespace
+
+std::vector<Isometry> pnp_candidates(const Camera &camera, const std::vector<cv::Point3d> &obj,
+                                     const std::vector<cv::Point2d> &img, int pnp_method) {
+  const auto method = static_cast<cv::SolvePnPMethod>(pnp_method);
   std::vector<std::pair<double, Isometry>> sols;
   for (const Isometry &T : pnp_solutions(obj, img, camera.K, dist_of(camera), method))
     sols.emplace_back(reprojection_rms(camera, obj, img, T), T);
@@ -84,6 +85,8 @@ std::vector<Isometry> solve(const Camera &camera, const std::vector<cv::Point3d>
   for (auto &s : sols) out.push_back(s.second);
   return out;
 }
+
+namespace {
 
 // Camera-side corners of one view, for refine_pose.
 CameraCorners corners_of(const Camera &camera, const MarkerObject &object,
@@ -162,7 +165,8 @@ std::vector<Isometry> view_candidates(const Camera &camera, const MarkerObject &
     std::vector<cv::Point3d> obj;
     for (const auto &p : marker_corners(mk.side)) obj.emplace_back(p.x(), p.y(), p.z());
     std::vector<Isometry> out;
-    for (const Isometry &camera_T_marker : solve(camera, obj, img, cv::SOLVEPNP_IPPE_SQUARE))
+    for (const Isometry &camera_T_marker :
+         pnp_candidates(camera, obj, img, cv::SOLVEPNP_IPPE_SQUARE))
       out.push_back(camera_T_marker * mk.object_T_marker.inverse());
     return out;
   }
@@ -181,8 +185,8 @@ std::vector<Isometry> view_candidates(const Camera &camera, const MarkerObject &
     coplanar = worst <= 1e-6 + 1e-4 * first.side;
   }
   std::vector<Isometry> out =
-      solve(camera, obj, img, coplanar ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_SQPNP);
-  if (out.empty() && !coplanar) out = solve(camera, obj, img, cv::SOLVEPNP_EPNP);
+      pnp_candidates(camera, obj, img, coplanar ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_SQPNP);
+  if (out.empty() && !coplanar) out = pnp_candidates(camera, obj, img, cv::SOLVEPNP_EPNP);
   return out;
 }
 

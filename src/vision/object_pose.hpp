@@ -58,6 +58,13 @@ struct ObjectEstimate {
   double sigma_position_m = 0, sigma_rotation_rad = 0;
 };
 
+// camera_T_object poses of cv::solvePnPGeneric with pnp_method (a cv::SolvePnPMethod),
+// finite ones only, ordered by their reprojection RMS in pixels; when the best is worse
+// than 0.5 px (IPPE fails near a half turn, see above), SQPnP's pose too if it is new.
+// Empty for corners the solvers refuse (collinear, too few).
+std::vector<Isometry> pnp_candidates(const Camera &camera, const std::vector<cv::Point3d> &obj,
+                                     const std::vector<cv::Point2d> &img, int pnp_method);
+
 // Candidate camera_T_object poses from one camera's corners, best fit first (1 or 2).
 std::vector<Isometry> view_candidates(const Camera &camera, const MarkerObject &object,
                                       const std::vector<MarkerObservation> &markers);

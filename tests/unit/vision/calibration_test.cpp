@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "board_frames.hpp"
 #include "demoplan.h"
 #include "test_support.hpp"
+#include "vision/charuco.hpp"
 #include "vision/object_pose.hpp"
 #include "vision/rig.hpp"
 
@@ -126,6 +128,43 @@ TEST(Calibration, BundleAdjustmentRepairsPerturbedExtrinsics) {
     EXPECT_LT(kDeg * rotation_distance(cams[c].world_T_camera, b.cameras[c].world_T_camera), 0.05);
   }
   EXPECT_TRUE(cams[0].world_T_camera.isApprox(b.cameras[0].world_T_camera));
+}
+
+// A board squarely facing the camera (a half turn about an axis in the image plane, as a
+// rendered view can give exactly): OpenCV 4.6's IPPE seed is 2-6 px off there (the
+// refinement recovered from it); pnp_candidates' first seed, SQPnP's, is exact.
+TEST(Calibration, BoardPoseOfABoardSquarelyFacingTheCamera) {
+  Camera camera;
+  camera.K = cv::Matx33d(900, 0, 639.5, 0, 900, 359.5, 0, 0, 1);
+  camera.dist = {0, 0, 0, 0, 0};
+  camera.size = {1280, 720};
+  for (const Eigen::Vector3d &axis : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)}) {
+    Isometry truth = Isometry::Identity();
+    truth.linear() = Eigen::AngleAxisd(M_PI, axis).toRotationMatrix();
+    truth.translation() = Eigen::Vector3d(-0.05, 0.03, 0.6);
+    CharucoView view;
+    std::vector<Eigen::Vector3d> in_camera;
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 6; ++x) {
+        view.ids.push_back(6 * y + x);
+        view.object_points.emplace_back(0.04 * x, 0.04 * y, 0.0);
+        in_camera.push_back(truth * view.object_points.back());
+      }
+    view.pixels = project(camera, in_camera);
+    std::vector<cv::Point3d> obj;
+    std::vector<cv::Point2d> img;
+    for (size_t i = 0; i < view.pixels.size(); ++i) {
+      obj.emplace_back(view.object_points[i].x(), view.object_points[i].y(), 0.0);
+      img.emplace_back(view.pixels[i].x(), view.pixels[i].y());
+    }
+    const std::vector<Isometry> seeds = pnp_candidates(camera, obj, img, cv::SOLVEPNP_IPPE);
+    ASSERT_FALSE(seeds.empty());
+    EXPECT_LT(rotation_distance(seeds.front(), truth), 1e-6) << axis.transpose();
+    const RefinedPose pose = charuco_pose(camera, view);
+    EXPECT_LT(rotation_distance(pose.world_T_object, truth), 1e-6) << axis.transpose();
+    EXPECT_LT((pose.world_T_object.translation() - truth.translation()).norm(), 1e-6);
+    EXPECT_LT(pose.rms_px, 1e-6);
+  }
 }
 
 TEST(Calibration, BadRigsAreRejectedWithTheirReason) {
