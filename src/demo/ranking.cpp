@@ -264,7 +264,11 @@ Candidate resolve_auto(const Demo &demo, const FitPoints &points, const dp_rank_
     const bool is_best = wide && score > best_score;
     const bool is_widest = comparable_span > widest_span;
     if (is_best) best_score = score;
-    if (is_widest) widest_span = comparable_span, widest_raw_span = span, widest_coordinate = c;
+    if (is_widest) {
+      widest_span = comparable_span;
+      widest_raw_span = span;
+      widest_coordinate = c;
+    }
     if (is_best && is_widest)
       best = widest = std::move(cand);
     else if (is_best)

@@ -65,7 +65,8 @@ struct ObjectEstimate {
 std::vector<Isometry> pnp_candidates(const Camera &camera, const std::vector<cv::Point3d> &obj,
                                      const std::vector<cv::Point2d> &img, int pnp_method);
 
-// Candidate camera_T_object poses from one camera's corners, best fit first (1 or 2).
+// Candidate camera_T_object poses from one camera's corners, best fit first (1 to 3:
+// IPPE's two planar solutions, SQPnP's when they fit poorly).
 std::vector<Isometry> view_candidates(const Camera &camera, const MarkerObject &object,
                                       const std::vector<MarkerObservation> &markers);
 
