@@ -136,9 +136,9 @@ macro_rules! def_traits {
             }
         }
 
-        // SAFETY: the def's C struct keeps its pointers NULL; only the copy made for a
-        // call points at the def's own strings and arrays and at its stop flag (an
-        // atomic), which the def keeps alive and unchanged during the call.
+        // SAFETY: the def's C struct holds NULL or the library's static default strings;
+        // only the copy made for a call points at the def's own strings and arrays and
+        // at its stop flag (an atomic), which the def keeps alive and unchanged then.
         unsafe impl Send for $name {}
         unsafe impl Sync for $name {}
     };

@@ -3,12 +3,13 @@
 //! A safe binding of the demoplan C library (`include/demoplan.h`, through the raw
 //! declarations of `demoplan-sys`): demonstrations and their ranked key poses, meshes
 //! and scenes, demonstration-guided object planning, robots (URDF, FK, IK, collision)
-//! and their timed trajectories, marker detection and multi-camera tracking
-//! ([`detect_markers`], [`Tracker`]), and task files that run the whole job in one call
-//! ([`Task`]). Handles own their C object and free it on drop; every
-//! fallible call returns [`Result`], whose [`Error`] carries the [`Status`] and the
-//! library's `dp_last_error()` message. Poses are `[f64; 7]` = x, y, z (m), qw, qx, qy,
-//! qz; options are built from the library's `dp_*_def_init` defaults with setters.
+//! and their timed trajectories, marker detection, multi-camera tracking and rig
+//! calibration ([`detect_markers`], [`Tracker`], [`calibrate_rig`]), and task files that
+//! run the whole job in one call ([`Task`]). Handles own their C object and free it on
+//! drop; every fallible call returns [`Result`], whose [`Error`] carries the [`Status`]
+//! and the library's `dp_last_error()` message. Poses are `[f64; 7]` = x, y, z (m), qw,
+//! qx, qy, qz; options are built from the library's `dp_*_def_init` defaults with
+//! setters.
 //!
 //! ```no_run
 //! use demoplan::{plan_object, plan_robot, Demo, Fit, PlanDef, RankDef, Robot, RobotDef,
@@ -38,6 +39,7 @@
 //! ```
 #![deny(missing_docs)]
 
+mod calibration;
 mod demo;
 mod error;
 mod ffi;
@@ -46,6 +48,7 @@ mod log;
 mod mesh;
 mod plan;
 mod poses;
+mod progress;
 mod ranking;
 mod robot;
 mod robot_def;
@@ -58,6 +61,9 @@ mod trajectory_def;
 mod version;
 mod vision;
 
+pub use calibration::{
+    calibrate_rig, calibrate_rig_with_progress, CalibrationDef, CameraCalibration,
+};
 pub use demo::{Demo, DEFAULT_RATE_HZ};
 pub use error::{Error, Result, Status};
 pub use limits::{input_limit, set_input_limit, InputKind};

@@ -2,13 +2,11 @@
 //! cameras and a marker-object layout in, every object's pose per frame and the
 //! demonstration fixed_T_moving out.
 
-use std::any::Any;
 use std::ffi::CString;
-use std::os::raw::{c_char, c_int, c_void};
-use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
+use std::os::raw::c_char;
 use std::path::Path;
 use std::ptr;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 use demoplan_sys as sys;
@@ -19,6 +17,7 @@ use crate::ffi::{
     c_path, c_string, def_traits, handle, init_def, opt_ptr, out_handle, poses_ptr, string_from,
 };
 use crate::poses::Pose;
+use crate::progress::{FrameCallbacks, FrameProgress};
 use crate::vision::{Detector, Image, Refinement};
 
 /// Options of [`Tracker::create`] and [`Tracker::capture`] (`dp_tracker_def`), from
@@ -195,36 +194,6 @@ handle!(
 // SAFETY: a dp_tracker has no thread affinity; one thread at a time is what &mut gives.
 unsafe impl Send for Tracker {}
 
-/// What `dp_capture`'s `user` points at: the stop flag and the progress closure, and a
-/// panic of the closure, kept to be resumed once the C call has returned.
-struct CaptureCallbacks<'s, 'p> {
-    stop: Option<&'s AtomicBool>,
-    progress: Option<&'p mut dyn FnMut(u64, Option<u64>)>,
-    panic: Option<Box<dyn Any + Send>>,
-}
-
-unsafe extern "C" fn capture_should_stop(user: *mut c_void) -> c_int {
-    // SAFETY: user is the CaptureCallbacks of a capture() call still running.
-    let cb = &*(user as *const CaptureCallbacks);
-    let stop = cb.stop.map_or(false, |f| f.load(Ordering::Relaxed));
-    (stop || cb.panic.is_some()) as c_int
-}
-
-unsafe extern "C" fn capture_progress(done: i64, total: i64, user: *mut c_void) {
-    // SAFETY: as above; the library calls progress on the calling thread only.
-    let cb = &mut *(user as *mut CaptureCallbacks);
-    if cb.panic.is_some() {
-        return;
-    }
-    if let Some(f) = cb.progress.as_mut() {
-        let total = if total >= 0 { Some(total as u64) } else { None };
-        // A panic must not unwind into C: it is kept and resumed after the call.
-        if let Err(p) = catch_unwind(AssertUnwindSafe(|| f(done.max(0) as u64, total))) {
-            cb.panic = Some(p);
-        }
-    }
-}
-
 /// The index of `object` among `names`, or `UnknownName` listing them.
 fn index_of(names: &[String], object: &str) -> Result<usize> {
     names.iter().position(|n| n == object).ok_or_else(|| {
@@ -308,31 +277,13 @@ impl Tracker {
         rig_file: &Path,
         objects_file: &Path,
         def: &TrackerDef,
-        progress: Option<&mut dyn FnMut(u64, Option<u64>)>,
+        progress: Option<FrameProgress>,
     ) -> Result<Tracker> {
         let rig = c_path(rig_file)?;
         let objects = c_path(objects_file)?;
         let raw = def.raw();
-        let has_progress = progress.is_some();
-        let mut cb = CaptureCallbacks {
-            stop: def.stop.as_deref(),
-            progress,
-            panic: None,
-        };
-        // With a stop flag or a progress closure (whose panic must end the capture) the
-        // library polls should_stop and runs the capture on a worker; without either it
-        // runs on this thread.
-        let should_stop: sys::dp_should_stop_fn = if cb.stop.is_some() || has_progress {
-            Some(capture_should_stop)
-        } else {
-            None
-        };
-        let progress_fn: sys::dp_frame_progress_fn = if has_progress {
-            Some(capture_progress)
-        } else {
-            None
-        };
-        let user = &mut cb as *mut CaptureCallbacks as *mut c_void;
+        let mut cb = FrameCallbacks::new(def.stop.as_deref(), progress);
+        let (should_stop, progress_fn, user) = cb.raw();
         // SAFETY: the strings and `cb` outlive the call; the library calls the two
         // callbacks on this thread, during the call only.
         let made = out_handle(|out| unsafe {
@@ -346,9 +297,7 @@ impl Tracker {
                 out,
             )
         });
-        if let Some(p) = cb.panic.take() {
-            resume_unwind(p);
-        }
+        cb.finish();
         made.map(Tracker::from_raw)
     }
 
