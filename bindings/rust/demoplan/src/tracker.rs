@@ -296,9 +296,11 @@ impl Tracker {
                 user,
                 out,
             )
-        });
+        })
+        .map(Tracker::from_raw);
+        // Owned before a panic is resumed, so that the unwinding frees it.
         cb.finish();
-        made.map(Tracker::from_raw)
+        made
     }
 
     /// Pushes camera `camera`'s image taken at `t` (s); the image is not kept. A frame
