@@ -235,8 +235,7 @@ Candidate make_candidate(const Demo &demo, const FitPoints &points, int coordina
 Candidate resolve_auto(const Demo &demo, const FitPoints &points, const dp_rank_def &def,
                        const Poll &poll) {
   Candidate best, widest;
-  double best_score = -1, widest_span = -1, widest_raw_span = 0;
-  int widest_coordinate = DP_COORD_X;
+  double best_score = -1, widest_span = -1;
   std::vector<double> slope(points.size());
   for (int c = DP_COORD_X; c <= DP_COORD_YAW; ++c) {
     Candidate cand = make_candidate(demo, points, c, def, poll);
@@ -264,11 +263,7 @@ Candidate resolve_auto(const Demo &demo, const FitPoints &points, const dp_rank_
     const bool is_best = wide && score > best_score;
     const bool is_widest = comparable_span > widest_span;
     if (is_best) best_score = score;
-    if (is_widest) {
-      widest_span = comparable_span;
-      widest_raw_span = span;
-      widest_coordinate = c;
-    }
+    if (is_widest) widest_span = comparable_span;
     if (is_best && is_widest)
       best = widest = std::move(cand);
     else if (is_best)
@@ -279,11 +274,12 @@ Candidate resolve_auto(const Demo &demo, const FitPoints &points, const dp_rank_
   if (best_score >= 0) return best;
   // A still demonstration (a frozen tracker, the fixed part tracked against itself)
   // ranks its noise: say so, the ranking is still returned as documented.
+  const bool angle = widest.coordinate >= DP_COORD_ROLL;
   log(DP_LOG_WARNING, "ranking: no coordinate of the demonstration spans min_range_m (" +
                           num(def.min_range_m) + " m) or min_range_rad (" + num(def.min_range_rad) +
-                          " rad); ranked by the widest, " + coordinate_label(widest_coordinate) +
-                          " (span " + num(widest_raw_span) +
-                          (widest_coordinate >= DP_COORD_ROLL ? " rad" : " m") +
+                          " rad); ranked by the widest, " + coordinate_label(widest.coordinate) +
+                          " (span " + num(angle ? widest_span : widest_span * metres_per_rad) +
+                          (angle ? " rad" : " m") +
                           "): the key poses of a demonstration this still reflect its noise");
   return widest;
 }

@@ -67,14 +67,14 @@ constexpr double kPoorFitPx = 0.5;
 std::vector<Isometry> pnp_candidates(const Camera &camera, const std::vector<cv::Point3d> &obj,
                                      const std::vector<cv::Point2d> &img, int pnp_method) {
   const auto method = static_cast<cv::SolvePnPMethod>(pnp_method);
+  const cv::Mat dist = dist_of(camera);
   std::vector<std::pair<double, Isometry>> sols;
-  for (const Isometry &T : pnp_solutions(obj, img, camera.K, dist_of(camera), method))
+  for (const Isometry &T : pnp_solutions(obj, img, camera.K, dist, method))
     sols.emplace_back(reprojection_rms(camera, obj, img, T), T);
   auto by_error = [](const auto &a, const auto &b) { return a.first < b.first; };
   std::stable_sort(sols.begin(), sols.end(), by_error);
   if (method != cv::SOLVEPNP_SQPNP && (sols.empty() || !(sols.front().first <= kPoorFitPx))) {
-    for (const Isometry &T :
-         pnp_solutions(obj, img, camera.K, dist_of(camera), cv::SOLVEPNP_SQPNP)) {
+    for (const Isometry &T : pnp_solutions(obj, img, camera.K, dist, cv::SOLVEPNP_SQPNP)) {
       const bool known = std::any_of(sols.begin(), sols.end(),
                                      [&](const auto &s) { return close_poses(s.second, T); });
       if (!known) sols.emplace_back(reprojection_rms(camera, obj, img, T), T);
