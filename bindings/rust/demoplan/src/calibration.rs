@@ -3,7 +3,6 @@
 //! OpenCV calibration files and the rig file `Tracker::capture` reads.
 
 use std::ffi::CString;
-use std::os::raw::c_char;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -11,16 +10,17 @@ use std::sync::Arc;
 use demoplan_sys as sys;
 
 use crate::error::{check, Result};
-use crate::ffi::{c_path, c_string, def_traits, init_def, opt_ptr};
+use crate::ffi::{c_path, c_paths, c_ptrs, c_string, def_traits, init_def, opt_ptr};
 use crate::poses::Pose;
 use crate::progress::{FrameCallbacks, FrameProgress};
+use crate::stop::StopFlag;
 
 /// Options of [`calibrate_rig`] (`dp_calibration_def`), from `dp_calibration_def_init`.
 #[derive(Clone)]
 pub struct CalibrationDef {
     raw: sys::dp_calibration_def,
     dictionary: Option<CString>,
-    stop: Option<Arc<AtomicBool>>,
+    stop: StopFlag,
 }
 
 def_traits!(CalibrationDef);
@@ -32,7 +32,7 @@ impl CalibrationDef {
         CalibrationDef {
             raw: init_def(sys::dp_calibration_def_init),
             dictionary: None,
-            stop: None,
+            stop: StopFlag::default(),
         }
     }
 
@@ -71,7 +71,7 @@ impl CalibrationDef {
     /// A flag polled every half millisecond: setting it (from any thread) ends the call
     /// with `Err` of `Cancelled`, nothing written.
     pub fn stop_flag(mut self, flag: Arc<AtomicBool>) -> CalibrationDef {
-        self.stop = Some(flag);
+        self.stop.set(flag);
         self
     }
 }
@@ -142,13 +142,10 @@ fn calibrate_inner(
     output_dir: Option<&Path>,
     progress: Option<FrameProgress>,
 ) -> Result<Vec<CameraCalibration>> {
-    let folders = image_folders
-        .iter()
-        .map(|f| c_path(f.as_ref()))
-        .collect::<Result<Vec<CString>>>()?;
-    let ptrs: Vec<*const c_char> = folders.iter().map(|c| c.as_ptr()).collect();
+    let folders = c_paths(image_folders)?;
+    let ptrs = c_ptrs(&folders);
     let out_dir = output_dir.map(c_path).transpose()?;
-    let mut cb = FrameCallbacks::new(def.stop.as_deref(), progress);
+    let mut cb = FrameCallbacks::new(def.stop.get(), progress);
     let (should_stop, progress_fn, user) = cb.raw();
     let mut raw = def.raw;
     if def.dictionary.is_some() {

@@ -33,6 +33,17 @@ pub(crate) fn c_path(p: &Path) -> Result<CString> {
         .map_err(|_| invalid(format!("path {:?} contains a NUL byte", p)))
 }
 
+/// File paths for the C API, one string each.
+pub(crate) fn c_paths(paths: &[impl AsRef<Path>]) -> Result<Vec<CString>> {
+    paths.iter().map(|p| c_path(p.as_ref())).collect()
+}
+
+/// The pointers of C strings, as an array argument `const char *const *` (valid while
+/// the strings are).
+pub(crate) fn c_ptrs(strings: &[CString]) -> Vec<*const c_char> {
+    strings.iter().map(|c| c.as_ptr()).collect()
+}
+
 /// Pointer of an optional C string (NULL for None).
 pub(crate) fn opt_ptr(s: &Option<CString>) -> *const c_char {
     s.as_ref().map_or(ptr::null(), |c| c.as_ptr())

@@ -7,7 +7,7 @@ use std::path::Path;
 use demoplan_sys as sys;
 
 use crate::error::Result;
-use crate::ffi::{c_path, c_string, def_traits, init_def, opt_ptr};
+use crate::ffi::{c_path, c_ptrs, c_string, def_traits, init_def, opt_ptr};
 use crate::poses::Pose;
 
 /// Options of [`crate::Robot::load_urdf`], from `dp_robot_def_init`'s defaults.
@@ -114,8 +114,8 @@ impl RobotDef {
     /// The C struct pointing at this def's strings, valid while the result lives.
     pub(crate) fn to_raw(&self) -> RawRobotDef<'_> {
         let mut raw = self.raw;
-        let dirs: Vec<*const c_char> = self.package_dirs.iter().map(|c| c.as_ptr()).collect();
-        let names: Vec<*const c_char> = self.rest_names.iter().map(|c| c.as_ptr()).collect();
+        let dirs = c_ptrs(&self.package_dirs);
+        let names = c_ptrs(&self.rest_names);
         raw.base_link = opt_ptr(&self.base_link);
         raw.tip_link = opt_ptr(&self.tip_link);
         raw.srdf_path = opt_ptr(&self.srdf_path);

@@ -23,6 +23,11 @@ impl StopFlag {
         self.0 = Some(flag);
     }
 
+    /// The flag, if one was set.
+    pub(crate) fn get(&self) -> Option<&AtomicBool> {
+        self.0.as_deref()
+    }
+
     /// (should_stop, user) for a def struct: the callback and the flag's address, valid
     /// while this StopFlag lives; (None, NULL) without a flag.
     pub(crate) fn raw(&self) -> (sys::dp_should_stop_fn, *mut c_void) {

@@ -3,7 +3,6 @@
 //! demonstration fixed_T_moving out.
 
 use std::ffi::CString;
-use std::os::raw::c_char;
 use std::path::Path;
 use std::ptr;
 use std::sync::atomic::AtomicBool;
@@ -14,10 +13,12 @@ use demoplan_sys as sys;
 use crate::demo::Demo;
 use crate::error::{check, invalid, Error, Result, Status};
 use crate::ffi::{
-    c_path, c_string, def_traits, handle, init_def, opt_ptr, out_handle, poses_ptr, string_from,
+    c_path, c_paths, c_ptrs, c_string, def_traits, handle, init_def, opt_ptr, out_handle,
+    poses_ptr, string_from,
 };
 use crate::poses::Pose;
 use crate::progress::{FrameCallbacks, FrameProgress};
+use crate::stop::StopFlag;
 use crate::vision::{Detector, Image, Refinement};
 
 /// Options of [`Tracker::create`] and [`Tracker::capture`] (`dp_tracker_def`), from
@@ -27,7 +28,7 @@ pub struct TrackerDef {
     raw: sys::dp_tracker_def,
     moving: Option<CString>,
     fixed: Option<CString>,
-    stop: Option<Arc<AtomicBool>>,
+    stop: StopFlag,
 }
 
 def_traits!(TrackerDef);
@@ -40,7 +41,7 @@ impl TrackerDef {
             raw,
             moving: None,
             fixed: None,
-            stop: None,
+            stop: StopFlag::default(),
         }
     }
 
@@ -112,7 +113,7 @@ impl TrackerDef {
     /// A flag [`Tracker::capture`] polls every half millisecond: setting it (from any
     /// thread) ends the capture with `Err` of `Cancelled`.
     pub fn stop_flag(mut self, flag: Arc<AtomicBool>) -> TrackerDef {
-        self.stop = Some(flag);
+        self.stop.set(flag);
         self
     }
 
@@ -222,11 +223,8 @@ impl Tracker {
                 )));
             }
         }
-        let files = camera_files
-            .iter()
-            .map(|f| c_path(f.as_ref()))
-            .collect::<Result<Vec<CString>>>()?;
-        let ptrs: Vec<*const c_char> = files.iter().map(|c| c.as_ptr()).collect();
+        let files = c_paths(camera_files)?;
+        let ptrs = c_ptrs(&files);
         let poses = world_t_cameras.map_or(ptr::null(), poses_ptr);
         let objects = c_path(objects_file.as_ref())?;
         let raw = def.raw();
@@ -282,7 +280,7 @@ impl Tracker {
         let rig = c_path(rig_file)?;
         let objects = c_path(objects_file)?;
         let raw = def.raw();
-        let mut cb = FrameCallbacks::new(def.stop.as_deref(), progress);
+        let mut cb = FrameCallbacks::new(def.stop.get(), progress);
         let (should_stop, progress_fn, user) = cb.raw();
         // SAFETY: the strings and `cb` outlive the call; the library calls the two
         // callbacks on this thread, during the call only.
